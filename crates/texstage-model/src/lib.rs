@@ -1,0 +1,28 @@
+//! The texture-stage model shared by every layer of texstage.
+//!
+//! - [`stage`]: Direct3D 7–9 texture-stage state (ops, arguments, per-stage
+//!   values) with Direct3D's own numeric codes and defaults.
+//! - [`setup`]: a whole stage setup — eight stages, render state, textures —
+//!   plus where in its source file each value was written.
+//! - [`tss`]: the `.tss` stage-setup parser (pasted Direct3D code and the
+//!   native syntax), both producing one [`setup::StageSetup`].
+//! - [`scene`]: TOML scene files (geometry, camera, light, textures).
+//! - [`color`]: `D3DCOLOR` packing helpers.
+//!
+//! Nothing here assumes float arithmetic for the combiner: colours are kept
+//! as Direct3D kept them (`D3DCOLOR` words, 8-bit texels), so an integer
+//! tier can consume the same model. This crate has no GPU dependency.
+#![forbid(unsafe_code)]
+
+pub mod color;
+pub mod diag;
+pub mod scene;
+pub mod setup;
+pub mod stage;
+pub mod texture;
+pub mod tss;
+
+pub use diag::{Diagnostic, Severity, SourceLocation};
+pub use setup::{RenderState, StageSetup};
+pub use texture::TextureImage;
+pub use stage::{Arg, ArgSource, ResultTarget, Stage, TextureOp, MAX_STAGES};
