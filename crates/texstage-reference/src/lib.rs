@@ -1,1 +1,75 @@
-//! placeholder
+//! The CPU reference evaluator of the Direct3D 7–9 texture-stage machine:
+//! the **oracle** that texstage's GPU output is checked against, pixel by
+//! pixel.
+//!
+//! It is written independently of the shader generator
+//! (`texstage-shadergen`): the two share the data model
+//! ([`texstage_model`]) and nothing else — in particular not the op
+//! formulas, which are restated here from the sources:
+//! `/work/shared/reference/peers-fixed-function.md` ("peers"; its section
+//! (b) gives the per-op formulas read from DXVK and Wine, section (d) the
+//! semantics points) and the Direct3D 9 documentation of `D3DTEXTUREOP`,
+//! `D3DTA_*` and `D3DTEXTURESTAGESTATETYPE`.
+//!
+//! - [`texture`]: sampling (point/bilinear, five address modes).
+//! - [`arith`]: the combiner arithmetic behind [`CombinerArith`], with the
+//!   float tier [`FloatArith`]; an integer tier can be added without
+//!   touching the evaluator.
+//! - [`evaluate`]: [`evaluate_pixel`], the cascade itself.
+//! - [`trace`]: [`Trace`], every value of every stage, for `texstage trace`.
+//!
+//! # Choices where the sources disagree or are silent
+//!
+//! 1. **MODULATE is saturated** (DXVK v3 after PR #5643; DXVK v2 and Wine
+//!    leave it unclamped). Only reachable difference: none while every
+//!    input is in [0, 1].
+//! 2. **Unbound texture reads as (0,0,0,1)** ([`UNBOUND_TEXTURE`]; DXVK v2,
+//!    d9vk #306). Not taken: DXVK v3's 0 and its "end the cascade" rule,
+//!    Wine's rewrite to SELECTARG1(CURRENT) (peers (d) 2, 3).
+//! 3. **No DXVK fix-ups** (peers (d) 9): a last stage writing TEMP is not
+//!    forced to CURRENT; stage 0 with TEMP and ALPHAOP=DISABLE keeps TEMP's
+//!    alpha 0 rather than getting diffuse alpha (Wine does neither).
+//! 4. **ALPHAOP=DISABLE with colour enabled keeps the destination's previous
+//!    alpha** (peers (d) 10; DXVK and Wine agree, Direct3D leaves it undefined).
+//! 5. **DOTPRODUCT3 as ALPHAOP alone** (colour op something else) dots the
+//!    rgb of its arguments and writes the result to alpha, as Wine's GLSL
+//!    generator does and as the Direct3D doc formula `S_rgba = Σ Arg1·Arg2`
+//!    over r, g, b reads. Every other alpha op depends on the argument
+//!    alpha lanes only.
+//! 6. **Bump stages**: the colour op passes the destination through; the
+//!    alpha op is still evaluated (DXVK; Wine skips it). BUMPENVMAP as an
+//!    ALPHAOP does nothing. The bump texel is decoded per channel before
+//!    filtering: R = du, G = dv as signed 8-bit (`V8U8` = SNORM, byte as
+//!    `i8` / 127, clamped to −1; peers (d) 13), B = L and A unsigned. The
+//!    same stage's TEXTURE *argument* reads the texel unsigned. An unbound
+//!    bump texture gives du = dv = L = 0.
+//! 7. **PREMODULATE** (approximate: DXVK v3 only, "native behaviour
+//!    unclear"): the stage outputs ARG1; at the next active stage, reads of
+//!    CURRENT (arguments and BLENDCURRENTALPHA's α) see C·T(next), rgb if
+//!    the colour op was PREMODULATE and alpha if the alpha op was.
+//! 8. **Both combiners of a stage read the registers as they were before
+//!    the stage** (what hardware combiners and the peers' generated code do
+//!    in all but order-dependent corner cases).
+//! 9. **BLEND*ALPHA's α** is the raw register's alpha, without argument
+//!    modifiers; BLENDTEXTUREALPHA uses this stage's sample even when no
+//!    argument reads TEXTURE (peers (b)).
+//! 10. **Texture coordinates** are `texcoords[TEXCOORDINDEX].xy`; an index
+//!     above 7 on an active stage is an error. Non-finite coordinates
+//!     sample as 0. No projection or texgen yet.
+//! 11. **After the cascade** nothing is applied yet (see the
+//!     `TODO(post-cascade)` in [`evaluate`]): no specular add, fog or alpha test.
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+pub mod arith;
+pub mod evaluate;
+pub mod texture;
+pub mod trace;
+
+#[cfg(test)]
+mod tests;
+
+pub use arith::{CombinerArith, FloatArith, OpContext};
+pub use evaluate::{evaluate_pixel, PixelInputs, PixelResult, ReferenceError, UNBOUND_TEXTURE};
+pub use texture::{Address, Filter, SamplerState};
+pub use trace::{ArgTrace, CombinerOutcome, CombinerTrace, StageTrace, Trace};

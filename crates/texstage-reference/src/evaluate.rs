@@ -1,0 +1,310 @@
+//! The cascade: evaluates the eight texture stages for one pixel.
+//!
+//! Semantics (each cited from `/work/shared/reference/peers-fixed-function.md`,
+//! "peers", sections (b) and (d), and has a test in `tests::semantics`):
+//! - COLOROP=DISABLE at stage n ends the cascade (peers (d) 1).
+//! - CURRENT starts as diffuse, TEMP as (0,0,0,0); RESULTARG picks the
+//!   register written (peers (d) 9). No DXVK fix-ups: the last stage is
+//!   *not* forced to CURRENT, stage 0 alpha is *not* patched (Wine does
+//!   neither; the Direct3D docs describe neither).
+//! - Both combiners of a stage read the registers as they were before the
+//!   stage; the colour result gives rgb, the alpha result gives alpha.
+//! - DOTPRODUCT3 as colour op writes alpha too and ignores ALPHAOP (peers (d) 4).
+//! - ALPHAOP=DISABLE keeps the destination's previous alpha (peers (d) 10).
+//! - Arguments: COMPLEMENT, then ALPHAREPLICATE, never clamped (peers (b)).
+//! - An unbound texture reads as [`UNBOUND_TEXTURE`] (peers (d) 3, DXVK v2).
+//! - Bump ops pass the destination through and perturb stage n+1's
+//!   coordinates (peers (b), (d) 11–13).
+
+use texstage_model::stage::Combiner;
+use texstage_model::{Arg, ArgSource, ResultTarget, StageSetup, TextureImage, TextureOp, MAX_STAGES};
+
+use crate::arith::{CombinerArith, OpContext};
+use crate::texture::{check_image, decode_bump, sample, sample_decoded, SamplerState};
+use crate::trace::{ArgTrace, CombinerOutcome, CombinerTrace, StageTrace, Trace};
+
+/// What a stage's TEXTURE register reads when no texture is bound.
+///
+/// The peers disagree (peers (d) 2 and 3): DXVK v2 returns (0,0,0,1)
+/// (commit 35a9934c, d9vk #306), DXVK v3 returns 0 for alpha-only or
+/// implicit sampling (commit 0b49a398), Mesa returns 0; Wine rewrites a
+/// colour op reading TEXTURE to SELECTARG1(CURRENT) and DXVK v3 ends the
+/// cascade there instead. The reference does neither rewrite: the texture
+/// simply reads as opaque black, DXVK v2's (and d9vk #306's native) value.
+pub const UNBOUND_TEXTURE: [f32; 4] = [0.0, 0.0, 0.0, 1.0];
+
+/// The interpolated inputs of one pixel, as unit floats.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PixelInputs {
+    /// Vertex colour 0 (DIFFUSE).
+    pub diffuse: [f32; 4],
+    /// Vertex colour 1 (SPECULAR); read by the SPECULAR argument whatever
+    /// SPECULARENABLE says (peers (d) 15).
+    pub specular: [f32; 4],
+    /// The eight texture-coordinate sets; stages use x and y.
+    pub texcoords: [[f32; 4]; MAX_STAGES],
+}
+
+impl Default for PixelInputs {
+    /// White diffuse (Direct3D's colour for vertices without one), black
+    /// specular, all coordinates 0.
+    fn default() -> Self {
+        Self { diffuse: [1.0; 4], specular: [0.0; 4], texcoords: [[0.0; 4]; MAX_STAGES] }
+    }
+}
+
+/// The pixel and how it came about.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PixelResult {
+    /// The pixel colour, unit floats `[r, g, b, a]`.
+    pub color: [f32; 4],
+    /// Every stage's values.
+    pub trace: Trace,
+}
+
+/// Why a setup cannot be evaluated.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum ReferenceError {
+    /// An active stage's `D3DTSS_TEXCOORDINDEX` names no coordinate set.
+    #[error("stage {stage}: TEXCOORDINDEX {index} is out of range (0 to 7)")]
+    TexcoordIndexOutOfRange {
+        /// The stage.
+        stage: usize,
+        /// The index it names.
+        index: u32,
+    },
+    /// The texture bound to an active stage has the wrong number of bytes or no texels.
+    #[error("stage {stage}: texture of {width}x{height} has {bytes} bytes, expected width*height*4 > 0")]
+    MalformedTexture {
+        /// The stage.
+        stage: usize,
+        /// Claimed width.
+        width: u32,
+        /// Claimed height.
+        height: u32,
+        /// Bytes present.
+        bytes: usize,
+    },
+}
+
+/// The registers a stage's arguments read.
+struct Registers<V> {
+    diffuse: V,
+    current: V,
+    texture: V,
+    tfactor: V,
+    specular: V,
+    temp: V,
+    constant: V,
+}
+
+impl<V: Copy> Registers<V> {
+    fn get(&self, source: ArgSource) -> V {
+        match source {
+            ArgSource::Diffuse => self.diffuse,
+            ArgSource::Current => self.current,
+            ArgSource::Texture => self.texture,
+            ArgSource::TFactor => self.tfactor,
+            ArgSource::Specular => self.specular,
+            ArgSource::Temp => self.temp,
+            ArgSource::Constant => self.constant,
+        }
+    }
+}
+
+/// What a bump stage hands to the next stage.
+#[derive(Debug, Clone, Copy)]
+struct BumpCarry {
+    /// The offset added to (u, v).
+    offset: [f32; 2],
+    /// For BUMPENVMAPLUMINANCE: (L, LSCALE, LOFFSET).
+    luminance: Option<(f32, f32, f32)>,
+}
+
+/// Evaluates the texture-stage cascade of `setup` for one pixel.
+///
+/// `textures[n]` and `samplers[n]` are what stage n samples (its
+/// `SetTexture` binding and `D3DSAMP_*` state). The result is CURRENT after
+/// the last active stage. Never panics; malformed input gives an error.
+pub fn evaluate_pixel<A: CombinerArith>(
+    setup: &StageSetup,
+    textures: &[Option<&TextureImage>; MAX_STAGES],
+    samplers: &[SamplerState; MAX_STAGES],
+    inputs: &PixelInputs,
+) -> Result<PixelResult, ReferenceError> {
+    let diffuse = A::from_unit(inputs.diffuse);
+    let specular = A::from_unit(inputs.specular);
+    let tfactor = A::from_d3dcolor(setup.render.texture_factor);
+    let mut current = diffuse;
+    let mut temp = A::from_unit([0.0; 4]);
+    let mut bump: Option<BumpCarry> = None;
+    // PREMODULATE of the previous stage, for (colour, alpha).
+    let mut premodulate = (false, false);
+    let mut stages = Vec::new();
+
+    for (n, stage) in setup.stages.iter().enumerate().take(setup.active_stage_count()) {
+        let set = usize::try_from(stage.texcoord_index).ok().filter(|&i| i < MAX_STAGES);
+        let set = set.ok_or(ReferenceError::TexcoordIndexOutOfRange { stage: n, index: stage.texcoord_index })?;
+        let image = textures[n];
+        if let Some(img) = image {
+            check_image(img).map_err(|e| ReferenceError::MalformedTexture {
+                stage: n,
+                width: e.width,
+                height: e.height,
+                bytes: e.bytes,
+            })?;
+        }
+
+        // Coordinates: this stage's set, perturbed by a preceding bump stage.
+        let carry = bump.take();
+        let [mut u, mut v, ..] = inputs.texcoords[set];
+        if let Some(c) = carry {
+            u += c.offset[0];
+            v += c.offset[1];
+        }
+        let sampler = &samplers[n];
+        let mut texture = A::from_unit(image.map_or(UNBOUND_TEXTURE, |img| sample(img, sampler, u, v)));
+        if let Some((l, lscale, loffset)) = carry.and_then(|c| c.luminance) {
+            texture = A::luminance(texture, l, lscale, loffset);
+        }
+
+        // peers (b) PREMODULATE (DXVK v3): CURRENT reads become C·T(next).
+        let product = A::modulate(current, texture);
+        let current_in = match premodulate {
+            (false, false) => current,
+            (rgb, alpha) => A::merge(if rgb { product } else { current }, if alpha { product } else { current }),
+        };
+
+        let regs = Registers {
+            diffuse,
+            current: current_in,
+            texture,
+            tfactor,
+            specular,
+            temp,
+            constant: A::from_d3dcolor(stage.constant),
+        };
+        let dest = match stage.result {
+            ResultTarget::Current => current,
+            ResultTarget::Temp => temp,
+        };
+        let ctx = OpContext { diffuse, texture, tfactor, current: current_in, dest };
+
+        let (color_v, color) = match stage.color.op {
+            TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance => {
+                bump = Some(bump_carry(stage, image, sampler, u, v));
+                passed_through::<A>(stage.color.op, dest, CombinerOutcome::BumpPassThrough)
+            }
+            _ => combine::<A>(&stage.color, &regs, &ctx),
+        };
+        let (alpha_v, alpha) = if stage.color.op == TextureOp::DotProduct3 {
+            // peers (d) 4: DOTPRODUCT3 writes all four lanes.
+            let outcome = CombinerOutcome::OverriddenByDotProduct3;
+            (color_v, CombinerTrace { op: stage.alpha.op, outcome, args: Vec::new(), result: color.result })
+        } else {
+            match stage.alpha.op {
+                TextureOp::Disable => passed_through::<A>(stage.alpha.op, dest, CombinerOutcome::KeptPrevious),
+                // Bump ops are colour ops; as an alpha op it changes nothing.
+                TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance => {
+                    passed_through::<A>(stage.alpha.op, dest, CombinerOutcome::BumpPassThrough)
+                }
+                _ => combine::<A>(&stage.alpha, &regs, &ctx),
+            }
+        };
+        let written = A::merge(color_v, alpha_v);
+        match stage.result {
+            ResultTarget::Current => current = written,
+            ResultTarget::Temp => temp = written,
+        }
+        premodulate = (
+            stage.color.op == TextureOp::PreModulate,
+            alpha.outcome == CombinerOutcome::Evaluated && stage.alpha.op == TextureOp::PreModulate,
+        );
+
+        stages.push(StageTrace {
+            stage: n,
+            texcoord: [u, v],
+            bump_offset: carry.map(|c| c.offset),
+            texture_bound: image.is_some(),
+            texture: A::to_unit(texture),
+            current_in: A::to_unit(current_in),
+            result_target: stage.result,
+            color,
+            alpha,
+            temp_after: A::to_unit(temp),
+            current_after: A::to_unit(current),
+        });
+    }
+
+    let out = post_cascade::<A>(current, inputs);
+    let color = A::to_unit(out);
+    Ok(PixelResult { color, trace: Trace { tier: A::NAME, stages, cascade_output: A::to_unit(current) } })
+}
+
+/// After the cascade. TODO(post-cascade): the specular add (rgb only,
+/// unclamped), fog on rgb and the alpha test, in that order (peers (d) 15,
+/// peers (b) "Where clamping happens"). Today the pixel is CURRENT as is.
+fn post_cascade<A: CombinerArith>(current: A::V, _inputs: &PixelInputs) -> A::V {
+    current
+}
+
+/// Reads the arguments `combiner.op` uses and applies the op.
+fn combine<A: CombinerArith>(
+    combiner: &Combiner,
+    regs: &Registers<A::V>,
+    ctx: &OpContext<A::V>,
+) -> (A::V, CombinerTrace) {
+    let reads = combiner.op.reads_args();
+    let mut args = [A::from_unit([0.0; 4]); 3];
+    let mut traces = Vec::new();
+    for slot in 0..3 {
+        if reads[slot] {
+            let arg = combiner.args[slot];
+            let (source, modified) = read_arg::<A>(arg, regs);
+            args[slot] = modified;
+            traces.push(ArgTrace { slot: slot as u8, arg, source: A::to_unit(source), modified: A::to_unit(modified) });
+        }
+    }
+    let result = A::apply_op(combiner.op, args, ctx);
+    let trace =
+        CombinerTrace { op: combiner.op, outcome: CombinerOutcome::Evaluated, args: traces, result: A::to_unit(result) };
+    (result, trace)
+}
+
+/// An argument's register value and its value after the modifiers:
+/// COMPLEMENT (1 − x) first, then ALPHAREPLICATE (peers (b) notation; the
+/// two commute). No clamping (peers (b) "Where clamping happens").
+fn read_arg<A: CombinerArith>(arg: Arg, regs: &Registers<A::V>) -> (A::V, A::V) {
+    let source = regs.get(arg.source);
+    let mut v = source;
+    if arg.complement {
+        v = A::complement(v);
+    }
+    if arg.alpha_replicate {
+        v = A::alpha_replicate(v);
+    }
+    (source, v)
+}
+
+fn passed_through<A: CombinerArith>(op: TextureOp, dest: A::V, outcome: CombinerOutcome) -> (A::V, CombinerTrace) {
+    (dest, CombinerTrace { op, outcome, args: Vec::new(), result: A::to_unit(dest) })
+}
+
+/// The bump data stage `stage` (with a bump colour op) hands to the next
+/// stage (peers (b) BUMPENVMAP): its texel read as signed (du, dv) and
+/// unsigned L, u′ = u + M00·du + M10·dv, v′ = v + M01·du + M11·dv.
+fn bump_carry(
+    stage: &texstage_model::Stage,
+    image: Option<&TextureImage>,
+    sampler: &SamplerState,
+    u: f32,
+    v: f32,
+) -> BumpCarry {
+    let [du, dv, l, _] = image.map_or(UNBOUND_TEXTURE, |img| sample_decoded(img, sampler, u, v, decode_bump));
+    let [m00, m01, m10, m11] = stage.bump_env_mat;
+    BumpCarry {
+        offset: [m00 * du + m10 * dv, m01 * du + m11 * dv],
+        luminance: (stage.color.op == TextureOp::BumpEnvMapLuminance)
+            .then_some((l, stage.bump_env_lscale, stage.bump_env_loffset)),
+    }
+}

@@ -1,0 +1,264 @@
+//! Writes GLSL for a [`ShaderKey`]: the stage cascade as straight-line code
+//! calling the tier's helper library, with declarations for exactly the
+//! inputs the body used (collected while the body is written, then emitted
+//! first, naga-style sections).
+
+use std::collections::BTreeSet;
+use std::fmt::Write as _;
+
+use texstage_model::stage::{Arg, ArgSource, ResultTarget, TextureOp};
+
+use crate::interface::{SamplerSlot, ShaderInterface, UniformSlot, VertexInput, UNIFORM_BINDING};
+use crate::key::{KeyCombiner, KeyStage, ShaderKey, StageTexture};
+use crate::GenError;
+
+/// Generated GLSL sources and their interface.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct GeneratedGlsl {
+    /// The vertex shader.
+    pub vertex: String,
+    /// The fragment shader.
+    pub fragment: String,
+    /// What the host binds.
+    pub interface: ShaderInterface,
+}
+
+#[derive(Default)]
+struct Needs {
+    varyings: BTreeSet<VertexInput>,
+    uniforms: BTreeSet<UniformSlot>,
+    samplers: BTreeSet<u8>,
+    temp: bool,
+    /// CURRENT is read before the cascade has fully written it, so it must
+    /// start as the diffuse colour.
+    initial_current: bool,
+}
+
+struct Writer<'k> {
+    key: &'k ShaderKey,
+    needs: Needs,
+    body: String,
+    /// `cur` has been written in all four lanes.
+    current_written: bool,
+}
+
+fn binding_for_stage(stage: u8) -> u32 {
+    1 + u32::from(stage)
+}
+
+impl<'k> Writer<'k> {
+    fn uniform(&mut self, slot: UniformSlot) -> String {
+        self.needs.uniforms.insert(slot);
+        format!("u.{}", slot.member())
+    }
+
+    fn varying(&mut self, input: VertexInput) -> String {
+        self.needs.varyings.insert(input);
+        input.varying()
+    }
+
+    fn source(&mut self, stage: &KeyStage, source: ArgSource) -> String {
+        match source {
+            ArgSource::Diffuse => self.varying(VertexInput::Diffuse),
+            ArgSource::Specular => self.varying(VertexInput::Specular),
+            ArgSource::Current => {
+                self.read_current();
+                "cur".into()
+            }
+            ArgSource::Temp => {
+                self.needs.temp = true;
+                "tmp".into()
+            }
+            ArgSource::TFactor => self.uniform(UniformSlot::TFactor),
+            ArgSource::Constant => self.uniform(UniformSlot::Constant(stage.index)),
+            ArgSource::Texture => format!("t{}", stage.index),
+        }
+    }
+
+    fn read_current(&mut self) {
+        if !self.current_written {
+            self.needs.initial_current = true;
+        }
+    }
+
+    fn arg(&mut self, stage: &KeyStage, arg: Arg) -> String {
+        let mut e = self.source(stage, arg.source);
+        if arg.complement {
+            e = format!("(1.0 - {e})");
+        }
+        if arg.alpha_replicate {
+            e = format!("{e}.aaaa");
+        }
+        e
+    }
+
+    fn combiner(&mut self, stage: &KeyStage, c: &KeyCombiner) -> Result<String, GenError> {
+        let mut args = Vec::new();
+        for a in c.read_args() {
+            args.push(self.arg(stage, a));
+        }
+        let args = args.join(", ");
+        let blend_alpha = |w: &mut Self, src: ArgSource| {
+            let s = w.source(stage, src);
+            format!("ts_blend({args}, {s}.a)")
+        };
+        Ok(match c.op {
+            TextureOp::BlendDiffuseAlpha => blend_alpha(self, ArgSource::Diffuse),
+            TextureOp::BlendTextureAlpha => blend_alpha(self, ArgSource::Texture),
+            TextureOp::BlendFactorAlpha => blend_alpha(self, ArgSource::TFactor),
+            TextureOp::BlendCurrentAlpha => blend_alpha(self, ArgSource::Current),
+            TextureOp::BlendTextureAlphaPm => {
+                let t = self.source(stage, ArgSource::Texture);
+                format!("ts_blendpm({args}, {t}.a)")
+            }
+            TextureOp::PreModulate => {
+                return Err(GenError::Unsupported { stage: stage.index, what: "D3DTOP_PREMODULATE" })
+            }
+            TextureOp::Disable | TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance => {
+                unreachable!("handled by the stage writer")
+            }
+            op => format!("ts_{}({args})", op.d3d_name().to_ascii_lowercase()),
+        })
+    }
+
+    fn sample(&mut self, st: &KeyStage, bump: Option<(u8, bool)>) {
+        let n = st.index;
+        match st.texture {
+            StageTexture::None => {}
+            StageTexture::Unbound => {
+                let [r, g, b, a] = crate::key::UNBOUND_TEXTURE_RGBA;
+                let _ = writeln!(self.body, "    vec4 t{n} = vec4({r:?}, {g:?}, {b:?}, {a:?}); // unbound texture");
+            }
+            StageTexture::Bound { texcoord } => {
+                self.needs.samplers.insert(n);
+                let tc = self.varying(VertexInput::TexCoord(texcoord));
+                let coord = match bump {
+                    Some((prev, _)) => {
+                        let m = self.uniform(UniformSlot::BumpEnvMat(prev));
+                        format!("{tc}.xy + ts_bump_offset(t{prev}, {m})")
+                    }
+                    None => format!("{tc}.xy"),
+                };
+                let _ = writeln!(self.body, "    vec4 t{n} = texture(ts_tex{n}, {coord});");
+                if let Some((prev, true)) = bump {
+                    let l = self.uniform(UniformSlot::BumpEnvLuminance(prev));
+                    let _ = writeln!(self.body, "    t{n} *= ts_bump_luminance(t{prev}, {l});");
+                }
+            }
+        }
+    }
+
+    fn stage(&mut self, i: usize, st: &KeyStage) -> Result<(), GenError> {
+        let n = st.index;
+        let _ = writeln!(self.body, "    // stage {n}: {}", crate::key::combiner_text(&st.color));
+        let bump = st.bumped_by_previous.and_then(|lum| {
+            let prev = self.key.stages.get(i.checked_sub(1)?)?;
+            Some((prev.index, lum))
+        });
+        self.sample(st, bump);
+        if matches!(st.color.op, TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance) {
+            // The bump stage's own result is CURRENT unchanged (peers §b).
+            return Ok(());
+        }
+        let writes_current = st.result == ResultTarget::Current;
+        let dst = match st.result {
+            ResultTarget::Current => "cur",
+            ResultTarget::Temp => {
+                self.needs.temp = true;
+                "tmp"
+            }
+        };
+        let color = self.combiner(st, &st.color)?;
+        match &st.alpha {
+            None => {
+                let _ = writeln!(self.body, "    {dst} = {color};");
+            }
+            Some(a) if a.op == TextureOp::Disable => {
+                // ALPHAOP=DISABLE keeps the destination's previous alpha (peers §d.10).
+                if writes_current {
+                    self.read_current();
+                }
+                let _ = writeln!(self.body, "    {dst}.rgb = ({color}).rgb;");
+                return Ok(());
+            }
+            Some(a) => {
+                let alpha = self.combiner(st, a)?;
+                let _ = writeln!(self.body, "    {dst} = vec4(({color}).rgb, ({alpha}).a);");
+            }
+        }
+        if writes_current {
+            self.current_written = true;
+        }
+        Ok(())
+    }
+}
+
+/// Generates the vertex and fragment shader for `key`.
+pub fn generate(key: &ShaderKey) -> Result<GeneratedGlsl, GenError> {
+    let mut w = Writer { key, needs: Needs::default(), body: String::new(), current_written: false };
+    for (i, st) in key.stages.iter().enumerate() {
+        w.stage(i, st)?;
+    }
+    w.read_current();
+    let _ = writeln!(w.body, "    o_color = cur;");
+    if w.needs.initial_current {
+        // CURRENT starts as the diffuse colour (peers §d.9).
+        w.needs.varyings.insert(VertexInput::Diffuse);
+    }
+    Ok(assemble(key, w.needs, w.body))
+}
+
+fn assemble(key: &ShaderKey, needs: Needs, body: String) -> GeneratedGlsl {
+    let mut fs = String::new();
+    let _ = writeln!(fs, "#version 450\n#extension GL_GOOGLE_include_directive : require");
+    let _ = writeln!(fs, "// texstage generated fragment shader\n// key: {key}");
+    let _ = writeln!(fs, "#include \"{}\"\n", key.tier.helper_library());
+    let mut vs = String::new();
+    let _ = writeln!(vs, "#version 450\n// texstage generated vertex shader\n// key: {key}");
+    let _ = writeln!(vs, "layout(location = 0) in vec4 a_position;");
+    let mut vs_body = String::from("    gl_Position = vec4(a_position.x, -a_position.y, a_position.z, a_position.w);\n");
+    for (loc, v) in needs.varyings.iter().enumerate() {
+        let name = v.varying();
+        let attr = name.replacen("v_", "a_", 1);
+        let _ = writeln!(fs, "layout(location = {loc}) in vec4 {name};");
+        let _ = writeln!(vs, "layout(location = {}) in vec4 {attr};", v.location());
+        let _ = writeln!(vs, "layout(location = {loc}) out vec4 {name};");
+        let _ = writeln!(vs_body, "    {name} = {attr};");
+    }
+    let uniforms: Vec<UniformSlot> = needs.uniforms.iter().copied().collect();
+    if !uniforms.is_empty() {
+        let _ = writeln!(fs, "layout(set = 0, binding = {UNIFORM_BINDING}, std140) uniform TsUniforms {{");
+        for u in &uniforms {
+            let _ = writeln!(fs, "    vec4 {};", u.member());
+        }
+        let _ = writeln!(fs, "}} u;");
+    }
+    let samplers: Vec<SamplerSlot> = needs
+        .samplers
+        .iter()
+        .map(|&stage| SamplerSlot { binding: binding_for_stage(stage), stage })
+        .collect();
+    for s in &samplers {
+        let _ = writeln!(fs, "layout(set = 0, binding = {}) uniform sampler2D ts_tex{};", s.binding, s.stage);
+    }
+    let _ = writeln!(fs, "layout(location = 0) out vec4 o_color;\n\nvoid main() {{");
+    if needs.initial_current {
+        let _ = writeln!(fs, "    vec4 cur = v_diffuse;");
+    } else {
+        let _ = writeln!(fs, "    vec4 cur;");
+    }
+    if needs.temp {
+        // TEMP starts at (0,0,0,0) (peers §d.9).
+        let _ = writeln!(fs, "    vec4 tmp = vec4(0.0);");
+    }
+    fs.push_str(&body);
+    fs.push_str("}\n");
+    let _ = write!(vs, "\nvoid main() {{\n{vs_body}}}\n");
+    let mut vertex_inputs = vec![VertexInput::Position];
+    vertex_inputs.extend(needs.varyings.iter().copied());
+    GeneratedGlsl {
+        vertex: vs,
+        fragment: fs,
+        interface: ShaderInterface { vertex_inputs, uniforms, samplers },
+    }
+}

@@ -1,0 +1,91 @@
+//! What a generated shader pair expects from the host: vertex inputs,
+//! uniform slots and sampler bindings. Only what the shader reads is listed.
+
+/// The fixed vertex layout the host fills: one `vec4` per attribute.
+///
+/// `Position` is clip space with Direct3D's y-up convention (the vertex
+/// shader flips y for Vulkan); `TexCoord(n)` is coordinate set n.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum VertexInput {
+    /// Clip-space position.
+    Position,
+    /// Vertex colour 0.
+    Diffuse,
+    /// Vertex colour 1.
+    Specular,
+    /// Texture-coordinate set 0..=7.
+    TexCoord(u8),
+}
+
+/// Number of `vec4`s in one host vertex (position, diffuse, specular, 8 sets).
+pub const VERTEX_VEC4S: usize = 11;
+
+impl VertexInput {
+    /// The attribute location, equal to its `vec4` slot in the host vertex.
+    pub fn location(self) -> u32 {
+        match self {
+            VertexInput::Position => 0,
+            VertexInput::Diffuse => 1,
+            VertexInput::Specular => 2,
+            VertexInput::TexCoord(n) => 3 + u32::from(n),
+        }
+    }
+
+    /// The GLSL name of the varying carrying it.
+    pub fn varying(self) -> String {
+        match self {
+            VertexInput::Position => "gl_Position".into(),
+            VertexInput::Diffuse => "v_diffuse".into(),
+            VertexInput::Specular => "v_specular".into(),
+            VertexInput::TexCoord(n) => format!("v_tc{n}"),
+        }
+    }
+}
+
+/// One `vec4` in the uniform block (binding 0), at `16 * slot index` bytes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum UniformSlot {
+    /// `D3DRS_TEXTUREFACTOR` as unit RGBA.
+    TFactor,
+    /// `D3DTSS_CONSTANT` of a stage, as unit RGBA.
+    Constant(u8),
+    /// `D3DTSS_BUMPENVMAT00, 01, 10, 11` of a stage.
+    BumpEnvMat(u8),
+    /// `(BUMPENVLSCALE, BUMPENVLOFFSET, 0, 0)` of a stage.
+    BumpEnvLuminance(u8),
+}
+
+impl UniformSlot {
+    /// The GLSL member name.
+    pub fn member(self) -> String {
+        match self {
+            UniformSlot::TFactor => "tfactor".into(),
+            UniformSlot::Constant(n) => format!("constant{n}"),
+            UniformSlot::BumpEnvMat(n) => format!("bumpenvmat{n}"),
+            UniformSlot::BumpEnvLuminance(n) => format!("bumpenvlum{n}"),
+        }
+    }
+}
+
+/// The uniform block's binding.
+pub const UNIFORM_BINDING: u32 = 0;
+
+/// A combined image sampler the fragment shader reads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct SamplerSlot {
+    /// Descriptor binding in set 0.
+    pub binding: u32,
+    /// The texture stage whose texture it is.
+    pub stage: u8,
+}
+
+/// Everything the host must provide for one generated shader pair.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct ShaderInterface {
+    /// Vertex attributes read (always includes `Position`).
+    pub vertex_inputs: Vec<VertexInput>,
+    /// Uniform `vec4` slots, in block order; empty means no uniform block.
+    pub uniforms: Vec<UniformSlot>,
+    /// Samplers, one per sampled stage with a bound texture.
+    pub samplers: Vec<SamplerSlot>,
+}

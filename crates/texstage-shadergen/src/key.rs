@@ -1,0 +1,217 @@
+//! The canonical shader key: the part of a stage setup a shader depends on.
+//!
+//! Built from the setup the way DXVK and Wine normalise their fixed-function
+//! keys (peers-fixed-function.md §c): stages from the first COLOROP=DISABLE
+//! on are dropped, arguments an op does not read are cleared, the alpha op of
+//! a DOTPRODUCT3 stage is ignored (it writes alpha), and a texture is only
+//! recorded where the stage really samples it. Two setups that differ only in
+//! state the shader cannot observe give equal keys.
+
+use std::fmt;
+
+use texstage_model::stage::{Arg, ArgSource, Combiner, ResultTarget, TextureOp};
+use texstage_model::{StageSetup, MAX_STAGES};
+
+/// The precision tier a shader is generated for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum Tier {
+    /// Float maths in the shader; the RGBA8 target quantises once at the end.
+    #[default]
+    Fast,
+}
+
+impl Tier {
+    /// The helper library (in `shaders/`) the generated shader includes.
+    pub fn helper_library(self) -> &'static str {
+        match self {
+            Tier::Fast => "texstage_fast.glsl",
+        }
+    }
+
+    /// The tier's name on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Tier::Fast => "fast",
+        }
+    }
+}
+
+/// One channel's combiner with unread arguments cleared (`None`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct KeyCombiner {
+    /// The op.
+    pub op: TextureOp,
+    /// ARG0..ARG2; `None` where the op does not read the argument.
+    pub args: [Option<Arg>; 3],
+}
+
+impl KeyCombiner {
+    fn from_combiner(c: &Combiner) -> Self {
+        let reads = c.op.reads_args();
+        Self {
+            op: c.op,
+            args: std::array::from_fn(|i| reads[i].then_some(c.args[i])),
+        }
+    }
+
+    /// The arguments the op reads.
+    pub fn read_args(&self) -> impl Iterator<Item = Arg> + '_ {
+        self.args.iter().flatten().copied()
+    }
+
+    /// True when some read argument selects `source`.
+    pub fn reads(&self, source: ArgSource) -> bool {
+        self.read_args().any(|a| a.source == source)
+    }
+}
+
+/// What texture a stage reads, if it samples at all.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum StageTexture {
+    /// The stage does not sample.
+    None,
+    /// The stage samples its bound texture with coordinate set `texcoord`.
+    Bound {
+        /// The texture-coordinate set.
+        texcoord: u8,
+    },
+    /// The stage reads TEXTURE but nothing is bound: it reads the constant
+    /// [`UNBOUND_TEXTURE_RGBA`].
+    Unbound,
+}
+
+/// What an unbound but sampled texture returns: (0,0,0,1), as DXVK's D2
+/// generator does (commit 35a9934c, d9vk#306); see peers-fixed-function.md §d.3.
+pub const UNBOUND_TEXTURE_RGBA: [f32; 4] = [0.0, 0.0, 0.0, 1.0];
+
+/// One active stage in canonical form.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct KeyStage {
+    /// The stage's index in the setup (uniform slots are per stage index).
+    pub index: u8,
+    /// The colour combiner.
+    pub color: KeyCombiner,
+    /// The alpha combiner; `None` when the colour op writes alpha itself
+    /// (DOTPRODUCT3) or the stage is a bump stage whose alpha is unused.
+    pub alpha: Option<KeyCombiner>,
+    /// Where the result goes.
+    pub result: ResultTarget,
+    /// What the stage samples.
+    pub texture: StageTexture,
+    /// The previous stage was BUMPENVMAP(LUMINANCE): this stage's coordinates
+    /// are perturbed; `true` for luminance.
+    pub bumped_by_previous: Option<bool>,
+}
+
+/// The canonical key of a generated shader.
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub struct ShaderKey {
+    /// Active stages in order (the cascade up to the first DISABLE).
+    pub stages: Vec<KeyStage>,
+    /// The precision tier.
+    pub tier: Tier,
+}
+
+fn is_bump(op: TextureOp) -> bool {
+    matches!(op, TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance)
+}
+
+impl ShaderKey {
+    /// Derives the key of `setup`; `bound[n]` says whether stage n has a texture.
+    pub fn new(setup: &StageSetup, bound: &[bool; MAX_STAGES], tier: Tier) -> Self {
+        let active = setup.active_stage_count();
+        let mut stages = Vec::with_capacity(active);
+        for n in 0..active {
+            let s = &setup.stages[n];
+            let color = KeyCombiner::from_combiner(&s.color);
+            let alpha = if s.color.op == TextureOp::DotProduct3 || is_bump(s.color.op) {
+                None
+            } else {
+                Some(KeyCombiner::from_combiner(&s.alpha))
+            };
+            let samples = is_bump(s.color.op)
+                || matches!(s.color.op, TextureOp::BlendTextureAlpha | TextureOp::BlendTextureAlphaPm)
+                || color.reads(ArgSource::Texture)
+                || alpha.is_some_and(|a| {
+                    a.reads(ArgSource::Texture)
+                        || matches!(a.op, TextureOp::BlendTextureAlpha | TextureOp::BlendTextureAlphaPm)
+                });
+            let texture = match (samples, bound[n]) {
+                (false, _) => StageTexture::None,
+                (true, true) => StageTexture::Bound { texcoord: (s.texcoord_index & 0x7) as u8 },
+                (true, false) => StageTexture::Unbound,
+            };
+            let bumped_by_previous = n
+                .checked_sub(1)
+                .map(|p| setup.stages[p].color.op)
+                .filter(|&op| is_bump(op))
+                .map(|op| op == TextureOp::BumpEnvMapLuminance);
+            stages.push(KeyStage {
+                index: n as u8,
+                color,
+                alpha,
+                result: s.result,
+                texture,
+                bumped_by_previous,
+            });
+        }
+        // TEMP is only modelled when something reads it. A stage that writes
+        // TEMP nobody reads changes nothing the pixel shows, so it is dropped
+        // (unless it is a bump stage, which still perturbs the next stage).
+        let temp_read = stages.iter().any(|st| {
+            st.color.reads(ArgSource::Temp) || st.alpha.is_some_and(|a| a.reads(ArgSource::Temp))
+        });
+        if !temp_read {
+            stages.retain(|st| st.result == ResultTarget::Current || is_bump(st.color.op));
+        }
+        Self { stages, tier }
+    }
+
+    /// True when any active stage reads `source` (in colour or alpha).
+    pub fn reads(&self, source: ArgSource) -> bool {
+        self.stages.iter().any(|st| st.color.reads(source) || st.alpha.is_some_and(|a| a.reads(source)))
+    }
+}
+
+impl fmt::Display for ShaderKey {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "tier={}", self.tier.name())?;
+        for st in &self.stages {
+            write!(f, " | s{}: {}", st.index, combiner_text(&st.color))?;
+            match &st.alpha {
+                Some(a) => write!(f, " a={}", combiner_text(a))?,
+                None => write!(f, " a=(colour op)")?,
+            }
+            if st.result == ResultTarget::Temp {
+                write!(f, " ->temp")?;
+            }
+            match st.texture {
+                StageTexture::None => {}
+                StageTexture::Bound { texcoord } => write!(f, " tex@tc{texcoord}")?,
+                StageTexture::Unbound => write!(f, " tex=unbound")?,
+            }
+            if let Some(lum) = st.bumped_by_previous {
+                write!(f, " bumped{}", if lum { "+lum" } else { "" })?;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// `MODULATE(texture, 1-current.a)`-style text for a combiner.
+pub fn combiner_text(c: &KeyCombiner) -> String {
+    let args: Vec<String> = c.read_args().map(arg_text).collect();
+    format!("{}({})", c.op.d3d_name(), args.join(","))
+}
+
+/// `1-texture.a`-style text for an argument.
+pub fn arg_text(a: Arg) -> String {
+    let mut s = a.source.d3d_name().to_ascii_lowercase();
+    if a.alpha_replicate {
+        s.push_str(".a");
+    }
+    if a.complement {
+        s = format!("1-{s}");
+    }
+    s
+}

@@ -1,0 +1,74 @@
+//! GLSL → SPIR-V with the `glslang` crate, serving `#include`s from the
+//! helper library in `shaders/` (embedded at build time, so the binary does
+//! not depend on the checkout).
+
+use glslang::include::{IncludeHandler, IncludeResult, IncludeType};
+use glslang::{
+    Compiler, CompilerOptions, Program, Shader, ShaderInput, ShaderSource, ShaderStage,
+    SourceLanguage, SpirvVersion, Target, VulkanVersion,
+};
+
+use crate::GenError;
+
+/// The helper libraries generated shaders may include, by file name.
+pub const HELPER_LIBRARIES: &[(&str, &str)] =
+    &[("texstage_fast.glsl", include_str!("../../../shaders/texstage_fast.glsl"))];
+
+/// Which pipeline stage a source is for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stage {
+    /// Vertex shader.
+    Vertex,
+    /// Fragment shader.
+    Fragment,
+}
+
+struct HelperIncludes;
+
+impl IncludeHandler for HelperIncludes {
+    fn include(&mut self, _ty: IncludeType, header: &str, _includer: &str, _depth: usize) -> Option<IncludeResult> {
+        HELPER_LIBRARIES
+            .iter()
+            .find(|(name, _)| *name == header)
+            .map(|(name, data)| IncludeResult { name: (*name).to_string(), data: (*data).to_string() })
+    }
+}
+
+/// The glslang version string the crate links (part of disk-cache keys).
+pub fn glslang_version() -> &'static str {
+    "glslang-rs 0.9.1"
+}
+
+/// Compiles one GLSL source to SPIR-V words for Vulkan 1.1 / SPIR-V 1.3.
+pub fn compile_glsl(stage: Stage, source: &str) -> Result<Vec<u32>, GenError> {
+    let compiler = Compiler::acquire().ok_or(GenError::CompilerUnavailable)?;
+    let glslang_stage = match stage {
+        Stage::Vertex => ShaderStage::Vertex,
+        Stage::Fragment => ShaderStage::Fragment,
+    };
+    let source = ShaderSource::try_from(source.to_string())
+        .map_err(|e| GenError::Glslang { stage, log: e.to_string() })?;
+    let options = CompilerOptions {
+        source_language: SourceLanguage::GLSL,
+        target: Target::Vulkan { version: VulkanVersion::Vulkan1_1, spirv_version: SpirvVersion::SPIRV1_3 },
+        version_profile: None,
+        ..CompilerOptions::default()
+    };
+    let mut includes = HelperIncludes;
+    let input = ShaderInput::new(
+        &source,
+        glslang_stage,
+        &options,
+        None::<&[(&str, Option<&str>)]>,
+        Some(&mut includes),
+    )
+    .map_err(|e| GenError::Glslang { stage, log: e.to_string() })?;
+    let shader = Shader::new(compiler, input)
+        .parse()
+        .map_err(|e| GenError::Glslang { stage, log: e.to_string() })?;
+    let mut program = Program::new(compiler);
+    program.add_shader(&shader);
+    program
+        .compile(glslang_stage)
+        .map_err(|e| GenError::Glslang { stage, log: e.to_string() })
+}

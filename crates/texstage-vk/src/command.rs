@@ -1,0 +1,145 @@
+//! Command pools, command buffers, fences and blocking submits.
+//!
+//! Every submit in this crate is followed by a fence wait before anything
+//! it used is touched or dropped; that is what makes the RAII wrappers
+//! (which destroy in `Drop`) safe. [`CommandPool::submit_and_wait`] is the
+//! one-shot helper (ash's `record_submit_commandbuffer`, kajiya's
+//! `with_setup_cb`); [`CommandPool::submit_recorded`] re-submits a buffer
+//! recorded once, for the timed frame loop.
+
+use std::sync::Arc;
+use std::time::Instant;
+
+use ash::vk;
+
+use crate::device::DeviceShared;
+use crate::error::{vk_err, Result};
+
+/// A fence, created unsignalled.
+pub(crate) struct Fence {
+    shared: Arc<DeviceShared>,
+    pub(crate) raw: vk::Fence,
+}
+
+impl Fence {
+    pub(crate) fn new(shared: &Arc<DeviceShared>) -> Result<Self> {
+        let info = vk::FenceCreateInfo::default();
+        // SAFETY: valid create info.
+        let raw = unsafe { shared.raw.create_fence(&info, None) }.map_err(vk_err("vkCreateFence"))?;
+        Ok(Fence {
+            shared: Arc::clone(shared),
+            raw,
+        })
+    }
+
+    /// Waits without a timeout (lavapipe can take seconds on big targets).
+    pub(crate) fn wait(&self) -> Result<()> {
+        // SAFETY: the fence is live and was submitted.
+        unsafe { self.shared.raw.wait_for_fences(&[self.raw], true, u64::MAX) }
+            .map_err(vk_err("vkWaitForFences"))
+    }
+
+    pub(crate) fn reset(&self) -> Result<()> {
+        // SAFETY: the fence is not pending (it was waited on or never submitted).
+        unsafe { self.shared.raw.reset_fences(&[self.raw]) }.map_err(vk_err("vkResetFences"))
+    }
+}
+
+impl Drop for Fence {
+    fn drop(&mut self) {
+        // SAFETY: not pending: every submit with it is waited before return,
+        // and on error paths `DeviceShared`/the caller waited idle.
+        unsafe { self.shared.raw.destroy_fence(self.raw, None) };
+    }
+}
+
+/// A command pool for the graphics queue family. Not shared between
+/// threads: each draw makes its own.
+pub(crate) struct CommandPool {
+    shared: Arc<DeviceShared>,
+    raw: vk::CommandPool,
+}
+
+impl CommandPool {
+    pub(crate) fn new(shared: &Arc<DeviceShared>) -> Result<Self> {
+        let info = vk::CommandPoolCreateInfo::default()
+            .queue_family_index(shared.queue_family)
+            .flags(vk::CommandPoolCreateFlags::TRANSIENT);
+        // SAFETY: valid create info for the device's queue family.
+        let raw = unsafe { shared.raw.create_command_pool(&info, None) }
+            .map_err(vk_err("vkCreateCommandPool"))?;
+        Ok(CommandPool {
+            shared: Arc::clone(shared),
+            raw,
+        })
+    }
+
+    /// Allocates one primary command buffer (freed with the pool).
+    pub(crate) fn allocate(&self, name: &str) -> Result<vk::CommandBuffer> {
+        let info = vk::CommandBufferAllocateInfo::default()
+            .command_pool(self.raw)
+            .level(vk::CommandBufferLevel::PRIMARY)
+            .command_buffer_count(1);
+        // SAFETY: the pool is live and used by this thread only.
+        let cbs = unsafe { self.shared.raw.allocate_command_buffers(&info) }
+            .map_err(vk_err("vkAllocateCommandBuffers"))?;
+        let cb = cbs[0];
+        self.shared.name(cb, name);
+        Ok(cb)
+    }
+
+    /// Records `cb` with `record` between begin and end.
+    pub(crate) fn record(
+        &self,
+        cb: vk::CommandBuffer,
+        flags: vk::CommandBufferUsageFlags,
+        record: impl FnOnce(vk::CommandBuffer),
+    ) -> Result<()> {
+        let dev = &self.shared.raw;
+        let begin = vk::CommandBufferBeginInfo::default().flags(flags);
+        // SAFETY: `cb` is from this pool and in the initial state.
+        unsafe { dev.begin_command_buffer(cb, &begin) }.map_err(vk_err("vkBeginCommandBuffer"))?;
+        record(cb);
+        // SAFETY: `cb` is recording.
+        unsafe { dev.end_command_buffer(cb) }.map_err(vk_err("vkEndCommandBuffer"))
+    }
+
+    /// Submits an executable `cb`, waits on `fence`, returns milliseconds
+    /// from submit to signalled. `fence` must be unsignalled.
+    pub(crate) fn submit_recorded(&self, cb: vk::CommandBuffer, fence: &Fence) -> Result<f64> {
+        let cbs = [cb];
+        let submit = [vk::SubmitInfo::default().command_buffers(&cbs)];
+        let start = Instant::now();
+        {
+            let queue = self.shared.queue();
+            // SAFETY: `cb` is executable and not pending (the previous
+            // submit was fence-waited); the queue is locked; the fence is
+            // unsignalled and not pending.
+            unsafe { self.shared.raw.queue_submit(*queue, &submit, fence.raw) }
+                .map_err(vk_err("vkQueueSubmit"))?;
+        }
+        fence.wait()?;
+        Ok(start.elapsed().as_secs_f64() * 1e3)
+    }
+
+    /// One-shot: allocate, record `record`, submit, wait. Returns the
+    /// milliseconds from submit to fence signalled.
+    pub(crate) fn submit_and_wait(
+        &self,
+        name: &str,
+        record: impl FnOnce(vk::CommandBuffer),
+    ) -> Result<f64> {
+        let cb = self.allocate(name)?;
+        self.record(cb, vk::CommandBufferUsageFlags::ONE_TIME_SUBMIT, record)?;
+        let fence = Fence::new(&self.shared)?;
+        self.submit_recorded(cb, &fence)
+    }
+}
+
+impl Drop for CommandPool {
+    fn drop(&mut self) {
+        // SAFETY: no buffer from the pool is pending (every submit is
+        // fence-waited); destroying the pool frees its buffers.
+        unsafe { self.shared.raw.destroy_command_pool(self.raw, None) };
+    }
+}

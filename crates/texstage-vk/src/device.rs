@@ -1,0 +1,183 @@
+//! The logical device and everything resources share (wgpu-hal's
+//! `DeviceShared`).
+//!
+//! `DeviceShared` sits behind an `Arc` held by the `Context`, by every
+//! `Pipeline` and by every per-draw resource, so the device outlives all of
+//! its children no matter the drop order. Its `Drop` waits idle, destroys
+//! the device, and then its `instance` field drops, destroying the
+//! messenger and the instance: strict reverse creation order (ash's
+//! `ExampleBase`).
+//!
+//! The one queue is behind a `Mutex` because `vkQueueSubmit` needs external
+//! synchronisation and `Context` is `Sync`.
+
+use std::sync::{Mutex, MutexGuard};
+
+use ash::vk;
+
+use crate::adapter::Adapter;
+use crate::error::{vk_err, Result, VkError};
+use crate::instance::InstanceShared;
+
+/// Optional device capabilities that were enabled.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct Enabled {
+    pub(crate) mirror_clamp_to_edge: bool,
+    pub(crate) robust_buffer_access: bool,
+}
+
+pub(crate) struct DeviceShared {
+    pub(crate) raw: ash::Device,
+    queue: Mutex<vk::Queue>,
+    pub(crate) queue_family: u32,
+    pub(crate) memory_properties: vk::PhysicalDeviceMemoryProperties,
+    pub(crate) debug_utils: Option<ash::ext::debug_utils::Device>,
+    pub(crate) enabled: Enabled,
+    pub(crate) physical: vk::PhysicalDevice,
+    /// Dropped after `Drop::drop` has destroyed the device.
+    pub(crate) instance: InstanceShared,
+}
+
+impl DeviceShared {
+    /// Opens `adapter` (which must have a graphics queue family).
+    pub(crate) fn new(instance: InstanceShared, adapter: &Adapter) -> Result<Self> {
+        let queue_family = adapter.queue_family.ok_or(VkError::NoDevice)?;
+        let priorities = [1.0_f32];
+        let queue_info = [vk::DeviceQueueCreateInfo::default()
+            .queue_family_index(queue_family)
+            .queue_priorities(&priorities)];
+
+        let mut extensions: Vec<*const std::ffi::c_char> = Vec::new();
+        let mut enabled = Enabled::default();
+        let mut features12 = vk::PhysicalDeviceVulkan12Features::default();
+        // On 1.2+ use the core feature and leave the extension out
+        // (VUID-VkDeviceCreateInfo-ppEnabledExtensionNames-02829 forbids the
+        // extension beside a Vulkan12Features with the feature off).
+        if adapter.mirror_clamp_feature_12 {
+            features12 = features12.sampler_mirror_clamp_to_edge(true);
+            enabled.mirror_clamp_to_edge = true;
+        } else if adapter.mirror_clamp_extension {
+            extensions.push(ash::khr::sampler_mirror_clamp_to_edge::NAME.as_ptr());
+            enabled.mirror_clamp_to_edge = true;
+        }
+        // Robust buffer access makes a uniform block larger than the bound
+        // range read zeros instead of being undefined behaviour; we cannot
+        // reflect block sizes, so turn it on where it exists.
+        enabled.robust_buffer_access = adapter.robust_buffer_access;
+        let features = vk::PhysicalDeviceFeatures::default()
+            .robust_buffer_access(enabled.robust_buffer_access);
+
+        let mut create_info = vk::DeviceCreateInfo::default()
+            .queue_create_infos(&queue_info)
+            .enabled_extension_names(&extensions)
+            .enabled_features(&features);
+        if adapter.mirror_clamp_feature_12 {
+            create_info = create_info.push_next(&mut features12);
+        }
+        // SAFETY: `adapter.raw` belongs to `instance`; the create info and
+        // every array it points to outlive the call; extensions/features
+        // were checked as supported in `adapter::query`.
+        let raw = unsafe { instance.raw.create_device(adapter.raw, &create_info, None) }
+            .map_err(vk_err("vkCreateDevice"))?;
+        // SAFETY: family `queue_family` was created with one queue.
+        let queue = unsafe { raw.get_device_queue(queue_family, 0) };
+        // SAFETY: `adapter.raw` belongs to `instance`.
+        let memory_properties =
+            unsafe { instance.raw.get_physical_device_memory_properties(adapter.raw) };
+        let debug_utils = instance
+            .debug_utils_enabled()
+            .then(|| ash::ext::debug_utils::Device::new(&instance.raw, &raw));
+
+        let shared = DeviceShared {
+            raw,
+            queue: Mutex::new(queue),
+            queue_family,
+            memory_properties,
+            debug_utils,
+            enabled,
+            physical: adapter.raw,
+            instance,
+        };
+        shared.name(queue, "texstage queue");
+        Ok(shared)
+    }
+
+    /// Locks the queue for a submit or wait.
+    pub(crate) fn queue(&self) -> MutexGuard<'_, vk::Queue> {
+        self.queue.lock().unwrap_or_else(|p| p.into_inner())
+    }
+
+    /// Names an object of this device (no-op without debug utils).
+    pub(crate) fn name<H: vk::Handle>(&self, handle: H, name: &str) {
+        crate::debug::set_object_name(self.debug_utils.as_ref(), handle, name);
+    }
+
+    /// Index of a memory type allowed by `type_bits` with all of `required`,
+    /// preferring one that also has `preferred`.
+    pub(crate) fn memory_type(
+        &self,
+        type_bits: u32,
+        required: vk::MemoryPropertyFlags,
+        preferred: vk::MemoryPropertyFlags,
+    ) -> Result<(u32, vk::MemoryPropertyFlags)> {
+        find_memory_type(&self.memory_properties, type_bits, required, preferred).ok_or_else(|| {
+            VkError::Unsupported(format!(
+                "no memory type with {required:?} in type bits {type_bits:#x}"
+            ))
+        })
+    }
+}
+
+impl Drop for DeviceShared {
+    fn drop(&mut self) {
+        // SAFETY: the last `Arc` is gone, so no other thread can use the
+        // queue; waiting idle makes destroying safe even after an error path.
+        let _ = unsafe { self.raw.device_wait_idle() };
+        // SAFETY: every child object holds an `Arc<DeviceShared>`, so all of
+        // them are already destroyed; the device is not used afterwards.
+        unsafe { self.raw.destroy_device(None) };
+        // `self.instance` drops next: messenger, then instance.
+    }
+}
+
+/// Pure memory-type search (unit-tested).
+pub(crate) fn find_memory_type(
+    props: &vk::PhysicalDeviceMemoryProperties,
+    type_bits: u32,
+    required: vk::MemoryPropertyFlags,
+    preferred: vk::MemoryPropertyFlags,
+) -> Option<(u32, vk::MemoryPropertyFlags)> {
+    let count = (props.memory_type_count as usize).min(props.memory_types.len());
+    let candidates = || {
+        props.memory_types[..count]
+            .iter()
+            .enumerate()
+            .filter(move |(i, t)| type_bits & (1 << i) != 0 && t.property_flags.contains(required))
+    };
+    candidates()
+        .find(|(_, t)| t.property_flags.contains(preferred))
+        .or_else(|| candidates().next())
+        .map(|(i, t)| (i as u32, t.property_flags))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn prefers_coherent_but_accepts_plain_host_visible() {
+        let mut props = vk::PhysicalDeviceMemoryProperties {
+            memory_type_count: 3,
+            ..Default::default()
+        };
+        props.memory_types[0].property_flags = vk::MemoryPropertyFlags::DEVICE_LOCAL;
+        props.memory_types[1].property_flags = vk::MemoryPropertyFlags::HOST_VISIBLE;
+        props.memory_types[2].property_flags =
+            vk::MemoryPropertyFlags::HOST_VISIBLE | vk::MemoryPropertyFlags::HOST_COHERENT;
+        let hv = vk::MemoryPropertyFlags::HOST_VISIBLE;
+        let hc = vk::MemoryPropertyFlags::HOST_COHERENT;
+        assert_eq!(find_memory_type(&props, 0b111, hv, hc).map(|m| m.0), Some(2));
+        assert_eq!(find_memory_type(&props, 0b011, hv, hc).map(|m| m.0), Some(1));
+        assert_eq!(find_memory_type(&props, 0b001, hv, hc), None);
+    }
+}

@@ -1,0 +1,202 @@
+//! 2D images with memory and a view, samplers and framebuffers (RAII).
+//!
+//! All images are `R8G8B8A8_UNORM`, OPTIMAL tiling, one mip level, one
+//! layer, exclusive to the single queue family. Layouts are managed by the
+//! caller (`draw.rs`): textures go UNDEFINED -> TRANSFER_DST ->
+//! SHADER_READ_ONLY_OPTIMAL, the render target is transitioned by the
+//! render pass itself.
+
+use std::sync::Arc;
+
+use ash::vk;
+
+use crate::conv::{map_address_mode, map_border_color, map_filter};
+use crate::device::DeviceShared;
+use crate::error::{vk_err, Result};
+use crate::types::TextureData;
+
+/// The one colour format used for textures and targets.
+pub(crate) const FORMAT: vk::Format = vk::Format::R8G8B8A8_UNORM;
+
+pub(crate) const COLOR_RANGE: vk::ImageSubresourceRange = vk::ImageSubresourceRange {
+    aspect_mask: vk::ImageAspectFlags::COLOR,
+    base_mip_level: 0,
+    level_count: 1,
+    base_array_layer: 0,
+    layer_count: 1,
+};
+
+pub(crate) const COLOR_LAYERS: vk::ImageSubresourceLayers = vk::ImageSubresourceLayers {
+    aspect_mask: vk::ImageAspectFlags::COLOR,
+    mip_level: 0,
+    base_array_layer: 0,
+    layer_count: 1,
+};
+
+pub(crate) struct Image {
+    shared: Arc<DeviceShared>,
+    pub(crate) raw: vk::Image,
+    memory: vk::DeviceMemory,
+    pub(crate) view: vk::ImageView,
+    pub(crate) extent: vk::Extent2D,
+}
+
+impl Image {
+    /// A device-local `FORMAT` image with a view. Sizes are pre-validated.
+    ///
+    /// <https://registry.khronos.org/vulkan/specs/1.3-extensions/man/html/vkCreateImage.html>
+    pub(crate) fn new_2d(
+        shared: &Arc<DeviceShared>,
+        width: u32,
+        height: u32,
+        usage: vk::ImageUsageFlags,
+        name: &str,
+    ) -> Result<Self> {
+        let dev = &shared.raw;
+        let extent = vk::Extent2D { width, height };
+        let info = vk::ImageCreateInfo::default()
+            .image_type(vk::ImageType::TYPE_2D)
+            .format(FORMAT)
+            .extent(extent.into())
+            .mip_levels(1)
+            .array_layers(1)
+            .samples(vk::SampleCountFlags::TYPE_1)
+            .tiling(vk::ImageTiling::OPTIMAL)
+            .usage(usage)
+            .sharing_mode(vk::SharingMode::EXCLUSIVE)
+            .initial_layout(vk::ImageLayout::UNDEFINED);
+        // SAFETY: valid create info; extent checked against
+        // maxImageDimension2D by the caller.
+        let raw = unsafe { dev.create_image(&info, None) }.map_err(vk_err("vkCreateImage"))?;
+        let mut image = Image {
+            shared: Arc::clone(shared),
+            raw,
+            memory: vk::DeviceMemory::null(),
+            view: vk::ImageView::null(),
+            extent,
+        };
+        shared.name(raw, name);
+
+        // SAFETY: `raw` is a live image of `dev`.
+        let req = unsafe { dev.get_image_memory_requirements(raw) };
+        let (type_index, _) = shared.memory_type(
+            req.memory_type_bits,
+            vk::MemoryPropertyFlags::empty(),
+            vk::MemoryPropertyFlags::DEVICE_LOCAL,
+        )?;
+        let alloc = vk::MemoryAllocateInfo::default()
+            .allocation_size(req.size)
+            .memory_type_index(type_index);
+        // SAFETY: valid allocate info with a type index from this device.
+        image.memory =
+            unsafe { dev.allocate_memory(&alloc, None) }.map_err(vk_err("vkAllocateMemory"))?;
+        // SAFETY: fresh memory of an allowed type and sufficient size.
+        unsafe { dev.bind_image_memory(raw, image.memory, 0) }
+            .map_err(vk_err("vkBindImageMemory"))?;
+
+        let view_info = vk::ImageViewCreateInfo::default()
+            .image(raw)
+            .view_type(vk::ImageViewType::TYPE_2D)
+            .format(FORMAT)
+            .subresource_range(COLOR_RANGE);
+        // SAFETY: `raw` is bound to memory; format and range match it.
+        image.view = unsafe { dev.create_image_view(&view_info, None) }
+            .map_err(vk_err("vkCreateImageView"))?;
+        shared.name(image.view, &format!("{name} view"));
+        Ok(image)
+    }
+}
+
+impl Drop for Image {
+    fn drop(&mut self) {
+        let dev = &self.shared.raw;
+        // SAFETY: all GPU work was fence-waited; null handles are ignored.
+        unsafe { dev.destroy_image_view(self.view, None) };
+        // SAFETY: as above; the view on it is gone.
+        unsafe { dev.destroy_image(self.raw, None) };
+        // SAFETY: the image bound to it is destroyed; freed exactly once.
+        unsafe { dev.free_memory(self.memory, None) };
+    }
+}
+
+pub(crate) struct Sampler {
+    shared: Arc<DeviceShared>,
+    pub(crate) raw: vk::Sampler,
+}
+
+impl Sampler {
+    /// A sampler for `tex` (address modes pre-validated as supported).
+    ///
+    /// <https://registry.khronos.org/vulkan/specs/1.3-extensions/man/html/vkCreateSampler.html>
+    pub(crate) fn new(shared: &Arc<DeviceShared>, tex: &TextureData<'_>, name: &str) -> Result<Self> {
+        let filter = map_filter(tex.filter);
+        let info = vk::SamplerCreateInfo::default()
+            .mag_filter(filter)
+            .min_filter(filter)
+            .mipmap_mode(vk::SamplerMipmapMode::NEAREST)
+            .address_mode_u(map_address_mode(tex.address_u))
+            .address_mode_v(map_address_mode(tex.address_v))
+            .address_mode_w(vk::SamplerAddressMode::CLAMP_TO_EDGE)
+            .mip_lod_bias(0.0)
+            .anisotropy_enable(false)
+            .compare_enable(false)
+            .min_lod(0.0)
+            .max_lod(0.0)
+            .border_color(map_border_color(tex.border))
+            .unnormalized_coordinates(false);
+        // SAFETY: valid create info; MIRROR_CLAMP_TO_EDGE only reaches here
+        // when the feature or extension is enabled (checked in validate.rs).
+        let raw = unsafe { shared.raw.create_sampler(&info, None) }
+            .map_err(vk_err("vkCreateSampler"))?;
+        shared.name(raw, name);
+        Ok(Sampler {
+            shared: Arc::clone(shared),
+            raw,
+        })
+    }
+}
+
+impl Drop for Sampler {
+    fn drop(&mut self) {
+        // SAFETY: all GPU work was fence-waited; destroyed exactly once.
+        unsafe { self.shared.raw.destroy_sampler(self.raw, None) };
+    }
+}
+
+pub(crate) struct Framebuffer {
+    shared: Arc<DeviceShared>,
+    pub(crate) raw: vk::Framebuffer,
+}
+
+impl Framebuffer {
+    /// A framebuffer of `target` for a render pass with one colour attachment.
+    pub(crate) fn new(
+        shared: &Arc<DeviceShared>,
+        render_pass: vk::RenderPass,
+        target: &Image,
+    ) -> Result<Self> {
+        let attachments = [target.view];
+        let info = vk::FramebufferCreateInfo::default()
+            .render_pass(render_pass)
+            .attachments(&attachments)
+            .width(target.extent.width)
+            .height(target.extent.height)
+            .layers(1);
+        // SAFETY: the view matches the render pass's single attachment
+        // (same format, one sample); size within maxFramebufferWidth/Height.
+        let raw = unsafe { shared.raw.create_framebuffer(&info, None) }
+            .map_err(vk_err("vkCreateFramebuffer"))?;
+        shared.name(raw, "draw framebuffer");
+        Ok(Framebuffer {
+            shared: Arc::clone(shared),
+            raw,
+        })
+    }
+}
+
+impl Drop for Framebuffer {
+    fn drop(&mut self) {
+        // SAFETY: all GPU work was fence-waited; destroyed exactly once.
+        unsafe { self.shared.raw.destroy_framebuffer(self.raw, None) };
+    }
+}

@@ -1,0 +1,238 @@
+//! Plain public value types: what callers pass in and get back.
+//!
+//! None of these mention `ash::vk`; `conv.rs` maps them to Vulkan enums.
+
+/// Whether to enable `VK_LAYER_KHRONOS_validation`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum ValidationMode {
+    /// Never enable it.
+    Off,
+    /// Enable it when it is installed.
+    #[default]
+    IfPresent,
+    /// Enable it, or fail with [`crate::VkError::ValidationLayerMissing`].
+    Required,
+}
+
+/// How to create a [`crate::Context`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub struct ContextDesc {
+    /// Index into [`crate::enumerate_devices`]; `None` picks the first
+    /// discrete GPU, else integrated, else virtual, else CPU (lavapipe).
+    pub device_index: Option<usize>,
+    /// Validation-layer policy.
+    pub validation: ValidationMode,
+}
+
+/// Primitive topology of a pipeline.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum Topology {
+    /// Every three vertices form a triangle.
+    #[default]
+    TriangleList,
+    /// Each vertex after the second forms a triangle with the previous two.
+    TriangleStrip,
+}
+
+/// One vertex attribute: `components` consecutive `f32`s at `offset` bytes
+/// into each vertex, read by the vertex shader at `location`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct VertexAttribute {
+    /// Shader input location.
+    pub location: u32,
+    /// Byte offset inside one vertex; a multiple of 4.
+    pub offset: u32,
+    /// Number of `f32` components, 1..=4.
+    pub components: u32,
+}
+
+/// A blend factor (`D3DBLEND_*` / `VkBlendFactor`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[allow(missing_docs)] // The names are the Vulkan/D3D names.
+pub enum BlendFactor {
+    Zero,
+    One,
+    SrcColor,
+    OneMinusSrcColor,
+    DstColor,
+    OneMinusDstColor,
+    SrcAlpha,
+    OneMinusSrcAlpha,
+    DstAlpha,
+    OneMinusDstAlpha,
+    ConstantColor,
+    OneMinusConstantColor,
+    SrcAlphaSaturate,
+}
+
+/// A blend equation (`D3DBLENDOP_*` / `VkBlendOp`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+#[allow(missing_docs)]
+pub enum BlendOp {
+    #[default]
+    Add,
+    Subtract,
+    ReverseSubtract,
+    Min,
+    Max,
+}
+
+/// Fixed-function colour blending of the single colour attachment.
+///
+/// `result = src * src_factor (op) dst * dst_factor`, separately for colour
+/// and alpha. `None` in [`PipelineDesc::blend`] means blending off.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BlendState {
+    /// Factor on the shader output's colour.
+    pub src_color: BlendFactor,
+    /// Factor on the attachment's colour.
+    pub dst_color: BlendFactor,
+    /// Colour equation.
+    pub color_op: BlendOp,
+    /// Factor on the shader output's alpha.
+    pub src_alpha: BlendFactor,
+    /// Factor on the attachment's alpha.
+    pub dst_alpha: BlendFactor,
+    /// Alpha equation.
+    pub alpha_op: BlendOp,
+    /// `D3DRS_BLENDFACTOR`, read by the `Constant*` factors.
+    pub constant: [f32; 4],
+}
+
+impl BlendState {
+    /// Classic "over": `src * a + dst * (1 - a)` for colour and alpha.
+    pub const ALPHA: BlendState = BlendState {
+        src_color: BlendFactor::SrcAlpha,
+        dst_color: BlendFactor::OneMinusSrcAlpha,
+        color_op: BlendOp::Add,
+        src_alpha: BlendFactor::SrcAlpha,
+        dst_alpha: BlendFactor::OneMinusSrcAlpha,
+        alpha_op: BlendOp::Add,
+        constant: [0.0; 4],
+    };
+}
+
+/// Everything [`crate::Context::create_pipeline`] needs.
+///
+/// The render target is one `R8G8B8A8_UNORM` colour attachment; clip-space
+/// y = -1 is the top row (Vulkan convention, no flip is applied here).
+#[derive(Debug, Clone, Copy)]
+pub struct PipelineDesc<'a> {
+    /// Debug name, forwarded to `vkSetDebugUtilsObjectNameEXT`.
+    pub name: &'a str,
+    /// Vertex shader SPIR-V words, entry point `main`.
+    pub vertex_spirv: &'a [u32],
+    /// Fragment shader SPIR-V words, entry point `main`.
+    pub fragment_spirv: &'a [u32],
+    /// Bytes per vertex; a multiple of 4. Ignored when `attributes` is empty.
+    pub vertex_stride: u32,
+    /// Vertex attributes; may be empty (shader uses `gl_VertexIndex`).
+    pub attributes: &'a [VertexAttribute],
+    /// Primitive topology.
+    pub topology: Topology,
+    /// A uniform buffer at set 0 with this binding, visible to both stages.
+    pub uniform_binding: Option<u32>,
+    /// Combined image samplers at set 0, fragment stage.
+    pub sampler_bindings: &'a [u32],
+    /// Colour blending; `None` writes the fragment colour unchanged.
+    pub blend: Option<BlendState>,
+}
+
+/// Texture filtering (both magnification and minification; no mipmaps).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum Filter {
+    /// Point sampling.
+    #[default]
+    Nearest,
+    /// Bilinear.
+    Linear,
+}
+
+/// Texture addressing (`D3DTADDRESS_*`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum AddressMode {
+    /// `WRAP`.
+    #[default]
+    Repeat,
+    /// `MIRROR`.
+    MirroredRepeat,
+    /// `CLAMP`.
+    ClampToEdge,
+    /// `BORDER`, using [`TextureData::border`].
+    ClampToBorder,
+    /// `MIRRORONCE`; needs [`crate::Context::supports_mirror_clamp_to_edge`].
+    MirrorClampToEdge,
+}
+
+/// Border colour for [`AddressMode::ClampToBorder`] (the core Vulkan set;
+/// arbitrary `D3DSAMP_BORDERCOLOR` values would need
+/// `VK_EXT_custom_border_color`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum BorderColor {
+    /// (0, 0, 0, 0).
+    #[default]
+    TransparentBlack,
+    /// (0, 0, 0, 1).
+    OpaqueBlack,
+    /// (1, 1, 1, 1).
+    OpaqueWhite,
+}
+
+/// One texture for one sampler binding of a draw.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct TextureData<'a> {
+    /// The pipeline's sampler binding it fills.
+    pub binding: u32,
+    /// Width in texels.
+    pub width: u32,
+    /// Height in texels.
+    pub height: u32,
+    /// `width * height * 4` bytes, RGBA8 (UNORM, not sRGB), row 0 first.
+    pub rgba8: &'a [u8],
+    /// Filtering.
+    pub filter: Filter,
+    /// Addressing along u.
+    pub address_u: AddressMode,
+    /// Addressing along v.
+    pub address_v: AddressMode,
+    /// Border colour for `ClampToBorder`.
+    pub border: BorderColor,
+}
+
+/// Everything [`crate::Context::draw`] needs besides the pipeline.
+#[derive(Debug, Clone, Copy)]
+pub struct DrawInputs<'a> {
+    /// Target width in pixels.
+    pub width: u32,
+    /// Target height in pixels.
+    pub height: u32,
+    /// Vertices, `vertex_stride / 4` floats each.
+    pub vertex_data: &'a [f32],
+    /// Number of vertices to draw.
+    pub vertex_count: u32,
+    /// Uniform block contents; required exactly when the pipeline has one.
+    pub uniform_data: Option<&'a [u8]>,
+    /// One entry per pipeline sampler binding.
+    pub textures: &'a [TextureData<'a>],
+    /// Clear colour of the target, unit RGBA.
+    pub clear_color: [f32; 4],
+    /// How many times to submit the recorded frame (>= 1); the output is
+    /// the last one.
+    pub frames: u32,
+}
+
+/// The rendered image and timings.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RenderOutput {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// `width * height * 4` bytes, tightly packed rows, top row first.
+    pub rgba8: Vec<u8>,
+    /// Per submitted frame: submit to fence signalled, milliseconds.
+    pub frame_ms: Vec<f64>,
+    /// Creating and filling the vertex, uniform and texture resources,
+    /// including the staging copy and its fence wait, milliseconds.
+    pub upload_ms: f64,
+}

@@ -1,0 +1,55 @@
+// texstage helper library, "fast" tier: float combiner maths.
+//
+// The generator includes this file and calls one function per Direct3D
+// texture op. Formulas are those documented for Direct3D 9 and restated in
+// shared/reference/peers-fixed-function.md section (b); clamping happens
+// inside each op, never on arguments (section d, point 6).
+//
+// Every function works on four lanes; the colour combiner keeps .rgb of the
+// result and the alpha combiner keeps .a, which is the per-lane formula in
+// both cases (the ops that read arg1.a read the alpha lane itself there).
+
+vec4 ts_sat(vec4 x) { return clamp(x, 0.0, 1.0); }
+
+vec4 ts_selectarg1(vec4 a1) { return a1; }
+vec4 ts_selectarg2(vec4 a2) { return a2; }
+vec4 ts_modulate(vec4 a1, vec4 a2) { return ts_sat(a1 * a2); }
+vec4 ts_modulate2x(vec4 a1, vec4 a2) { return ts_sat(2.0 * a1 * a2); }
+vec4 ts_modulate4x(vec4 a1, vec4 a2) { return ts_sat(4.0 * a1 * a2); }
+vec4 ts_add(vec4 a1, vec4 a2) { return ts_sat(a1 + a2); }
+// ADDSIGNED biases the sum once.
+vec4 ts_addsigned(vec4 a1, vec4 a2) { return ts_sat(a1 + a2 - 0.5); }
+// ADDSIGNED2X doubles after the bias.
+vec4 ts_addsigned2x(vec4 a1, vec4 a2) { return ts_sat(2.0 * (a1 + a2 - 0.5)); }
+vec4 ts_subtract(vec4 a1, vec4 a2) { return ts_sat(a1 - a2); }
+vec4 ts_addsmooth(vec4 a1, vec4 a2) { return ts_sat(a1 + a2 * (1.0 - a1)); }
+// BLEND*ALPHA: not clamped.
+vec4 ts_blend(vec4 a1, vec4 a2, float alpha) { return a1 * alpha + a2 * (1.0 - alpha); }
+vec4 ts_blendpm(vec4 a1, vec4 a2, float alpha) { return ts_sat(a1 + a2 * (1.0 - alpha)); }
+vec4 ts_modulatealpha_addcolor(vec4 a1, vec4 a2) { return ts_sat(a1 + a1.a * a2); }
+vec4 ts_modulatecolor_addalpha(vec4 a1, vec4 a2) { return ts_sat(a1 * a2 + a1.a); }
+vec4 ts_modulateinvalpha_addcolor(vec4 a1, vec4 a2) { return ts_sat(a1 + (1.0 - a1.a) * a2); }
+vec4 ts_modulateinvcolor_addalpha(vec4 a1, vec4 a2) { return ts_sat((1.0 - a1) * a2 + a1.a); }
+// DOTPRODUCT3: both inputs expanded as signed, scaled by 4, clamped, broadcast.
+vec4 ts_dotproduct3(vec4 a1, vec4 a2) {
+    return vec4(clamp(4.0 * dot(a1.rgb - 0.5, a2.rgb - 0.5), 0.0, 1.0));
+}
+vec4 ts_multiplyadd(vec4 a0, vec4 a1, vec4 a2) { return ts_sat(a1 * a2 + a0); }
+// LERP: arg0 is the interpolant; not clamped.
+vec4 ts_lerp(vec4 a0, vec4 a1, vec4 a2) { return a0 * a1 + (1.0 - a0) * a2; }
+
+// A bump texel's R and G as signed 8-bit (V8U8-style SNORM: -128 and -127 both -1).
+vec2 ts_bump_dudv(vec4 t) {
+    vec2 b = floor(t.rg * 255.0 + 0.5);
+    b = mix(b, b - 256.0, greaterThanEqual(b, vec2(128.0)));
+    return max(b / 127.0, vec2(-1.0));
+}
+// u' = u + M00 du + M10 dv, v' = v + M01 du + M11 dv; m = (M00, M01, M10, M11).
+vec2 ts_bump_offset(vec4 bump_texel, vec4 m) {
+    vec2 d = ts_bump_dudv(bump_texel);
+    return vec2(m.x * d.x + m.z * d.y, m.y * d.x + m.w * d.y);
+}
+// Luminance factor: sat(L * LSCALE + LOFFSET), L = the bump texel's third channel.
+float ts_bump_luminance(vec4 bump_texel, vec4 lum) {
+    return clamp(bump_texel.b * lum.x + lum.y, 0.0, 1.0);
+}
