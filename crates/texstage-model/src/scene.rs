@@ -1,1 +1,415 @@
-//! Scene files (stub).
+//! Scene files (TOML): which stage setup, geometry, camera, light, textures
+//! and render-target size. Unknown keys are errors (`deny_unknown_fields`),
+//! and every error names `file:line:col`.
+//!
+//! ```toml
+//! setup = "dot3.tss"              # relative to this file
+//! size = [256, 256]
+//! clear = "0xff000000"            # D3DCOLOR, or [r, g, b, a] in 0..1
+//!
+//! [geometry]
+//! shape = "tessellated_quad"      # or "fullscreen_quad"
+//! divisions = 8                   # quads per side (tessellated_quad)
+//! extent = 2.0                    # side length in world units
+//! diffuse = "0xffffffff"
+//! specular = "0x00000000"
+//! uv_scale = [1.0, 1.0]
+//! light_in_diffuse = false        # encode the tangent-space light vector per vertex
+//! emboss = { set = 1, scale = 0.004 }  # set 1 = set 0 + (du, dv)·scale
+//!
+//! [camera]                        # optional; absent = geometry in clip space
+//! eye = [0.0, -1.2, 2.2]
+//! target = [0.0, 0.0, 0.0]
+//! fov_y_deg = 50.0
+//!
+//! [light]
+//! position = [0.6, 0.6, 1.5]      # or direction = [x, y, z] (towards the light)
+//! tfactor = true                  # TEXTUREFACTOR := encoded tangent-space light vector
+//!
+//! [textures]
+//! 0 = "normal.png"                # overrides the setup's SetTexture for stage 0
+//! ```
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+
+use crate::diag::{Diagnostic, Severity, SourceLocation};
+use crate::texture::MAX_TEXTURE_DIMENSION;
+
+/// A colour written as a `D3DCOLOR` string (`"0xAARRGGBB"`) or `[r, g, b, a]` in 0..1.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(untagged)]
+pub enum ColorValue {
+    /// `"0xAARRGGBB"`.
+    Hex(HexColor),
+    /// Unit floats.
+    Unit([f32; 4]),
+}
+
+/// A `D3DCOLOR` parsed from a `"0x…"` string.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct HexColor(pub u32);
+
+impl<'de> Deserialize<'de> for HexColor {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let s = String::deserialize(d)?;
+        let digits = s.strip_prefix("0x").or_else(|| s.strip_prefix("0X")).ok_or_else(|| {
+            serde::de::Error::custom(format!("colour {s:?} must be \"0xAARRGGBB\" or [r, g, b, a]"))
+        })?;
+        u32::from_str_radix(digits, 16)
+            .map(HexColor)
+            .map_err(|_| serde::de::Error::custom(format!("colour {s:?} is not a hexadecimal D3DCOLOR")))
+    }
+}
+
+impl ColorValue {
+    /// The colour as unit floats `[r, g, b, a]`.
+    pub fn to_unit(self) -> [f32; 4] {
+        match self {
+            ColorValue::Hex(HexColor(c)) => crate::color::d3dcolor_to_unit(c),
+            ColorValue::Unit(v) => v,
+        }
+    }
+}
+
+/// The shape of the scene's geometry.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Shape {
+    /// Two triangles covering the render target; uv (0,0) top left.
+    #[default]
+    FullscreenQuad,
+    /// A square in the z = 0 plane split into `divisions`² quads.
+    TessellatedQuad,
+}
+
+/// Emboss texture-coordinate offsetting (the lecture's §1).
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EmbossOffset {
+    /// The coordinate set that receives set 0 shifted by the light.
+    pub set: u8,
+    /// The lecture's Scale (≪ 1).
+    pub scale: f32,
+}
+
+/// Geometry of the scene.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Geometry {
+    /// The shape.
+    #[serde(default)]
+    pub shape: Shape,
+    /// Quads per side of a tessellated quad.
+    #[serde(default = "default_divisions")]
+    pub divisions: u32,
+    /// Side length of the tessellated quad in world units.
+    #[serde(default = "default_extent")]
+    pub extent: f32,
+    /// Per-vertex diffuse colour.
+    #[serde(default = "white")]
+    pub diffuse: ColorValue,
+    /// Per-vertex specular colour.
+    #[serde(default = "transparent_black")]
+    pub specular: ColorValue,
+    /// Scale of texture-coordinate set 0 (repeat count).
+    #[serde(default = "one_one")]
+    pub uv_scale: [f32; 2],
+    /// Put the normalised tangent-space light vector, encoded, in the diffuse colour.
+    #[serde(default)]
+    pub light_in_diffuse: bool,
+    /// Emboss coordinate shifting.
+    #[serde(default)]
+    pub emboss: Option<EmbossOffset>,
+}
+
+impl Default for Geometry {
+    fn default() -> Self {
+        Self {
+            shape: Shape::default(),
+            divisions: default_divisions(),
+            extent: default_extent(),
+            diffuse: white(),
+            specular: transparent_black(),
+            uv_scale: one_one(),
+            light_in_diffuse: false,
+            emboss: None,
+        }
+    }
+}
+
+fn default_divisions() -> u32 {
+    8
+}
+fn default_extent() -> f32 {
+    2.0
+}
+fn white() -> ColorValue {
+    ColorValue::Hex(HexColor(0xffff_ffff))
+}
+fn transparent_black() -> ColorValue {
+    ColorValue::Hex(HexColor(0))
+}
+fn one_one() -> [f32; 2] {
+    [1.0, 1.0]
+}
+
+/// A perspective camera (right-handed, y up).
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Camera {
+    /// Eye position.
+    pub eye: [f32; 3],
+    /// Point looked at.
+    #[serde(default)]
+    pub target: [f32; 3],
+    /// Up vector.
+    #[serde(default = "up")]
+    pub up: [f32; 3],
+    /// Vertical field of view in degrees.
+    #[serde(default = "fov")]
+    pub fov_y_deg: f32,
+}
+
+fn up() -> [f32; 3] {
+    [0.0, 1.0, 0.0]
+}
+fn fov() -> f32 {
+    45.0
+}
+
+/// The scene's one light.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct Light {
+    /// A point light's world position.
+    #[serde(default)]
+    pub position: Option<[f32; 3]>,
+    /// A directional light: the direction towards the light.
+    #[serde(default)]
+    pub direction: Option<[f32; 3]>,
+    /// Store the encoded tangent-space light vector in TEXTUREFACTOR.
+    #[serde(default)]
+    pub tfactor: bool,
+}
+
+/// A parsed scene file.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scene {
+    /// The stage-setup file, relative to the scene file.
+    pub setup: PathBuf,
+    /// Render-target size `[width, height]`.
+    #[serde(default = "default_size")]
+    pub size: [u32; 2],
+    /// Clear colour.
+    #[serde(default = "opaque_black")]
+    pub clear: ColorValue,
+    /// Geometry.
+    #[serde(default)]
+    pub geometry: Geometry,
+    /// Camera; `None` draws the geometry in clip space.
+    #[serde(default)]
+    pub camera: Option<Camera>,
+    /// The light.
+    #[serde(default)]
+    pub light: Light,
+    /// Texture per stage index (`"0"`..`"7"`), overriding the setup's `SetTexture`.
+    #[serde(default)]
+    pub textures: BTreeMap<String, PathBuf>,
+    /// The directory of the scene file (set by [`Scene::load`]).
+    #[serde(skip)]
+    pub base_dir: PathBuf,
+    /// The scene file (set by [`Scene::load`]).
+    #[serde(skip)]
+    pub file: PathBuf,
+}
+
+fn default_size() -> [u32; 2] {
+    [256, 256]
+}
+fn opaque_black() -> ColorValue {
+    ColorValue::Hex(HexColor(0xff00_0000))
+}
+
+/// A scene file could not be loaded.
+#[derive(Debug, thiserror::Error)]
+pub enum SceneError {
+    /// The file could not be read.
+    #[error("{path}: cannot read scene: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The error.
+        source: std::io::Error,
+    },
+    /// The file is malformed or holds an invalid value.
+    #[error("{0}")]
+    Invalid(Diagnostic),
+}
+
+/// Converts a byte offset in `text` to a 1-based line and column.
+pub fn line_col(text: &str, offset: usize) -> (u32, u32) {
+    let mut line = 1u32;
+    let mut col = 1u32;
+    for (i, ch) in text.char_indices() {
+        if i >= offset {
+            break;
+        }
+        if ch == '\n' {
+            line += 1;
+            col = 1;
+        } else {
+            col += 1;
+        }
+    }
+    (line, col)
+}
+
+impl Scene {
+    /// Reads and validates a scene file.
+    pub fn load(path: &Path) -> Result<Scene, SceneError> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|source| SceneError::Io { path: path.to_path_buf(), source })?;
+        Self::parse(&text, path)
+    }
+
+    /// Parses scene text; `path` names it in errors and is the base for relative paths.
+    pub fn parse(text: &str, path: &Path) -> Result<Scene, SceneError> {
+        let mut scene: Scene = toml::from_str(text).map_err(|e| {
+            let (line, col) = e.span().map_or((1, 1), |s| line_col(text, s.start));
+            SceneError::Invalid(Diagnostic {
+                severity: Severity::Error,
+                location: SourceLocation::new(path, line, col),
+                message: e.message().to_string(),
+                help: Some("see docs/scene-format.md for the keys a scene file accepts".into()),
+            })
+        })?;
+        scene.base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+        scene.file = path.to_path_buf();
+        scene.validate(text)?;
+        Ok(scene)
+    }
+
+    fn error_at(&self, text: &str, key: &str, message: String, help: &str) -> SceneError {
+        // Locate the key's first occurrence for the error; fall back to 1:1.
+        let offset = text.find(key).unwrap_or(0);
+        let (line, col) = line_col(text, offset);
+        SceneError::Invalid(Diagnostic {
+            severity: Severity::Error,
+            location: SourceLocation::new(&self.file, line, col),
+            message,
+            help: Some(help.into()),
+        })
+    }
+
+    fn validate(&self, text: &str) -> Result<(), SceneError> {
+        let [w, h] = self.size;
+        if w == 0 || h == 0 || w > MAX_TEXTURE_DIMENSION || h > MAX_TEXTURE_DIMENSION {
+            return Err(self.error_at(
+                text,
+                "size",
+                format!("render-target size {w}x{h} is out of range"),
+                &format!("use 1..={MAX_TEXTURE_DIMENSION} for width and height"),
+            ));
+        }
+        let g = &self.geometry;
+        if g.divisions == 0 || g.divisions > 512 {
+            return Err(self.error_at(text, "divisions", format!("divisions = {} is out of range", g.divisions), "use 1..=512"));
+        }
+        let mut floats = vec![("extent", g.extent), ("uv_scale", g.uv_scale[0]), ("uv_scale", g.uv_scale[1])];
+        floats.extend(g.diffuse.to_unit().map(|v| ("diffuse", v)));
+        floats.extend(g.specular.to_unit().map(|v| ("specular", v)));
+        floats.extend(self.clear.to_unit().map(|v| ("clear", v)));
+        if let Some(e) = g.emboss {
+            floats.push(("scale", e.scale));
+            if e.set as usize >= crate::MAX_STAGES || e.set == 0 {
+                return Err(self.error_at(text, "emboss", format!("emboss set {} is out of range", e.set), "use a texture-coordinate set 1..=7"));
+            }
+        }
+        if let Some(c) = self.camera {
+            floats.extend(c.eye.iter().chain(&c.target).chain(&c.up).map(|&v| ("camera", v)));
+            floats.push(("fov_y_deg", c.fov_y_deg));
+            if !(1.0..=179.0).contains(&c.fov_y_deg) {
+                return Err(self.error_at(text, "fov_y_deg", format!("fov_y_deg = {} is out of range", c.fov_y_deg), "use 1..=179 degrees"));
+            }
+        }
+        for v in self.light.position.iter().chain(self.light.direction.iter()).flatten() {
+            floats.push(("light", *v));
+        }
+        if let Some((key, v)) = floats.iter().find(|(_, v)| !v.is_finite()) {
+            return Err(self.error_at(text, key, format!("{key} holds a non-finite value ({v})"), "write a finite number"));
+        }
+        if self.light.position.is_some() && self.light.direction.is_some() {
+            return Err(self.error_at(text, "[light]", "the light has both a position and a direction".into(), "keep one of them"));
+        }
+        for k in self.textures.keys() {
+            match k.parse::<usize>() {
+                Ok(n) if n < crate::MAX_STAGES => {}
+                _ => {
+                    return Err(self.error_at(text, "[textures]", format!("texture key {k:?} is not a stage index"), "use \"0\" to \"7\""));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The scene's texture overrides, by stage, resolved against the scene's directory.
+    pub fn texture_overrides(&self) -> Vec<(usize, PathBuf)> {
+        self.textures
+            .iter()
+            .filter_map(|(k, p)| Some((k.parse::<usize>().ok()?, self.base_dir.join(p))))
+            .collect()
+    }
+
+    /// The setup file, resolved against the scene's directory.
+    pub fn setup_path(&self) -> PathBuf {
+        self.base_dir.join(&self.setup)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn minimal_scene_takes_defaults() {
+        let s = Scene::parse("setup = \"a.tss\"\n", Path::new("scenes/x.toml")).unwrap();
+        assert_eq!(s.size, [256, 256]);
+        assert_eq!(s.geometry.shape, Shape::FullscreenQuad);
+        assert_eq!(s.setup_path(), Path::new("scenes/a.tss"));
+    }
+
+    #[test]
+    fn unknown_key_is_a_located_error() {
+        let text = "setup = \"a.tss\"\n[geometry]\nshape = \"fullscreen_quad\"\ncolour = 1\n";
+        let e = Scene::parse(text, Path::new("s.toml")).unwrap_err().to_string();
+        assert!(e.starts_with("s.toml:4:1: error:"), "{e}");
+        assert!(e.contains("colour"), "{e}");
+    }
+
+    #[test]
+    fn colours_accept_hex_and_unit_floats() {
+        let text = "setup = \"a.tss\"\nclear = [0.0, 0.5, 1.0, 1.0]\n[geometry]\ndiffuse = \"0x80ff0000\"\n";
+        let s = Scene::parse(text, Path::new("s.toml")).unwrap();
+        assert_eq!(s.clear.to_unit(), [0.0, 0.5, 1.0, 1.0]);
+        assert_eq!(s.geometry.diffuse.to_unit()[0], 1.0);
+        let bad = Scene::parse("setup = \"a.tss\"\nclear = \"red\"\n", Path::new("s.toml")).unwrap_err();
+        assert!(bad.to_string().starts_with("s.toml:2:9: error:"), "{bad}");
+    }
+
+    #[test]
+    fn out_of_range_values_are_rejected() {
+        for (text, needle) in [
+            ("setup = \"a.tss\"\nsize = [100000, 100000]\n", "size"),
+            ("setup = \"a.tss\"\n[geometry]\ndivisions = 0\n", "divisions"),
+            ("setup = \"a.tss\"\n[geometry]\nextent = nan\n", "non-finite"),
+            ("setup = \"a.tss\"\n[textures]\n9 = \"x.png\"\n", "stage index"),
+        ] {
+            let e = Scene::parse(text, Path::new("s.toml")).unwrap_err().to_string();
+            assert!(e.contains(needle), "{e}");
+        }
+    }
+}
