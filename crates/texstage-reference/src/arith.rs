@@ -156,8 +156,8 @@ impl CombinerArith for FloatArith {
             O::BlendFactorAlpha => blend(a1, a2, ctx.tfactor[3]),
             O::BlendCurrentAlpha => blend(a1, a2, ctx.current[3]),
             O::BlendTextureAlphaPm => each(&|i| a1[i] + a2[i] * (1.0 - ctx.texture[3])),
-            // peers (b): D3 outputs arg1; the CURRENT product is applied by
-            // the evaluator at the next stage.
+            // Approximate (DXVK v3 only, peers (b)): outputs ARG1; the C·T
+            // product is applied by the evaluator at the next stage.
             O::PreModulate => a1,
             // The modulate-and-add family uses ARG1's alpha on all four lanes.
             O::ModulateAlphaAddColor => each(&|i| a1[i] + a1[3] * a2[i]),

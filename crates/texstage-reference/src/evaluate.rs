@@ -17,7 +17,9 @@
 //!   coordinates (peers (b), (d) 11–13).
 
 use texstage_model::stage::Combiner;
-use texstage_model::{Arg, ArgSource, ResultTarget, StageSetup, TextureImage, TextureOp, MAX_STAGES};
+use texstage_model::{
+    Arg, ArgSource, ResultTarget, StageSetup, TextureImage, TextureOp, MAX_STAGES,
+};
 
 use crate::arith::{CombinerArith, OpContext};
 use crate::texture::{check_image, decode_bump, sample, sample_decoded, SamplerState};
@@ -49,7 +51,11 @@ impl Default for PixelInputs {
     /// White diffuse (Direct3D's colour for vertices without one), black
     /// specular, all coordinates 0.
     fn default() -> Self {
-        Self { diffuse: [1.0; 4], specular: [0.0; 4], texcoords: [[0.0; 4]; MAX_STAGES] }
+        Self {
+            diffuse: [1.0; 4],
+            specular: [0.0; 4],
+            texcoords: [[0.0; 4]; MAX_STAGES],
+        }
     }
 }
 
@@ -74,7 +80,9 @@ pub enum ReferenceError {
         index: u32,
     },
     /// The texture bound to an active stage has the wrong number of bytes or no texels.
-    #[error("stage {stage}: texture of {width}x{height} has {bytes} bytes, expected width*height*4 > 0")]
+    #[error(
+        "stage {stage}: texture of {width}x{height} has {bytes} bytes, expected width*height*4 > 0"
+    )]
     MalformedTexture {
         /// The stage.
         stage: usize,
@@ -142,9 +150,19 @@ pub fn evaluate_pixel<A: CombinerArith>(
     let mut premodulate = (false, false);
     let mut stages = Vec::new();
 
-    for (n, stage) in setup.stages.iter().enumerate().take(setup.active_stage_count()) {
-        let set = usize::try_from(stage.texcoord_index).ok().filter(|&i| i < MAX_STAGES);
-        let set = set.ok_or(ReferenceError::TexcoordIndexOutOfRange { stage: n, index: stage.texcoord_index })?;
+    for (n, stage) in setup
+        .stages
+        .iter()
+        .enumerate()
+        .take(setup.active_stage_count())
+    {
+        let set = usize::try_from(stage.texcoord_index)
+            .ok()
+            .filter(|&i| i < MAX_STAGES);
+        let set = set.ok_or(ReferenceError::TexcoordIndexOutOfRange {
+            stage: n,
+            index: stage.texcoord_index,
+        })?;
         let image = textures[n];
         if let Some(img) = image {
             check_image(img).map_err(|e| ReferenceError::MalformedTexture {
@@ -163,7 +181,8 @@ pub fn evaluate_pixel<A: CombinerArith>(
             v += c.offset[1];
         }
         let sampler = &samplers[n];
-        let mut texture = A::from_unit(image.map_or(UNBOUND_TEXTURE, |img| sample(img, sampler, u, v)));
+        let mut texture =
+            A::from_unit(image.map_or(UNBOUND_TEXTURE, |img| sample(img, sampler, u, v)));
         if let Some((l, lscale, loffset)) = carry.and_then(|c| c.luminance) {
             texture = A::luminance(texture, l, lscale, loffset);
         }
@@ -172,7 +191,10 @@ pub fn evaluate_pixel<A: CombinerArith>(
         let product = A::modulate(current, texture);
         let current_in = match premodulate {
             (false, false) => current,
-            (rgb, alpha) => A::merge(if rgb { product } else { current }, if alpha { product } else { current }),
+            (rgb, alpha) => A::merge(
+                if rgb { product } else { current },
+                if alpha { product } else { current },
+            ),
         };
 
         let regs = Registers {
@@ -188,7 +210,13 @@ pub fn evaluate_pixel<A: CombinerArith>(
             ResultTarget::Current => current,
             ResultTarget::Temp => temp,
         };
-        let ctx = OpContext { diffuse, texture, tfactor, current: current_in, dest };
+        let ctx = OpContext {
+            diffuse,
+            texture,
+            tfactor,
+            current: current_in,
+            dest,
+        };
 
         let (color_v, color) = match stage.color.op {
             TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance => {
@@ -200,10 +228,20 @@ pub fn evaluate_pixel<A: CombinerArith>(
         let (alpha_v, alpha) = if stage.color.op == TextureOp::DotProduct3 {
             // peers (d) 4: DOTPRODUCT3 writes all four lanes.
             let outcome = CombinerOutcome::OverriddenByDotProduct3;
-            (color_v, CombinerTrace { op: stage.alpha.op, outcome, args: Vec::new(), result: color.result })
+            (
+                color_v,
+                CombinerTrace {
+                    op: stage.alpha.op,
+                    outcome,
+                    args: Vec::new(),
+                    result: color.result,
+                },
+            )
         } else {
             match stage.alpha.op {
-                TextureOp::Disable => passed_through::<A>(stage.alpha.op, dest, CombinerOutcome::KeptPrevious),
+                TextureOp::Disable => {
+                    passed_through::<A>(stage.alpha.op, dest, CombinerOutcome::KeptPrevious)
+                }
                 // Bump ops are colour ops; as an alpha op it changes nothing.
                 TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance => {
                     passed_through::<A>(stage.alpha.op, dest, CombinerOutcome::BumpPassThrough)
@@ -238,7 +276,14 @@ pub fn evaluate_pixel<A: CombinerArith>(
 
     let out = post_cascade::<A>(current, inputs);
     let color = A::to_unit(out);
-    Ok(PixelResult { color, trace: Trace { tier: A::NAME, stages, cascade_output: A::to_unit(current) } })
+    Ok(PixelResult {
+        color,
+        trace: Trace {
+            tier: A::NAME,
+            stages,
+            cascade_output: A::to_unit(current),
+        },
+    })
 }
 
 /// After the cascade. TODO(post-cascade): the specular add (rgb only,
@@ -262,12 +307,21 @@ fn combine<A: CombinerArith>(
             let arg = combiner.args[slot];
             let (source, modified) = read_arg::<A>(arg, regs);
             args[slot] = modified;
-            traces.push(ArgTrace { slot: slot as u8, arg, source: A::to_unit(source), modified: A::to_unit(modified) });
+            traces.push(ArgTrace {
+                slot: slot as u8,
+                arg,
+                source: A::to_unit(source),
+                modified: A::to_unit(modified),
+            });
         }
     }
     let result = A::apply_op(combiner.op, args, ctx);
-    let trace =
-        CombinerTrace { op: combiner.op, outcome: CombinerOutcome::Evaluated, args: traces, result: A::to_unit(result) };
+    let trace = CombinerTrace {
+        op: combiner.op,
+        outcome: CombinerOutcome::Evaluated,
+        args: traces,
+        result: A::to_unit(result),
+    };
     (result, trace)
 }
 
@@ -286,8 +340,20 @@ fn read_arg<A: CombinerArith>(arg: Arg, regs: &Registers<A::V>) -> (A::V, A::V) 
     (source, v)
 }
 
-fn passed_through<A: CombinerArith>(op: TextureOp, dest: A::V, outcome: CombinerOutcome) -> (A::V, CombinerTrace) {
-    (dest, CombinerTrace { op, outcome, args: Vec::new(), result: A::to_unit(dest) })
+fn passed_through<A: CombinerArith>(
+    op: TextureOp,
+    dest: A::V,
+    outcome: CombinerOutcome,
+) -> (A::V, CombinerTrace) {
+    (
+        dest,
+        CombinerTrace {
+            op,
+            outcome,
+            args: Vec::new(),
+            result: A::to_unit(dest),
+        },
+    )
 }
 
 /// The bump data stage `stage` (with a bump colour op) hands to the next
@@ -300,11 +366,16 @@ fn bump_carry(
     u: f32,
     v: f32,
 ) -> BumpCarry {
-    let [du, dv, l, _] = image.map_or(UNBOUND_TEXTURE, |img| sample_decoded(img, sampler, u, v, decode_bump));
+    let [du, dv, l, _] = image.map_or(UNBOUND_TEXTURE, |img| {
+        sample_decoded(img, sampler, u, v, decode_bump)
+    });
     let [m00, m01, m10, m11] = stage.bump_env_mat;
     BumpCarry {
         offset: [m00 * du + m10 * dv, m01 * du + m11 * dv],
-        luminance: (stage.color.op == TextureOp::BumpEnvMapLuminance)
-            .then_some((l, stage.bump_env_lscale, stage.bump_env_loffset)),
+        luminance: (stage.color.op == TextureOp::BumpEnvMapLuminance).then_some((
+            l,
+            stage.bump_env_lscale,
+            stage.bump_env_loffset,
+        )),
     }
 }

@@ -21,8 +21,8 @@
 //! # Choices where the sources disagree or are silent
 //!
 //! 1. **MODULATE is saturated** (DXVK v3 after PR #5643; DXVK v2 and Wine
-//!    leave it unclamped). Only reachable difference: none while every
-//!    input is in [0, 1].
+//!    leave it unclamped). With every input in [0, 1] the product cannot
+//!    exceed 1, so this only shows with out-of-range inputs.
 //! 2. **Unbound texture reads as (0,0,0,1)** ([`UNBOUND_TEXTURE`]; DXVK v2,
 //!    d9vk #306). Not taken: DXVK v3's 0 and its "end the cascade" rule,
 //!    Wine's rewrite to SELECTARG1(CURRENT) (peers (d) 2, 3).

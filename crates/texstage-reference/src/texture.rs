@@ -74,7 +74,11 @@ pub fn check_image(image: &TextureImage) -> Result<(), MalformedTexture> {
         .checked_mul(image.height as usize)
         .and_then(|n| n.checked_mul(4));
     if image.width == 0 || image.height == 0 || expected != Some(image.rgba8.len()) {
-        return Err(MalformedTexture { width: image.width, height: image.height, bytes: image.rgba8.len() });
+        return Err(MalformedTexture {
+            width: image.width,
+            height: image.height,
+            bytes: image.rgba8.len(),
+        });
     }
     Ok(())
 }
@@ -96,7 +100,12 @@ pub fn decode_snorm8(byte: u8) -> f32 {
 /// ([`decode_snorm8`]), B = luminance and A unsigned. This is `V8U8` plus
 /// the unsigned L of `X8L8V8U8` (peers (d) point 13) stored in RGBA8.
 pub fn decode_bump(texel: [u8; 4]) -> [f32; 4] {
-    [decode_snorm8(texel[0]), decode_snorm8(texel[1]), f32::from(texel[2]) / 255.0, f32::from(texel[3]) / 255.0]
+    [
+        decode_snorm8(texel[0]),
+        decode_snorm8(texel[1]),
+        f32::from(texel[2]) / 255.0,
+        f32::from(texel[3]) / 255.0,
+    ]
 }
 
 /// Samples `image` at normalised (u, v), decoding texels as unsigned unit
@@ -211,11 +220,19 @@ mod tests {
     const WHITE: [u8; 4] = [255, 255, 255, 255];
 
     fn image(width: u32, height: u32, texels: &[[u8; 4]]) -> TextureImage {
-        TextureImage { width, height, rgba8: texels.concat() }
+        TextureImage {
+            width,
+            height,
+            rgba8: texels.concat(),
+        }
     }
 
     fn sampler(filter: Filter, address: Address) -> SamplerState {
-        SamplerState { filter, address_u: address, address_v: address }
+        SamplerState {
+            filter,
+            address_u: address,
+            address_v: address,
+        }
     }
 
     fn close(a: [f32; 4], b: [f32; 4]) -> bool {
@@ -264,7 +281,16 @@ mod tests {
 
     #[test]
     fn bilinear_2x2_centre_averages_all_four() {
-        let img = image(2, 2, &[[0, 0, 0, 0], [255, 0, 0, 0], [0, 255, 0, 0], [0, 0, 255, 255]]);
+        let img = image(
+            2,
+            2,
+            &[
+                [0, 0, 0, 0],
+                [255, 0, 0, 0],
+                [0, 255, 0, 0],
+                [0, 0, 255, 255],
+            ],
+        );
         let s = sample(&img, &sampler(Filter::Linear, Address::Clamp), 0.5, 0.5);
         assert!(close(s, [0.25; 4]), "{s:?}");
     }
@@ -320,10 +346,18 @@ mod tests {
 
     #[test]
     fn malformed_images_are_detected_and_do_not_panic() {
-        let img = TextureImage { width: 4, height: 4, rgba8: vec![255; 12] };
+        let img = TextureImage {
+            width: 4,
+            height: 4,
+            rgba8: vec![255; 12],
+        };
         assert!(check_image(&img).is_err());
         let _ = sample(&img, &SamplerState::default(), 0.9, 0.9);
-        let empty = TextureImage { width: 0, height: 3, rgba8: vec![] };
+        let empty = TextureImage {
+            width: 0,
+            height: 3,
+            rgba8: vec![],
+        };
         assert!(check_image(&empty).is_err());
         assert_eq!(sample(&empty, &SamplerState::default(), 0.5, 0.5), [0.0; 4]);
         assert!(check_image(&image(2, 1, &[BLACK, WHITE])).is_ok());

@@ -114,11 +114,20 @@ impl fmt::Display for CombinerTrace {
             CombinerOutcome::Evaluated => "",
             CombinerOutcome::KeptPrevious => " (disabled: previous alpha kept)",
             CombinerOutcome::BumpPassThrough => " (bump: destination unchanged)",
-            CombinerOutcome::OverriddenByDotProduct3 => " (ignored: COLOROP DOTPRODUCT3 writes alpha)",
+            CombinerOutcome::OverriddenByDotProduct3 => {
+                " (ignored: COLOROP DOTPRODUCT3 writes alpha)"
+            }
         };
         writeln!(f, "{} = {}{note}", self.op.d3d_name(), Rgba(self.result))?;
         for a in &self.args {
-            writeln!(f, "      ARG{} {} = {} -> {}", a.slot, arg_name(&a.arg), Rgba(a.source), Rgba(a.modified))?;
+            writeln!(
+                f,
+                "      ARG{} {} = {} -> {}",
+                a.slot,
+                arg_name(&a.arg),
+                Rgba(a.source),
+                Rgba(a.modified)
+            )?;
         }
         Ok(())
     }
@@ -126,17 +135,37 @@ impl fmt::Display for CombinerTrace {
 
 impl fmt::Display for Trace {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        writeln!(f, "tier {}, {} active stage(s)", self.tier, self.stages.len())?;
+        writeln!(
+            f,
+            "tier {}, {} active stage(s)",
+            self.tier,
+            self.stages.len()
+        )?;
         for s in &self.stages {
-            write!(f, "stage {}: texcoord ({:.4}, {:.4})", s.stage, s.texcoord[0], s.texcoord[1])?;
+            write!(
+                f,
+                "stage {}: texcoord ({:.4}, {:.4})",
+                s.stage, s.texcoord[0], s.texcoord[1]
+            )?;
             if let Some([du, dv]) = s.bump_offset {
                 write!(f, " [bump offset ({du:.4}, {dv:.4})]")?;
             }
             let bound = if s.texture_bound { "" } else { " (unbound)" };
-            writeln!(f, ", TEXTURE {}{bound}, CURRENT in {}", Rgba(s.texture), Rgba(s.current_in))?;
+            writeln!(
+                f,
+                ", TEXTURE {}{bound}, CURRENT in {}",
+                Rgba(s.texture),
+                Rgba(s.current_in)
+            )?;
             write!(f, "  colour {}", s.color)?;
             write!(f, "  alpha  {}", s.alpha)?;
-            writeln!(f, "  -> {:?}; CURRENT {} TEMP {}", s.result_target, Rgba(s.current_after), Rgba(s.temp_after))?;
+            writeln!(
+                f,
+                "  -> {:?}; CURRENT {} TEMP {}",
+                s.result_target,
+                Rgba(s.current_after),
+                Rgba(s.temp_after)
+            )?;
         }
         writeln!(f, "output {}", Rgba(self.cascade_output))
     }

@@ -34,12 +34,18 @@ pub(crate) fn a(source: ArgSource) -> Arg {
 
 /// An argument with COMPLEMENT.
 pub(crate) fn comp(source: ArgSource) -> Arg {
-    Arg { complement: true, ..Arg::plain(source) }
+    Arg {
+        complement: true,
+        ..Arg::plain(source)
+    }
 }
 
 /// An argument with ALPHAREPLICATE.
 pub(crate) fn rep(source: ArgSource) -> Arg {
-    Arg { alpha_replicate: true, ..Arg::plain(source) }
+    Arg {
+        alpha_replicate: true,
+        ..Arg::plain(source)
+    }
 }
 
 /// A combiner; `args` are ARG0, ARG1, ARG2.
@@ -74,7 +80,11 @@ impl Fixture {
         for s in &mut setup.stages {
             s.constant = K_WORD;
         }
-        let inputs = PixelInputs { diffuse: D, specular: S, texcoords: [[0.5, 0.5, 0.0, 1.0]; MAX_STAGES] };
+        let inputs = PixelInputs {
+            diffuse: D,
+            specular: S,
+            texcoords: [[0.5, 0.5, 0.0, 1.0]; MAX_STAGES],
+        };
         Self {
             setup,
             textures: std::array::from_fn(|_| Some(TextureImage::solid(1, 1, T_BYTES))),
@@ -91,7 +101,8 @@ impl Fixture {
     }
 
     pub fn try_run(&self) -> Result<PixelResult, ReferenceError> {
-        let textures: [Option<&TextureImage>; MAX_STAGES] = std::array::from_fn(|i| self.textures[i].as_ref());
+        let textures: [Option<&TextureImage>; MAX_STAGES] =
+            std::array::from_fn(|i| self.textures[i].as_ref());
         evaluate_pixel::<FloatArith>(&self.setup, &textures, &self.samplers, &self.inputs)
     }
 

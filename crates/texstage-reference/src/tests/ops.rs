@@ -40,43 +40,82 @@ fn color_cases() -> Vec<(Combiner, [f32; 3])> {
         // sat(T + D·(1 − T))
         (op12(Op::AddSmooth, a(TEX), a(DIF)), [0.84, 0.52, 1.0]),
         // T·D.a + F·(1 − D.a), D.a = 0.8
-        (op12(Op::BlendDiffuseAlpha, a(TEX), a(TFA)), [0.68, 0.24, 0.8]),
+        (
+            op12(Op::BlendDiffuseAlpha, a(TEX), a(TFA)),
+            [0.68, 0.24, 0.8],
+        ),
         // D·T.a + S·(1 − T.a), T.a = 0.4; no argument reads TEXTURE
-        (op12(Op::BlendTextureAlpha, a(DIF), a(SPE)), [0.14, 0.34, 0.54]),
+        (
+            op12(Op::BlendTextureAlpha, a(DIF), a(SPE)),
+            [0.14, 0.34, 0.54],
+        ),
         // T·F.a + D·(1 − F.a), F.a = 0.6
-        (op12(Op::BlendFactorAlpha, a(TEX), a(DIF)), [0.56, 0.28, 0.84]),
+        (
+            op12(Op::BlendFactorAlpha, a(TEX), a(DIF)),
+            [0.56, 0.28, 0.84],
+        ),
         // T·C.a + S·(1 − C.a), C = D at stage 0
-        (op12(Op::BlendCurrentAlpha, a(TEX), a(SPE)), [0.66, 0.22, 0.9]),
+        (
+            op12(Op::BlendCurrentAlpha, a(TEX), a(SPE)),
+            [0.66, 0.22, 0.9],
+        ),
         // α comes from the raw TEXTURE, not from the complemented argument:
         // (1 − T)·0.4 + S·0.6
-        (op12(Op::BlendTextureAlpha, comp(TEX), a(SPE)), [0.14, 0.5, 0.3]),
+        (
+            op12(Op::BlendTextureAlpha, comp(TEX), a(SPE)),
+            [0.14, 0.5, 0.3],
+        ),
         // sat(D + S·(1 − T.a))
-        (op12(Op::BlendTextureAlphaPm, a(DIF), a(SPE)), [0.26, 0.58, 0.9]),
+        (
+            op12(Op::BlendTextureAlphaPm, a(DIF), a(SPE)),
+            [0.26, 0.58, 0.9],
+        ),
         // outputs ARG1
         (op12(Op::PreModulate, a(TEX), a(DIF)), [0.8, 0.2, 1.0]),
         // sat(T + T.a·D)
-        (op12(Op::ModulateAlphaAddColor, a(TEX), a(DIF)), [0.88, 0.36, 1.0]),
+        (
+            op12(Op::ModulateAlphaAddColor, a(TEX), a(DIF)),
+            [0.88, 0.36, 1.0],
+        ),
         // sat(T·D + T.a)
-        (op12(Op::ModulateColorAddAlpha, a(TEX), a(DIF)), [0.56, 0.48, 1.0]),
+        (
+            op12(Op::ModulateColorAddAlpha, a(TEX), a(DIF)),
+            [0.56, 0.48, 1.0],
+        ),
         // sat(T + (1 − T.a)·D)
-        (op12(Op::ModulateInvAlphaAddColor, a(TEX), a(DIF)), [0.92, 0.44, 1.0]),
+        (
+            op12(Op::ModulateInvAlphaAddColor, a(TEX), a(DIF)),
+            [0.92, 0.44, 1.0],
+        ),
         // sat((1 − T)·D + T.a)
-        (op12(Op::ModulateInvColorAddAlpha, a(TEX), a(DIF)), [0.44, 0.72, 0.4]),
+        (
+            op12(Op::ModulateInvColorAddAlpha, a(TEX), a(DIF)),
+            [0.44, 0.72, 0.4],
+        ),
         // ARG1 = T.aaaa = 0.4: sat(0.4 + 0.4·D)
-        (op12(Op::ModulateAlphaAddColor, rep(TEX), a(DIF)), [0.48, 0.56, 0.64]),
+        (
+            op12(Op::ModulateAlphaAddColor, rep(TEX), a(DIF)),
+            [0.48, 0.56, 0.64],
+        ),
         // 4·((0.3)(0.3) + (−0.3)(0.1) + (0.5)(−0.1)) = 0.04
         (op12(Op::DotProduct3, a(TEX), a(CON)), [0.04, 0.04, 0.04]),
         // 4·(0.09 + 0.09 + 0.25) = 1.72 → 1
         (op12(Op::DotProduct3, a(TEX), a(TEX)), [1.0, 1.0, 1.0]),
         // sat(T·D + S)
-        (op(Op::MultiplyAdd, [a(SPE), a(TEX), a(DIF)]), [0.26, 0.38, 1.0]),
+        (
+            op(Op::MultiplyAdd, [a(SPE), a(TEX), a(DIF)]),
+            [0.26, 0.38, 1.0],
+        ),
         // D·T + (1 − D)·S
         (op(Op::Lerp, [a(DIF), a(TEX), a(SPE)]), [0.24, 0.26, 0.8]),
         // D.a·T + (1 − D.a)·S
         (op(Op::Lerp, [rep(DIF), a(TEX), a(SPE)]), [0.66, 0.22, 0.9]),
         // BUMPENVMAP passes CURRENT (= D) through
         (op12(Op::BumpEnvMap, a(TEX), a(DIF)), [0.2, 0.4, 0.6]),
-        (op12(Op::BumpEnvMapLuminance, a(TEX), a(DIF)), [0.2, 0.4, 0.6]),
+        (
+            op12(Op::BumpEnvMapLuminance, a(TEX), a(DIF)),
+            [0.2, 0.4, 0.6],
+        ),
     ]
 }
 
@@ -140,9 +179,17 @@ fn every_color_op_matches_its_formula() {
         f.stage(0, color, select(DIF));
         let got = f.run().color;
         let what = format!("colour case {i} ({})", color.op.d3d_name());
-        assert_close([got[0], got[1], got[2], 0.0], [want[0], want[1], want[2], 0.0], &what);
+        assert_close(
+            [got[0], got[1], got[2], 0.0],
+            [want[0], want[1], want[2], 0.0],
+            &what,
+        );
         // DOTPRODUCT3 writes alpha too; every other op leaves ALPHAOP's D.a.
-        let want_a = if color.op == Op::DotProduct3 { want[0] } else { D[3] };
+        let want_a = if color.op == Op::DotProduct3 {
+            want[0]
+        } else {
+            D[3]
+        };
         assert!((got[3] - want_a).abs() < 1e-5, "{what}: alpha {}", got[3]);
     }
 }
@@ -161,12 +208,21 @@ fn every_alpha_op_matches_its_formula() {
 #[test]
 fn the_cases_cover_every_op_and_both_modifiers() {
     for &o in Op::ALL.iter().filter(|&&o| o != Op::Disable) {
-        assert!(color_cases().iter().any(|(c, _)| c.op == o), "no colour case for {}", o.d3d_name());
+        assert!(
+            color_cases().iter().any(|(c, _)| c.op == o),
+            "no colour case for {}",
+            o.d3d_name()
+        );
         assert!(alpha_cases().iter().any(|(c, _)| c.op == o) || o == Op::BumpEnvMapLuminance);
     }
-    for cases in [color_cases().into_iter().map(|c| c.0).collect::<Vec<_>>(), alpha_cases().into_iter().map(|c| c.0).collect()] {
+    for cases in [
+        color_cases().into_iter().map(|c| c.0).collect::<Vec<_>>(),
+        alpha_cases().into_iter().map(|c| c.0).collect(),
+    ] {
         assert!(cases.iter().any(|c| c.args.iter().any(|x| x.complement)));
-        assert!(cases.iter().any(|c| c.args.iter().any(|x| x.alpha_replicate)));
+        assert!(cases
+            .iter()
+            .any(|c| c.args.iter().any(|x| x.alpha_replicate)));
     }
 }
 
@@ -175,7 +231,11 @@ fn current_reads_the_previous_stage_result() {
     // Stage 0: T·D → CURRENT; stage 1: CURRENT + S.
     let mut f = Fixture::new();
     f.stage(0, op12(Op::Modulate, a(TEX), a(DIF)), select(TEX));
-    f.stage(1, op12(Op::Add, a(CUR), a(SPE)), op12(Op::Modulate, a(CUR), a(SPE)));
+    f.stage(
+        1,
+        op12(Op::Add, a(CUR), a(SPE)),
+        op12(Op::Modulate, a(CUR), a(SPE)),
+    );
     // (0.16 + 0.1, 0.08 + 0.3, 0.6 + 0.5 → 1), alpha 0.4·0.7
     assert_close(f.run().color, [0.26, 0.38, 1.0, 0.28], "two stages");
 }
