@@ -1,1 +1,13 @@
-//! placeholder
+//! texstage: Direct3D 7–9 fixed-function texture stages, compiled to SPIR-V
+//! and drawn through Vulkan (lavapipe by default).
+//!
+//! This crate is the glue the `texstage` binary and the GPU tests share:
+//! [`geometry`] builds a scene's vertices, [`textures`] loads its PNGs,
+//! [`render`] runs key → shader → pipeline → draw with in-memory caches.
+#![forbid(unsafe_code)]
+
+pub mod geometry;
+pub mod render;
+pub mod textures;
+
+pub use render::{prepare, PreparedSetup, RenderError, Rendered, Renderer};

@@ -1,1 +1,185 @@
-fn main() {}
+//! The `texstage` command line.
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::{bail, Context as _, Result};
+use clap::{Parser, Subcommand};
+use texstage::textures::write_png;
+use texstage::Renderer;
+use texstage_model::scene::Scene;
+use texstage_vk::{ContextDesc, ValidationMode};
+
+/// Direct3D 7–9 texture stages, compiled to SPIR-V and drawn through Vulkan.
+#[derive(Parser)]
+#[command(name = "texstage", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(clap::Args)]
+struct DeviceArgs {
+    /// Vulkan device index (see `texstage info`); default: a GPU if present, else lavapipe.
+    #[arg(long)]
+    device: Option<usize>,
+    /// Vulkan validation layers: off, if-present, required (default: required in debug builds, off in release).
+    #[arg(long, value_parser = ["off", "if-present", "required"])]
+    validation: Option<String>,
+}
+
+impl DeviceArgs {
+    fn desc(&self) -> ContextDesc {
+        let validation = match self.validation.as_deref() {
+            Some("off") => ValidationMode::Off,
+            Some("if-present") => ValidationMode::IfPresent,
+            Some("required") => ValidationMode::Required,
+            _ if cfg!(debug_assertions) => ValidationMode::IfPresent,
+            _ => ValidationMode::Off,
+        };
+        ContextDesc { device_index: self.device, validation }
+    }
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Render a scene file to a PNG.
+    Render {
+        /// The scene file (.toml).
+        scene: PathBuf,
+        /// Output PNG; refuses to replace an existing file unless --force.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Render-target size WxH, overriding the scene's.
+        #[arg(long, value_parser = parse_size)]
+        size: Option<[u32; 2]>,
+        /// Replace the output file if it exists.
+        #[arg(long)]
+        force: bool,
+        #[command(flatten)]
+        device: DeviceArgs,
+    },
+    /// Print the Vulkan devices, drivers, API versions and the limits that matter.
+    Info {
+        #[command(flatten)]
+        device: DeviceArgs,
+    },
+    /// Print the canonical shader key and generated GLSL of a scene or setup.
+    Explain {
+        /// A scene (.toml) or stage-setup (.tss) file.
+        file: PathBuf,
+    },
+}
+
+fn parse_size(s: &str) -> Result<[u32; 2], String> {
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(|| format!("size {s:?} must be WxH, e.g. 512x512"))?;
+    let parse = |v: &str| v.trim().parse::<u32>().map_err(|_| format!("size {s:?} must be WxH with whole numbers"));
+    Ok([parse(w)?, parse(h)?])
+}
+
+fn render(scene_path: &Path, output: &Path, size: Option<[u32; 2]>, force: bool, device: &DeviceArgs) -> Result<()> {
+    if output.exists() && !force {
+        bail!("{}: already exists; pass --force to replace it", output.display());
+    }
+    let mut scene = Scene::load(scene_path)?;
+    if let Some(size) = size {
+        let max = texstage_model::texture::MAX_TEXTURE_DIMENSION;
+        if size.iter().any(|&v| v == 0 || v > max) {
+            bail!("--size {}x{} is out of range: use 1..={max} per side", size[0], size[1]);
+        }
+        scene.size = size;
+    }
+    let mut renderer = Renderer::new(&device.desc(), Default::default())?;
+    let out = renderer.render_scene(&scene, 1)?;
+    for w in texstage::prepare(&scene)?.setup.warnings {
+        eprintln!("{w}");
+    }
+    if let Some(dir) = output.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).with_context(|| format!("{}: cannot create directory", dir.display()))?;
+    }
+    write_png(output, out.width, out.height, &out.rgba8).with_context(|| format!("{}: cannot write PNG", output.display()))?;
+    let messages = texstage_vk::take_validation_messages();
+    for m in &messages {
+        eprintln!("validation: {m}");
+    }
+    println!(
+        "{} -> {} ({}x{}, {} on {}, compile {:.1} ms, pipeline {:.1} ms, draw {:.2} ms)",
+        scene_path.display(),
+        output.display(),
+        out.width,
+        out.height,
+        out.key.tier.name(),
+        renderer.device_info().name,
+        out.compile_ms,
+        out.pipeline_ms,
+        out.frame_ms.last().copied().unwrap_or(0.0)
+    );
+    if messages.iter().any(|m| m.starts_with("error")) {
+        bail!("the Vulkan validation layer reported errors (above)");
+    }
+    Ok(())
+}
+
+fn info(device: &DeviceArgs) -> Result<()> {
+    let devices = texstage_vk::enumerate_devices()?;
+    let ctx = texstage_vk::Context::new(&device.desc())?;
+    let chosen = ctx.device_info().index;
+    for d in &devices {
+        let mark = if d.index == chosen { "*" } else { " " };
+        println!("{mark} [{}] {} ({}), driver {} {}, Vulkan {}", d.index, d.name, d.device_type, d.driver_name, d.driver_info, d.api_version);
+        let l = &d.limits;
+        println!("      maxImageDimension2D {}, maxPerStageDescriptorSamplers {}, maxBoundDescriptorSets {}", l.max_image_dimension_2d, l.max_per_stage_descriptor_samplers, l.max_bound_descriptor_sets);
+        println!("      maxVertexInputAttributes {}, maxFragmentInputComponents {}, maxUniformBufferRange {}, maxSamplerAnisotropy {}", l.max_vertex_input_attributes, l.max_fragment_input_components, l.max_uniform_buffer_range, l.max_sampler_anisotropy);
+    }
+    println!("validation layers: {}", if ctx.validation_enabled() { "on" } else { "off" });
+    Ok(())
+}
+
+fn explain(file: &Path) -> Result<()> {
+    let (setup, bound) = if file.extension().is_some_and(|e| e == "toml") {
+        let scene = Scene::load(file)?;
+        let prepared = texstage::prepare(&scene)?;
+        let bound = prepared.bound();
+        (prepared.setup, bound)
+    } else {
+        let setup = texstage_model::tss::load_tss(file)?;
+        let bound = std::array::from_fn(|i| setup.textures[i].is_some());
+        (setup, bound)
+    };
+    for w in &setup.warnings {
+        eprintln!("{w}");
+    }
+    let shader = texstage_shadergen::compile(&setup, &bound, &Default::default())
+        .with_context(|| format!("{}: cannot generate a shader", file.display()))?;
+    println!("key: {}", shader.key);
+    println!("active stages: {} of {} written", shader.key.stages.len(), setup.active_stage_count());
+    let i = &shader.glsl.interface;
+    println!("vertex inputs: {:?}", i.vertex_inputs);
+    println!("uniforms: {:?}", i.uniforms);
+    println!("samplers: {:?}", i.samplers);
+    println!("SPIR-V: vertex {} words, fragment {} words; glslang {:.1} ms", shader.vertex_spirv.len(), shader.fragment_spirv.len(), shader.compile_ms);
+    println!("\n--- fragment shader ---\n{}", shader.glsl.fragment);
+    println!("--- vertex shader ---\n{}", shader.glsl.vertex);
+    Ok(())
+}
+
+fn run(cli: Cli) -> Result<()> {
+    match cli.command {
+        Command::Render { scene, output, size, force, device } => render(&scene, &output, size, force, &device),
+        Command::Info { device } => info(&device),
+        Command::Explain { file } => explain(&file),
+    }
+}
+
+fn main() -> ExitCode {
+    match run(Cli::parse()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("texstage: {e}");
+            for cause in e.chain().skip(1) {
+                eprintln!("  caused by: {cause}");
+            }
+            ExitCode::FAILURE
+        }
+    }
+}

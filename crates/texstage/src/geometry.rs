@@ -1,0 +1,175 @@
+//! Builds the scene's vertices in the host layout the generated vertex
+//! shader reads: 11 `vec4`s per vertex (clip position, diffuse, specular,
+//! texture-coordinate sets 0–7), triangle list.
+//!
+//! Positions follow Direct3D's clip-space convention (y up, z in 0..1);
+//! texture coordinates have (0,0) at the top left, so v grows downwards.
+//! The quad lies in the z = 0 plane with tangent frame T = +x (along u),
+//! B = −y (along v) and N = +z: the lecture's tangent space (§3), where an
+//! unperturbed normal-map texel reads (0, 0, 1).
+
+use glam::{Mat4, Vec3, Vec4};
+use texstage_model::scene::{Scene, Shape};
+use texstage_shadergen::VERTEX_VEC4S;
+
+/// One host vertex.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Vertex {
+    /// Clip-space position (Direct3D convention).
+    pub position: Vec4,
+    /// Diffuse colour, unit RGBA.
+    pub diffuse: Vec4,
+    /// Specular colour, unit RGBA.
+    pub specular: Vec4,
+    /// Texture-coordinate sets. Direct3D fills missing components as
+    /// (u, v, 0, 1) is not guaranteed; texstage writes z = 0, w = 1.
+    pub texcoords: [Vec4; 8],
+}
+
+impl Vertex {
+    fn write(&self, out: &mut Vec<f32>) {
+        for v in [self.position, self.diffuse, self.specular].iter().chain(self.texcoords.iter()) {
+            out.extend_from_slice(&v.to_array());
+        }
+    }
+}
+
+/// The tangent frame of the quad (see the module notes).
+pub const TANGENT: Vec3 = Vec3::X;
+/// The bitangent: direction of increasing v.
+pub const BITANGENT: Vec3 = Vec3::NEG_Y;
+/// The quad's normal.
+pub const NORMAL: Vec3 = Vec3::Z;
+
+/// The unit vector from `world` towards the scene's light, in tangent space.
+///
+/// A light exactly at the point (zero-length vector) gives (0, 0, 1): the
+/// light straight overhead, which is also what the limit gives for emboss
+/// (du = dv = 0, the lecture's "under the light" shortcoming).
+pub fn tangent_light(scene: &Scene, world: Vec3) -> Vec3 {
+    let to_light = match (scene.light.position, scene.light.direction) {
+        (Some(p), _) => Vec3::from(p) - world,
+        (None, Some(d)) => Vec3::from(d),
+        (None, None) => Vec3::Z,
+    };
+    let l = to_light.normalize_or_zero();
+    if l == Vec3::ZERO {
+        return Vec3::Z;
+    }
+    Vec3::new(l.dot(TANGENT), l.dot(BITANGENT), l.dot(NORMAL))
+}
+
+/// Encodes a unit vector as a colour the way DOT3 reads it back (x ↦ 0.5x + 0.5).
+pub fn encode_vector(v: Vec3) -> Vec4 {
+    (v * 0.5 + Vec3::splat(0.5)).extend(1.0)
+}
+
+/// The view-projection matrix of the scene's camera (identity without one).
+pub fn view_projection(scene: &Scene) -> Mat4 {
+    match scene.camera {
+        None => Mat4::IDENTITY,
+        Some(c) => {
+            let aspect = scene.size[0] as f32 / scene.size[1] as f32;
+            // Direct3D convention: NDC z in 0..1, y up (the vertex shader flips y for Vulkan).
+            let proj = glam::camera::rh::proj::directx::perspective(c.fov_y_deg.to_radians(), aspect, 0.05, 100.0);
+            let view = glam::camera::rh::view::look_at_mat4(c.eye.into(), c.target.into(), c.up.into());
+            proj * view
+        }
+    }
+}
+
+/// Builds the vertex data (triangle list) and returns it with its vertex count.
+pub fn build(scene: &Scene) -> (Vec<f32>, u32) {
+    let g = &scene.geometry;
+    let (grid, to_world): (u32, Box<dyn Fn(f32, f32) -> Vec3>) = match g.shape {
+        // Clip space directly: x, y in −1..1; the camera does not apply.
+        Shape::FullscreenQuad => (1, Box::new(|s, t| Vec3::new(2.0 * s - 1.0, 1.0 - 2.0 * t, 0.0))),
+        Shape::TessellatedQuad => {
+            let e = g.extent;
+            (g.divisions, Box::new(move |s, t| Vec3::new((s - 0.5) * e, (0.5 - t) * e, 0.0)))
+        }
+    };
+    let vp = match g.shape {
+        Shape::FullscreenQuad => Mat4::IDENTITY,
+        Shape::TessellatedQuad => view_projection(scene),
+    };
+    let diffuse = Vec4::from(g.diffuse.to_unit());
+    let specular = Vec4::from(g.specular.to_unit());
+    let vertex_at = |i: u32, j: u32| -> Vertex {
+        let s = i as f32 / grid as f32;
+        let t = j as f32 / grid as f32;
+        let world = to_world(s, t);
+        let mut position = vp * world.extend(1.0);
+        if scene.camera.is_none() || g.shape == Shape::FullscreenQuad {
+            position.z = 0.5;
+        }
+        let uv = Vec4::new(s * g.uv_scale[0], t * g.uv_scale[1], 0.0, 1.0);
+        let light = tangent_light(scene, world);
+        let mut texcoords = [uv; 8];
+        if let Some(e) = g.emboss {
+            texcoords[e.set as usize] = uv + Vec4::new(light.x * e.scale, light.y * e.scale, 0.0, 0.0);
+        }
+        let diffuse = if g.light_in_diffuse { encode_vector(light) } else { diffuse };
+        Vertex { position, diffuse, specular, texcoords }
+    };
+    let mut data = Vec::with_capacity((grid * grid * 6) as usize * VERTEX_VEC4S * 4);
+    for j in 0..grid {
+        for i in 0..grid {
+            let quad = [vertex_at(i, j), vertex_at(i + 1, j), vertex_at(i, j + 1), vertex_at(i + 1, j + 1)];
+            for k in [0, 2, 1, 1, 2, 3] {
+                quad[k].write(&mut data);
+            }
+        }
+    }
+    let count = (data.len() / (VERTEX_VEC4S * 4)) as u32;
+    (data, count)
+}
+
+/// The D3DCOLOR encoding of the tangent-space light at the quad's centre
+/// (for scenes that put the light vector in TEXTUREFACTOR).
+pub fn light_tfactor(scene: &Scene) -> u32 {
+    let l = tangent_light(scene, Vec3::ZERO);
+    let enc = |v: f32| texstage_model::color::encode_signed_unit(v);
+    texstage_model::color::pack_d3dcolor([enc(l.x), enc(l.y), enc(l.z), 255])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::Path;
+
+    fn scene(text: &str) -> Scene {
+        Scene::parse(text, Path::new("t.toml")).unwrap()
+    }
+
+    #[test]
+    fn fullscreen_quad_covers_clip_space_with_uv_top_left() {
+        let s = scene("setup = \"a.tss\"\n");
+        let (data, n) = build(&s);
+        assert_eq!(n, 6);
+        // Vertex 0: top-left, uv (0, 0).
+        assert_eq!(&data[0..4], &[-1.0, 1.0, 0.5, 1.0]);
+        assert_eq!(&data[12..14], &[0.0, 0.0]);
+    }
+
+    #[test]
+    fn overhead_light_encodes_straight_up() {
+        let s = scene("setup = \"a.tss\"\n[light]\ndirection = [0.0, 0.0, 1.0]\n");
+        assert_eq!(light_tfactor(&s), 0xff80_80ff);
+    }
+
+    #[test]
+    fn light_at_the_point_is_not_nan() {
+        let s = scene("setup = \"a.tss\"\n[light]\nposition = [0.0, 0.0, 0.0]\n");
+        assert_eq!(tangent_light(&s, Vec3::ZERO), Vec3::Z);
+    }
+
+    #[test]
+    fn light_along_plus_u_shifts_emboss_coordinates_along_u() {
+        let s = scene("setup = \"a.tss\"\n[light]\ndirection = [1.0, 0.0, 0.0]\n[geometry]\nemboss = { set = 1, scale = 0.01 }\n");
+        let (data, _) = build(&s);
+        let tc0 = &data[12..14];
+        let tc1 = &data[16..18];
+        assert!((tc1[0] - tc0[0] - 0.01).abs() < 1e-6 && (tc1[1] - tc0[1]).abs() < 1e-6);
+    }
+}

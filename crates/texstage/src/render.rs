@@ -1,0 +1,246 @@
+//! Ties the layers together: scene + setup → key → shader (cached) →
+//! pipeline (cached) → draw on the Vulkan device → RGBA8 pixels.
+
+use std::collections::HashMap;
+use std::path::Path;
+
+use texstage_model::scene::Scene;
+use texstage_model::texture::TextureImage;
+use texstage_model::tss::{load_tss, TssError};
+use texstage_model::{color, StageSetup, MAX_STAGES};
+use texstage_shadergen::{CompiledShader, GenError, Options, ShaderKey, UniformSlot, VertexInput, VERTEX_VEC4S};
+use texstage_vk as vk;
+
+use crate::geometry;
+use crate::textures::{load_texture, TextureError};
+
+/// Why a render failed.
+#[derive(Debug, thiserror::Error)]
+pub enum RenderError {
+    /// The scene file.
+    #[error(transparent)]
+    Scene(#[from] texstage_model::scene::SceneError),
+    /// The stage-setup file.
+    #[error(transparent)]
+    Setup(#[from] TssError),
+    /// A texture.
+    #[error(transparent)]
+    Texture(#[from] TextureError),
+    /// Shader generation.
+    #[error("{file}: {source}")]
+    Shader {
+        /// The setup file.
+        file: String,
+        /// The generator's error.
+        source: GenError,
+    },
+    /// The Vulkan layer.
+    #[error(transparent)]
+    Vulkan(#[from] vk::VkError),
+}
+
+/// A stage setup with its textures loaded: everything a draw needs besides geometry.
+#[derive(Debug, Clone)]
+pub struct PreparedSetup {
+    /// The setup.
+    pub setup: StageSetup,
+    /// The texture of each stage.
+    pub textures: [Option<TextureImage>; MAX_STAGES],
+}
+
+impl PreparedSetup {
+    /// Which stages have a texture.
+    pub fn bound(&self) -> [bool; MAX_STAGES] {
+        std::array::from_fn(|i| self.textures[i].is_some())
+    }
+}
+
+/// Loads the scene's setup file and textures, and applies the scene's
+/// overrides (texture bindings, light in TEXTUREFACTOR).
+pub fn prepare(scene: &Scene) -> Result<PreparedSetup, RenderError> {
+    let setup_path = scene.setup_path();
+    let mut setup = load_tss(&setup_path)?;
+    if scene.light.tfactor {
+        setup.render.texture_factor = geometry::light_tfactor(scene);
+    }
+    let mut textures: [Option<TextureImage>; MAX_STAGES] = Default::default();
+    let setup_name = setup_path.display().to_string();
+    let scene_name = scene.file.display().to_string();
+    for (stage, binding) in setup.textures.iter().enumerate() {
+        if let Some(b) = binding {
+            textures[stage] = Some(load_texture(&b.path, stage, &setup_name)?);
+        }
+    }
+    for (stage, path) in scene.texture_overrides() {
+        textures[stage] = Some(load_texture(&path, stage, &scene_name)?);
+    }
+    Ok(PreparedSetup { setup, textures })
+}
+
+/// The uniform block contents for `slots`, one `vec4` each.
+pub fn uniform_bytes(setup: &StageSetup, slots: &[UniformSlot]) -> Vec<u8> {
+    let mut out = Vec::with_capacity(slots.len() * 16);
+    for slot in slots {
+        let v: [f32; 4] = match *slot {
+            UniformSlot::TFactor => color::d3dcolor_to_unit(setup.render.texture_factor),
+            UniformSlot::Constant(n) => color::d3dcolor_to_unit(setup.stages[n as usize].constant),
+            UniformSlot::BumpEnvMat(n) => setup.stages[n as usize].bump_env_mat,
+            UniformSlot::BumpEnvLuminance(n) => {
+                let s = &setup.stages[n as usize];
+                [s.bump_env_lscale, s.bump_env_loffset, 0.0, 0.0]
+            }
+        };
+        for f in v {
+            out.extend_from_slice(&f.to_le_bytes());
+        }
+    }
+    out
+}
+
+struct CachedPipeline {
+    shader: CompiledShader,
+    pipeline: vk::Pipeline,
+}
+
+/// A rendered image with what it took.
+#[derive(Debug, Clone)]
+pub struct Rendered {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// RGBA8 rows, top first.
+    pub rgba8: Vec<u8>,
+    /// The canonical key of the shader used.
+    pub key: ShaderKey,
+    /// glslang time for this shader (0 when it came from the cache).
+    pub compile_ms: f64,
+    /// Pipeline creation time (0 when it came from the cache).
+    pub pipeline_ms: f64,
+    /// Per-frame draw times.
+    pub frame_ms: Vec<f64>,
+}
+
+/// A Vulkan context plus in-memory shader and pipeline caches keyed by [`ShaderKey`].
+pub struct Renderer {
+    ctx: vk::Context,
+    pipelines: HashMap<ShaderKey, CachedPipeline>,
+    options: Options,
+}
+
+impl Renderer {
+    /// Opens the device.
+    pub fn new(desc: &vk::ContextDesc, options: Options) -> Result<Self, RenderError> {
+        Ok(Self { ctx: vk::Context::new(desc)?, pipelines: HashMap::new(), options })
+    }
+
+    /// The device in use.
+    pub fn device_info(&self) -> &vk::DeviceInfo {
+        self.ctx.device_info()
+    }
+
+    /// The number of distinct pipelines built so far.
+    pub fn pipeline_count(&self) -> usize {
+        self.pipelines.len()
+    }
+
+    /// Renders a scene file.
+    pub fn render_scene(&mut self, scene: &Scene, frames: u32) -> Result<Rendered, RenderError> {
+        let prepared = prepare(scene)?;
+        let (vertices, count) = geometry::build(scene);
+        let setup_name = scene.setup_path().display().to_string();
+        self.draw(&prepared, &setup_name, &vertices, count, scene.size, scene.clear.to_unit(), frames)
+    }
+
+    /// Draws a prepared setup over the given vertices.
+    #[allow(clippy::too_many_arguments)]
+    pub fn draw(
+        &mut self,
+        prepared: &PreparedSetup,
+        setup_name: &str,
+        vertices: &[f32],
+        vertex_count: u32,
+        size: [u32; 2],
+        clear: [f32; 4],
+        frames: u32,
+    ) -> Result<Rendered, RenderError> {
+        texstage_shadergen::validate(&prepared.setup)
+            .map_err(|source| RenderError::Shader { file: setup_name.to_string(), source })?;
+        let key = ShaderKey::new(&prepared.setup, &prepared.bound(), self.options.tier);
+        let (mut compile_ms, mut pipeline_ms) = (0.0, 0.0);
+        if !self.pipelines.contains_key(&key) {
+            let shader = texstage_shadergen::compile_key(key.clone())
+                .map_err(|source| RenderError::Shader { file: setup_name.to_string(), source })?;
+            let attributes: Vec<vk::VertexAttribute> = shader
+                .glsl
+                .interface
+                .vertex_inputs
+                .iter()
+                .map(|v: &VertexInput| vk::VertexAttribute { location: v.location(), offset: 16 * v.location(), components: 4 })
+                .collect();
+            let samplers: Vec<u32> = shader.glsl.interface.samplers.iter().map(|s| s.binding).collect();
+            let name = format!("texstage {key}");
+            let pipeline = self.ctx.create_pipeline(&vk::PipelineDesc {
+                name: &name,
+                vertex_spirv: &shader.vertex_spirv,
+                fragment_spirv: &shader.fragment_spirv,
+                vertex_stride: (VERTEX_VEC4S * 16) as u32,
+                attributes: &attributes,
+                topology: vk::Topology::TriangleList,
+                uniform_binding: (!shader.glsl.interface.uniforms.is_empty()).then_some(texstage_shadergen::interface::UNIFORM_BINDING),
+                sampler_bindings: &samplers,
+                blend: None,
+            })?;
+            compile_ms = shader.compile_ms;
+            pipeline_ms = pipeline.create_ms();
+            self.pipelines.insert(key.clone(), CachedPipeline { shader, pipeline });
+        }
+        let cached = &self.pipelines[&key];
+        let interface = &cached.shader.glsl.interface;
+        let uniforms = uniform_bytes(&prepared.setup, &interface.uniforms);
+        let mut textures = Vec::with_capacity(interface.samplers.len());
+        for slot in &interface.samplers {
+            let Some(tex) = prepared.textures[slot.stage as usize].as_ref() else {
+                unreachable!("the key only binds samplers for stages with a texture")
+            };
+            textures.push(vk::TextureData {
+                binding: slot.binding,
+                width: tex.width,
+                height: tex.height,
+                rgba8: &tex.rgba8,
+                filter: vk::Filter::Linear,
+                address_u: vk::AddressMode::Repeat,
+                address_v: vk::AddressMode::Repeat,
+                border: vk::BorderColor::TransparentBlack,
+            });
+        }
+        let out = self.ctx.draw(
+            &cached.pipeline,
+            &vk::DrawInputs {
+                width: size[0],
+                height: size[1],
+                vertex_data: vertices,
+                vertex_count,
+                uniform_data: (!uniforms.is_empty()).then_some(&uniforms[..]),
+                textures: &textures,
+                clear_color: clear,
+                frames: frames.max(1),
+            },
+        )?;
+        Ok(Rendered {
+            width: out.width,
+            height: out.height,
+            rgba8: out.rgba8,
+            key,
+            compile_ms,
+            pipeline_ms,
+            frame_ms: out.frame_ms,
+        })
+    }
+}
+
+/// Loads and renders a scene file in one call.
+pub fn render_scene_file(renderer: &mut Renderer, path: &Path, frames: u32) -> Result<Rendered, RenderError> {
+    let scene = Scene::load(path)?;
+    renderer.render_scene(&scene, frames)
+}
