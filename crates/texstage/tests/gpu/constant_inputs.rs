@@ -1,0 +1,128 @@
+//! Constant-input renders: every op in colour and alpha, with and without
+//! COMPLEMENT and ALPHAREPLICATE, checked pixel by pixel against the CPU
+//! reference within 1/255.
+
+use texstage_model::stage::{Arg, ArgSource, TextureOp};
+use texstage_model::StageSetup;
+
+use crate::harness::{assert_within, render_and_compare, with_renderer, with_solid_textures};
+
+const OPS: &[TextureOp] = &[
+    TextureOp::SelectArg1,
+    TextureOp::SelectArg2,
+    TextureOp::Modulate,
+    TextureOp::Modulate2x,
+    TextureOp::Modulate4x,
+    TextureOp::Add,
+    TextureOp::AddSigned,
+    TextureOp::AddSigned2x,
+    TextureOp::Subtract,
+    TextureOp::AddSmooth,
+    TextureOp::BlendDiffuseAlpha,
+    TextureOp::BlendTextureAlpha,
+    TextureOp::BlendFactorAlpha,
+    TextureOp::BlendTextureAlphaPm,
+    TextureOp::BlendCurrentAlpha,
+    TextureOp::ModulateAlphaAddColor,
+    TextureOp::ModulateColorAddAlpha,
+    TextureOp::ModulateInvAlphaAddColor,
+    TextureOp::ModulateInvColorAddAlpha,
+    TextureOp::DotProduct3,
+    TextureOp::MultiplyAdd,
+    TextureOp::Lerp,
+];
+
+const DIFFUSE: [f32; 4] = [0.8, 0.3, 0.55, 0.7];
+const TEXEL: [u8; 4] = [200, 40, 120, 90];
+const TFACTOR: u32 = 0x6040_a0e0;
+
+fn modified(source: ArgSource, complement: bool, alpha_replicate: bool) -> Arg {
+    Arg { source, complement, alpha_replicate }
+}
+
+/// Stage 0 runs `op` on colour and alpha with the given modifiers; the
+/// arguments are TEXTURE, DIFFUSE/CURRENT and TFACTOR so every slice source
+/// is read somewhere.
+fn setup(op: TextureOp, complement: bool, alpha_replicate: bool) -> StageSetup {
+    let mut s = StageSetup::default();
+    s.render.texture_factor = TFACTOR;
+    let st = &mut s.stages[0];
+    st.color.op = op;
+    st.color.args = [
+        modified(ArgSource::TFactor, false, false),
+        modified(ArgSource::Texture, complement, false),
+        modified(ArgSource::Current, false, alpha_replicate),
+    ];
+    st.alpha.op = op;
+    st.alpha.args = [
+        modified(ArgSource::Diffuse, complement, false),
+        modified(ArgSource::TFactor, false, alpha_replicate),
+        modified(ArgSource::Texture, complement, false),
+    ];
+    s
+}
+
+#[test]
+fn gpu_every_op_matches_the_reference_with_constant_inputs() {
+    with_renderer(|r| {
+        for &op in OPS {
+            for (complement, alpha_replicate) in [(false, false), (true, false), (false, true), (true, true)] {
+                let prepared = with_solid_textures(setup(op, complement, alpha_replicate), &[TEXEL]);
+                let cmp = render_and_compare(r, &prepared, DIFFUSE, [0.0; 4], [8, 8]);
+                let what = format!("{} complement={complement} alphareplicate={alpha_replicate}", op.d3d_name());
+                assert_within(&cmp, 1.0, &what);
+            }
+        }
+    });
+}
+
+#[test]
+fn gpu_four_stage_cascade_with_temp_matches_the_reference() {
+    with_renderer(|r| {
+        let mut s = StageSetup::default();
+        s.render.texture_factor = 0x80ff_8040;
+        let plain = Arg::plain;
+        // 0: DOT3(texture, tfactor) -> current; 1: MODULATE2X(texture, diffuse) -> temp;
+        // 2: ADDSIGNED(temp, current); 3: SUBTRACT(1-current, tfactor.a).
+        let ops = [
+            (TextureOp::DotProduct3, plain(ArgSource::Texture), plain(ArgSource::TFactor)),
+            (TextureOp::Modulate2x, plain(ArgSource::Texture), plain(ArgSource::Diffuse)),
+            (TextureOp::AddSigned, plain(ArgSource::Temp), plain(ArgSource::Current)),
+            (TextureOp::Subtract, modified(ArgSource::Current, true, false), modified(ArgSource::TFactor, false, true)),
+        ];
+        for (n, (op, a1, a2)) in ops.into_iter().enumerate() {
+            let st = &mut s.stages[n];
+            st.color.op = op;
+            st.color.args[1] = a1;
+            st.color.args[2] = a2;
+            st.alpha.op = TextureOp::Modulate;
+            st.alpha.args[1] = a1;
+            st.alpha.args[2] = a2;
+        }
+        s.stages[1].result = texstage_model::ResultTarget::Temp;
+        let prepared = with_solid_textures(s, &[[30, 220, 180, 255], [250, 128, 10, 200]]);
+        let cmp = render_and_compare(r, &prepared, DIFFUSE, [0.0; 4], [8, 8]);
+        assert_within(&cmp, 1.0, "four-stage cascade");
+    });
+}
+
+#[test]
+fn gpu_stage_zero_disable_outputs_diffuse() {
+    with_renderer(|r| {
+        let mut s = StageSetup::default();
+        s.stages[0].color.op = TextureOp::Disable;
+        let prepared = with_solid_textures(s, &[]);
+        let cmp = render_and_compare(r, &prepared, DIFFUSE, [0.0; 4], [4, 4]);
+        assert_within(&cmp, 1.0, "stage 0 DISABLE");
+    });
+}
+
+#[test]
+fn gpu_unbound_texture_reads_the_documented_constant() {
+    with_renderer(|r| {
+        // Stage 0 MODULATE(texture, diffuse) with nothing bound.
+        let prepared = with_solid_textures(StageSetup::default(), &[]);
+        let cmp = render_and_compare(r, &prepared, DIFFUSE, [0.0; 4], [4, 4]);
+        assert_within(&cmp, 1.0, "unbound texture");
+    });
+}

@@ -1,0 +1,10 @@
+//! GPU tests on the real device (lavapipe in CI) with the Vulkan validation
+//! layer required. Every test goes through [`harness::with_renderer`], which
+//! serialises GPU work and fails the test on any validation message
+//! (wgpu's validation canary).
+
+mod constant_inputs;
+mod harness;
+mod random_setups;
+mod scenes;
+mod textured;
