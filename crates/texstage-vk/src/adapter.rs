@@ -69,7 +69,6 @@ pub(crate) struct Adapter {
     pub(crate) raw: vk::PhysicalDevice,
     pub(crate) info: DeviceInfo,
     pub(crate) device_type: vk::PhysicalDeviceType,
-    pub(crate) api_version: u32,
     /// First queue family with GRAPHICS, if any.
     pub(crate) queue_family: Option<u32>,
     pub(crate) mirror_clamp_extension: bool,
@@ -86,8 +85,8 @@ pub fn enumerate_devices() -> Result<Vec<DeviceInfo>> {
 /// Queries every physical device of `instance`.
 pub(crate) fn adapters(instance: &InstanceShared) -> Result<Vec<Adapter>> {
     // SAFETY: `instance.raw` is a live instance.
-    let raws = unsafe { instance.raw.enumerate_physical_devices() }
-        .map_err(vk_err("vkEnumeratePhysicalDevices"))?;
+    let raws =
+        unsafe { instance.raw.enumerate_physical_devices() }.map_err(vk_err("vkEnumeratePhysicalDevices"))?;
     raws.into_iter()
         .enumerate()
         .map(|(index, raw)| query(instance, index, raw))
@@ -115,9 +114,13 @@ fn query(instance: &InstanceShared, index: usize, raw: vk::PhysicalDevice) -> Re
         // is supported (1.2 device or the extension is present).
         unsafe { inst.get_physical_device_properties2(raw, &mut props2) };
         let text = |r: std::result::Result<&CStr, _>| {
-            r.map(|s: &CStr| s.to_string_lossy().into_owned()).unwrap_or_default()
+            r.map(|s: &CStr| s.to_string_lossy().into_owned())
+                .unwrap_or_default()
         };
-        (text(driver.driver_name_as_c_str()), text(driver.driver_info_as_c_str()))
+        (
+            text(driver.driver_name_as_c_str()),
+            text(driver.driver_info_as_c_str()),
+        )
     } else {
         (String::new(), String::new())
     };
@@ -179,7 +182,6 @@ fn query(instance: &InstanceShared, index: usize, raw: vk::PhysicalDevice) -> Re
             limits,
         },
         device_type: props.device_type,
-        api_version,
         queue_family,
         mirror_clamp_extension: has_extension(&exts, ash::khr::sampler_mirror_clamp_to_edge::NAME),
         mirror_clamp_feature_12,

@@ -63,13 +63,11 @@ impl Buffer {
             .allocation_size(req.size)
             .memory_type_index(type_index);
         // SAFETY: valid allocate info with a type index from this device.
-        buffer.memory =
-            unsafe { dev.allocate_memory(&alloc, None) }.map_err(vk_err("vkAllocateMemory"))?;
+        buffer.memory = unsafe { dev.allocate_memory(&alloc, None) }.map_err(vk_err("vkAllocateMemory"))?;
         buffer.coherent = flags.contains(vk::MemoryPropertyFlags::HOST_COHERENT);
         // SAFETY: the memory is fresh, large enough (`req.size`) and of an
         // allowed type; offset 0 satisfies any alignment.
-        unsafe { dev.bind_buffer_memory(raw, buffer.memory, 0) }
-            .map_err(vk_err("vkBindBufferMemory"))?;
+        unsafe { dev.bind_buffer_memory(raw, buffer.memory, 0) }.map_err(vk_err("vkBindBufferMemory"))?;
         Ok(buffer)
     }
 
@@ -78,10 +76,8 @@ impl Buffer {
         let dev = &self.shared.raw;
         // SAFETY: host-visible memory, not currently mapped (every mapping
         // is scoped to this function), range within the allocation.
-        let ptr = unsafe {
-            dev.map_memory(self.memory, 0, self.size, vk::MemoryMapFlags::empty())
-        }
-        .map_err(vk_err("vkMapMemory"))?;
+        let ptr = unsafe { dev.map_memory(self.memory, 0, self.size, vk::MemoryMapFlags::empty()) }
+            .map_err(vk_err("vkMapMemory"))?;
         // SAFETY: the mapping covers `self.size` bytes, is exclusively ours
         // until `unmap_memory` below, and no GPU work touches the buffer
         // while it is mapped (every submit is fence-waited).
@@ -98,8 +94,7 @@ impl Buffer {
         let result = f(bytes);
         if !self.coherent {
             // SAFETY: the range lies in the currently mapped memory.
-            unsafe { dev.flush_mapped_memory_ranges(&range) }
-                .map_err(vk_err("vkFlushMappedMemoryRanges"))?;
+            unsafe { dev.flush_mapped_memory_ranges(&range) }.map_err(vk_err("vkFlushMappedMemoryRanges"))?;
         }
         // SAFETY: mapped above; `bytes` is not used after this.
         unsafe { dev.unmap_memory(self.memory) };

@@ -66,8 +66,8 @@ impl CommandPool {
             .queue_family_index(shared.queue_family)
             .flags(vk::CommandPoolCreateFlags::TRANSIENT);
         // SAFETY: valid create info for the device's queue family.
-        let raw = unsafe { shared.raw.create_command_pool(&info, None) }
-            .map_err(vk_err("vkCreateCommandPool"))?;
+        let raw =
+            unsafe { shared.raw.create_command_pool(&info, None) }.map_err(vk_err("vkCreateCommandPool"))?;
         Ok(CommandPool {
             shared: Arc::clone(shared),
             raw,
@@ -118,17 +118,19 @@ impl CommandPool {
             unsafe { self.shared.raw.queue_submit(*queue, &submit, fence.raw) }
                 .map_err(vk_err("vkQueueSubmit"))?;
         }
-        fence.wait()?;
+        if let Err(e) = fence.wait() {
+            // Never let RAII free objects a pending submit may still use.
+            let _queue = self.shared.queue();
+            // SAFETY: the queue lock is held (external synchronisation).
+            let _ = unsafe { self.shared.raw.device_wait_idle() };
+            return Err(e);
+        }
         Ok(start.elapsed().as_secs_f64() * 1e3)
     }
 
     /// One-shot: allocate, record `record`, submit, wait. Returns the
     /// milliseconds from submit to fence signalled.
-    pub(crate) fn submit_and_wait(
-        &self,
-        name: &str,
-        record: impl FnOnce(vk::CommandBuffer),
-    ) -> Result<f64> {
+    pub(crate) fn submit_and_wait(&self, name: &str, record: impl FnOnce(vk::CommandBuffer)) -> Result<f64> {
         let cb = self.allocate(name)?;
         self.record(cb, vk::CommandBufferUsageFlags::ONE_TIME_SUBMIT, record)?;
         let fence = Fence::new(&self.shared)?;

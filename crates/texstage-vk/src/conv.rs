@@ -146,7 +146,10 @@ mod tests {
             map_blend_factor(BlendFactor::OneMinusSrcAlpha),
             vk::BlendFactor::ONE_MINUS_SRC_ALPHA
         );
-        assert_eq!(map_blend_op(BlendOp::ReverseSubtract), vk::BlendOp::REVERSE_SUBTRACT);
+        assert_eq!(
+            map_blend_op(BlendOp::ReverseSubtract),
+            vk::BlendOp::REVERSE_SUBTRACT
+        );
         assert_eq!(
             map_border_color(BorderColor::OpaqueWhite),
             vk::BorderColor::FLOAT_OPAQUE_WHITE

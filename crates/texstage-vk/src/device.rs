@@ -33,7 +33,6 @@ pub(crate) struct DeviceShared {
     pub(crate) memory_properties: vk::PhysicalDeviceMemoryProperties,
     pub(crate) debug_utils: Option<ash::ext::debug_utils::Device>,
     pub(crate) enabled: Enabled,
-    pub(crate) physical: vk::PhysicalDevice,
     /// Dropped after `Drop::drop` has destroyed the device.
     pub(crate) instance: InstanceShared,
 }
@@ -64,8 +63,8 @@ impl DeviceShared {
         // range read zeros instead of being undefined behaviour; we cannot
         // reflect block sizes, so turn it on where it exists.
         enabled.robust_buffer_access = adapter.robust_buffer_access;
-        let features = vk::PhysicalDeviceFeatures::default()
-            .robust_buffer_access(enabled.robust_buffer_access);
+        let features =
+            vk::PhysicalDeviceFeatures::default().robust_buffer_access(enabled.robust_buffer_access);
 
         let mut create_info = vk::DeviceCreateInfo::default()
             .queue_create_infos(&queue_info)
@@ -82,8 +81,7 @@ impl DeviceShared {
         // SAFETY: family `queue_family` was created with one queue.
         let queue = unsafe { raw.get_device_queue(queue_family, 0) };
         // SAFETY: `adapter.raw` belongs to `instance`.
-        let memory_properties =
-            unsafe { instance.raw.get_physical_device_memory_properties(adapter.raw) };
+        let memory_properties = unsafe { instance.raw.get_physical_device_memory_properties(adapter.raw) };
         let debug_utils = instance
             .debug_utils_enabled()
             .then(|| ash::ext::debug_utils::Device::new(&instance.raw, &raw));
@@ -95,7 +93,6 @@ impl DeviceShared {
             memory_properties,
             debug_utils,
             enabled,
-            physical: adapter.raw,
             instance,
         };
         shared.name(queue, "texstage queue");

@@ -28,7 +28,9 @@ pub enum VkError {
         available: String,
     },
     /// `ValidationMode::Required` but `VK_LAYER_KHRONOS_validation` is absent.
-    #[error("VK_LAYER_KHRONOS_validation was required but is not installed (install vulkan-validationlayers)")]
+    #[error(
+        "VK_LAYER_KHRONOS_validation was required but is not installed (install vulkan-validationlayers)"
+    )]
     ValidationLayerMissing,
     /// A Vulkan call returned an error code.
     #[error("{call} failed: {result}")]
@@ -78,10 +80,7 @@ mod tests {
     #[test]
     fn vk_err_names_the_call() {
         let e = vk_err("vkCreateImage")(vk::Result::ERROR_OUT_OF_DEVICE_MEMORY);
-        assert_eq!(
-            e.to_string(),
-            "vkCreateImage failed: ERROR_OUT_OF_DEVICE_MEMORY"
-        );
+        assert_eq!(e.to_string(), "vkCreateImage failed: ERROR_OUT_OF_DEVICE_MEMORY");
     }
 
     #[test]

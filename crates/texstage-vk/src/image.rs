@@ -88,11 +88,9 @@ impl Image {
             .allocation_size(req.size)
             .memory_type_index(type_index);
         // SAFETY: valid allocate info with a type index from this device.
-        image.memory =
-            unsafe { dev.allocate_memory(&alloc, None) }.map_err(vk_err("vkAllocateMemory"))?;
+        image.memory = unsafe { dev.allocate_memory(&alloc, None) }.map_err(vk_err("vkAllocateMemory"))?;
         // SAFETY: fresh memory of an allowed type and sufficient size.
-        unsafe { dev.bind_image_memory(raw, image.memory, 0) }
-            .map_err(vk_err("vkBindImageMemory"))?;
+        unsafe { dev.bind_image_memory(raw, image.memory, 0) }.map_err(vk_err("vkBindImageMemory"))?;
 
         let view_info = vk::ImageViewCreateInfo::default()
             .image(raw)
@@ -100,8 +98,8 @@ impl Image {
             .format(FORMAT)
             .subresource_range(COLOR_RANGE);
         // SAFETY: `raw` is bound to memory; format and range match it.
-        image.view = unsafe { dev.create_image_view(&view_info, None) }
-            .map_err(vk_err("vkCreateImageView"))?;
+        image.view =
+            unsafe { dev.create_image_view(&view_info, None) }.map_err(vk_err("vkCreateImageView"))?;
         shared.name(image.view, &format!("{name} view"));
         Ok(image)
     }
@@ -146,8 +144,7 @@ impl Sampler {
             .unnormalized_coordinates(false);
         // SAFETY: valid create info; MIRROR_CLAMP_TO_EDGE only reaches here
         // when the feature or extension is enabled (checked in validate.rs).
-        let raw = unsafe { shared.raw.create_sampler(&info, None) }
-            .map_err(vk_err("vkCreateSampler"))?;
+        let raw = unsafe { shared.raw.create_sampler(&info, None) }.map_err(vk_err("vkCreateSampler"))?;
         shared.name(raw, name);
         Ok(Sampler {
             shared: Arc::clone(shared),
@@ -184,8 +181,8 @@ impl Framebuffer {
             .layers(1);
         // SAFETY: the view matches the render pass's single attachment
         // (same format, one sample); size within maxFramebufferWidth/Height.
-        let raw = unsafe { shared.raw.create_framebuffer(&info, None) }
-            .map_err(vk_err("vkCreateFramebuffer"))?;
+        let raw =
+            unsafe { shared.raw.create_framebuffer(&info, None) }.map_err(vk_err("vkCreateFramebuffer"))?;
         shared.name(raw, "draw framebuffer");
         Ok(Framebuffer {
             shared: Arc::clone(shared),

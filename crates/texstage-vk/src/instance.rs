@@ -95,8 +95,7 @@ impl InstanceShared {
         // SAFETY: `create_info` and everything it points to (app info,
         // layer/extension name arrays of 'static C strings, the chained
         // messenger info) outlive the call.
-        let raw = unsafe { entry.create_instance(&create_info, None) }
-            .map_err(vk_err("vkCreateInstance"))?;
+        let raw = unsafe { entry.create_instance(&create_info, None) }.map_err(vk_err("vkCreateInstance"))?;
 
         let mut shared = InstanceShared {
             raw,

@@ -1,0 +1,280 @@
+//! Input validation, done before any Vulkan call (pure, unit-tested).
+//!
+//! Anything a caller can get wrong through the safe API is rejected here
+//! as [`VkError::InvalidInput`] naming the field, so the driver never sees
+//! it: sizes against the device limits, data lengths, attribute layouts,
+//! binding sets, and the shaders' declared interface (via `spirv.rs`)
+//! against the pipeline layout.
+
+use crate::adapter::DeviceLimits;
+use crate::error::{invalid, Result};
+use crate::spirv::{Reflection, ResourceKind, EXEC_FRAGMENT, EXEC_VERTEX};
+use crate::types::{AddressMode, DrawInputs, PipelineDesc};
+
+/// Binding numbers above this are refused: drivers size layouts by the
+/// highest binding, and nothing here needs more.
+pub(crate) const MAX_BINDING: u32 = 1023;
+
+/// What `draw` needs to know about a pipeline's interface.
+#[derive(Debug, Clone)]
+pub(crate) struct Interface {
+    pub(crate) name: String,
+    /// Bytes per vertex, or 0 when there are no attributes.
+    pub(crate) vertex_stride: u32,
+    pub(crate) uniform_binding: Option<u32>,
+    pub(crate) sampler_bindings: Vec<u32>,
+}
+
+pub(crate) fn pipeline_desc(
+    desc: &PipelineDesc<'_>,
+    limits: &DeviceLimits,
+    vs: &Reflection,
+    fs: &Reflection,
+) -> Result<Interface> {
+    let name = desc.name;
+    if !vs.has_entry_point(EXEC_VERTEX, "main") {
+        return invalid(format!(
+            "pipeline {name:?}: vertex_spirv has no Vertex entry point \"main\""
+        ));
+    }
+    if !fs.has_entry_point(EXEC_FRAGMENT, "main") {
+        return invalid(format!(
+            "pipeline {name:?}: fragment_spirv has no Fragment entry point \"main\""
+        ));
+    }
+
+    // Vertex layout.
+    let attrs = desc.attributes;
+    if !attrs.is_empty() {
+        let stride = desc.vertex_stride;
+        if stride == 0 || stride % 4 != 0 || stride > limits.max_vertex_input_binding_stride {
+            return invalid(format!(
+                "pipeline {name:?}: vertex_stride {stride} must be a non-zero multiple of 4 and <= {}",
+                limits.max_vertex_input_binding_stride
+            ));
+        }
+    }
+    if attrs.len() as u64 > u64::from(limits.max_vertex_input_attributes) {
+        return invalid(format!(
+            "pipeline {name:?}: {} attributes exceed maxVertexInputAttributes {}",
+            attrs.len(),
+            limits.max_vertex_input_attributes
+        ));
+    }
+    for (i, a) in attrs.iter().enumerate() {
+        if !(1..=4).contains(&a.components) {
+            return invalid(format!(
+                "pipeline {name:?}: attribute {i} has {} components (1..=4)",
+                a.components
+            ));
+        }
+        if a.location >= limits.max_vertex_input_attributes {
+            return invalid(format!(
+                "pipeline {name:?}: attribute {i} location {} is beyond the device limit",
+                a.location
+            ));
+        }
+        if attrs[..i].iter().any(|b| b.location == a.location) {
+            return invalid(format!(
+                "pipeline {name:?}: location {} is used by two attributes",
+                a.location
+            ));
+        }
+        let end = u64::from(a.offset) + 4 * u64::from(a.components);
+        if a.offset % 4 != 0
+            || a.offset > limits.max_vertex_input_attribute_offset
+            || end > u64::from(desc.vertex_stride)
+        {
+            return invalid(format!(
+                "pipeline {name:?}: attribute {i} (offset {}, {} floats) must be 4-aligned and lie inside the {}-byte vertex",
+                a.offset, a.components, desc.vertex_stride
+            ));
+        }
+    }
+    for loc in &vs.input_locations {
+        if !attrs.iter().any(|a| a.location == *loc) {
+            return invalid(format!(
+                "pipeline {name:?}: the vertex shader reads location {loc}, which no attribute provides"
+            ));
+        }
+    }
+    for loc in &fs.input_locations {
+        if !vs.output_locations.contains(loc) {
+            return invalid(format!("pipeline {name:?}: the fragment shader reads location {loc}, which the vertex shader does not write"));
+        }
+    }
+
+    // Layout bindings.
+    let samplers = desc.sampler_bindings;
+    for (i, b) in samplers.iter().enumerate() {
+        if samplers[..i].contains(b) || desc.uniform_binding == Some(*b) {
+            return invalid(format!("pipeline {name:?}: binding {b} is declared twice"));
+        }
+    }
+    for b in samplers.iter().chain(desc.uniform_binding.iter()) {
+        if *b > MAX_BINDING {
+            return invalid(format!("pipeline {name:?}: binding {b} is above {MAX_BINDING}"));
+        }
+    }
+    let max_samplers = limits
+        .max_per_stage_descriptor_samplers
+        .min(limits.max_per_stage_descriptor_sampled_images);
+    if samplers.len() as u64 > u64::from(max_samplers) {
+        return invalid(format!(
+            "pipeline {name:?}: {} samplers exceed the per-stage limit {max_samplers}",
+            samplers.len()
+        ));
+    }
+
+    // Shader resources against the layout.
+    for (stage, r) in [("vertex", vs), ("fragment", fs)] {
+        if r.has_push_constants {
+            return invalid(format!(
+                "pipeline {name:?}: the {stage} shader uses push constants, which are not supported"
+            ));
+        }
+        for res in &r.resources {
+            let b = res.binding;
+            let ok = res.set == 0
+                && match &res.kind {
+                    ResourceKind::UniformBuffer => desc.uniform_binding == Some(b),
+                    ResourceKind::CombinedImageSampler => stage == "fragment" && samplers.contains(&b),
+                    ResourceKind::Other(_) => false,
+                };
+            if !ok {
+                let what = match &res.kind {
+                    ResourceKind::UniformBuffer => "uniform buffer",
+                    ResourceKind::CombinedImageSampler => "combined image sampler",
+                    ResourceKind::Other(s) => s,
+                };
+                return invalid(format!(
+                    "pipeline {name:?}: the {stage} shader declares a {what} at set {} binding {b}, \
+                     which the layout (uniform_binding {:?}, fragment sampler_bindings {:?}) does not provide",
+                    res.set, desc.uniform_binding, samplers
+                ));
+            }
+        }
+    }
+
+    Ok(Interface {
+        name: name.to_owned(),
+        vertex_stride: if attrs.is_empty() { 0 } else { desc.vertex_stride },
+        uniform_binding: desc.uniform_binding,
+        sampler_bindings: samplers.to_vec(),
+    })
+}
+
+fn check_extent(what: &str, width: u32, height: u32, max_w: u32, max_h: u32) -> Result<()> {
+    if width == 0 || height == 0 || width > max_w || height > max_h {
+        return invalid(format!(
+            "{what} is {width}x{height}; each side must be 1..={max_w}x{max_h}"
+        ));
+    }
+    Ok(())
+}
+
+/// Checks `inputs` against the pipeline interface and the device.
+/// Returns the readback size in bytes.
+pub(crate) fn draw_inputs(
+    iface: &Interface,
+    inputs: &DrawInputs<'_>,
+    limits: &DeviceLimits,
+    mirror_clamp_to_edge: bool,
+) -> Result<usize> {
+    let max_w = limits.max_image_dimension_2d.min(limits.max_framebuffer_width);
+    let max_h = limits.max_image_dimension_2d.min(limits.max_framebuffer_height);
+    check_extent("the render target", inputs.width, inputs.height, max_w, max_h)?;
+    let target_bytes = (inputs.width as usize)
+        .checked_mul(inputs.height as usize)
+        .and_then(|n| n.checked_mul(4))
+        .ok_or_else(|| crate::VkError::InvalidInput("render target too large".into()))?;
+    if inputs.frames == 0 {
+        return invalid("frames must be at least 1");
+    }
+    if inputs.vertex_count == 0 {
+        return invalid("vertex_count is 0");
+    }
+    if iface.vertex_stride > 0 {
+        let needed = u64::from(inputs.vertex_count) * u64::from(iface.vertex_stride / 4);
+        if (inputs.vertex_data.len() as u64) < needed {
+            return invalid(format!(
+                "vertex_data has {} floats; {} vertices of {} bytes need {needed}",
+                inputs.vertex_data.len(),
+                inputs.vertex_count,
+                iface.vertex_stride
+            ));
+        }
+    }
+
+    match (iface.uniform_binding, inputs.uniform_data) {
+        (Some(b), None) => {
+            return invalid(format!(
+                "pipeline {:?} has a uniform block at binding {b} but uniform_data is None",
+                iface.name
+            ))
+        }
+        (None, Some(_)) => {
+            return invalid(format!(
+                "pipeline {:?} has no uniform block but uniform_data is given",
+                iface.name
+            ))
+        }
+        (Some(_), Some(data)) => {
+            if data.is_empty() || data.len() as u64 > u64::from(limits.max_uniform_buffer_range) {
+                return invalid(format!(
+                    "uniform_data has {} bytes; it must be 1..={} (maxUniformBufferRange)",
+                    data.len(),
+                    limits.max_uniform_buffer_range
+                ));
+            }
+        }
+        (None, None) => {}
+    }
+
+    for (i, t) in inputs.textures.iter().enumerate() {
+        if !iface.sampler_bindings.contains(&t.binding) {
+            return invalid(format!(
+                "texture {i} is for binding {}, which is not one of the pipeline's sampler bindings {:?}",
+                t.binding, iface.sampler_bindings
+            ));
+        }
+        if inputs.textures[..i].iter().any(|u| u.binding == t.binding) {
+            return invalid(format!("two textures are given for binding {}", t.binding));
+        }
+        let dim = limits.max_image_dimension_2d;
+        check_extent(
+            &format!("texture for binding {}", t.binding),
+            t.width,
+            t.height,
+            dim,
+            dim,
+        )?;
+        let expected = u64::from(t.width) * u64::from(t.height) * 4;
+        if t.rgba8.len() as u64 != expected {
+            return invalid(format!(
+                "texture for binding {} is {}x{} but rgba8 has {} bytes (expected {expected})",
+                t.binding,
+                t.width,
+                t.height,
+                t.rgba8.len()
+            ));
+        }
+        let mirror_once = [t.address_u, t.address_v].contains(&AddressMode::MirrorClampToEdge);
+        if mirror_once && !mirror_clamp_to_edge {
+            return invalid(format!(
+                "texture for binding {}: MirrorClampToEdge is not supported by this device",
+                t.binding
+            ));
+        }
+    }
+    for b in &iface.sampler_bindings {
+        if !inputs.textures.iter().any(|t| t.binding == *b) {
+            return invalid(format!("no texture given for sampler binding {b}"));
+        }
+    }
+    Ok(target_bytes)
+}
+
+#[cfg(test)]
+#[path = "validate_tests.rs"]
+mod tests;
