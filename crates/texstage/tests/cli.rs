@@ -1,0 +1,185 @@
+//! The `texstage` binary end to end: bad input gets a located error and a
+//! non-zero exit (never a panic), pasted Direct3D code renders, and nothing
+//! the user wrote is overwritten without `--force`.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn texstage(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_texstage"))
+        .args(args)
+        .env("RUST_BACKTRACE", "0")
+        .output()
+        .expect("run texstage")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// A fresh scratch directory under the target directory.
+fn scratch(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("create scratch dir");
+    dir
+}
+
+fn scenes_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes")
+}
+
+fn assert_clean_failure(o: &Output) {
+    assert!(!o.status.success(), "expected failure");
+    assert_eq!(o.status.code(), Some(1), "exit code 1, not a crash: {}", stderr(o));
+    assert!(!stderr(o).contains("panicked"), "no panic: {}", stderr(o));
+}
+
+fn write_scene(dir: &Path, setup: &str, extra: &str) -> PathBuf {
+    std::fs::write(dir.join("setup.tss"), setup).unwrap();
+    let scene = dir.join("scene.toml");
+    std::fs::write(&scene, format!("setup = \"setup.tss\"\nsize = [16, 16]\n{extra}")).unwrap();
+    scene
+}
+
+#[test]
+fn malformed_setup_line_reports_file_line_col_and_fails() {
+    let dir = scratch("malformed");
+    let scene = write_scene(
+        &dir,
+        "SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_MODULATE);\nSetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_MODULAT);\n",
+        "",
+    );
+    let out = dir.join("out.png");
+    let o = texstage(&["render", scene.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+    assert_clean_failure(&o);
+    let err = stderr(&o);
+    assert!(err.contains("setup.tss:2:41"), "names file:line:col: {err}");
+    assert!(!out.exists());
+}
+
+#[test]
+fn malformed_scene_reports_file_line_col_and_fails() {
+    let dir = scratch("bad-scene");
+    let scene = write_scene(&dir, "", "[geometry]\nshape = \"sphere\"\n");
+    let o = texstage(&["render", scene.to_str().unwrap(), "-o", dir.join("o.png").to_str().unwrap()]);
+    assert_clean_failure(&o);
+    assert!(stderr(&o).contains("scene.toml:4:9"), "{}", stderr(&o));
+}
+
+#[test]
+fn gpu_pasted_set_texture_stage_state_block_renders() {
+    let dir = scratch("pasted");
+    std::fs::copy(scenes_dir().join("textures/bricks.png"), dir.join("bricks.png")).unwrap();
+    let pasted = r#"
+        // straight from a DX8 sample
+        m_pd3dDevice->SetTexture( 0, "bricks.png" );
+        m_pd3dDevice->SetTextureStageState( 0, D3DTSS_COLOROP,   D3DTOP_MODULATE2X );
+        m_pd3dDevice->SetTextureStageState( 0, D3DTSS_COLORARG1, D3DTA_TEXTURE );
+        m_pd3dDevice->SetTextureStageState( 0, D3DTSS_COLORARG2, D3DTA_DIFFUSE );
+        m_pd3dDevice->SetTextureStageState( 1, D3DTSS_COLOROP,   D3DTOP_ADD );
+        m_pd3dDevice->SetTextureStageState( 1, D3DTSS_COLORARG1, D3DTA_TFACTOR | D3DTA_ALPHAREPLICATE );
+        m_pd3dDevice->SetTextureStageState( 1, D3DTSS_COLORARG2, D3DTA_CURRENT );
+        m_pd3dDevice->SetRenderState( D3DRS_TEXTUREFACTOR, 0x20ffffff );
+        m_pd3dDevice->SetTextureStageState( 2, D3DTSS_COLOROP,   D3DTOP_DISABLE );
+    "#;
+    let scene = write_scene(&dir, pasted, "[geometry]\ndiffuse = \"0xff808080\"\n");
+    let out = dir.join("out.png");
+    let o = texstage(&["render", scene.to_str().unwrap(), "-o", out.to_str().unwrap(), "--validation", "required"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let img = image::open(&out).expect("a real PNG").into_rgba8();
+    assert_eq!(img.dimensions(), (16, 16));
+    // Texel (0,0) of bricks.png is mortar; the corner pixel is 2·t·0.5 + 0x20/255.
+    let px = img.get_pixel(0, 0);
+    assert!(px[0] > 40, "{px:?}");
+}
+
+#[test]
+fn existing_output_is_not_overwritten_without_force() {
+    let dir = scratch("no-overwrite");
+    let scene = write_scene(&dir, "", "");
+    let out = dir.join("mine.png");
+    std::fs::write(&out, b"user data").unwrap();
+    let o = texstage(&["render", scene.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+    assert_clean_failure(&o);
+    assert!(stderr(&o).contains("--force"), "{}", stderr(&o));
+    assert_eq!(std::fs::read(&out).unwrap(), b"user data");
+}
+
+#[test]
+fn missing_texture_names_the_file_and_the_setup() {
+    let dir = scratch("missing-texture");
+    let scene = write_scene(&dir, "SetTexture(0, \"nowhere.png\");\n", "");
+    let o = texstage(&["render", scene.to_str().unwrap(), "-o", dir.join("o.png").to_str().unwrap()]);
+    assert_clean_failure(&o);
+    let err = stderr(&o);
+    assert!(err.contains("nowhere.png") && err.contains("stage 0") && err.contains("setup.tss"), "{err}");
+}
+
+fn crc32(bytes: &[u8]) -> u32 {
+    let mut crc = 0xffff_ffffu32;
+    for &b in bytes {
+        crc ^= u32::from(b);
+        for _ in 0..8 {
+            crc = if crc & 1 != 0 { (crc >> 1) ^ 0xedb8_8320 } else { crc >> 1 };
+        }
+    }
+    !crc
+}
+
+/// A PNG whose header claims 100000×100000 (the body is never decoded).
+fn huge_png_header() -> Vec<u8> {
+    let mut png = b"\x89PNG\r\n\x1a\n".to_vec();
+    let mut ihdr = b"IHDR".to_vec();
+    ihdr.extend_from_slice(&100_000u32.to_be_bytes());
+    ihdr.extend_from_slice(&100_000u32.to_be_bytes());
+    ihdr.extend_from_slice(&[8, 6, 0, 0, 0]);
+    png.extend_from_slice(&13u32.to_be_bytes());
+    png.extend_from_slice(&ihdr);
+    png.extend_from_slice(&crc32(&ihdr).to_be_bytes());
+    for chunk in [b"IDAT", b"IEND"] {
+        png.extend_from_slice(&0u32.to_be_bytes());
+        png.extend_from_slice(chunk);
+        png.extend_from_slice(&crc32(chunk).to_be_bytes());
+    }
+    png
+}
+
+
+#[test]
+fn huge_texture_is_refused_before_decoding() {
+    let dir = scratch("huge-texture");
+    std::fs::write(dir.join("huge.png"), huge_png_header()).unwrap();
+    let scene = write_scene(&dir, "SetTexture(0, \"huge.png\");\n", "");
+    let o = texstage(&["render", scene.to_str().unwrap(), "-o", dir.join("o.png").to_str().unwrap()]);
+    assert_clean_failure(&o);
+    assert!(stderr(&o).contains("100000x100000"), "{}", stderr(&o));
+}
+
+#[test]
+fn huge_render_size_is_refused() {
+    let dir = scratch("huge-size");
+    let scene = write_scene(&dir, "", "");
+    let o = texstage(&["render", scene.to_str().unwrap(), "-o", dir.join("o.png").to_str().unwrap(), "--size", "100000x100000"]);
+    assert_clean_failure(&o);
+    assert!(stderr(&o).contains("out of range"), "{}", stderr(&o));
+}
+
+#[test]
+fn help_is_available_on_every_subcommand() {
+    for args in [&["--help"][..], &["render", "--help"], &["info", "--help"], &["explain", "--help"]] {
+        let o = texstage(args);
+        assert!(o.status.success());
+        assert!(String::from_utf8_lossy(&o.stdout).contains("Usage"));
+    }
+}
+
+#[test]
+fn explain_prints_the_key_and_glsl_of_each_scene() {
+    for scene in ["dot3.toml", "emboss.toml"] {
+        let o = texstage(&["explain", scenes_dir().join(scene).to_str().unwrap()]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let text = String::from_utf8_lossy(&o.stdout);
+        assert!(text.contains("key: tier=fast") && text.contains("void main()"), "{text}");
+    }
+}
