@@ -7,10 +7,7 @@ pub fn unpack_d3dcolor(c: u32) -> [u8; 4] {
 
 /// Packs 8-bit `[r, g, b, a]` into a `D3DCOLOR` (0xAARRGGBB).
 pub fn pack_d3dcolor(rgba: [u8; 4]) -> u32 {
-    (u32::from(rgba[3]) << 24)
-        | (u32::from(rgba[0]) << 16)
-        | (u32::from(rgba[1]) << 8)
-        | u32::from(rgba[2])
+    (u32::from(rgba[3]) << 24) | (u32::from(rgba[0]) << 16) | (u32::from(rgba[1]) << 8) | u32::from(rgba[2])
 }
 
 /// A `D3DCOLOR` as unit-range floats `[r, g, b, a]` (value / 255).

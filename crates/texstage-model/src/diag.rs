@@ -17,7 +17,11 @@ pub struct SourceLocation {
 impl SourceLocation {
     /// A location in `file` at `line:col`.
     pub fn new(file: impl Into<PathBuf>, line: u32, col: u32) -> Self {
-        Self { file: file.into(), line, col }
+        Self {
+            file: file.into(),
+            line,
+            col,
+        }
     }
 }
 

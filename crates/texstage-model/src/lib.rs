@@ -24,5 +24,5 @@ pub mod tss;
 
 pub use diag::{Diagnostic, Severity, SourceLocation};
 pub use setup::{RenderState, StageSetup};
-pub use texture::TextureImage;
 pub use stage::{Arg, ArgSource, ResultTarget, Stage, TextureOp, MAX_STAGES};
+pub use texture::TextureImage;

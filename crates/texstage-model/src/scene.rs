@@ -55,9 +55,12 @@ pub struct HexColor(pub u32);
 impl<'de> Deserialize<'de> for HexColor {
     fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         let s = String::deserialize(d)?;
-        let digits = s.strip_prefix("0x").or_else(|| s.strip_prefix("0X")).ok_or_else(|| {
-            serde::de::Error::custom(format!("colour {s:?} must be \"0xAARRGGBB\" or [r, g, b, a]"))
-        })?;
+        let digits = s
+            .strip_prefix("0x")
+            .or_else(|| s.strip_prefix("0X"))
+            .ok_or_else(|| {
+                serde::de::Error::custom(format!("colour {s:?} must be \"0xAARRGGBB\" or [r, g, b, a]"))
+            })?;
         u32::from_str_radix(digits, 16)
             .map(HexColor)
             .map_err(|_| serde::de::Error::custom(format!("colour {s:?} is not a hexadecimal D3DCOLOR")))
@@ -271,8 +274,10 @@ pub fn line_col(text: &str, offset: usize) -> (u32, u32) {
 impl Scene {
     /// Reads and validates a scene file.
     pub fn load(path: &Path) -> Result<Scene, SceneError> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|source| SceneError::Io { path: path.to_path_buf(), source })?;
+        let text = std::fs::read_to_string(path).map_err(|source| SceneError::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
         Self::parse(&text, path)
     }
 
@@ -317,39 +322,79 @@ impl Scene {
         }
         let g = &self.geometry;
         if g.divisions == 0 || g.divisions > 512 {
-            return Err(self.error_at(text, "divisions", format!("divisions = {} is out of range", g.divisions), "use 1..=512"));
+            return Err(self.error_at(
+                text,
+                "divisions",
+                format!("divisions = {} is out of range", g.divisions),
+                "use 1..=512",
+            ));
         }
-        let mut floats = vec![("extent", g.extent), ("uv_scale", g.uv_scale[0]), ("uv_scale", g.uv_scale[1])];
+        let mut floats = vec![
+            ("extent", g.extent),
+            ("uv_scale", g.uv_scale[0]),
+            ("uv_scale", g.uv_scale[1]),
+        ];
         floats.extend(g.diffuse.to_unit().map(|v| ("diffuse", v)));
         floats.extend(g.specular.to_unit().map(|v| ("specular", v)));
         floats.extend(self.clear.to_unit().map(|v| ("clear", v)));
         if let Some(e) = g.emboss {
             floats.push(("scale", e.scale));
             if e.set as usize >= crate::MAX_STAGES || e.set == 0 {
-                return Err(self.error_at(text, "emboss", format!("emboss set {} is out of range", e.set), "use a texture-coordinate set 1..=7"));
+                return Err(self.error_at(
+                    text,
+                    "emboss",
+                    format!("emboss set {} is out of range", e.set),
+                    "use a texture-coordinate set 1..=7",
+                ));
             }
         }
         if let Some(c) = self.camera {
             floats.extend(c.eye.iter().chain(&c.target).chain(&c.up).map(|&v| ("camera", v)));
             floats.push(("fov_y_deg", c.fov_y_deg));
             if !(1.0..=179.0).contains(&c.fov_y_deg) {
-                return Err(self.error_at(text, "fov_y_deg", format!("fov_y_deg = {} is out of range", c.fov_y_deg), "use 1..=179 degrees"));
+                return Err(self.error_at(
+                    text,
+                    "fov_y_deg",
+                    format!("fov_y_deg = {} is out of range", c.fov_y_deg),
+                    "use 1..=179 degrees",
+                ));
             }
         }
-        for v in self.light.position.iter().chain(self.light.direction.iter()).flatten() {
+        for v in self
+            .light
+            .position
+            .iter()
+            .chain(self.light.direction.iter())
+            .flatten()
+        {
             floats.push(("light", *v));
         }
         if let Some((key, v)) = floats.iter().find(|(_, v)| !v.is_finite()) {
-            return Err(self.error_at(text, key, format!("{key} holds a non-finite value ({v})"), "write a finite number"));
+            return Err(self.error_at(
+                text,
+                key,
+                format!("{key} holds a non-finite value ({v})"),
+                "write a finite number",
+            ));
         }
         if self.light.position.is_some() && self.light.direction.is_some() {
-            return Err(self.error_at(text, "[light]", "the light has both a position and a direction".into(), "keep one of them"));
+            return Err(self.error_at(
+                text,
+                "[light]",
+                "the light has both a position and a direction".into(),
+                "keep one of them",
+            ));
         }
         for k in self.textures.keys() {
             match k.parse::<usize>() {
                 Ok(n) if n < crate::MAX_STAGES => {}
                 _ => {
-                    return Err(self.error_at(text, "[textures]", format!("texture key {k:?} is not a stage index"), "use \"0\" to \"7\""));
+                    return Err(self.error_at(
+                        text,
+                        "[textures]",
+                        format!("texture key {k:?} is not a stage index"),
+                        "use \"0\" to \"7\"",
+                    ));
                 }
             }
         }

@@ -17,7 +17,9 @@ pub struct RenderState {
 
 impl Default for RenderState {
     fn default() -> Self {
-        Self { texture_factor: 0xffff_ffff }
+        Self {
+            texture_factor: 0xffff_ffff,
+        }
     }
 }
 
@@ -33,7 +35,10 @@ pub struct StateRef {
 impl StateRef {
     /// A stage state.
     pub fn stage(stage: usize, name: &'static str) -> Self {
-        Self { stage: Some(stage as u8), name }
+        Self {
+            stage: Some(stage as u8),
+            name,
+        }
     }
 
     /// A render state.

@@ -178,7 +178,11 @@ pub struct Arg {
 impl Arg {
     /// An argument with no modifiers.
     pub const fn plain(source: ArgSource) -> Self {
-        Self { source, complement: false, alpha_replicate: false }
+        Self {
+            source,
+            complement: false,
+            alpha_replicate: false,
+        }
     }
 
     /// Decodes a `D3DTA_*` word. Bits other than the select mask and the two

@@ -23,12 +23,21 @@ impl TextureImage {
     /// A `width`×`height` image filled with one colour.
     pub fn solid(width: u32, height: u32, rgba: [u8; 4]) -> Self {
         let n = (width as usize) * (height as usize);
-        Self { width, height, rgba8: rgba.repeat(n) }
+        Self {
+            width,
+            height,
+            rgba8: rgba.repeat(n),
+        }
     }
 
     /// The texel at (x, y); the caller keeps x < width and y < height.
     pub fn texel(&self, x: u32, y: u32) -> [u8; 4] {
         let i = ((y as usize) * (self.width as usize) + x as usize) * 4;
-        [self.rgba8[i], self.rgba8[i + 1], self.rgba8[i + 2], self.rgba8[i + 3]]
+        [
+            self.rgba8[i],
+            self.rgba8[i + 1],
+            self.rgba8[i + 2],
+            self.rgba8[i + 3],
+        ]
     }
 }

@@ -17,9 +17,7 @@
 //!   coordinates (peers (b), (d) 11–13).
 
 use texstage_model::stage::Combiner;
-use texstage_model::{
-    Arg, ArgSource, ResultTarget, StageSetup, TextureImage, TextureOp, MAX_STAGES,
-};
+use texstage_model::{Arg, ArgSource, ResultTarget, StageSetup, TextureImage, TextureOp, MAX_STAGES};
 
 use crate::arith::{CombinerArith, OpContext};
 use crate::texture::{check_image, decode_bump, sample, sample_decoded, SamplerState};
@@ -80,9 +78,7 @@ pub enum ReferenceError {
         index: u32,
     },
     /// The texture bound to an active stage has the wrong number of bytes or no texels.
-    #[error(
-        "stage {stage}: texture of {width}x{height} has {bytes} bytes, expected width*height*4 > 0"
-    )]
+    #[error("stage {stage}: texture of {width}x{height} has {bytes} bytes, expected width*height*4 > 0")]
     MalformedTexture {
         /// The stage.
         stage: usize,
@@ -150,12 +146,7 @@ pub fn evaluate_pixel<A: CombinerArith>(
     let mut premodulate = (false, false);
     let mut stages = Vec::new();
 
-    for (n, stage) in setup
-        .stages
-        .iter()
-        .enumerate()
-        .take(setup.active_stage_count())
-    {
+    for (n, stage) in setup.stages.iter().enumerate().take(setup.active_stage_count()) {
         let set = usize::try_from(stage.texcoord_index)
             .ok()
             .filter(|&i| i < MAX_STAGES);
@@ -181,8 +172,7 @@ pub fn evaluate_pixel<A: CombinerArith>(
             v += c.offset[1];
         }
         let sampler = &samplers[n];
-        let mut texture =
-            A::from_unit(image.map_or(UNBOUND_TEXTURE, |img| sample(img, sampler, u, v)));
+        let mut texture = A::from_unit(image.map_or(UNBOUND_TEXTURE, |img| sample(img, sampler, u, v)));
         if let Some((l, lscale, loffset)) = carry.and_then(|c| c.luminance) {
             texture = A::luminance(texture, l, lscale, loffset);
         }

@@ -114,9 +114,7 @@ impl fmt::Display for CombinerTrace {
             CombinerOutcome::Evaluated => "",
             CombinerOutcome::KeptPrevious => " (disabled: previous alpha kept)",
             CombinerOutcome::BumpPassThrough => " (bump: destination unchanged)",
-            CombinerOutcome::OverriddenByDotProduct3 => {
-                " (ignored: COLOROP DOTPRODUCT3 writes alpha)"
-            }
+            CombinerOutcome::OverriddenByDotProduct3 => " (ignored: COLOROP DOTPRODUCT3 writes alpha)",
         };
         writeln!(f, "{} = {}{note}", self.op.d3d_name(), Rgba(self.result))?;
         for a in &self.args {
@@ -135,12 +133,7 @@ impl fmt::Display for CombinerTrace {
 
 impl fmt::Display for Trace {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        writeln!(
-            f,
-            "tier {}, {} active stage(s)",
-            self.tier,
-            self.stages.len()
-        )?;
+        writeln!(f, "tier {}, {} active stage(s)", self.tier, self.stages.len())?;
         for s in &self.stages {
             write!(
                 f,

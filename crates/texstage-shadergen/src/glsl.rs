@@ -112,7 +112,10 @@ impl<'k> Writer<'k> {
                 format!("ts_blendpm({args}, {t}.a)")
             }
             TextureOp::PreModulate => {
-                return Err(GenError::Unsupported { stage: stage.index, what: "D3DTOP_PREMODULATE" })
+                return Err(GenError::Unsupported {
+                    stage: stage.index,
+                    what: "D3DTOP_PREMODULATE",
+                })
             }
             TextureOp::Disable | TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance => {
                 unreachable!("handled by the stage writer")
@@ -127,7 +130,10 @@ impl<'k> Writer<'k> {
             StageTexture::None => {}
             StageTexture::Unbound => {
                 let [r, g, b, a] = crate::key::UNBOUND_TEXTURE_RGBA;
-                let _ = writeln!(self.body, "    vec4 t{n} = vec4({r:?}, {g:?}, {b:?}, {a:?}); // unbound texture");
+                let _ = writeln!(
+                    self.body,
+                    "    vec4 t{n} = vec4({r:?}, {g:?}, {b:?}, {a:?}); // unbound texture"
+                );
             }
             StageTexture::Bound { texcoord } => {
                 self.needs.samplers.insert(n);
@@ -150,13 +156,20 @@ impl<'k> Writer<'k> {
 
     fn stage(&mut self, i: usize, st: &KeyStage) -> Result<(), GenError> {
         let n = st.index;
-        let _ = writeln!(self.body, "    // stage {n}: {}", crate::key::combiner_text(&st.color));
+        let _ = writeln!(
+            self.body,
+            "    // stage {n}: {}",
+            crate::key::combiner_text(&st.color)
+        );
         let bump = st.bumped_by_previous.and_then(|lum| {
             let prev = self.key.stages.get(i.checked_sub(1)?)?;
             Some((prev.index, lum))
         });
         self.sample(st, bump);
-        if matches!(st.color.op, TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance) {
+        if matches!(
+            st.color.op,
+            TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance
+        ) {
             // The bump stage's own result is CURRENT unchanged (peers §b).
             return Ok(());
         }
@@ -195,7 +208,12 @@ impl<'k> Writer<'k> {
 
 /// Generates the vertex and fragment shader for `key`.
 pub fn generate(key: &ShaderKey) -> Result<GeneratedGlsl, GenError> {
-    let mut w = Writer { key, needs: Needs::default(), body: String::new(), current_written: false };
+    let mut w = Writer {
+        key,
+        needs: Needs::default(),
+        body: String::new(),
+        current_written: false,
+    };
     for (i, st) in key.stages.iter().enumerate() {
         w.stage(i, st)?;
     }
@@ -210,13 +228,20 @@ pub fn generate(key: &ShaderKey) -> Result<GeneratedGlsl, GenError> {
 
 fn assemble(key: &ShaderKey, needs: Needs, body: String) -> GeneratedGlsl {
     let mut fs = String::new();
-    let _ = writeln!(fs, "#version 450\n#extension GL_GOOGLE_include_directive : require");
+    let _ = writeln!(
+        fs,
+        "#version 450\n#extension GL_GOOGLE_include_directive : require"
+    );
     let _ = writeln!(fs, "// texstage generated fragment shader\n// key: {key}");
     let _ = writeln!(fs, "#include \"{}\"\n", key.tier.helper_library());
     let mut vs = String::new();
-    let _ = writeln!(vs, "#version 450\n// texstage generated vertex shader\n// key: {key}");
+    let _ = writeln!(
+        vs,
+        "#version 450\n// texstage generated vertex shader\n// key: {key}"
+    );
     let _ = writeln!(vs, "layout(location = 0) in vec4 a_position;");
-    let mut vs_body = String::from("    gl_Position = vec4(a_position.x, -a_position.y, a_position.z, a_position.w);\n");
+    let mut vs_body =
+        String::from("    gl_Position = vec4(a_position.x, -a_position.y, a_position.z, a_position.w);\n");
     for (loc, v) in needs.varyings.iter().enumerate() {
         let name = v.varying();
         let attr = name.replacen("v_", "a_", 1);
@@ -227,7 +252,10 @@ fn assemble(key: &ShaderKey, needs: Needs, body: String) -> GeneratedGlsl {
     }
     let uniforms: Vec<UniformSlot> = needs.uniforms.iter().copied().collect();
     if !uniforms.is_empty() {
-        let _ = writeln!(fs, "layout(set = 0, binding = {UNIFORM_BINDING}, std140) uniform TsUniforms {{");
+        let _ = writeln!(
+            fs,
+            "layout(set = 0, binding = {UNIFORM_BINDING}, std140) uniform TsUniforms {{"
+        );
         for u in &uniforms {
             let _ = writeln!(fs, "    vec4 {};", u.member());
         }
@@ -236,10 +264,17 @@ fn assemble(key: &ShaderKey, needs: Needs, body: String) -> GeneratedGlsl {
     let samplers: Vec<SamplerSlot> = needs
         .samplers
         .iter()
-        .map(|&stage| SamplerSlot { binding: binding_for_stage(stage), stage })
+        .map(|&stage| SamplerSlot {
+            binding: binding_for_stage(stage),
+            stage,
+        })
         .collect();
     for s in &samplers {
-        let _ = writeln!(fs, "layout(set = 0, binding = {}) uniform sampler2D ts_tex{};", s.binding, s.stage);
+        let _ = writeln!(
+            fs,
+            "layout(set = 0, binding = {}) uniform sampler2D ts_tex{};",
+            s.binding, s.stage
+        );
     }
     let _ = writeln!(fs, "layout(location = 0) out vec4 o_color;\n\nvoid main() {{");
     if needs.initial_current {
@@ -259,6 +294,10 @@ fn assemble(key: &ShaderKey, needs: Needs, body: String) -> GeneratedGlsl {
     GeneratedGlsl {
         vertex: vs,
         fragment: fs,
-        interface: ShaderInterface { vertex_inputs, uniforms, samplers },
+        interface: ShaderInterface {
+            vertex_inputs,
+            uniforms,
+            samplers,
+        },
     }
 }

@@ -121,8 +121,7 @@ impl ShaderKey {
     pub fn new(setup: &StageSetup, bound: &[bool; MAX_STAGES], tier: Tier) -> Self {
         let active = setup.active_stage_count();
         let mut stages = Vec::with_capacity(active);
-        for n in 0..active {
-            let s = &setup.stages[n];
+        for (n, s) in setup.stages.iter().enumerate().take(active) {
             let color = KeyCombiner::from_combiner(&s.color);
             let alpha = if s.color.op == TextureOp::DotProduct3 || is_bump(s.color.op) {
                 None
@@ -130,15 +129,23 @@ impl ShaderKey {
                 Some(KeyCombiner::from_combiner(&s.alpha))
             };
             let samples = is_bump(s.color.op)
-                || matches!(s.color.op, TextureOp::BlendTextureAlpha | TextureOp::BlendTextureAlphaPm)
+                || matches!(
+                    s.color.op,
+                    TextureOp::BlendTextureAlpha | TextureOp::BlendTextureAlphaPm
+                )
                 || color.reads(ArgSource::Texture)
                 || alpha.is_some_and(|a| {
                     a.reads(ArgSource::Texture)
-                        || matches!(a.op, TextureOp::BlendTextureAlpha | TextureOp::BlendTextureAlphaPm)
+                        || matches!(
+                            a.op,
+                            TextureOp::BlendTextureAlpha | TextureOp::BlendTextureAlphaPm
+                        )
                 });
             let texture = match (samples, bound[n]) {
                 (false, _) => StageTexture::None,
-                (true, true) => StageTexture::Bound { texcoord: (s.texcoord_index & 0x7) as u8 },
+                (true, true) => StageTexture::Bound {
+                    texcoord: (s.texcoord_index & 0x7) as u8,
+                },
                 (true, false) => StageTexture::Unbound,
             };
             let bumped_by_previous = n
@@ -158,9 +165,9 @@ impl ShaderKey {
         // TEMP is only modelled when something reads it. A stage that writes
         // TEMP nobody reads changes nothing the pixel shows, so it is dropped
         // (unless it is a bump stage, which still perturbs the next stage).
-        let temp_read = stages.iter().any(|st| {
-            st.color.reads(ArgSource::Temp) || st.alpha.is_some_and(|a| a.reads(ArgSource::Temp))
-        });
+        let temp_read = stages
+            .iter()
+            .any(|st| st.color.reads(ArgSource::Temp) || st.alpha.is_some_and(|a| a.reads(ArgSource::Temp)));
         if !temp_read {
             stages.retain(|st| st.result == ResultTarget::Current || is_bump(st.color.op));
         }
@@ -169,7 +176,9 @@ impl ShaderKey {
 
     /// True when any active stage reads `source` (in colour or alpha).
     pub fn reads(&self, source: ArgSource) -> bool {
-        self.stages.iter().any(|st| st.color.reads(source) || st.alpha.is_some_and(|a| a.reads(source)))
+        self.stages
+            .iter()
+            .any(|st| st.color.reads(source) || st.alpha.is_some_and(|a| a.reads(source)))
     }
 }
 

@@ -84,7 +84,10 @@ pub struct CompiledShader {
 pub fn validate(setup: &StageSetup) -> Result<(), GenError> {
     for (n, s) in setup.stages.iter().enumerate().take(setup.active_stage_count()) {
         if s.texcoord_index as usize >= MAX_STAGES {
-            return Err(GenError::TexCoordIndex { stage: n as u8, index: s.texcoord_index });
+            return Err(GenError::TexCoordIndex {
+                stage: n as u8,
+                index: s.texcoord_index,
+            });
         }
     }
     Ok(())
@@ -92,7 +95,11 @@ pub fn validate(setup: &StageSetup) -> Result<(), GenError> {
 
 /// Derives the key, generates GLSL and compiles it. `bound[n]` says whether
 /// stage n has a texture.
-pub fn compile(setup: &StageSetup, bound: &[bool; MAX_STAGES], options: &Options) -> Result<CompiledShader, GenError> {
+pub fn compile(
+    setup: &StageSetup,
+    bound: &[bool; MAX_STAGES],
+    options: &Options,
+) -> Result<CompiledShader, GenError> {
     validate(setup)?;
     let key = ShaderKey::new(setup, bound, options.tier);
     compile_key(key)
@@ -105,5 +112,11 @@ pub fn compile_key(key: ShaderKey) -> Result<CompiledShader, GenError> {
     let vertex_spirv = spirv::compile_glsl(spirv::Stage::Vertex, &glsl.vertex)?;
     let fragment_spirv = spirv::compile_glsl(spirv::Stage::Fragment, &glsl.fragment)?;
     let compile_ms = start.elapsed().as_secs_f64() * 1e3;
-    Ok(CompiledShader { key, glsl, vertex_spirv, fragment_spirv, compile_ms })
+    Ok(CompiledShader {
+        key,
+        glsl,
+        vertex_spirv,
+        fragment_spirv,
+        compile_ms,
+    })
 }

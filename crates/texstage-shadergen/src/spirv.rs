@@ -4,15 +4,17 @@
 
 use glslang::include::{IncludeHandler, IncludeResult, IncludeType};
 use glslang::{
-    Compiler, CompilerOptions, Program, Shader, ShaderInput, ShaderSource, ShaderStage,
-    SourceLanguage, SpirvVersion, Target, VulkanVersion,
+    Compiler, CompilerOptions, Program, Shader, ShaderInput, ShaderSource, ShaderStage, SourceLanguage,
+    SpirvVersion, Target, VulkanVersion,
 };
 
 use crate::GenError;
 
 /// The helper libraries generated shaders may include, by file name.
-pub const HELPER_LIBRARIES: &[(&str, &str)] =
-    &[("texstage_fast.glsl", include_str!("../../../shaders/texstage_fast.glsl"))];
+pub const HELPER_LIBRARIES: &[(&str, &str)] = &[(
+    "texstage_fast.glsl",
+    include_str!("../../../shaders/texstage_fast.glsl"),
+)];
 
 /// Which pipeline stage a source is for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -26,11 +28,20 @@ pub enum Stage {
 struct HelperIncludes;
 
 impl IncludeHandler for HelperIncludes {
-    fn include(&mut self, _ty: IncludeType, header: &str, _includer: &str, _depth: usize) -> Option<IncludeResult> {
+    fn include(
+        &mut self,
+        _ty: IncludeType,
+        header: &str,
+        _includer: &str,
+        _depth: usize,
+    ) -> Option<IncludeResult> {
         HELPER_LIBRARIES
             .iter()
             .find(|(name, _)| *name == header)
-            .map(|(name, data)| IncludeResult { name: (*name).to_string(), data: (*data).to_string() })
+            .map(|(name, data)| IncludeResult {
+                name: (*name).to_string(),
+                data: (*data).to_string(),
+            })
     }
 }
 
@@ -46,11 +57,20 @@ pub fn compile_glsl(stage: Stage, source: &str) -> Result<Vec<u32>, GenError> {
         Stage::Vertex => ShaderStage::Vertex,
         Stage::Fragment => ShaderStage::Fragment,
     };
-    let source = ShaderSource::try_from(source.to_string())
-        .map_err(|e| GenError::Glslang { stage, log: e.to_string() })?;
+    if source.contains('\0') {
+        return Err(GenError::Glslang {
+            stage,
+            log: "source contains a NUL byte".into(),
+        });
+    }
+    // glslang-rs's From<String> unwraps CString::new, so NUL is ruled out above.
+    let source = ShaderSource::from(source.to_string());
     let options = CompilerOptions {
         source_language: SourceLanguage::GLSL,
-        target: Target::Vulkan { version: VulkanVersion::Vulkan1_1, spirv_version: SpirvVersion::SPIRV1_3 },
+        target: Target::Vulkan {
+            version: VulkanVersion::Vulkan1_1,
+            spirv_version: SpirvVersion::SPIRV1_3,
+        },
         version_profile: None,
         ..CompilerOptions::default()
     };
@@ -62,13 +82,20 @@ pub fn compile_glsl(stage: Stage, source: &str) -> Result<Vec<u32>, GenError> {
         None::<&[(&str, Option<&str>)]>,
         Some(&mut includes),
     )
-    .map_err(|e| GenError::Glslang { stage, log: e.to_string() })?;
+    .map_err(|e| GenError::Glslang {
+        stage,
+        log: e.to_string(),
+    })?;
     let shader = Shader::new(compiler, input)
         .parse()
-        .map_err(|e| GenError::Glslang { stage, log: e.to_string() })?;
+        .map_err(|e| GenError::Glslang {
+            stage,
+            log: e.to_string(),
+        })?;
     let mut program = Program::new(compiler);
     program.add_shader(&shader);
-    program
-        .compile(glslang_stage)
-        .map_err(|e| GenError::Glslang { stage, log: e.to_string() })
+    program.compile(glslang_stage).map_err(|e| GenError::Glslang {
+        stage,
+        log: e.to_string(),
+    })
 }

@@ -24,8 +24,20 @@ fn set(setup: &mut StageSetup, n: usize, op: TextureOp, a1: Arg, a2: Arg) {
 
 fn dot3_setup() -> StageSetup {
     let mut s = StageSetup::default();
-    set(&mut s, 0, TextureOp::DotProduct3, arg(ArgSource::Texture), arg(ArgSource::TFactor));
-    set(&mut s, 1, TextureOp::Modulate, arg(ArgSource::Texture), arg(ArgSource::Current));
+    set(
+        &mut s,
+        0,
+        TextureOp::DotProduct3,
+        arg(ArgSource::Texture),
+        arg(ArgSource::TFactor),
+    );
+    set(
+        &mut s,
+        1,
+        TextureOp::Modulate,
+        arg(ArgSource::Texture),
+        arg(ArgSource::Current),
+    );
     s
 }
 
@@ -87,8 +99,16 @@ fn every_slice_op_compiles_and_validates_in_colour_and_alpha() {
     ];
     for op in ops {
         let mut s = StageSetup::default();
-        let t = Arg { source: ArgSource::Texture, complement: true, alpha_replicate: false };
-        let d = Arg { source: ArgSource::Diffuse, complement: false, alpha_replicate: true };
+        let t = Arg {
+            source: ArgSource::Texture,
+            complement: true,
+            alpha_replicate: false,
+        };
+        let d = Arg {
+            source: ArgSource::Diffuse,
+            complement: false,
+            alpha_replicate: true,
+        };
         set(&mut s, 0, op, t, d);
         s.stages[0].color.args[0] = arg(ArgSource::TFactor);
         s.stages[0].alpha.op = op;
@@ -104,14 +124,24 @@ fn dot3_then_modulate_declares_two_samplers_and_only_used_inputs() {
     assert_eq!(i.samplers.len(), 2);
     assert_eq!(i.uniforms, vec![UniformSlot::TFactor]);
     // DOT3 writes all four lanes, so CURRENT never starts as diffuse.
-    assert!(!i.vertex_inputs.contains(&VertexInput::Diffuse), "{}", shader.glsl.fragment);
+    assert!(
+        !i.vertex_inputs.contains(&VertexInput::Diffuse),
+        "{}",
+        shader.glsl.fragment
+    );
     assert!(!shader.glsl.fragment.contains("tmp"));
 }
 
 #[test]
 fn one_stage_setup_has_one_sampler_and_no_uniform_block() {
     let mut s = StageSetup::default();
-    set(&mut s, 0, TextureOp::Modulate, arg(ArgSource::Texture), arg(ArgSource::Diffuse));
+    set(
+        &mut s,
+        0,
+        TextureOp::Modulate,
+        arg(ArgSource::Texture),
+        arg(ArgSource::Diffuse),
+    );
     let shader = assert_valid(&s);
     assert_eq!(shader.glsl.interface.samplers.len(), 1);
     assert!(shader.glsl.interface.uniforms.is_empty());
@@ -125,7 +155,13 @@ fn stages_after_disable_and_unread_args_do_not_change_the_key() {
     let mut b = dot3_setup();
     // Dead state: stage 3 enabled after the stage-2 DISABLE; ARG0 of a
     // two-argument op; an alpha op on a DOT3 stage.
-    set(&mut b, 3, TextureOp::Add, arg(ArgSource::Specular), arg(ArgSource::Temp));
+    set(
+        &mut b,
+        3,
+        TextureOp::Add,
+        arg(ArgSource::Specular),
+        arg(ArgSource::Temp),
+    );
     b.stages[1].color.args[0] = arg(ArgSource::Specular);
     b.stages[0].alpha.op = TextureOp::Add;
     let ka = ShaderKey::new(&a, &ALL_BOUND, Tier::Fast);
@@ -139,7 +175,13 @@ fn temp_is_modelled_only_when_read() {
     s.stages[1].result = ResultTarget::Temp;
     let unread = ShaderKey::new(&s, &ALL_BOUND, Tier::Fast);
     assert_eq!(unread.stages.len(), 1, "a TEMP write nobody reads is dead");
-    set(&mut s, 2, TextureOp::Add, arg(ArgSource::Temp), arg(ArgSource::Current));
+    set(
+        &mut s,
+        2,
+        TextureOp::Add,
+        arg(ArgSource::Temp),
+        arg(ArgSource::Current),
+    );
     let shader = assert_valid(&s);
     assert!(shader.glsl.fragment.contains("vec4 tmp = vec4(0.0);"));
 }
@@ -158,17 +200,37 @@ fn bump_stage_keeps_its_texture_and_perturbs_the_next() {
     let mut s = StageSetup::default();
     s.stages[0].color.op = TextureOp::BumpEnvMapLuminance;
     s.stages[0].bump_env_mat = [1.0, 0.0, 0.0, 1.0];
-    set(&mut s, 1, TextureOp::SelectArg1, arg(ArgSource::Texture), arg(ArgSource::Current));
+    set(
+        &mut s,
+        1,
+        TextureOp::SelectArg1,
+        arg(ArgSource::Texture),
+        arg(ArgSource::Current),
+    );
     let shader = assert_valid(&s);
     assert_eq!(shader.glsl.interface.samplers.len(), 2);
-    assert!(shader.glsl.interface.uniforms.contains(&UniformSlot::BumpEnvMat(0)));
-    assert!(shader.glsl.interface.uniforms.contains(&UniformSlot::BumpEnvLuminance(0)));
+    assert!(shader
+        .glsl
+        .interface
+        .uniforms
+        .contains(&UniformSlot::BumpEnvMat(0)));
+    assert!(shader
+        .glsl
+        .interface
+        .uniforms
+        .contains(&UniformSlot::BumpEnvLuminance(0)));
 }
 
 #[test]
 fn premodulate_is_reported_not_miscompiled() {
     let mut s = StageSetup::default();
-    set(&mut s, 0, TextureOp::PreModulate, arg(ArgSource::Texture), arg(ArgSource::Current));
+    set(
+        &mut s,
+        0,
+        TextureOp::PreModulate,
+        arg(ArgSource::Texture),
+        arg(ArgSource::Current),
+    );
     let err = compile(&s, &ALL_BOUND, &Options::default()).unwrap_err();
     assert!(err.to_string().contains("PREMODULATE"), "{err}");
 }
@@ -177,6 +239,9 @@ fn premodulate_is_reported_not_miscompiled() {
 fn spirv_val_is_installed_where_ci_runs() {
     // CI installs spirv-tools; a missing tool must not silently skip validation there.
     if std::env::var_os("TEXSTAGE_REQUIRE_SPIRV_VAL").is_some() {
-        assert!(spirv_val(&[]).is_some(), "spirv-val not found but TEXSTAGE_REQUIRE_SPIRV_VAL is set");
+        assert!(
+            spirv_val(&[]).is_some(),
+            "spirv-val not found but TEXSTAGE_REQUIRE_SPIRV_VAL is set"
+        );
     }
 }

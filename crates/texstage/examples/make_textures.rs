@@ -45,7 +45,10 @@ fn brick_id(x: f32, y: f32) -> (u32, u32) {
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let dir: PathBuf = std::env::args().nth(1).unwrap_or_else(|| "scenes/textures".into()).into();
+    let dir: PathBuf = std::env::args()
+        .nth(1)
+        .unwrap_or_else(|| "scenes/textures".into())
+        .into();
     std::fs::create_dir_all(&dir)?;
     let mut bricks = image::RgbaImage::new(SIZE, SIZE);
     let mut heights = image::RgbaImage::new(SIZE, SIZE);
@@ -59,7 +62,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let (bi, bj) = brick_id(fx, fy);
             let grain = 0.85 + 0.15 * hash(x, y);
             let tint = 0.8 + 0.2 * hash(bi.wrapping_add(17), bj.wrapping_add(5));
-            let rgb = if h <= 0.25 { [0.55, 0.53, 0.50] } else { [0.72 * tint, 0.30 * tint, 0.22 * tint] };
+            let rgb = if h <= 0.25 {
+                [0.55, 0.53, 0.50]
+            } else {
+                [0.72 * tint, 0.30 * tint, 0.22 * tint]
+            };
             let c = rgb.map(|v| (v * grain * 255.0).round().clamp(0.0, 255.0) as u8);
             bricks.put_pixel(x, y, image::Rgba([c[0], c[1], c[2], 255]));
             // Central differences; the v axis grows downwards (B = +v).

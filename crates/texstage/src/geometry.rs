@@ -28,7 +28,10 @@ pub struct Vertex {
 
 impl Vertex {
     fn write(&self, out: &mut Vec<f32>) {
-        for v in [self.position, self.diffuse, self.specular].iter().chain(self.texcoords.iter()) {
+        for v in [self.position, self.diffuse, self.specular]
+            .iter()
+            .chain(self.texcoords.iter())
+        {
             out.extend_from_slice(&v.to_array());
         }
     }
@@ -71,7 +74,8 @@ pub fn view_projection(scene: &Scene) -> Mat4 {
         Some(c) => {
             let aspect = scene.size[0] as f32 / scene.size[1] as f32;
             // Direct3D convention: NDC z in 0..1, y up (the vertex shader flips y for Vulkan).
-            let proj = glam::camera::rh::proj::directx::perspective(c.fov_y_deg.to_radians(), aspect, 0.05, 100.0);
+            let proj =
+                glam::camera::rh::proj::directx::perspective(c.fov_y_deg.to_radians(), aspect, 0.05, 100.0);
             let view = glam::camera::rh::view::look_at_mat4(c.eye.into(), c.target.into(), c.up.into());
             proj * view
         }
@@ -86,7 +90,10 @@ pub fn build(scene: &Scene) -> (Vec<f32>, u32) {
         Shape::FullscreenQuad => (1, Box::new(|s, t| Vec3::new(2.0 * s - 1.0, 1.0 - 2.0 * t, 0.0))),
         Shape::TessellatedQuad => {
             let e = g.extent;
-            (g.divisions, Box::new(move |s, t| Vec3::new((s - 0.5) * e, (0.5 - t) * e, 0.0)))
+            (
+                g.divisions,
+                Box::new(move |s, t| Vec3::new((s - 0.5) * e, (0.5 - t) * e, 0.0)),
+            )
         }
     };
     let vp = match g.shape {
@@ -109,13 +116,27 @@ pub fn build(scene: &Scene) -> (Vec<f32>, u32) {
         if let Some(e) = g.emboss {
             texcoords[e.set as usize] = uv + Vec4::new(light.x * e.scale, light.y * e.scale, 0.0, 0.0);
         }
-        let diffuse = if g.light_in_diffuse { encode_vector(light) } else { diffuse };
-        Vertex { position, diffuse, specular, texcoords }
+        let diffuse = if g.light_in_diffuse {
+            encode_vector(light)
+        } else {
+            diffuse
+        };
+        Vertex {
+            position,
+            diffuse,
+            specular,
+            texcoords,
+        }
     };
     let mut data = Vec::with_capacity((grid * grid * 6) as usize * VERTEX_VEC4S * 4);
     for j in 0..grid {
         for i in 0..grid {
-            let quad = [vertex_at(i, j), vertex_at(i + 1, j), vertex_at(i, j + 1), vertex_at(i + 1, j + 1)];
+            let quad = [
+                vertex_at(i, j),
+                vertex_at(i + 1, j),
+                vertex_at(i, j + 1),
+                vertex_at(i + 1, j + 1),
+            ];
             for k in [0, 2, 1, 1, 2, 3] {
                 quad[k].write(&mut data);
             }

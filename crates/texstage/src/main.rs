@@ -37,7 +37,10 @@ impl DeviceArgs {
             _ if cfg!(debug_assertions) => ValidationMode::IfPresent,
             _ => ValidationMode::Off,
         };
-        ContextDesc { device_index: self.device, validation }
+        ContextDesc {
+            device_index: self.device,
+            validation,
+        }
     }
 }
 
@@ -72,12 +75,24 @@ enum Command {
 }
 
 fn parse_size(s: &str) -> Result<[u32; 2], String> {
-    let (w, h) = s.split_once(['x', 'X']).ok_or_else(|| format!("size {s:?} must be WxH, e.g. 512x512"))?;
-    let parse = |v: &str| v.trim().parse::<u32>().map_err(|_| format!("size {s:?} must be WxH with whole numbers"));
+    let (w, h) = s
+        .split_once(['x', 'X'])
+        .ok_or_else(|| format!("size {s:?} must be WxH, e.g. 512x512"))?;
+    let parse = |v: &str| {
+        v.trim()
+            .parse::<u32>()
+            .map_err(|_| format!("size {s:?} must be WxH with whole numbers"))
+    };
     Ok([parse(w)?, parse(h)?])
 }
 
-fn render(scene_path: &Path, output: &Path, size: Option<[u32; 2]>, force: bool, device: &DeviceArgs) -> Result<()> {
+fn render(
+    scene_path: &Path,
+    output: &Path,
+    size: Option<[u32; 2]>,
+    force: bool,
+    device: &DeviceArgs,
+) -> Result<()> {
     if output.exists() && !force {
         bail!("{}: already exists; pass --force to replace it", output.display());
     }
@@ -85,7 +100,11 @@ fn render(scene_path: &Path, output: &Path, size: Option<[u32; 2]>, force: bool,
     if let Some(size) = size {
         let max = texstage_model::texture::MAX_TEXTURE_DIMENSION;
         if size.iter().any(|&v| v == 0 || v > max) {
-            bail!("--size {}x{} is out of range: use 1..={max} per side", size[0], size[1]);
+            bail!(
+                "--size {}x{} is out of range: use 1..={max} per side",
+                size[0],
+                size[1]
+            );
         }
         scene.size = size;
     }
@@ -95,9 +114,11 @@ fn render(scene_path: &Path, output: &Path, size: Option<[u32; 2]>, force: bool,
         eprintln!("{w}");
     }
     if let Some(dir) = output.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).with_context(|| format!("{}: cannot create directory", dir.display()))?;
+        std::fs::create_dir_all(dir)
+            .with_context(|| format!("{}: cannot create directory", dir.display()))?;
     }
-    write_png(output, out.width, out.height, &out.rgba8).with_context(|| format!("{}: cannot write PNG", output.display()))?;
+    write_png(output, out.width, out.height, &out.rgba8)
+        .with_context(|| format!("{}: cannot write PNG", output.display()))?;
     let messages = texstage_vk::take_validation_messages();
     for m in &messages {
         eprintln!("validation: {m}");
@@ -126,12 +147,21 @@ fn info(device: &DeviceArgs) -> Result<()> {
     let chosen = ctx.device_info().index;
     for d in &devices {
         let mark = if d.index == chosen { "*" } else { " " };
-        println!("{mark} [{}] {} ({}), driver {} {}, Vulkan {}", d.index, d.name, d.device_type, d.driver_name, d.driver_info, d.api_version);
+        println!(
+            "{mark} [{}] {} ({}), driver {} {}, Vulkan {}",
+            d.index, d.name, d.device_type, d.driver_name, d.driver_info, d.api_version
+        );
         let l = &d.limits;
-        println!("      maxImageDimension2D {}, maxPerStageDescriptorSamplers {}, maxBoundDescriptorSets {}", l.max_image_dimension_2d, l.max_per_stage_descriptor_samplers, l.max_bound_descriptor_sets);
+        println!(
+            "      maxImageDimension2D {}, maxPerStageDescriptorSamplers {}, maxBoundDescriptorSets {}",
+            l.max_image_dimension_2d, l.max_per_stage_descriptor_samplers, l.max_bound_descriptor_sets
+        );
         println!("      maxVertexInputAttributes {}, maxFragmentInputComponents {}, maxUniformBufferRange {}, maxSamplerAnisotropy {}", l.max_vertex_input_attributes, l.max_fragment_input_components, l.max_uniform_buffer_range, l.max_sampler_anisotropy);
     }
-    println!("validation layers: {}", if ctx.validation_enabled() { "on" } else { "off" });
+    println!(
+        "validation layers: {}",
+        if ctx.validation_enabled() { "on" } else { "off" }
+    );
     Ok(())
 }
 
@@ -152,12 +182,21 @@ fn explain(file: &Path) -> Result<()> {
     let shader = texstage_shadergen::compile(&setup, &bound, &Default::default())
         .with_context(|| format!("{}: cannot generate a shader", file.display()))?;
     println!("key: {}", shader.key);
-    println!("active stages: {} of {} written", shader.key.stages.len(), setup.active_stage_count());
+    println!(
+        "active stages: {} of {} written",
+        shader.key.stages.len(),
+        setup.active_stage_count()
+    );
     let i = &shader.glsl.interface;
     println!("vertex inputs: {:?}", i.vertex_inputs);
     println!("uniforms: {:?}", i.uniforms);
     println!("samplers: {:?}", i.samplers);
-    println!("SPIR-V: vertex {} words, fragment {} words; glslang {:.1} ms", shader.vertex_spirv.len(), shader.fragment_spirv.len(), shader.compile_ms);
+    println!(
+        "SPIR-V: vertex {} words, fragment {} words; glslang {:.1} ms",
+        shader.vertex_spirv.len(),
+        shader.fragment_spirv.len(),
+        shader.compile_ms
+    );
     println!("\n--- fragment shader ---\n{}", shader.glsl.fragment);
     println!("--- vertex shader ---\n{}", shader.glsl.vertex);
     Ok(())
@@ -165,7 +204,13 @@ fn explain(file: &Path) -> Result<()> {
 
 fn run(cli: Cli) -> Result<()> {
     match cli.command {
-        Command::Render { scene, output, size, force, device } => render(&scene, &output, size, force, &device),
+        Command::Render {
+            scene,
+            output,
+            size,
+            force,
+            device,
+        } => render(&scene, &output, size, force, &device),
         Command::Info { device } => info(&device),
         Command::Explain { file } => explain(&file),
     }

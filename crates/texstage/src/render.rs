@@ -8,7 +8,9 @@ use texstage_model::scene::Scene;
 use texstage_model::texture::TextureImage;
 use texstage_model::tss::{load_tss, TssError};
 use texstage_model::{color, StageSetup, MAX_STAGES};
-use texstage_shadergen::{CompiledShader, GenError, Options, ShaderKey, UniformSlot, VertexInput, VERTEX_VEC4S};
+use texstage_shadergen::{
+    CompiledShader, GenError, Options, ShaderKey, UniformSlot, VertexInput, VERTEX_VEC4S,
+};
 use texstage_vk as vk;
 
 use crate::geometry;
@@ -131,7 +133,11 @@ pub struct Renderer {
 impl Renderer {
     /// Opens the device.
     pub fn new(desc: &vk::ContextDesc, options: Options) -> Result<Self, RenderError> {
-        Ok(Self { ctx: vk::Context::new(desc)?, pipelines: HashMap::new(), options })
+        Ok(Self {
+            ctx: vk::Context::new(desc)?,
+            pipelines: HashMap::new(),
+            options,
+        })
     }
 
     /// The device in use.
@@ -149,7 +155,15 @@ impl Renderer {
         let prepared = prepare(scene)?;
         let (vertices, count) = geometry::build(scene);
         let setup_name = scene.setup_path().display().to_string();
-        self.draw(&prepared, &setup_name, &vertices, count, scene.size, scene.clear.to_unit(), frames)
+        self.draw(
+            &prepared,
+            &setup_name,
+            &vertices,
+            count,
+            scene.size,
+            scene.clear.to_unit(),
+            frames,
+        )
     }
 
     /// Draws a prepared setup over the given vertices.
@@ -164,19 +178,28 @@ impl Renderer {
         clear: [f32; 4],
         frames: u32,
     ) -> Result<Rendered, RenderError> {
-        texstage_shadergen::validate(&prepared.setup)
-            .map_err(|source| RenderError::Shader { file: setup_name.to_string(), source })?;
+        texstage_shadergen::validate(&prepared.setup).map_err(|source| RenderError::Shader {
+            file: setup_name.to_string(),
+            source,
+        })?;
         let key = ShaderKey::new(&prepared.setup, &prepared.bound(), self.options.tier);
         let (mut compile_ms, mut pipeline_ms) = (0.0, 0.0);
         if !self.pipelines.contains_key(&key) {
-            let shader = texstage_shadergen::compile_key(key.clone())
-                .map_err(|source| RenderError::Shader { file: setup_name.to_string(), source })?;
+            let shader =
+                texstage_shadergen::compile_key(key.clone()).map_err(|source| RenderError::Shader {
+                    file: setup_name.to_string(),
+                    source,
+                })?;
             let attributes: Vec<vk::VertexAttribute> = shader
                 .glsl
                 .interface
                 .vertex_inputs
                 .iter()
-                .map(|v: &VertexInput| vk::VertexAttribute { location: v.location(), offset: 16 * v.location(), components: 4 })
+                .map(|v: &VertexInput| vk::VertexAttribute {
+                    location: v.location(),
+                    offset: 16 * v.location(),
+                    components: 4,
+                })
                 .collect();
             let samplers: Vec<u32> = shader.glsl.interface.samplers.iter().map(|s| s.binding).collect();
             let name = format!("texstage {key}");
@@ -187,13 +210,15 @@ impl Renderer {
                 vertex_stride: (VERTEX_VEC4S * 16) as u32,
                 attributes: &attributes,
                 topology: vk::Topology::TriangleList,
-                uniform_binding: (!shader.glsl.interface.uniforms.is_empty()).then_some(texstage_shadergen::interface::UNIFORM_BINDING),
+                uniform_binding: (!shader.glsl.interface.uniforms.is_empty())
+                    .then_some(texstage_shadergen::interface::UNIFORM_BINDING),
                 sampler_bindings: &samplers,
                 blend: None,
             })?;
             compile_ms = shader.compile_ms;
             pipeline_ms = pipeline.create_ms();
-            self.pipelines.insert(key.clone(), CachedPipeline { shader, pipeline });
+            self.pipelines
+                .insert(key.clone(), CachedPipeline { shader, pipeline });
         }
         let cached = &self.pipelines[&key];
         let interface = &cached.shader.glsl.interface;

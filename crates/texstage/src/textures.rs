@@ -49,12 +49,30 @@ pub enum TextureError {
 
 /// Loads `path` as RGBA8; `stage` and `named_in` go into errors.
 pub fn load_texture(path: &Path, stage: usize, named_in: &str) -> Result<TextureImage, TextureError> {
-    let open_err = |source| TextureError::Open { path: path.to_path_buf(), stage, named_in: named_in.to_string(), source };
-    let decode_err = |e: image::ImageError| TextureError::Decode { path: path.to_path_buf(), stage, message: e.to_string() };
-    let reader = image::ImageReader::open(path).map_err(open_err)?.with_guessed_format().map_err(open_err)?;
+    let open_err = |source| TextureError::Open {
+        path: path.to_path_buf(),
+        stage,
+        named_in: named_in.to_string(),
+        source,
+    };
+    let decode_err = |e: image::ImageError| TextureError::Decode {
+        path: path.to_path_buf(),
+        stage,
+        message: e.to_string(),
+    };
+    let reader = image::ImageReader::open(path)
+        .map_err(open_err)?
+        .with_guessed_format()
+        .map_err(open_err)?;
     let (width, height) = reader.into_dimensions().map_err(decode_err)?;
     if width == 0 || height == 0 || width > MAX_TEXTURE_DIMENSION || height > MAX_TEXTURE_DIMENSION {
-        return Err(TextureError::Size { path: path.to_path_buf(), stage, width, height, max: MAX_TEXTURE_DIMENSION });
+        return Err(TextureError::Size {
+            path: path.to_path_buf(),
+            stage,
+            width,
+            height,
+            max: MAX_TEXTURE_DIMENSION,
+        });
     }
     let image = image::ImageReader::open(path)
         .map_err(open_err)?
@@ -63,7 +81,11 @@ pub fn load_texture(path: &Path, stage: usize, named_in: &str) -> Result<Texture
         .decode()
         .map_err(decode_err)?
         .into_rgba8();
-    Ok(TextureImage { width, height, rgba8: image.into_raw() })
+    Ok(TextureImage {
+        width,
+        height,
+        rgba8: image.into_raw(),
+    })
 }
 
 /// Writes RGBA8 pixels to a PNG file.

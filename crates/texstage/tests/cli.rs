@@ -31,7 +31,12 @@ fn scenes_dir() -> PathBuf {
 
 fn assert_clean_failure(o: &Output) {
     assert!(!o.status.success(), "expected failure");
-    assert_eq!(o.status.code(), Some(1), "exit code 1, not a crash: {}", stderr(o));
+    assert_eq!(
+        o.status.code(),
+        Some(1),
+        "exit code 1, not a crash: {}",
+        stderr(o)
+    );
     assert!(!stderr(o).contains("panicked"), "no panic: {}", stderr(o));
 }
 
@@ -62,7 +67,12 @@ fn malformed_setup_line_reports_file_line_col_and_fails() {
 fn malformed_scene_reports_file_line_col_and_fails() {
     let dir = scratch("bad-scene");
     let scene = write_scene(&dir, "", "[geometry]\nshape = \"sphere\"\n");
-    let o = texstage(&["render", scene.to_str().unwrap(), "-o", dir.join("o.png").to_str().unwrap()]);
+    let o = texstage(&[
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        dir.join("o.png").to_str().unwrap(),
+    ]);
     assert_clean_failure(&o);
     assert!(stderr(&o).contains("scene.toml:4:9"), "{}", stderr(&o));
 }
@@ -85,7 +95,14 @@ fn gpu_pasted_set_texture_stage_state_block_renders() {
     "#;
     let scene = write_scene(&dir, pasted, "[geometry]\ndiffuse = \"0xff808080\"\n");
     let out = dir.join("out.png");
-    let o = texstage(&["render", scene.to_str().unwrap(), "-o", out.to_str().unwrap(), "--validation", "required"]);
+    let o = texstage(&[
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+        "--validation",
+        "required",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let img = image::open(&out).expect("a real PNG").into_rgba8();
     assert_eq!(img.dimensions(), (16, 16));
@@ -110,10 +127,18 @@ fn existing_output_is_not_overwritten_without_force() {
 fn missing_texture_names_the_file_and_the_setup() {
     let dir = scratch("missing-texture");
     let scene = write_scene(&dir, "SetTexture(0, \"nowhere.png\");\n", "");
-    let o = texstage(&["render", scene.to_str().unwrap(), "-o", dir.join("o.png").to_str().unwrap()]);
+    let o = texstage(&[
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        dir.join("o.png").to_str().unwrap(),
+    ]);
     assert_clean_failure(&o);
     let err = stderr(&o);
-    assert!(err.contains("nowhere.png") && err.contains("stage 0") && err.contains("setup.tss"), "{err}");
+    assert!(
+        err.contains("nowhere.png") && err.contains("stage 0") && err.contains("setup.tss"),
+        "{err}"
+    );
 }
 
 fn crc32(bytes: &[u8]) -> u32 {
@@ -121,7 +146,11 @@ fn crc32(bytes: &[u8]) -> u32 {
     for &b in bytes {
         crc ^= u32::from(b);
         for _ in 0..8 {
-            crc = if crc & 1 != 0 { (crc >> 1) ^ 0xedb8_8320 } else { crc >> 1 };
+            crc = if crc & 1 != 0 {
+                (crc >> 1) ^ 0xedb8_8320
+            } else {
+                crc >> 1
+            };
         }
     }
     !crc
@@ -145,13 +174,17 @@ fn huge_png_header() -> Vec<u8> {
     png
 }
 
-
 #[test]
 fn huge_texture_is_refused_before_decoding() {
     let dir = scratch("huge-texture");
     std::fs::write(dir.join("huge.png"), huge_png_header()).unwrap();
     let scene = write_scene(&dir, "SetTexture(0, \"huge.png\");\n", "");
-    let o = texstage(&["render", scene.to_str().unwrap(), "-o", dir.join("o.png").to_str().unwrap()]);
+    let o = texstage(&[
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        dir.join("o.png").to_str().unwrap(),
+    ]);
     assert_clean_failure(&o);
     assert!(stderr(&o).contains("100000x100000"), "{}", stderr(&o));
 }
@@ -160,14 +193,26 @@ fn huge_texture_is_refused_before_decoding() {
 fn huge_render_size_is_refused() {
     let dir = scratch("huge-size");
     let scene = write_scene(&dir, "", "");
-    let o = texstage(&["render", scene.to_str().unwrap(), "-o", dir.join("o.png").to_str().unwrap(), "--size", "100000x100000"]);
+    let o = texstage(&[
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        dir.join("o.png").to_str().unwrap(),
+        "--size",
+        "100000x100000",
+    ]);
     assert_clean_failure(&o);
     assert!(stderr(&o).contains("out of range"), "{}", stderr(&o));
 }
 
 #[test]
 fn help_is_available_on_every_subcommand() {
-    for args in [&["--help"][..], &["render", "--help"], &["info", "--help"], &["explain", "--help"]] {
+    for args in [
+        &["--help"][..],
+        &["render", "--help"],
+        &["info", "--help"],
+        &["explain", "--help"],
+    ] {
         let o = texstage(args);
         assert!(o.status.success());
         assert!(String::from_utf8_lossy(&o.stdout).contains("Usage"));
@@ -180,6 +225,9 @@ fn explain_prints_the_key_and_glsl_of_each_scene() {
         let o = texstage(&["explain", scenes_dir().join(scene).to_str().unwrap()]);
         assert!(o.status.success(), "{}", stderr(&o));
         let text = String::from_utf8_lossy(&o.stdout);
-        assert!(text.contains("key: tier=fast") && text.contains("void main()"), "{text}");
+        assert!(
+            text.contains("key: tier=fast") && text.contains("void main()"),
+            "{text}"
+        );
     }
 }

@@ -40,48 +40,24 @@ fn color_cases() -> Vec<(Combiner, [f32; 3])> {
         // sat(T + D·(1 − T))
         (op12(Op::AddSmooth, a(TEX), a(DIF)), [0.84, 0.52, 1.0]),
         // T·D.a + F·(1 − D.a), D.a = 0.8
-        (
-            op12(Op::BlendDiffuseAlpha, a(TEX), a(TFA)),
-            [0.68, 0.24, 0.8],
-        ),
+        (op12(Op::BlendDiffuseAlpha, a(TEX), a(TFA)), [0.68, 0.24, 0.8]),
         // D·T.a + S·(1 − T.a), T.a = 0.4; no argument reads TEXTURE
-        (
-            op12(Op::BlendTextureAlpha, a(DIF), a(SPE)),
-            [0.14, 0.34, 0.54],
-        ),
+        (op12(Op::BlendTextureAlpha, a(DIF), a(SPE)), [0.14, 0.34, 0.54]),
         // T·F.a + D·(1 − F.a), F.a = 0.6
-        (
-            op12(Op::BlendFactorAlpha, a(TEX), a(DIF)),
-            [0.56, 0.28, 0.84],
-        ),
+        (op12(Op::BlendFactorAlpha, a(TEX), a(DIF)), [0.56, 0.28, 0.84]),
         // T·C.a + S·(1 − C.a), C = D at stage 0
-        (
-            op12(Op::BlendCurrentAlpha, a(TEX), a(SPE)),
-            [0.66, 0.22, 0.9],
-        ),
+        (op12(Op::BlendCurrentAlpha, a(TEX), a(SPE)), [0.66, 0.22, 0.9]),
         // α comes from the raw TEXTURE, not from the complemented argument:
         // (1 − T)·0.4 + S·0.6
-        (
-            op12(Op::BlendTextureAlpha, comp(TEX), a(SPE)),
-            [0.14, 0.5, 0.3],
-        ),
+        (op12(Op::BlendTextureAlpha, comp(TEX), a(SPE)), [0.14, 0.5, 0.3]),
         // sat(D + S·(1 − T.a))
-        (
-            op12(Op::BlendTextureAlphaPm, a(DIF), a(SPE)),
-            [0.26, 0.58, 0.9],
-        ),
+        (op12(Op::BlendTextureAlphaPm, a(DIF), a(SPE)), [0.26, 0.58, 0.9]),
         // outputs ARG1
         (op12(Op::PreModulate, a(TEX), a(DIF)), [0.8, 0.2, 1.0]),
         // sat(T + T.a·D)
-        (
-            op12(Op::ModulateAlphaAddColor, a(TEX), a(DIF)),
-            [0.88, 0.36, 1.0],
-        ),
+        (op12(Op::ModulateAlphaAddColor, a(TEX), a(DIF)), [0.88, 0.36, 1.0]),
         // sat(T·D + T.a)
-        (
-            op12(Op::ModulateColorAddAlpha, a(TEX), a(DIF)),
-            [0.56, 0.48, 1.0],
-        ),
+        (op12(Op::ModulateColorAddAlpha, a(TEX), a(DIF)), [0.56, 0.48, 1.0]),
         // sat(T + (1 − T.a)·D)
         (
             op12(Op::ModulateInvAlphaAddColor, a(TEX), a(DIF)),
@@ -102,20 +78,14 @@ fn color_cases() -> Vec<(Combiner, [f32; 3])> {
         // 4·(0.09 + 0.09 + 0.25) = 1.72 → 1
         (op12(Op::DotProduct3, a(TEX), a(TEX)), [1.0, 1.0, 1.0]),
         // sat(T·D + S)
-        (
-            op(Op::MultiplyAdd, [a(SPE), a(TEX), a(DIF)]),
-            [0.26, 0.38, 1.0],
-        ),
+        (op(Op::MultiplyAdd, [a(SPE), a(TEX), a(DIF)]), [0.26, 0.38, 1.0]),
         // D·T + (1 − D)·S
         (op(Op::Lerp, [a(DIF), a(TEX), a(SPE)]), [0.24, 0.26, 0.8]),
         // D.a·T + (1 − D.a)·S
         (op(Op::Lerp, [rep(DIF), a(TEX), a(SPE)]), [0.66, 0.22, 0.9]),
         // BUMPENVMAP passes CURRENT (= D) through
         (op12(Op::BumpEnvMap, a(TEX), a(DIF)), [0.2, 0.4, 0.6]),
-        (
-            op12(Op::BumpEnvMapLuminance, a(TEX), a(DIF)),
-            [0.2, 0.4, 0.6],
-        ),
+        (op12(Op::BumpEnvMapLuminance, a(TEX), a(DIF)), [0.2, 0.4, 0.6]),
     ]
 }
 
@@ -220,9 +190,7 @@ fn the_cases_cover_every_op_and_both_modifiers() {
         alpha_cases().into_iter().map(|c| c.0).collect(),
     ] {
         assert!(cases.iter().any(|c| c.args.iter().any(|x| x.complement)));
-        assert!(cases
-            .iter()
-            .any(|c| c.args.iter().any(|x| x.alpha_replicate)));
+        assert!(cases.iter().any(|c| c.args.iter().any(|x| x.alpha_replicate)));
     }
 }
 

@@ -4,9 +4,7 @@
 
 use proptest::prelude::*;
 use texstage_model::stage::Combiner;
-use texstage_model::{
-    Arg, ArgSource, ResultTarget, StageSetup, TextureImage, TextureOp, MAX_STAGES,
-};
+use texstage_model::{Arg, ArgSource, ResultTarget, StageSetup, TextureImage, TextureOp, MAX_STAGES};
 
 use crate::texture::{Address, Filter};
 use crate::{evaluate_pixel, FloatArith, PixelInputs, SamplerState};
@@ -15,21 +13,17 @@ use crate::{evaluate_pixel, FloatArith, PixelInputs, SamplerState};
 const SLACK: f32 = 1e-6;
 
 fn arg() -> impl Strategy<Value = Arg> {
-    (
-        prop::sample::select(ArgSource::ALL),
-        any::<bool>(),
-        any::<bool>(),
-    )
-        .prop_map(|(source, complement, alpha_replicate)| Arg {
+    (prop::sample::select(ArgSource::ALL), any::<bool>(), any::<bool>()).prop_map(
+        |(source, complement, alpha_replicate)| Arg {
             source,
             complement,
             alpha_replicate,
-        })
+        },
+    )
 }
 
 fn combiner() -> impl Strategy<Value = Combiner> {
-    (prop::sample::select(TextureOp::ALL), [arg(), arg(), arg()])
-        .prop_map(|(op, args)| Combiner { op, args })
+    (prop::sample::select(TextureOp::ALL), [arg(), arg(), arg()]).prop_map(|(op, args)| Combiner { op, args })
 }
 
 fn stage_state(
@@ -88,12 +82,10 @@ fn image() -> impl Strategy<Value = Option<TextureImage>> {
     prop::option::weighted(
         0.8,
         (1u32..4, 1u32..4).prop_flat_map(|(w, h)| {
-            prop::collection::vec(any::<u8>(), (w * h * 4) as usize).prop_map(move |rgba8| {
-                TextureImage {
-                    width: w,
-                    height: h,
-                    rgba8,
-                }
+            prop::collection::vec(any::<u8>(), (w * h * 4) as usize).prop_map(move |rgba8| TextureImage {
+                width: w,
+                height: h,
+                rgba8,
             })
         }),
     )
@@ -128,12 +120,10 @@ fn inputs(
 ) -> impl Strategy<Value = PixelInputs> {
     let rgba = [real.clone(), real.clone(), real.clone(), real];
     let tc = [coord.clone(), coord.clone(), coord.clone(), coord];
-    (rgba.clone(), rgba, prop::array::uniform8(tc)).prop_map(|(diffuse, specular, texcoords)| {
-        PixelInputs {
-            diffuse,
-            specular,
-            texcoords,
-        }
+    (rgba.clone(), rgba, prop::array::uniform8(tc)).prop_map(|(diffuse, specular, texcoords)| PixelInputs {
+        diffuse,
+        specular,
+        texcoords,
     })
 }
 

@@ -70,11 +70,7 @@ fn final_pixel_is_current_even_when_the_last_stage_writes_temp() {
 #[test]
 fn dotproduct3_color_op_writes_alpha_and_ignores_alphaop() {
     let mut f = Fixture::new();
-    f.stage(
-        0,
-        op12(Op::DotProduct3, a(TEX), a(Src::Constant)),
-        select(DIF),
-    );
+    f.stage(0, op12(Op::DotProduct3, a(TEX), a(Src::Constant)), select(DIF));
     let r = f.run();
     assert_close(r.color, [0.04; 4], "DOT3 broadcast");
     let alpha = &r.trace.stages[0].alpha;
@@ -90,15 +86,8 @@ fn alphaop_disable_keeps_the_previous_alpha_of_the_destination() {
     f.stage(1, select(DIF), select(DIF));
     f.setup.stages[1].alpha.op = Op::Disable;
     let r = f.run();
-    assert_close(
-        r.color,
-        [D[0], D[1], D[2], F[3]],
-        "CURRENT keeps stage 0 alpha",
-    );
-    assert_eq!(
-        r.trace.stages[1].alpha.outcome,
-        CombinerOutcome::KeptPrevious
-    );
+    assert_close(r.color, [D[0], D[1], D[2], F[3]], "CURRENT keeps stage 0 alpha");
+    assert_eq!(r.trace.stages[1].alpha.outcome, CombinerOutcome::KeptPrevious);
 
     // The destination is TEMP: TEMP's alpha (still 0) is kept.
     f.setup.stages[1].result = ResultTarget::Temp;
@@ -134,18 +123,10 @@ fn complement_applies_before_alpha_replicate() {
 fn alpha_args_read_the_alpha_of_the_modified_argument() {
     let mut f = Fixture::new();
     // ALPHAOP MODULATE((1 − T), K.aaaa): alpha lanes (1 − 0.4)·0.2.
-    f.stage(
-        0,
-        select(DIF),
-        op12(Op::Modulate, comp(TEX), rep(Src::Constant)),
-    );
+    f.stage(0, select(DIF), op12(Op::Modulate, comp(TEX), rep(Src::Constant)));
     let r = f.run();
     assert!((r.color[3] - 0.12).abs() < 1e-6, "{:?}", r.color);
-    assert_close(
-        r.trace.stages[0].alpha.args[1].modified,
-        [K[3]; 4],
-        "K.aaaa",
-    );
+    assert_close(r.trace.stages[0].alpha.args[1].modified, [K[3]; 4], "K.aaaa");
 }
 
 #[test]
@@ -154,11 +135,7 @@ fn clamping_happens_only_inside_ops() {
     let mut f = Fixture::new();
     f.inputs.diffuse = [1.5, -0.25, 0.5, 2.0];
     f.stage(0, select(DIF), select(DIF));
-    assert_close(
-        f.run().color,
-        [1.5, -0.25, 0.5, 2.0],
-        "SELECTARG1 passes through",
-    );
+    assert_close(f.run().color, [1.5, -0.25, 0.5, 2.0], "SELECTARG1 passes through");
     // ADD(1 − D, S) clamps once, after the sum: sat(−0.5 + 0.1) = 0, where a
     // clamped argument would have given 0 + 0.1.
     f.stage(0, op12(Op::Add, comp(DIF), a(Src::Specular)), select(DIF));
@@ -276,11 +253,7 @@ fn bump_env_map_perturbs_the_next_stage_coordinates() {
     // The bump stage passes CURRENT's colour through; its alpha op still runs
     // and reads the bump texel unsigned (choice 6).
     assert_eq!(s0.color.outcome, CombinerOutcome::BumpPassThrough);
-    assert_close(
-        s0.current_after,
-        [D[0], D[1], D[2], 1.0],
-        "bump stage output",
-    );
+    assert_close(s0.current_after, [D[0], D[1], D[2], 1.0], "bump stage output");
     // u' = 0.5 + 0.25·1 + 0.5·(−1), v' = 0.25 + 0.125·1 + (−0.25)·(−1)
     assert_eq!(s1.bump_offset, Some([-0.25, 0.375]));
     assert_close(
@@ -298,11 +271,7 @@ fn bump_env_map_perturbs_the_next_stage_coordinates() {
 fn bump_luminance_scales_all_four_channels_of_the_next_sample() {
     let mut f = Fixture::new();
     f.textures[0] = Some(TextureImage::solid(1, 1, BUMP));
-    f.stage(
-        0,
-        op12(Op::BumpEnvMapLuminance, a(TEX), a(CUR)),
-        select(CUR),
-    );
+    f.stage(0, op12(Op::BumpEnvMapLuminance, a(TEX), a(CUR)), select(CUR));
     f.setup.stages[0].bump_env_lscale = 0.5;
     f.setup.stages[0].bump_env_loffset = 0.1;
     f.stage(1, select(TEX), select(TEX));
@@ -320,11 +289,7 @@ fn bump_luminance_scales_all_four_channels_of_the_next_sample() {
 #[test]
 fn premodulate_multiplies_the_next_stage_current_reads() {
     let mut f = Fixture::new();
-    f.stage(
-        0,
-        op12(Op::PreModulate, a(Src::TFactor), a(CUR)),
-        select(DIF),
-    );
+    f.stage(0, op12(Op::PreModulate, a(Src::TFactor), a(CUR)), select(DIF));
     f.stage(1, select(CUR), select(CUR));
     let r = f.run();
     // rgb: F·T (colour op was PREMODULATE); alpha: D.a, not premodulated.
@@ -355,14 +320,6 @@ fn combiners_read_registers_from_before_the_stage() {
     // Colour writes CURRENT = F; the alpha op's DOT3 of CURRENT still sees D:
     // 4·((−0.3)² + (−0.1)² + 0.1²) = 0.44 (with F it would be 1.4 → 1).
     let mut f = Fixture::new();
-    f.stage(
-        0,
-        select(Src::TFactor),
-        op12(Op::DotProduct3, a(CUR), a(CUR)),
-    );
-    assert_close(
-        f.run().color,
-        [F[0], F[1], F[2], 0.44],
-        "parallel combiners",
-    );
+    f.stage(0, select(Src::TFactor), op12(Op::DotProduct3, a(CUR), a(CUR)));
+    assert_close(f.run().color, [F[0], F[1], F[2], 0.44], "parallel combiners");
 }

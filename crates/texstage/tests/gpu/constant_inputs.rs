@@ -37,7 +37,11 @@ const TEXEL: [u8; 4] = [200, 40, 120, 90];
 const TFACTOR: u32 = 0x6040_a0e0;
 
 fn modified(source: ArgSource, complement: bool, alpha_replicate: bool) -> Arg {
-    Arg { source, complement, alpha_replicate }
+    Arg {
+        source,
+        complement,
+        alpha_replicate,
+    }
 }
 
 /// Stage 0 runs `op` on colour and alpha with the given modifiers; the
@@ -66,10 +70,14 @@ fn setup(op: TextureOp, complement: bool, alpha_replicate: bool) -> StageSetup {
 fn gpu_every_op_matches_the_reference_with_constant_inputs() {
     with_renderer(|r| {
         for &op in OPS {
-            for (complement, alpha_replicate) in [(false, false), (true, false), (false, true), (true, true)] {
+            for (complement, alpha_replicate) in [(false, false), (true, false), (false, true), (true, true)]
+            {
                 let prepared = with_solid_textures(setup(op, complement, alpha_replicate), &[TEXEL]);
                 let cmp = render_and_compare(r, &prepared, DIFFUSE, [0.0; 4], [8, 8]);
-                let what = format!("{} complement={complement} alphareplicate={alpha_replicate}", op.d3d_name());
+                let what = format!(
+                    "{} complement={complement} alphareplicate={alpha_replicate}",
+                    op.d3d_name()
+                );
                 assert_within(&cmp, 1.0, &what);
             }
         }
@@ -85,10 +93,26 @@ fn gpu_four_stage_cascade_with_temp_matches_the_reference() {
         // 0: DOT3(texture, tfactor) -> current; 1: MODULATE2X(texture, diffuse) -> temp;
         // 2: ADDSIGNED(temp, current); 3: SUBTRACT(1-current, tfactor.a).
         let ops = [
-            (TextureOp::DotProduct3, plain(ArgSource::Texture), plain(ArgSource::TFactor)),
-            (TextureOp::Modulate2x, plain(ArgSource::Texture), plain(ArgSource::Diffuse)),
-            (TextureOp::AddSigned, plain(ArgSource::Temp), plain(ArgSource::Current)),
-            (TextureOp::Subtract, modified(ArgSource::Current, true, false), modified(ArgSource::TFactor, false, true)),
+            (
+                TextureOp::DotProduct3,
+                plain(ArgSource::Texture),
+                plain(ArgSource::TFactor),
+            ),
+            (
+                TextureOp::Modulate2x,
+                plain(ArgSource::Texture),
+                plain(ArgSource::Diffuse),
+            ),
+            (
+                TextureOp::AddSigned,
+                plain(ArgSource::Temp),
+                plain(ArgSource::Current),
+            ),
+            (
+                TextureOp::Subtract,
+                modified(ArgSource::Current, true, false),
+                modified(ArgSource::TFactor, false, true),
+            ),
         ];
         for (n, (op, a1, a2)) in ops.into_iter().enumerate() {
             let st = &mut s.stages[n];

@@ -18,12 +18,20 @@ static GPU: Mutex<()> = Mutex::new(());
 pub fn with_renderer<T>(f: impl FnOnce(&mut Renderer) -> T) -> T {
     let _guard = GPU.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
     let _ = texstage_vk::take_validation_messages();
-    let desc = ContextDesc { device_index: None, validation: ValidationMode::Required };
-    let mut renderer = Renderer::new(&desc, Default::default()).expect("open the Vulkan device with validation");
+    let desc = ContextDesc {
+        device_index: None,
+        validation: ValidationMode::Required,
+    };
+    let mut renderer =
+        Renderer::new(&desc, Default::default()).expect("open the Vulkan device with validation");
     let out = f(&mut renderer);
     drop(renderer);
     let messages = texstage_vk::take_validation_messages();
-    assert!(messages.is_empty(), "validation layer reported:\n{}", messages.join("\n"));
+    assert!(
+        messages.is_empty(),
+        "validation layer reported:\n{}",
+        messages.join("\n")
+    );
     out
 }
 
@@ -40,7 +48,12 @@ pub fn fullscreen_quad(diffuse: [f32; 4], specular: [f32; 4]) -> (Vec<f32>, u32)
         }
         v
     };
-    let corners = [corner(0.0, 0.0), corner(1.0, 0.0), corner(0.0, 1.0), corner(1.0, 1.0)];
+    let corners = [
+        corner(0.0, 0.0),
+        corner(1.0, 0.0),
+        corner(0.0, 1.0),
+        corner(1.0, 1.0),
+    ];
     let mut data = Vec::new();
     for k in [0, 2, 1, 1, 2, 3] {
         data.extend_from_slice(&corners[k]);
@@ -68,15 +81,36 @@ pub fn render_and_compare(
 ) -> Comparison {
     let (vertices, count) = fullscreen_quad(diffuse, specular);
     let out = renderer
-        .draw(prepared, "test setup", &vertices, count, size, [0.0, 0.0, 0.0, 0.0], 1)
+        .draw(
+            prepared,
+            "test setup",
+            &vertices,
+            count,
+            size,
+            [0.0, 0.0, 0.0, 0.0],
+            1,
+        )
         .unwrap_or_else(|e| panic!("render failed: {e}"));
-    let textures: [Option<&TextureImage>; MAX_STAGES] = std::array::from_fn(|i| prepared.textures[i].as_ref());
+    let textures: [Option<&TextureImage>; MAX_STAGES] =
+        std::array::from_fn(|i| prepared.textures[i].as_ref());
     let samplers = [SamplerState::default(); MAX_STAGES];
-    let mut cmp = Comparison { max_error: 0.0, worst: (0, 0, [0; 4], [0.0; 4]) };
+    let mut cmp = Comparison {
+        max_error: 0.0,
+        worst: (0, 0, [0; 4], [0.0; 4]),
+    };
     for y in 0..size[1] {
         for x in 0..size[0] {
-            let uv = [(x as f32 + 0.5) / size[0] as f32, (y as f32 + 0.5) / size[1] as f32, 0.0, 1.0];
-            let inputs = PixelInputs { diffuse, specular, texcoords: [uv; MAX_STAGES] };
+            let uv = [
+                (x as f32 + 0.5) / size[0] as f32,
+                (y as f32 + 0.5) / size[1] as f32,
+                0.0,
+                1.0,
+            ];
+            let inputs = PixelInputs {
+                diffuse,
+                specular,
+                texcoords: [uv; MAX_STAGES],
+            };
             let want = evaluate_pixel::<FloatArith>(&prepared.setup, &textures, &samplers, &inputs)
                 .expect("reference evaluates")
                 .color;

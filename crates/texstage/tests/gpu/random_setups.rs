@@ -15,7 +15,10 @@ fn op() -> impl Strategy<Value = TextureOp> {
             .filter(|op| {
                 !matches!(
                     op,
-                    TextureOp::Disable | TextureOp::PreModulate | TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance
+                    TextureOp::Disable
+                        | TextureOp::PreModulate
+                        | TextureOp::BumpEnvMap
+                        | TextureOp::BumpEnvMapLuminance
                 )
             })
             .collect::<Vec<_>>(),
@@ -23,12 +26,27 @@ fn op() -> impl Strategy<Value = TextureOp> {
 }
 
 fn arg() -> impl Strategy<Value = Arg> {
-    (prop::sample::select(ArgSource::ALL.to_vec()), any::<bool>(), any::<bool>())
-        .prop_map(|(source, complement, alpha_replicate)| Arg { source, complement, alpha_replicate })
+    (
+        prop::sample::select(ArgSource::ALL.to_vec()),
+        any::<bool>(),
+        any::<bool>(),
+    )
+        .prop_map(|(source, complement, alpha_replicate)| Arg {
+            source,
+            complement,
+            alpha_replicate,
+        })
 }
 
 fn stage() -> impl Strategy<Value = (TextureOp, [Arg; 3], TextureOp, [Arg; 3], bool, u32)> {
-    (op(), [arg(), arg(), arg()], op(), [arg(), arg(), arg()], any::<bool>(), any::<u32>())
+    (
+        op(),
+        [arg(), arg(), arg()],
+        op(),
+        [arg(), arg(), arg()],
+        any::<bool>(),
+        any::<u32>(),
+    )
 }
 
 fn unit() -> impl Strategy<Value = [f32; 4]> {

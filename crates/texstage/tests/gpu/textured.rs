@@ -11,7 +11,9 @@ use texstage_model::StageSetup;
 use crate::harness::{assert_within, render_and_compare, with_renderer};
 
 fn scene_texture(name: &str) -> TextureImage {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes/textures").join(name);
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../scenes/textures")
+        .join(name);
     load_texture(&path, 0, "test").expect("scene texture loads")
 }
 
