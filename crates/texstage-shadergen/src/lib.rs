@@ -14,6 +14,7 @@
 pub mod glsl;
 pub mod interface;
 pub mod key;
+pub mod report;
 pub mod spirv;
 
 use std::time::Instant;
@@ -21,6 +22,7 @@ use std::time::Instant;
 pub use glsl::GeneratedGlsl;
 pub use interface::{SamplerSlot, ShaderInterface, UniformSlot, VertexInput, VERTEX_VEC4S};
 pub use key::{ShaderKey, Tier};
+pub use report::{dropped_state, modelled_stages, spirv_instruction_count, Dropped};
 use texstage_model::{StageSetup, MAX_STAGES};
 
 /// The generator's version, part of any persisted cache key.

@@ -71,6 +71,12 @@ enum Command {
     Explain {
         /// A scene (.toml) or stage-setup (.tss) file.
         file: PathBuf,
+        /// Precision tier.
+        #[arg(long, default_value = "fast", value_parser = ["fast"])]
+        tier: String,
+        /// Also print the SPIR-V disassembly (needs `spirv-dis` from spirv-tools).
+        #[arg(long)]
+        spirv: bool,
     },
 }
 
@@ -165,7 +171,7 @@ fn info(device: &DeviceArgs) -> Result<()> {
     Ok(())
 }
 
-fn explain(file: &Path) -> Result<()> {
+fn explain(file: &Path, spirv: bool) -> Result<()> {
     let (setup, bound) = if file.extension().is_some_and(|e| e == "toml") {
         let scene = Scene::load(file)?;
         let prepared = texstage::prepare(&scene)?;
@@ -181,25 +187,67 @@ fn explain(file: &Path) -> Result<()> {
     }
     let shader = texstage_shadergen::compile(&setup, &bound, &Default::default())
         .with_context(|| format!("{}: cannot generate a shader", file.display()))?;
+    let i = &shader.glsl.interface;
     println!("key: {}", shader.key);
     println!(
-        "active stages: {} of {} written",
+        "\nmodelled ({} of {} written stages active):",
         shader.key.stages.len(),
         setup.active_stage_count()
     );
-    let i = &shader.glsl.interface;
-    println!("vertex inputs: {:?}", i.vertex_inputs);
-    println!("uniforms: {:?}", i.uniforms);
-    println!("samplers: {:?}", i.samplers);
+    for line in texstage_shadergen::modelled_stages(&shader.key) {
+        println!("  {line}");
+    }
+    println!("  vertex inputs: {:?}", i.vertex_inputs);
+    println!("  uniforms: {:?}", i.uniforms);
     println!(
-        "SPIR-V: vertex {} words, fragment {} words; glslang {:.1} ms",
+        "  samplers: {}",
+        i.samplers
+            .iter()
+            .map(|s| format!("binding {} = stage {}", s.binding, s.stage))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    let dropped = texstage_shadergen::dropped_state(&setup, &shader.key);
+    println!("\ndropped ({}):", dropped.len());
+    for d in &dropped {
+        println!("  {d}");
+    }
+    let count =
+        |w: &[u32]| texstage_shadergen::spirv_instruction_count(w).map_or("?".to_string(), |n| n.to_string());
+    println!(
+        "\nSPIR-V: vertex {} words / {} instructions, fragment {} words / {} instructions; glslang {:.1} ms",
         shader.vertex_spirv.len(),
+        count(&shader.vertex_spirv),
         shader.fragment_spirv.len(),
+        count(&shader.fragment_spirv),
         shader.compile_ms
     );
     println!("\n--- fragment shader ---\n{}", shader.glsl.fragment);
     println!("--- vertex shader ---\n{}", shader.glsl.vertex);
+    if spirv {
+        println!(
+            "--- fragment SPIR-V ---\n{}",
+            disassemble(&shader.fragment_spirv)?
+        );
+    }
     Ok(())
+}
+
+fn disassemble(words: &[u32]) -> Result<String> {
+    use std::io::Write as _;
+    let mut child = std::process::Command::new("spirv-dis")
+        .arg("-")
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .context("--spirv needs spirv-dis: apt-get install spirv-tools")?;
+    let bytes: Vec<u8> = words.iter().flat_map(|w| w.to_le_bytes()).collect();
+    child.stdin.take().context("spirv-dis stdin")?.write_all(&bytes)?;
+    let out = child.wait_with_output()?;
+    if !out.status.success() {
+        bail!("spirv-dis failed: {}", String::from_utf8_lossy(&out.stderr));
+    }
+    Ok(String::from_utf8_lossy(&out.stdout).into_owned())
 }
 
 fn run(cli: Cli) -> Result<()> {
@@ -212,7 +260,7 @@ fn run(cli: Cli) -> Result<()> {
             device,
         } => render(&scene, &output, size, force, &device),
         Command::Info { device } => info(&device),
-        Command::Explain { file } => explain(&file),
+        Command::Explain { file, tier: _, spirv } => explain(&file, spirv),
     }
 }
 

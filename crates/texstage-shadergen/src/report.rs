@@ -1,0 +1,186 @@
+//! Why the key looks the way it does: every piece of state the setup wrote
+//! that the key drops, named with its stage and the reason (for
+//! `texstage explain`).
+
+use std::fmt;
+
+use texstage_model::setup::StateRef;
+use texstage_model::stage::{ArgSource, TextureOp};
+use texstage_model::{StageSetup, MAX_STAGES};
+
+use crate::key::{ShaderKey, StageTexture};
+
+/// One piece of written state the shader does not model.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Dropped {
+    /// The state, e.g. `stage 3 COLOROP`.
+    pub state: String,
+    /// Why it cannot change the pixel.
+    pub reason: String,
+}
+
+impl fmt::Display for Dropped {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.state, self.reason)
+    }
+}
+
+const ARG_NAMES: [[&str; 3]; 2] = [
+    ["COLORARG0", "COLORARG1", "COLORARG2"],
+    ["ALPHAARG0", "ALPHAARG1", "ALPHAARG2"],
+];
+
+fn is_bump(op: TextureOp) -> bool {
+    matches!(op, TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance)
+}
+
+/// Lists the state `setup` wrote (its origins) that `key` does not model.
+pub fn dropped_state(setup: &StageSetup, key: &ShaderKey) -> Vec<Dropped> {
+    let active = setup.active_stage_count();
+    let mut out = Vec::new();
+    let mut drop = |state: StateRef, reason: String| {
+        out.push(Dropped {
+            state: state.to_string(),
+            reason,
+        })
+    };
+    let key_stage = |n: usize| key.stages.iter().find(|s| usize::from(s.index) == n);
+    for (&state, _) in setup.origins.iter() {
+        let Some(n) = state.stage.map(usize::from) else {
+            if state.name == "TEXTUREFACTOR" && !reads_tfactor(key) {
+                drop(state, "no active stage reads TFACTOR".into());
+            }
+            continue;
+        };
+        if n >= MAX_STAGES {
+            continue;
+        }
+        if n == active && state.name == "COLOROP" {
+            continue; // the DISABLE that ends the cascade is modelled: it is where the shader stops
+        }
+        if n >= active {
+            let reason = format!("the cascade ends at stage {active} (COLOROP = DISABLE)");
+            drop(state, reason);
+            continue;
+        }
+        let s = &setup.stages[n];
+        let Some(ks) = key_stage(n) else {
+            if state.name != "RESULTARG" {
+                drop(state, format!("stage {n} writes TEMP and no stage reads TEMP"));
+            } else {
+                drop(state, "TEMP is never read, so the stage's result is dead".into());
+            }
+            continue;
+        };
+        let reason = match state.name {
+            "ALPHAOP" | "ALPHAARG0" | "ALPHAARG1" | "ALPHAARG2" if ks.alpha.is_none() => {
+                Some(if is_bump(s.color.op) {
+                    format!("{} stage: its result is CURRENT unchanged", s.color.op.d3d_name())
+                } else {
+                    "DOTPRODUCT3 as the colour op writes alpha too".into()
+                })
+            }
+            name => {
+                let channel = ARG_NAMES.iter().position(|names| names.contains(&name));
+                match channel {
+                    Some(c) => {
+                        let slot = ARG_NAMES[c].iter().position(|&a| a == name).unwrap_or(0);
+                        let op = if c == 0 { s.color.op } else { s.alpha.op };
+                        (!op.reads_args()[slot]).then(|| format!("{} does not read ARG{slot}", op.d3d_name()))
+                    }
+                    None => match name {
+                        "TEXTURE" if ks.texture == StageTexture::None => {
+                            Some("no argument of the stage reads TEXTURE, so nothing is bound".into())
+                        }
+                        "TEXCOORDINDEX" if ks.texture == StageTexture::None => {
+                            Some("the stage samples no texture".into())
+                        }
+                        "BUMPENVMAT00" | "BUMPENVMAT01" | "BUMPENVMAT10" | "BUMPENVMAT11"
+                            if !is_bump(s.color.op) =>
+                        {
+                            Some("only a BUMPENVMAP(LUMINANCE) stage uses its matrix".into())
+                        }
+                        "BUMPENVLSCALE" | "BUMPENVLOFFSET"
+                            if s.color.op != TextureOp::BumpEnvMapLuminance =>
+                        {
+                            Some("only a BUMPENVMAPLUMINANCE stage uses it".into())
+                        }
+                        "CONSTANT"
+                            if !ks.color.reads(ArgSource::Constant)
+                                && !ks.alpha.is_some_and(|a| a.reads(ArgSource::Constant)) =>
+                        {
+                            Some("no argument of the stage reads CONSTANT".into())
+                        }
+                        _ => None,
+                    },
+                }
+            }
+        };
+        if let Some(reason) = reason {
+            drop(state, reason);
+        }
+    }
+    out
+}
+
+fn reads_tfactor(key: &ShaderKey) -> bool {
+    key.reads(ArgSource::TFactor)
+        || key.stages.iter().any(|s| {
+            s.color.op == TextureOp::BlendFactorAlpha
+                || s.alpha.is_some_and(|a| a.op == TextureOp::BlendFactorAlpha)
+        })
+}
+
+/// What the key models, one line per active stage, in words.
+pub fn modelled_stages(key: &ShaderKey) -> Vec<String> {
+    key.stages
+        .iter()
+        .map(|s| {
+            let mut line = format!(
+                "stage {}: colour {}",
+                s.index,
+                crate::key::combiner_text(&s.color)
+            );
+            match &s.alpha {
+                Some(a) if a.op == TextureOp::Disable => line.push_str(", alpha kept (ALPHAOP = DISABLE)"),
+                Some(a) => line.push_str(&format!(", alpha {}", crate::key::combiner_text(a))),
+                None if is_bump(s.color.op) => line.push_str(", result = CURRENT unchanged (bump stage)"),
+                None => line.push_str(", alpha written by DOTPRODUCT3"),
+            }
+            if s.result == texstage_model::ResultTarget::Temp {
+                line.push_str(", writes TEMP (read later)");
+            }
+            match s.texture {
+                StageTexture::None => {}
+                StageTexture::Bound { texcoord } => {
+                    line.push_str(&format!(", samples its texture with set {texcoord}"))
+                }
+                StageTexture::Unbound => line.push_str(", reads TEXTURE but none is bound: (0,0,0,1)"),
+            }
+            if let Some(lum) = s.bumped_by_previous {
+                line.push_str(if lum {
+                    ", coordinates bumped + luminance"
+                } else {
+                    ", coordinates bumped"
+                });
+            }
+            line
+        })
+        .collect()
+}
+
+/// The number of instructions in a SPIR-V module (after the 5-word header);
+/// `None` if the word stream is malformed.
+pub fn spirv_instruction_count(words: &[u32]) -> Option<usize> {
+    let mut i = 5;
+    let mut count = 0;
+    while i < words.len() {
+        let len = (words[i] >> 16) as usize;
+        if len == 0 {
+            return None;
+        }
+        i += len;
+        count += 1;
+    }
+    (i == words.len()).then_some(count)
+}
