@@ -92,7 +92,12 @@ impl<'k> Writer<'k> {
         e
     }
 
-    fn combiner(&mut self, stage: &KeyStage, c: &KeyCombiner) -> Result<String, GenError> {
+    fn combiner(
+        &mut self,
+        stage: &KeyStage,
+        c: &KeyCombiner,
+        state: &'static str,
+    ) -> Result<String, GenError> {
         let mut args = Vec::new();
         for a in c.read_args() {
             args.push(self.arg(stage, a));
@@ -114,6 +119,7 @@ impl<'k> Writer<'k> {
             TextureOp::PreModulate => {
                 return Err(GenError::Unsupported {
                     stage: stage.index,
+                    state,
                     what: "D3DTOP_PREMODULATE",
                 })
             }
@@ -181,7 +187,7 @@ impl<'k> Writer<'k> {
                 "tmp"
             }
         };
-        let color = self.combiner(st, &st.color)?;
+        let color = self.combiner(st, &st.color, "COLOROP")?;
         match &st.alpha {
             None => {
                 let _ = writeln!(self.body, "    {dst} = {color};");
@@ -195,7 +201,7 @@ impl<'k> Writer<'k> {
                 return Ok(());
             }
             Some(a) => {
-                let alpha = self.combiner(st, a)?;
+                let alpha = self.combiner(st, a, "ALPHAOP")?;
                 let _ = writeln!(self.body, "    {dst} = vec4(({color}).rgb, ({alpha}).a);");
             }
         }

@@ -32,10 +32,12 @@ pub const GENERATOR_VERSION: &str = concat!("texstage-shadergen ", env!("CARGO_P
 #[derive(Debug, thiserror::Error)]
 pub enum GenError {
     /// The setup uses something this generator does not emit yet.
-    #[error("stage {stage}: {what} is not supported by the shader generator yet")]
+    #[error("stage {stage} {state}: {what} is not supported by the shader generator yet")]
     Unsupported {
         /// The stage.
         stage: u8,
+        /// The state that selects it (`COLOROP` or `ALPHAOP`).
+        state: &'static str,
         /// What is unsupported.
         what: &'static str,
     },
@@ -58,6 +60,18 @@ pub enum GenError {
         /// glslang's log.
         log: String,
     },
+}
+
+impl GenError {
+    /// The stage state the error is about, to locate it in the user's file.
+    pub fn state(&self) -> Option<texstage_model::setup::StateRef> {
+        use texstage_model::setup::StateRef;
+        match *self {
+            GenError::Unsupported { stage, state, .. } => Some(StateRef::stage(stage.into(), state)),
+            GenError::TexCoordIndex { stage, .. } => Some(StateRef::stage(stage.into(), "TEXCOORDINDEX")),
+            _ => None,
+        }
+    }
 }
 
 /// Options for [`compile`].

@@ -28,13 +28,13 @@ pub enum RenderError {
     /// A texture.
     #[error(transparent)]
     Texture(#[from] TextureError),
-    /// Shader generation.
-    #[error("{file}: {source}")]
+    /// Shader generation; `file` is `path:line:col` where the setup wrote the state.
+    #[error("{file}: error: {error}")]
     Shader {
-        /// The setup file.
+        /// The setup file, with the location of the offending state when known.
         file: String,
         /// The generator's error.
-        source: GenError,
+        error: GenError,
     },
     /// The Vulkan layer.
     #[error(transparent)]
@@ -178,18 +178,16 @@ impl Renderer {
         clear: [f32; 4],
         frames: u32,
     ) -> Result<Rendered, RenderError> {
-        texstage_shadergen::validate(&prepared.setup).map_err(|source| RenderError::Shader {
-            file: setup_name.to_string(),
-            source,
-        })?;
+        let located = |error: GenError| {
+            let at = error.state().and_then(|state| prepared.setup.origin(state));
+            let file = at.map_or_else(|| setup_name.to_string(), |loc| loc.to_string());
+            RenderError::Shader { file, error }
+        };
+        texstage_shadergen::validate(&prepared.setup).map_err(located)?;
         let key = ShaderKey::new(&prepared.setup, &prepared.bound(), self.options.tier);
         let (mut compile_ms, mut pipeline_ms) = (0.0, 0.0);
         if !self.pipelines.contains_key(&key) {
-            let shader =
-                texstage_shadergen::compile_key(key.clone()).map_err(|source| RenderError::Shader {
-                    file: setup_name.to_string(),
-                    source,
-                })?;
+            let shader = texstage_shadergen::compile_key(key.clone()).map_err(located)?;
             let attributes: Vec<vk::VertexAttribute> = shader
                 .glsl
                 .interface

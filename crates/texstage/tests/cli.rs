@@ -231,3 +231,25 @@ fn explain_prints_the_key_and_glsl_of_each_scene() {
         );
     }
 }
+
+#[test]
+fn op_the_generator_cannot_emit_is_a_located_error() {
+    let dir = scratch("premodulate");
+    let scene = write_scene(
+        &dir,
+        "\nSetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_PREMODULATE);\n",
+        "",
+    );
+    let o = texstage(&[
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        dir.join("o.png").to_str().unwrap(),
+    ]);
+    assert_clean_failure(&o);
+    let err = stderr(&o);
+    assert!(
+        err.contains("setup.tss:2:41") && err.contains("PREMODULATE"),
+        "{err}"
+    );
+}
