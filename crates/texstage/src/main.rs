@@ -40,6 +40,7 @@ impl DeviceArgs {
         ContextDesc {
             device_index: self.device,
             validation,
+            ..ContextDesc::default()
         }
     }
 }

@@ -21,6 +21,7 @@ pub fn with_renderer<T>(f: impl FnOnce(&mut Renderer) -> T) -> T {
     let desc = ContextDesc {
         device_index: None,
         validation: ValidationMode::Required,
+        ..ContextDesc::default()
     };
     let mut renderer =
         Renderer::new(&desc, Default::default()).expect("open the Vulkan device with validation");

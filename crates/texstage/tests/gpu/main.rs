@@ -6,5 +6,6 @@
 mod constant_inputs;
 mod harness;
 mod random_setups;
+mod scene_reference;
 mod scenes;
 mod textured;

@@ -1,0 +1,134 @@
+//! A CPU rasteriser of texstage's own vertex data, so the reference can
+//! evaluate exactly the pixels the GPU shades: for a pixel centre it finds
+//! the covering triangle and interpolates every attribute perspective-
+//! correctly (barycentrics divided by clip w), as Vulkan does.
+//!
+//! Coverage at shared edges follows no fill rule (the first triangle found
+//! wins), so comparisons should skip pixels on triangle edges; interior
+//! pixels are what the tests compare.
+
+use texstage_reference::PixelInputs;
+use texstage_shadergen::VERTEX_VEC4S;
+
+const FLOATS: usize = VERTEX_VEC4S * 4;
+
+/// The interpolated inputs at one pixel, and how far the pixel centre is
+/// from the nearest triangle edge (in pixels), for skipping edge pixels.
+#[derive(Debug, Clone, Copy)]
+pub struct Sample {
+    /// Diffuse, specular and texture coordinates at the pixel centre.
+    pub inputs: PixelInputs,
+    /// Distance in pixels from the pixel centre to the closest edge.
+    pub edge_distance: f32,
+}
+
+struct ScreenVertex {
+    x: f32,
+    y: f32,
+    inv_w: f32,
+}
+
+fn to_screen(v: &[f32], size: [u32; 2]) -> Option<ScreenVertex> {
+    let (x, y, w) = (v[0], v[1], v[3]);
+    if !(w.is_finite() && w > 0.0) {
+        return None;
+    }
+    // Direct3D clip space: y up; pixel rows go down.
+    let ndc_x = x / w;
+    let ndc_y = y / w;
+    Some(ScreenVertex {
+        x: (ndc_x * 0.5 + 0.5) * size[0] as f32,
+        y: (0.5 - ndc_y * 0.5) * size[1] as f32,
+        inv_w: 1.0 / w,
+    })
+}
+
+/// Interpolates the triangle list `vertices` at the centre of pixel (px, py).
+pub fn sample_at(vertices: &[f32], size: [u32; 2], px: u32, py: u32) -> Option<Sample> {
+    let (cx, cy) = (px as f32 + 0.5, py as f32 + 0.5);
+    for tri in vertices.chunks_exact(3 * FLOATS) {
+        let verts = [&tri[..FLOATS], &tri[FLOATS..2 * FLOATS], &tri[2 * FLOATS..]];
+        let (Some(a), Some(b), Some(c)) = (
+            to_screen(verts[0], size),
+            to_screen(verts[1], size),
+            to_screen(verts[2], size),
+        ) else {
+            continue;
+        };
+        let area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+        if area.abs() < 1e-12 {
+            continue;
+        }
+        let edge =
+            |p: &ScreenVertex, q: &ScreenVertex| ((q.x - p.x) * (cy - p.y) - (q.y - p.y) * (cx - p.x)) / area;
+        let (wa, wb, wc) = (edge(&b, &c), edge(&c, &a), edge(&a, &b));
+        if wa < 0.0 || wb < 0.0 || wc < 0.0 {
+            continue;
+        }
+        let len = |p: &ScreenVertex, q: &ScreenVertex| ((q.x - p.x).powi(2) + (q.y - p.y).powi(2)).sqrt();
+        // Screen-space distance to each edge = barycentric × (2·area / edge length).
+        let twice_area = area.abs();
+        let edge_distance = (wa * twice_area / len(&b, &c))
+            .min(wb * twice_area / len(&c, &a))
+            .min(wc * twice_area / len(&a, &b));
+        // Perspective-correct weights.
+        let (pa, pb, pc) = (wa * a.inv_w, wb * b.inv_w, wc * c.inv_w);
+        let sum = pa + pb + pc;
+        let lerp = |offset: usize| -> [f32; 4] {
+            std::array::from_fn(|k| {
+                (pa * verts[0][offset + k] + pb * verts[1][offset + k] + pc * verts[2][offset + k]) / sum
+            })
+        };
+        let inputs = PixelInputs {
+            diffuse: lerp(4),
+            specular: lerp(8),
+            texcoords: std::array::from_fn(|set| lerp(12 + 4 * set)),
+        };
+        return Some(Sample {
+            inputs,
+            edge_distance,
+        });
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn vertex(x: f32, y: f32, w: f32, u: f32) -> Vec<f32> {
+        let mut v = vec![0.0; FLOATS];
+        v[0] = x * w;
+        v[1] = y * w;
+        v[3] = w;
+        v[4..8].copy_from_slice(&[1.0, 0.5, 0.25, 1.0]);
+        v[12] = u;
+        v
+    }
+
+    #[test]
+    fn interpolation_is_perspective_correct() {
+        // A triangle whose right edge is twice as far away (w = 2): at the
+        // screen midpoint u is 1/3, not 1/2.
+        let mut data = vertex(-1.0, -1.0, 1.0, 0.0);
+        data.extend(vertex(1.0, -1.0, 2.0, 1.0));
+        data.extend(vertex(-1.0, 1.0, 1.0, 0.0));
+        let s = sample_at(&data, [64, 64], 31, 63)
+            .map(|s| s.inputs.texcoords[0][0])
+            .unwrap();
+        let expected = {
+            let x = 32.0 / 64.0; // screen fraction along the bottom edge
+            (x / 2.0) / ((1.0 - x) + x / 2.0)
+        };
+        assert!((s - expected).abs() < 0.02, "{s} vs {expected}");
+    }
+
+    #[test]
+    fn pixels_outside_every_triangle_have_no_sample() {
+        let mut data = vertex(-1.0, -1.0, 1.0, 0.0);
+        data.extend(vertex(0.0, -1.0, 1.0, 1.0));
+        data.extend(vertex(-1.0, 0.0, 1.0, 0.0));
+        assert!(sample_at(&data, [8, 8], 7, 0).is_none());
+        assert!(sample_at(&data, [8, 8], 0, 7).is_some());
+    }
+}
