@@ -68,6 +68,16 @@ enum Command {
         #[command(flatten)]
         device: DeviceArgs,
     },
+    /// Trace one pixel: each stage's inputs, arguments, op and result on the CPU reference, next to the GPU's pixel.
+    Trace {
+        /// The scene file (.toml).
+        scene: PathBuf,
+        /// The pixel, X,Y from the top left.
+        #[arg(long, value_parser = parse_pixel)]
+        pixel: [u32; 2],
+        #[command(flatten)]
+        device: DeviceArgs,
+    },
     /// Print the canonical shader key and generated GLSL of a scene or setup.
     Explain {
         /// A scene (.toml) or stage-setup (.tss) file.
@@ -79,6 +89,78 @@ enum Command {
         #[arg(long)]
         spirv: bool,
     },
+}
+
+fn parse_pixel(s: &str) -> Result<[u32; 2], String> {
+    let (x, y) = s
+        .split_once(',')
+        .ok_or_else(|| format!("pixel {s:?} must be X,Y, e.g. 128,64"))?;
+    let parse = |v: &str| {
+        v.trim()
+            .parse::<u32>()
+            .map_err(|_| format!("pixel {s:?} must be X,Y with whole numbers"))
+    };
+    Ok([parse(x)?, parse(y)?])
+}
+
+fn trace(scene_path: &Path, pixel: [u32; 2], device: &DeviceArgs) -> Result<()> {
+    use texstage_model::MAX_STAGES;
+    let scene = Scene::load(scene_path)?;
+    let [x, y] = pixel;
+    if x >= scene.size[0] || y >= scene.size[1] {
+        bail!(
+            "--pixel {x},{y} is outside the {}x{} render target",
+            scene.size[0],
+            scene.size[1]
+        );
+    }
+    let prepared = texstage::prepare(&scene)?;
+    let mut renderer = Renderer::new(&device.desc(), Default::default())?;
+    let out = renderer.render_scene(&scene, 1)?;
+    let i = ((y * out.width + x) * 4) as usize;
+    let gpu = &out.rgba8[i..i + 4];
+    println!("{}: pixel ({x}, {y}), key {}", scene_path.display(), out.key);
+    let (vertices, _) = texstage::geometry::build(&scene);
+    let Some(sample) = texstage::raster::sample_at(&vertices, scene.size, x, y) else {
+        println!("no triangle covers this pixel: GPU {gpu:?} (the clear colour)");
+        return Ok(());
+    };
+    let inputs = &sample.inputs;
+    println!(
+        "interpolated: diffuse {:?} specular {:?}",
+        inputs.diffuse, inputs.specular
+    );
+    for set in 0..MAX_STAGES {
+        if prepared
+            .setup
+            .stages
+            .iter()
+            .take(prepared.setup.active_stage_count())
+            .any(|s| s.texcoord_index as usize == set)
+        {
+            println!("  texcoord set {set}: {:?}", inputs.texcoords[set]);
+        }
+    }
+    let textures: [Option<&texstage_model::TextureImage>; MAX_STAGES] =
+        std::array::from_fn(|i| prepared.textures[i].as_ref());
+    let samplers = [texstage_reference::SamplerState::default(); MAX_STAGES];
+    let result = texstage_reference::evaluate_pixel::<texstage_reference::FloatArith>(
+        &prepared.setup,
+        &textures,
+        &samplers,
+        inputs,
+    )?;
+    println!("{}", result.trace);
+    let want = result.color.map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8);
+    let diff = (0..4)
+        .map(|c| (i32::from(gpu[c]) - i32::from(want[c])).abs())
+        .max()
+        .unwrap_or(0);
+    println!("reference {want:?}  GPU {gpu:?}  max difference {diff}/255");
+    if sample.edge_distance < 1.0 {
+        println!("(the pixel is within one pixel of a triangle edge; coverage may differ)");
+    }
+    Ok(())
 }
 
 fn parse_size(s: &str) -> Result<[u32; 2], String> {
@@ -261,6 +343,7 @@ fn run(cli: Cli) -> Result<()> {
             device,
         } => render(&scene, &output, size, force, &device),
         Command::Info { device } => info(&device),
+        Command::Trace { scene, pixel, device } => trace(&scene, pixel, &device),
         Command::Explain { file, tier: _, spirv } => explain(&file, spirv),
     }
 }

@@ -253,3 +253,27 @@ fn op_the_generator_cannot_emit_is_a_located_error() {
         "{err}"
     );
 }
+
+#[test]
+fn gpu_trace_prints_each_stage_next_to_the_gpu_pixel() {
+    let o = texstage(&[
+        "trace",
+        scenes_dir().join("dot3.toml").to_str().unwrap(),
+        "--pixel",
+        "256,300",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        text.contains("stage 0:") && text.contains("DOTPRODUCT3") && text.contains("stage 1:"),
+        "{text}"
+    );
+    assert!(text.contains("GPU ["), "{text}");
+    let outside = texstage(&[
+        "trace",
+        scenes_dir().join("dot3.toml").to_str().unwrap(),
+        "--pixel",
+        "9999,1",
+    ]);
+    assert_clean_failure(&outside);
+}

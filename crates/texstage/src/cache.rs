@@ -1,0 +1,445 @@
+//! The on-disk cache: SPIR-V per [`ShaderKey`], and the Vulkan pipeline
+//! cache blob, in one directory.
+//!
+//! ## Shader entries
+//! File name: the 64-bit FNV-1a (hex) of the key's canonical text, the
+//! generator version, the glslang version and a fingerprint of the
+//! generated GLSL plus the helper libraries it includes (so a generator
+//! change without a version bump still misses). Content, little endian:
+//!
+//! ```text
+//! "TSSPV1\0\0" | u32 len, key text | u32 len, generator | u32 len, glslang
+//! | u64 GLSL fingerprint | u32 vertex words | u32 fragment words
+//! | u64 FNV-1a of every other byte of the file | vertex words, fragment words
+//! ```
+//!
+//! Loading compares every identity field (a hash collision or a version
+//! change reads as stale, never as a hit), the exact length, the checksum
+//! and the SPIR-V magic of both stages. Anything else is a
+//! [`CacheEvent::Rejected`]: the file is deleted and the caller recompiles.
+//! No file content can make the loader panic or allocate more than the
+//! file's own size (capped at [`MAX_ENTRY_BYTES`]).
+//!
+//! ## Pipeline cache
+//! `pipeline-cache.bin`: `"TSPLC1\0\0" | u64 length | u64 FNV-1a | data`.
+//! The frame only guards against torn or flipped bytes on disk; whether the
+//! data fits the device is `texstage_vk`'s header check
+//! (`Context::pipeline_cache_status`).
+//!
+//! Every write goes to a unique temporary file in the same directory and is
+//! renamed over the entry, so a crash leaves the old entry or the new one,
+//! never a half entry; concurrent writers of one key each rename whole files.
+
+use std::fmt;
+use std::fs;
+use std::io::{self, Read, Write};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
+
+use texstage_shadergen::spirv::{glslang_version, HELPER_LIBRARIES};
+use texstage_shadergen::{GeneratedGlsl, ShaderKey, GENERATOR_VERSION};
+
+const SHADER_MAGIC: &[u8; 8] = b"TSSPV1\0\0";
+const PIPELINE_MAGIC: &[u8; 8] = b"TSPLC1\0\0";
+const PIPELINE_FILE: &str = "pipeline-cache.bin";
+const PIPELINE_KEY: &str = "vulkan pipeline cache";
+const SPIRV_MAGIC: u32 = 0x0723_0203;
+/// Larger files are rejected without being read (a shader pair is KiBs).
+pub const MAX_ENTRY_BYTES: u64 = 64 << 20;
+
+/// Why the cache could not be opened or written (a failed load is a
+/// [`CacheEvent`] instead: the caller just recompiles).
+#[derive(Debug, thiserror::Error)]
+pub enum CacheError {
+    /// A file-system call failed.
+    #[error("shader cache: {path}: {source}")]
+    Io {
+        /// The file or directory.
+        path: PathBuf,
+        /// The OS error.
+        source: io::Error,
+    },
+}
+
+/// What a cache lookup or store did, for logs and statistics.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum CacheEvent {
+    /// A valid entry was found.
+    Hit {
+        /// The key text.
+        key: String,
+    },
+    /// No entry exists.
+    Miss {
+        /// The key text.
+        key: String,
+    },
+    /// An entry was written.
+    Stored {
+        /// The key text.
+        key: String,
+    },
+    /// A corrupt or stale entry: reported, deleted, never used.
+    Rejected {
+        /// The entry file.
+        path: PathBuf,
+        /// What was wrong with it.
+        reason: String,
+    },
+}
+
+impl fmt::Display for CacheEvent {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            CacheEvent::Hit { key } => write!(f, "cache hit: {key}"),
+            CacheEvent::Miss { key } => write!(f, "cache miss: {key}"),
+            CacheEvent::Stored { key } => write!(f, "cache stored: {key}"),
+            CacheEvent::Rejected { path, reason } => {
+                write!(f, "cache entry {} rejected: {reason}", path.display())
+            }
+        }
+    }
+}
+
+/// Both stages of a cached shader.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct CachedSpirv {
+    /// Vertex SPIR-V words.
+    pub vertex: Vec<u32>,
+    /// Fragment SPIR-V words.
+    pub fragment: Vec<u32>,
+}
+
+/// A cache directory. Cheap to share: it holds only paths and versions.
+#[derive(Debug, Clone)]
+pub struct DiskCache {
+    dir: PathBuf,
+    generator: String,
+    glslang: String,
+}
+
+/// 64-bit FNV-1a.
+#[derive(Clone, Copy)]
+struct Fnv(u64);
+
+impl Fnv {
+    fn new() -> Self {
+        Fnv(0xcbf2_9ce4_8422_2325)
+    }
+    fn write(&mut self, bytes: &[u8]) -> &mut Self {
+        for &b in bytes {
+            self.0 = (self.0 ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3);
+        }
+        self
+    }
+    /// Length-prefixed, so `("ab", "c")` and `("a", "bc")` differ.
+    fn field(&mut self, bytes: &[u8]) -> &mut Self {
+        self.write(&(bytes.len() as u64).to_le_bytes()).write(bytes)
+    }
+}
+
+/// Everything an entry must match to be used.
+struct EntryId {
+    key: String,
+    generator: String,
+    glslang: String,
+    source: u64,
+}
+
+impl EntryId {
+    fn file_name(&self) -> String {
+        let mut h = Fnv::new();
+        h.field(self.key.as_bytes())
+            .field(self.generator.as_bytes())
+            .field(self.glslang.as_bytes())
+            .write(&self.source.to_le_bytes());
+        format!("{:016x}.tsspv", h.0)
+    }
+}
+
+impl DiskCache {
+    /// Opens (creating if needed) the cache directory `dir`.
+    pub fn open(dir: &Path) -> Result<Self, CacheError> {
+        Self::with_versions(dir, GENERATOR_VERSION, glslang_version())
+    }
+
+    /// [`DiskCache::open`] with explicit versions, so tests can simulate
+    /// an upgrade; not for production use.
+    #[doc(hidden)]
+    pub fn with_versions(dir: &Path, generator: &str, glslang: &str) -> Result<Self, CacheError> {
+        let io_err = |source| CacheError::Io {
+            path: dir.to_owned(),
+            source,
+        };
+        // Fails (AlreadyExists) when `dir` is a file.
+        fs::create_dir_all(dir).map_err(io_err)?;
+        Ok(DiskCache {
+            dir: dir.to_owned(),
+            generator: generator.to_owned(),
+            glslang: glslang.to_owned(),
+        })
+    }
+
+    /// `$XDG_CACHE_HOME/texstage`, else `$HOME/.cache/texstage`.
+    pub fn default_dir() -> Option<PathBuf> {
+        let base = std::env::var_os("XDG_CACHE_HOME")
+            .filter(|v| !v.is_empty())
+            .map(PathBuf::from)
+            .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".cache")))?;
+        Some(base.join("texstage"))
+    }
+
+    /// The directory.
+    pub fn dir(&self) -> &Path {
+        &self.dir
+    }
+
+    fn entry_id(&self, key: &ShaderKey, glsl: &GeneratedGlsl) -> EntryId {
+        let mut h = Fnv::new();
+        h.field(glsl.vertex.as_bytes()).field(glsl.fragment.as_bytes());
+        for (name, text) in HELPER_LIBRARIES {
+            h.field(name.as_bytes()).field(text.as_bytes());
+        }
+        EntryId {
+            key: key.to_string(),
+            generator: self.generator.clone(),
+            glslang: self.glslang.clone(),
+            source: h.0,
+        }
+    }
+
+    /// The entry file `key` (with its generated `glsl`) would use.
+    pub fn shader_path(&self, key: &ShaderKey, glsl: &GeneratedGlsl) -> PathBuf {
+        self.dir.join(self.entry_id(key, glsl).file_name())
+    }
+
+    /// Looks `key` up. `glsl` is `texstage_shadergen::glsl::generate(key)`
+    /// (cheap, and needed anyway for the interface on a hit). The event is
+    /// `Hit`, `Miss`, or `Rejected` (the entry was deleted; recompile).
+    pub fn load_shader(&self, key: &ShaderKey, glsl: &GeneratedGlsl) -> (Option<CachedSpirv>, CacheEvent) {
+        let id = self.entry_id(key, glsl);
+        let path = self.dir.join(id.file_name());
+        match read_limited(&path) {
+            Ok(None) => (None, CacheEvent::Miss { key: id.key }),
+            Ok(Some(bytes)) => match decode_shader(&bytes, &id) {
+                Ok(spirv) => (Some(spirv), CacheEvent::Hit { key: id.key }),
+                Err(reason) => (None, reject(path, reason)),
+            },
+            Err(reason) => (None, reject(path, reason)),
+        }
+    }
+
+    /// Writes the entry for `key` atomically (replacing any old one).
+    pub fn store_shader(
+        &self,
+        key: &ShaderKey,
+        glsl: &GeneratedGlsl,
+        vertex: &[u32],
+        fragment: &[u32],
+    ) -> Result<CacheEvent, CacheError> {
+        let id = self.entry_id(key, glsl);
+        let path = self.dir.join(id.file_name());
+        write_atomic(&path, &encode_shader(&id, vertex, fragment))?;
+        Ok(CacheEvent::Stored { key: id.key })
+    }
+
+    /// The stored pipeline cache blob, unless absent (`Miss`) or damaged
+    /// (`Rejected`, deleted).
+    pub fn load_pipeline_cache(&self) -> (Option<Vec<u8>>, CacheEvent) {
+        let path = self.dir.join(PIPELINE_FILE);
+        let key = PIPELINE_KEY.to_owned();
+        let decoded = read_limited(&path).and_then(|bytes| bytes.map(|b| decode_pipeline(&b)).transpose());
+        match decoded {
+            Ok(None) => (None, CacheEvent::Miss { key }),
+            Ok(Some(data)) => (Some(data), CacheEvent::Hit { key }),
+            Err(reason) => (None, reject(path, reason)),
+        }
+    }
+
+    /// Replaces the pipeline cache blob atomically.
+    pub fn store_pipeline_cache(&self, data: &[u8]) -> Result<CacheEvent, CacheError> {
+        let mut out = Vec::with_capacity(data.len() + 24);
+        out.extend_from_slice(PIPELINE_MAGIC);
+        out.extend_from_slice(&(data.len() as u64).to_le_bytes());
+        out.extend_from_slice(&Fnv::new().write(data).0.to_le_bytes());
+        out.extend_from_slice(data);
+        write_atomic(&self.dir.join(PIPELINE_FILE), &out)?;
+        Ok(CacheEvent::Stored {
+            key: PIPELINE_KEY.to_owned(),
+        })
+    }
+}
+
+fn reject(path: PathBuf, reason: String) -> CacheEvent {
+    // Best effort: a file we cannot delete is overwritten by the next store.
+    let _ = fs::remove_file(&path);
+    CacheEvent::Rejected { path, reason }
+}
+
+/// `Ok(None)` when the file does not exist; `Err(reason)` when it cannot be
+/// read or exceeds [`MAX_ENTRY_BYTES`].
+fn read_limited(path: &Path) -> Result<Option<Vec<u8>>, String> {
+    let file = match fs::File::open(path) {
+        Ok(f) => f,
+        Err(e) if e.kind() == io::ErrorKind::NotFound => return Ok(None),
+        Err(e) => return Err(format!("cannot open: {e}")),
+    };
+    let mut bytes = Vec::new();
+    file.take(MAX_ENTRY_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| format!("cannot read: {e}"))?;
+    if bytes.len() as u64 > MAX_ENTRY_BYTES {
+        return Err(format!("larger than {MAX_ENTRY_BYTES} bytes"));
+    }
+    Ok(Some(bytes))
+}
+
+fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), CacheError> {
+    static COUNTER: AtomicU64 = AtomicU64::new(0);
+    let name = path.file_name().map(|n| n.to_string_lossy()).unwrap_or_default();
+    let n = COUNTER.fetch_add(1, Ordering::Relaxed);
+    let tmp = path.with_file_name(format!(".{name}.{}-{n}.tmp", std::process::id()));
+    let result = fs::OpenOptions::new()
+        .write(true)
+        .create_new(true)
+        .open(&tmp)
+        .and_then(|mut f| {
+            f.write_all(bytes)?;
+            f.sync_all()
+        })
+        .and_then(|()| fs::rename(&tmp, path));
+    result.map_err(|source| {
+        let _ = fs::remove_file(&tmp);
+        CacheError::Io {
+            path: path.to_owned(),
+            source,
+        }
+    })
+}
+
+fn push_field(out: &mut Vec<u8>, text: &str) {
+    out.extend_from_slice(&(text.len() as u32).to_le_bytes());
+    out.extend_from_slice(text.as_bytes());
+}
+
+fn encode_shader(id: &EntryId, vertex: &[u32], fragment: &[u32]) -> Vec<u8> {
+    let mut out = SHADER_MAGIC.to_vec();
+    push_field(&mut out, &id.key);
+    push_field(&mut out, &id.generator);
+    push_field(&mut out, &id.glslang);
+    out.extend_from_slice(&id.source.to_le_bytes());
+    out.extend_from_slice(&(vertex.len() as u32).to_le_bytes());
+    out.extend_from_slice(&(fragment.len() as u32).to_le_bytes());
+    let checksum_at = out.len();
+    out.extend_from_slice(&[0; 8]);
+    for w in vertex.iter().chain(fragment) {
+        out.extend_from_slice(&w.to_le_bytes());
+    }
+    let sum = Fnv::new()
+        .write(&out[..checksum_at])
+        .write(&out[checksum_at + 8..])
+        .0;
+    out[checksum_at..checksum_at + 8].copy_from_slice(&sum.to_le_bytes());
+    out
+}
+
+/// A bounds-checked cursor: every read is a `Result`, never a panic.
+struct Reader<'a> {
+    bytes: &'a [u8],
+    pos: usize,
+}
+
+impl<'a> Reader<'a> {
+    fn take(&mut self, n: usize, what: &str) -> Result<&'a [u8], String> {
+        let rest = self.bytes.len() - self.pos;
+        if n > rest {
+            return Err(format!("truncated: {what} needs {n} bytes, {rest} left"));
+        }
+        self.pos += n;
+        Ok(&self.bytes[self.pos - n..self.pos])
+    }
+    fn u32(&mut self, what: &str) -> Result<u32, String> {
+        let b = self.take(4, what)?;
+        Ok(u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+    }
+    fn u64(&mut self, what: &str) -> Result<u64, String> {
+        let (lo, hi) = (self.u32(what)?, self.u32(what)?);
+        Ok(u64::from(lo) | (u64::from(hi) << 32))
+    }
+    fn text(&mut self, what: &str) -> Result<&'a [u8], String> {
+        let len = self.u32(what)? as usize;
+        self.take(len, what)
+    }
+}
+
+fn expect_field(got: &[u8], want: &str, what: &str) -> Result<(), String> {
+    if got == want.as_bytes() {
+        return Ok(());
+    }
+    let got = String::from_utf8_lossy(&got[..got.len().min(200)]);
+    Err(format!("stale: {what} is {got:?}, expected {want:?}"))
+}
+
+fn words(bytes: &[u8], stage: &str) -> Result<Vec<u32>, String> {
+    let words: Vec<u32> = bytes
+        .chunks_exact(4)
+        .map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+        .collect();
+    match words.first() {
+        _ if words.len() < 5 => Err(format!(
+            "{stage} SPIR-V has {} words, fewer than its header",
+            words.len()
+        )),
+        Some(&m) if m != SPIRV_MAGIC => Err(format!("{stage} SPIR-V magic is {m:#010x}, not 0x07230203")),
+        _ => Ok(words),
+    }
+}
+
+fn decode_shader(bytes: &[u8], id: &EntryId) -> Result<CachedSpirv, String> {
+    let mut r = Reader { bytes, pos: 0 };
+    if r.take(8, "magic")? != SHADER_MAGIC {
+        return Err("not a texstage shader cache entry (bad magic)".into());
+    }
+    let key = r.text("key text")?;
+    if key != id.key.as_bytes() {
+        return Err("key text differs (hash collision or corrupt entry)".into());
+    }
+    expect_field(r.text("generator version")?, &id.generator, "generator version")?;
+    expect_field(r.text("glslang version")?, &id.glslang, "glslang version")?;
+    if r.u64("GLSL fingerprint")? != id.source {
+        return Err("stale: the generated GLSL or helper library changed".into());
+    }
+    let (nv, nf) = (u64::from(r.u32("word count")?), u64::from(r.u32("word count")?));
+    let checksum_at = r.pos;
+    let checksum = r.u64("checksum")?;
+    let payload = (bytes.len() - r.pos) as u64;
+    if payload != (nv + nf) * 4 {
+        return Err(format!(
+            "payload is {payload} bytes, word counts {nv} + {nf} need {}",
+            (nv + nf) * 4
+        ));
+    }
+    if Fnv::new().write(&bytes[..checksum_at]).write(&bytes[r.pos..]).0 != checksum {
+        return Err("checksum mismatch (corrupt entry)".into());
+    }
+    let vertex = words(r.take(nv as usize * 4, "vertex words")?, "vertex")?;
+    let fragment = words(r.take(nf as usize * 4, "fragment words")?, "fragment")?;
+    Ok(CachedSpirv { vertex, fragment })
+}
+
+fn decode_pipeline(bytes: &[u8]) -> Result<Vec<u8>, String> {
+    let mut r = Reader { bytes, pos: 0 };
+    if r.take(8, "magic")? != PIPELINE_MAGIC {
+        return Err("not a texstage pipeline cache file (bad magic)".into());
+    }
+    let len = r.u64("length")?;
+    let checksum = r.u64("checksum")?;
+    let data = &bytes[r.pos..];
+    if data.len() as u64 != len {
+        return Err(format!("data is {} bytes, header says {len}", data.len()));
+    }
+    if Fnv::new().write(data).0 != checksum {
+        return Err("checksum mismatch (corrupt file)".into());
+    }
+    Ok(data.to_vec())
+}
