@@ -30,11 +30,10 @@
 //! renamed over the entry, so a crash leaves the old entry or the new one,
 //! never a half entry; concurrent writers of one key each rename whole files.
 
-use std::fmt;
-use std::fs;
 use std::io::{self, Read, Write};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
+use std::{fmt, fs};
 
 use texstage_shadergen::spirv::{glslang_version, HELPER_LIBRARIES};
 use texstage_shadergen::{GeneratedGlsl, ShaderKey, GENERATOR_VERSION};
@@ -61,31 +60,18 @@ pub enum CacheError {
     },
 }
 
-/// What a cache lookup or store did, for logs and statistics.
+/// What a cache lookup or store did, for logs and statistics. `key` is
+/// the shader key's canonical text (or `"vulkan pipeline cache"`).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum CacheEvent {
     /// A valid entry was found.
-    Hit {
-        /// The key text.
-        key: String,
-    },
+    Hit { key: String },
     /// No entry exists.
-    Miss {
-        /// The key text.
-        key: String,
-    },
+    Miss { key: String },
     /// An entry was written.
-    Stored {
-        /// The key text.
-        key: String,
-    },
-    /// A corrupt or stale entry: reported, deleted, never used.
-    Rejected {
-        /// The entry file.
-        path: PathBuf,
-        /// What was wrong with it.
-        reason: String,
-    },
+    Stored { key: String },
+    /// A corrupt or stale entry at `path`: reported, deleted, never used.
+    Rejected { path: PathBuf, reason: String },
 }
 
 impl fmt::Display for CacheEvent {
@@ -119,7 +105,6 @@ pub struct DiskCache {
 }
 
 /// 64-bit FNV-1a.
-#[derive(Clone, Copy)]
 struct Fnv(u64);
 
 impl Fnv {
@@ -138,23 +123,13 @@ impl Fnv {
     }
 }
 
-/// Everything an entry must match to be used.
+/// Everything an entry must match to be used, and where it lives.
 struct EntryId {
     key: String,
     generator: String,
     glslang: String,
     source: u64,
-}
-
-impl EntryId {
-    fn file_name(&self) -> String {
-        let mut h = Fnv::new();
-        h.field(self.key.as_bytes())
-            .field(self.generator.as_bytes())
-            .field(self.glslang.as_bytes())
-            .write(&self.source.to_le_bytes());
-        format!("{:016x}.tsspv", h.0)
-    }
+    path: PathBuf,
 }
 
 impl DiskCache {
@@ -180,37 +155,32 @@ impl DiskCache {
         })
     }
 
-    /// `$XDG_CACHE_HOME/texstage`, else `$HOME/.cache/texstage`.
-    pub fn default_dir() -> Option<PathBuf> {
-        let base = std::env::var_os("XDG_CACHE_HOME")
-            .filter(|v| !v.is_empty())
-            .map(PathBuf::from)
-            .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".cache")))?;
-        Some(base.join("texstage"))
-    }
-
     /// The directory.
     pub fn dir(&self) -> &Path {
         &self.dir
     }
 
     fn entry_id(&self, key: &ShaderKey, glsl: &GeneratedGlsl) -> EntryId {
-        let mut h = Fnv::new();
-        h.field(glsl.vertex.as_bytes()).field(glsl.fragment.as_bytes());
+        let mut source = Fnv::new();
+        source
+            .field(glsl.vertex.as_bytes())
+            .field(glsl.fragment.as_bytes());
         for (name, text) in HELPER_LIBRARIES {
-            h.field(name.as_bytes()).field(text.as_bytes());
+            source.field(name.as_bytes()).field(text.as_bytes());
         }
+        let key = key.to_string();
+        let mut name = Fnv::new();
+        name.field(key.as_bytes())
+            .field(self.generator.as_bytes())
+            .field(self.glslang.as_bytes())
+            .write(&source.0.to_le_bytes());
         EntryId {
-            key: key.to_string(),
+            key,
             generator: self.generator.clone(),
             glslang: self.glslang.clone(),
-            source: h.0,
+            source: source.0,
+            path: self.dir.join(format!("{:016x}.tsspv", name.0)),
         }
-    }
-
-    /// The entry file `key` (with its generated `glsl`) would use.
-    pub fn shader_path(&self, key: &ShaderKey, glsl: &GeneratedGlsl) -> PathBuf {
-        self.dir.join(self.entry_id(key, glsl).file_name())
     }
 
     /// Looks `key` up. `glsl` is `texstage_shadergen::glsl::generate(key)`
@@ -218,15 +188,7 @@ impl DiskCache {
     /// `Hit`, `Miss`, or `Rejected` (the entry was deleted; recompile).
     pub fn load_shader(&self, key: &ShaderKey, glsl: &GeneratedGlsl) -> (Option<CachedSpirv>, CacheEvent) {
         let id = self.entry_id(key, glsl);
-        let path = self.dir.join(id.file_name());
-        match read_limited(&path) {
-            Ok(None) => (None, CacheEvent::Miss { key: id.key }),
-            Ok(Some(bytes)) => match decode_shader(&bytes, &id) {
-                Ok(spirv) => (Some(spirv), CacheEvent::Hit { key: id.key }),
-                Err(reason) => (None, reject(path, reason)),
-            },
-            Err(reason) => (None, reject(path, reason)),
-        }
+        load(&id.path, &id.key, |bytes| decode_shader(bytes, &id))
     }
 
     /// Writes the entry for `key` atomically (replacing any old one).
@@ -238,22 +200,14 @@ impl DiskCache {
         fragment: &[u32],
     ) -> Result<CacheEvent, CacheError> {
         let id = self.entry_id(key, glsl);
-        let path = self.dir.join(id.file_name());
-        write_atomic(&path, &encode_shader(&id, vertex, fragment))?;
+        write_atomic(&id.path, &encode_shader(&id, vertex, fragment))?;
         Ok(CacheEvent::Stored { key: id.key })
     }
 
     /// The stored pipeline cache blob, unless absent (`Miss`) or damaged
     /// (`Rejected`, deleted).
     pub fn load_pipeline_cache(&self) -> (Option<Vec<u8>>, CacheEvent) {
-        let path = self.dir.join(PIPELINE_FILE);
-        let key = PIPELINE_KEY.to_owned();
-        let decoded = read_limited(&path).and_then(|bytes| bytes.map(|b| decode_pipeline(&b)).transpose());
-        match decoded {
-            Ok(None) => (None, CacheEvent::Miss { key }),
-            Ok(Some(data)) => (Some(data), CacheEvent::Hit { key }),
-            Err(reason) => (None, reject(path, reason)),
-        }
+        load(&self.dir.join(PIPELINE_FILE), PIPELINE_KEY, decode_pipeline)
     }
 
     /// Replaces the pipeline cache blob atomically.
@@ -270,10 +224,23 @@ impl DiskCache {
     }
 }
 
-fn reject(path: PathBuf, reason: String) -> CacheEvent {
-    // Best effort: a file we cannot delete is overwritten by the next store.
-    let _ = fs::remove_file(&path);
-    CacheEvent::Rejected { path, reason }
+/// Reads and decodes `path`; a file that fails is deleted (best effort: one
+/// that cannot be deleted is replaced by the next store).
+fn load<T>(
+    path: &Path,
+    key: &str,
+    decode: impl FnOnce(&[u8]) -> Result<T, String>,
+) -> (Option<T>, CacheEvent) {
+    let key = key.to_owned();
+    match read_limited(path).and_then(|bytes| bytes.map(|b| decode(&b)).transpose()) {
+        Ok(None) => (None, CacheEvent::Miss { key }),
+        Ok(Some(value)) => (Some(value), CacheEvent::Hit { key }),
+        Err(reason) => {
+            let _ = fs::remove_file(path);
+            let path = path.to_owned();
+            (None, CacheEvent::Rejected { path, reason })
+        }
+    }
 }
 
 /// `Ok(None)` when the file does not exist; `Err(reason)` when it cannot be
@@ -317,16 +284,12 @@ fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), CacheError> {
     })
 }
 
-fn push_field(out: &mut Vec<u8>, text: &str) {
-    out.extend_from_slice(&(text.len() as u32).to_le_bytes());
-    out.extend_from_slice(text.as_bytes());
-}
-
 fn encode_shader(id: &EntryId, vertex: &[u32], fragment: &[u32]) -> Vec<u8> {
     let mut out = SHADER_MAGIC.to_vec();
-    push_field(&mut out, &id.key);
-    push_field(&mut out, &id.generator);
-    push_field(&mut out, &id.glslang);
+    for text in [&id.key, &id.generator, &id.glslang] {
+        out.extend_from_slice(&(text.len() as u32).to_le_bytes());
+        out.extend_from_slice(text.as_bytes());
+    }
     out.extend_from_slice(&id.source.to_le_bytes());
     out.extend_from_slice(&(vertex.len() as u32).to_le_bytes());
     out.extend_from_slice(&(fragment.len() as u32).to_le_bytes());
@@ -386,10 +349,7 @@ fn words(bytes: &[u8], stage: &str) -> Result<Vec<u32>, String> {
         .map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]]))
         .collect();
     match words.first() {
-        _ if words.len() < 5 => Err(format!(
-            "{stage} SPIR-V has {} words, fewer than its header",
-            words.len()
-        )),
+        _ if words.len() < 5 => Err(format!("{stage} SPIR-V: {} words, under a header", words.len())),
         Some(&m) if m != SPIRV_MAGIC => Err(format!("{stage} SPIR-V magic is {m:#010x}, not 0x07230203")),
         _ => Ok(words),
     }

@@ -10,6 +10,15 @@ use texstage::Renderer;
 use texstage_model::scene::Scene;
 use texstage_vk::{ContextDesc, ValidationMode};
 
+/// `println!` that returns an error instead of panicking when stdout is
+/// closed (e.g. `texstage explain x | head`).
+macro_rules! say {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        writeln!(std::io::stdout(), $($arg)*)?;
+    }};
+}
+
 /// Direct3D 7–9 texture stages, compiled to SPIR-V and drawn through Vulkan.
 #[derive(Parser)]
 #[command(name = "texstage", version, about, long_about = None)]
@@ -119,16 +128,17 @@ fn trace(scene_path: &Path, pixel: [u32; 2], device: &DeviceArgs) -> Result<()> 
     let out = renderer.render_scene(&scene, 1)?;
     let i = ((y * out.width + x) * 4) as usize;
     let gpu = &out.rgba8[i..i + 4];
-    println!("{}: pixel ({x}, {y}), key {}", scene_path.display(), out.key);
+    say!("{}: pixel ({x}, {y}), key {}", scene_path.display(), out.key);
     let (vertices, _) = texstage::geometry::build(&scene);
     let Some(sample) = texstage::raster::sample_at(&vertices, scene.size, x, y) else {
-        println!("no triangle covers this pixel: GPU {gpu:?} (the clear colour)");
+        say!("no triangle covers this pixel: GPU {gpu:?} (the clear colour)");
         return Ok(());
     };
     let inputs = &sample.inputs;
-    println!(
+    say!(
         "interpolated: diffuse {:?} specular {:?}",
-        inputs.diffuse, inputs.specular
+        inputs.diffuse,
+        inputs.specular
     );
     for set in 0..MAX_STAGES {
         if prepared
@@ -138,7 +148,7 @@ fn trace(scene_path: &Path, pixel: [u32; 2], device: &DeviceArgs) -> Result<()> 
             .take(prepared.setup.active_stage_count())
             .any(|s| s.texcoord_index as usize == set)
         {
-            println!("  texcoord set {set}: {:?}", inputs.texcoords[set]);
+            say!("  texcoord set {set}: {:?}", inputs.texcoords[set]);
         }
     }
     let textures: [Option<&texstage_model::TextureImage>; MAX_STAGES] =
@@ -150,15 +160,15 @@ fn trace(scene_path: &Path, pixel: [u32; 2], device: &DeviceArgs) -> Result<()> 
         &samplers,
         inputs,
     )?;
-    println!("{}", result.trace);
+    say!("{}", result.trace);
     let want = result.color.map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8);
     let diff = (0..4)
         .map(|c| (i32::from(gpu[c]) - i32::from(want[c])).abs())
         .max()
         .unwrap_or(0);
-    println!("reference {want:?}  GPU {gpu:?}  max difference {diff}/255");
+    say!("reference {want:?}  GPU {gpu:?}  max difference {diff}/255");
     if sample.edge_distance < 1.0 {
-        println!("(the pixel is within one pixel of a triangle edge; coverage may differ)");
+        say!("(the pixel is within one pixel of a triangle edge; coverage may differ)");
     }
     Ok(())
 }
@@ -212,7 +222,7 @@ fn render(
     for m in &messages {
         eprintln!("validation: {m}");
     }
-    println!(
+    say!(
         "{} -> {} ({}x{}, {} on {}, compile {:.1} ms, pipeline {:.1} ms, draw {:.2} ms)",
         scene_path.display(),
         output.display(),
@@ -236,18 +246,25 @@ fn info(device: &DeviceArgs) -> Result<()> {
     let chosen = ctx.device_info().index;
     for d in &devices {
         let mark = if d.index == chosen { "*" } else { " " };
-        println!(
+        say!(
             "{mark} [{}] {} ({}), driver {} {}, Vulkan {}",
-            d.index, d.name, d.device_type, d.driver_name, d.driver_info, d.api_version
+            d.index,
+            d.name,
+            d.device_type,
+            d.driver_name,
+            d.driver_info,
+            d.api_version
         );
         let l = &d.limits;
-        println!(
+        say!(
             "      maxImageDimension2D {}, maxPerStageDescriptorSamplers {}, maxBoundDescriptorSets {}",
-            l.max_image_dimension_2d, l.max_per_stage_descriptor_samplers, l.max_bound_descriptor_sets
+            l.max_image_dimension_2d,
+            l.max_per_stage_descriptor_samplers,
+            l.max_bound_descriptor_sets
         );
-        println!("      maxVertexInputAttributes {}, maxFragmentInputComponents {}, maxUniformBufferRange {}, maxSamplerAnisotropy {}", l.max_vertex_input_attributes, l.max_fragment_input_components, l.max_uniform_buffer_range, l.max_sampler_anisotropy);
+        say!("      maxVertexInputAttributes {}, maxFragmentInputComponents {}, maxUniformBufferRange {}, maxSamplerAnisotropy {}", l.max_vertex_input_attributes, l.max_fragment_input_components, l.max_uniform_buffer_range, l.max_sampler_anisotropy);
     }
-    println!(
+    say!(
         "validation layers: {}",
         if ctx.validation_enabled() { "on" } else { "off" }
     );
@@ -271,18 +288,18 @@ fn explain(file: &Path, spirv: bool) -> Result<()> {
     let shader = texstage_shadergen::compile(&setup, &bound, &Default::default())
         .with_context(|| format!("{}: cannot generate a shader", file.display()))?;
     let i = &shader.glsl.interface;
-    println!("key: {}", shader.key);
-    println!(
+    say!("key: {}", shader.key);
+    say!(
         "\nmodelled ({} of {} written stages active):",
         shader.key.stages.len(),
         setup.active_stage_count()
     );
     for line in texstage_shadergen::modelled_stages(&shader.key) {
-        println!("  {line}");
+        say!("  {line}");
     }
-    println!("  vertex inputs: {:?}", i.vertex_inputs);
-    println!("  uniforms: {:?}", i.uniforms);
-    println!(
+    say!("  vertex inputs: {:?}", i.vertex_inputs);
+    say!("  uniforms: {:?}", i.uniforms);
+    say!(
         "  samplers: {}",
         i.samplers
             .iter()
@@ -291,13 +308,13 @@ fn explain(file: &Path, spirv: bool) -> Result<()> {
             .join(", ")
     );
     let dropped = texstage_shadergen::dropped_state(&setup, &shader.key);
-    println!("\ndropped ({}):", dropped.len());
+    say!("\ndropped ({}):", dropped.len());
     for d in &dropped {
-        println!("  {d}");
+        say!("  {d}");
     }
     let count =
         |w: &[u32]| texstage_shadergen::spirv_instruction_count(w).map_or("?".to_string(), |n| n.to_string());
-    println!(
+    say!(
         "\nSPIR-V: vertex {} words / {} instructions, fragment {} words / {} instructions; glslang {:.1} ms",
         shader.vertex_spirv.len(),
         count(&shader.vertex_spirv),
@@ -305,10 +322,10 @@ fn explain(file: &Path, spirv: bool) -> Result<()> {
         count(&shader.fragment_spirv),
         shader.compile_ms
     );
-    println!("\n--- fragment shader ---\n{}", shader.glsl.fragment);
-    println!("--- vertex shader ---\n{}", shader.glsl.vertex);
+    say!("\n--- fragment shader ---\n{}", shader.glsl.fragment);
+    say!("--- vertex shader ---\n{}", shader.glsl.vertex);
     if spirv {
-        println!(
+        say!(
             "--- fragment SPIR-V ---\n{}",
             disassemble(&shader.fragment_spirv)?
         );
