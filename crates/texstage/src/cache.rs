@@ -80,9 +80,7 @@ impl fmt::Display for CacheEvent {
             CacheEvent::Hit { key } => write!(f, "cache hit: {key}"),
             CacheEvent::Miss { key } => write!(f, "cache miss: {key}"),
             CacheEvent::Stored { key } => write!(f, "cache stored: {key}"),
-            CacheEvent::Rejected { path, reason } => {
-                write!(f, "cache entry {} rejected: {reason}", path.display())
-            }
+            CacheEvent::Rejected { path, reason } => write!(f, "cache {} rejected: {reason}", path.display()),
         }
     }
 }
@@ -212,8 +210,7 @@ impl DiskCache {
 
     /// Replaces the pipeline cache blob atomically.
     pub fn store_pipeline_cache(&self, data: &[u8]) -> Result<CacheEvent, CacheError> {
-        let mut out = Vec::with_capacity(data.len() + 24);
-        out.extend_from_slice(PIPELINE_MAGIC);
+        let mut out = PIPELINE_MAGIC.to_vec();
         out.extend_from_slice(&(data.len() as u64).to_le_bytes());
         out.extend_from_slice(&Fnv::new().write(data).0.to_le_bytes());
         out.extend_from_slice(data);
@@ -375,7 +372,7 @@ fn decode_shader(bytes: &[u8], id: &EntryId) -> Result<CachedSpirv, String> {
     let payload = (bytes.len() - r.pos) as u64;
     if payload != (nv + nf) * 4 {
         return Err(format!(
-            "payload is {payload} bytes, word counts {nv} + {nf} need {}",
+            "payload is {payload} bytes, {nv} + {nf} words need {}",
             (nv + nf) * 4
         ));
     }

@@ -365,9 +365,15 @@ fn run(cli: Cli) -> Result<()> {
     }
 }
 
+/// The reader of stdout went away (`texstage explain x | head`): not an error.
+fn is_broken_pipe(e: &anyhow::Error) -> bool {
+    e.downcast_ref::<std::io::Error>().is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
+}
+
 fn main() -> ExitCode {
     match run(Cli::parse()) {
         Ok(()) => ExitCode::SUCCESS,
+        Err(e) if is_broken_pipe(&e) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("texstage: {e}");
             for cause in e.chain().skip(1) {
