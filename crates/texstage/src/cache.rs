@@ -13,12 +13,11 @@
 //! | u64 FNV-1a of every other byte of the file | vertex words, fragment words
 //! ```
 //!
-//! Loading compares every identity field (a hash collision or a version
-//! change reads as stale, never as a hit), the exact length, the checksum
-//! and the SPIR-V magic of both stages. Anything else is a
-//! [`CacheEvent::Rejected`]: the file is deleted and the caller recompiles.
-//! No file content can make the loader panic or allocate more than the
-//! file's own size (capped at [`MAX_ENTRY_BYTES`]).
+//! Loading checks every identity field (a hash collision or a version
+//! mix-up reads as stale, never as a hit), the exact length, the checksum
+//! and both stages' SPIR-V magic; any failure is a [`CacheEvent::Rejected`]
+//! (file deleted, caller recompiles). No content can make it panic or
+//! allocate beyond the file's size (capped at [`MAX_ENTRY_BYTES`]).
 //!
 //! ## Pipeline cache
 //! `pipeline-cache.bin`: `"TSPLC1\0\0" | u64 length | u64 FNV-1a | data`.
@@ -263,16 +262,13 @@ fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), CacheError> {
     let name = path.file_name().map(|n| n.to_string_lossy()).unwrap_or_default();
     let n = COUNTER.fetch_add(1, Ordering::Relaxed);
     let tmp = path.with_file_name(format!(".{name}.{}-{n}.tmp", std::process::id()));
-    let result = fs::OpenOptions::new()
-        .write(true)
-        .create_new(true)
-        .open(&tmp)
-        .and_then(|mut f| {
-            f.write_all(bytes)?;
-            f.sync_all()
-        })
-        .and_then(|()| fs::rename(&tmp, path));
-    result.map_err(|source| {
+    let write = || -> io::Result<()> {
+        let mut file = fs::OpenOptions::new().write(true).create_new(true).open(&tmp)?;
+        file.write_all(bytes)?;
+        file.sync_all()?;
+        fs::rename(&tmp, path)
+    };
+    write().map_err(|source| {
         let _ = fs::remove_file(&tmp);
         CacheError::Io {
             path: path.to_owned(),
@@ -370,10 +366,10 @@ fn decode_shader(bytes: &[u8], id: &EntryId) -> Result<CachedSpirv, String> {
     let checksum_at = r.pos;
     let checksum = r.u64("checksum")?;
     let payload = (bytes.len() - r.pos) as u64;
-    if payload != (nv + nf) * 4 {
+    let need = (nv + nf) * 4;
+    if payload != need {
         return Err(format!(
-            "payload is {payload} bytes, {nv} + {nf} words need {}",
-            (nv + nf) * 4
+            "payload is {payload} bytes, {nv} + {nf} words need {need}"
         ));
     }
     if Fnv::new().write(&bytes[..checksum_at]).write(&bytes[r.pos..]).0 != checksum {

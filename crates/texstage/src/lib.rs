@@ -6,6 +6,7 @@
 //! [`render`] runs key → shader → pipeline → draw with in-memory caches.
 #![forbid(unsafe_code)]
 
+pub mod cache;
 pub mod geometry;
 pub mod raster;
 pub mod render;

@@ -87,6 +87,13 @@ enum Command {
         #[command(flatten)]
         device: DeviceArgs,
     },
+    /// Measure the canonical key over a set of scenes: distinct pipelines against
+    /// one shader per setup as written, glslang time and shader size per tier.
+    Keys {
+        /// Scene files (.toml).
+        #[arg(required = true)]
+        scenes: Vec<PathBuf>,
+    },
     /// Print the canonical shader key and generated GLSL of a scene or setup.
     Explain {
         /// A scene (.toml) or stage-setup (.tss) file.
@@ -170,6 +177,65 @@ fn trace(scene_path: &Path, pixel: [u32; 2], device: &DeviceArgs) -> Result<()> 
     if sample.edge_distance < 1.0 {
         say!("(the pixel is within one pixel of a triangle edge; coverage may differ)");
     }
+    Ok(())
+}
+
+fn keys(scenes: &[PathBuf]) -> Result<()> {
+    use std::collections::{HashMap, HashSet};
+    let mut written = HashSet::new();
+    let mut by_key: HashMap<texstage_shadergen::ShaderKey, Vec<String>> = HashMap::new();
+    let mut order = Vec::new();
+    for path in scenes {
+        let scene = Scene::load(path)?;
+        let prepared = texstage::prepare(&scene)?;
+        // "As written": the whole stage state the file produced, as a
+        // generator without canonicalisation would key it.
+        written.insert(format!(
+            "{:?}|{:?}|{:?}",
+            prepared.setup.stages,
+            prepared.setup.render,
+            prepared.bound()
+        ));
+        let key = texstage_shadergen::ShaderKey::new(&prepared.setup, &prepared.bound(), Default::default());
+        if !by_key.contains_key(&key) {
+            order.push(key.clone());
+        }
+        by_key.entry(key).or_default().push(path.display().to_string());
+    }
+    say!(
+        "{} scenes: {} distinct setups as written, {} distinct canonical keys (= pipelines)",
+        scenes.len(),
+        written.len(),
+        order.len()
+    );
+    // glslang's one-time process start-up, measured apart from the shaders.
+    let init_ms =
+        texstage_shadergen::compile(&Default::default(), &[false; 8], &Default::default())?.compile_ms;
+    let mut keyed_ms = 0.0;
+    for key in &order {
+        let shader = texstage_shadergen::compile_key(key.clone())?;
+        keyed_ms += shader.compile_ms;
+        let count = texstage_shadergen::spirv_instruction_count(&shader.fragment_spirv).unwrap_or(0);
+        say!(
+            "  tier {}: fragment {count} instructions ({} words), glslang {:.1} ms: {}",
+            key.tier.name(),
+            shader.fragment_spirv.len(),
+            shader.compile_ms,
+            by_key[key].join(", ")
+        );
+    }
+    let mut as_written_ms = 0.0;
+    for key in &order {
+        for _ in &by_key[key] {
+            as_written_ms += texstage_shadergen::compile_key(key.clone())?.compile_ms;
+        }
+    }
+    say!("first glslang compile in the process (start-up included): {init_ms:.1} ms");
+    say!(
+        "glslang, keyed: {keyed_ms:.1} ms for {} shaders; one shader per setup as written: {as_written_ms:.1} ms for {}",
+        order.len(),
+        written.len()
+    );
     Ok(())
 }
 
@@ -360,6 +426,7 @@ fn run(cli: Cli) -> Result<()> {
             device,
         } => render(&scene, &output, size, force, &device),
         Command::Info { device } => info(&device),
+        Command::Keys { scenes } => keys(&scenes),
         Command::Trace { scene, pixel, device } => trace(&scene, pixel, &device),
         Command::Explain { file, tier: _, spirv } => explain(&file, spirv),
     }
@@ -367,7 +434,8 @@ fn run(cli: Cli) -> Result<()> {
 
 /// The reader of stdout went away (`texstage explain x | head`): not an error.
 fn is_broken_pipe(e: &anyhow::Error) -> bool {
-    e.downcast_ref::<std::io::Error>().is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
+    e.downcast_ref::<std::io::Error>()
+        .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
 }
 
 fn main() -> ExitCode {
