@@ -125,6 +125,13 @@ impl ShaderKey {
             let color = KeyCombiner::from_combiner(&s.color);
             let alpha = if s.color.op == TextureOp::DotProduct3 || is_bump(s.color.op) {
                 None
+            } else if is_bump(s.alpha.op) {
+                // A bump op as the alpha op computes nothing: the destination
+                // keeps its alpha, exactly as ALPHAOP = DISABLE.
+                Some(KeyCombiner {
+                    op: TextureOp::Disable,
+                    args: [None; 3],
+                })
             } else {
                 Some(KeyCombiner::from_combiner(&s.alpha))
             };
@@ -157,7 +164,12 @@ impl ShaderKey {
                 index: n as u8,
                 color,
                 alpha,
-                result: s.result,
+                // A bump stage writes nothing, so where it would write is dead.
+                result: if is_bump(s.color.op) {
+                    ResultTarget::Current
+                } else {
+                    s.result
+                },
                 texture,
                 bumped_by_previous,
             });

@@ -150,3 +150,16 @@ fn gpu_unbound_texture_reads_the_documented_constant() {
         assert_within(&cmp, 1.0, "unbound texture");
     });
 }
+
+#[test]
+fn gpu_bump_op_as_alpha_op_keeps_alpha_like_the_reference() {
+    with_renderer(|r| {
+        for op in [TextureOp::BumpEnvMap, TextureOp::BumpEnvMapLuminance] {
+            let mut s = setup(TextureOp::Modulate, false, false);
+            s.stages[0].alpha.op = op;
+            let prepared = with_solid_textures(s, &[TEXEL]);
+            let cmp = render_and_compare(r, &prepared, DIFFUSE, [0.0; 4], [4, 4]);
+            assert_within(&cmp, 1.0, &format!("ALPHAOP {}", op.d3d_name()));
+        }
+    });
+}

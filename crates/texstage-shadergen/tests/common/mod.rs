@@ -1,0 +1,163 @@
+//! Shared by the property tests (`key_properties.rs`, `shader_properties.rs`):
+//! proptest strategies for random stage setups, and liveness oracles written
+//! from the Direct3D rules directly (not from `key.rs`), so the tests check
+//! the key against an independent statement of what a shader can observe.
+
+use proptest::prelude::*;
+use texstage_model::stage::{Arg, ArgSource, Combiner, ResultTarget, Stage, TextureOp};
+use texstage_model::{StageSetup, MAX_STAGES};
+
+/// Every op but PREMODULATE (which the generator reports as unsupported).
+pub fn ops() -> Vec<TextureOp> {
+    TextureOp::ALL
+        .iter()
+        .copied()
+        .filter(|&op| op != TextureOp::PreModulate)
+        .collect()
+}
+
+/// Ops a stage may use as ALPHAOP in setups that are generated to GLSL:
+/// the BUMPENVMAP ops are colour-only in Direct3D.
+pub fn alpha_ops() -> Vec<TextureOp> {
+    ops().into_iter().filter(|&op| !is_bump(op)).collect()
+}
+
+pub fn is_bump(op: TextureOp) -> bool {
+    matches!(op, TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance)
+}
+
+pub fn arg() -> impl Strategy<Value = Arg> + Clone {
+    (
+        proptest::sample::select(ArgSource::ALL),
+        any::<bool>(),
+        any::<bool>(),
+    )
+        .prop_map(|(source, complement, alpha_replicate)| Arg {
+            source,
+            complement,
+            alpha_replicate,
+        })
+}
+
+pub fn combiner(ops: Vec<TextureOp>) -> impl Strategy<Value = Combiner> + Clone {
+    (proptest::sample::select(ops), [arg(), arg(), arg()]).prop_map(|(op, args)| Combiner { op, args })
+}
+
+fn unit() -> impl Strategy<Value = f32> + Clone {
+    -2.0f32..2.0
+}
+
+/// One stage with every field random (`TEXCOORDINDEX` in 0..8).
+pub fn stage_with(
+    color_ops: Vec<TextureOp>,
+    alpha_ops: Vec<TextureOp>,
+) -> impl Strategy<Value = Stage> + Clone {
+    (
+        combiner(color_ops),
+        combiner(alpha_ops),
+        any::<bool>(),
+        0u32..8,
+        [unit(), unit(), unit(), unit()],
+        (unit(), unit()),
+        any::<u32>(),
+    )
+        .prop_map(
+            |(color, alpha, temp, tc, mat, (lscale, loffset), constant)| Stage {
+                color,
+                alpha,
+                result: if temp {
+                    ResultTarget::Temp
+                } else {
+                    ResultTarget::Current
+                },
+                texcoord_index: tc,
+                bump_env_mat: mat,
+                bump_env_lscale: lscale,
+                bump_env_loffset: loffset,
+                constant,
+            },
+        )
+}
+
+/// A stage any `.tss` file could write (bump ops allowed as ALPHAOP).
+pub fn any_stage() -> impl Strategy<Value = Stage> + Clone {
+    stage_with(ops(), ops())
+}
+
+/// A random setup and bound mask: the first 1..=8 stages written with
+/// `stage`, the rest left at Direct3D's defaults; a random TFACTOR.
+pub fn setup_with(
+    stage: impl Strategy<Value = Stage> + Clone,
+) -> impl Strategy<Value = (StageSetup, [bool; 8])> {
+    (
+        1..=MAX_STAGES,
+        [
+            stage.clone(),
+            stage.clone(),
+            stage.clone(),
+            stage.clone(),
+            stage.clone(),
+            stage.clone(),
+            stage.clone(),
+            stage,
+        ],
+        any::<u32>(),
+        any::<[bool; MAX_STAGES]>(),
+    )
+        .prop_map(|(written, stages, tfactor, bound)| {
+            let mut setup = StageSetup::default();
+            setup.stages[..written].copy_from_slice(&stages[..written]);
+            setup.render.texture_factor = tfactor;
+            (setup, bound)
+        })
+}
+
+/// The arguments a combiner's op reads.
+pub fn read_args(c: &Combiner) -> impl Iterator<Item = Arg> + '_ {
+    c.op.reads_args()
+        .into_iter()
+        .zip(c.args)
+        .filter_map(|(read, a)| read.then_some(a))
+}
+
+/// The alpha combiner runs: DOTPRODUCT3 writes alpha itself and a bump
+/// stage passes CURRENT through.
+pub fn alpha_runs(st: &Stage) -> bool {
+    st.color.op != TextureOp::DotProduct3 && !is_bump(st.color.op)
+}
+
+/// The combiners that run in an active stage.
+pub fn running(st: &Stage) -> impl Iterator<Item = &Combiner> {
+    std::iter::once(&st.color).chain(alpha_runs(st).then_some(&st.alpha))
+}
+
+/// Some running combiner of the stage reads `source` as an argument.
+pub fn stage_reads(st: &Stage, source: ArgSource) -> bool {
+    running(st).any(|c| read_args(c).any(|a| a.source == source))
+}
+
+/// Some running combiner of the stage uses `op`.
+pub fn stage_uses_op(st: &Stage, op: TextureOp) -> bool {
+    running(st).any(|c| c.op == op)
+}
+
+/// The stage samples its texture (an argument, an implicit texture-alpha
+/// blend, or a bump op).
+pub fn stage_samples(st: &Stage) -> bool {
+    is_bump(st.color.op)
+        || stage_reads(st, ArgSource::Texture)
+        || stage_uses_op(st, TextureOp::BlendTextureAlpha)
+        || stage_uses_op(st, TextureOp::BlendTextureAlphaPm)
+}
+
+/// The active stages (before the first COLOROP=DISABLE).
+pub fn active(setup: &StageSetup) -> &[Stage] {
+    &setup.stages[..setup.active_stage_count()]
+}
+
+/// TEXTUREFACTOR may be observed: an active stage reads it or blends by its alpha.
+pub fn tfactor_live(setup: &StageSetup) -> bool {
+    active(setup)
+        .iter()
+        .any(|st| stage_reads(st, ArgSource::TFactor) || stage_uses_op(st, TextureOp::BlendFactorAlpha))
+}
