@@ -60,6 +60,9 @@ pub struct DeviceInfo {
     pub vendor_id: u32,
     /// Vendor-specific device id.
     pub device_id: u32,
+    /// `pipelineCacheUUID`: pipeline cache data is only valid on a device
+    /// with the same vendor id, device id and this UUID.
+    pub pipeline_cache_uuid: [u8; 16],
     /// Limits used for input validation.
     pub limits: DeviceLimits,
 }
@@ -179,6 +182,7 @@ fn query(instance: &InstanceShared, index: usize, raw: vk::PhysicalDevice) -> Re
             driver_version: props.driver_version,
             vendor_id: props.vendor_id,
             device_id: props.device_id,
+            pipeline_cache_uuid: props.pipeline_cache_uuid,
             limits,
         },
         device_type: props.device_type,

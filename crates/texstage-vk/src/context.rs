@@ -2,6 +2,8 @@
 //! `ExampleBase` but with shared ownership.
 //!
 //! The context holds an `Arc<DeviceShared>`; so does every [`Pipeline`].
+//! The device's one `VkPipelineCache` (see `pipeline_cache.rs`) is created
+//! right after the device and serves every pipeline of the context.
 //! Dropping the context waits for the device to go idle; the device, the
 //! debug messenger and the instance are destroyed, in that order, when the
 //! last `Arc` goes (so a pipeline may outlive its context).
@@ -15,6 +17,7 @@ use crate::device::DeviceShared;
 use crate::error::{Result, VkError};
 use crate::instance::InstanceShared;
 use crate::pipeline::Pipeline;
+use crate::pipeline_cache::{self, PipelineCacheStatus};
 use crate::types::{ContextDesc, DrawInputs, PipelineDesc, RenderOutput};
 use crate::{spirv, validate};
 
@@ -25,6 +28,7 @@ use crate::{spirv, validate};
 pub struct Context {
     pub(crate) shared: Arc<DeviceShared>,
     pub(crate) info: DeviceInfo,
+    cache_status: PipelineCacheStatus,
 }
 
 impl std::fmt::Debug for Context {
@@ -32,6 +36,7 @@ impl std::fmt::Debug for Context {
         f.debug_struct("Context")
             .field("device", &self.info.name)
             .field("validation", &self.validation_enabled())
+            .field("pipeline_cache", &self.cache_status)
             .finish_non_exhaustive()
     }
 }
@@ -46,11 +51,29 @@ impl Context {
             return Err(VkError::NoDevice);
         }
         let chosen = adapter::select(adapters, desc.device_index)?;
-        let shared = DeviceShared::new(instance, &chosen)?;
+        let mut shared = DeviceShared::new(instance, &chosen)?;
+        // On error `shared` drops and destroys the device.
+        let (cache, cache_status) =
+            pipeline_cache::create(&shared.raw, &chosen.info, desc.pipeline_cache.as_deref())?;
+        shared.pipeline_cache = cache;
+        shared.name(cache, "texstage pipeline cache");
         Ok(Context {
             shared: Arc::new(shared),
             info: chosen.info,
+            cache_status,
         })
+    }
+
+    /// Whether [`ContextDesc::pipeline_cache`] was used, and if not, why.
+    pub fn pipeline_cache_status(&self) -> &PipelineCacheStatus {
+        &self.cache_status
+    }
+
+    /// The pipeline cache's current contents (every pipeline created so
+    /// far, plus the initial data when it was loaded), for
+    /// [`ContextDesc::pipeline_cache`] of a later context on this device.
+    pub fn pipeline_cache_data(&self) -> Result<Vec<u8>> {
+        pipeline_cache::data(&self.shared.raw, self.shared.pipeline_cache)
     }
 
     /// The opened device.

@@ -4,9 +4,9 @@
 //! `DeviceShared` sits behind an `Arc` held by the `Context`, by every
 //! `Pipeline` and by every per-draw resource, so the device outlives all of
 //! its children no matter the drop order. Its `Drop` waits idle, destroys
-//! the device, and then its `instance` field drops, destroying the
-//! messenger and the instance: strict reverse creation order (ash's
-//! `ExampleBase`).
+//! the pipeline cache, then the device, and then its `instance` field
+//! drops, destroying the messenger and the instance: strict reverse
+//! creation order (ash's `ExampleBase`).
 //!
 //! The one queue is behind a `Mutex` because `vkQueueSubmit` needs external
 //! synchronisation and `Context` is `Sync`.
@@ -33,6 +33,9 @@ pub(crate) struct DeviceShared {
     pub(crate) memory_properties: vk::PhysicalDeviceMemoryProperties,
     pub(crate) debug_utils: Option<ash::ext::debug_utils::Device>,
     pub(crate) enabled: Enabled,
+    /// The context's pipeline cache, used by every pipeline; null until
+    /// `Context::new` creates it, destroyed just before the device.
+    pub(crate) pipeline_cache: vk::PipelineCache,
     /// Dropped after `Drop::drop` has destroyed the device.
     pub(crate) instance: InstanceShared,
 }
@@ -93,6 +96,7 @@ impl DeviceShared {
             memory_properties,
             debug_utils,
             enabled,
+            pipeline_cache: vk::PipelineCache::null(),
             instance,
         };
         shared.name(queue, "texstage queue");
@@ -130,6 +134,9 @@ impl Drop for DeviceShared {
         // SAFETY: the last `Arc` is gone, so no other thread can use the
         // queue; waiting idle makes destroying safe even after an error path.
         let _ = unsafe { self.raw.device_wait_idle() };
+        // SAFETY: every pipeline holds an `Arc<DeviceShared>`, so no
+        // vkCreateGraphicsPipelines can be using the cache; null is ignored.
+        unsafe { self.raw.destroy_pipeline_cache(self.pipeline_cache, None) };
         // SAFETY: every child object holds an `Arc<DeviceShared>`, so all of
         // them are already destroyed; the device is not used afterwards.
         unsafe { self.raw.destroy_device(None) };

@@ -7,7 +7,10 @@
 //!   (optionally with `VK_LAYER_KHRONOS_validation` and a debug messenger
 //!   feeding [`take_validation_messages`]), picks a device and opens it.
 //! - [`Context::create_pipeline`] reflects both SPIR-V modules, checks them
-//!   against the requested layout, and builds a [`Pipeline`].
+//!   against the requested layout, and builds a [`Pipeline`] through the
+//!   context's one `VkPipelineCache` (seeded from
+//!   [`ContextDesc::pipeline_cache`] when its header matches the device;
+//!   [`Context::pipeline_cache_data`] reads it back for the next run).
 //! - [`Context::draw`] validates [`DrawInputs`], uploads, renders into an
 //!   `R8G8B8A8_UNORM` target `frames` times and returns the last image as
 //!   [`RenderOutput`] (rows top to bottom, clip-space y = -1 at the top).
@@ -26,7 +29,8 @@
 //! `instance` (loader, instance, messenger), `adapter` (physical devices,
 //! [`DeviceInfo`]), `device` (logical device, queue, memory types),
 //! `context`, `buffer`, `image` (images, samplers, framebuffers),
-//! `descriptor`, `pipeline`, `command` (pools, fences, submits), `draw`,
+//! `descriptor`, `pipeline`, `pipeline_cache` (header check, create, read
+//! back), `command` (pools, fences, submits), `draw`,
 //! `debug` (canary, object names), `spirv` (reflection), `validate`,
 //! `conv` (enum maps), `types` (public value types), `error`.
 
@@ -45,6 +49,7 @@ mod error;
 mod image;
 mod instance;
 mod pipeline;
+mod pipeline_cache;
 mod spirv;
 mod types;
 mod validate;
@@ -54,6 +59,7 @@ pub use context::Context;
 pub use debug::take_validation_messages;
 pub use error::{Result, VkError};
 pub use pipeline::Pipeline;
+pub use pipeline_cache::PipelineCacheStatus;
 pub use types::{
     AddressMode, BlendFactor, BlendOp, BlendState, BorderColor, ContextDesc, DrawInputs, Filter,
     PipelineDesc, RenderOutput, TextureData, Topology, ValidationMode, VertexAttribute,

@@ -174,8 +174,9 @@ impl Pipeline {
             .subpass(0)];
         // SAFETY: every state struct and array outlives the call; the
         // layout matches the shaders' declared resources and the vertex
-        // input covers every shader input (validate::pipeline_desc).
-        let raw = unsafe { dev.create_graphics_pipelines(vk::PipelineCache::null(), &info, None) }
+        // input covers every shader input (validate::pipeline_desc); the
+        // cache is internally synchronised and outlives this call.
+        let raw = unsafe { dev.create_graphics_pipelines(shared.pipeline_cache, &info, None) }
             .map_err(|(_, e)| vk_err("vkCreateGraphicsPipelines")(e))?;
         p.raw = raw[0];
         p.create_ms = start.elapsed().as_secs_f64() * 1e3;

@@ -15,13 +15,35 @@ pub enum ValidationMode {
 }
 
 /// How to create a [`crate::Context`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+///
+/// Not `Copy` (it may own cache data); build it with
+/// `..Default::default()` so new fields do not break callers.
+#[derive(Clone, PartialEq, Eq, Hash, Default)]
 pub struct ContextDesc {
     /// Index into [`crate::enumerate_devices`]; `None` picks the first
     /// discrete GPU, else integrated, else virtual, else CPU (lavapipe).
     pub device_index: Option<usize>,
     /// Validation-layer policy.
     pub validation: ValidationMode,
+    /// Initial `VkPipelineCache` contents, as an earlier
+    /// [`crate::Context::pipeline_cache_data`] returned them. Used only when
+    /// its header matches the device; see
+    /// [`crate::Context::pipeline_cache_status`].
+    pub pipeline_cache: Option<Vec<u8>>,
+}
+
+impl std::fmt::Debug for ContextDesc {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        // The cache data can be megabytes: show its length only.
+        f.debug_struct("ContextDesc")
+            .field("device_index", &self.device_index)
+            .field("validation", &self.validation)
+            .field(
+                "pipeline_cache",
+                &self.pipeline_cache.as_ref().map(|d| format!("{} bytes", d.len())),
+            )
+            .finish()
+    }
 }
 
 /// Primitive topology of a pipeline.

@@ -13,6 +13,7 @@ fn gpu_missing_validation_layer_is_reported_or_skipped() {
     let err = Context::new(&ContextDesc {
         device_index: None,
         validation: ValidationMode::Required,
+        ..Default::default()
     })
     .expect_err("no layer on the search path");
     assert!(matches!(err, VkError::ValidationLayerMissing), "{err:?}");
@@ -22,6 +23,7 @@ fn gpu_missing_validation_layer_is_reported_or_skipped() {
         let ctx = Context::new(&ContextDesc {
             device_index: None,
             validation: mode,
+            ..Default::default()
         })
         .expect("works without the layer");
         assert!(!ctx.validation_enabled());

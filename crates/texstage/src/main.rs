@@ -35,9 +35,21 @@ struct DeviceArgs {
     /// Vulkan validation layers: off, if-present, required (default: required in debug builds, off in release).
     #[arg(long, value_parser = ["off", "if-present", "required"])]
     validation: Option<String>,
+    /// Keep compiled SPIR-V and the Vulkan pipeline cache in DIR across runs
+    /// (also TEXSTAGE_CACHE_DIR). Corrupt or stale entries are reported and rebuilt.
+    #[arg(long, value_name = "DIR", env = "TEXSTAGE_CACHE_DIR")]
+    cache_dir: Option<PathBuf>,
 }
 
 impl DeviceArgs {
+    fn renderer(&self) -> Result<Renderer> {
+        let disk = match &self.cache_dir {
+            Some(dir) => Some(texstage::cache::DiskCache::open(dir)?),
+            None => None,
+        };
+        Ok(Renderer::with_disk_cache(&self.desc(), Default::default(), disk)?)
+    }
+
     fn desc(&self) -> ContextDesc {
         let validation = match self.validation.as_deref() {
             Some("off") => ValidationMode::Off,
@@ -131,7 +143,7 @@ fn trace(scene_path: &Path, pixel: [u32; 2], device: &DeviceArgs) -> Result<()> 
         );
     }
     let prepared = texstage::prepare(&scene)?;
-    let mut renderer = Renderer::new(&device.desc(), Default::default())?;
+    let mut renderer = device.renderer()?;
     let out = renderer.render_scene(&scene, 1)?;
     let i = ((y * out.width + x) * 4) as usize;
     let gpu = &out.rgba8[i..i + 4];
@@ -231,6 +243,29 @@ fn keys(scenes: &[PathBuf]) -> Result<()> {
         }
     }
     say!("first glslang compile in the process (start-up included): {init_ms:.1} ms");
+    let dir = std::env::temp_dir().join(format!("texstage-keys-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let disk = texstage::cache::DiskCache::open(&dir)?;
+    let (mut cold_ms, mut warm_ms) = (0.0, 0.0);
+    for key in &order {
+        let start = std::time::Instant::now();
+        let glsl = texstage_shadergen::glsl::generate(key)?;
+        let (_, _event) = disk.load_shader(key, &glsl);
+        let shader = texstage_shadergen::compile_key(key.clone())?;
+        disk.store_shader(key, &glsl, &shader.vertex_spirv, &shader.fragment_spirv)?;
+        cold_ms += start.elapsed().as_secs_f64() * 1e3;
+    }
+    for key in &order {
+        let start = std::time::Instant::now();
+        let glsl = texstage_shadergen::glsl::generate(key)?;
+        let (hit, event) = disk.load_shader(key, &glsl);
+        if hit.is_none() {
+            bail!("warm disk cache missed: {event}");
+        }
+        warm_ms += start.elapsed().as_secs_f64() * 1e3;
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+    say!("disk cache, {} shaders: cold (generate + glslang + store) {cold_ms:.1} ms, warm (generate + load) {warm_ms:.2} ms", order.len());
     say!(
         "glslang, keyed: {keyed_ms:.1} ms for {} shaders; one shader per setup as written: {as_written_ms:.1} ms for {}",
         order.len(),
@@ -273,8 +308,16 @@ fn render(
         }
         scene.size = size;
     }
-    let mut renderer = Renderer::new(&device.desc(), Default::default())?;
+    let mut renderer = device.renderer()?;
     let out = renderer.render_scene(&scene, 1)?;
+    for w in renderer.take_cache_warnings() {
+        eprintln!("warning: {w}");
+    }
+    for e in renderer.take_cache_events() {
+        if matches!(e, texstage::cache::CacheEvent::Rejected { .. }) {
+            eprintln!("warning: {e}");
+        }
+    }
     for w in texstage::prepare(&scene)?.setup.warnings {
         eprintln!("{w}");
     }

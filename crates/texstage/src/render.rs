@@ -13,6 +13,7 @@ use texstage_shadergen::{
 };
 use texstage_vk as vk;
 
+use crate::cache::{CacheEvent, DiskCache};
 use crate::geometry;
 use crate::textures::{load_texture, TextureError};
 
@@ -124,20 +125,100 @@ pub struct Rendered {
 }
 
 /// A Vulkan context plus in-memory shader and pipeline caches keyed by [`ShaderKey`].
+///
+/// With a [`DiskCache`], SPIR-V is looked up on disk before glslang runs and
+/// stored after, and the Vulkan pipeline cache is loaded at creation and
+/// saved on drop (or by [`Renderer::save_pipeline_cache`]).
 pub struct Renderer {
     ctx: vk::Context,
     pipelines: HashMap<ShaderKey, CachedPipeline>,
     options: Options,
+    disk: Option<DiskCache>,
+    cache_events: Vec<CacheEvent>,
+    cache_warnings: Vec<String>,
 }
 
 impl Renderer {
-    /// Opens the device.
+    /// Opens the device, without a disk cache.
     pub fn new(desc: &vk::ContextDesc, options: Options) -> Result<Self, RenderError> {
+        Self::with_disk_cache(desc, options, None)
+    }
+
+    /// Opens the device; with `disk`, seeds the pipeline cache from it
+    /// (unless `desc` already carries data) and caches SPIR-V there.
+    pub fn with_disk_cache(
+        desc: &vk::ContextDesc,
+        options: Options,
+        disk: Option<DiskCache>,
+    ) -> Result<Self, RenderError> {
+        let mut cache_events = Vec::new();
+        let mut desc = desc.clone();
+        if let (Some(disk), None) = (&disk, &desc.pipeline_cache) {
+            let (data, event) = disk.load_pipeline_cache();
+            desc.pipeline_cache = data;
+            cache_events.push(event);
+        }
+        let ctx = vk::Context::new(&desc)?;
+        let mut cache_warnings = Vec::new();
+        if let vk::PipelineCacheStatus::Rejected { reason } = ctx.pipeline_cache_status() {
+            cache_warnings.push(format!("stored Vulkan pipeline cache not used: {reason}"));
+        }
         Ok(Self {
-            ctx: vk::Context::new(desc)?,
+            ctx,
             pipelines: HashMap::new(),
             options,
+            disk,
+            cache_events,
+            cache_warnings,
         })
+    }
+
+    /// Disk-cache hits, misses, stores and rejections since the last call.
+    pub fn take_cache_events(&mut self) -> Vec<CacheEvent> {
+        std::mem::take(&mut self.cache_events)
+    }
+
+    /// Disk-cache problems that did not fail a render (unwritable
+    /// directory, a pipeline cache from another driver) since the last call.
+    pub fn take_cache_warnings(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.cache_warnings)
+    }
+
+    /// Writes the Vulkan pipeline cache to the disk cache now (also done,
+    /// best effort, on drop). Does nothing without a disk cache.
+    pub fn save_pipeline_cache(&self) -> Result<(), String> {
+        let Some(disk) = &self.disk else { return Ok(()) };
+        let data = self.ctx.pipeline_cache_data().map_err(|e| e.to_string())?;
+        disk.store_pipeline_cache(&data)
+            .map(drop)
+            .map_err(|e| e.to_string())
+    }
+
+    /// The shader for `key`: from the disk cache when it holds a valid
+    /// entry, else compiled (and stored).
+    fn shader(&mut self, key: &ShaderKey) -> Result<CompiledShader, GenError> {
+        let Some(disk) = &self.disk else {
+            return texstage_shadergen::compile_key(key.clone());
+        };
+        // Cheap (no glslang), and the interface is needed on a hit too.
+        let glsl = texstage_shadergen::glsl::generate(key)?;
+        let (hit, event) = disk.load_shader(key, &glsl);
+        self.cache_events.push(event);
+        if let Some(spirv) = hit {
+            return Ok(CompiledShader {
+                key: key.clone(),
+                glsl,
+                vertex_spirv: spirv.vertex,
+                fragment_spirv: spirv.fragment,
+                compile_ms: 0.0,
+            });
+        }
+        let shader = texstage_shadergen::compile_key(key.clone())?;
+        match disk.store_shader(key, &shader.glsl, &shader.vertex_spirv, &shader.fragment_spirv) {
+            Ok(event) => self.cache_events.push(event),
+            Err(e) => self.cache_warnings.push(e.to_string()),
+        }
+        Ok(shader)
     }
 
     /// The device in use.
@@ -187,7 +268,7 @@ impl Renderer {
         let key = ShaderKey::new(&prepared.setup, &prepared.bound(), self.options.tier);
         let (mut compile_ms, mut pipeline_ms) = (0.0, 0.0);
         if !self.pipelines.contains_key(&key) {
-            let shader = texstage_shadergen::compile_key(key.clone()).map_err(located)?;
+            let shader = self.shader(&key).map_err(located)?;
             let attributes: Vec<vk::VertexAttribute> = shader
                 .glsl
                 .interface
@@ -266,4 +347,12 @@ impl Renderer {
 pub fn render_scene_file(renderer: &mut Renderer, path: &Path, frames: u32) -> Result<Rendered, RenderError> {
     let scene = Scene::load(path)?;
     renderer.render_scene(&scene, frames)
+}
+
+impl Drop for Renderer {
+    fn drop(&mut self) {
+        if !self.pipelines.is_empty() {
+            let _ = self.save_pipeline_cache();
+        }
+    }
 }

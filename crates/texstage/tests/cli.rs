@@ -277,3 +277,48 @@ fn gpu_trace_prints_each_stage_next_to_the_gpu_pixel() {
     ]);
     assert_clean_failure(&outside);
 }
+
+#[test]
+fn gpu_corrupt_disk_cache_entry_is_reported_and_rebuilt() {
+    let dir = scratch("disk-cache");
+    let cache = dir.join("cache");
+    let scene = scenes_dir().join("emboss.toml");
+    let render = |out: &str| {
+        texstage(&[
+            "render",
+            scene.to_str().unwrap(),
+            "-o",
+            dir.join(out).to_str().unwrap(),
+            "--cache-dir",
+            cache.to_str().unwrap(),
+        ])
+    };
+    let first = render("a.png");
+    assert!(first.status.success(), "{}", stderr(&first));
+    let entry = std::fs::read_dir(&cache)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .find(|p| p.extension().is_some_and(|e| e == "tsspv"))
+        .expect("a SPIR-V entry was stored");
+    let mut bytes = std::fs::read(&entry).unwrap();
+    let last = bytes.len() - 1;
+    bytes[last] ^= 0x5a;
+    std::fs::write(&entry, &bytes).unwrap();
+    let second = render("b.png");
+    assert!(second.status.success(), "{}", stderr(&second));
+    assert!(
+        stderr(&second).contains("warning"),
+        "the corrupt entry is reported: {}",
+        stderr(&second)
+    );
+    assert_eq!(
+        std::fs::read(dir.join("a.png")).unwrap(),
+        std::fs::read(dir.join("b.png")).unwrap()
+    );
+    let third = render("c.png");
+    assert!(
+        !stderr(&third).contains("warning"),
+        "rebuilt entry is good: {}",
+        stderr(&third)
+    );
+}

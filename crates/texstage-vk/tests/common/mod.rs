@@ -42,6 +42,7 @@ pub fn context() -> Context {
     let ctx = Context::new(&ContextDesc {
         device_index: None,
         validation: ValidationMode::Required,
+        ..Default::default()
     })
     .expect("Context::new with ValidationMode::Required");
     assert!(ctx.validation_enabled());

@@ -41,6 +41,7 @@ fn gpu_device_index_out_of_range_lists_devices() {
     let err = Context::new(&ContextDesc {
         device_index: Some(99),
         validation: ValidationMode::Required,
+        ..Default::default()
     })
     .expect_err("index 99 does not exist");
     match &err {
@@ -66,6 +67,7 @@ fn gpu_explicit_device_index_opens_that_device() {
     let ctx = Context::new(&ContextDesc {
         device_index: Some(idx),
         validation: ValidationMode::Required,
+        ..Default::default()
     })
     .unwrap();
     assert_eq!(ctx.device_info().index, idx);

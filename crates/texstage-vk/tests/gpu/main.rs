@@ -9,3 +9,4 @@ mod common;
 mod device;
 mod draw;
 mod invalid;
+mod pipeline_cache;

@@ -4,6 +4,7 @@
 //! (wgpu's validation canary).
 
 mod constant_inputs;
+mod disk_cache;
 mod harness;
 mod random_setups;
 mod scene_reference;
