@@ -81,6 +81,10 @@ enum Command {
         /// Replace the output file if it exists.
         #[arg(long)]
         force: bool,
+        /// Draw the frame N times and report the median ms/frame (the first
+        /// frame, which includes lavapipe's shader JIT, is reported apart).
+        #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=10000))]
+        frames: u32,
         #[command(flatten)]
         device: DeviceArgs,
     },
@@ -291,6 +295,7 @@ fn render(
     output: &Path,
     size: Option<[u32; 2]>,
     force: bool,
+    frames: u32,
     device: &DeviceArgs,
 ) -> Result<()> {
     if output.exists() && !force {
@@ -309,7 +314,7 @@ fn render(
         scene.size = size;
     }
     let mut renderer = device.renderer()?;
-    let out = renderer.render_scene(&scene, 1)?;
+    let out = renderer.render_scene(&scene, frames)?;
     for w in renderer.take_cache_warnings() {
         eprintln!("warning: {w}");
     }
@@ -331,8 +336,20 @@ fn render(
     for m in &messages {
         eprintln!("validation: {m}");
     }
+    let first = out.frame_ms.first().copied().unwrap_or(0.0);
+    let timing = if out.frame_ms.len() > 1 {
+        let mut rest = out.frame_ms[1..].to_vec();
+        rest.sort_by(f64::total_cmp);
+        format!(
+            "first frame {first:.2} ms, median of {} more {:.3} ms/frame",
+            rest.len(),
+            rest[rest.len() / 2]
+        )
+    } else {
+        format!("draw {first:.2} ms")
+    };
     say!(
-        "{} -> {} ({}x{}, {} on {}, compile {:.1} ms, pipeline {:.1} ms, draw {:.2} ms)",
+        "{} -> {} ({}x{}, {} on {}, compile {:.1} ms, pipeline {:.1} ms, {timing})",
         scene_path.display(),
         output.display(),
         out.width,
@@ -341,7 +358,6 @@ fn render(
         renderer.device_info().name,
         out.compile_ms,
         out.pipeline_ms,
-        out.frame_ms.last().copied().unwrap_or(0.0)
     );
     if messages.iter().any(|m| m.starts_with("error")) {
         bail!("the Vulkan validation layer reported errors (above)");
@@ -466,8 +482,9 @@ fn run(cli: Cli) -> Result<()> {
             output,
             size,
             force,
+            frames,
             device,
-        } => render(&scene, &output, size, force, &device),
+        } => render(&scene, &output, size, force, frames, &device),
         Command::Info { device } => info(&device),
         Command::Keys { scenes } => keys(&scenes),
         Command::Trace { scene, pixel, device } => trace(&scene, pixel, &device),
