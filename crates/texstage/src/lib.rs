@@ -7,6 +7,7 @@
 #![forbid(unsafe_code)]
 
 pub mod cache;
+pub mod accuracy;
 pub mod geometry;
 pub mod raster;
 pub mod render;

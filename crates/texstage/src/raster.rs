@@ -46,50 +46,88 @@ fn to_screen(v: &[f32], size: [u32; 2]) -> Option<ScreenVertex> {
 /// Interpolates the triangle list `vertices` at the centre of pixel (px, py).
 pub fn sample_at(vertices: &[f32], size: [u32; 2], px: u32, py: u32) -> Option<Sample> {
     let (cx, cy) = (px as f32 + 0.5, py as f32 + 0.5);
+    vertices.chunks_exact(3 * FLOATS).find_map(|tri| {
+        let screen = screen_triangle(tri, size)?;
+        sample_triangle(tri, &screen, cx, cy)
+    })
+}
+
+/// Interpolants for every pixel of a `size` target (row-major; `None`
+/// where no triangle covers the pixel centre). Linear in pixels: each
+/// triangle only visits the pixels of its bounding box.
+pub fn rasterize(vertices: &[f32], size: [u32; 2]) -> Vec<Option<Sample>> {
+    let mut out = vec![None; size[0] as usize * size[1] as usize];
     for tri in vertices.chunks_exact(3 * FLOATS) {
-        let verts = [&tri[..FLOATS], &tri[FLOATS..2 * FLOATS], &tri[2 * FLOATS..]];
-        let (Some(a), Some(b), Some(c)) = (
-            to_screen(verts[0], size),
-            to_screen(verts[1], size),
-            to_screen(verts[2], size),
-        ) else {
+        let Some(screen) = screen_triangle(tri, size) else {
             continue;
         };
-        let area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-        if area.abs() < 1e-12 {
-            continue;
+        let xs = screen.iter().map(|v| v.x);
+        let ys = screen.iter().map(|v| v.y);
+        let clamp = |v: f32, max: u32| (v.max(0.0) as u32).min(max);
+        let (x0, x1) = (
+            clamp(xs.clone().fold(f32::MAX, f32::min).floor(), size[0]),
+            clamp(xs.fold(f32::MIN, f32::max).ceil(), size[0]),
+        );
+        let (y0, y1) = (
+            clamp(ys.clone().fold(f32::MAX, f32::min).floor(), size[1]),
+            clamp(ys.fold(f32::MIN, f32::max).ceil(), size[1]),
+        );
+        for y in y0..y1 {
+            for x in x0..x1 {
+                let slot = &mut out[(y * size[0] + x) as usize];
+                if slot.is_none() {
+                    *slot = sample_triangle(tri, &screen, x as f32 + 0.5, y as f32 + 0.5);
+                }
+            }
         }
-        let edge =
-            |p: &ScreenVertex, q: &ScreenVertex| ((q.x - p.x) * (cy - p.y) - (q.y - p.y) * (cx - p.x)) / area;
-        let (wa, wb, wc) = (edge(&b, &c), edge(&c, &a), edge(&a, &b));
-        if wa < 0.0 || wb < 0.0 || wc < 0.0 {
-            continue;
-        }
-        let len = |p: &ScreenVertex, q: &ScreenVertex| ((q.x - p.x).powi(2) + (q.y - p.y).powi(2)).sqrt();
-        // Screen-space distance to each edge = barycentric × (2·area / edge length).
-        let twice_area = area.abs();
-        let edge_distance = (wa * twice_area / len(&b, &c))
-            .min(wb * twice_area / len(&c, &a))
-            .min(wc * twice_area / len(&a, &b));
-        // Perspective-correct weights.
-        let (pa, pb, pc) = (wa * a.inv_w, wb * b.inv_w, wc * c.inv_w);
-        let sum = pa + pb + pc;
-        let lerp = |offset: usize| -> [f32; 4] {
-            std::array::from_fn(|k| {
-                (pa * verts[0][offset + k] + pb * verts[1][offset + k] + pc * verts[2][offset + k]) / sum
-            })
-        };
-        let inputs = PixelInputs {
-            diffuse: lerp(4),
-            specular: lerp(8),
-            texcoords: std::array::from_fn(|set| lerp(12 + 4 * set)),
-        };
-        return Some(Sample {
-            inputs,
-            edge_distance,
-        });
     }
-    None
+    out
+}
+
+fn screen_triangle(tri: &[f32], size: [u32; 2]) -> Option<[ScreenVertex; 3]> {
+    Some([
+        to_screen(&tri[..FLOATS], size)?,
+        to_screen(&tri[FLOATS..2 * FLOATS], size)?,
+        to_screen(&tri[2 * FLOATS..], size)?,
+    ])
+}
+
+fn sample_triangle(tri: &[f32], screen: &[ScreenVertex; 3], cx: f32, cy: f32) -> Option<Sample> {
+    let verts = [&tri[..FLOATS], &tri[FLOATS..2 * FLOATS], &tri[2 * FLOATS..]];
+    let [a, b, c] = screen;
+    let area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+    if area.abs() < 1e-12 {
+        return None;
+    }
+    let edge =
+        |p: &ScreenVertex, q: &ScreenVertex| ((q.x - p.x) * (cy - p.y) - (q.y - p.y) * (cx - p.x)) / area;
+    let (wa, wb, wc) = (edge(b, c), edge(c, a), edge(a, b));
+    if wa < 0.0 || wb < 0.0 || wc < 0.0 {
+        return None;
+    }
+    let len = |p: &ScreenVertex, q: &ScreenVertex| ((q.x - p.x).powi(2) + (q.y - p.y).powi(2)).sqrt();
+    // Screen-space distance to each edge = barycentric × (2·area / edge length).
+    let twice_area = area.abs();
+    let edge_distance = (wa * twice_area / len(b, c))
+        .min(wb * twice_area / len(c, a))
+        .min(wc * twice_area / len(a, b));
+    // Perspective-correct weights.
+    let (pa, pb, pc) = (wa * a.inv_w, wb * b.inv_w, wc * c.inv_w);
+    let sum = pa + pb + pc;
+    let lerp = |offset: usize| -> [f32; 4] {
+        std::array::from_fn(|k| {
+            (pa * verts[0][offset + k] + pb * verts[1][offset + k] + pc * verts[2][offset + k]) / sum
+        })
+    };
+    let inputs = PixelInputs {
+        diffuse: lerp(4),
+        specular: lerp(8),
+        texcoords: std::array::from_fn(|set| lerp(12 + 4 * set)),
+    };
+    Some(Sample {
+        inputs,
+        edge_distance,
+    })
 }
 
 #[cfg(test)]
@@ -130,5 +168,20 @@ mod tests {
         data.extend(vertex(-1.0, 0.0, 1.0, 0.0));
         assert!(sample_at(&data, [8, 8], 7, 0).is_none());
         assert!(sample_at(&data, [8, 8], 0, 7).is_some());
+    }
+
+    #[test]
+    fn rasterize_agrees_with_sample_at() {
+        let mut data = vertex(-1.0, -1.0, 1.0, 0.0);
+        data.extend(vertex(1.0, -1.0, 2.0, 1.0));
+        data.extend(vertex(-1.0, 1.0, 1.0, 0.0));
+        let all = rasterize(&data, [16, 16]);
+        for y in 0..16 {
+            for x in 0..16 {
+                let a = all[(y * 16 + x) as usize].map(|s| s.inputs.texcoords[0]);
+                let b = sample_at(&data, [16, 16], x, y).map(|s| s.inputs.texcoords[0]);
+                assert_eq!(a, b, "pixel ({x}, {y})");
+            }
+        }
     }
 }
