@@ -322,3 +322,27 @@ fn gpu_corrupt_disk_cache_entry_is_reported_and_rebuilt() {
         stderr(&third)
     );
 }
+
+#[test]
+fn gpu_bench_prints_cost_and_error_per_scene() {
+    let o = texstage(&[
+        "bench",
+        scenes_dir().join("bench/tex1.toml").to_str().unwrap(),
+        "--frames",
+        "2",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8_lossy(&o.stdout);
+    let row = text
+        .lines()
+        .find(|l| l.contains("tex1.toml"))
+        .unwrap_or_else(|| panic!("{text}"));
+    // Columns: scene, size, tier, glslang, pipeline, first, ms/frame, Mpix/s, max, mean, >1/255, yardstick, ratio.
+    let cols: Vec<&str> = row.split('|').map(str::trim).filter(|c| !c.is_empty()).collect();
+    assert_eq!(cols.len(), 13, "{row}");
+    let max_err: f32 = cols[8].parse().unwrap();
+    assert!(
+        max_err <= 1.0,
+        "one-stage MODULATE stays within 1/255 of the reference: {row}"
+    );
+}
