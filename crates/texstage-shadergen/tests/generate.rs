@@ -73,30 +73,11 @@ fn assert_valid(setup: &StageSetup) -> texstage_shadergen::CompiledShader {
 
 #[test]
 fn every_slice_op_compiles_and_validates_in_colour_and_alpha() {
-    let ops = [
-        TextureOp::SelectArg1,
-        TextureOp::SelectArg2,
-        TextureOp::Modulate,
-        TextureOp::Modulate2x,
-        TextureOp::Modulate4x,
-        TextureOp::Add,
-        TextureOp::AddSigned,
-        TextureOp::AddSigned2x,
-        TextureOp::Subtract,
-        TextureOp::AddSmooth,
-        TextureOp::BlendDiffuseAlpha,
-        TextureOp::BlendTextureAlpha,
-        TextureOp::BlendFactorAlpha,
-        TextureOp::BlendTextureAlphaPm,
-        TextureOp::BlendCurrentAlpha,
-        TextureOp::ModulateAlphaAddColor,
-        TextureOp::ModulateColorAddAlpha,
-        TextureOp::ModulateInvAlphaAddColor,
-        TextureOp::ModulateInvColorAddAlpha,
-        TextureOp::DotProduct3,
-        TextureOp::MultiplyAdd,
-        TextureOp::Lerp,
-    ];
+    // Every combining op but PREMODULATE (not generated yet; see its own test).
+    let ops = TextureOp::ALL
+        .iter()
+        .copied()
+        .filter(|op| op.combines() && *op != TextureOp::PreModulate);
     for op in ops {
         let mut s = StageSetup::default();
         let t = Arg {

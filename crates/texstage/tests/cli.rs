@@ -40,6 +40,16 @@ fn assert_clean_failure(o: &Output) {
     assert!(!stderr(o).contains("panicked"), "no panic: {}", stderr(o));
 }
 
+/// `texstage render SCENE -o DIR/o.png`.
+fn render_to_scratch(scene: &Path, dir: &Path) -> Output {
+    texstage(&[
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        dir.join("o.png").to_str().unwrap(),
+    ])
+}
+
 fn write_scene(dir: &Path, setup: &str, extra: &str) -> PathBuf {
     std::fs::write(dir.join("setup.tss"), setup).unwrap();
     let scene = dir.join("scene.toml");
@@ -67,12 +77,7 @@ fn malformed_setup_line_reports_file_line_col_and_fails() {
 fn malformed_scene_reports_file_line_col_and_fails() {
     let dir = scratch("bad-scene");
     let scene = write_scene(&dir, "", "[geometry]\nshape = \"sphere\"\n");
-    let o = texstage(&[
-        "render",
-        scene.to_str().unwrap(),
-        "-o",
-        dir.join("o.png").to_str().unwrap(),
-    ]);
+    let o = render_to_scratch(&scene, &dir);
     assert_clean_failure(&o);
     assert!(stderr(&o).contains("scene.toml:4:9"), "{}", stderr(&o));
 }
@@ -127,12 +132,7 @@ fn existing_output_is_not_overwritten_without_force() {
 fn missing_texture_names_the_file_and_the_setup() {
     let dir = scratch("missing-texture");
     let scene = write_scene(&dir, "SetTexture(0, \"nowhere.png\");\n", "");
-    let o = texstage(&[
-        "render",
-        scene.to_str().unwrap(),
-        "-o",
-        dir.join("o.png").to_str().unwrap(),
-    ]);
+    let o = render_to_scratch(&scene, &dir);
     assert_clean_failure(&o);
     let err = stderr(&o);
     assert!(
@@ -179,12 +179,7 @@ fn huge_texture_is_refused_before_decoding() {
     let dir = scratch("huge-texture");
     std::fs::write(dir.join("huge.png"), huge_png_header()).unwrap();
     let scene = write_scene(&dir, "SetTexture(0, \"huge.png\");\n", "");
-    let o = texstage(&[
-        "render",
-        scene.to_str().unwrap(),
-        "-o",
-        dir.join("o.png").to_str().unwrap(),
-    ]);
+    let o = render_to_scratch(&scene, &dir);
     assert_clean_failure(&o);
     assert!(stderr(&o).contains("100000x100000"), "{}", stderr(&o));
 }
@@ -240,12 +235,7 @@ fn op_the_generator_cannot_emit_is_a_located_error() {
         "\nSetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_PREMODULATE);\n",
         "",
     );
-    let o = texstage(&[
-        "render",
-        scene.to_str().unwrap(),
-        "-o",
-        dir.join("o.png").to_str().unwrap(),
-    ]);
+    let o = render_to_scratch(&scene, &dir);
     assert_clean_failure(&o);
     let err = stderr(&o);
     assert!(

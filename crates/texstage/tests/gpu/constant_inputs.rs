@@ -7,30 +7,13 @@ use texstage_model::StageSetup;
 
 use crate::harness::{assert_within, render_and_compare, with_renderer, with_solid_textures};
 
-const OPS: &[TextureOp] = &[
-    TextureOp::SelectArg1,
-    TextureOp::SelectArg2,
-    TextureOp::Modulate,
-    TextureOp::Modulate2x,
-    TextureOp::Modulate4x,
-    TextureOp::Add,
-    TextureOp::AddSigned,
-    TextureOp::AddSigned2x,
-    TextureOp::Subtract,
-    TextureOp::AddSmooth,
-    TextureOp::BlendDiffuseAlpha,
-    TextureOp::BlendTextureAlpha,
-    TextureOp::BlendFactorAlpha,
-    TextureOp::BlendTextureAlphaPm,
-    TextureOp::BlendCurrentAlpha,
-    TextureOp::ModulateAlphaAddColor,
-    TextureOp::ModulateColorAddAlpha,
-    TextureOp::ModulateInvAlphaAddColor,
-    TextureOp::ModulateInvColorAddAlpha,
-    TextureOp::DotProduct3,
-    TextureOp::MultiplyAdd,
-    TextureOp::Lerp,
-];
+/// Every combining op the generator emits (PREMODULATE is not generated yet).
+fn ops() -> impl Iterator<Item = TextureOp> {
+    TextureOp::ALL
+        .iter()
+        .copied()
+        .filter(|op| op.combines() && *op != TextureOp::PreModulate)
+}
 
 const DIFFUSE: [f32; 4] = [0.8, 0.3, 0.55, 0.7];
 const TEXEL: [u8; 4] = [200, 40, 120, 90];
@@ -69,7 +52,7 @@ fn setup(op: TextureOp, complement: bool, alpha_replicate: bool) -> StageSetup {
 #[test]
 fn gpu_every_op_matches_the_reference_with_constant_inputs() {
     with_renderer(|r| {
-        for &op in OPS {
+        for op in ops() {
             for (complement, alpha_replicate) in [(false, false), (true, false), (false, true), (true, true)]
             {
                 let prepared = with_solid_textures(setup(op, complement, alpha_replicate), &[TEXEL]);
