@@ -100,6 +100,20 @@ texture_ops! {
     Lerp = 26, "LERP", A012;
 }
 
+impl TextureOp {
+    /// `BUMPENVMAP` or `BUMPENVMAPLUMINANCE`: the stage perturbs the next
+    /// stage's coordinates instead of combining.
+    pub fn is_bump(self) -> bool {
+        matches!(self, TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance)
+    }
+
+    /// True for the ops that combine their arguments into a result (every
+    /// op but DISABLE and the two bump ops).
+    pub fn combines(self) -> bool {
+        self != TextureOp::Disable && !self.is_bump()
+    }
+}
+
 macro_rules! arg_sources {
     ($($variant:ident = $code:literal, $name:literal;)*) => {
         /// The register an argument selects (`D3DTA_SELECTMASK` bits).
