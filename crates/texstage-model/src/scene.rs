@@ -16,6 +16,7 @@
 //! uv_scale = [1.0, 1.0]
 //! light_in_diffuse = false        # encode the tangent-space light vector per vertex
 //! emboss = { set = 1, scale = 0.004 }  # set 1 = set 0 + (du, dv)·scale
+//! rotate_deg = [0.0, 30.0, 0.0]   # turn the quad (x, then y, then z), tangent frame with it
 //!
 //! [camera]                        # optional; absent = geometry in clip space
 //! eye = [0.0, -1.2, 2.2]
@@ -126,6 +127,10 @@ pub struct Geometry {
     /// Emboss coordinate shifting.
     #[serde(default)]
     pub emboss: Option<EmbossOffset>,
+    /// Rotation of the tessellated quad about x, then y, then z, in degrees;
+    /// its tangent frame turns with it.
+    #[serde(default)]
+    pub rotate_deg: [f32; 3],
 }
 
 impl Default for Geometry {
@@ -139,6 +144,7 @@ impl Default for Geometry {
             uv_scale: one_one(),
             light_in_diffuse: false,
             emboss: None,
+            rotate_deg: [0.0; 3],
         }
     }
 }
@@ -196,6 +202,22 @@ pub struct Light {
     /// Store the encoded tangent-space light vector in TEXTUREFACTOR.
     #[serde(default)]
     pub tfactor: bool,
+    /// The space the light vector is expressed in before it is encoded:
+    /// `"tangent"` (right) or `"world"` (the lecture's rotation problem: the
+    /// vector no longer matches a tangent-space normal map once the object turns).
+    #[serde(default)]
+    pub space: LightSpace,
+}
+
+/// See [`Light::space`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum LightSpace {
+    /// Transformed into the surface's tangent space.
+    #[default]
+    Tangent,
+    /// Left in world space.
+    World,
 }
 
 /// A parsed scene file.
@@ -335,6 +357,7 @@ impl Scene {
             ("uv_scale", g.uv_scale[1]),
         ];
         floats.extend(g.diffuse.to_unit().map(|v| ("diffuse", v)));
+        floats.extend(g.rotate_deg.map(|v| ("rotate_deg", v)));
         floats.extend(g.specular.to_unit().map(|v| ("specular", v)));
         floats.extend(self.clear.to_unit().map(|v| ("clear", v)));
         if let Some(e) = g.emboss {

@@ -9,7 +9,7 @@
 //! unperturbed normal-map texel reads (0, 0, 1).
 
 use glam::{Mat4, Vec3, Vec4};
-use texstage_model::scene::{Scene, Shape};
+use texstage_model::scene::{LightSpace, Scene, Shape};
 use texstage_shadergen::VERTEX_VEC4S;
 
 /// One host vertex.
@@ -50,6 +50,7 @@ pub const NORMAL: Vec3 = Vec3::Z;
 /// light straight overhead, which is also what the limit gives for emboss
 /// (du = dv = 0, the lecture's "under the light" shortcoming).
 pub fn tangent_light(scene: &Scene, world: Vec3) -> Vec3 {
+    let frame = model_rotation(scene);
     let to_light = match (scene.light.position, scene.light.direction) {
         (Some(p), _) => Vec3::from(p) - world,
         (None, Some(d)) => Vec3::from(d),
@@ -59,7 +60,16 @@ pub fn tangent_light(scene: &Scene, world: Vec3) -> Vec3 {
     if l == Vec3::ZERO {
         return Vec3::Z;
     }
-    Vec3::new(l.dot(TANGENT), l.dot(BITANGENT), l.dot(NORMAL))
+    match scene.light.space {
+        LightSpace::Tangent => Vec3::new(l.dot(frame * TANGENT), l.dot(frame * BITANGENT), l.dot(frame * NORMAL)),
+        LightSpace::World => l,
+    }
+}
+
+/// The tessellated quad's rotation (x, then y, then z).
+pub fn model_rotation(scene: &Scene) -> glam::Mat3 {
+    let [x, y, z] = scene.geometry.rotate_deg.map(f32::to_radians);
+    glam::Mat3::from_rotation_z(z) * glam::Mat3::from_rotation_y(y) * glam::Mat3::from_rotation_x(x)
 }
 
 /// Encodes a unit vector as a colour the way DOT3 reads it back (x ↦ 0.5x + 0.5).
@@ -90,9 +100,10 @@ pub fn build(scene: &Scene) -> (Vec<f32>, u32) {
         Shape::FullscreenQuad => (1, Box::new(|s, t| Vec3::new(2.0 * s - 1.0, 1.0 - 2.0 * t, 0.0))),
         Shape::TessellatedQuad => {
             let e = g.extent;
+            let r = model_rotation(scene);
             (
                 g.divisions,
-                Box::new(move |s, t| Vec3::new((s - 0.5) * e, (0.5 - t) * e, 0.0)),
+                Box::new(move |s, t| r * Vec3::new((s - 0.5) * e, (0.5 - t) * e, 0.0)),
             )
         }
     };
