@@ -53,3 +53,42 @@ vec2 ts_bump_offset(vec4 bump_texel, vec4 m) {
 float ts_bump_luminance(vec4 bump_texel, vec4 lum) {
     return clamp(bump_texel.b * lum.x + lum.y, 0.0, 1.0);
 }
+
+// ---- After the cascade (peers section d, last points): specular add, fog,
+// alpha test, in that order. Blending and the colour write mask are
+// pipeline state, not shader code.
+
+// NaN-safe saturate: NaN -> 0, like the NaN-safe nmin/nmax DXVK uses for
+// the fog factor (peers section b, "Where clamping happens").
+float ts_nsat(float x) {
+    float y = x > 0.0 ? x : 0.0;
+    return y < 1.0 ? y : 1.0;
+}
+
+// D3DRS_SPECULARENABLE: rgb += specular.rgb, alpha untouched; unclamped
+// (the UNORM render target clamps).
+vec3 ts_specular_add(vec3 c, vec4 specular) { return c + specular.rgb; }
+
+// Fog factors; p = (FOGSTART, FOGEND, 1 / (FOGEND - FOGSTART), FOGDENSITY),
+// z = the pixel's depth in 0..1. Each factor is clamped to [0, 1].
+float ts_fog_linear(float z, vec4 p) { return ts_nsat((p.y - z) * p.z); }
+float ts_fog_exp(float z, vec4 p) { return ts_nsat(exp(-p.w * z)); }
+float ts_fog_exp2(float z, vec4 p) {
+    float d = p.w * z;
+    return ts_nsat(exp(-(d * d)));
+}
+// Vertex fog with FOGVERTEXMODE NONE: the factor is the specular alpha.
+float ts_fog_vertex(vec4 specular) { return ts_nsat(specular.a); }
+// rgb = f * rgb + (1 - f) * FOGCOLOR.rgb; the caller keeps alpha.
+vec3 ts_fog(vec3 c, vec3 fog_color, float f) { return f * c + (1.0 - f) * fog_color; }
+
+// Alpha test with 8-bit precision emulation (as DXVK does): the alpha,
+// saturated, in 1/255 steps rounded to nearest, compared with ALPHAREF.
+float ts_alpha8(float a) { return floor(ts_nsat(a) * 255.0 + 0.5); }
+bool ts_alpha_never(float a, float r) { return false; }
+bool ts_alpha_less(float a, float r) { return a < r; }
+bool ts_alpha_equal(float a, float r) { return a == r; }
+bool ts_alpha_lessequal(float a, float r) { return a <= r; }
+bool ts_alpha_greater(float a, float r) { return a > r; }
+bool ts_alpha_notequal(float a, float r) { return a != r; }
+bool ts_alpha_greaterequal(float a, float r) { return a >= r; }

@@ -6,7 +6,10 @@
 //!   plus where in its source file each value was written.
 //! - [`tss`]: the `.tss` stage-setup parser (pasted Direct3D code and the
 //!   native syntax), both producing one [`setup::StageSetup`].
+//! - [`sampler`]: per-stage sampler state (addressing, filters, mipmaps).
 //! - [`scene`]: TOML scene files (geometry, camera, light, textures).
+//! - [`post_cascade`]: the render state applied after the cascade
+//!   (specular add, fog, alpha test, blending, colour write mask).
 //! - [`color`]: `D3DCOLOR` packing helpers.
 //!
 //! Nothing here assumes float arithmetic for the combiner: colours are kept
@@ -16,6 +19,8 @@
 
 pub mod color;
 pub mod diag;
+pub mod post_cascade;
+pub mod sampler;
 pub mod scene;
 pub mod setup;
 pub mod stage;

@@ -5,20 +5,78 @@ use std::collections::BTreeMap;
 use std::path::PathBuf;
 
 use crate::diag::{Diagnostic, SourceLocation};
+use crate::sampler::SamplerState;
 use crate::stage::{Stage, MAX_STAGES};
 
-/// The render state the texture stages read.
+/// The render state the texture stages and the post-cascade read.
+///
+/// Defaults are those of the Direct3D 9 documentation of
+/// `D3DRENDERSTATETYPE`; the post-cascade states' types and their
+/// resolution are in [`crate::post_cascade`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RenderState {
     /// `D3DRS_TEXTUREFACTOR` (`D3DRENDERSTATE_TEXTUREFACTOR` in DX7), a
     /// `D3DCOLOR`. Direct3D's default is opaque white, 0xFFFFFFFF.
     pub texture_factor: u32,
+    /// `D3DRS_SPECULARENABLE` (29), default FALSE: add the specular colour's
+    /// rgb after the cascade.
+    pub specular_enable: bool,
+    /// `D3DRS_ALPHATESTENABLE` (15), default FALSE.
+    pub alpha_test_enable: bool,
+    /// `D3DRS_ALPHAREF` (24), default 0; 0x00 to 0xFF (the low 8 bits).
+    pub alpha_ref: u32,
+    /// `D3DRS_ALPHAFUNC` (25), default `D3DCMP_ALWAYS`.
+    pub alpha_func: crate::post_cascade::CompareFunc,
+    /// `D3DRS_ALPHABLENDENABLE` (27), default FALSE.
+    pub alpha_blend_enable: bool,
+    /// `D3DRS_SRCBLEND` (19), default `D3DBLEND_ONE`.
+    pub src_blend: crate::post_cascade::Blend,
+    /// `D3DRS_DESTBLEND` (20), default `D3DBLEND_ZERO`.
+    pub dest_blend: crate::post_cascade::Blend,
+    /// `D3DRS_BLENDOP` (171), default `D3DBLENDOP_ADD`.
+    pub blend_op: crate::post_cascade::BlendOp,
+    /// `D3DRS_BLENDFACTOR` (193), a `D3DCOLOR`, default 0xFFFFFFFF.
+    pub blend_factor: u32,
+    /// `D3DRS_COLORWRITEENABLE` (168), default 0xF (R=1, G=2, B=4, A=8).
+    pub color_write_enable: u32,
+    /// `D3DRS_FOGENABLE` (28), default FALSE.
+    pub fog_enable: bool,
+    /// `D3DRS_FOGCOLOR` (34), a `D3DCOLOR` (alpha ignored), default 0.
+    pub fog_color: u32,
+    /// `D3DRS_FOGTABLEMODE` (35), default `D3DFOG_NONE`.
+    pub fog_table_mode: crate::post_cascade::FogMode,
+    /// `D3DRS_FOGVERTEXMODE` (140), default `D3DFOG_NONE`.
+    pub fog_vertex_mode: crate::post_cascade::FogMode,
+    /// `D3DRS_FOGSTART` (36; DX7 also `FOGTABLESTART`), default 0.0.
+    pub fog_start: f32,
+    /// `D3DRS_FOGEND` (37; DX7 also `FOGTABLEEND`), default 1.0.
+    pub fog_end: f32,
+    /// `D3DRS_FOGDENSITY` (38; DX7 also `FOGTABLEDENSITY`), default 1.0.
+    pub fog_density: f32,
 }
 
 impl Default for RenderState {
     fn default() -> Self {
+        use crate::post_cascade::{Blend, BlendOp, CompareFunc, FogMode};
         Self {
             texture_factor: 0xffff_ffff,
+            specular_enable: false,
+            alpha_test_enable: false,
+            alpha_ref: 0,
+            alpha_func: CompareFunc::Always,
+            alpha_blend_enable: false,
+            src_blend: Blend::One,
+            dest_blend: Blend::Zero,
+            blend_op: BlendOp::Add,
+            blend_factor: 0xffff_ffff,
+            color_write_enable: 0xf,
+            fog_enable: false,
+            fog_color: 0,
+            fog_table_mode: FogMode::None,
+            fog_vertex_mode: FogMode::None,
+            fog_start: 0.0,
+            fog_end: 1.0,
+            fog_density: 1.0,
         }
     }
 }
@@ -72,6 +130,8 @@ pub struct StageSetup {
     pub render: RenderState,
     /// Texture bound to each stage.
     pub textures: [Option<TextureBinding>; MAX_STAGES],
+    /// Sampler state of each stage (`SetSamplerState`; DX7/DX8 stage states).
+    pub samplers: [SamplerState; MAX_STAGES],
     /// Where each explicitly written value came from.
     pub origins: BTreeMap<StateRef, SourceLocation>,
     /// Warnings: lines and states the file contains that texstage does not model.
@@ -84,6 +144,7 @@ impl Default for StageSetup {
             stages: std::array::from_fn(Stage::default_for),
             render: RenderState::default(),
             textures: Default::default(),
+            samplers: [SamplerState::default(); MAX_STAGES],
             origins: BTreeMap::new(),
             warnings: Vec::new(),
         }
@@ -105,9 +166,12 @@ impl StageSetup {
         self.origins.get(&state)
     }
 
-    /// True when the state (stages, render state, textures) is the same,
-    /// ignoring where it was written and the warnings.
+    /// True when the state (stages, render state, textures, samplers) is
+    /// the same, ignoring where it was written and the warnings.
     pub fn same_state(&self, other: &StageSetup) -> bool {
-        self.stages == other.stages && self.render == other.render && self.textures == other.textures
+        self.stages == other.stages
+            && self.render == other.render
+            && self.textures == other.textures
+            && self.samplers == other.samplers
     }
 }

@@ -3,6 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
+use texstage_model::sampler::TextureFilter;
 use texstage_model::setup::StateRef;
 use texstage_model::tss::{load_tss, TssError};
 use texstage_model::TextureOp;
@@ -23,10 +24,12 @@ fn both_syntaxes_of_bump_earth_load_to_the_same_model() {
         pasted.textures[2].as_ref().map(|t| t.path.clone()),
         Some(fixture("envmap.png"))
     );
-    // The one unmodelled line is reported, with its location.
-    assert_eq!(pasted.warnings.len(), 1, "{:?}", pasted.warnings);
-    assert_eq!(pasted.warnings[0].location.line, 29);
+    // The DX8-style sampler state on the last line is modelled, with its location.
+    assert!(pasted.warnings.is_empty(), "{:?}", pasted.warnings);
     assert!(native.warnings.is_empty());
+    assert_eq!(pasted.samplers[1].min_filter, TextureFilter::Linear);
+    let min = pasted.origin(StateRef::stage(1, "MINFILTER")).map(|l| l.line);
+    assert_eq!(min, Some(29));
     let origin = pasted.origin(StateRef::stage(1, "BUMPENVMAT11")).cloned();
     assert_eq!(
         origin.map(|l| (l.file, l.line)),

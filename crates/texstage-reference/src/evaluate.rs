@@ -20,7 +20,8 @@ use texstage_model::stage::Combiner;
 use texstage_model::{Arg, ArgSource, ResultTarget, StageSetup, TextureImage, TextureOp, MAX_STAGES};
 
 use crate::arith::{CombinerArith, OpContext};
-use crate::texture::{check_image, decode_bump, sample, sample_decoded, SamplerState};
+use crate::lod::{sample_levels, Derivatives};
+use crate::texture::{check_image, decode_bump, decode_unorm, SamplerState};
 use crate::trace::{ArgTrace, CombinerOutcome, CombinerTrace, StageTrace, Trace};
 
 /// What a stage's TEXTURE register reads when no texture is bound.
@@ -43,16 +44,21 @@ pub struct PixelInputs {
     pub specular: [f32; 4],
     /// The eight texture-coordinate sets; stages use x and y.
     pub texcoords: [[f32; 4]; MAX_STAGES],
+    /// The pixel's depth: Direct3D's z in 0..1 after the divide by w
+    /// (`gl_FragCoord.z` on the GPU), interpolated linearly in screen
+    /// space. Table fog reads it ([`crate::post`]).
+    pub depth: f32,
 }
 
 impl Default for PixelInputs {
     /// White diffuse (Direct3D's colour for vertices without one), black
-    /// specular, all coordinates 0.
+    /// specular, all coordinates 0, depth 0 (the near plane).
     fn default() -> Self {
         Self {
             diffuse: [1.0; 4],
             specular: [0.0; 4],
             texcoords: [[0.0; 4]; MAX_STAGES],
+            depth: 0.0,
         }
     }
 }
@@ -60,8 +66,13 @@ impl Default for PixelInputs {
 /// The pixel and how it came about.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PixelResult {
-    /// The pixel colour, unit floats `[r, g, b, a]`.
+    /// The pixel colour the shader outputs, unit floats `[r, g, b, a]`:
+    /// CURRENT after the last stage, then the post-cascade (specular add,
+    /// fog); not clamped (the target clamps) and not blended
+    /// ([`crate::post::framebuffer`] gives the target's value).
     pub color: [f32; 4],
+    /// The alpha test failed: the pixel writes nothing.
+    pub discarded: bool,
     /// Every stage's values.
     pub trace: Trace,
 }
@@ -129,12 +140,35 @@ struct BumpCarry {
 ///
 /// `textures[n]` and `samplers[n]` are what stage n samples (its
 /// `SetTexture` binding and `D3DSAMP_*` state). The result is CURRENT after
-/// the last active stage. Never panics; malformed input gives an error.
+/// the last active stage, then the specular add and fog, and whether the
+/// alpha test discards the pixel ([`crate::post`]; [`crate::framebuffer`]
+/// blends it into the target). Never panics; malformed input gives an error.
+///
+/// Without mip levels or derivatives, every stage reads its image with the
+/// MAG filter: exact for MIPFILTER NONE when MAG and MIN agree (or the
+/// texture is magnified). [`evaluate_pixel_lod`] has both.
 pub fn evaluate_pixel<A: CombinerArith>(
     setup: &StageSetup,
     textures: &[Option<&TextureImage>; MAX_STAGES],
     samplers: &[SamplerState; MAX_STAGES],
     inputs: &PixelInputs,
+) -> Result<PixelResult, ReferenceError> {
+    let chains = textures.map(|t| t.map(std::slice::from_ref));
+    evaluate_pixel_lod::<A>(setup, &chains, samplers, inputs, None)
+}
+
+/// [`evaluate_pixel`] with mip chains and level of detail: `textures[n]`
+/// is stage n's chain, level 0 first (one level when the stage does not
+/// mipmap), and `derivatives[set]` the screen-space derivatives of
+/// coordinate set `set` ([`crate::lod`] says how they choose the filter
+/// and the levels). A bump-perturbed stage uses its set's derivatives
+/// without the perturbation's own.
+pub fn evaluate_pixel_lod<A: CombinerArith>(
+    setup: &StageSetup,
+    textures: &[Option<&[TextureImage]>; MAX_STAGES],
+    samplers: &[SamplerState; MAX_STAGES],
+    inputs: &PixelInputs,
+    derivatives: Option<&[Derivatives; MAX_STAGES]>,
 ) -> Result<PixelResult, ReferenceError> {
     let diffuse = A::from_unit(inputs.diffuse);
     let specular = A::from_unit(inputs.specular);
@@ -154,8 +188,8 @@ pub fn evaluate_pixel<A: CombinerArith>(
             stage: n,
             index: stage.texcoord_index,
         })?;
-        let image = textures[n];
-        if let Some(img) = image {
+        let image = textures[n].filter(|levels| !levels.is_empty());
+        for img in image.unwrap_or_default() {
             check_image(img).map_err(|e| ReferenceError::MalformedTexture {
                 stage: n,
                 width: e.width,
@@ -163,6 +197,7 @@ pub fn evaluate_pixel<A: CombinerArith>(
                 bytes: e.bytes,
             })?;
         }
+        let derivs = derivatives.map(|d| &d[set]);
 
         // Coordinates: this stage's set, perturbed by a preceding bump stage.
         let carry = bump.take();
@@ -172,7 +207,9 @@ pub fn evaluate_pixel<A: CombinerArith>(
             v += c.offset[1];
         }
         let sampler = &samplers[n];
-        let mut texture = A::from_unit(image.map_or(UNBOUND_TEXTURE, |img| sample(img, sampler, u, v)));
+        let mut texture = A::from_unit(image.map_or(UNBOUND_TEXTURE, |img| {
+            sample_levels(img, sampler, u, v, derivs, decode_unorm)
+        }));
         if let Some((l, lscale, loffset)) = carry.and_then(|c| c.luminance) {
             texture = A::luminance(texture, l, lscale, loffset);
         }
@@ -210,7 +247,7 @@ pub fn evaluate_pixel<A: CombinerArith>(
 
         let (color_v, color) = match stage.color.op {
             TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance => {
-                bump = Some(bump_carry(stage, image, sampler, u, v));
+                bump = Some(bump_carry(stage, image, sampler, (u, v), derivs));
                 passed_through::<A>(stage.color.op, dest, CombinerOutcome::BumpPassThrough)
             }
             _ => combine::<A>(&stage.color, &regs, &ctx),
@@ -264,23 +301,19 @@ pub fn evaluate_pixel<A: CombinerArith>(
         });
     }
 
-    let out = post_cascade::<A>(current, inputs);
-    let color = A::to_unit(out);
+    // After the cascade: specular add, fog, alpha test (peers (d) 15).
+    let cascade_output = A::to_unit(current);
+    let (color, discarded, post) = crate::post::apply(cascade_output, &setup.render, inputs);
     Ok(PixelResult {
         color,
+        discarded,
         trace: Trace {
             tier: A::NAME,
             stages,
-            cascade_output: A::to_unit(current),
+            cascade_output,
+            post,
         },
     })
-}
-
-/// After the cascade. TODO(post-cascade): the specular add (rgb only,
-/// unclamped), fog on rgb and the alpha test, in that order (peers (d) 15,
-/// peers (b) "Where clamping happens"). Today the pixel is CURRENT as is.
-fn post_cascade<A: CombinerArith>(current: A::V, _inputs: &PixelInputs) -> A::V {
-    current
 }
 
 /// Reads the arguments `combiner.op` uses and applies the op.
@@ -351,13 +384,13 @@ fn passed_through<A: CombinerArith>(
 /// unsigned L, u′ = u + M00·du + M10·dv, v′ = v + M01·du + M11·dv.
 fn bump_carry(
     stage: &texstage_model::Stage,
-    image: Option<&TextureImage>,
+    image: Option<&[TextureImage]>,
     sampler: &SamplerState,
-    u: f32,
-    v: f32,
+    (u, v): (f32, f32),
+    derivs: Option<&Derivatives>,
 ) -> BumpCarry {
     let [du, dv, l, _] = image.map_or(UNBOUND_TEXTURE, |img| {
-        sample_decoded(img, sampler, u, v, decode_bump)
+        sample_levels(img, sampler, u, v, derivs, decode_bump)
     });
     let [m00, m01, m10, m11] = stage.bump_env_mat;
     BumpCarry {

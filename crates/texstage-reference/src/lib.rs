@@ -12,10 +12,13 @@
 //! `D3DTA_*` and `D3DTEXTURESTAGESTATETYPE`.
 //!
 //! - [`texture`]: sampling (point/bilinear, five address modes).
+//! - [`lod`]: level of detail: MAG/MIN choice and mip-level selection.
 //! - [`arith`]: the combiner arithmetic behind [`CombinerArith`], with the
 //!   float tier [`FloatArith`]; an integer tier can be added without
 //!   touching the evaluator.
 //! - [`evaluate`]: [`evaluate_pixel`], the cascade itself.
+//! - [`post`]: after the cascade (specular add, fog, alpha test), then
+//!   [`blend`] and [`framebuffer`] against the render target.
 //! - [`trace`]: [`Trace`], every value of every stage, for `texstage trace`.
 //!
 //! # Choices where the sources disagree or are silent
@@ -55,14 +58,21 @@
 //!    argument reads TEXTURE (peers (b)).
 //! 10. **Texture coordinates** are `texcoords[TEXCOORDINDEX].xy`; an index
 //!     above 7 on an active stage is an error. Non-finite coordinates
-//!     sample as 0. No projection or texgen yet.
-//! 11. **After the cascade** nothing is applied yet (see the
-//!     `TODO(post-cascade)` in [`evaluate`]): no specular add, fog or alpha test.
+//!     sample as 0. No projection or texgen yet. The MAG/MIN choice and
+//!     the mip levels follow Vulkan's level-of-detail rules ([`lod`]) over
+//!     texstage's own box-filtered chain (`texstage_model::texture::mip_chain`).
+//! 11. **After the cascade** ([`post`]): the specular add (rgb, unclamped),
+//!     fog (rgb; the unclamped colour is fogged, as DXVK does) and the
+//!     alpha test (8-bit comparison, as DXVK does), in that order;
+//!     [`post::framebuffer`] then blends against the target and applies
+//!     the colour write mask.
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
 pub mod arith;
 pub mod evaluate;
+pub mod lod;
+pub mod post;
 pub mod texture;
 pub mod trace;
 
@@ -70,6 +80,10 @@ pub mod trace;
 mod tests;
 
 pub use arith::{CombinerArith, FloatArith, OpContext};
-pub use evaluate::{evaluate_pixel, PixelInputs, PixelResult, ReferenceError, UNBOUND_TEXTURE};
-pub use texture::{Address, Filter, SamplerState};
+pub use evaluate::{
+    evaluate_pixel, evaluate_pixel_lod, PixelInputs, PixelResult, ReferenceError, UNBOUND_TEXTURE,
+};
+pub use lod::Derivatives;
+pub use post::{blend, framebuffer, AlphaTestTrace, FogTrace, PostTrace};
+pub use texture::{Address, Filter, MipFilter, SamplerState};
 pub use trace::{ArgTrace, CombinerOutcome, CombinerTrace, StageTrace, Trace};

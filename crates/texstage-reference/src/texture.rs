@@ -13,16 +13,33 @@
 //!
 //! Coordinates are computed in `f64`: the reference is the ideal sampler,
 //! the GPU's 8-bit sub-texel weights are inside the comparison tolerance.
+//!
+//! Which filter applies (MAG or MIN) and which mip levels are read depend
+//! on the level of detail, computed in [`crate::lod`] from the coordinates'
+//! screen-space derivatives. [`sample`] and [`sample_decoded`] have no
+//! derivatives: they read level 0 with the MAG filter.
 
 use texstage_model::TextureImage;
 
 /// Minification/magnification filter (`D3DSAMP_MAGFILTER`/`MINFILTER`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum Filter {
-    /// `D3DTEXF_POINT` / `VK_FILTER_NEAREST`.
+    /// `D3DTEXF_POINT` / `VK_FILTER_NEAREST` (Direct3D's default).
+    #[default]
     Point,
     /// `D3DTEXF_LINEAR` / `VK_FILTER_LINEAR` (bilinear).
+    Linear,
+}
+
+/// Mip filter (`D3DSAMP_MIPFILTER`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum MipFilter {
+    /// `D3DTEXF_NONE`: level 0 only (Direct3D's default).
     #[default]
+    None,
+    /// `D3DTEXF_POINT` / `VK_SAMPLER_MIPMAP_MODE_NEAREST`.
+    Point,
+    /// `D3DTEXF_LINEAR` / `VK_SAMPLER_MIPMAP_MODE_LINEAR` (trilinear with linear filters).
     Linear,
 }
 
@@ -46,15 +63,56 @@ pub enum Address {
     MirrorOnce,
 }
 
-/// One stage's sampler state.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+/// One stage's sampler state; the default is Direct3D's (point, wrap, no mips).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct SamplerState {
-    /// Filter (default [`Filter::Linear`]).
-    pub filter: Filter,
+    /// `D3DSAMP_MAGFILTER`: the filter when the level of detail is ≤ 0.
+    pub mag_filter: Filter,
+    /// `D3DSAMP_MINFILTER`: the filter when the level of detail is > 0.
+    pub min_filter: Filter,
+    /// `D3DSAMP_MIPFILTER`.
+    pub mip_filter: MipFilter,
     /// `D3DSAMP_ADDRESSU` (default [`Address::Wrap`]).
     pub address_u: Address,
     /// `D3DSAMP_ADDRESSV` (default [`Address::Wrap`]).
     pub address_v: Address,
+    /// `D3DSAMP_MIPMAPLODBIAS` (clamped to ±15 when used, as Direct3D 9's mip limits are).
+    pub lod_bias: f32,
+    /// `D3DSAMP_MAXMIPLEVEL`: the lowest level of detail used when mipmapping.
+    pub max_mip_level: u32,
+}
+
+impl From<&texstage_model::sampler::SamplerState> for SamplerState {
+    /// The reference's view of a stage's model sampler state; the
+    /// BORDERCOLOR `D3DCOLOR` becomes the border texel of `Border` axes.
+    fn from(s: &texstage_model::sampler::SamplerState) -> Self {
+        use texstage_model::sampler::{MipFilter as M, TextureAddress as A, TextureFilter as F};
+        let [a, r, g, b] = s.border_color.to_be_bytes();
+        let address = |mode: A| match mode {
+            A::Wrap => Address::Wrap,
+            A::Mirror => Address::Mirror,
+            A::Clamp => Address::Clamp,
+            A::Border => Address::Border([r, g, b, a]),
+            A::MirrorOnce => Address::MirrorOnce,
+        };
+        let filter = |f: F| match f {
+            F::Point => Filter::Point,
+            F::Linear => Filter::Linear,
+        };
+        Self {
+            mag_filter: filter(s.mag_filter),
+            min_filter: filter(s.min_filter),
+            mip_filter: match s.mip_filter {
+                M::None => MipFilter::None,
+                M::Point => MipFilter::Point,
+                M::Linear => MipFilter::Linear,
+            },
+            address_u: address(s.address_u),
+            address_v: address(s.address_v),
+            lod_bias: s.mip_lod_bias,
+            max_mip_level: s.max_mip_level,
+        }
+    }
 }
 
 /// Why a texture image cannot be sampled.
@@ -108,14 +166,15 @@ pub fn decode_bump(texel: [u8; 4]) -> [f32; 4] {
     ]
 }
 
-/// Samples `image` at normalised (u, v), decoding texels as unsigned unit
-/// floats. Never panics: texel data missing from a malformed image reads
-/// as 0 (use [`check_image`] to reject such images first).
+/// Samples level 0 of `image` at normalised (u, v) with the MAG filter,
+/// decoding texels as unsigned unit floats. Never panics: texel data
+/// missing from a malformed image reads as 0 (use [`check_image`] to
+/// reject such images first).
 pub fn sample(image: &TextureImage, sampler: &SamplerState, u: f32, v: f32) -> [f32; 4] {
     sample_decoded(image, sampler, u, v, decode_unorm)
 }
 
-/// Samples with a custom texel decoding. Filtering happens on decoded
+/// [`sample`] with a custom texel decoding. Filtering happens on decoded
 /// values (a signed texture filters its signed values, as Vulkan SNORM
 /// formats do); the border colour goes through the same decoding.
 pub fn sample_decoded(
@@ -124,6 +183,18 @@ pub fn sample_decoded(
     u: f32,
     v: f32,
     decode: impl Fn([u8; 4]) -> [f32; 4],
+) -> [f32; 4] {
+    filtered(image, sampler, sampler.mag_filter, u, v, &decode)
+}
+
+/// One level sampled with `filter` (the sampler's addressing).
+pub(crate) fn filtered(
+    image: &TextureImage,
+    sampler: &SamplerState,
+    filter: Filter,
+    u: f32,
+    v: f32,
+    decode: &impl Fn([u8; 4]) -> [f32; 4],
 ) -> [f32; 4] {
     let (w, h) = (i64::from(image.width), i64::from(image.height));
     if w == 0 || h == 0 {
@@ -140,7 +211,7 @@ pub fn sample_decoded(
         };
         decode(texel).map(f64::from)
     };
-    let out = match sampler.filter {
+    let out = match filter {
         Filter::Point => fetch(to_index(x.floor()), to_index(y.floor())),
         Filter::Linear => {
             let (xs, ys) = (x - 0.5, y - 0.5);
@@ -229,9 +300,11 @@ mod tests {
 
     fn sampler(filter: Filter, address: Address) -> SamplerState {
         SamplerState {
-            filter,
+            mag_filter: filter,
+            min_filter: filter,
             address_u: address,
             address_v: address,
+            ..SamplerState::default()
         }
     }
 

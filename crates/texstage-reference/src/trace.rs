@@ -17,6 +17,8 @@ pub struct Trace {
     pub stages: Vec<StageTrace>,
     /// CURRENT after the last active stage, before anything after the cascade.
     pub cascade_output: [f32; 4],
+    /// The specular add, fog and alpha test after the cascade.
+    pub post: crate::post::PostTrace,
 }
 
 /// One evaluated stage.
@@ -160,6 +162,34 @@ impl fmt::Display for Trace {
                 Rgba(s.temp_after)
             )?;
         }
-        writeln!(f, "output {}", Rgba(self.cascade_output))
+        writeln!(f, "output {}", Rgba(self.cascade_output))?;
+        let p = &self.post;
+        if let Some([r, g, b]) = p.specular_added {
+            writeln!(f, "specular add: rgb += ({r:.4}, {g:.4}, {b:.4}) (unclamped)")?;
+        }
+        if let Some(fog) = &p.fog {
+            let [r, g, b] = fog.color;
+            let read = match fog.formula {
+                texstage_model::post_cascade::FogFormula::SpecularAlpha => "specular alpha",
+                _ => "depth z",
+            };
+            writeln!(
+                f,
+                "fog {:?}: {read} {:.4} -> factor {:.4}, colour ({r:.4}, {g:.4}, {b:.4})",
+                fog.formula, fog.input, fog.factor
+            )?;
+        }
+        if let Some(t) = &p.alpha_test {
+            let verdict = if t.passed { "passed" } else { "failed: discarded" };
+            writeln!(
+                f,
+                "alpha test: round(a*255) = {} {:?} ALPHAREF {}: {verdict}",
+                t.alpha8, t.func, t.reference
+            )?;
+        }
+        if p.specular_added.is_some() || p.fog.is_some() || p.alpha_test.is_some() {
+            writeln!(f, "shader output {}", Rgba(p.output))?;
+        }
+        Ok(())
     }
 }

@@ -212,6 +212,47 @@ impl<'k> Writer<'k> {
     }
 }
 
+impl Writer<'_> {
+    /// After the cascade, in Direct3D's order (peers §d, last points):
+    /// specular add on rgb (unclamped), fog on rgb, then the alpha test.
+    /// Table fog reads the pixel's depth `gl_FragCoord.z` (Direct3D's z in
+    /// 0..1); see `crate::post` and `docs/render-state.md`.
+    fn post_cascade(&mut self) {
+        use texstage_model::post_cascade::FogFormula;
+        let post = self.key.post;
+        if post.is_empty() {
+            return;
+        }
+        let _ = writeln!(self.body, "    // after the cascade: {post}");
+        if post.specular_add {
+            let s = self.varying(VertexInput::Specular);
+            let _ = writeln!(self.body, "    cur.rgb = ts_specular_add(cur.rgb, {s});");
+        }
+        if let Some(fog) = post.fog {
+            let factor = match fog {
+                FogFormula::SpecularAlpha => {
+                    let s = self.varying(VertexInput::Specular);
+                    format!("ts_fog_vertex({s})")
+                }
+                f => {
+                    let p = self.uniform(UniformSlot::FogParams);
+                    format!("ts_fog_{}(gl_FragCoord.z, {p})", crate::post::fog_name(f))
+                }
+            };
+            let c = self.uniform(UniformSlot::FogColor);
+            let _ = writeln!(self.body, "    cur.rgb = ts_fog(cur.rgb, {c}.rgb, {factor});");
+        }
+        if let Some(func) = post.alpha_test {
+            let r = self.uniform(UniformSlot::AlphaRef);
+            let name = func.d3d_name().to_ascii_lowercase();
+            let _ = writeln!(
+                self.body,
+                "    if (!ts_alpha_{name}(ts_alpha8(cur.a), {r}.x)) discard; // D3DRS_ALPHAFUNC"
+            );
+        }
+    }
+}
+
 /// Generates the vertex and fragment shader for `key`.
 pub fn generate(key: &ShaderKey) -> Result<GeneratedGlsl, GenError> {
     let mut w = Writer {
@@ -224,6 +265,7 @@ pub fn generate(key: &ShaderKey) -> Result<GeneratedGlsl, GenError> {
         w.stage(i, st)?;
     }
     w.read_current();
+    w.post_cascade();
     let _ = writeln!(w.body, "    o_color = cur;");
     if w.needs.initial_current {
         // CURRENT starts as the diffuse colour (peers §d.9).

@@ -53,6 +53,12 @@ pub enum UniformSlot {
     BumpEnvMat(u8),
     /// `(BUMPENVLSCALE, BUMPENVLOFFSET, 0, 0)` of a stage.
     BumpEnvLuminance(u8),
+    /// `(ALPHAREF & 0xFF, 0, 0, 0)`: the alpha test's reference in 1/255 steps.
+    AlphaRef,
+    /// `D3DRS_FOGCOLOR` as unit RGBA.
+    FogColor,
+    /// `(FOGSTART, FOGEND, 1/(FOGEND − FOGSTART), FOGDENSITY)`.
+    FogParams,
 }
 
 impl UniformSlot {
@@ -63,6 +69,9 @@ impl UniformSlot {
             UniformSlot::Constant(n) => format!("constant{n}"),
             UniformSlot::BumpEnvMat(n) => format!("bumpenvmat{n}"),
             UniformSlot::BumpEnvLuminance(n) => format!("bumpenvlum{n}"),
+            UniformSlot::AlphaRef => "alpharef".into(),
+            UniformSlot::FogColor => "fogcolor".into(),
+            UniformSlot::FogParams => "fogparams".into(),
         }
     }
 }

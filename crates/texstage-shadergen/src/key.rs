@@ -5,7 +5,10 @@
 //! on are dropped, arguments an op does not read are cleared, the alpha op of
 //! a DOTPRODUCT3 stage is ignored (it writes alpha), and a texture is only
 //! recorded where the stage really samples it. Two setups that differ only in
-//! state the shader cannot observe give equal keys.
+//! state the shader cannot observe give equal keys. The post-cascade part
+//! ([`crate::post::PostKey`]: specular add, fog formula, alpha-test
+//! function) is normalised the same way; blending and the colour write
+//! mask are pipeline state and never in this key.
 
 use std::fmt;
 
@@ -110,6 +113,8 @@ pub struct ShaderKey {
     pub stages: Vec<KeyStage>,
     /// The precision tier.
     pub tier: Tier,
+    /// What happens after the cascade (specular add, fog, alpha test).
+    pub post: crate::post::PostKey,
 }
 
 fn is_bump(op: TextureOp) -> bool {
@@ -183,7 +188,11 @@ impl ShaderKey {
         if !temp_read {
             stages.retain(|st| st.result == ResultTarget::Current || is_bump(st.color.op));
         }
-        Self { stages, tier }
+        Self {
+            stages,
+            tier,
+            post: crate::post::PostKey::new(&setup.render),
+        }
     }
 
     /// True when any active stage reads `source` (in colour or alpha).
@@ -214,6 +223,9 @@ impl fmt::Display for ShaderKey {
             if let Some(lum) = st.bumped_by_previous {
                 write!(f, " bumped{}", if lum { "+lum" } else { "" })?;
             }
+        }
+        if !self.post.is_empty() {
+            write!(f, " | post: {}", self.post)?;
         }
         Ok(())
     }

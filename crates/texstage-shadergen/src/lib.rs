@@ -14,6 +14,7 @@
 pub mod glsl;
 pub mod interface;
 pub mod key;
+pub mod post;
 pub mod report;
 pub mod spirv;
 
@@ -22,6 +23,7 @@ use std::time::Instant;
 pub use glsl::GeneratedGlsl;
 pub use interface::{SamplerSlot, ShaderInterface, UniformSlot, VertexInput, VERTEX_VEC4S};
 pub use key::{ShaderKey, Tier};
+pub use post::PostKey;
 pub use report::{dropped_state, modelled_stages, spirv_instruction_count, Dropped};
 use texstage_model::{StageSetup, MAX_STAGES};
 

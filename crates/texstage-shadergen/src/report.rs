@@ -49,6 +49,8 @@ pub fn dropped_state(setup: &StageSetup, key: &ShaderKey) -> Vec<Dropped> {
         let Some(n) = state.stage.map(usize::from) else {
             if state.name == "TEXTUREFACTOR" && !reads_tfactor(key) {
                 drop(state, "no active stage reads TFACTOR".into());
+            } else if let Some(reason) = crate::post::dropped_render_state(state, &setup.render) {
+                drop(state, reason);
             }
             continue;
         };
@@ -92,9 +94,22 @@ pub fn dropped_state(setup: &StageSetup, key: &ShaderKey) -> Vec<Dropped> {
                         "TEXTURE" if ks.texture == StageTexture::None => {
                             Some("no argument of the stage reads TEXTURE, so nothing is bound".into())
                         }
-                        "TEXCOORDINDEX" if ks.texture == StageTexture::None => {
+                        "TEXCOORDINDEX" | "ADDRESSU" | "ADDRESSV" | "ADDRESSW" | "BORDERCOLOR"
+                        | "MAGFILTER" | "MINFILTER" | "MIPFILTER" | "MIPMAPLODBIAS" | "MAXMIPLEVEL"
+                        | "MAXANISOTROPY"
+                            if ks.texture == StageTexture::None =>
+                        {
                             Some("the stage samples no texture".into())
                         }
+                        // Sampler states that change nothing (samplers are Vulkan objects, not shader code).
+                        "ADDRESSW" => Some("2D textures have no w coordinate".into()),
+                        "BORDERCOLOR" if !setup.samplers[n].uses_border() => {
+                            Some("neither ADDRESSU nor ADDRESSV is BORDER".into())
+                        }
+                        "MAXMIPLEVEL" if !setup.samplers[n].uses_mips() => {
+                            Some("MIPFILTER is NONE: only the full-size image is sampled".into())
+                        }
+                        "MAXANISOTROPY" => Some("anisotropic filtering is read as LINEAR".into()),
                         "BUMPENVMAT00" | "BUMPENVMAT01" | "BUMPENVMAT10" | "BUMPENVMAT11"
                             if !is_bump(s.color.op) =>
                         {
@@ -131,9 +146,11 @@ fn reads_tfactor(key: &ShaderKey) -> bool {
         })
 }
 
-/// What the key models, one line per active stage, in words.
+/// What the key models, one line per active stage, in words, then one
+/// line per thing done after the cascade.
 pub fn modelled_stages(key: &ShaderKey) -> Vec<String> {
-    key.stages
+    let mut lines: Vec<String> = key
+        .stages
         .iter()
         .map(|s| {
             let mut line = format!(
@@ -166,7 +183,9 @@ pub fn modelled_stages(key: &ShaderKey) -> Vec<String> {
             }
             line
         })
-        .collect()
+        .collect();
+    lines.extend(crate::post::modelled_post(&key.post));
+    lines
 }
 
 /// The number of instructions in a SPIR-V module (after the 5-word header);

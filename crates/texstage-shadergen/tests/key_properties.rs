@@ -184,6 +184,9 @@ fn check_interface(setup: &StageSetup, bound: &[bool; MAX_STAGES], key: &ShaderK
             UniformSlot::BumpEnvMat(s) | UniformSlot::BumpEnvLuminance(s) => {
                 assert!(is_bump(active[usize::from(s)].color.op), "{key}")
             }
+            UniformSlot::AlphaRef | UniformSlot::FogColor | UniformSlot::FogParams => {
+                assert!(!key.post.is_empty(), "{key}")
+            }
         }
     }
     for sampler in &i.samplers {

@@ -6,7 +6,9 @@
 //!   file writes after the first DISABLE;
 //! - the fast tier contains no quantisation: the helper library quantises
 //!   only in `ts_bump_dudv` (the documented bump-texel sign decode, reached
-//!   only through `ts_bump_offset`), `main()` never quantises, and the
+//!   only through `ts_bump_offset`) and `ts_alpha8` (the alpha test's
+//!   documented 8-bit comparison, which decides a discard and never changes
+//!   a colour; called only by the alpha-test line), `main()` never quantises, and the
 //!   compiled SPIR-V (glslang emits only the helpers a shader calls) has no
 //!   rounding, float-to-int conversion or 255/256 constant unless an active
 //!   stage is a BUMPENVMAP stage.
@@ -154,7 +156,11 @@ fn helper_library_quantises_only_in_the_bump_texel_decode() {
         .filter(|(_, body)| !glsl_quantisation(body).is_empty())
         .map(|(n, _)| n.as_str())
         .collect();
-    assert_eq!(quantising, ["ts_bump_dudv"]);
+    assert_eq!(quantising, ["ts_bump_dudv", "ts_alpha8"]);
+    assert!(
+        !functions.iter().any(|(_, body)| body.contains("ts_alpha8(")),
+        "only generated alpha-test code calls ts_alpha8"
+    );
     // Everything that reaches ts_bump_dudv, transitively.
     let mut reach = BTreeSet::from(["ts_bump_dudv".to_string()]);
     loop {

@@ -5,7 +5,9 @@
 //! only chained when the device is 1.2+ or has `VK_KHR_driver_properties`
 //! (chaining it otherwise is a validation error).
 //! `MIRROR_CLAMP_TO_EDGE` is usable through `VK_KHR_sampler_mirror_clamp_to_edge`
-//! or the 1.2 feature `samplerMirrorClampToEdge`.
+//! or the 1.2 feature `samplerMirrorClampToEdge`; custom border colours
+//! through `VK_EXT_custom_border_color` with its `customBorderColors`
+//! feature (its features struct is only chained when the extension is listed).
 
 use std::ffi::CStr;
 
@@ -35,6 +37,7 @@ pub struct DeviceLimits {
     pub max_uniform_buffer_range: u32,
     pub max_push_constants_size: u32,
     pub max_sampler_anisotropy: f32,
+    pub max_sampler_lod_bias: f32,
     pub max_color_attachments: u32,
     pub max_memory_allocation_count: u32,
 }
@@ -77,6 +80,8 @@ pub(crate) struct Adapter {
     pub(crate) mirror_clamp_extension: bool,
     pub(crate) mirror_clamp_feature_12: bool,
     pub(crate) robust_buffer_access: bool,
+    /// `VK_EXT_custom_border_color` is listed and `customBorderColors` is supported.
+    pub(crate) custom_border_color: bool,
 }
 
 /// Lists the physical devices, without validation or a debug messenger.
@@ -129,15 +134,22 @@ fn query(instance: &InstanceShared, index: usize, raw: vk::PhysicalDevice) -> Re
     };
 
     let mut features12 = vk::PhysicalDeviceVulkan12Features::default();
+    let mut custom_border = vk::PhysicalDeviceCustomBorderColorFeaturesEXT::default();
+    let custom_border_listed = has_extension(&exts, ash::ext::custom_border_color::NAME);
     let mut features2 = vk::PhysicalDeviceFeatures2::default();
     if is_12 {
         features2 = features2.push_next(&mut features12);
     }
+    if custom_border_listed {
+        features2 = features2.push_next(&mut custom_border);
+    }
     // SAFETY: instance is 1.1+, `raw` is from it; Vulkan12Features is only
-    // chained for 1.2 devices.
+    // chained for 1.2 devices, the custom-border features only when the
+    // device lists the extension.
     unsafe { inst.get_physical_device_features2(raw, &mut features2) };
     let robust_buffer_access = features2.features.robust_buffer_access == vk::TRUE;
     let mirror_clamp_feature_12 = is_12 && features12.sampler_mirror_clamp_to_edge == vk::TRUE;
+    let custom_border_color = custom_border_listed && custom_border.custom_border_colors == vk::TRUE;
 
     // SAFETY: `raw` came from this instance.
     let families = unsafe { inst.get_physical_device_queue_family_properties(raw) };
@@ -163,6 +175,7 @@ fn query(instance: &InstanceShared, index: usize, raw: vk::PhysicalDevice) -> Re
         max_uniform_buffer_range: l.max_uniform_buffer_range,
         max_push_constants_size: l.max_push_constants_size,
         max_sampler_anisotropy: l.max_sampler_anisotropy,
+        max_sampler_lod_bias: l.max_sampler_lod_bias,
         max_color_attachments: l.max_color_attachments,
         max_memory_allocation_count: l.max_memory_allocation_count,
     };
@@ -190,6 +203,7 @@ fn query(instance: &InstanceShared, index: usize, raw: vk::PhysicalDevice) -> Re
         mirror_clamp_extension: has_extension(&exts, ash::khr::sampler_mirror_clamp_to_edge::NAME),
         mirror_clamp_feature_12,
         robust_buffer_access,
+        custom_border_color,
     })
 }
 

@@ -91,6 +91,12 @@ impl Context {
         self.shared.enabled.mirror_clamp_to_edge
     }
 
+    /// Whether [`crate::BorderColor::Custom`] may be used
+    /// (`VK_EXT_custom_border_color` with `customBorderColors`).
+    pub fn supports_custom_border_color(&self) -> bool {
+        self.shared.enabled.custom_border_color
+    }
+
     /// Validates `desc` (SPIR-V interface against the layout, attributes
     /// against the limits) and builds the pipeline.
     pub fn create_pipeline(&self, desc: &PipelineDesc<'_>) -> Result<Pipeline> {

@@ -3,7 +3,7 @@
 
 use ash::vk;
 
-use crate::types::{AddressMode, BlendFactor, BlendOp, BorderColor, Filter, Topology};
+use crate::types::{AddressMode, BlendFactor, BlendOp, BorderColor, Filter, MipmapMode, Topology};
 
 pub(crate) fn map_topology(t: Topology) -> vk::PrimitiveTopology {
     match t {
@@ -39,11 +39,32 @@ pub(crate) fn map_address_mode(a: AddressMode) -> vk::SamplerAddressMode {
     }
 }
 
+/// `Custom` maps to `FLOAT_CUSTOM_EXT`; its colour goes in a
+/// `VkSamplerCustomBorderColorCreateInfoEXT` ([`custom_border_color`]).
 pub(crate) fn map_border_color(b: BorderColor) -> vk::BorderColor {
     match b {
         BorderColor::TransparentBlack => vk::BorderColor::FLOAT_TRANSPARENT_BLACK,
         BorderColor::OpaqueBlack => vk::BorderColor::FLOAT_OPAQUE_BLACK,
         BorderColor::OpaqueWhite => vk::BorderColor::FLOAT_OPAQUE_WHITE,
+        BorderColor::Custom(_) => vk::BorderColor::FLOAT_CUSTOM_EXT,
+    }
+}
+
+/// The float colour of a `Custom` border: each byte / 255 (UNORM).
+pub(crate) fn custom_border_color(b: BorderColor) -> Option<[f32; 4]> {
+    match b {
+        BorderColor::Custom(rgba) => Some(rgba.map(|c| f32::from(c) / 255.0)),
+        _ => None,
+    }
+}
+
+/// The Vulkan mipmap mode and `(minLod, maxLod)` for `mode`; `min_lod` is
+/// the caller's (validated) most detailed level.
+pub(crate) fn map_mipmap_mode(mode: MipmapMode, min_lod: f32) -> (vk::SamplerMipmapMode, f32, f32) {
+    match mode {
+        MipmapMode::None => (vk::SamplerMipmapMode::NEAREST, 0.0, 0.25),
+        MipmapMode::Nearest => (vk::SamplerMipmapMode::NEAREST, min_lod, vk::LOD_CLAMP_NONE),
+        MipmapMode::Linear => (vk::SamplerMipmapMode::LINEAR, min_lod, vk::LOD_CLAMP_NONE),
     }
 }
 
@@ -153,6 +174,18 @@ mod tests {
         assert_eq!(
             map_border_color(BorderColor::OpaqueWhite),
             vk::BorderColor::FLOAT_OPAQUE_WHITE
+        );
+        let custom = BorderColor::Custom([255, 0, 51, 0]);
+        assert_eq!(map_border_color(custom), vk::BorderColor::FLOAT_CUSTOM_EXT);
+        assert_eq!(custom_border_color(custom), Some([1.0, 0.0, 0.2, 0.0]));
+        assert_eq!(custom_border_color(BorderColor::OpaqueBlack), None);
+        assert_eq!(
+            map_mipmap_mode(MipmapMode::None, 3.0),
+            (vk::SamplerMipmapMode::NEAREST, 0.0, 0.25)
+        );
+        assert_eq!(
+            map_mipmap_mode(MipmapMode::Linear, 1.0),
+            (vk::SamplerMipmapMode::LINEAR, 1.0, vk::LOD_CLAMP_NONE)
         );
     }
 }

@@ -24,6 +24,8 @@ use crate::instance::InstanceShared;
 pub(crate) struct Enabled {
     pub(crate) mirror_clamp_to_edge: bool,
     pub(crate) robust_buffer_access: bool,
+    /// `VK_EXT_custom_border_color` with `customBorderColors`.
+    pub(crate) custom_border_color: bool,
 }
 
 pub(crate) struct DeviceShared {
@@ -68,6 +70,14 @@ impl DeviceShared {
         enabled.robust_buffer_access = adapter.robust_buffer_access;
         let features =
             vk::PhysicalDeviceFeatures::default().robust_buffer_access(enabled.robust_buffer_access);
+        // Arbitrary D3DSAMP_BORDERCOLORs; samplers give the format, so
+        // customBorderColorWithoutFormat stays off.
+        let mut custom_border =
+            vk::PhysicalDeviceCustomBorderColorFeaturesEXT::default().custom_border_colors(true);
+        if adapter.custom_border_color {
+            extensions.push(ash::ext::custom_border_color::NAME.as_ptr());
+            enabled.custom_border_color = true;
+        }
 
         let mut create_info = vk::DeviceCreateInfo::default()
             .queue_create_infos(&queue_info)
@@ -75,6 +85,9 @@ impl DeviceShared {
             .enabled_features(&features);
         if adapter.mirror_clamp_feature_12 {
             create_info = create_info.push_next(&mut features12);
+        }
+        if enabled.custom_border_color {
+            create_info = create_info.push_next(&mut custom_border);
         }
         // SAFETY: `adapter.raw` belongs to `instance`; the create info and
         // every array it points to outlive the call; extensions/features

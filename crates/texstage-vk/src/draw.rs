@@ -8,8 +8,9 @@
 //! Order of work:
 //! 1. validate (`validate::draw_inputs`), before any Vulkan call;
 //! 2. host-visible vertex/uniform buffers, written directly;
-//! 3. textures: one staging buffer, one one-shot submit with
-//!    UNDEFINED -> TRANSFER_DST -> SHADER_READ_ONLY_OPTIMAL barriers;
+//! 3. textures: one staging buffer holding every mip level, one one-shot
+//!    submit with UNDEFINED -> TRANSFER_DST -> SHADER_READ_ONLY_OPTIMAL
+//!    barriers over all levels and one copy per level;
 //! 4. target image + framebuffer + readback buffer + descriptor set;
 //! 5. record: render pass (clear, draw; final layout TRANSFER_SRC),
 //!    copy image -> buffer, TRANSFER_WRITE -> HOST_READ barrier;
@@ -26,7 +27,7 @@ use crate::context::Context;
 use crate::descriptor::DescriptorPool;
 use crate::device::DeviceShared;
 use crate::error::{invalid, Result};
-use crate::image::{Framebuffer, Image, Sampler, COLOR_LAYERS, COLOR_RANGE};
+use crate::image::{color_layers, color_range, Framebuffer, Image, Sampler, COLOR_LAYERS};
 use crate::pipeline::Pipeline;
 use crate::types::{DrawInputs, RenderOutput, TextureData};
 use crate::validate;
@@ -50,6 +51,11 @@ pub(crate) fn draw(ctx: &Context, pipeline: &Pipeline, inputs: &DrawInputs<'_>) 
         inputs,
         &ctx.info.limits,
         ctx.shared.enabled.mirror_clamp_to_edge,
+    )?;
+    validate::texture_samplers(
+        inputs.textures,
+        &ctx.info.limits,
+        ctx.shared.enabled.custom_border_color,
     )?;
     let shared = &ctx.shared;
     let pool = CommandPool::new(shared)?;
@@ -93,8 +99,7 @@ pub(crate) fn draw(ctx: &Context, pipeline: &Pipeline, inputs: &DrawInputs<'_>) 
     let (width, height) = (inputs.width, inputs.height);
     let target = Image::new_2d(
         shared,
-        width,
-        height,
+        (width, height, 1),
         vk::ImageUsageFlags::COLOR_ATTACHMENT | vk::ImageUsageFlags::TRANSFER_SRC,
         "render target",
     )?;
@@ -240,6 +245,13 @@ pub(crate) fn draw(ctx: &Context, pipeline: &Pipeline, inputs: &DrawInputs<'_>) 
     })
 }
 
+/// Level 0 then the further mip levels of `t`.
+fn levels<'a>(t: &TextureData<'a>) -> Vec<&'a [u8]> {
+    std::iter::once(t.rgba8)
+        .chain(t.mip_levels.iter().copied())
+        .collect()
+}
+
 /// Creates an image + sampler per texture and uploads them all through one
 /// staging buffer and one one-shot submit.
 fn upload_textures(
@@ -250,7 +262,7 @@ fn upload_textures(
     if textures.is_empty() {
         return Ok(Vec::new());
     }
-    let total: u64 = textures.iter().map(|t| t.rgba8.len() as u64).sum();
+    let total: u64 = textures.iter().flat_map(levels).map(|l| l.len() as u64).sum();
     let staging = Buffer::host_visible(
         shared,
         total,
@@ -259,17 +271,20 @@ fn upload_textures(
     )?;
     let mut packed = Vec::with_capacity(total as usize);
     let mut out = Vec::with_capacity(textures.len());
-    let mut offsets = Vec::with_capacity(textures.len());
+    let mut offsets: Vec<Vec<u64>> = Vec::with_capacity(textures.len());
     for t in textures {
-        // Each texture is a whole number of 4-byte texels, so every offset
+        // Each level is a whole number of 4-byte texels, so every offset
         // is a multiple of the format's texel size, as copies require.
-        offsets.push(packed.len() as u64);
-        packed.extend_from_slice(t.rgba8);
+        let mut level_offsets = Vec::new();
+        for level in levels(t) {
+            level_offsets.push(packed.len() as u64);
+            packed.extend_from_slice(level);
+        }
+        offsets.push(level_offsets);
         let name = format!("texture b{}", t.binding);
         let image = Image::new_2d(
             shared,
-            t.width,
-            t.height,
+            (t.width, t.height, 1 + t.mip_levels.len() as u32),
             vk::ImageUsageFlags::TRANSFER_DST | vk::ImageUsageFlags::SAMPLED,
             &name,
         )?;
@@ -284,7 +299,7 @@ fn upload_textures(
 
     let dev = &shared.raw;
     pool.submit_and_wait("texture upload", |cb| {
-        let barrier = |image: vk::Image,
+        let barrier = |image: &Image,
                        from: vk::ImageLayout,
                        to: vk::ImageLayout,
                        src: vk::AccessFlags,
@@ -296,14 +311,14 @@ fn upload_textures(
                 .dst_access_mask(dst)
                 .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
                 .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
-                .image(image)
-                .subresource_range(COLOR_RANGE)
+                .image(image.raw)
+                .subresource_range(color_range(image.levels))
         };
         let to_dst: Vec<_> = out
             .iter()
             .map(|t| {
                 barrier(
-                    t.image.raw,
+                    &t.image,
                     vk::ImageLayout::UNDEFINED,
                     vk::ImageLayout::TRANSFER_DST_OPTIMAL,
                     vk::AccessFlags::empty(),
@@ -323,24 +338,34 @@ fn upload_textures(
                 &to_dst,
             )
         };
-        for (t, offset) in out.iter().zip(&offsets) {
-            let region = vk::BufferImageCopy {
-                buffer_offset: *offset,
-                buffer_row_length: 0,
-                buffer_image_height: 0,
-                image_subresource: COLOR_LAYERS,
-                image_offset: vk::Offset3D::default(),
-                image_extent: t.image.extent.into(),
-            };
-            // SAFETY: image in TRANSFER_DST_OPTIMAL; the region lies inside
-            // the staging buffer (offset + w*h*4 <= total).
+        for (t, level_offsets) in out.iter().zip(&offsets) {
+            let extent = t.image.extent;
+            let regions: Vec<vk::BufferImageCopy> = level_offsets
+                .iter()
+                .enumerate()
+                .map(|(level, offset)| vk::BufferImageCopy {
+                    buffer_offset: *offset,
+                    buffer_row_length: 0,
+                    buffer_image_height: 0,
+                    image_subresource: color_layers(level as u32),
+                    image_offset: vk::Offset3D::default(),
+                    image_extent: vk::Extent3D {
+                        width: (extent.width >> level).max(1),
+                        height: (extent.height >> level).max(1),
+                        depth: 1,
+                    },
+                })
+                .collect();
+            // SAFETY: image in TRANSFER_DST_OPTIMAL, all levels; each region
+            // is one existing level and lies inside the staging buffer (its
+            // level's w*h*4 bytes were validated and packed at its offset).
             unsafe {
                 dev.cmd_copy_buffer_to_image(
                     cb,
                     staging.raw,
                     t.image.raw,
                     vk::ImageLayout::TRANSFER_DST_OPTIMAL,
-                    &[region],
+                    &regions,
                 )
             };
         }
@@ -348,7 +373,7 @@ fn upload_textures(
             .iter()
             .map(|t| {
                 barrier(
-                    t.image.raw,
+                    &t.image,
                     vk::ImageLayout::TRANSFER_DST_OPTIMAL,
                     vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL,
                     vk::AccessFlags::TRANSFER_WRITE,

@@ -1,7 +1,8 @@
 //! 2D images with memory and a view, samplers and framebuffers (RAII).
 //!
-//! All images are `R8G8B8A8_UNORM`, OPTIMAL tiling, one mip level, one
-//! layer, exclusive to the single queue family. Layouts are managed by the
+//! All images are `R8G8B8A8_UNORM`, OPTIMAL tiling, one layer, exclusive
+//! to the single queue family; textures may have mip levels (uploaded by
+//! the caller, never generated on the device). Layouts are managed by the
 //! caller (`draw.rs`): textures go UNDEFINED -> TRANSFER_DST ->
 //! SHADER_READ_ONLY_OPTIMAL, the render target is transitioned by the
 //! render pass itself.
@@ -10,7 +11,7 @@ use std::sync::Arc;
 
 use ash::vk;
 
-use crate::conv::{map_address_mode, map_border_color, map_filter};
+use crate::conv::{custom_border_color, map_address_mode, map_border_color, map_filter, map_mipmap_mode};
 use crate::device::DeviceShared;
 use crate::error::{vk_err, Result};
 use crate::types::TextureData;
@@ -18,20 +19,28 @@ use crate::types::TextureData;
 /// The one colour format used for textures and targets.
 pub(crate) const FORMAT: vk::Format = vk::Format::R8G8B8A8_UNORM;
 
-pub(crate) const COLOR_RANGE: vk::ImageSubresourceRange = vk::ImageSubresourceRange {
-    aspect_mask: vk::ImageAspectFlags::COLOR,
-    base_mip_level: 0,
-    level_count: 1,
-    base_array_layer: 0,
-    layer_count: 1,
-};
+/// Levels `0..levels` of the one layer.
+pub(crate) const fn color_range(levels: u32) -> vk::ImageSubresourceRange {
+    vk::ImageSubresourceRange {
+        aspect_mask: vk::ImageAspectFlags::COLOR,
+        base_mip_level: 0,
+        level_count: levels,
+        base_array_layer: 0,
+        layer_count: 1,
+    }
+}
 
-pub(crate) const COLOR_LAYERS: vk::ImageSubresourceLayers = vk::ImageSubresourceLayers {
-    aspect_mask: vk::ImageAspectFlags::COLOR,
-    mip_level: 0,
-    base_array_layer: 0,
-    layer_count: 1,
-};
+/// Mip level `level` of the one layer.
+pub(crate) const fn color_layers(level: u32) -> vk::ImageSubresourceLayers {
+    vk::ImageSubresourceLayers {
+        aspect_mask: vk::ImageAspectFlags::COLOR,
+        mip_level: level,
+        base_array_layer: 0,
+        layer_count: 1,
+    }
+}
+
+pub(crate) const COLOR_LAYERS: vk::ImageSubresourceLayers = color_layers(0);
 
 pub(crate) struct Image {
     shared: Arc<DeviceShared>,
@@ -39,16 +48,17 @@ pub(crate) struct Image {
     memory: vk::DeviceMemory,
     pub(crate) view: vk::ImageView,
     pub(crate) extent: vk::Extent2D,
+    pub(crate) levels: u32,
 }
 
 impl Image {
-    /// A device-local `FORMAT` image with a view. Sizes are pre-validated.
+    /// A device-local `FORMAT` image of `levels` mip levels with a view of
+    /// all of them. Sizes and level counts are pre-validated.
     ///
     /// <https://registry.khronos.org/vulkan/specs/1.3-extensions/man/html/vkCreateImage.html>
     pub(crate) fn new_2d(
         shared: &Arc<DeviceShared>,
-        width: u32,
-        height: u32,
+        (width, height, levels): (u32, u32, u32),
         usage: vk::ImageUsageFlags,
         name: &str,
     ) -> Result<Self> {
@@ -58,7 +68,7 @@ impl Image {
             .image_type(vk::ImageType::TYPE_2D)
             .format(FORMAT)
             .extent(extent.into())
-            .mip_levels(1)
+            .mip_levels(levels)
             .array_layers(1)
             .samples(vk::SampleCountFlags::TYPE_1)
             .tiling(vk::ImageTiling::OPTIMAL)
@@ -66,7 +76,7 @@ impl Image {
             .sharing_mode(vk::SharingMode::EXCLUSIVE)
             .initial_layout(vk::ImageLayout::UNDEFINED);
         // SAFETY: valid create info; extent checked against
-        // maxImageDimension2D by the caller.
+        // maxImageDimension2D and `levels` against the full chain by the caller.
         let raw = unsafe { dev.create_image(&info, None) }.map_err(vk_err("vkCreateImage"))?;
         let mut image = Image {
             shared: Arc::clone(shared),
@@ -74,6 +84,7 @@ impl Image {
             memory: vk::DeviceMemory::null(),
             view: vk::ImageView::null(),
             extent,
+            levels,
         };
         shared.name(raw, name);
 
@@ -96,7 +107,7 @@ impl Image {
             .image(raw)
             .view_type(vk::ImageViewType::TYPE_2D)
             .format(FORMAT)
-            .subresource_range(COLOR_RANGE);
+            .subresource_range(color_range(levels));
         // SAFETY: `raw` is bound to memory; format and range match it.
         image.view =
             unsafe { dev.create_image_view(&view_info, None) }.map_err(vk_err("vkCreateImageView"))?;
@@ -123,27 +134,34 @@ pub(crate) struct Sampler {
 }
 
 impl Sampler {
-    /// A sampler for `tex` (address modes pre-validated as supported).
+    /// A sampler for `tex` (address modes, border colour, bias and
+    /// `min_lod` pre-validated as supported and in range).
     ///
     /// <https://registry.khronos.org/vulkan/specs/1.3-extensions/man/html/vkCreateSampler.html>
     pub(crate) fn new(shared: &Arc<DeviceShared>, tex: &TextureData<'_>, name: &str) -> Result<Self> {
-        let filter = map_filter(tex.filter);
-        let info = vk::SamplerCreateInfo::default()
-            .mag_filter(filter)
-            .min_filter(filter)
-            .mipmap_mode(vk::SamplerMipmapMode::NEAREST)
+        let (mipmap_mode, min_lod, max_lod) = map_mipmap_mode(tex.mipmap_mode, tex.min_lod);
+        let mut custom = vk::SamplerCustomBorderColorCreateInfoEXT::default().format(FORMAT);
+        let mut info = vk::SamplerCreateInfo::default()
+            .mag_filter(map_filter(tex.mag_filter))
+            .min_filter(map_filter(tex.min_filter))
+            .mipmap_mode(mipmap_mode)
             .address_mode_u(map_address_mode(tex.address_u))
             .address_mode_v(map_address_mode(tex.address_v))
             .address_mode_w(vk::SamplerAddressMode::CLAMP_TO_EDGE)
-            .mip_lod_bias(0.0)
+            .mip_lod_bias(tex.mip_lod_bias)
             .anisotropy_enable(false)
             .compare_enable(false)
-            .min_lod(0.0)
-            .max_lod(0.0)
+            .min_lod(min_lod)
+            .max_lod(max_lod)
             .border_color(map_border_color(tex.border))
             .unnormalized_coordinates(false);
-        // SAFETY: valid create info; MIRROR_CLAMP_TO_EDGE only reaches here
-        // when the feature or extension is enabled (checked in validate.rs).
+        if let Some(float32) = custom_border_color(tex.border) {
+            custom = custom.custom_border_color(vk::ClearColorValue { float32 });
+            info = info.push_next(&mut custom);
+        }
+        // SAFETY: valid create info; MIRROR_CLAMP_TO_EDGE and a custom
+        // border colour only reach here when their feature or extension is
+        // enabled, and the bias is within maxSamplerLodBias (validate.rs).
         let raw = unsafe { shared.raw.create_sampler(&info, None) }.map_err(vk_err("vkCreateSampler"))?;
         shared.name(raw, name);
         Ok(Sampler {

@@ -61,7 +61,7 @@ pub use error::{Result, VkError};
 pub use pipeline::Pipeline;
 pub use pipeline_cache::PipelineCacheStatus;
 pub use types::{
-    AddressMode, BlendFactor, BlendOp, BlendState, BorderColor, ContextDesc, DrawInputs, Filter,
+    AddressMode, BlendFactor, BlendOp, BlendState, BorderColor, ContextDesc, DrawInputs, Filter, MipmapMode,
     PipelineDesc, RenderOutput, TextureData, Topology, ValidationMode, VertexAttribute,
 };
 

@@ -80,7 +80,8 @@ impl Pipeline {
             .map_err(vk_err("vkCreatePipelineLayout"))?;
         shared.name(p.layout, &format!("{name} layout"));
 
-        p.render_pass = create_render_pass(shared, desc.blend.is_some())?;
+        let blending = desc.blend.is_some_and(|b| !b.is_replace());
+        p.render_pass = create_render_pass(shared, blending)?;
         shared.name(p.render_pass, &format!("{name} render pass"));
 
         let start = Instant::now();
@@ -144,6 +145,10 @@ impl Pipeline {
             vk::PipelineColorBlendAttachmentState::default().color_write_mask(vk::ColorComponentFlags::RGBA);
         let mut constants = [0.0; 4];
         if let Some(b) = desc.blend {
+            attachment =
+                attachment.color_write_mask(vk::ColorComponentFlags::from_raw(u32::from(b.write_mask & 0xf)));
+        }
+        if let Some(b) = desc.blend.filter(|_| blending) {
             attachment = attachment
                 .blend_enable(true)
                 .src_color_blend_factor(map_blend_factor(b.src_color))

@@ -99,10 +99,14 @@ pub enum BlendOp {
     Max,
 }
 
-/// Fixed-function colour blending of the single colour attachment.
+/// Fixed-function colour blending of the single colour attachment, and its
+/// colour write mask.
 ///
 /// `result = src * src_factor (op) dst * dst_factor`, separately for colour
-/// and alpha. `None` in [`PipelineDesc::blend`] means blending off.
+/// and alpha. `None` in [`PipelineDesc::blend`] means blending off and all
+/// four channels written. [`BlendState::REPLACE`] (ONE, ZERO, ADD) writes
+/// the source unchanged: the pipeline then leaves blending disabled, so
+/// `REPLACE` with a `write_mask` is a write mask without blending.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BlendState {
     /// Factor on the shader output's colour.
@@ -119,6 +123,10 @@ pub struct BlendState {
     pub alpha_op: BlendOp,
     /// `D3DRS_BLENDFACTOR`, read by the `Constant*` factors.
     pub constant: [f32; 4],
+    /// The channels written: R = 1, G = 2, B = 4, A = 8 (the bits of
+    /// `VkColorComponentFlags` and of `D3DRS_COLORWRITEENABLE`); higher bits
+    /// are ignored. Unwritten channels keep the attachment's value.
+    pub write_mask: u8,
 }
 
 impl BlendState {
@@ -131,7 +139,28 @@ impl BlendState {
         dst_alpha: BlendFactor::OneMinusSrcAlpha,
         alpha_op: BlendOp::Add,
         constant: [0.0; 4],
+        write_mask: 0xf,
     };
+
+    /// No blending: `src * 1 + dst * 0`, all channels written.
+    pub const REPLACE: BlendState = BlendState {
+        src_color: BlendFactor::One,
+        dst_color: BlendFactor::Zero,
+        color_op: BlendOp::Add,
+        src_alpha: BlendFactor::One,
+        dst_alpha: BlendFactor::Zero,
+        alpha_op: BlendOp::Add,
+        constant: [0.0; 4],
+        write_mask: 0xf,
+    };
+
+    /// True when the equation writes the source unchanged (ONE, ZERO, ADD
+    /// for colour and alpha), so blending can stay disabled.
+    pub fn is_replace(&self) -> bool {
+        let replace = |s, d, op| s == BlendFactor::One && d == BlendFactor::Zero && op == BlendOp::Add;
+        replace(self.src_color, self.dst_color, self.color_op)
+            && replace(self.src_alpha, self.dst_alpha, self.alpha_op)
+    }
 }
 
 /// Everything [`crate::Context::create_pipeline`] needs.
@@ -160,7 +189,7 @@ pub struct PipelineDesc<'a> {
     pub blend: Option<BlendState>,
 }
 
-/// Texture filtering (both magnification and minification; no mipmaps).
+/// Texture filtering within one mip level (`VkFilter`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum Filter {
     /// Point sampling.
@@ -186,9 +215,22 @@ pub enum AddressMode {
     MirrorClampToEdge,
 }
 
-/// Border colour for [`AddressMode::ClampToBorder`] (the core Vulkan set;
-/// arbitrary `D3DSAMP_BORDERCOLOR` values would need
-/// `VK_EXT_custom_border_color`).
+/// How a sampler chooses mip levels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum MipmapMode {
+    /// Level 0 only: `NEAREST` with `minLod = 0`, `maxLod = 0.25`, so the
+    /// level of detail still picks the MAG or the MIN filter (the Vulkan
+    /// spec's emulation of non-mipmapped minification).
+    #[default]
+    None,
+    /// `VK_SAMPLER_MIPMAP_MODE_NEAREST` over all levels.
+    Nearest,
+    /// `VK_SAMPLER_MIPMAP_MODE_LINEAR` over all levels.
+    Linear,
+}
+
+/// Border colour for [`AddressMode::ClampToBorder`]: the three core Vulkan
+/// colours, or any other through `VK_EXT_custom_border_color`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum BorderColor {
     /// (0, 0, 0, 0).
@@ -198,6 +240,9 @@ pub enum BorderColor {
     OpaqueBlack,
     /// (1, 1, 1, 1).
     OpaqueWhite,
+    /// Any RGBA8 colour (each byte / 255, as the texture format reads);
+    /// needs [`crate::Context::supports_custom_border_color`].
+    Custom([u8; 4]),
 }
 
 /// One texture for one sampler binding of a draw.
@@ -209,10 +254,23 @@ pub struct TextureData<'a> {
     pub width: u32,
     /// Height in texels.
     pub height: u32,
-    /// `width * height * 4` bytes, RGBA8 (UNORM, not sRGB), row 0 first.
+    /// `width * height * 4` bytes, RGBA8 (UNORM, not sRGB), row 0 first:
+    /// mip level 0.
     pub rgba8: &'a [u8],
-    /// Filtering.
-    pub filter: Filter,
+    /// Mip levels 1, 2, ...: level i is `max(1, width >> i)` ×
+    /// `max(1, height >> i)` RGBA8 texels; at most down to 1×1. Empty: one level.
+    pub mip_levels: &'a [&'a [u8]],
+    /// Filter when magnifying (level of detail ≤ 0).
+    pub mag_filter: Filter,
+    /// Filter when minifying (level of detail > 0).
+    pub min_filter: Filter,
+    /// Mip-level selection.
+    pub mipmap_mode: MipmapMode,
+    /// `mipLodBias`; |bias| at most `maxSamplerLodBias`.
+    pub mip_lod_bias: f32,
+    /// `minLod` for [`MipmapMode::Nearest`]/[`MipmapMode::Linear`]: the
+    /// most detailed level used (0 to the last level).
+    pub min_lod: f32,
     /// Addressing along u.
     pub address_u: AddressMode,
     /// Addressing along v.

@@ -9,7 +9,7 @@
 use crate::adapter::DeviceLimits;
 use crate::error::{invalid, Result};
 use crate::spirv::{Reflection, ResourceKind, EXEC_FRAGMENT, EXEC_VERTEX};
-use crate::types::{AddressMode, DrawInputs, PipelineDesc};
+use crate::types::{AddressMode, BorderColor, DrawInputs, MipmapMode, PipelineDesc, TextureData};
 
 /// Binding numbers above this are refused: drivers size layouts by the
 /// highest binding, and nothing here needs more.
@@ -273,6 +273,59 @@ pub(crate) fn draw_inputs(
         }
     }
     Ok(target_bytes)
+}
+
+/// Checks each texture's mip levels and sampler parameters against the
+/// device: level count and sizes, `mipLodBias` within `maxSamplerLodBias`,
+/// `min_lod` inside the chain, and custom border colours only where enabled.
+pub(crate) fn texture_samplers(
+    textures: &[TextureData<'_>],
+    limits: &DeviceLimits,
+    custom_border_color: bool,
+) -> Result<()> {
+    for t in textures {
+        let b = t.binding;
+        let full = 32 - t.width.max(t.height).max(1).leading_zeros();
+        let levels = 1 + t.mip_levels.len() as u64;
+        if levels > u64::from(full) {
+            return invalid(format!(
+                "texture for binding {b}: {levels} mip levels, but a {}x{} image has at most {full}",
+                t.width, t.height
+            ));
+        }
+        for (i, level) in t.mip_levels.iter().enumerate() {
+            let shift = i as u32 + 1;
+            let (w, h) = ((t.width >> shift).max(1), (t.height >> shift).max(1));
+            let expected = u64::from(w) * u64::from(h) * 4;
+            if level.len() as u64 != expected {
+                return invalid(format!(
+                    "texture for binding {b}: mip level {shift} is {w}x{h} but has {} bytes (expected {expected})",
+                    level.len()
+                ));
+            }
+        }
+        let max_bias = limits.max_sampler_lod_bias;
+        if !t.mip_lod_bias.is_finite() || t.mip_lod_bias.abs() > max_bias {
+            return invalid(format!(
+                "texture for binding {b}: mip_lod_bias {} is outside ±{max_bias} (maxSamplerLodBias)",
+                t.mip_lod_bias
+            ));
+        }
+        let last = (levels - 1) as f32;
+        if t.mipmap_mode != MipmapMode::None && !(0.0..=last).contains(&t.min_lod) {
+            return invalid(format!(
+                "texture for binding {b}: min_lod {} is outside its levels 0..={last}",
+                t.min_lod
+            ));
+        }
+        if let (BorderColor::Custom(c), false) = (t.border, custom_border_color) {
+            return invalid(format!(
+                "texture for binding {b}: border colour {c:?} needs VK_EXT_custom_border_color, \
+                 which this device does not support (only transparent black, opaque black and opaque white)"
+            ));
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]

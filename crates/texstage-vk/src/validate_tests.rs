@@ -22,6 +22,7 @@ fn limits() -> DeviceLimits {
         max_uniform_buffer_range: 65536,
         max_push_constants_size: 128,
         max_sampler_anisotropy: 16.0,
+        max_sampler_lod_bias: 16.0,
         max_color_attachments: 8,
         max_memory_allocation_count: 4096,
     }
@@ -259,4 +260,87 @@ fn draw_errors_name_the_problem() {
     let mut d = inputs(&verts, &t);
     d.vertex_count = 0;
     is_invalid(draw_inputs(&i, &d, &l, false), "vertex_count");
+}
+
+#[test]
+fn mip_levels_and_sampler_parameters_are_checked() {
+    use crate::types::{BorderColor, MipmapMode};
+    let l = limits();
+    let ok = |t: &[TextureData<'_>], custom: bool| texture_samplers(t, &l, custom);
+    let level1 = [0u8; 4];
+    let levels: [&[u8]; 1] = [&level1];
+    let mipped = TextureData {
+        mip_levels: &levels,
+        mipmap_mode: MipmapMode::Linear,
+        min_lod: 1.0,
+        mip_lod_bias: -16.0,
+        ..tex()
+    };
+    assert!(ok(&[mipped], false).is_ok());
+    let too_many: [&[u8]; 2] = [&level1, &level1];
+    is_invalid(
+        ok(
+            &[TextureData {
+                mip_levels: &too_many,
+                ..mipped
+            }],
+            false,
+        ),
+        "at most 2",
+    );
+    let short = [0u8; 3];
+    let short_levels: [&[u8]; 1] = [&short];
+    is_invalid(
+        ok(
+            &[TextureData {
+                mip_levels: &short_levels,
+                ..mipped
+            }],
+            false,
+        ),
+        "mip level 1 is 1x1 but has 3 bytes",
+    );
+    is_invalid(
+        ok(
+            &[TextureData {
+                mip_lod_bias: 16.5,
+                ..mipped
+            }],
+            false,
+        ),
+        "maxSamplerLodBias",
+    );
+    is_invalid(
+        ok(
+            &[TextureData {
+                mip_lod_bias: f32::NAN,
+                ..mipped
+            }],
+            false,
+        ),
+        "mip_lod_bias NaN",
+    );
+    is_invalid(
+        ok(
+            &[TextureData {
+                min_lod: 2.0,
+                ..mipped
+            }],
+            false,
+        ),
+        "min_lod 2",
+    );
+    // MipmapMode::None ignores min_lod.
+    let none = TextureData {
+        min_lod: 7.0,
+        mipmap_mode: MipmapMode::None,
+        ..mipped
+    };
+    assert!(ok(&[none], false).is_ok());
+    let custom = TextureData {
+        border: BorderColor::Custom([1, 2, 3, 4]),
+        ..tex()
+    };
+    is_invalid(ok(&[custom], false), "VK_EXT_custom_border_color");
+    assert!(ok(&[custom], true).is_ok());
 }

@@ -5,7 +5,7 @@
 use texstage_model::scene::Scene;
 use texstage_model::texture::TextureImage;
 use texstage_model::MAX_STAGES;
-use texstage_reference::{evaluate_pixel, FloatArith, ReferenceError, SamplerState};
+use texstage_reference::{evaluate_pixel_lod, FloatArith, ReferenceError};
 
 use crate::render::PreparedSetup;
 
@@ -39,13 +39,28 @@ pub fn compare_with_reference(
 ) -> Result<ErrorStats, ReferenceError> {
     let (vertices, _) = crate::geometry::build(scene);
     let samples = crate::raster::rasterize(&vertices, scene.size);
-    let textures: [Option<&TextureImage>; MAX_STAGES] = std::array::from_fn(|i| prepared.textures[i].as_ref());
-    let samplers = [SamplerState::default(); MAX_STAGES];
+    // Each stage's mip chain and sampler state, as the GPU samples them.
+    let chains: [Option<Vec<TextureImage>>; MAX_STAGES] = std::array::from_fn(|i| {
+        let image = prepared.textures[i].as_ref()?;
+        Some(crate::samplers::reference_chain(&prepared.setup, i, image))
+    });
+    let textures: [Option<&[TextureImage]>; MAX_STAGES] = std::array::from_fn(|i| chains[i].as_deref());
+    let samplers = crate::samplers::reference_samplers(&prepared.setup);
     let mut e = ErrorStats::default();
     let mut sum = 0.0f64;
     for (i, sample) in samples.iter().enumerate() {
-        let Some(sample) = sample.filter(|s| s.edge_distance >= 1.0) else { continue };
-        let want = evaluate_pixel::<FloatArith>(&prepared.setup, &textures, &samplers, &sample.inputs)?.color;
+        let Some(sample) = sample.filter(|s| s.edge_distance >= 1.0) else {
+            continue;
+        };
+        let derivatives = Some(&sample.texcoord_derivatives);
+        let want = evaluate_pixel_lod::<FloatArith>(
+            &prepared.setup,
+            &textures,
+            &samplers,
+            &sample.inputs,
+            derivatives,
+        )?
+        .color;
         let err = (0..4)
             .map(|c| (f32::from(rgba8[i * 4 + c]) - want[c].clamp(0.0, 1.0) * 255.0).abs())
             .fold(0.0f32, f32::max);

@@ -61,7 +61,11 @@ pub fn tangent_light(scene: &Scene, world: Vec3) -> Vec3 {
         return Vec3::Z;
     }
     match scene.light.space {
-        LightSpace::Tangent => Vec3::new(l.dot(frame * TANGENT), l.dot(frame * BITANGENT), l.dot(frame * NORMAL)),
+        LightSpace::Tangent => Vec3::new(
+            l.dot(frame * TANGENT),
+            l.dot(frame * BITANGENT),
+            l.dot(frame * NORMAL),
+        ),
         LightSpace::World => l,
     }
 }

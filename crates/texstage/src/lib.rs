@@ -3,14 +3,18 @@
 //!
 //! This crate is the glue the `texstage` binary and the GPU tests share:
 //! [`geometry`] builds a scene's vertices, [`textures`] loads its PNGs,
-//! [`render`] runs key → shader → pipeline → draw with in-memory caches.
+//! [`render`] runs key → shader → pipeline → draw with in-memory caches,
+//! [`pipeline_state`] maps blending and the colour write mask to Vulkan,
+//! [`samplers`] maps each stage's sampler state (and its mip chain).
 #![forbid(unsafe_code)]
 
-pub mod cache;
 pub mod accuracy;
+pub mod cache;
 pub mod geometry;
+pub mod pipeline_state;
 pub mod raster;
 pub mod render;
+pub mod samplers;
 pub mod textures;
 
 pub use render::{prepare, PreparedSetup, RenderError, Rendered, Renderer};

@@ -190,17 +190,33 @@ fn trace(scene_path: &Path, pixel: [u32; 2], device: &DeviceArgs) -> Result<()> 
             say!("  texcoord set {set}: {:?}", inputs.texcoords[set]);
         }
     }
-    let textures: [Option<&texstage_model::TextureImage>; MAX_STAGES] =
-        std::array::from_fn(|i| prepared.textures[i].as_ref());
-    let samplers = [texstage_reference::SamplerState::default(); MAX_STAGES];
-    let result = texstage_reference::evaluate_pixel::<texstage_reference::FloatArith>(
+    // The stages' mip chains and sampler states, as the GPU samples them.
+    let chains: [Option<Vec<texstage_model::TextureImage>>; MAX_STAGES] = std::array::from_fn(|i| {
+        let image = prepared.textures[i].as_ref()?;
+        Some(texstage::samplers::reference_chain(&prepared.setup, i, image))
+    });
+    let textures: [Option<&[texstage_model::TextureImage]>; MAX_STAGES] =
+        std::array::from_fn(|i| chains[i].as_deref());
+    let samplers = texstage::samplers::reference_samplers(&prepared.setup);
+    let result = texstage_reference::evaluate_pixel_lod::<texstage_reference::FloatArith>(
         &prepared.setup,
         &textures,
         &samplers,
         inputs,
+        Some(&sample.texcoord_derivatives),
     )?;
     say!("{}", result.trace);
-    let want = result.color.map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8);
+    // The target's value: blended over the stored clear colour (or the
+    // clear colour itself when the alpha test discarded the pixel).
+    let clear = scene
+        .clear
+        .to_unit()
+        .map(|c| (c.clamp(0.0, 1.0) * 255.0).round() / 255.0);
+    let stored = texstage_reference::framebuffer(&result, clear, &prepared.setup.render);
+    if result.discarded {
+        say!("the alpha test discarded the pixel: the target keeps the clear colour");
+    }
+    let want = stored.map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8);
     let diff = (0..4)
         .map(|c| (i32::from(gpu[c]) - i32::from(want[c])).abs())
         .max()

@@ -6,8 +6,14 @@
 //! Coverage at shared edges follows no fill rule (the first triangle found
 //! wins), so comparisons should skip pixels on triangle edges; interior
 //! pixels are what the tests compare.
+//!
+//! Texture-coordinate derivatives are coarse 2×2-quad differences, as
+//! lavapipe takes them: every pixel of the quad whose top-left pixel is
+//! (x & !1, y & !1) gets that pixel's right and lower neighbour minus it,
+//! on the covering triangle's (perspective-correct) plane.
 
-use texstage_reference::PixelInputs;
+use texstage_model::MAX_STAGES;
+use texstage_reference::{Derivatives, PixelInputs};
 use texstage_shadergen::VERTEX_VEC4S;
 
 const FLOATS: usize = VERTEX_VEC4S * 4;
@@ -20,12 +26,16 @@ pub struct Sample {
     pub inputs: PixelInputs,
     /// Distance in pixels from the pixel centre to the closest edge.
     pub edge_distance: f32,
+    /// Screen-space derivatives of each texture-coordinate set's (u, v).
+    pub texcoord_derivatives: [Derivatives; MAX_STAGES],
 }
 
 struct ScreenVertex {
     x: f32,
     y: f32,
     inv_w: f32,
+    /// Window-space depth z/w (viewport depth range 0..1).
+    z: f32,
 }
 
 fn to_screen(v: &[f32], size: [u32; 2]) -> Option<ScreenVertex> {
@@ -40,6 +50,7 @@ fn to_screen(v: &[f32], size: [u32; 2]) -> Option<ScreenVertex> {
         x: (ndc_x * 0.5 + 0.5) * size[0] as f32,
         y: (0.5 - ndc_y * 0.5) * size[1] as f32,
         inv_w: 1.0 / w,
+        z: v[2] / w,
     })
 }
 
@@ -123,10 +134,44 @@ fn sample_triangle(tri: &[f32], screen: &[ScreenVertex; 3], cx: f32, cy: f32) ->
         diffuse: lerp(4),
         specular: lerp(8),
         texcoords: std::array::from_fn(|set| lerp(12 + 4 * set)),
+        // Depth is interpolated linearly in screen space, not perspective-correctly.
+        depth: wa * a.z + wb * b.z + wc * c.z,
     };
     Some(Sample {
         inputs,
         edge_distance,
+        texcoord_derivatives: quad_derivatives(verts, screen, area, cx, cy),
+    })
+}
+
+/// Coarse derivatives of every set's (u, v) for the 2×2 quad holding the
+/// pixel centred at (cx, cy), on the plane of the triangle `verts`.
+fn quad_derivatives(
+    verts: [&[f32]; 3],
+    screen: &[ScreenVertex; 3],
+    area: f32,
+    cx: f32,
+    cy: f32,
+) -> [Derivatives; MAX_STAGES] {
+    let [a, b, c] = screen;
+    let uv_at = |x: f32, y: f32| -> [[f32; 2]; MAX_STAGES] {
+        let edge =
+            |p: &ScreenVertex, q: &ScreenVertex| ((q.x - p.x) * (y - p.y) - (q.y - p.y) * (x - p.x)) / area;
+        let (pa, pb, pc) = (edge(b, c) * a.inv_w, edge(c, a) * b.inv_w, edge(a, b) * c.inv_w);
+        let sum = pa + pb + pc;
+        std::array::from_fn(|set| {
+            let o = 12 + 4 * set;
+            std::array::from_fn(|k| {
+                (pa * verts[0][o + k] + pb * verts[1][o + k] + pc * verts[2][o + k]) / sum
+            })
+        })
+    };
+    let corner = |p: f32| ((p.floor() as i64) & !1) as f32 + 0.5;
+    let (qx, qy) = (corner(cx), corner(cy));
+    let (t00, t10, t01) = (uv_at(qx, qy), uv_at(qx + 1.0, qy), uv_at(qx, qy + 1.0));
+    std::array::from_fn(|set| Derivatives {
+        dx: [t10[set][0] - t00[set][0], t10[set][1] - t00[set][1]],
+        dy: [t01[set][0] - t00[set][0], t01[set][1] - t00[set][1]],
     })
 }
 
@@ -159,6 +204,24 @@ mod tests {
             (x / 2.0) / ((1.0 - x) + x / 2.0)
         };
         assert!((s - expected).abs() < 0.02, "{s} vs {expected}");
+    }
+
+    #[test]
+    fn derivatives_are_quad_differences() {
+        // u runs 0..1 over the 64 pixels of an affine triangle: du/dx = 1/64.
+        let mut data = vertex(-1.0, -1.0, 1.0, 0.0);
+        data.extend(vertex(1.0, -1.0, 1.0, 1.0));
+        data.extend(vertex(-1.0, 1.0, 1.0, 0.0));
+        let d = sample_at(&data, [64, 64], 3, 60).unwrap().texcoord_derivatives[0];
+        assert!((d.dx[0] - 1.0 / 64.0).abs() < 1e-6, "{d:?}");
+        assert!(d.dy[0].abs() < 1e-6 && d.dx[1].abs() < 1e-6, "{d:?}");
+        // Under perspective both pixels of a quad share the quad's difference.
+        let mut data = vertex(-1.0, -1.0, 1.0, 0.0);
+        data.extend(vertex(1.0, -1.0, 2.0, 1.0));
+        data.extend(vertex(-1.0, 1.0, 1.0, 0.0));
+        let at = |x| sample_at(&data, [64, 64], x, 62).unwrap().texcoord_derivatives[0];
+        assert_eq!(at(30), at(31));
+        assert_ne!(at(30), at(32));
     }
 
     #[test]

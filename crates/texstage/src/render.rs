@@ -15,6 +15,7 @@ use texstage_vk as vk;
 
 use crate::cache::{CacheEvent, DiskCache};
 use crate::geometry;
+use crate::pipeline_state::PipelineState;
 use crate::textures::{load_texture, TextureError};
 
 /// Why a render failed.
@@ -36,6 +37,15 @@ pub enum RenderError {
         file: String,
         /// The generator's error.
         error: GenError,
+    },
+    /// A stage's sampler state the device cannot honour; `file` is
+    /// `path:line:col` where the setup wrote the state, when it did.
+    #[error("{file}: error: {error}\n  help: {}", error.help)]
+    Sampler {
+        /// The setup file, with the location of the offending state when known.
+        file: String,
+        /// What the device lacks.
+        error: crate::samplers::SamplerError,
     },
     /// The Vulkan layer.
     #[error(transparent)]
@@ -92,6 +102,17 @@ pub fn uniform_bytes(setup: &StageSetup, slots: &[UniformSlot]) -> Vec<u8> {
                 let s = &setup.stages[n as usize];
                 [s.bump_env_lscale, s.bump_env_loffset, 0.0, 0.0]
             }
+            UniformSlot::AlphaRef => [setup.render.alpha_ref8() as f32, 0.0, 0.0, 0.0],
+            UniformSlot::FogColor => color::d3dcolor_to_unit(setup.render.fog_color),
+            UniformSlot::FogParams => {
+                let r = &setup.render;
+                [
+                    r.fog_start,
+                    r.fog_end,
+                    1.0 / (r.fog_end - r.fog_start),
+                    r.fog_density,
+                ]
+            }
         };
         for f in v {
             out.extend_from_slice(&f.to_le_bytes());
@@ -124,14 +145,17 @@ pub struct Rendered {
     pub frame_ms: Vec<f64>,
 }
 
-/// A Vulkan context plus in-memory shader and pipeline caches keyed by [`ShaderKey`].
+/// A Vulkan context plus in-memory shader and pipeline caches: pipelines
+/// keyed by ([`ShaderKey`], [`PipelineState`]), so setups that differ only
+/// in blending or the colour write mask share one shader.
 ///
 /// With a [`DiskCache`], SPIR-V is looked up on disk before glslang runs and
 /// stored after, and the Vulkan pipeline cache is loaded at creation and
 /// saved on drop (or by [`Renderer::save_pipeline_cache`]).
 pub struct Renderer {
     ctx: vk::Context,
-    pipelines: HashMap<ShaderKey, CachedPipeline>,
+    /// Keyed by the shader and the blend / write-mask state.
+    pipelines: HashMap<(ShaderKey, PipelineState), CachedPipeline>,
     options: Options,
     disk: Option<DiskCache>,
     cache_events: Vec<CacheEvent>,
@@ -266,9 +290,20 @@ impl Renderer {
         };
         texstage_shadergen::validate(&prepared.setup).map_err(located)?;
         let key = ShaderKey::new(&prepared.setup, &prepared.bound(), self.options.tier);
+        let state = PipelineState::new(&prepared.setup.render);
+        let pipeline_key = (key.clone(), state);
         let (mut compile_ms, mut pipeline_ms) = (0.0, 0.0);
-        if !self.pipelines.contains_key(&key) {
-            let shader = self.shader(&key).map_err(located)?;
+        if !self.pipelines.contains_key(&pipeline_key) {
+            // Another blend state may already have compiled this shader.
+            let built = self.pipelines.iter().find(|((k, _), _)| *k == key);
+            let shader = match built.map(|(_, c)| c.shader.clone()) {
+                Some(shader) => shader,
+                None => {
+                    let shader = self.shader(&key).map_err(located)?;
+                    compile_ms = shader.compile_ms;
+                    shader
+                }
+            };
             let attributes: Vec<vk::VertexAttribute> = shader
                 .glsl
                 .interface
@@ -292,31 +327,44 @@ impl Renderer {
                 uniform_binding: (!shader.glsl.interface.uniforms.is_empty())
                     .then_some(texstage_shadergen::interface::UNIFORM_BINDING),
                 sampler_bindings: &samplers,
-                blend: None,
+                blend: state.to_vk(),
             })?;
-            compile_ms = shader.compile_ms;
             pipeline_ms = pipeline.create_ms();
             self.pipelines
-                .insert(key.clone(), CachedPipeline { shader, pipeline });
+                .insert(pipeline_key.clone(), CachedPipeline { shader, pipeline });
         }
-        let cached = &self.pipelines[&key];
+        let cached = &self.pipelines[&pipeline_key];
         let interface = &cached.shader.glsl.interface;
         let uniforms = uniform_bytes(&prepared.setup, &interface.uniforms);
-        let mut textures = Vec::with_capacity(interface.samplers.len());
-        for slot in &interface.samplers {
-            let Some(tex) = prepared.textures[slot.stage as usize].as_ref() else {
-                unreachable!("the key only binds samplers for stages with a texture")
-            };
-            textures.push(vk::TextureData {
-                binding: slot.binding,
-                width: tex.width,
-                height: tex.height,
-                rgba8: &tex.rgba8,
-                filter: vk::Filter::Linear,
-                address_u: vk::AddressMode::Repeat,
-                address_v: vk::AddressMode::Repeat,
-                border: vk::BorderColor::TransparentBlack,
-            });
+        // Each bound stage's image, its mip levels (when it mipmaps) and sampler.
+        let bound: Vec<(u32, usize, &TextureImage)> = interface
+            .samplers
+            .iter()
+            .map(|slot| {
+                let Some(tex) = prepared.textures[slot.stage as usize].as_ref() else {
+                    unreachable!("the key only binds samplers for stages with a texture")
+                };
+                (slot.binding, slot.stage as usize, tex)
+            })
+            .collect();
+        let chains: Vec<Vec<TextureImage>> = bound
+            .iter()
+            .map(|&(_, stage, tex)| crate::samplers::mip_levels(&prepared.setup, stage, tex))
+            .collect();
+        let level_bytes: Vec<Vec<&[u8]>> = chains
+            .iter()
+            .map(|c| c.iter().map(|l| l.rgba8.as_slice()).collect())
+            .collect();
+        let caps = crate::samplers::DeviceCaps::of(&self.ctx);
+        let mut textures = Vec::with_capacity(bound.len());
+        for (&(binding, stage, tex), levels) in bound.iter().zip(&level_bytes) {
+            let data = crate::samplers::texture_data(&prepared.setup, stage, binding, tex, levels, caps)
+                .map_err(|error| {
+                    let at = prepared.setup.origin(error.state);
+                    let file = at.map_or_else(|| setup_name.to_string(), |loc| loc.to_string());
+                    RenderError::Sampler { file, error }
+                })?;
+            textures.push(data);
         }
         let out = self.ctx.draw(
             &cached.pipeline,

@@ -137,7 +137,7 @@ impl Builder {
         }
     }
 
-    fn record(&mut self, state: StateRef, pos: Pos) {
+    pub(crate) fn record(&mut self, state: StateRef, pos: Pos) {
         self.setup
             .origins
             .insert(state, SourceLocation::new(&self.file, pos.line, pos.col));

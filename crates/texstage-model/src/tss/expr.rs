@@ -29,6 +29,18 @@ pub(crate) enum Family {
     Arg,
     /// `D3DTSS_TCI_*`.
     Tci,
+    /// `D3DCMP_*`.
+    Cmp,
+    /// `D3DBLEND_*`.
+    Blend,
+    /// `D3DBLENDOP_*`.
+    BlendOp,
+    /// `D3DFOG_*`.
+    Fog,
+    /// `D3DCOLORWRITEENABLE_*`.
+    ColorWrite,
+    /// `D3DTADDRESS_*`, `D3DTEXF_*` and DX7's `D3DTFG_*`/`D3DTFN_*`/`D3DTFP_*`.
+    Sampler,
 }
 
 impl Family {
@@ -38,6 +50,12 @@ impl Family {
             Family::Op => "a texture op (D3DTOP_*)",
             Family::Arg => "an argument (D3DTA_*)",
             Family::Tci => "a texture-coordinate flag (D3DTSS_TCI_*)",
+            Family::Cmp => "a compare function (D3DCMP_*)",
+            Family::Blend => "a blend factor (D3DBLEND_*)",
+            Family::BlendOp => "a blend op (D3DBLENDOP_*)",
+            Family::Fog => "a fog mode (D3DFOG_*)",
+            Family::ColorWrite => "a colour-write flag (D3DCOLORWRITEENABLE_*)",
+            Family::Sampler => "a sampler value (D3DTADDRESS_*, D3DTEXF_*)",
         }
     }
 }
@@ -88,6 +106,10 @@ pub(crate) enum Want {
     /// A number read as a float (`F2DW(-1)`, `float f = 2;`, native floats): integers are values.
     Number,
     Index,
+    /// A render-state value (`TRUE`, `D3DCMP_*`, `D3DBLEND_*`, ...).
+    Render,
+    /// A sampler state's value (address mode, filter, colour, number).
+    Sampler,
 }
 
 /// What names mean while evaluating.
@@ -123,6 +145,8 @@ fn expected(want: Want, native: bool) -> &'static str {
         (Want::Color, true) => "a colour such as 0x80ff8040 or argb(128, 255, 128, 64)",
         (Want::Float | Want::Number, _) => "a float value",
         (Want::Index, _) => "a stage number",
+        (Want::Render, _) => "a render-state value",
+        (Want::Sampler, _) => "a sampler state value such as D3DTADDRESS_CLAMP or D3DTEXF_LINEAR",
     }
 }
 
@@ -419,9 +443,15 @@ fn constant(name: &str) -> Option<(u32, Family)> {
     if let Some(&(_, v)) = TCI_FLAGS.iter().find(|(n, _)| *n == name) {
         return Some((v, Family::Tci));
     }
+    if let Some(found) = super::render::constant(name) {
+        return Some(found);
+    }
+    if let Some(found) = super::sampler::constant(name) {
+        return Some(found);
+    }
     match name {
-        "FALSE" => Some((0, Family::Plain)),
-        "TRUE" => Some((1, Family::Plain)),
+        "FALSE" | "false" => Some((0, Family::Plain)),
+        "TRUE" | "true" => Some((1, Family::Plain)),
         _ => None,
     }
 }
@@ -438,6 +468,12 @@ pub(crate) fn unknown_name(name: &str, pos: Pos, want: Want, native: bool) -> No
         want
     };
     let shown = clip(name);
+    if let Some(note) = super::render::unknown_constant(name, pos) {
+        return note;
+    }
+    if let Some(note) = super::sampler::unknown_constant(name, pos) {
+        return note;
+    }
     match want {
         Want::Op => Note::new(pos, format!("unknown texture op `{shown}`")).help(suggest(name, &op_names())),
         Want::Arg => {
@@ -460,6 +496,13 @@ pub(crate) fn unknown_name(name: &str, pos: Pos, want: Want, native: bool) -> No
             format!("write a value such as 0x80ff8040 or D3DCOLOR_ARGB(128, 255, 128, 64), or declare `DWORD {shown} = ...;` earlier")
         }),
         Want::Index => Note::new(pos, format!("unknown name `{shown}`")).help("write the stage number, 0 to 7"),
+        Want::Render => Note::new(pos, format!("unknown name `{shown}`")).help(
+            "write TRUE/FALSE, a number, or a D3DCMP_*, D3DBLEND_*, D3DBLENDOP_*, D3DFOG_* or \
+             D3DCOLORWRITEENABLE_* name",
+        ),
+        Want::Sampler => Note::new(pos, format!("unknown name `{shown}`")).help(
+            "sampler values are D3DTADDRESS_* (addressing), D3DTEXF_* (filters), D3DCOLORs and numbers",
+        ),
     }
 }
 

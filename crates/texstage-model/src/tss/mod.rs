@@ -27,19 +27,32 @@
 //! lpD3DDev->SetTextureStageState( 1, D3DTSS_COLORARG1, D3DTA_TEXTURE | D3DTA_COMPLEMENT );
 //! V( pd3dDevice->SetTextureStageState( 1, D3DTSS_BUMPENVLSCALE, *(DWORD*)&fScale ) );
 //! IDirect3DDevice9_SetTextureStageState( dev, 1, D3DTSS_BUMPENVMAT00, F2DW(0.5f) );
+//! m_pd3dDevice->SetSamplerState( 0, D3DSAMP_MAGFILTER, D3DTEXF_LINEAR );
+//! lpD3DDev->SetTextureStageState( 1, D3DTSS_ADDRESS, D3DTADDRESS_CLAMP );  // DX7: U and V
 //! ```
 //!
-//! - Calls: `SetTextureStageState`, `SetRenderState` (`D3DRS_TEXTUREFACTOR`
-//!   or DX7's `D3DRENDERSTATE_TEXTUREFACTOR`; other render states warn) and
+//! - Calls: `SetTextureStageState`, `SetRenderState` (the render states
+//!   of [Render state](#render-state), `D3DRS_*` or DX7's
+//!   `D3DRENDERSTATE_*`, by name or code; other render states warn) and
 //!   `SetTexture(stage, "file")` (relative to the `.tss` file; `NULL`, `0`
 //!   or `nullptr` unbinds; a texture variable warns and leaves it unbound).
 //!   Any receiver (`p->`, `d.`, chains), `hr = `, `HRESULT hr = `, `V(...)`
 //!   wrappers and the C `IDirect3DDevice9_*(dev, ...)` macros are accepted.
-//!   `SetSamplerState` and every other call or statement warn.
-//! - States: every `D3DTSS_*` the model holds, by name or D3D9 code; the
-//!   DX7-era sampler states and `TEXTURETRANSFORMFLAGS` warn.
+//!   `SetSamplerState(sampler, D3DSAMP_*, value)` sets stage `sampler`'s
+//!   sampler state (samplers 8-15, `D3DDMAPSAMPLER` and the vertex texture
+//!   samplers warn and are ignored). Every other call or statement warns.
+//! - States: every `D3DTSS_*` the model holds, by name or D3D9 code,
+//!   including the DX7/DX8 sampler states (`ADDRESS` sets U and V,
+//!   `ADDRESSU/V/W`, `BORDERCOLOR`, `MAGFILTER`, `MINFILTER`, `MIPFILTER`,
+//!   `MIPMAPLODBIAS`, `MAXMIPLEVEL`, `MAXANISOTROPY`); `TEXTURETRANSFORMFLAGS`
+//!   and `D3DSAMP_SRGBTEXTURE/ELEMENTINDEX/DMAPOFFSET` warn.
 //! - Values: `D3DTOP_*`, `D3DTA_*` combined with `|`, `D3DTSS_TCI_*`
-//!   (texgen flags warn; the low 16 bits are the set), decimal/hex/octal
+//!   (texgen flags warn; the low 16 bits are the set), `D3DTADDRESS_*`,
+//!   `D3DTEXF_*` and DX7's `D3DTFG_*`/`D3DTFN_*`/`D3DTFP_*` (decoded by
+//!   their own numbering; a raw number on a filter state is a `D3DTEXF_*`
+//!   code, whichever call wrote it; ANISOTROPIC, PYRAMIDALQUAD,
+//!   GAUSSIANQUAD and the DX7 cubic filters warn and read as LINEAR,
+//!   MAG/MINFILTER NONE warns and reads as POINT), decimal/hex/octal
 //!   numbers with `u`/`l` suffixes, parentheses, casts, the `D3DCOLOR_ARGB`,
 //!   `_RGBA`, `_XRGB`, `_COLORVALUE` macros; for float states `F2DW(x)`,
 //!   `FtoDW(x)`, `*(DWORD*)&f` (with `float f = ...;` declared earlier),
@@ -69,6 +82,15 @@
 //!     alpha = lerp(tfactor.a, texture, current)  # x.a / x.alpha: alpha replicate
 //!     colorarg0 = temp                 # one argument alone (also colorop = modulate)
 //! }
+//! stage 2 {                            # sampler state (Direct3D's defaults: point, wrap, no mips)
+//!     filter   = linear                # magfilter and minfilter: point or linear
+//!     address  = clamp                 # addressu and addressv: wrap, mirror, clamp, border, mirroronce
+//!     addressu = wrap
+//!     border   = 0xff00ff00            # the D3DCOLOR that address border reads
+//!     mipfilter = linear               # none, point or linear
+//!     lodbias  = -0.5                  # or mipmaplodbias
+//!     maxmiplevel = 0                  # the most detailed level used
+//! }
 //! ```
 //!
 //! - `color = op(args)` / `alpha = op(args)`: op names are Direct3D's
@@ -84,10 +106,46 @@
 //! - Other settings: `colorop`, `alphaop`, `colorarg0..2`, `alphaarg0..2`,
 //!   `result`/`resultarg`, `texcoord`/`texcoordindex`, `bumpenvmat`,
 //!   `bumpenvmat00/01/10/11`, `lscale`/`bumpenvlscale`,
-//!   `loffset`/`bumpenvloffset`, `constant`; `tfactor`/`texturefactor`
+//!   `loffset`/`bumpenvloffset`, `constant`; sampler state: `filter`
+//!   (MAG and MIN), `magfilter`, `minfilter`, `mipfilter`, `address` (U and
+//!   V), `addressu/v/w`, `border`/`bordercolor`, `lodbias`/`mipmaplodbias`,
+//!   `maxmiplevel`, `maxanisotropy`, whose filter and address values are
+//!   bare words or Direct3D names (`anisotropic` warns, as in Direct3D
+//!   code); `tfactor`/`texturefactor`
 //!   outside the blocks. Keys are case-insensitive; `;` and `,` may
 //!   separate settings. Floats are numbers (`1` means 1.0 here, not a bit
 //!   pattern). A stage block may appear more than once; later values win.
+//!
+//! # Render state
+//!
+//! What is applied after the cascade (`docs/render-state.md` has the
+//! semantics). In Direct3D code: `D3DRS_TEXTUREFACTOR`, `SPECULARENABLE`,
+//! `ALPHATESTENABLE`, `ALPHAREF` (0..0xFF), `ALPHAFUNC` (`D3DCMP_*`),
+//! `ALPHABLENDENABLE`, `SRCBLEND`, `DESTBLEND` (`D3DBLEND_*`), `BLENDOP`
+//! (`D3DBLENDOP_*`), `BLENDFACTOR`, `COLORWRITEENABLE`
+//! (`D3DCOLORWRITEENABLE_*` combined with `|`), `FOGENABLE`, `FOGCOLOR`,
+//! `FOGTABLEMODE`, `FOGVERTEXMODE` (`D3DFOG_*`), `FOGSTART`, `FOGEND`,
+//! `FOGDENSITY` (floats as DWORD bit patterns, as for stage floats; DX7's
+//! `FOGTABLESTART/END/DENSITY` too). BOOLs are `TRUE`/`FALSE` (`true`,
+//! `false`, numbers; a non-zero other than 1 warns). A value outside its
+//! enumeration is a located error; `D3DBLEND_BOTH*` as DESTBLEND warns.
+//! In the native syntax, outside the stage blocks:
+//!
+//! ```text
+//! specular  = true                     # specularenable; true/false, on/off, 1/0
+//! alphatest = greater(128)             # func(ref), func alone, or off
+//! blend     = add(srcalpha, invsrcalpha)   # op(src, dst), op(bothsrcalpha), or off
+//! blendfactor = 0x80808080
+//! colorwrite = rgb                     # any of r g b a, none, or 0..15
+//! fog       = linear(0.2, 0.9)         # linear(start, end), exp(density), exp2(density),
+//!                                      # vertex (factor = specular alpha), or off
+//! fogcolor  = 0xff808080
+//! ```
+//!
+//! Each Direct3D state also has its own key, its name without `D3DRS_` in
+//! lower case (`alphatestenable`, `alpharef`, `alphafunc = greaterequal`,
+//! `srcblend = destcolor`, `fogvertexmode = linear`, `fogdensity = 0.5`,
+//! ...); enumeration values are their names without the prefix.
 
 mod build;
 mod cursor;
@@ -95,6 +153,8 @@ mod d3d;
 mod expr;
 mod lexer;
 mod native;
+mod render;
+mod sampler;
 mod states;
 mod values;
 
@@ -106,6 +166,10 @@ mod tests_errors;
 mod tests_native;
 #[cfg(test)]
 mod tests_prop;
+#[cfg(test)]
+mod tests_render;
+#[cfg(test)]
+mod tests_sampler;
 
 use std::path::Path;
 

@@ -1,5 +1,8 @@
 //! The native `.tss` syntax (described, with an example, in [`super`]).
 
+mod render;
+mod sampler;
+
 use crate::stage::{Arg, ArgSource, TextureOp};
 
 use super::build::{stage_index, Builder, Note, PResult, Pos, Written};
@@ -44,7 +47,10 @@ const STAGE_KEYS: &[&str] = &[
 /// True for a word that starts a native setting (`tfactor`, `color`, ...), any case.
 pub(crate) fn is_key(word: &str) -> bool {
     let w = word.to_ascii_lowercase();
-    GLOBAL_KEYS.contains(&w.as_str()) || STAGE_KEYS.contains(&w.as_str())
+    GLOBAL_KEYS.contains(&w.as_str())
+        || STAGE_KEYS.contains(&w.as_str())
+        || render::is_render_key(&w)
+        || sampler::is_sampler_key(&w)
 }
 
 fn strings(words: &[&str]) -> Vec<String> {
@@ -85,7 +91,9 @@ impl Parser<'_, '_> {
                 let v = self.value(Want::Color)?;
                 let color = as_color(&v)?;
                 self.b.set_tfactor(color, v.pos);
-            } else if STAGE_KEYS.contains(&lower.as_str()) {
+            } else if render::is_render_key(&lower) {
+                self.render_setting(key, pos)?;
+            } else if STAGE_KEYS.contains(&lower.as_str()) || sampler::is_sampler_key(&lower) {
                 return Err(
                     Note::new(pos, format!("`{key}` must be inside a `stage N {{ ... }}` block"))
                         .help(format!("write e.g. `stage 0 {{ {key} = ... }}`")),
@@ -93,6 +101,7 @@ impl Parser<'_, '_> {
             } else {
                 let mut keys = strings(GLOBAL_KEYS);
                 keys.push("stage".into());
+                keys.extend(strings(render::KEYS));
                 return Err(
                     Note::new(pos, format!("unknown setting `{}`", clip(key))).help(suggest(key, &keys))
                 );
@@ -158,9 +167,22 @@ impl Parser<'_, '_> {
 
     fn setting(&mut self, stage: usize, key: &str, kpos: Pos) -> PResult<()> {
         let lower = key.to_ascii_lowercase();
+        if render::is_render_key(&lower) || GLOBAL_KEYS.contains(&lower.as_str()) {
+            return Err(
+                Note::new(kpos, format!("`{key}` is render state, not a stage setting"))
+                    .help(format!("write `{key} = ...` outside the `stage` blocks")),
+            );
+        }
+        if sampler::is_sampler_key(&lower) {
+            self.c.expect("=", &format!("after `{key}`"))?;
+            return self.sampler_setting(stage, &lower);
+        }
         if !STAGE_KEYS.contains(&lower.as_str()) {
-            return Err(Note::new(kpos, format!("unknown stage setting `{}`", clip(key)))
-                .help(suggest(key, &strings(STAGE_KEYS))));
+            let mut keys = strings(STAGE_KEYS);
+            keys.extend(sampler::keys());
+            return Err(
+                Note::new(kpos, format!("unknown stage setting `{}`", clip(key))).help(suggest(key, &keys))
+            );
         }
         self.c.expect("=", &format!("after `{key}`"))?;
         let chan = |s: &str| {

@@ -29,6 +29,8 @@ pub(crate) enum StateKind {
     TexCoord,
     Float(FloatSlot),
     Constant,
+    /// A DX7/DX8 sampler state (Direct3D 9 moved these to `SetSamplerState`).
+    Sampler(super::sampler::SamplerSlot),
     /// Recognised, but not modelled: accepted with a warning.
     Unmodelled,
 }
@@ -47,8 +49,9 @@ const fn def(name: &'static str, code: u32, kind: StateKind) -> StateDef {
     StateDef { name, code, kind }
 }
 
+use super::sampler::SamplerSlot as S;
 use Channel::{Alpha, Color};
-use StateKind::{Arg, Float, Op, Unmodelled};
+use StateKind::{Arg, Float, Op, Sampler, Unmodelled};
 
 /// Every texture stage state texstage recognises (D3D9 codes; DX7/DX8 agree).
 pub(crate) const STAGE_STATES: &[StateDef] = &[
@@ -63,20 +66,20 @@ pub(crate) const STAGE_STATES: &[StateDef] = &[
     def("BUMPENVMAT10", 9, Float(FloatSlot::Mat(2))),
     def("BUMPENVMAT11", 10, Float(FloatSlot::Mat(3))),
     def("TEXCOORDINDEX", 11, StateKind::TexCoord),
-    def("ADDRESS", 12, Unmodelled),
-    def("ADDRESSU", 13, Unmodelled),
-    def("ADDRESSV", 14, Unmodelled),
-    def("BORDERCOLOR", 15, Unmodelled),
-    def("MAGFILTER", 16, Unmodelled),
-    def("MINFILTER", 17, Unmodelled),
-    def("MIPFILTER", 18, Unmodelled),
-    def("MIPMAPLODBIAS", 19, Unmodelled),
-    def("MAXMIPLEVEL", 20, Unmodelled),
-    def("MAXANISOTROPY", 21, Unmodelled),
+    def("ADDRESS", 12, Sampler(S::AddressUV)),
+    def("ADDRESSU", 13, Sampler(S::AddressU)),
+    def("ADDRESSV", 14, Sampler(S::AddressV)),
+    def("BORDERCOLOR", 15, Sampler(S::BorderColor)),
+    def("MAGFILTER", 16, Sampler(S::MagFilter)),
+    def("MINFILTER", 17, Sampler(S::MinFilter)),
+    def("MIPFILTER", 18, Sampler(S::MipFilter)),
+    def("MIPMAPLODBIAS", 19, Sampler(S::LodBias)),
+    def("MAXMIPLEVEL", 20, Sampler(S::MaxMipLevel)),
+    def("MAXANISOTROPY", 21, Sampler(S::MaxAnisotropy)),
     def("BUMPENVLSCALE", 22, Float(FloatSlot::LScale)),
     def("BUMPENVLOFFSET", 23, Float(FloatSlot::LOffset)),
     def("TEXTURETRANSFORMFLAGS", 24, Unmodelled),
-    def("ADDRESSW", 25, Unmodelled),
+    def("ADDRESSW", 25, Sampler(S::AddressW)),
     def("COLORARG0", 26, Arg(Color, 0)),
     def("ALPHAARG0", 27, Arg(Alpha, 0)),
     def("RESULTARG", 28, StateKind::Result),
@@ -96,11 +99,6 @@ pub(crate) fn state_by_code(code: u32) -> Option<&'static StateDef> {
 /// The state of `kind`, for the native syntax.
 pub(crate) fn state_of(kind: StateKind) -> Option<&'static StateDef> {
     STAGE_STATES.iter().find(|d| d.kind == kind)
-}
-
-/// True for the DX7-era sampler states that Direct3D 9 moved to `SetSamplerState`.
-pub(crate) fn is_sampler_state(def: &StateDef) -> bool {
-    def.kind == Unmodelled && def.name != "TEXTURETRANSFORMFLAGS"
 }
 
 /// `D3DRS_TEXTUREFACTOR` (and DX7's `D3DRENDERSTATE_TEXTUREFACTOR`).

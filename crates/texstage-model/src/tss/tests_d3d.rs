@@ -307,12 +307,12 @@ fn unmodelled_code_warns_on_its_line() {
     let s = parse_ok(
         "#include <d3d9.h>
 LPDIRECT3DTEXTURE9 pTex = NULL;
-pDevice->SetSamplerState(0, D3DSAMP_MINFILTER, D3DTEXF_LINEAR);
+pDevice->SetSamplerState(0, D3DSAMP_SRGBTEXTURE, TRUE);
 pDevice->DrawPrimitive(D3DPT_TRIANGLESTRIP, 0, 2);
 hr = S_OK;
-pDevice->SetTextureStageState(0, D3DTSS_MINFILTER, D3DTEXF_LINEAR);
+pDevice->SetSamplerState(9, D3DSAMP_MINFILTER, D3DTEXF_LINEAR);
 pDevice->SetTextureStageState(0, D3DTSS_TEXTURETRANSFORMFLAGS, D3DTTFF_COUNT2);
-pDevice->SetTextureStageState(0, 13, 1);
+pDevice->SetTextureStageState(0, 24, 1);
 for (int i = 0; i < 8; i++) {
     pDevice->SetTextureStageState(1, D3DTSS_COLOROP, D3DTOP_DISABLE);
 }
@@ -326,12 +326,15 @@ void Setup(IDirect3DDevice9* d) {
             2,
             "statement `LPDIRECT3DTEXTURE9 pTex = NULL` is not modelled; ignored",
         ),
-        (3, "sampler state not modelled yet; ignored"),
+        (
+            3,
+            "sampler state D3DSAMP_SRGBTEXTURE is not modelled yet; ignored",
+        ),
         (4, "call to `DrawPrimitive` is not modelled; ignored"),
         (5, "statement `hr = S_OK` is not modelled"),
-        (6, "D3DTSS_MINFILTER is not modelled yet; ignored"),
+        (6, "sampler 9 is read by pixel shaders only; ignored"),
         (7, "D3DTSS_TEXTURETRANSFORMFLAGS is not modelled yet"),
-        (8, "D3DTSS_ADDRESSU is not modelled yet"),
+        (8, "D3DTSS_TEXTURETRANSFORMFLAGS is not modelled yet"),
         (9, "`for` is not modelled"),
         (12, "`void Setup(IDirect3DDevice9* d)` is not modelled"),
     ] {
@@ -407,9 +410,16 @@ fn sdk_sample_block_parses() {
     assert_eq!(s.stages[1].texcoord_index, 1);
     assert_eq!(s.stages[2].color.op, TextureOp::Add);
     assert_eq!(s.render.texture_factor, 0xff80_8080);
-    // Three texture variables, two filter states, one render state.
-    assert_eq!(s.warnings.len(), 6, "{:#?}", s.warnings);
-    assert!(warned(&s, 10, "D3DTSS_MINFILTER"));
+    // Three texture variables and one render state; the filter states are modelled.
+    assert_eq!(s.warnings.len(), 4, "{:#?}", s.warnings);
+    let linear = crate::sampler::TextureFilter::Linear;
+    assert_eq!(
+        (s.samplers[0].min_filter, s.samplers[0].mag_filter),
+        (linear, linear)
+    );
+    assert!(s
+        .origin(StateRef::stage(0, "MINFILTER"))
+        .is_some_and(|l| l.line == 10));
     assert!(warned(&s, 31, "D3DRS_WRAP0"));
 }
 

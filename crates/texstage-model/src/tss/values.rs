@@ -15,7 +15,7 @@ const ARG_HELP: &str =
 const TCI_HELP: &str = "TEXCOORDINDEX takes a coordinate set number, optionally | D3DTSS_TCI_PASSTHRU";
 const COLOR_HELP: &str = "write a D3DCOLOR such as 0x80ff8040 or D3DCOLOR_ARGB(128, 255, 128, 64)";
 
-fn family_error(i: &IntVal, fallback: super::build::Pos, expected: &str) -> Note {
+pub(crate) fn family_error(i: &IntVal, fallback: super::build::Pos, expected: &str) -> Note {
     match &i.named {
         Some((name, pos)) => Note::new(
             *pos,
@@ -33,7 +33,7 @@ fn family_error(i: &IntVal, fallback: super::build::Pos, expected: &str) -> Note
 }
 
 /// The integer, if it is a plain number or of family `allow`.
-fn int_of(v: &Spanned, allow: Family, expected: &str, help: &str) -> PResult<u32> {
+pub(crate) fn int_of(v: &Spanned, allow: Family, expected: &str, help: &str) -> PResult<u32> {
     match &v.val {
         Val::Float(x) => {
             Err(Note::new(v.pos, format!("expected {expected}, found the float {x}")).help(help))

@@ -84,6 +84,7 @@ impl Fixture {
             diffuse: D,
             specular: S,
             texcoords: [[0.5, 0.5, 0.0, 1.0]; MAX_STAGES],
+            depth: 0.5,
         };
         Self {
             setup,

@@ -108,9 +108,11 @@ fn sampler() -> impl Strategy<Value = SamplerState> {
         address(),
     )
         .prop_map(|(filter, address_u, address_v)| SamplerState {
-            filter,
+            mag_filter: filter,
+            min_filter: filter,
             address_u,
             address_v,
+            ..SamplerState::default()
         })
 }
 
@@ -124,6 +126,7 @@ fn inputs(
         diffuse,
         specular,
         texcoords,
+        depth: 0.5,
     })
 }
 

@@ -192,7 +192,7 @@ fn texture_coordinates_come_from_texcoord_index() {
     let mut f = Fixture::new();
     f.textures[0] = Some(black_white());
     f.samplers[0] = SamplerState {
-        filter: Filter::Point,
+        mag_filter: Filter::Point,
         ..SamplerState::default()
     };
     f.inputs.texcoords[0] = [0.25, 0.5, 0.0, 1.0];

@@ -97,7 +97,8 @@ fn gpu_texture_nearest_texels_come_back_exactly_row0_on_top() {
             width: 2,
             height: 2,
             rgba8: &texels,
-            filter: Filter::Nearest,
+            mag_filter: Filter::Nearest,
+            min_filter: Filter::Nearest,
             address_u: AddressMode::ClampToEdge,
             address_v: AddressMode::ClampToEdge,
             ..Default::default()
@@ -407,10 +408,12 @@ fn gpu_address_modes_including_mirror_once() {
                 width: 2,
                 height: 1,
                 rgba8: &texels,
-                filter: Filter::Nearest,
+                mag_filter: Filter::Nearest,
+                min_filter: Filter::Nearest,
                 address_u: mode,
                 address_v: AddressMode::ClampToEdge,
                 border: texstage_vk::BorderColor::OpaqueWhite,
+                ..Default::default()
             }];
             let out = ctx
                 .draw(

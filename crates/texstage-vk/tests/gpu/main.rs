@@ -10,3 +10,4 @@ mod device;
 mod draw;
 mod invalid;
 mod pipeline_cache;
+mod samplers;

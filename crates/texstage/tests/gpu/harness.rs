@@ -7,7 +7,7 @@ use texstage::render::PreparedSetup;
 use texstage::Renderer;
 use texstage_model::texture::TextureImage;
 use texstage_model::{StageSetup, MAX_STAGES};
-use texstage_reference::{evaluate_pixel, FloatArith, PixelInputs, SamplerState};
+use texstage_reference::{evaluate_pixel_lod, Derivatives, FloatArith, PixelInputs};
 use texstage_shadergen::VERTEX_VEC4S;
 use texstage_vk::{ContextDesc, ValidationMode};
 
@@ -40,12 +40,28 @@ pub fn with_renderer<T>(f: impl FnOnce(&mut Renderer) -> T) -> T {
 /// and specular, texture coordinates (0,0) top left to (1,1) bottom right
 /// in every set.
 pub fn fullscreen_quad(diffuse: [f32; 4], specular: [f32; 4]) -> (Vec<f32>, u32) {
+    fullscreen_quad_uv(diffuse, specular, UNIT_UV)
+}
+
+/// Texture coordinates of a quad's top-left and bottom-right corners.
+pub type UvRange = ([f32; 2], [f32; 2]);
+
+/// (0, 0) to (1, 1).
+pub const UNIT_UV: UvRange = ([0.0, 0.0], [1.0, 1.0]);
+
+/// [`fullscreen_quad`] with texture coordinates `uv.0` at the top-left
+/// corner to `uv.1` at the bottom-right one (affine: no perspective).
+pub fn fullscreen_quad_uv(diffuse: [f32; 4], specular: [f32; 4], uv: UvRange) -> (Vec<f32>, u32) {
     let corner = |x: f32, y: f32| -> Vec<f32> {
         let mut v = vec![2.0 * x - 1.0, 1.0 - 2.0 * y, 0.5, 1.0];
         v.extend_from_slice(&diffuse);
         v.extend_from_slice(&specular);
+        let (tu, tv) = (
+            uv.0[0] + x * (uv.1[0] - uv.0[0]),
+            uv.0[1] + y * (uv.1[1] - uv.0[1]),
+        );
         for _ in 0..8 {
-            v.extend_from_slice(&[x, y, 0.0, 1.0]);
+            v.extend_from_slice(&[tu, tv, 0.0, 1.0]);
         }
         v
     };
@@ -80,7 +96,35 @@ pub fn render_and_compare(
     specular: [f32; 4],
     size: [u32; 2],
 ) -> Comparison {
-    let (vertices, count) = fullscreen_quad(diffuse, specular);
+    render_and_compare_uv(renderer, prepared, diffuse, specular, size, UNIT_UV)
+}
+
+/// Each stage's mip chain (level 0 first) as `prepared`'s sampler state
+/// makes the GPU sample it; index with [`chain_refs`].
+pub fn reference_chains(prepared: &PreparedSetup) -> [Option<Vec<TextureImage>>; MAX_STAGES] {
+    std::array::from_fn(|i| {
+        let image = prepared.textures[i].as_ref()?;
+        Some(texstage::samplers::reference_chain(&prepared.setup, i, image))
+    })
+}
+
+/// The chains of [`reference_chains`] as `evaluate_pixel_lod` takes them.
+pub fn chain_refs(chains: &[Option<Vec<TextureImage>>; MAX_STAGES]) -> [Option<&[TextureImage]>; MAX_STAGES] {
+    std::array::from_fn(|i| chains[i].as_deref())
+}
+
+/// [`render_and_compare`] over a quad with texture coordinates `uv`
+/// ([`fullscreen_quad_uv`]); the reference gets the stages' sampler state,
+/// mip chains and the quad's constant derivatives.
+pub fn render_and_compare_uv(
+    renderer: &mut Renderer,
+    prepared: &PreparedSetup,
+    diffuse: [f32; 4],
+    specular: [f32; 4],
+    size: [u32; 2],
+    uv: UvRange,
+) -> Comparison {
+    let (vertices, count) = fullscreen_quad_uv(diffuse, specular, uv);
     let out = renderer
         .draw(
             prepared,
@@ -92,29 +136,41 @@ pub fn render_and_compare(
             1,
         )
         .unwrap_or_else(|e| panic!("render failed: {e}"));
-    let textures: [Option<&TextureImage>; MAX_STAGES] =
-        std::array::from_fn(|i| prepared.textures[i].as_ref());
-    let samplers = [SamplerState::default(); MAX_STAGES];
+    let chains = reference_chains(prepared);
+    let textures = chain_refs(&chains);
+    let samplers = texstage::samplers::reference_samplers(&prepared.setup);
+    let (du, dv) = (uv.1[0] - uv.0[0], uv.1[1] - uv.0[1]);
+    let derivatives = [Derivatives {
+        dx: [du / size[0] as f32, 0.0],
+        dy: [0.0, dv / size[1] as f32],
+    }; MAX_STAGES];
     let mut cmp = Comparison {
         max_error: 0.0,
         worst: (0, 0, [0; 4], [0.0; 4]),
     };
     for y in 0..size[1] {
         for x in 0..size[0] {
-            let uv = [
-                (x as f32 + 0.5) / size[0] as f32,
-                (y as f32 + 0.5) / size[1] as f32,
+            let tc = [
+                uv.0[0] + du * (x as f32 + 0.5) / size[0] as f32,
+                uv.0[1] + dv * (y as f32 + 0.5) / size[1] as f32,
                 0.0,
                 1.0,
             ];
             let inputs = PixelInputs {
                 diffuse,
                 specular,
-                texcoords: [uv; MAX_STAGES],
+                texcoords: [tc; MAX_STAGES],
+                depth: 0.5, // the quad's z / w
             };
-            let want = evaluate_pixel::<FloatArith>(&prepared.setup, &textures, &samplers, &inputs)
-                .expect("reference evaluates")
-                .color;
+            let want = evaluate_pixel_lod::<FloatArith>(
+                &prepared.setup,
+                &textures,
+                &samplers,
+                &inputs,
+                Some(&derivatives),
+            )
+            .expect("reference evaluates")
+            .color;
             let i = ((y * size[0] + x) * 4) as usize;
             let got: [u8; 4] = out.rgba8[i..i + 4].try_into().expect("four bytes");
             for c in 0..4 {
@@ -147,4 +203,82 @@ pub fn with_solid_textures(setup: StageSetup, colours: &[[u8; 4]]) -> PreparedSe
         textures[i] = Some(TextureImage::solid(1, 1, *c));
     }
     PreparedSetup { setup, textures }
+}
+
+/// [`Comparison`] for whole-framebuffer checks, plus how many covered
+/// pixels the reference discarded.
+pub struct FramebufferComparison {
+    pub cmp: Comparison,
+    /// Pixels some triangle covers.
+    pub covered: usize,
+    /// Covered pixels the reference's alpha test discarded.
+    pub discarded: usize,
+}
+
+/// The clear colour as the RGBA8 target stores it (what blending reads).
+pub fn quantised(clear: [f32; 4]) -> [f32; 4] {
+    clear.map(|c| (c.clamp(0.0, 1.0) * 255.0).round() / 255.0)
+}
+
+/// Renders `vertices` over a target cleared to `clear` and compares every
+/// pixel with the reference's framebuffer value: the inputs rasterised at
+/// the pixel centre (depth included, [`texstage::raster`]), the
+/// post-cascade, the alpha test (a discarded pixel must show the clear
+/// colour), blending against the stored clear colour and the colour write
+/// mask. Pixels nothing covers must keep the clear colour.
+pub fn render_and_compare_framebuffer(
+    renderer: &mut Renderer,
+    prepared: &PreparedSetup,
+    vertices: &[f32],
+    vertex_count: u32,
+    size: [u32; 2],
+    clear: [f32; 4],
+) -> FramebufferComparison {
+    let out = renderer
+        .draw(prepared, "test setup", vertices, vertex_count, size, clear, 1)
+        .unwrap_or_else(|e| panic!("render failed: {e}"));
+    let chains = reference_chains(prepared);
+    let textures = chain_refs(&chains);
+    let samplers = texstage::samplers::reference_samplers(&prepared.setup);
+    let dst = quantised(clear);
+    let mut fb = FramebufferComparison {
+        cmp: Comparison {
+            max_error: 0.0,
+            worst: (0, 0, [0; 4], [0.0; 4]),
+        },
+        covered: 0,
+        discarded: 0,
+    };
+    let samples = texstage::raster::rasterize(vertices, size);
+    for y in 0..size[1] {
+        for x in 0..size[0] {
+            let want = match &samples[(y * size[0] + x) as usize] {
+                None => dst,
+                Some(sample) => {
+                    fb.covered += 1;
+                    let derivatives = Some(&sample.texcoord_derivatives);
+                    let px = evaluate_pixel_lod::<FloatArith>(
+                        &prepared.setup,
+                        &textures,
+                        &samplers,
+                        &sample.inputs,
+                        derivatives,
+                    )
+                    .expect("reference evaluates");
+                    fb.discarded += usize::from(px.discarded);
+                    texstage_reference::framebuffer(&px, dst, &prepared.setup.render)
+                }
+            };
+            let i = ((y * size[0] + x) * 4) as usize;
+            let got: [u8; 4] = out.rgba8[i..i + 4].try_into().expect("four bytes");
+            for c in 0..4 {
+                let err = (f32::from(got[c]) - want[c] * 255.0).abs();
+                if err > fb.cmp.max_error {
+                    fb.cmp.max_error = err;
+                    fb.cmp.worst = (x, y, got, want);
+                }
+            }
+        }
+    }
+    fb
 }

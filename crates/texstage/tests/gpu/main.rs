@@ -6,7 +6,10 @@
 mod constant_inputs;
 mod disk_cache;
 mod harness;
+mod post_cascade;
 mod random_setups;
+mod samplers;
 mod scene_reference;
 mod scenes;
+mod semantics;
 mod textured;

@@ -35,8 +35,18 @@ fn gpu_every_scene_matches_the_reference_pixel_by_pixel() {
                 e.mean,
                 100.0 * e.share_over_one()
             );
-            assert!(e.compared > 192 * 192 / 4, "{}: too few pixels compared", file.display());
-            assert!(e.max <= MAX_ERROR, "{}: max error {:.2}/255 at {:?}", file.display(), e.max, e.worst);
+            assert!(
+                e.compared > 192 * 192 / 4,
+                "{}: too few pixels compared",
+                file.display()
+            );
+            assert!(
+                e.max <= MAX_ERROR,
+                "{}: max error {:.2}/255 at {:?}",
+                file.display(),
+                e.max,
+                e.worst
+            );
             assert!(
                 e.share_over_one() <= MAX_SHARE_OVER_ONE,
                 "{}: {:.3}% of pixels over 1/255",

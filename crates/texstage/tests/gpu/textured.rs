@@ -4,6 +4,7 @@
 use std::path::Path;
 
 use texstage::textures::load_texture;
+use texstage_model::sampler::TextureFilter;
 use texstage_model::stage::{Arg, ArgSource, TextureOp};
 use texstage_model::texture::TextureImage;
 use texstage_model::StageSetup;
@@ -24,6 +25,10 @@ fn dot3_modulate() -> texstage::PreparedSetup {
     s.stages[0].color.args[2] = Arg::plain(ArgSource::TFactor);
     s.stages[1].color.op = TextureOp::Modulate;
     s.stages[1].alpha.op = TextureOp::SelectArg1;
+    // Bilinear, as the tolerances below were measured (Direct3D's default is POINT).
+    for sampler in &mut s.samplers[..2] {
+        (sampler.mag_filter, sampler.min_filter) = (TextureFilter::Linear, TextureFilter::Linear);
+    }
     let mut textures: [Option<TextureImage>; 8] = Default::default();
     textures[0] = Some(scene_texture("normal.png"));
     textures[1] = Some(scene_texture("bricks.png"));

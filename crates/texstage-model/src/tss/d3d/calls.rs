@@ -1,15 +1,12 @@
-//! The three modelled device calls: `SetTextureStageState`,
-//! `SetRenderState` and `SetTexture`, after their opening `(`.
+//! The modelled device calls `SetTextureStageState` and `SetTexture`,
+//! after their opening `(` (`SetRenderState` is in `render.rs`).
 
 use super::{snippet, Parser};
 use crate::tss::build::{stage_index, Note, PResult, Written};
 use crate::tss::cursor::Cursor;
 use crate::tss::expr::{cast_len, value, Env, Val, Want};
 use crate::tss::lexer::{clip, Tok};
-use crate::tss::states::{
-    is_sampler_state, state_by_code, state_by_name, state_names, suggest, StateDef, StateKind,
-    TEXTUREFACTOR_CODE,
-};
+use crate::tss::states::{state_by_code, state_by_name, state_names, suggest, StateDef, StateKind};
 use crate::tss::values::{as_arg, as_color, as_float, as_index, as_op, as_result, as_texcoord};
 
 impl Parser<'_> {
@@ -30,13 +27,10 @@ impl Parser<'_> {
             StateKind::TexCoord => Want::TexCoord,
             StateKind::Float(_) => Want::Float,
             StateKind::Constant => Want::Color,
+            StateKind::Sampler(slot) => return self.sampler_value(c, call, stage, slot),
             StateKind::Unmodelled => {
                 c.skip_arg();
-                let help = if is_sampler_state(def) {
-                    "Direct3D 9 moved it to SetSamplerState; texstage does not model sampling state yet"
-                } else {
-                    "texture-coordinate transforms are not modelled yet"
-                };
+                let help = "texture-coordinate transforms are not modelled yet";
                 self.b.warn(
                     Note::new(
                         spos,
@@ -80,63 +74,12 @@ impl Parser<'_> {
                 }
                 Written::Float(f)
             }
-            StateKind::Constant | StateKind::Unmodelled => Written::Color(as_color(&v)?),
+            StateKind::Constant | StateKind::Sampler(_) | StateKind::Unmodelled => {
+                Written::Color(as_color(&v)?)
+            }
         };
         call.close(c)?;
         self.b.write(stage, def, written, v.pos);
-        Ok(())
-    }
-
-    pub(super) fn render_state(&mut self, c: &mut Cursor<'_>, call: &Call<'_>) -> PResult<()> {
-        skip_casts(c);
-        let Some(t) = c.bump() else {
-            return Err(c.error_expected("a render state (D3DRS_*)"));
-        };
-        let unmodelled = match &t.tok {
-            Tok::Ident(s) => match s
-                .strip_prefix("D3DRS_")
-                .or_else(|| s.strip_prefix("D3DRENDERSTATE_"))
-            {
-                Some("TEXTUREFACTOR") => None,
-                Some(_) => Some(s.clone()),
-                None => {
-                    return Err(Note::new(
-                        t.pos,
-                        format!("expected a render state (D3DRS_*), found `{}`", clip(s)),
-                    )
-                    .help("the texture factor is D3DRS_TEXTUREFACTOR (DX7: D3DRENDERSTATE_TEXTUREFACTOR)"));
-                }
-            },
-            Tok::Int(n) if *n == TEXTUREFACTOR_CODE => None,
-            Tok::Int(n) => Some(format!("{n}")),
-            _ => {
-                return Err(Note::new(
-                    t.pos,
-                    format!("expected a render state (D3DRS_*), found {}", t.describe()),
-                )
-                .help("write e.g. SetRenderState(D3DRS_TEXTUREFACTOR, 0xff808080)"));
-            }
-        };
-        call.comma(c, "the render state")?;
-        if let Some(state) = unmodelled {
-            c.skip_arg();
-            self.b.warn(
-                Note::new(
-                    t.pos,
-                    format!("render state {} is not modelled yet; ignored", clip(&state)),
-                )
-                .help("texstage models D3DRS_TEXTUREFACTOR only"),
-            );
-            return call.close(c);
-        }
-        let env = Env {
-            vars: &self.vars,
-            native: false,
-        };
-        let v = value(c, &env, Want::Color)?;
-        let color = as_color(&v)?;
-        call.close(c)?;
-        self.b.set_tfactor(color, v.pos);
         Ok(())
     }
 
@@ -234,7 +177,9 @@ fn stage_state(c: &mut Cursor<'_>) -> PResult<&'static StateDef> {
             state_by_code(*n).ok_or_else(|| {
                 Note::new(t.pos, format!("unknown texture stage state {n}")).help(
                     "D3DTSS_* codes: COLOROP=1, COLORARG1=2, COLORARG2=3, ALPHAOP=4, ALPHAARG1=5, ALPHAARG2=6, \
-                     BUMPENVMAT00..11=7..10, TEXCOORDINDEX=11, BUMPENVLSCALE=22, BUMPENVLOFFSET=23, \
+                     BUMPENVMAT00..11=7..10, TEXCOORDINDEX=11, ADDRESS=12, ADDRESSU=13, ADDRESSV=14, \
+                     BORDERCOLOR=15, MAGFILTER=16, MINFILTER=17, MIPFILTER=18, MIPMAPLODBIAS=19, \
+                     MAXMIPLEVEL=20, MAXANISOTROPY=21, BUMPENVLSCALE=22, BUMPENVLOFFSET=23, ADDRESSW=25, \
                      COLORARG0=26, ALPHAARG0=27, RESULTARG=28, CONSTANT=32",
                 )
             })

@@ -9,6 +9,8 @@
 //! honoured or dropped.
 
 mod calls;
+mod render;
+mod samplers;
 
 use super::build::{Builder, Note, PResult, Pos};
 use super::cursor::Cursor;
@@ -18,8 +20,7 @@ use super::lexer::{clip, lex, Mode, Tok, Token};
 use calls::Call;
 
 const END: &str = "the end of the statement";
-const READS: &str =
-    "texstage reads SetTextureStageState, SetRenderState(D3DRS_TEXTUREFACTOR, ...) and SetTexture(stage, \"file\")";
+const READS: &str = "texstage reads SetTextureStageState, SetRenderState and SetTexture(stage, \"file\")";
 
 /// Parses pasted Direct3D code into `b`.
 pub(crate) fn parse(src: &str, b: &mut Builder) -> PResult<()> {
@@ -277,7 +278,8 @@ impl Parser<'_> {
         let mut c = Cursor::new(stmt.get(k + 1..).unwrap_or_default(), end, END);
         c.expect("(", &format!("after `{name}`"))?;
         let base = match m {
-            Method::TextureStageState | Method::SamplerState => "stage, state, value",
+            Method::TextureStageState => "stage, state, value",
+            Method::SamplerState => "sampler, state, value",
             Method::RenderState => "state, value",
             Method::Texture => "stage, texture",
         };
@@ -298,17 +300,7 @@ impl Parser<'_> {
             Method::TextureStageState => self.texture_stage_state(&mut c, &call)?,
             Method::RenderState => self.render_state(&mut c, &call)?,
             Method::Texture => self.texture(&mut c, &call)?,
-            Method::SamplerState => {
-                self.b
-                    .warn(Note::new(name_tok.pos, "sampler state not modelled yet; ignored"));
-                loop {
-                    c.skip_arg();
-                    if c.eat(",").is_none() {
-                        break;
-                    }
-                }
-                call.close(&mut c)?;
-            }
+            Method::SamplerState => self.sampler_state(&mut c, &call)?,
         }
         for _ in 0..opens {
             c.expect(")", "to close the parenthesis around the call")?;
