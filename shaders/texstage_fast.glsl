@@ -38,12 +38,10 @@ vec4 ts_multiplyadd(vec4 a0, vec4 a1, vec4 a2) { return ts_sat(a1 * a2 + a0); }
 // LERP: arg0 is the interpolant; not clamped.
 vec4 ts_lerp(vec4 a0, vec4 a1, vec4 a2) { return a0 * a1 + (1.0 - a0) * a2; }
 
-// A bump texel's R and G as signed 8-bit (V8U8-style SNORM: -128 and -127 both -1).
-vec2 ts_bump_dudv(vec4 t) {
-    vec2 b = floor(t.rg * 255.0 + 0.5);
-    b = mix(b, b - 256.0, greaterThanEqual(b, vec2(128.0)));
-    return max(b / 127.0, vec2(-1.0));
-}
+// A bump texel's du, dv: R and G as sampled. Bump textures are decoded to
+// signed values at load (RGBA16F, V8U8-style SNORM: -128 and -127 both -1),
+// so the sampler has already filtered the signed values.
+vec2 ts_bump_dudv(vec4 t) { return t.rg; }
 // u' = u + M00 du + M10 dv, v' = v + M01 du + M11 dv; m = (M00, M01, M10, M11).
 vec2 ts_bump_offset(vec4 bump_texel, vec4 m) {
     vec2 d = ts_bump_dudv(bump_texel);

@@ -19,11 +19,13 @@
 
 pub mod color;
 pub mod diag;
+pub mod half;
 pub mod post_cascade;
 pub mod sampler;
 pub mod scene;
 pub mod setup;
 pub mod stage;
+pub mod texcoord;
 pub mod texture;
 pub mod tss;
 

@@ -17,6 +17,7 @@
 //! light_in_diffuse = false        # encode the tangent-space light vector per vertex
 //! emboss = { set = 1, scale = 0.004 }  # set 1 = set 0 + (du, dv)·scale
 //! rotate_deg = [0.0, 30.0, 0.0]   # turn the quad (x, then y, then z), tangent frame with it
+//! texcoord_sizes = [2, 2]         # components of sets 0, 1.. (default 4); see `texcoord`
 //!
 //! [camera]                        # optional; absent = geometry in clip space
 //! eye = [0.0, -1.2, 2.2]
@@ -131,6 +132,10 @@ pub struct Geometry {
     /// its tangent frame turns with it.
     #[serde(default)]
     pub rotate_deg: [f32; 3],
+    /// Components per coordinate set (`D3DFVF_TEXCOORDSIZEn`), sets 0..;
+    /// missing components get Direct3D's values ([`crate::texcoord`]).
+    #[serde(default)]
+    pub texcoord_sizes: crate::texcoord::TexCoordSizes,
 }
 
 impl Default for Geometry {
@@ -145,6 +150,7 @@ impl Default for Geometry {
             light_in_diffuse: false,
             emboss: None,
             rotate_deg: [0.0; 3],
+            texcoord_sizes: Default::default(),
         }
     }
 }

@@ -264,6 +264,59 @@ pub struct Stage {
     pub bump_env_loffset: f32,
     /// `D3DTSS_CONSTANT`, a `D3DCOLOR`.
     pub constant: u32,
+    /// `D3DTSS_TEXTURETRANSFORMFLAGS` and the stage's texture matrix.
+    pub transform: TextureTransform,
+}
+
+/// `D3DTTFF_PROJECTED`.
+pub const D3DTTFF_PROJECTED: u32 = 256;
+
+/// A stage's texture-coordinate transform: `D3DTSS_TEXTURETRANSFORMFLAGS`
+/// (`D3DTTFF_DISABLE` = 0, `COUNT1..COUNT4` = 1..4, `| D3DTTFF_PROJECTED`)
+/// and `SetTransform(D3DTS_TEXTUREn, &m)`.
+///
+/// Direct3D 9 (`D3DTEXTURETRANSFORMFLAGS`): the input coordinate
+/// (u, v, w, q) is multiplied as a row vector by the matrix
+/// (`out = in · M`), COUNTn passes the first n results on, and PROJECTED
+/// divides them by the n-th (COUNT3|PROJECTED: u/w, v/w). DISABLE passes
+/// the coordinate through untransformed; so does a zero count.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TextureTransform {
+    /// The flags word, already checked to be COUNT0..4 optionally | PROJECTED.
+    pub flags: u32,
+    /// `_11 _12 _13 _14 _21 ... _44`: rows of the Direct3D matrix.
+    pub matrix: [f32; 16],
+}
+
+/// The 4×4 identity, row-major.
+pub const IDENTITY: [f32; 16] = [
+    1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
+];
+
+impl Default for TextureTransform {
+    fn default() -> Self {
+        Self {
+            flags: 0,
+            matrix: IDENTITY,
+        }
+    }
+}
+
+impl TextureTransform {
+    /// The COUNT (0 = DISABLE).
+    pub fn count(&self) -> u32 {
+        self.flags & 0xff
+    }
+
+    /// `D3DTTFF_PROJECTED` is set (and a count, so it takes effect).
+    pub fn projected(&self) -> bool {
+        self.flags & D3DTTFF_PROJECTED != 0 && self.count() >= 2
+    }
+
+    /// True when a flags word is one Direct3D defines.
+    pub fn valid_flags(flags: u32) -> bool {
+        flags & !(D3DTTFF_PROJECTED | 0xff) == 0 && flags & 0xff <= 4
+    }
 }
 
 impl Stage {
@@ -288,6 +341,7 @@ impl Stage {
             bump_env_lscale: 0.0,
             bump_env_loffset: 0.0,
             constant: 0,
+            transform: TextureTransform::default(),
         }
     }
 }

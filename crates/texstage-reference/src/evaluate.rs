@@ -21,7 +21,7 @@ use texstage_model::{Arg, ArgSource, ResultTarget, StageSetup, TextureImage, Tex
 
 use crate::arith::{CombinerArith, OpContext};
 use crate::lod::{sample_levels, Derivatives};
-use crate::texture::{check_image, decode_bump, decode_unorm, SamplerState};
+use crate::texture::{check_image, decode_unorm, SamplerState};
 use crate::trace::{ArgTrace, CombinerOutcome, CombinerTrace, StageTrace, Trace};
 
 /// What a stage's TEXTURE register reads when no texture is bound.
@@ -201,7 +201,7 @@ pub fn evaluate_pixel_lod<A: CombinerArith>(
 
         // Coordinates: this stage's set, perturbed by a preceding bump stage.
         let carry = bump.take();
-        let [mut u, mut v, ..] = inputs.texcoords[set];
+        let [mut u, mut v] = transformed(&stage.transform, inputs.texcoords[set]);
         if let Some(c) = carry {
             u += c.offset[0];
             v += c.offset[1];
@@ -390,7 +390,7 @@ fn bump_carry(
     derivs: Option<&Derivatives>,
 ) -> BumpCarry {
     let [du, dv, l, _] = image.map_or(UNBOUND_TEXTURE, |img| {
-        sample_levels(img, sampler, u, v, derivs, decode_bump)
+        sample_levels(img, sampler, u, v, derivs, decode_unorm)
     });
     let [m00, m01, m10, m11] = stage.bump_env_mat;
     BumpCarry {
@@ -401,4 +401,28 @@ fn bump_carry(
             stage.bump_env_loffset,
         )),
     }
+}
+
+/// The (u, v) a stage samples with after `D3DTSS_TEXTURETRANSFORMFLAGS`,
+/// from the Direct3D 9 description of `D3DTEXTURETRANSFORMFLAGS`: with a
+/// count, the row vector (u, v, w, q) times the texture matrix; COUNTn keeps
+/// n components (the rest read 0); PROJECTED divides the first n−1 by the
+/// n-th. DISABLE (count 0) leaves the coordinate alone.
+fn transformed(t: &texstage_model::stage::TextureTransform, tc: [f32; 4]) -> [f32; 2] {
+    let count = (t.flags & 0xff) as usize;
+    if count == 0 {
+        return [tc[0], tc[1]];
+    }
+    let column = |j: usize| {
+        let mut sum = 0.0f32;
+        for (i, c) in tc.iter().enumerate() {
+            sum += c * t.matrix[4 * i + j];
+        }
+        sum
+    };
+    let projected = t.flags & texstage_model::stage::D3DTTFF_PROJECTED != 0 && count >= 2;
+    let passed = if projected { count - 1 } else { count };
+    let divisor = if projected { column(count - 1) } else { 1.0 };
+    let pick = |j: usize| if j < passed { column(j) / divisor } else { 0.0 };
+    [pick(0), pick(1)]
 }

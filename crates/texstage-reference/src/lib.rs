@@ -41,11 +41,13 @@
 //!    alpha lanes only.
 //! 6. **Bump stages**: the colour op passes the destination through; the
 //!    alpha op is still evaluated (DXVK; Wine skips it). BUMPENVMAP as an
-//!    ALPHAOP does nothing. The bump texel is decoded per channel before
-//!    filtering: R = du, G = dv as signed 8-bit (`V8U8` = SNORM, byte as
-//!    `i8` / 127, clamped to −1; peers (d) 13), B = L and A unsigned. The
-//!    same stage's TEXTURE *argument* reads the texel unsigned. An unbound
-//!    bump texture gives du = dv = L = 0.
+//!    ALPHAOP does nothing. The bump texture is sampled as stored: the
+//!    caller hands it float-stored, decoded before filtering (an RGBA8
+//!    texture of no declared format by `TextureImage::bump_decoded`: R = du,
+//!    G = dv signed 8-bit, `V8U8` = SNORM, byte as `i8` / 127 clamped to −1,
+//!    peers (d) 13; B = L and A unsigned). R, G, B of the sample are du, dv,
+//!    L; the same stage's TEXTURE *argument* reads the same texel. An
+//!    unbound bump texture gives du = dv = L = 0.
 //! 7. **PREMODULATE** (approximate: DXVK v3 only, "native behaviour
 //!    unclear"): the stage outputs ARG1; at the next active stage, reads of
 //!    CURRENT (arguments and BLENDCURRENTALPHA's α) see C·T(next), rgb if

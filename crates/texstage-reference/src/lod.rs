@@ -209,6 +209,7 @@ mod tests {
             width: 2,
             height: 1,
             rgba8: [[0, 0, 0, 255], [255, 255, 255, 255]].concat(),
+            rgba16f: Vec::new(),
         }];
         let s = SamplerState {
             mag_filter: Filter::Point,

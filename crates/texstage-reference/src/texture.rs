@@ -126,16 +126,18 @@ pub struct MalformedTexture {
     pub bytes: usize,
 }
 
-/// Checks that `image` has a non-zero size and exactly `width·height·4` bytes.
+/// Checks that `image` has a non-zero size and exactly `width·height·4`
+/// bytes (RGBA8) or `width·height·8` (float-stored RGBA16F).
 pub fn check_image(image: &TextureImage) -> Result<(), MalformedTexture> {
+    let texel_bytes = if image.is_float() { 8 } else { 4 };
     let expected = (image.width as usize)
         .checked_mul(image.height as usize)
-        .and_then(|n| n.checked_mul(4));
-    if image.width == 0 || image.height == 0 || expected != Some(image.rgba8.len()) {
+        .and_then(|n| n.checked_mul(texel_bytes));
+    if image.width == 0 || image.height == 0 || expected != Some(image.bytes().len()) {
         return Err(MalformedTexture {
             width: image.width,
             height: image.height,
-            bytes: image.rgba8.len(),
+            bytes: image.bytes().len(),
         });
     }
     Ok(())
@@ -157,6 +159,8 @@ pub fn decode_snorm8(byte: u8) -> f32 {
 /// Decodes a texel of a bump-map stage: R = du and G = dv signed
 /// ([`decode_snorm8`]), B = luminance and A unsigned. This is `V8U8` plus
 /// the unsigned L of `X8L8V8U8` (peers (d) point 13) stored in RGBA8.
+/// The sampler itself no longer uses it (bump textures are decoded at
+/// load, `TextureImage::bump_decoded`); kept as the per-texel rule.
 pub fn decode_bump(texel: [u8; 4]) -> [f32; 4] {
     [
         decode_snorm8(texel[0]),
@@ -174,9 +178,11 @@ pub fn sample(image: &TextureImage, sampler: &SamplerState, u: f32, v: f32) -> [
     sample_decoded(image, sampler, u, v, decode_unorm)
 }
 
-/// [`sample`] with a custom texel decoding. Filtering happens on decoded
-/// values (a signed texture filters its signed values, as Vulkan SNORM
-/// formats do); the border colour goes through the same decoding.
+/// [`sample`] with a custom texel decoding of RGBA8 texels. Filtering
+/// happens on decoded values; the border colour goes through the same
+/// decoding. A float-stored image (signed formats, bump textures) is read
+/// as its f16 values, whatever `decode` says: the signed values are what
+/// gets filtered, as Vulkan SNORM/float formats do.
 pub fn sample_decoded(
     image: &TextureImage,
     sampler: &SamplerState,
@@ -206,6 +212,10 @@ pub(crate) fn filtered(
         let tu = resolve(sampler.address_u, i, w);
         let tv = resolve(sampler.address_v, j, h);
         let texel = match (tu, tv) {
+            (Ok(i), Ok(j)) if image.is_float() => {
+                let (i, j) = (u32::try_from(i).unwrap_or(0), u32::try_from(j).unwrap_or(0));
+                return image.texel_f32(i, j).unwrap_or([0.0; 4]).map(f64::from);
+            }
             (Ok(i), Ok(j)) => fetch_texel(image, i, j),
             (Err(border), _) | (_, Err(border)) => border,
         };
@@ -295,6 +305,7 @@ mod tests {
             width,
             height,
             rgba8: texels.concat(),
+            rgba16f: Vec::new(),
         }
     }
 
@@ -418,6 +429,7 @@ mod tests {
             width: 4,
             height: 4,
             rgba8: vec![255; 12],
+            rgba16f: Vec::new(),
         };
         assert!(check_image(&img).is_err());
         let _ = sample(&img, &SamplerState::default(), 0.9, 0.9);
@@ -425,6 +437,7 @@ mod tests {
             width: 0,
             height: 3,
             rgba8: vec![],
+            rgba16f: Vec::new(),
         };
         assert!(check_image(&empty).is_err());
         assert_eq!(sample(&empty, &SamplerState::default(), 0.5, 0.5), [0.0; 4]);

@@ -28,6 +28,9 @@ struct Needs {
     varyings: BTreeSet<VertexInput>,
     uniforms: BTreeSet<UniformSlot>,
     samplers: BTreeSet<u8>,
+    /// (stage, set): the vertex shader writes `v_stc<stage>`, set `set`
+    /// times the stage's texture matrix.
+    stage_coords: BTreeSet<(u8, u8)>,
     temp: bool,
     /// CURRENT is read before the cascade has fully written it, so it must
     /// start as the diffuse colour.
@@ -143,13 +146,14 @@ impl<'k> Writer<'k> {
             }
             StageTexture::Bound { texcoord } => {
                 self.needs.samplers.insert(n);
-                let tc = self.varying(VertexInput::TexCoord(texcoord));
+                let uv = self.coordinate(st, texcoord);
                 let coord = match bump {
                     Some((prev, _)) => {
+                        // The offset is added after the projective divide (peers §b).
                         let m = self.uniform(UniformSlot::BumpEnvMat(prev));
-                        format!("{tc}.xy + ts_bump_offset(t{prev}, {m})")
+                        format!("{uv} + ts_bump_offset(t{prev}, {m})")
                     }
-                    None => format!("{tc}.xy"),
+                    None => uv,
                 };
                 let _ = writeln!(self.body, "    vec4 t{n} = texture(ts_tex{n}, {coord});");
                 if let Some((prev, true)) = bump {
@@ -157,6 +161,34 @@ impl<'k> Writer<'k> {
                     let _ = writeln!(self.body, "    t{n} *= ts_bump_luminance(t{prev}, {l});");
                 }
             }
+        }
+    }
+
+    /// The (u, v) stage `st` samples with from set `set`, after its
+    /// `D3DTSS_TEXTURETRANSFORMFLAGS`: the matrix (vertex shader), then
+    /// COUNT (missing components read 0) and the per-pixel projective divide
+    /// by component COUNT (COUNT3|PROJECTED divides by z).
+    fn coordinate(&mut self, st: &KeyStage, set: u8) -> String {
+        let Some(t) = st.transform else {
+            let tc = self.varying(VertexInput::TexCoord(set));
+            return format!("{tc}.xy");
+        };
+        let n = st.index;
+        let c = if t.matrix {
+            for r in 0..4 {
+                self.needs.uniforms.insert(UniformSlot::TexMatrix(n, r));
+            }
+            self.needs.stage_coords.insert((n, set));
+            format!("v_stc{n}")
+        } else {
+            self.varying(VertexInput::TexCoord(set))
+        };
+        match (t.projected, t.count) {
+            (false, 1) => format!("vec2({c}.x, 0.0)"),
+            (false, _) => format!("{c}.xy"),
+            (true, 2) => format!("vec2({c}.x / {c}.y, 0.0)"),
+            (true, 3) => format!("({c}.xy / {c}.z)"),
+            (true, _) => format!("({c}.xy / {c}.w)"),
         }
     }
 
@@ -298,16 +330,39 @@ fn assemble(key: &ShaderKey, needs: Needs, body: String) -> GeneratedGlsl {
         let _ = writeln!(vs, "layout(location = {loc}) out vec4 {name};");
         let _ = writeln!(vs_body, "    {name} = {attr};");
     }
+    let mut extra_inputs = Vec::new();
+    for (j, &(n, set)) in needs.stage_coords.iter().enumerate() {
+        let input = VertexInput::TexCoord(set);
+        if !needs.varyings.contains(&input) && !extra_inputs.contains(&input) {
+            let _ = writeln!(vs, "layout(location = {}) in vec4 a_tc{set};", input.location());
+            extra_inputs.push(input);
+        }
+        let loc = needs.varyings.len() + j;
+        let _ = writeln!(fs, "layout(location = {loc}) in vec4 v_stc{n};");
+        let _ = writeln!(vs, "layout(location = {loc}) out vec4 v_stc{n};");
+        // Direct3D's row vector times the matrix: out = in · M, row by row.
+        let row = |r: u8| format!("u.{}", UniformSlot::TexMatrix(n, r).member());
+        let _ = writeln!(
+            vs_body,
+            "    v_stc{n} = a_tc{set}.x * {} + a_tc{set}.y * {} + a_tc{set}.z * {} + a_tc{set}.w * {};",
+            row(0),
+            row(1),
+            row(2),
+            row(3)
+        );
+    }
     let uniforms: Vec<UniformSlot> = needs.uniforms.iter().copied().collect();
     if !uniforms.is_empty() {
-        let _ = writeln!(
-            fs,
-            "layout(set = 0, binding = {UNIFORM_BINDING}, std140) uniform TsUniforms {{"
-        );
+        let mut block =
+            format!("layout(set = 0, binding = {UNIFORM_BINDING}, std140) uniform TsUniforms {{\n");
         for u in &uniforms {
-            let _ = writeln!(fs, "    vec4 {};", u.member());
+            let _ = writeln!(block, "    vec4 {};", u.member());
         }
-        let _ = writeln!(fs, "}} u;");
+        block.push_str("} u;\n");
+        fs.push_str(&block);
+        if !needs.stage_coords.is_empty() {
+            vs.push_str(&block);
+        }
     }
     let samplers: Vec<SamplerSlot> = needs
         .samplers
@@ -339,6 +394,7 @@ fn assemble(key: &ShaderKey, needs: Needs, body: String) -> GeneratedGlsl {
     let _ = write!(vs, "\nvoid main() {{\n{vs_body}}}\n");
     let mut vertex_inputs = vec![VertexInput::Position];
     vertex_inputs.extend(needs.varyings.iter().copied());
+    vertex_inputs.extend(extra_inputs);
     GeneratedGlsl {
         vertex: vs,
         fragment: fs,

@@ -59,6 +59,9 @@ pub enum UniformSlot {
     FogColor,
     /// `(FOGSTART, FOGEND, 1/(FOGEND − FOGSTART), FOGDENSITY)`.
     FogParams,
+    /// Row `.1` (0..=3) of stage `.0`'s texture matrix (`_r1 _r2 _r3 _r4`),
+    /// read by the vertex shader.
+    TexMatrix(u8, u8),
 }
 
 impl UniformSlot {
@@ -72,6 +75,7 @@ impl UniformSlot {
             UniformSlot::AlphaRef => "alpharef".into(),
             UniformSlot::FogColor => "fogcolor".into(),
             UniformSlot::FogParams => "fogparams".into(),
+            UniformSlot::TexMatrix(n, r) => format!("texmatrix{n}_{r}"),
         }
     }
 }

@@ -104,6 +104,40 @@ pub struct KeyStage {
     /// The previous stage was BUMPENVMAP(LUMINANCE): this stage's coordinates
     /// are perturbed; `true` for luminance.
     pub bumped_by_previous: Option<bool>,
+    /// The stage's coordinate transform, when it changes the (u, v) sampled;
+    /// only recorded for a stage that samples a bound texture.
+    pub transform: Option<KeyTransform>,
+}
+
+/// `D3DTSS_TEXTURETRANSFORMFLAGS` as the shader sees it: the matrix is
+/// applied in the vertex shader (its values are uniforms), the COUNT and
+/// projective divide in the fragment shader, per pixel.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct KeyTransform {
+    /// COUNT1..COUNT4.
+    pub count: u8,
+    /// `D3DTTFF_PROJECTED` with a count of at least 2.
+    pub projected: bool,
+    /// The matrix is not the identity, so the vertex shader applies it.
+    pub matrix: bool,
+}
+
+impl KeyTransform {
+    /// The canonical transform of `t`: `None` when the sampled (u, v) are
+    /// the set's own (DISABLE; or COUNT2+ unprojected with the identity).
+    pub fn new(t: &texstage_model::stage::TextureTransform) -> Option<Self> {
+        let count = t.count() as u8;
+        let matrix = t.matrix != texstage_model::stage::IDENTITY;
+        let projected = t.projected();
+        if count == 0 || (count >= 2 && !projected && !matrix) {
+            return None;
+        }
+        Some(Self {
+            count,
+            projected,
+            matrix,
+        })
+    }
 }
 
 /// The canonical key of a generated shader.
@@ -160,6 +194,10 @@ impl ShaderKey {
                 },
                 (true, false) => StageTexture::Unbound,
             };
+            let transform = match texture {
+                StageTexture::Bound { .. } => KeyTransform::new(&s.transform),
+                _ => None,
+            };
             let bumped_by_previous = n
                 .checked_sub(1)
                 .map(|p| setup.stages[p].color.op)
@@ -177,6 +215,7 @@ impl ShaderKey {
                 },
                 texture,
                 bumped_by_previous,
+                transform,
             });
         }
         // TEMP is only modelled when something reads it. A stage that writes
@@ -222,6 +261,11 @@ impl fmt::Display for ShaderKey {
             }
             if let Some(lum) = st.bumped_by_previous {
                 write!(f, " bumped{}", if lum { "+lum" } else { "" })?;
+            }
+            if let Some(t) = st.transform {
+                let p = if t.projected { "|projected" } else { "" };
+                let m = if t.matrix { " matrix" } else { "" };
+                write!(f, " count{}{p}{m}", t.count)?;
             }
         }
         if !self.post.is_empty() {

@@ -94,12 +94,36 @@ pub fn dropped_state(setup: &StageSetup, key: &ShaderKey) -> Vec<Dropped> {
                         "TEXTURE" if ks.texture == StageTexture::None => {
                             Some("no argument of the stage reads TEXTURE, so nothing is bound".into())
                         }
-                        "TEXCOORDINDEX" | "ADDRESSU" | "ADDRESSV" | "ADDRESSW" | "BORDERCOLOR"
-                        | "MAGFILTER" | "MINFILTER" | "MIPFILTER" | "MIPMAPLODBIAS" | "MAXMIPLEVEL"
+                        "TEXCOORDINDEX"
+                        | "ADDRESSU"
+                        | "ADDRESSV"
+                        | "ADDRESSW"
+                        | "BORDERCOLOR"
+                        | "MAGFILTER"
+                        | "MINFILTER"
+                        | "MIPFILTER"
+                        | "MIPMAPLODBIAS"
+                        | "MAXMIPLEVEL"
                         | "MAXANISOTROPY"
+                        | "TEXTURETRANSFORMFLAGS"
+                        | "TEXTURETRANSFORM"
                             if ks.texture == StageTexture::None =>
                         {
                             Some("the stage samples no texture".into())
+                        }
+                        "TEXTURETRANSFORMFLAGS" | "TEXTURETRANSFORM"
+                            if ks.texture == StageTexture::Unbound =>
+                        {
+                            Some("no texture is bound, so no coordinate is sampled".into())
+                        }
+                        "TEXTURETRANSFORMFLAGS" if ks.transform.is_none() && s.transform.count() > 0 => Some(
+                            "an unprojected COUNT2+ with the identity matrix leaves (u, v) unchanged".into(),
+                        ),
+                        "TEXTURETRANSFORM" if s.transform.count() == 0 => {
+                            Some("TEXTURETRANSFORMFLAGS is DISABLE, so the matrix is not applied".into())
+                        }
+                        "TEXTURETRANSFORM" if !ks.transform.is_some_and(|t| t.matrix) => {
+                            Some("the matrix is the identity".into())
                         }
                         // Sampler states that change nothing (samplers are Vulkan objects, not shader code).
                         "ADDRESSW" => Some("2D textures have no w coordinate".into()),
@@ -180,6 +204,15 @@ pub fn modelled_stages(key: &ShaderKey) -> Vec<String> {
                 } else {
                     ", coordinates bumped"
                 });
+            }
+            if let Some(t) = s.transform {
+                if t.matrix {
+                    line.push_str(", texture matrix (vertex shader)");
+                }
+                line.push_str(&format!(", COUNT{}", t.count));
+                if t.projected {
+                    line.push_str(&format!(" PROJECTED (divides by component {})", t.count));
+                }
             }
             line
         })

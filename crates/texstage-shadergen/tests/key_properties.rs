@@ -187,6 +187,10 @@ fn check_interface(setup: &StageSetup, bound: &[bool; MAX_STAGES], key: &ShaderK
             UniformSlot::AlphaRef | UniformSlot::FogColor | UniformSlot::FogParams => {
                 assert!(!key.post.is_empty(), "{key}")
             }
+            UniformSlot::TexMatrix(s, _) => {
+                let st = key.stages.iter().find(|k| k.index == s);
+                assert!(st.and_then(|k| k.transform).is_some_and(|t| t.matrix), "{key}")
+            }
         }
     }
     for sampler in &i.samplers {

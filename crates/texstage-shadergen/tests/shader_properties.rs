@@ -5,8 +5,8 @@
 //! - fragment SPIR-V grows with the active stages, not with the stages a
 //!   file writes after the first DISABLE;
 //! - the fast tier contains no quantisation: the helper library quantises
-//!   only in `ts_bump_dudv` (the documented bump-texel sign decode, reached
-//!   only through `ts_bump_offset`) and `ts_alpha8` (the alpha test's
+//!   only in `ts_alpha8` (bump textures are decoded to signed RGBA16F at
+//!   load, so `ts_bump_dudv` reads them as sampled; the alpha test's
 //!   documented 8-bit comparison, which decides a discard and never changes
 //!   a colour; called only by the alpha-test line), `main()` never quantises, and the
 //!   compiled SPIR-V (glslang emits only the helpers a shader calls) has no
@@ -156,7 +156,7 @@ fn helper_library_quantises_only_in_the_bump_texel_decode() {
         .filter(|(_, body)| !glsl_quantisation(body).is_empty())
         .map(|(n, _)| n.as_str())
         .collect();
-    assert_eq!(quantising, ["ts_bump_dudv", "ts_alpha8"]);
+    assert_eq!(quantising, ["ts_alpha8"]);
     assert!(
         !functions.iter().any(|(_, body)| body.contains("ts_alpha8(")),
         "only generated alpha-test code calls ts_alpha8"
@@ -215,17 +215,15 @@ fn spirv_grows_with_active_stages_not_with_written_stages() {
 }
 
 #[test]
-fn quantisation_detector_sees_the_bump_decode() {
+fn bump_shader_does_not_quantise() {
     let mut s = StageSetup::default();
     s.stages[0].color.op = TextureOp::BumpEnvMap;
     s.stages[1].color.op = TextureOp::SelectArg1;
     s.stages[1].alpha.op = TextureOp::SelectArg1;
     let shader = compile_ok(&s, &[true; MAX_STAGES]);
     let found = spirv_quantisation(&shader.fragment_spirv);
-    assert!(
-        found.iter().any(|f| f == "GLSL.std.450 instruction 8"),
-        "{found:?}"
-    );
+    // The bump texel arrives decoded (signed RGBA16F): no byte decode.
+    assert!(found.is_empty(), "{found:?}");
     assert!(main_body(&shader.glsl.fragment).contains("ts_bump_offset("));
     assert!(glsl_quantisation(main_body(&shader.glsl.fragment)).is_empty());
 }

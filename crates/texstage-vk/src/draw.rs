@@ -100,6 +100,7 @@ pub(crate) fn draw(ctx: &Context, pipeline: &Pipeline, inputs: &DrawInputs<'_>) 
     let target = Image::new_2d(
         shared,
         (width, height, 1),
+        crate::image::FORMAT,
         vk::ImageUsageFlags::COLOR_ATTACHMENT | vk::ImageUsageFlags::TRANSFER_SRC,
         "render target",
     )?;
@@ -262,7 +263,12 @@ fn upload_textures(
     if textures.is_empty() {
         return Ok(Vec::new());
     }
-    let total: u64 = textures.iter().flat_map(levels).map(|l| l.len() as u64).sum();
+    // Each level padded to a multiple of 8 bytes (see the offsets below).
+    let total: u64 = textures
+        .iter()
+        .flat_map(levels)
+        .map(|l| (l.len() as u64).next_multiple_of(8))
+        .sum();
     let staging = Buffer::host_visible(
         shared,
         total,
@@ -273,18 +279,20 @@ fn upload_textures(
     let mut out = Vec::with_capacity(textures.len());
     let mut offsets: Vec<Vec<u64>> = Vec::with_capacity(textures.len());
     for t in textures {
-        // Each level is a whole number of 4-byte texels, so every offset
-        // is a multiple of the format's texel size, as copies require.
+        // Each level starts at a multiple of 8 bytes, so every offset is a
+        // multiple of the format's texel size (4 or 8), as copies require.
         let mut level_offsets = Vec::new();
         for level in levels(t) {
             level_offsets.push(packed.len() as u64);
             packed.extend_from_slice(level);
+            packed.resize(packed.len().next_multiple_of(8), 0);
         }
         offsets.push(level_offsets);
         let name = format!("texture b{}", t.binding);
         let image = Image::new_2d(
             shared,
             (t.width, t.height, 1 + t.mip_levels.len() as u32),
+            crate::image::texel_format(t.format),
             vk::ImageUsageFlags::TRANSFER_DST | vk::ImageUsageFlags::SAMPLED,
             &name,
         )?;

@@ -19,6 +19,14 @@ use crate::types::TextureData;
 /// The one colour format used for textures and targets.
 pub(crate) const FORMAT: vk::Format = vk::Format::R8G8B8A8_UNORM;
 
+/// The Vulkan format of a texture's texels.
+pub(crate) fn texel_format(f: crate::types::TexelFormat) -> vk::Format {
+    match f {
+        crate::types::TexelFormat::Rgba8Unorm => FORMAT,
+        crate::types::TexelFormat::Rgba16Float => vk::Format::R16G16B16A16_SFLOAT,
+    }
+}
+
 /// Levels `0..levels` of the one layer.
 pub(crate) const fn color_range(levels: u32) -> vk::ImageSubresourceRange {
     vk::ImageSubresourceRange {
@@ -52,13 +60,14 @@ pub(crate) struct Image {
 }
 
 impl Image {
-    /// A device-local `FORMAT` image of `levels` mip levels with a view of
+    /// A device-local `format` image of `levels` mip levels with a view of
     /// all of them. Sizes and level counts are pre-validated.
     ///
     /// <https://registry.khronos.org/vulkan/specs/1.3-extensions/man/html/vkCreateImage.html>
     pub(crate) fn new_2d(
         shared: &Arc<DeviceShared>,
         (width, height, levels): (u32, u32, u32),
+        format: vk::Format,
         usage: vk::ImageUsageFlags,
         name: &str,
     ) -> Result<Self> {
@@ -66,7 +75,7 @@ impl Image {
         let extent = vk::Extent2D { width, height };
         let info = vk::ImageCreateInfo::default()
             .image_type(vk::ImageType::TYPE_2D)
-            .format(FORMAT)
+            .format(format)
             .extent(extent.into())
             .mip_levels(levels)
             .array_layers(1)
@@ -106,7 +115,7 @@ impl Image {
         let view_info = vk::ImageViewCreateInfo::default()
             .image(raw)
             .view_type(vk::ImageViewType::TYPE_2D)
-            .format(FORMAT)
+            .format(format)
             .subresource_range(color_range(levels));
         // SAFETY: `raw` is bound to memory; format and range match it.
         image.view =
@@ -140,7 +149,8 @@ impl Sampler {
     /// <https://registry.khronos.org/vulkan/specs/1.3-extensions/man/html/vkCreateSampler.html>
     pub(crate) fn new(shared: &Arc<DeviceShared>, tex: &TextureData<'_>, name: &str) -> Result<Self> {
         let (mipmap_mode, min_lod, max_lod) = map_mipmap_mode(tex.mipmap_mode, tex.min_lod);
-        let mut custom = vk::SamplerCustomBorderColorCreateInfoEXT::default().format(FORMAT);
+        let mut custom =
+            vk::SamplerCustomBorderColorCreateInfoEXT::default().format(texel_format(tex.format));
         let mut info = vk::SamplerCreateInfo::default()
             .mag_filter(map_filter(tex.mag_filter))
             .min_filter(map_filter(tex.min_filter))

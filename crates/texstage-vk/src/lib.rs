@@ -62,7 +62,7 @@ pub use pipeline::Pipeline;
 pub use pipeline_cache::PipelineCacheStatus;
 pub use types::{
     AddressMode, BlendFactor, BlendOp, BlendState, BorderColor, ContextDesc, DrawInputs, Filter, MipmapMode,
-    PipelineDesc, RenderOutput, TextureData, Topology, ValidationMode, VertexAttribute,
+    PipelineDesc, RenderOutput, TexelFormat, TextureData, Topology, ValidationMode, VertexAttribute,
 };
 
 #[cfg(test)]

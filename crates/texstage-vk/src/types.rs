@@ -245,6 +245,29 @@ pub enum BorderColor {
     Custom([u8; 4]),
 }
 
+/// How a texture's texel bytes are laid out and read.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum TexelFormat {
+    /// `R8G8B8A8_UNORM`: 4 bytes a texel.
+    #[default]
+    Rgba8Unorm,
+    /// `R16G16B16A16_SFLOAT`: 8 bytes a texel, f16 little-endian (signed
+    /// bump formats, as DXVK converts them). Vulkan requires sampling and
+    /// linear filtering of it on every device (spec "Required Format
+    /// Support", mandatory for `SAMPLED_IMAGE_FILTER_LINEAR`).
+    Rgba16Float,
+}
+
+impl TexelFormat {
+    /// Bytes per texel.
+    pub fn texel_bytes(self) -> u64 {
+        match self {
+            TexelFormat::Rgba8Unorm => 4,
+            TexelFormat::Rgba16Float => 8,
+        }
+    }
+}
+
 /// One texture for one sampler binding of a draw.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct TextureData<'a> {
@@ -254,11 +277,13 @@ pub struct TextureData<'a> {
     pub width: u32,
     /// Height in texels.
     pub height: u32,
-    /// `width * height * 4` bytes, RGBA8 (UNORM, not sRGB), row 0 first:
-    /// mip level 0.
+    /// Layout of `rgba8` and the mip levels (default RGBA8 UNORM).
+    pub format: TexelFormat,
+    /// `width * height * format.texel_bytes()` bytes (RGBA8 UNORM, not
+    /// sRGB, or RGBA16F), row 0 first: mip level 0.
     pub rgba8: &'a [u8],
     /// Mip levels 1, 2, ...: level i is `max(1, width >> i)` ×
-    /// `max(1, height >> i)` RGBA8 texels; at most down to 1×1. Empty: one level.
+    /// `max(1, height >> i)` texels of `format`; at most down to 1×1. Empty: one level.
     pub mip_levels: &'a [&'a [u8]],
     /// Filter when magnifying (level of detail ≤ 0).
     pub mag_filter: Filter,

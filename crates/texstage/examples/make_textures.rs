@@ -3,7 +3,10 @@
 //!
 //! bricks.png (surface colour), height.png (the lecture's height coding:
 //! 0.5 = the surface plane), normal.png (tangent-space normals from the
-//! height field, encoded x ↦ 0.5x + 0.5). Deterministic: the same bytes on
+//! height field, encoded x ↦ 0.5x + 0.5), bump.png (EMBM du/dv: the height
+//! gradient as two's-complement signed bytes in R and G, luminance in B, as
+//! texstage reads a bump stage's RGBA8 texture) and env.png (a sky with a
+//! sun, the environment EMBM perturbs). Deterministic: the same bytes on
 //! every run.
 
 use std::path::PathBuf;
@@ -53,6 +56,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut bricks = image::RgbaImage::new(SIZE, SIZE);
     let mut heights = image::RgbaImage::new(SIZE, SIZE);
     let mut normals = image::RgbaImage::new(SIZE, SIZE);
+    let mut bump = image::RgbaImage::new(SIZE, SIZE);
+    let mut env = image::RgbaImage::new(SIZE, SIZE);
     for y in 0..SIZE {
         for x in 0..SIZE {
             let (fx, fy) = (x as f32 + 0.5, y as f32 + 0.5);
@@ -77,11 +82,28 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
             let e = n.map(|v| ((v / len) * 127.5 + 127.5).round().clamp(0.0, 255.0) as u8);
             normals.put_pixel(x, y, image::Rgba([e[0], e[1], e[2], 255]));
+            // du, dv in [-1, 1] as signed bytes (V8U8-style, -1 = 0x81, +1 = 0x7f);
+            // luminance darker in the mortar.
+            let signed = |v: f32| ((v.clamp(-1.0, 1.0) * 127.0).round() as i8) as u8;
+            let lum = if h <= 0.25 { 150 } else { 255 };
+            bump.put_pixel(x, y, image::Rgba([signed(-du), signed(-dv), lum, 255]));
+            // Environment: a vertical sky gradient with a sun at (0.7, 0.3).
+            let (u, v) = (fx / SIZE as f32, fy / SIZE as f32);
+            let d = ((u - 0.7).powi(2) + (v - 0.3).powi(2)).sqrt();
+            let sun = (1.0 - d / 0.12).clamp(0.0, 1.0).powf(0.7);
+            let sky = [0.25 + 0.35 * v, 0.45 + 0.3 * v, 0.85 - 0.2 * v];
+            let c = sky.map(|k| ((k + sun).min(1.0) * 255.0).round() as u8);
+            env.put_pixel(x, y, image::Rgba([c[0], c[1], c[2], 255]));
         }
     }
     bricks.save(dir.join("bricks.png"))?;
     heights.save(dir.join("height.png"))?;
     normals.save(dir.join("normal.png"))?;
-    println!("wrote bricks.png, height.png, normal.png to {}", dir.display());
+    bump.save(dir.join("bump.png"))?;
+    env.save(dir.join("env.png"))?;
+    println!(
+        "wrote bricks.png, height.png, normal.png, bump.png, env.png to {}",
+        dir.display()
+    );
     Ok(())
 }

@@ -21,8 +21,9 @@ pub struct Vertex {
     pub diffuse: Vec4,
     /// Specular colour, unit RGBA.
     pub specular: Vec4,
-    /// Texture-coordinate sets. Direct3D fills missing components as
-    /// (u, v, 0, 1) is not guaranteed; texstage writes z = 0, w = 1.
+    /// Texture-coordinate sets: (u, v, 0, 1) for a 4-component set (the
+    /// default); a shorter set (`[geometry] texcoord_sizes`) gets Direct3D's
+    /// missing components ([`texstage_model::texcoord::complete`]).
     pub texcoords: [Vec4; 8],
 }
 
@@ -131,6 +132,9 @@ pub fn build(scene: &Scene) -> (Vec<f32>, u32) {
         if let Some(e) = g.emboss {
             texcoords[e.set as usize] = uv + Vec4::new(light.x * e.scale, light.y * e.scale, 0.0, 0.0);
         }
+        for (tc, &size) in texcoords.iter_mut().zip(&g.texcoord_sizes.0) {
+            *tc = Vec4::from(texstage_model::texcoord::complete(size, tc.to_array()));
+        }
         let diffuse = if g.light_in_diffuse {
             encode_vector(light)
         } else {
@@ -207,5 +211,18 @@ mod tests {
         let tc0 = &data[12..14];
         let tc1 = &data[16..18];
         assert!((tc1[0] - tc0[0] - 0.01).abs() < 1e-6 && (tc1[1] - tc0[1]).abs() < 1e-6);
+    }
+    #[test]
+    fn short_sets_get_direct3d_missing_components() {
+        let s = scene("setup = \"a.tss\"\n[geometry]\ntexcoord_sizes = [2, 1, 3]\n");
+        let (data, _) = build(&s);
+        // Vertex 0 (uv 0, 0): set 0 (u, v, 1, 0), set 1 (u, 1, 0, 0), set 2 (u, v, 0, 1), set 3 as is.
+        assert_eq!(
+            &data[12..28],
+            &[0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
+        );
+        let bad = "setup = \"a.tss\"\n[geometry]\ntexcoord_sizes = [5]\n";
+        let e = Scene::parse(bad, Path::new("t.toml")).unwrap_err().to_string();
+        assert!(e.contains("1 to 4 components") && e.contains("t.toml:3"), "{e}");
     }
 }

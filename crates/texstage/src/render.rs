@@ -102,6 +102,11 @@ pub fn uniform_bytes(setup: &StageSetup, slots: &[UniformSlot]) -> Vec<u8> {
                 let s = &setup.stages[n as usize];
                 [s.bump_env_lscale, s.bump_env_loffset, 0.0, 0.0]
             }
+            UniformSlot::TexMatrix(n, r) => {
+                let m = &setup.stages[n as usize].transform.matrix;
+                let r = usize::from(r) * 4;
+                [m[r], m[r + 1], m[r + 2], m[r + 3]]
+            }
             UniformSlot::AlphaRef => [setup.render.alpha_ref8() as f32, 0.0, 0.0, 0.0],
             UniformSlot::FogColor => color::d3dcolor_to_unit(setup.render.fog_color),
             UniformSlot::FogParams => {
@@ -347,17 +352,19 @@ impl Renderer {
                 (slot.binding, slot.stage as usize, tex)
             })
             .collect();
+        // Level 0 is the stage image (a bump texture decoded to signed f16).
         let chains: Vec<Vec<TextureImage>> = bound
             .iter()
-            .map(|&(_, stage, tex)| crate::samplers::mip_levels(&prepared.setup, stage, tex))
+            .map(|&(_, stage, tex)| crate::samplers::reference_chain(&prepared.setup, stage, tex))
             .collect();
         let level_bytes: Vec<Vec<&[u8]>> = chains
             .iter()
-            .map(|c| c.iter().map(|l| l.rgba8.as_slice()).collect())
+            .map(|c| c.iter().skip(1).map(TextureImage::bytes).collect())
             .collect();
         let caps = crate::samplers::DeviceCaps::of(&self.ctx);
         let mut textures = Vec::with_capacity(bound.len());
-        for (&(binding, stage, tex), levels) in bound.iter().zip(&level_bytes) {
+        for ((&(binding, stage, _), chain), levels) in bound.iter().zip(&chains).zip(&level_bytes) {
+            let tex = &chain[0];
             let data = crate::samplers::texture_data(&prepared.setup, stage, binding, tex, levels, caps)
                 .map_err(|error| {
                     let at = prepared.setup.origin(error.state);

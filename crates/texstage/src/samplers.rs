@@ -13,7 +13,8 @@
 //!   state and the value.
 //! - [`mip_levels`]: with MIPFILTER POINT or LINEAR a stage samples the
 //!   box-filtered chain of `texstage_model::texture::mip_levels` (a bump
-//!   stage's du/dv averaged as signed bytes); with NONE, only the image.
+//!   stage's [`stage_image`] is float-stored, so its du/dv average as
+//!   signed values); with NONE, only the image.
 //! - [`reference_chain`] and [`reference_samplers`] give the reference the
 //!   same levels and states.
 
@@ -82,20 +83,34 @@ fn sampler(setup: &StageSetup, stage: usize) -> SamplerState {
     setup.samplers.get(stage).copied().unwrap_or_default()
 }
 
-/// The mip levels below `image` that stage `stage` samples: none unless
-/// its MIPFILTER is POINT or LINEAR.
+/// The image stage `stage` samples: a bump stage's RGBA8 texture of no
+/// declared format decoded at load as `X8L8V8U8`-like signed du/dv and
+/// unsigned L ([`TextureImage::bump_decoded`], float-stored so the GPU
+/// filters the signed values); any other image as it is.
+pub fn stage_image(setup: &StageSetup, stage: usize, image: &TextureImage) -> TextureImage {
+    if is_bump_stage(setup, stage) {
+        image.bump_decoded()
+    } else {
+        image.clone()
+    }
+}
+
+/// The mip levels below `image` (already [`stage_image`]) that stage
+/// `stage` samples: none unless its MIPFILTER is POINT or LINEAR.
 pub fn mip_levels(setup: &StageSetup, stage: usize, image: &TextureImage) -> Vec<TextureImage> {
     if !sampler(setup, stage).uses_mips() {
         return Vec::new();
     }
-    texture::mip_levels(image, is_bump_stage(setup, stage))
+    texture::mip_levels(image)
 }
 
-/// `image` and the [`mip_levels`] stage `stage` samples, level 0 first,
-/// for `texstage_reference::evaluate_pixel_lod`.
+/// The [`stage_image`] of `image` and its [`mip_levels`] stage `stage`
+/// samples, level 0 first: what the GPU uploads and what
+/// `texstage_reference::evaluate_pixel_lod` samples.
 pub fn reference_chain(setup: &StageSetup, stage: usize, image: &TextureImage) -> Vec<TextureImage> {
-    let mut chain = vec![image.clone()];
-    chain.extend(mip_levels(setup, stage, image));
+    let base = stage_image(setup, stage, image);
+    let mut chain = vec![base];
+    chain.extend(mip_levels(setup, stage, &chain[0]));
     chain
 }
 
@@ -185,7 +200,12 @@ pub fn texture_data<'a>(
         binding,
         width: image.width,
         height: image.height,
-        rgba8: &image.rgba8,
+        format: if image.is_float() {
+            vk::TexelFormat::Rgba16Float
+        } else {
+            vk::TexelFormat::Rgba8Unorm
+        },
+        rgba8: image.bytes(),
         mip_levels: levels,
         mag_filter: filter(s.mag_filter),
         min_filter: filter(s.min_filter),
@@ -287,7 +307,7 @@ mod tests {
         let levels = mip_levels(&setup, 0, &image);
         assert_eq!(levels.len(), 3);
         assert_eq!(reference_chain(&setup, 0, &image).len(), 4);
-        let bytes: Vec<&[u8]> = levels.iter().map(|l| l.rgba8.as_slice()).collect();
+        let bytes: Vec<&[u8]> = levels.iter().map(|l| l.bytes()).collect();
         let t = texture_data(&setup, 0, 1, &image, &bytes, DeviceCaps::default()).unwrap();
         assert_eq!(
             (t.mipmap_mode, t.min_lod, t.mip_lod_bias),

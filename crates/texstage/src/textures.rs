@@ -85,6 +85,7 @@ pub fn load_texture(path: &Path, stage: usize, named_in: &str) -> Result<Texture
         width,
         height,
         rgba8: image.into_raw(),
+        rgba16f: Vec::new(),
     })
 }
 

@@ -60,6 +60,8 @@ pub(crate) enum Written {
     TexCoord(u32),
     Float(f32),
     Color(u32),
+    /// `D3DTSS_TEXTURETRANSFORMFLAGS`, already checked.
+    Transform(u32),
 }
 
 /// Collects the setup as statements are read.
@@ -116,9 +118,18 @@ impl Builder {
                 FloatSlot::LOffset => s.bump_env_loffset = f,
             },
             (StateKind::Constant, Written::Color(c)) => s.constant = c,
+            (StateKind::Transform, Written::Transform(f)) => s.transform.flags = f,
             _ => return,
         }
         self.record(StateRef::stage(stage, def.name), pos);
+    }
+
+    /// Sets stage `stage`'s texture matrix (`SetTransform(D3DTS_TEXTUREn)`).
+    pub fn set_texture_matrix(&mut self, stage: usize, m: [f32; 16], pos: Pos) {
+        if let Some(s) = self.setup.stages.get_mut(stage) {
+            s.transform.matrix = m;
+            self.record(StateRef::stage(stage, "TEXTURETRANSFORM"), pos);
+        }
     }
 
     /// Writes `D3DRS_TEXTUREFACTOR`.

@@ -16,7 +16,7 @@ use crate::stage::TextureOp;
 use super::build::{Note, PResult, Pos};
 use super::cursor::Cursor;
 use super::lexer::{clip, Tok};
-use super::states::{arg_names, op_names, suggest, TCI_FLAGS};
+use super::states::{arg_names, op_names, suggest, TCI_FLAGS, TTFF_FLAGS};
 
 /// Which kind of name an integer came from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -29,6 +29,8 @@ pub(crate) enum Family {
     Arg,
     /// `D3DTSS_TCI_*`.
     Tci,
+    /// `D3DTTFF_*`.
+    Ttff,
     /// `D3DCMP_*`.
     Cmp,
     /// `D3DBLEND_*`.
@@ -50,6 +52,7 @@ impl Family {
             Family::Op => "a texture op (D3DTOP_*)",
             Family::Arg => "an argument (D3DTA_*)",
             Family::Tci => "a texture-coordinate flag (D3DTSS_TCI_*)",
+            Family::Ttff => "a texture-transform flag (D3DTTFF_*)",
             Family::Cmp => "a compare function (D3DCMP_*)",
             Family::Blend => "a blend factor (D3DBLEND_*)",
             Family::BlendOp => "a blend op (D3DBLENDOP_*)",
@@ -442,6 +445,9 @@ fn constant(name: &str) -> Option<(u32, Family)> {
     }
     if let Some(&(_, v)) = TCI_FLAGS.iter().find(|(n, _)| *n == name) {
         return Some((v, Family::Tci));
+    }
+    if let Some(&(_, v)) = TTFF_FLAGS.iter().find(|(n, _)| *n == name) {
+        return Some((v, Family::Ttff));
     }
     if let Some(found) = super::render::constant(name) {
         return Some(found);

@@ -111,7 +111,10 @@
 //!   V), `addressu/v/w`, `border`/`bordercolor`, `lodbias`/`mipmaplodbias`,
 //!   `maxmiplevel`, `maxanisotropy`, whose filter and address values are
 //!   bare words or Direct3D names (`anisotropic` warns, as in Direct3D
-//!   code); `tfactor`/`texturefactor`
+//!   code); texture-coordinate transforms: `transform` /
+//!   `texturetransformflags` (`count1..count4`, `| projected`, `disable`)
+//!   and `texmatrix = [16 numbers]` (see `native/transform.rs`);
+//!   `tfactor`/`texturefactor`
 //!   outside the blocks. Keys are case-insensitive; `;` and `,` may
 //!   separate settings. Floats are numbers (`1` means 1.0 here, not a bit
 //!   pattern). A stage block may appear more than once; later values win.
@@ -170,6 +173,8 @@ mod tests_prop;
 mod tests_render;
 #[cfg(test)]
 mod tests_sampler;
+#[cfg(test)]
+mod tests_transform;
 
 use std::path::Path;
 

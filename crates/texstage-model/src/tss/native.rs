@@ -2,6 +2,7 @@
 
 mod render;
 mod sampler;
+mod transform;
 
 use crate::stage::{Arg, ArgSource, TextureOp};
 
@@ -42,6 +43,9 @@ const STAGE_KEYS: &[&str] = &[
     "loffset",
     "bumpenvloffset",
     "constant",
+    "transform",
+    "texturetransformflags",
+    "texmatrix",
 ];
 
 /// True for a word that starts a native setting (`tfactor`, `color`, ...), any case.
@@ -208,6 +212,8 @@ impl Parser<'_, '_> {
             }
             "texcoord" | "texcoordindex" => self.texcoord(stage),
             "bumpenvmat" => self.matrix(stage),
+            "transform" | "texturetransformflags" => self.transform_flags(stage),
+            "texmatrix" => self.texture_matrix(stage),
             "lscale" | "bumpenvlscale" => self.float(stage, FloatSlot::LScale),
             "loffset" | "bumpenvloffset" => self.float(stage, FloatSlot::LOffset),
             "constant" => {

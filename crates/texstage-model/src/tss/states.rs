@@ -31,8 +31,8 @@ pub(crate) enum StateKind {
     Constant,
     /// A DX7/DX8 sampler state (Direct3D 9 moved these to `SetSamplerState`).
     Sampler(super::sampler::SamplerSlot),
-    /// Recognised, but not modelled: accepted with a warning.
-    Unmodelled,
+    /// `D3DTSS_TEXTURETRANSFORMFLAGS`.
+    Transform,
 }
 
 /// One `D3DTSS_*` state.
@@ -51,7 +51,7 @@ const fn def(name: &'static str, code: u32, kind: StateKind) -> StateDef {
 
 use super::sampler::SamplerSlot as S;
 use Channel::{Alpha, Color};
-use StateKind::{Arg, Float, Op, Sampler, Unmodelled};
+use StateKind::{Arg, Float, Op, Sampler};
 
 /// Every texture stage state texstage recognises (D3D9 codes; DX7/DX8 agree).
 pub(crate) const STAGE_STATES: &[StateDef] = &[
@@ -78,7 +78,7 @@ pub(crate) const STAGE_STATES: &[StateDef] = &[
     def("MAXANISOTROPY", 21, Sampler(S::MaxAnisotropy)),
     def("BUMPENVLSCALE", 22, Float(FloatSlot::LScale)),
     def("BUMPENVLOFFSET", 23, Float(FloatSlot::LOffset)),
-    def("TEXTURETRANSFORMFLAGS", 24, Unmodelled),
+    def("TEXTURETRANSFORMFLAGS", 24, StateKind::Transform),
     def("ADDRESSW", 25, Sampler(S::AddressW)),
     def("COLORARG0", 26, Arg(Color, 0)),
     def("ALPHAARG0", 27, Arg(Alpha, 0)),
@@ -105,6 +105,16 @@ pub(crate) fn state_of(kind: StateKind) -> Option<&'static StateDef> {
 pub(crate) const TEXTUREFACTOR_CODE: u32 = 60;
 
 /// `D3DTSS_TCI_*` texture-coordinate flags.
+/// `D3DTTFF_*` (`D3DTEXTURETRANSFORMFLAGS`).
+pub(crate) const TTFF_FLAGS: &[(&str, u32)] = &[
+    ("D3DTTFF_DISABLE", 0),
+    ("D3DTTFF_COUNT1", 1),
+    ("D3DTTFF_COUNT2", 2),
+    ("D3DTTFF_COUNT3", 3),
+    ("D3DTTFF_COUNT4", 4),
+    ("D3DTTFF_PROJECTED", 256),
+];
+
 pub(crate) const TCI_FLAGS: &[(&str, u32)] = &[
     ("D3DTSS_TCI_PASSTHRU", 0),
     ("D3DTSS_TCI_CAMERASPACENORMAL", 0x1_0000),

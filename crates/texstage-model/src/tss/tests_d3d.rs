@@ -333,8 +333,6 @@ void Setup(IDirect3DDevice9* d) {
         (4, "call to `DrawPrimitive` is not modelled; ignored"),
         (5, "statement `hr = S_OK` is not modelled"),
         (6, "sampler 9 is read by pixel shaders only; ignored"),
-        (7, "D3DTSS_TEXTURETRANSFORMFLAGS is not modelled yet"),
-        (8, "D3DTSS_TEXTURETRANSFORMFLAGS is not modelled yet"),
         (9, "`for` is not modelled"),
         (12, "`void Setup(IDirect3DDevice9* d)` is not modelled"),
     ] {
@@ -348,6 +346,12 @@ void Setup(IDirect3DDevice9* d) {
         .warnings
         .iter()
         .all(|w| w.location.file == Path::new("setup.tss")));
+    // Lines 7 and 8 are modelled: the later COUNT1 (by code 24) wins.
+    assert_eq!(s.stages[0].transform.flags, 1);
+    assert!(!s
+        .warnings
+        .iter()
+        .any(|w| w.message.contains("TEXTURETRANSFORMFLAGS")));
 }
 
 #[test]

@@ -113,6 +113,18 @@ pub(crate) fn as_texcoord(v: &Spanned) -> PResult<(u32, Option<&'static str>)> {
     }
 }
 
+/// A `D3DTSS_TEXTURETRANSFORMFLAGS` value: DISABLE, COUNT1..COUNT4, optionally `| D3DTTFF_PROJECTED`.
+pub(crate) fn as_transform_flags(v: &Spanned) -> PResult<u32> {
+    const HELP: &str =
+        "write D3DTTFF_DISABLE or D3DTTFF_COUNT1..D3DTTFF_COUNT4, optionally | D3DTTFF_PROJECTED";
+    let n = int_of(v, Family::Ttff, "texture-transform flags (D3DTTFF_*)", HELP)?;
+    if crate::stage::TextureTransform::valid_flags(n) {
+        Ok(n)
+    } else {
+        Err(Note::new(v.pos, format!("unknown texture-transform flags {n:#x}")).help(HELP))
+    }
+}
+
 /// A float state. With `int_is_bits` (Direct3D code) an integer is the
 /// DWORD bit pattern, as Direct3D reads it; otherwise it is the number.
 pub(crate) fn as_float(v: &Spanned, int_is_bits: bool, state: &str) -> PResult<f32> {

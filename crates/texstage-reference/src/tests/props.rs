@@ -55,6 +55,7 @@ fn stage_state(
                     bump_env_lscale: lscale,
                     bump_env_loffset: loffset,
                     constant,
+                    transform: Default::default(),
                 }
             },
         )
@@ -86,6 +87,7 @@ fn image() -> impl Strategy<Value = Option<TextureImage>> {
                 width: w,
                 height: h,
                 rgba8,
+                rgba16f: Vec::new(),
             })
         }),
     )

@@ -184,6 +184,7 @@ fn black_white() -> TextureImage {
         width: 2,
         height: 1,
         rgba8: [[0, 0, 0, 255], [255, 255, 255, 255]].concat(),
+        rgba16f: Vec::new(),
     }
 }
 
@@ -226,6 +227,7 @@ fn malformed_texture_is_an_error() {
         width: 2,
         height: 2,
         rgba8: vec![0; 4],
+        rgba16f: Vec::new(),
     });
     assert!(matches!(
         f.try_run(),
@@ -243,7 +245,7 @@ const BUMP: [u8; 4] = [127, 0x81, 153, 255];
 #[test]
 fn bump_env_map_perturbs_the_next_stage_coordinates() {
     let mut f = Fixture::new();
-    f.textures[0] = Some(TextureImage::solid(1, 1, BUMP));
+    f.textures[0] = Some(TextureImage::solid(1, 1, BUMP).bump_decoded());
     f.stage(0, op12(Op::BumpEnvMap, a(TEX), a(CUR)), select(TEX));
     f.setup.stages[0].bump_env_mat = [0.25, 0.125, 0.5, -0.25]; // M00, M01, M10, M11
     f.stage(1, select(TEX), select(CUR));
@@ -251,7 +253,7 @@ fn bump_env_map_perturbs_the_next_stage_coordinates() {
     let r = f.run();
     let (s0, s1) = (&r.trace.stages[0], &r.trace.stages[1]);
     // The bump stage passes CURRENT's colour through; its alpha op still runs
-    // and reads the bump texel unsigned (choice 6).
+    // and reads the (decoded) bump texel's alpha, unsigned (choice 6).
     assert_eq!(s0.color.outcome, CombinerOutcome::BumpPassThrough);
     assert_close(s0.current_after, [D[0], D[1], D[2], 1.0], "bump stage output");
     // u' = 0.5 + 0.25·1 + 0.5·(−1), v' = 0.25 + 0.125·1 + (−0.25)·(−1)
@@ -270,13 +272,14 @@ fn bump_env_map_perturbs_the_next_stage_coordinates() {
 #[test]
 fn bump_luminance_scales_all_four_channels_of_the_next_sample() {
     let mut f = Fixture::new();
-    f.textures[0] = Some(TextureImage::solid(1, 1, BUMP));
+    f.textures[0] = Some(TextureImage::solid(1, 1, BUMP).bump_decoded());
     f.stage(0, op12(Op::BumpEnvMapLuminance, a(TEX), a(CUR)), select(CUR));
     f.setup.stages[0].bump_env_lscale = 0.5;
     f.setup.stages[0].bump_env_loffset = 0.1;
     f.stage(1, select(TEX), select(TEX));
-    // sat(0.6·0.5 + 0.1) = 0.4, times T
-    assert_close(f.run().color, [0.32, 0.08, 0.4, 0.16], "scaled sample");
+    // sat(L·0.5 + 0.1) ≈ 0.4, times T; L = 0.6 stored as f16 (0.60009766).
+    let k = texstage_model::half::round(0.6) * 0.5 + 0.1;
+    assert_close(f.run().color, T.map(|t| t * k), "scaled sample");
     // LSCALE and LOFFSET default to 0: black (peers (d) 12).
     f.setup.stages[0].bump_env_lscale = 0.0;
     f.setup.stages[0].bump_env_loffset = 0.0;

@@ -4,7 +4,9 @@
 //! the key against an independent statement of what a shader can observe.
 
 use proptest::prelude::*;
-use texstage_model::stage::{Arg, ArgSource, Combiner, ResultTarget, Stage, TextureOp};
+use texstage_model::stage::{
+    Arg, ArgSource, Combiner, ResultTarget, Stage, TextureOp, TextureTransform, IDENTITY,
+};
 use texstage_model::{StageSetup, MAX_STAGES};
 
 /// Every op but PREMODULATE (which the generator reports as unsupported).
@@ -60,9 +62,10 @@ pub fn stage_with(
         [unit(), unit(), unit(), unit()],
         (unit(), unit()),
         any::<u32>(),
+        transform(),
     )
         .prop_map(
-            |(color, alpha, temp, tc, mat, (lscale, loffset), constant)| Stage {
+            |(color, alpha, temp, tc, mat, (lscale, loffset), constant, transform)| Stage {
                 color,
                 alpha,
                 result: if temp {
@@ -75,8 +78,20 @@ pub fn stage_with(
                 bump_env_lscale: lscale,
                 bump_env_loffset: loffset,
                 constant,
+                transform,
             },
         )
+}
+
+/// `D3DTSS_TEXTURETRANSFORMFLAGS` (every count, with and without
+/// PROJECTED) and either the identity or a random texture matrix.
+pub fn transform() -> impl Strategy<Value = TextureTransform> + Clone {
+    let flags = proptest::sample::select(vec![0u32, 1, 2, 3, 4, 256, 257, 258, 259, 260]);
+    let matrix = proptest::option::of(proptest::array::uniform16(unit()));
+    (flags, matrix).prop_map(|(flags, m)| TextureTransform {
+        flags,
+        matrix: m.unwrap_or(IDENTITY),
+    })
 }
 
 /// A stage any `.tss` file could write (bump ops allowed as ALPHAOP).

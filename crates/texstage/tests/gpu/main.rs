@@ -3,6 +3,7 @@
 //! serialises GPU work and fails the test on any validation message
 //! (wgpu's validation canary).
 
+mod bump_filter;
 mod constant_inputs;
 mod disk_cache;
 mod harness;
@@ -12,4 +13,5 @@ mod samplers;
 mod scene_reference;
 mod scenes;
 mod semantics;
+mod texcoords;
 mod textured;

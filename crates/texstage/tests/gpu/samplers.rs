@@ -46,6 +46,7 @@ fn noise(size: u32, seed: u32) -> TextureImage {
         width: size,
         height: size,
         rgba8,
+        rgba16f: Vec::new(),
     }
 }
 

@@ -19,8 +19,8 @@
 //! | 12 luminance | `semantics_12_luminance_uses_third_channel_clamped_defaults_black` |
 //! | 13 signed bump texels | `semantics_13_bump_texels_are_signed` |
 //! | 14 coordinates | `semantics_14_coordinates_pass_through_unprojected` |
-//! | 14, ignored (not modelled yet) | `semantics_14_count3_projected_divides_by_z` |
-//! | 14, ignored (not modelled yet) | `semantics_14_missing_components_and_texture_matrices` |
+//! | 14 COUNT3\|PROJECTED | `semantics_14_count3_projected_divides_by_z` |
+//! | 14, ignored (SetFVF / XYZRHW not modelled yet) | `semantics_14_missing_components_and_texture_matrices` |
 //! | 15 arg modifier bits | `semantics_15_argument_modifier_bits_are_masked` |
 //!
 //! Textured tests sample at texel centres only (bump tests: a 1×1 bump
@@ -508,9 +508,8 @@ SetTextureStageState(0, D3DTSS_TEXTURETRANSFORMFLAGS, D3DTTFF_COUNT3 | D3DTTFF_P
 
 /// Point 14, the part modelled today: with D3DTSS_TEXTURETRANSFORMFLAGS at
 /// its default (DISABLE) coordinates reach the sampler untransformed and
-/// unprojected, so z and w of the set change nothing; and a file that sets
-/// TEXTURETRANSFORMFLAGS is told it is not modelled rather than silently
-/// rendered as if it were.
+/// unprojected, so z and w of the set change nothing; TEXTURETRANSFORMFLAGS
+/// itself is modelled (no "not modelled" warning; see `texcoords.rs`).
 #[test]
 fn semantics_14_coordinates_pass_through_unprojected() {
     let p = prepared(setup(&[(sel(Texture), sel(Texture))]), vec![(0, env())]);
@@ -518,14 +517,13 @@ fn semantics_14_coordinates_pass_through_unprojected() {
         let tc = |u: f32, v: f32| [u, v, 0.5 + u, 2.0 + v];
         check_tc(r, &p, "z, w without projection", &tc, &env_at);
     });
-    let warned = unmodelled_warnings(TTFF_PROJECTED).join("; ");
-    assert!(warned.contains("D3DTSS_TEXTURETRANSFORMFLAGS"), "{warned}");
+    let warned = unmodelled_warnings(TTFF_PROJECTED);
+    assert!(warned.is_empty(), "{warned:?}");
 }
 
 /// Point 14: COUNT3|PROJECTED divides by the third component (z), not by w:
 /// coordinates (2u, 2v, 2, 4) must sample (u, v).
 #[test]
-#[ignore = "not modelled yet: D3DTSS_TEXTURETRANSFORMFLAGS COUNTn|PROJECTED projection (issue 3)"]
 fn semantics_14_count3_projected_divides_by_z() {
     let warned = unmodelled_warnings(TTFF_PROJECTED);
     assert!(warned.is_empty(), "{warned:?}");
@@ -539,13 +537,16 @@ fn semantics_14_count3_projected_divides_by_z() {
 
 /// Point 14: missing texcoord components read w = 0 in Direct3D (Vulkan
 /// supplies 1), and texture matrices are not applied to pre-transformed
-/// (XYZRHW) vertices (DXVK PR #4015). texstage's host vertex always has four
-/// components and there are no texture matrices, so this only asserts the
-/// states are modelled; it must then grow the two renders.
+/// (XYZRHW) vertices (DXVK PR #4015). Texture matrices and the missing
+/// components (scenes' `texcoord_sizes`, `texstage_model::texcoord`) are
+/// modelled and rendered in `texcoords.rs`
+/// (`two_component_sets_read_one_in_z_and_zero_in_w`); `SetFVF` (XYZRHW,
+/// TEXCOORDSIZEn) is not parsed yet, so this stays ignored until it is and
+/// must then grow the XYZRHW render.
 #[test]
-#[ignore = "not modelled yet: texcoord component counts and texture matrices (issue 3)"]
+#[ignore = "not modelled yet: SetFVF / pre-transformed (XYZRHW) vertices (issue 3)"]
 fn semantics_14_missing_components_and_texture_matrices() {
-    let more = "SetTransform(D3DTS_TEXTURE0, &m);\nSetFVF(D3DFVF_XYZRHW | D3DFVF_TEX1);";
+    let more = "D3DXMATRIX m(1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1);\nSetTransform(D3DTS_TEXTURE0, &m);\nSetFVF(D3DFVF_XYZRHW | D3DFVF_TEX1);";
     let warned = unmodelled_warnings(&format!("{TTFF_PROJECTED}\n{more}"));
     assert!(warned.is_empty(), "{warned:?}");
 }

@@ -7,7 +7,9 @@ use crate::tss::cursor::Cursor;
 use crate::tss::expr::{cast_len, value, Env, Val, Want};
 use crate::tss::lexer::{clip, Tok};
 use crate::tss::states::{state_by_code, state_by_name, state_names, suggest, StateDef, StateKind};
-use crate::tss::values::{as_arg, as_color, as_float, as_index, as_op, as_result, as_texcoord};
+use crate::tss::values::{
+    as_arg, as_color, as_float, as_index, as_op, as_result, as_texcoord, as_transform_flags,
+};
 
 impl Parser<'_> {
     pub(super) fn texture_stage_state(&mut self, c: &mut Cursor<'_>, call: &Call<'_>) -> PResult<()> {
@@ -18,7 +20,6 @@ impl Parser<'_> {
         let sv = value(c, &env, Want::Index)?;
         let stage = stage_index(as_index(&sv)?, sv.pos)?;
         call.comma(c, "the stage")?;
-        let spos = c.pos();
         let def = stage_state(c)?;
         call.comma(c, "the state")?;
         let want = match def.kind {
@@ -28,21 +29,7 @@ impl Parser<'_> {
             StateKind::Float(_) => Want::Float,
             StateKind::Constant => Want::Color,
             StateKind::Sampler(slot) => return self.sampler_value(c, call, stage, slot),
-            StateKind::Unmodelled => {
-                c.skip_arg();
-                let help = "texture-coordinate transforms are not modelled yet";
-                self.b.warn(
-                    Note::new(
-                        spos,
-                        format!(
-                            "texture stage state D3DTSS_{} is not modelled yet; ignored",
-                            def.name
-                        ),
-                    )
-                    .help(help),
-                );
-                return call.close(c);
-            }
+            StateKind::Transform => Want::Index,
         };
         let v = value(c, &env, want)?;
         let written = match def.kind {
@@ -74,9 +61,8 @@ impl Parser<'_> {
                 }
                 Written::Float(f)
             }
-            StateKind::Constant | StateKind::Sampler(_) | StateKind::Unmodelled => {
-                Written::Color(as_color(&v)?)
-            }
+            StateKind::Transform => Written::Transform(as_transform_flags(&v)?),
+            StateKind::Constant | StateKind::Sampler(_) => Written::Color(as_color(&v)?),
         };
         call.close(c)?;
         self.b.write(stage, def, written, v.pos);

@@ -11,6 +11,7 @@
 mod calls;
 mod render;
 mod samplers;
+mod transform;
 
 use super::build::{Builder, Note, PResult, Pos};
 use super::cursor::Cursor;
@@ -29,6 +30,7 @@ pub(crate) fn parse(src: &str, b: &mut Builder) -> PResult<()> {
         toks: &toks,
         i: 0,
         vars: Vars::new(),
+        mats: std::collections::BTreeMap::new(),
         b,
     }
     .run()
@@ -40,6 +42,7 @@ enum Method {
     RenderState,
     Texture,
     SamplerState,
+    Transform,
 }
 
 /// The device method a name calls, and whether it is the C macro form
@@ -54,6 +57,7 @@ fn method(name: &str) -> Option<(Method, bool)> {
         "SetRenderState" => Method::RenderState,
         "SetTexture" => Method::Texture,
         "SetSamplerState" => Method::SamplerState,
+        "SetTransform" => Method::Transform,
         _ => return None,
     };
     Some((m, macro_form))
@@ -98,6 +102,8 @@ struct Parser<'a> {
     toks: &'a [Token],
     i: usize,
     vars: Vars,
+    /// Matrices declared so far (`D3DXMATRIX m(...)`), `_11 .. _44`.
+    mats: std::collections::BTreeMap<String, [f32; 16]>,
     b: &'a mut Builder,
 }
 
@@ -218,6 +224,9 @@ impl Parser<'_> {
         if let Some((k, m, macro_form)) = find_method(stmt) {
             return self.call(stmt, k, m, macro_form, end);
         }
+        if self.matrix_declaration(stmt, end)? {
+            return Ok(());
+        }
         if self.declaration(stmt, end) {
             return Ok(());
         }
@@ -282,6 +291,7 @@ impl Parser<'_> {
             Method::SamplerState => "sampler, state, value",
             Method::RenderState => "state, value",
             Method::Texture => "stage, texture",
+            Method::Transform => "state, matrix",
         };
         let params = if macro_form {
             format!("device, {base}")
@@ -301,6 +311,7 @@ impl Parser<'_> {
             Method::RenderState => self.render_state(&mut c, &call)?,
             Method::Texture => self.texture(&mut c, &call)?,
             Method::SamplerState => self.sampler_state(&mut c, &call)?,
+            Method::Transform => self.set_transform(&mut c, &call)?,
         }
         for _ in 0..opens {
             c.expect(")", "to close the parenthesis around the call")?;

@@ -1,0 +1,85 @@
+//! `texstage explain`: the canonical key, what was modelled and dropped and why, and the generated code.
+
+use std::path::Path;
+
+use anyhow::{bail, Context as _, Result};
+use texstage_model::scene::Scene;
+
+pub(crate) fn explain(file: &Path, spirv: bool) -> Result<()> {
+    let (setup, bound) = if file.extension().is_some_and(|e| e == "toml") {
+        let scene = Scene::load(file)?;
+        let prepared = texstage::prepare(&scene)?;
+        let bound = prepared.bound();
+        (prepared.setup, bound)
+    } else {
+        let setup = texstage_model::tss::load_tss(file)?;
+        let bound = std::array::from_fn(|i| setup.textures[i].is_some());
+        (setup, bound)
+    };
+    for w in &setup.warnings {
+        eprintln!("{w}");
+    }
+    let shader = texstage_shadergen::compile(&setup, &bound, &Default::default())
+        .with_context(|| format!("{}: cannot generate a shader", file.display()))?;
+    let i = &shader.glsl.interface;
+    say!("key: {}", shader.key);
+    say!(
+        "\nmodelled ({} of {} written stages active):",
+        shader.key.stages.len(),
+        setup.active_stage_count()
+    );
+    for line in texstage_shadergen::modelled_stages(&shader.key) {
+        say!("  {line}");
+    }
+    say!("  vertex inputs: {:?}", i.vertex_inputs);
+    say!("  uniforms: {:?}", i.uniforms);
+    say!(
+        "  samplers: {}",
+        i.samplers
+            .iter()
+            .map(|s| format!("binding {} = stage {}", s.binding, s.stage))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    let dropped = texstage_shadergen::dropped_state(&setup, &shader.key);
+    say!("\ndropped ({}):", dropped.len());
+    for d in &dropped {
+        say!("  {d}");
+    }
+    let count =
+        |w: &[u32]| texstage_shadergen::spirv_instruction_count(w).map_or("?".to_string(), |n| n.to_string());
+    say!(
+        "\nSPIR-V: vertex {} words / {} instructions, fragment {} words / {} instructions; glslang {:.1} ms",
+        shader.vertex_spirv.len(),
+        count(&shader.vertex_spirv),
+        shader.fragment_spirv.len(),
+        count(&shader.fragment_spirv),
+        shader.compile_ms
+    );
+    say!("\n--- fragment shader ---\n{}", shader.glsl.fragment);
+    say!("--- vertex shader ---\n{}", shader.glsl.vertex);
+    if spirv {
+        say!(
+            "--- fragment SPIR-V ---\n{}",
+            disassemble(&shader.fragment_spirv)?
+        );
+    }
+    Ok(())
+}
+
+pub(crate) fn disassemble(words: &[u32]) -> Result<String> {
+    use std::io::Write as _;
+    let mut child = std::process::Command::new("spirv-dis")
+        .arg("-")
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .context("--spirv needs spirv-dis: apt-get install spirv-tools")?;
+    let bytes: Vec<u8> = words.iter().flat_map(|w| w.to_le_bytes()).collect();
+    child.stdin.take().context("spirv-dis stdin")?.write_all(&bytes)?;
+    let out = child.wait_with_output()?;
+    if !out.status.success() {
+        bail!("spirv-dis failed: {}", String::from_utf8_lossy(&out.stderr));
+    }
+    Ok(String::from_utf8_lossy(&out.stdout).into_owned())
+}

@@ -1,0 +1,84 @@
+//! `texstage render`: a scene to a PNG, never overwriting without `--force`.
+
+use std::path::Path;
+
+use anyhow::{bail, Context as _, Result};
+use texstage_model::scene::Scene;
+
+use crate::DeviceArgs;
+use texstage::textures::write_png;
+
+pub(crate) fn render(
+    scene_path: &Path,
+    output: &Path,
+    size: Option<[u32; 2]>,
+    force: bool,
+    frames: u32,
+    device: &DeviceArgs,
+) -> Result<()> {
+    if output.exists() && !force {
+        bail!("{}: already exists; pass --force to replace it", output.display());
+    }
+    let mut scene = Scene::load(scene_path)?;
+    if let Some(size) = size {
+        let max = texstage_model::texture::MAX_TEXTURE_DIMENSION;
+        if size.iter().any(|&v| v == 0 || v > max) {
+            bail!(
+                "--size {}x{} is out of range: use 1..={max} per side",
+                size[0],
+                size[1]
+            );
+        }
+        scene.size = size;
+    }
+    let mut renderer = device.renderer()?;
+    let out = renderer.render_scene(&scene, frames)?;
+    for w in renderer.take_cache_warnings() {
+        eprintln!("warning: {w}");
+    }
+    for e in renderer.take_cache_events() {
+        if matches!(e, texstage::cache::CacheEvent::Rejected { .. }) {
+            eprintln!("warning: {e}");
+        }
+    }
+    for w in texstage::prepare(&scene)?.setup.warnings {
+        eprintln!("{w}");
+    }
+    if let Some(dir) = output.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir)
+            .with_context(|| format!("{}: cannot create directory", dir.display()))?;
+    }
+    write_png(output, out.width, out.height, &out.rgba8)
+        .with_context(|| format!("{}: cannot write PNG", output.display()))?;
+    let messages = texstage_vk::take_validation_messages();
+    for m in &messages {
+        eprintln!("validation: {m}");
+    }
+    let first = out.frame_ms.first().copied().unwrap_or(0.0);
+    let timing = if out.frame_ms.len() > 1 {
+        let mut rest = out.frame_ms[1..].to_vec();
+        rest.sort_by(f64::total_cmp);
+        format!(
+            "first frame {first:.2} ms, median of {} more {:.3} ms/frame",
+            rest.len(),
+            rest[rest.len() / 2]
+        )
+    } else {
+        format!("draw {first:.2} ms")
+    };
+    say!(
+        "{} -> {} ({}x{}, {} on {}, compile {:.1} ms, pipeline {:.1} ms, {timing})",
+        scene_path.display(),
+        output.display(),
+        out.width,
+        out.height,
+        out.key.tier.name(),
+        renderer.device_info().name,
+        out.compile_ms,
+        out.pipeline_ms,
+    );
+    if messages.iter().any(|m| m.starts_with("error")) {
+        bail!("the Vulkan validation layer reported errors (above)");
+    }
+    Ok(())
+}
