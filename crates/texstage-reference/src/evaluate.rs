@@ -269,7 +269,11 @@ pub fn evaluate_pixel_lod<A: CombinerArith>(
                 TextureOp::Disable => {
                     passed_through::<A>(stage.alpha.op, dest, CombinerOutcome::KeptPrevious)
                 }
-                // Bump ops are colour ops; as an alpha op it changes nothing.
+                // A bump stage's alpha op is skipped, as Wine does (peers (b):
+                // DXVK evaluates it; choice 6); bump ops as an alpha op change nothing.
+                _ if stage.color.op.is_bump() => {
+                    passed_through::<A>(stage.alpha.op, dest, CombinerOutcome::BumpPassThrough)
+                }
                 TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance => {
                     passed_through::<A>(stage.alpha.op, dest, CombinerOutcome::BumpPassThrough)
                 }

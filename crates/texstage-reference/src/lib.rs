@@ -39,8 +39,10 @@
 //!    generator does and as the Direct3D doc formula `S_rgba = Σ Arg1·Arg2`
 //!    over r, g, b reads. Every other alpha op depends on the argument
 //!    alpha lanes only.
-//! 6. **Bump stages**: the colour op passes the destination through; the
-//!    alpha op is still evaluated (DXVK; Wine skips it). BUMPENVMAP as an
+//! 6. **Bump stages**: the colour op passes the destination through and the
+//!    alpha op is skipped, so the stage writes nothing (Wine; DXVK still
+//!    evaluates the alpha op, peers (b)) — the generator's key treats a bump
+//!    stage's ALPHAOP and RESULTARG as dead accordingly. BUMPENVMAP as an
 //!    ALPHAOP does nothing. The bump texture is sampled as stored: the
 //!    caller hands it float-stored, decoded before filtering (an RGBA8
 //!    texture of no declared format by `TextureImage::bump_decoded`: R = du,

@@ -252,10 +252,11 @@ fn bump_env_map_perturbs_the_next_stage_coordinates() {
     f.inputs.texcoords[1] = [0.5, 0.25, 0.0, 1.0];
     let r = f.run();
     let (s0, s1) = (&r.trace.stages[0], &r.trace.stages[1]);
-    // The bump stage passes CURRENT's colour through; its alpha op still runs
-    // and reads the (decoded) bump texel's alpha, unsigned (choice 6).
+    // The bump stage writes nothing: CURRENT's colour and alpha pass through
+    // and its alpha op (SELECTARG1 TEXTURE) is skipped, as in Wine (choice 6).
     assert_eq!(s0.color.outcome, CombinerOutcome::BumpPassThrough);
-    assert_close(s0.current_after, [D[0], D[1], D[2], 1.0], "bump stage output");
+    assert_eq!(s0.alpha.outcome, CombinerOutcome::BumpPassThrough);
+    assert_close(s0.current_after, D, "bump stage output");
     // u' = 0.5 + 0.25·1 + 0.5·(−1), v' = 0.25 + 0.125·1 + (−0.25)·(−1)
     assert_eq!(s1.bump_offset, Some([-0.25, 0.375]));
     assert_close(
@@ -263,7 +264,8 @@ fn bump_env_map_perturbs_the_next_stage_coordinates() {
         [0.25, 0.625, 0.0, 0.0],
         "stage 1 coordinates",
     );
-    assert_close(r.color, [T[0], T[1], T[2], 1.0], "stage 1 output");
+    // Stage 1 selects its texture's colour and CURRENT's alpha, which the bump stage left alone.
+    assert_close(r.color, [T[0], T[1], T[2], D[3]], "stage 1 output");
     // Stage 2 is not perturbed.
     f.stage(2, select(TEX), select(TEX));
     assert_eq!(f.run().trace.stages[2].bump_offset, None);

@@ -146,3 +146,56 @@ fn gpu_bump_op_as_alpha_op_keeps_alpha_like_the_reference() {
         }
     });
 }
+
+/// A BUMPENVMAP stage whose ALPHAOP would change alpha: texstage skips it,
+/// as Wine does (DXVK evaluates it; peers-fixed-function.md §b), on both the
+/// GPU and the reference, and with RESULTARG = TEMP the stage writes nothing.
+#[test]
+fn gpu_bump_stage_alpha_op_is_skipped_on_gpu_and_reference() {
+    with_renderer(|r| {
+        for result in [
+            texstage_model::ResultTarget::Current,
+            texstage_model::ResultTarget::Temp,
+        ] {
+            let mut s = StageSetup::default();
+            s.render.texture_factor = TFACTOR;
+            s.stages[0].color.op = TextureOp::BumpEnvMap;
+            s.stages[0].alpha.op = TextureOp::SelectArg1;
+            s.stages[0].alpha.args[1] = Arg::plain(ArgSource::TFactor);
+            s.stages[0].result = result;
+            s.stages[1].color.op = TextureOp::SelectArg1;
+            s.stages[1].color.args[1] = Arg::plain(ArgSource::Current);
+            s.stages[1].alpha.op = TextureOp::Add;
+            s.stages[1].alpha.args[1] = Arg::plain(ArgSource::Current);
+            s.stages[1].alpha.args[2] = Arg::plain(ArgSource::Temp);
+            let prepared = with_solid_textures(s, &[[0, 0, 255, 255], TEXEL]);
+            let cmp = render_and_compare(r, &prepared, DIFFUSE, [0.0; 4], [4, 4]);
+            assert_within(
+                &cmp,
+                1.0,
+                &format!("bump stage ALPHAOP with RESULTARG {result:?}"),
+            );
+            // The hand value: CURRENT = diffuse and TEMP = 0 after the bump stage,
+            // so stage 1's alpha is diffuse.a (0.7), not TFACTOR.a (0x60/255).
+            let textures: [Option<&texstage_model::TextureImage>; 8] =
+                std::array::from_fn(|i| prepared.textures[i].as_ref());
+            let inputs = texstage_reference::PixelInputs {
+                diffuse: DIFFUSE,
+                ..Default::default()
+            };
+            let want = texstage_reference::evaluate_pixel::<texstage_reference::FloatArith>(
+                &prepared.setup,
+                &textures,
+                &[texstage_reference::SamplerState::default(); 8],
+                &inputs,
+            )
+            .expect("reference evaluates")
+            .color;
+            assert!(
+                (want[3] - DIFFUSE[3]).abs() < 1e-6,
+                "alpha {} with RESULTARG {result:?}",
+                want[3]
+            );
+        }
+    });
+}
