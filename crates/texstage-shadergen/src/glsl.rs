@@ -66,7 +66,12 @@ impl<'k> Writer<'k> {
             ArgSource::Specular => self.varying(VertexInput::Specular),
             ArgSource::Current => {
                 self.read_current();
-                "cur".into()
+                // After a PREMODULATE stage, this stage reads C·T (peers §b).
+                if stage.premodulated != (false, false) {
+                    format!("cur_pm{}", stage.index)
+                } else {
+                    "cur".into()
+                }
             }
             ArgSource::Temp => {
                 self.needs.temp = true;
@@ -95,12 +100,7 @@ impl<'k> Writer<'k> {
         e
     }
 
-    fn combiner(
-        &mut self,
-        stage: &KeyStage,
-        c: &KeyCombiner,
-        state: &'static str,
-    ) -> Result<String, GenError> {
+    fn combiner(&mut self, stage: &KeyStage, c: &KeyCombiner) -> Result<String, GenError> {
         let mut args = Vec::new();
         for a in c.read_args() {
             args.push(self.arg(stage, a));
@@ -119,13 +119,9 @@ impl<'k> Writer<'k> {
                 let t = self.source(stage, ArgSource::Texture);
                 format!("ts_blendpm({args}, {t}.a)")
             }
-            TextureOp::PreModulate => {
-                return Err(GenError::Unsupported {
-                    stage: stage.index,
-                    state,
-                    what: "D3DTOP_PREMODULATE",
-                })
-            }
+            // PREMODULATE outputs ARG1; the next stage's CURRENT reads are
+            // modulated by its texture (see `stage`).
+            TextureOp::PreModulate => format!("ts_selectarg1({args})"),
             TextureOp::Disable | TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance => {
                 unreachable!("handled by the stage writer")
             }
@@ -204,6 +200,26 @@ impl<'k> Writer<'k> {
             Some((prev.index, lum))
         });
         self.sample(st, bump);
+        let (rgb, alpha) = st.premodulated;
+        if rgb || alpha {
+            {
+                self.read_current();
+                let t = format!("t{n}");
+                let pick = |on: bool, lanes: &str| {
+                    if on {
+                        format!("ts_modulate(cur, {t}).{lanes}")
+                    } else {
+                        format!("cur.{lanes}")
+                    }
+                };
+                let _ = writeln!(
+                    self.body,
+                    "    vec4 cur_pm{n} = vec4({}, {}); // after PREMODULATE: C·T",
+                    pick(rgb, "rgb"),
+                    pick(alpha, "a")
+                );
+            }
+        }
         if matches!(
             st.color.op,
             TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance
@@ -219,7 +235,7 @@ impl<'k> Writer<'k> {
                 "tmp"
             }
         };
-        let color = self.combiner(st, &st.color, "COLOROP")?;
+        let color = self.combiner(st, &st.color)?;
         match &st.alpha {
             None => {
                 let _ = writeln!(self.body, "    {dst} = {color};");
@@ -233,7 +249,7 @@ impl<'k> Writer<'k> {
                 return Ok(());
             }
             Some(a) => {
-                let alpha = self.combiner(st, a, "ALPHAOP")?;
+                let alpha = self.combiner(st, a)?;
                 let _ = writeln!(self.body, "    {dst} = vec4(({color}).rgb, ({alpha}).a);");
             }
         }

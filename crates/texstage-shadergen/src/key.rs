@@ -104,6 +104,9 @@ pub struct KeyStage {
     /// The previous stage was BUMPENVMAP(LUMINANCE): this stage's coordinates
     /// are perturbed; `true` for luminance.
     pub bumped_by_previous: Option<bool>,
+    /// The previous stage's (colour, alpha) op was PREMODULATE and this
+    /// stage reads CURRENT: those reads see C·T (DXVK v3; peers §b).
+    pub premodulated: (bool, bool),
     /// The stage's coordinate transform, when it changes the (u, v) sampled;
     /// only recorded for a stage that samples a bound texture.
     pub transform: Option<KeyTransform>,
@@ -174,7 +177,23 @@ impl ShaderKey {
             } else {
                 Some(KeyCombiner::from_combiner(&s.alpha))
             };
-            let samples = is_bump(s.color.op)
+            let premodulated = n.checked_sub(1).map_or((false, false), |p| {
+                let prev = &setup.stages[p];
+                let reads_current = color.reads(ArgSource::Current)
+                    || color.op == TextureOp::BlendCurrentAlpha
+                    || alpha
+                        .is_some_and(|a| a.reads(ArgSource::Current) || a.op == TextureOp::BlendCurrentAlpha);
+                let alpha_pm = prev.alpha.op == TextureOp::PreModulate
+                    && prev.color.op != TextureOp::DotProduct3
+                    && !is_bump(prev.color.op);
+                if reads_current && !is_bump(s.color.op) {
+                    (prev.color.op == TextureOp::PreModulate, alpha_pm)
+                } else {
+                    (false, false)
+                }
+            });
+            let samples = premodulated != (false, false)
+                || is_bump(s.color.op)
                 || matches!(
                     s.color.op,
                     TextureOp::BlendTextureAlpha | TextureOp::BlendTextureAlphaPm
@@ -214,6 +233,7 @@ impl ShaderKey {
                     s.result
                 },
                 texture,
+                premodulated,
                 bumped_by_previous,
                 transform,
             });
@@ -258,6 +278,14 @@ impl fmt::Display for ShaderKey {
                 StageTexture::None => {}
                 StageTexture::Bound { texcoord } => write!(f, " tex@tc{texcoord}")?,
                 StageTexture::Unbound => write!(f, " tex=unbound")?,
+            }
+            if st.premodulated != (false, false) {
+                write!(
+                    f,
+                    " premod{}{}",
+                    if st.premodulated.0 { "-rgb" } else { "" },
+                    if st.premodulated.1 { "-a" } else { "" }
+                )?;
             }
             if let Some(lum) = st.bumped_by_previous {
                 write!(f, " bumped{}", if lum { "+lum" } else { "" })?;

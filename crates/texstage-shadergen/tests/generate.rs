@@ -73,11 +73,7 @@ fn assert_valid(setup: &StageSetup) -> texstage_shadergen::CompiledShader {
 
 #[test]
 fn every_slice_op_compiles_and_validates_in_colour_and_alpha() {
-    // Every combining op but PREMODULATE (not generated yet; see its own test).
-    let ops = TextureOp::ALL
-        .iter()
-        .copied()
-        .filter(|op| op.combines() && *op != TextureOp::PreModulate);
+    let ops = TextureOp::ALL.iter().copied().filter(|op| op.combines());
     for op in ops {
         let mut s = StageSetup::default();
         let t = Arg {
@@ -203,17 +199,31 @@ fn bump_stage_keeps_its_texture_and_perturbs_the_next() {
 }
 
 #[test]
-fn premodulate_is_reported_not_miscompiled() {
+fn premodulate_outputs_arg1_and_modulates_the_next_current_by_its_texture() {
     let mut s = StageSetup::default();
     set(
         &mut s,
         0,
         TextureOp::PreModulate,
-        arg(ArgSource::Texture),
+        arg(ArgSource::Diffuse),
         arg(ArgSource::Current),
     );
-    let err = compile(&s, &ALL_BOUND, &Options::default()).unwrap_err();
-    assert!(err.to_string().contains("PREMODULATE"), "{err}");
+    set(
+        &mut s,
+        1,
+        TextureOp::Add,
+        arg(ArgSource::Current),
+        arg(ArgSource::TFactor),
+    );
+    let shader = assert_valid(&s);
+    assert_eq!(shader.key.stages[1].premodulated, (true, false));
+    assert!(
+        shader.glsl.fragment.contains("cur_pm"),
+        "{}",
+        shader.glsl.fragment
+    );
+    // Stage 1 must sample its texture for C·T even though no argument names TEXTURE.
+    assert!(shader.glsl.interface.samplers.iter().any(|s| s.stage == 1));
 }
 
 #[test]

@@ -151,12 +151,10 @@ fn apply_dead(setup: &mut StageSetup, bound: &mut [bool; MAX_STAGES], m: &Mutati
             setup.stages[s].constant = m.word;
         }
         Dead::NotSampled => {
-            let Some(s) = pick(m.stage, 0..active, |s| {
-                !stage_samples(&setup.stages[s]) || !bound[s]
-            }) else {
+            let Some(s) = pick(m.stage, 0..active, |s| !samples_at(&setup.stages, s) || !bound[s]) else {
                 return false;
             };
-            if !stage_samples(&setup.stages[s]) {
+            if !samples_at(&setup.stages, s) {
                 bound[s] = m.bit;
             }
             setup.stages[s].texcoord_index = m.junk.texcoord_index;
@@ -195,7 +193,7 @@ fn check_interface(setup: &StageSetup, bound: &[bool; MAX_STAGES], key: &ShaderK
     }
     for sampler in &i.samplers {
         let s = usize::from(sampler.stage);
-        assert!(stage_samples(&active[s]) && bound[s], "{key}");
+        assert!(samples_at(active, s) && bound[s], "{key}");
     }
 }
 

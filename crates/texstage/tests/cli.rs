@@ -228,18 +228,16 @@ fn explain_prints_the_key_and_glsl_of_each_scene() {
 }
 
 #[test]
-fn op_the_generator_cannot_emit_is_a_located_error() {
-    let dir = scratch("premodulate");
-    let scene = write_scene(
-        &dir,
-        "\nSetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_PREMODULATE);\n",
-        "",
-    );
+fn state_no_shader_can_express_is_a_located_error() {
+    // A coordinate set past the eighth: the parser keeps it, the generator
+    // refuses it, and the error points at the value in the file.
+    let dir = scratch("texcoord-range");
+    let scene = write_scene(&dir, "\nSetTextureStageState(0, D3DTSS_TEXCOORDINDEX, 9);\n", "");
     let o = render_to_scratch(&scene, &dir);
     assert_clean_failure(&o);
     let err = stderr(&o);
     assert!(
-        err.contains("setup.tss:2:41") && err.contains("PREMODULATE"),
+        err.contains("setup.tss:2:") && err.contains("TEXCOORDINDEX 9"),
         "{err}"
     );
 }

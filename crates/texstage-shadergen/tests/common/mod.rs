@@ -9,13 +9,9 @@ use texstage_model::stage::{
 };
 use texstage_model::{StageSetup, MAX_STAGES};
 
-/// Every op but PREMODULATE (which the generator reports as unsupported).
+/// Every op.
 pub fn ops() -> Vec<TextureOp> {
-    TextureOp::ALL
-        .iter()
-        .copied()
-        .filter(|&op| op != TextureOp::PreModulate)
-        .collect()
+    TextureOp::ALL.to_vec()
 }
 
 /// Ops a stage may use as ALPHAOP in setups that are generated to GLSL:
@@ -163,6 +159,23 @@ pub fn stage_samples(st: &Stage) -> bool {
         || stage_reads(st, ArgSource::Texture)
         || stage_uses_op(st, TextureOp::BlendTextureAlpha)
         || stage_uses_op(st, TextureOp::BlendTextureAlphaPm)
+}
+
+/// Whether stage `s` of `stages` samples its texture: what it reads itself,
+/// or, right after a PREMODULATE stage, any read of CURRENT (which then sees
+/// C·T, peers §b).
+pub fn samples_at(stages: &[Stage], s: usize) -> bool {
+    let st = &stages[s];
+    let after_premodulate = s.checked_sub(1).is_some_and(|p| {
+        let prev = &stages[p];
+        prev.color.op == TextureOp::PreModulate
+            || (prev.alpha.op == TextureOp::PreModulate
+                && prev.color.op != TextureOp::DotProduct3
+                && !is_bump(prev.color.op))
+    });
+    let reads_current =
+        stage_reads(st, ArgSource::Current) || stage_uses_op(st, TextureOp::BlendCurrentAlpha);
+    stage_samples(st) || (after_premodulate && reads_current && !is_bump(st.color.op))
 }
 
 /// The active stages (before the first COLOROP=DISABLE).

@@ -7,12 +7,9 @@ use texstage_model::StageSetup;
 
 use crate::harness::{assert_within, render_and_compare, with_renderer, with_solid_textures};
 
-/// Every combining op the generator emits (PREMODULATE is not generated yet).
+/// Every combining op.
 fn ops() -> impl Iterator<Item = TextureOp> {
-    TextureOp::ALL
-        .iter()
-        .copied()
-        .filter(|op| op.combines() && *op != TextureOp::PreModulate)
+    TextureOp::ALL.iter().copied().filter(|op| op.combines())
 }
 
 const DIFFUSE: [f32; 4] = [0.8, 0.3, 0.55, 0.7];
@@ -197,5 +194,29 @@ fn gpu_bump_stage_alpha_op_is_skipped_on_gpu_and_reference() {
                 want[3]
             );
         }
+    });
+}
+
+/// PREMODULATE (DXVK v3's reading, peers §b): the stage outputs ARG1 and the
+/// next stage's CURRENT reads see C·T; two in a row chain the products.
+#[test]
+fn gpu_premodulate_chain_matches_the_reference() {
+    with_renderer(|r| {
+        let mut s = StageSetup::default();
+        s.render.texture_factor = TFACTOR;
+        for n in 0..2 {
+            s.stages[n].color.op = TextureOp::PreModulate;
+            s.stages[n].color.args[1] = Arg::plain(ArgSource::Current);
+            s.stages[n].alpha.op = TextureOp::PreModulate;
+            s.stages[n].alpha.args[1] = Arg::plain(ArgSource::Current);
+        }
+        s.stages[2].color.op = TextureOp::Add;
+        s.stages[2].color.args[1] = Arg::plain(ArgSource::Current);
+        s.stages[2].color.args[2] = Arg::plain(ArgSource::TFactor);
+        s.stages[2].alpha.op = TextureOp::SelectArg1;
+        s.stages[2].alpha.args[1] = Arg::plain(ArgSource::Current);
+        let prepared = with_solid_textures(s, &[TEXEL, [128, 255, 64, 200], [10, 20, 30, 40]]);
+        let cmp = render_and_compare(r, &prepared, DIFFUSE, [0.0; 4], [4, 4]);
+        assert_within(&cmp, 1.0, "PREMODULATE chain");
     });
 }

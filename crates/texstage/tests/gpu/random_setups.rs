@@ -15,10 +15,7 @@ fn op() -> impl Strategy<Value = TextureOp> {
             .filter(|op| {
                 !matches!(
                     op,
-                    TextureOp::Disable
-                        | TextureOp::PreModulate
-                        | TextureOp::BumpEnvMap
-                        | TextureOp::BumpEnvMapLuminance
+                    TextureOp::Disable | TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance
                 )
             })
             .collect::<Vec<_>>(),
