@@ -12,7 +12,9 @@ use crate::tss::values::{
 };
 
 impl Parser<'_> {
-    pub(super) fn texture_stage_state(&mut self, c: &mut Cursor<'_>, call: &Call<'_>) -> PResult<()> {
+    /// The leading stage argument of `SetTextureStageState` and `SetTexture`,
+    /// checked to be 0..=7, and the comma after it.
+    fn stage_argument(&self, c: &mut Cursor<'_>, call: &Call<'_>) -> PResult<usize> {
         let env = Env {
             vars: &self.vars,
             native: false,
@@ -20,6 +22,15 @@ impl Parser<'_> {
         let sv = value(c, &env, Want::Index)?;
         let stage = stage_index(as_index(&sv)?, sv.pos)?;
         call.comma(c, "the stage")?;
+        Ok(stage)
+    }
+
+    pub(super) fn texture_stage_state(&mut self, c: &mut Cursor<'_>, call: &Call<'_>) -> PResult<()> {
+        let stage = self.stage_argument(c, call)?;
+        let env = Env {
+            vars: &self.vars,
+            native: false,
+        };
         let def = stage_state(c)?;
         call.comma(c, "the state")?;
         let want = match def.kind {
@@ -70,13 +81,7 @@ impl Parser<'_> {
     }
 
     pub(super) fn texture(&mut self, c: &mut Cursor<'_>, call: &Call<'_>) -> PResult<()> {
-        let env = Env {
-            vars: &self.vars,
-            native: false,
-        };
-        let sv = value(c, &env, Want::Index)?;
-        let stage = stage_index(as_index(&sv)?, sv.pos)?;
-        call.comma(c, "the stage")?;
+        let stage = self.stage_argument(c, call)?;
         skip_casts(c);
         let pos = c.pos();
         let ends_arg = |c: &Cursor<'_>| match c.nth(1) {
