@@ -60,11 +60,13 @@ pub fn load_texture(path: &Path, stage: usize, named_in: &str) -> Result<Texture
         stage,
         message: e.to_string(),
     };
-    let reader = image::ImageReader::open(path)
+    // Opened twice: the first reader only reads the header, so the size is
+    // checked before anything is decoded.
+    let reader = || image::ImageReader::open(path)?.with_guessed_format();
+    let (width, height) = reader()
         .map_err(open_err)?
-        .with_guessed_format()
-        .map_err(open_err)?;
-    let (width, height) = reader.into_dimensions().map_err(decode_err)?;
+        .into_dimensions()
+        .map_err(decode_err)?;
     if width == 0 || height == 0 || width > MAX_TEXTURE_DIMENSION || height > MAX_TEXTURE_DIMENSION {
         return Err(TextureError::Size {
             path: path.to_path_buf(),
@@ -74,9 +76,7 @@ pub fn load_texture(path: &Path, stage: usize, named_in: &str) -> Result<Texture
             max: MAX_TEXTURE_DIMENSION,
         });
     }
-    let image = image::ImageReader::open(path)
-        .map_err(open_err)?
-        .with_guessed_format()
+    let image = reader()
         .map_err(open_err)?
         .decode()
         .map_err(decode_err)?
