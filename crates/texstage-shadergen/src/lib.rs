@@ -11,6 +11,7 @@
 //! an integer tier can supply integer versions of the same functions.
 #![forbid(unsafe_code)]
 
+pub mod capture;
 pub mod glsl;
 pub mod interface;
 pub mod key;

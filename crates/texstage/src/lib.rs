@@ -10,6 +10,7 @@
 
 pub mod accuracy;
 pub mod cache;
+pub mod capture;
 pub mod geometry;
 pub mod pipeline_state;
 pub mod raster;

@@ -50,6 +50,9 @@ pub enum RenderError {
     /// The Vulkan layer.
     #[error(transparent)]
     Vulkan(#[from] vk::VkError),
+    /// The CPU reference could not evaluate a pixel.
+    #[error(transparent)]
+    Reference(#[from] texstage_reference::ReferenceError),
 }
 
 /// A stage setup with its textures loaded: everything a draw needs besides geometry.
@@ -248,6 +251,12 @@ impl Renderer {
             Err(e) => self.cache_warnings.push(e.to_string()),
         }
         Ok(shader)
+    }
+
+    /// The Vulkan context (for draws outside the stage pipeline, such as
+    /// [`crate::capture`]).
+    pub(crate) fn context(&self) -> &vk::Context {
+        &self.ctx
     }
 
     /// The device in use.

@@ -56,3 +56,49 @@ fn gpu_every_scene_matches_the_reference_pixel_by_pixel() {
         }
     });
 }
+
+/// The same comparison on the GPU's own interpolants (texstage::capture):
+/// every pixel the GPU covered, triangle edges included, evaluated by the
+/// reference from exactly the diffuse, specular, coordinates, depth and
+/// derivatives the device interpolated for it.
+#[test]
+fn gpu_every_scene_pixel_including_edges_matches_the_reference_on_captured_interpolants() {
+    with_renderer(|r| {
+        for file in scene_files() {
+            let mut scene = Scene::load(&file).expect("scene loads");
+            scene.size = [96, 96];
+            let prepared = texstage::prepare(&scene).expect("scene prepares");
+            let out = r.render_scene(&scene, 1).expect("scene renders");
+            let e = texstage::accuracy::compare_with_reference_captured(r, &scene, &prepared, &out.rgba8)
+                .expect("capture and reference evaluate");
+            println!(
+                "{} (captured): {} pixels, max {:.2}/255 at {:?}, mean {:.3}, {:.3}% over 1/255",
+                file.display(),
+                e.compared,
+                e.max,
+                e.worst,
+                e.mean,
+                100.0 * e.share_over_one()
+            );
+            let covered = out.rgba8.len() / 4;
+            assert!(
+                e.compared > covered / 4,
+                "{}: too few pixels compared",
+                file.display()
+            );
+            assert!(
+                e.max <= MAX_ERROR,
+                "{}: max error {:.2}/255 at {:?}",
+                file.display(),
+                e.max,
+                e.worst
+            );
+            assert!(
+                e.share_over_one() <= MAX_SHARE_OVER_ONE,
+                "{}: {:.3}% of pixels over 1/255",
+                file.display(),
+                100.0 * e.share_over_one()
+            );
+        }
+    });
+}
