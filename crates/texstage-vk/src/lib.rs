@@ -50,6 +50,7 @@ mod image;
 mod instance;
 mod pipeline;
 mod pipeline_cache;
+pub mod software_sampling;
 mod spirv;
 mod types;
 mod validate;

@@ -26,6 +26,12 @@ pub(crate) fn info(device: &DeviceArgs) -> Result<()> {
             l.max_per_stage_descriptor_samplers,
             l.max_bound_descriptor_sets
         );
+        if d.driver_name == "llvmpipe" {
+            say!(
+                "      texture sampling: {}",
+                texstage_vk::software_sampling::software_sampling()
+            );
+        }
         say!("      maxVertexInputAttributes {}, maxFragmentInputComponents {}, maxUniformBufferRange {}, maxSamplerAnisotropy {}", l.max_vertex_input_attributes, l.max_fragment_input_components, l.max_uniform_buffer_range, l.max_sampler_anisotropy);
     }
     say!(

@@ -25,6 +25,17 @@ pub fn with_renderer<T>(f: impl FnOnce(&mut Renderer) -> T) -> T {
     };
     let mut renderer =
         Renderer::new(&desc, Default::default()).expect("open the Vulkan device with validation");
+    // The tolerances assume llvmpipe's float sampling path (see
+    // texstage_vk::software_sampling); Renderer::new asks for it.
+    if renderer.device_info().driver_name == "llvmpipe" {
+        use texstage_vk::software_sampling::{software_sampling, SoftwareSampling};
+        let mode = software_sampling();
+        assert_eq!(
+            mode,
+            SoftwareSampling::Exact,
+            "GPU tests need llvmpipe's float sampling; unset GALLIVM_PERF / TEXSTAGE_LAVAPIPE_FAST_SAMPLING"
+        );
+    }
     let out = f(&mut renderer);
     drop(renderer);
     let messages = texstage_vk::take_validation_messages();

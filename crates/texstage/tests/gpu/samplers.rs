@@ -8,9 +8,9 @@
 //! by a white diffuse (MODULATE, SELECTARG1 alpha: the texel itself).
 //! Coordinates are chosen so no point sample lands on a texel edge; point
 //! sampling is then exact (1/255 for the float → UNORM rounding). Linear
-//! filtering is compared within a measured bound: lavapipe (llvmpipe,
-//! Mesa 22.3.6) filters with 8-bit fixed-point weights and computes the
-//! level of detail approximately, which the f64 reference does not model.
+//! filtering is held to 1/255 (trilinear at an odd λ: 2/255): with llvmpipe's float sampling path
+//! (texstage_vk::software_sampling) the device filters as the Vulkan spec's
+//! formula, which the f64 reference implements.
 
 use texstage::PreparedSetup;
 use texstage_model::sampler::{MipFilter, SamplerState, TextureAddress, TextureFilter};
@@ -27,11 +27,13 @@ const WIDE_UV: UvRange = ([-1.0, -1.0], [2.0, 2.0]);
 /// for every point-sampled case, mipmapped ones included).
 const EXACT: f32 = 1.0;
 /// Bilinear filtering (magnified 16×, minified 2.5×, a mip level at
-/// half-texel offsets, trilinear at λ = 2.5). Measured at most 1.00/255.
-const LINEAR_MAG: f32 = 1.5;
-/// Trilinear at a fraction no 8-bit weight holds (λ = 1.415): llvmpipe's
-/// approximate log2 and 8-bit mip weight. Measured 2.29/255.
-const TRILINEAR: f32 = 3.0;
+/// half-texel offsets, trilinear at λ = 2.5), float sampling path.
+const LINEAR_MAG: f32 = 1.0;
+/// Trilinear at a fraction no 8-bit weight holds (λ = 1.415): llvmpipe
+/// still computes the level of detail with an approximate log2, so the mip
+/// weight differs slightly. Measured 1.82/255 on the float path (2.29/255
+/// with the 8-bit AoS shortcut).
+const TRILINEAR: f32 = 2.0;
 
 /// A `size`×`size` texture of distinct, high-contrast texels (alpha too).
 fn noise(size: u32, seed: u32) -> TextureImage {

@@ -9,13 +9,14 @@ use texstage_model::scene::Scene;
 use crate::harness::with_renderer;
 use crate::scenes::scene_files;
 
-/// Bounds set on llvmpipe (Mesa 22.3.6, LLVM 15) at 192×192: its bilinear
-/// filter uses 8-bit fixed-point weights, which the f32 reference does not
-/// model, and DOT3 (×4) and MODULATE2X amplify the difference on the
-/// high-contrast brick textures. Measured: dot3 max 1.97/255 (2.5 % of
-/// pixels over 1/255), dot3_diffuse 1.41 (0.7 %), emboss 2.38 (10.3 %).
-const MAX_ERROR: f32 = 3.0;
-const MAX_SHARE_OVER_ONE: f64 = 0.15;
+/// Bounds with llvmpipe's float sampling path (texstage_vk::software_sampling,
+/// requested by every Renderer): the GPU's 8-bit result is the reference's
+/// value rounded, so no pixel may be off by more than 1/255 (measured on
+/// Mesa 22.3.6 at 192×192: max 0.51/255 on every scene). With
+/// `GALLIVM_PERF` unset, llvmpipe's 8-bit fixed-point filter gave up to
+/// 2.38/255 and 10 % of emboss pixels over 1/255.
+const MAX_ERROR: f32 = 1.0;
+const MAX_SHARE_OVER_ONE: f64 = 0.0;
 
 #[test]
 fn gpu_every_scene_matches_the_reference_pixel_by_pixel() {

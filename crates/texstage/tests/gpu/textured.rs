@@ -47,12 +47,11 @@ fn gpu_dot3_textured_at_texel_centres_matches_the_reference() {
 
 #[test]
 fn gpu_dot3_textured_magnified_matches_the_reference() {
-    // 384×384 over 256×256: bilinear between texels. lavapipe filters with
-    // 8-bit fixed-point weights, which the float reference does not model,
-    // so this check allows 3/255 (measured: 2.21/255 at 384x384 on
-    // llvmpipe, Mesa 22.3.6; DOT3 multiplies filtering error by up to 4).
+    // 384×384 over 256×256: bilinear between texels, DOT3 multiplying any
+    // filtering error by up to 4. llvmpipe's 8-bit AoS shortcut was 2.21/255
+    // off here; its float path (texstage_vk::software_sampling) is within 1/255.
     with_renderer(|r| {
         let cmp = render_and_compare(r, &dot3_modulate(), [1.0; 4], [0.0; 4], [384, 384]);
-        assert_within(&cmp, 3.0, "DOT3 x bricks magnified");
+        assert_within(&cmp, 1.0, "DOT3 x bricks magnified");
     });
 }

@@ -1,0 +1,71 @@
+//! llvmpipe's 8-bit texture-sampling shortcut, and how texstage turns it off.
+//!
+//! For textures whose texels fit 8-bit UNORM and simple wrap modes,
+//! llvmpipe (and so lavapipe) filters on an "AoS" path with 8-bit
+//! fixed-point weights and 8-bit results (Mesa
+//! `gallivm/lp_bld_sample_aos.c`: coordinates scaled by 256, fraction
+//! `& 0xff`). That is not what the Vulkan spec's filtering formula gives,
+//! nor what the CPU reference computes, and DOT3's ×4 turns it into
+//! errors of up to 2.4/255. `GALLIVM_PERF=no_aos_sampling` (Mesa
+//! `gallivm/lp_bld_init.c`, listed in ../shared/reference/
+//! accuracy-and-render-checks.md) sends every sample down the float path;
+//! with it, every scene matches the reference within 0.51/255.
+//!
+//! The variable is read when the driver initialises, so it is set before
+//! the loader is first opened ([`request_exact_sampling`]), unless the
+//! user already set `GALLIVM_PERF` or asked for the shortcut with
+//! [`KEEP_FAST_ENV`] (to measure it).
+
+use std::sync::Once;
+
+/// The Mesa variable.
+pub const GALLIVM_PERF: &str = "GALLIVM_PERF";
+/// The `GALLIVM_PERF` flag that disables the AoS path.
+pub const NO_AOS_SAMPLING: &str = "no_aos_sampling";
+/// Set (to anything) to keep llvmpipe's 8-bit sampling shortcut.
+pub const KEEP_FAST_ENV: &str = "TEXSTAGE_LAVAPIPE_FAST_SAMPLING";
+
+/// Which sampling path a software (llvmpipe) device uses in this process.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum SoftwareSampling {
+    /// `GALLIVM_PERF` contains `no_aos_sampling`: float filtering.
+    Exact,
+    /// The 8-bit AoS shortcut is allowed; the string says why.
+    Fast(String),
+}
+
+impl std::fmt::Display for SoftwareSampling {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SoftwareSampling::Exact => write!(f, "float filtering ({GALLIVM_PERF}={NO_AOS_SAMPLING})"),
+            SoftwareSampling::Fast(why) => write!(f, "8-bit AoS shortcut allowed ({why})"),
+        }
+    }
+}
+
+/// What this process's environment gives llvmpipe.
+pub fn software_sampling() -> SoftwareSampling {
+    match std::env::var(GALLIVM_PERF) {
+        Ok(v) if v.split([',', ' ', ':']).any(|f| f == NO_AOS_SAMPLING) => SoftwareSampling::Exact,
+        Ok(v) => SoftwareSampling::Fast(format!("{GALLIVM_PERF}={v}")),
+        Err(_) if std::env::var_os(KEEP_FAST_ENV).is_some() => {
+            SoftwareSampling::Fast(format!("{KEEP_FAST_ENV} is set"))
+        }
+        Err(_) => SoftwareSampling::Fast(format!("{GALLIVM_PERF} unset")),
+    }
+}
+
+static REQUEST: Once = Once::new();
+
+/// Sets `GALLIVM_PERF=no_aos_sampling` once per process, before the first
+/// Vulkan loader is opened, unless `GALLIVM_PERF` or [`KEEP_FAST_ENV`] is
+/// already set. Every context creation goes through here, and `Once`
+/// makes concurrent first creations wait, so no texstage thread reads the
+/// environment while it changes.
+pub(crate) fn request_exact_sampling() {
+    REQUEST.call_once(|| {
+        if std::env::var_os(GALLIVM_PERF).is_none() && std::env::var_os(KEEP_FAST_ENV).is_none() {
+            std::env::set_var(GALLIVM_PERF, NO_AOS_SAMPLING);
+        }
+    });
+}
