@@ -100,6 +100,10 @@ enum Command {
         /// The pixel, X,Y from the top left.
         #[arg(long, value_parser = parse_pixel)]
         pixel: [u32; 2],
+        /// Feed the reference texstage's CPU rasteriser instead of the GPU's
+        /// captured interpolants (the default).
+        #[arg(long)]
+        cpu_interpolants: bool,
         #[command(flatten)]
         device: DeviceArgs,
     },
@@ -181,7 +185,12 @@ fn run(cli: Cli) -> Result<()> {
             yardstick,
             device,
         } => cmd::bench::bench(&scenes, frames, yardstick.as_deref(), &device),
-        Command::Trace { scene, pixel, device } => cmd::trace::trace(&scene, pixel, &device),
+        Command::Trace {
+            scene,
+            pixel,
+            cpu_interpolants,
+            device,
+        } => cmd::trace::trace(&scene, pixel, cpu_interpolants, &device),
         Command::Explain { file, tier: _, spirv } => cmd::explain::explain(&file, spirv),
     }
 }

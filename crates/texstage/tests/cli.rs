@@ -257,6 +257,21 @@ fn gpu_trace_prints_each_stage_next_to_the_gpu_pixel() {
         "{text}"
     );
     assert!(text.contains("GPU ["), "{text}");
+    // The reference ran on the GPU's captured interpolants, and they agree
+    // with the CPU rasteriser's to float rounding at this interior pixel.
+    assert!(text.contains("interpolants from the GPU (captured)"), "{text}");
+    let d: f32 = text
+        .split("differ by at most ")
+        .nth(1)
+        .and_then(|t| t.split_whitespace().next())
+        .and_then(|t| t.parse().ok())
+        .unwrap_or_else(|| panic!("no interpolant difference in {text}"));
+    assert!(d < 1e-4, "interpolants differ by {d}: {text}");
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("reference ["))
+        .expect("reference line");
+    assert!(line.ends_with("max difference 0/255"), "{line}");
     let outside = texstage(&[
         "trace",
         scenes_dir().join("dot3.toml").to_str().unwrap(),

@@ -7,7 +7,12 @@ use texstage_model::scene::Scene;
 
 use crate::DeviceArgs;
 
-pub(crate) fn trace(scene_path: &Path, pixel: [u32; 2], device: &DeviceArgs) -> Result<()> {
+pub(crate) fn trace(
+    scene_path: &Path,
+    pixel: [u32; 2],
+    cpu_interpolants: bool,
+    device: &DeviceArgs,
+) -> Result<()> {
     use texstage_model::MAX_STAGES;
     let scene = Scene::load(scene_path)?;
     let [x, y] = pixel;
@@ -24,9 +29,30 @@ pub(crate) fn trace(scene_path: &Path, pixel: [u32; 2], device: &DeviceArgs) -> 
     let i = ((y * out.width + x) * 4) as usize;
     let gpu = &out.rgba8[i..i + 4];
     say!("{}: pixel ({x}, {y}), key {}", scene_path.display(), out.key);
-    let (vertices, _) = texstage::geometry::build(&scene);
-    let Some(sample) = texstage::raster::sample_at(&vertices, scene.size, x, y) else {
-        say!("no triangle covers this pixel: GPU {gpu:?} (the clear colour)");
+    let (vertices, count) = texstage::geometry::build(&scene);
+    let cpu = texstage::raster::sample_at(&vertices, scene.size, x, y);
+    // The GPU's own interpolants for this pixel (texstage::capture).
+    let sets = texstage::accuracy::sets_read(&prepared);
+    let captured = renderer.capture_interpolants(&vertices, count, scene.size, sets.iter().copied())?;
+    let gpu_sample = captured.at(x, y).copied();
+    let sample = if cpu_interpolants { cpu } else { gpu_sample };
+    let source = if cpu_interpolants {
+        "CPU rasteriser"
+    } else {
+        "GPU (captured)"
+    };
+    if let (Some(c), Some(g)) = (&cpu, &gpu_sample) {
+        let d = interpolant_difference(&c.inputs, &g.inputs, &sets);
+        say!("interpolants from the {source}; CPU rasteriser and GPU differ by at most {d:e}");
+    } else if cpu.is_some() != gpu_sample.is_some() {
+        say!(
+            "coverage differs: CPU rasteriser {}, GPU {}",
+            if cpu.is_some() { "covers" } else { "misses" },
+            if gpu_sample.is_some() { "covers" } else { "misses" }
+        );
+    }
+    let Some(sample) = sample else {
+        say!("no triangle covers this pixel ({source}): GPU {gpu:?} (the clear colour)");
         return Ok(());
     };
     let inputs = &sample.inputs;
@@ -82,4 +108,24 @@ pub(crate) fn trace(scene_path: &Path, pixel: [u32; 2], device: &DeviceArgs) -> 
         say!("(the pixel is within one pixel of a triangle edge; coverage may differ)");
     }
     Ok(())
+}
+
+/// The largest absolute difference between two pixels' interpolants
+/// (colours, depth and the coordinate sets `sets`).
+fn interpolant_difference(
+    a: &texstage_reference::PixelInputs,
+    b: &texstage_reference::PixelInputs,
+    sets: &[u8],
+) -> f32 {
+    let flat = |p: &texstage_reference::PixelInputs| {
+        let mut v: Vec<f32> = p.diffuse.iter().chain(&p.specular).copied().collect();
+        v.extend(sets.iter().flat_map(|&s| p.texcoords[usize::from(s)]));
+        v.push(p.depth);
+        v
+    };
+    flat(a)
+        .iter()
+        .zip(flat(b))
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f32::max)
 }
