@@ -127,6 +127,11 @@ enum Command {
         /// (const, tex1, dot3, emboss, emboss3) are run beside it at the same size.
         #[arg(long, value_name = "PATH")]
         yardstick: Option<PathBuf>,
+        /// On llvmpipe, also run the scenes in a child process with its 8-bit
+        /// AoS sampling shortcut allowed, and print both tables: what the
+        /// float sampling path texstage asks for costs.
+        #[arg(long)]
+        both_sampling_paths: bool,
         #[command(flatten)]
         device: DeviceArgs,
     },
@@ -183,8 +188,15 @@ fn run(cli: Cli) -> Result<()> {
             scenes,
             frames,
             yardstick,
+            both_sampling_paths,
             device,
-        } => cmd::bench::bench(&scenes, frames, yardstick.as_deref(), &device),
+        } => {
+            cmd::bench::bench(&scenes, frames, yardstick.as_deref(), &device)?;
+            if both_sampling_paths {
+                cmd::bench::bench_fast_sampling_child()?;
+            }
+            Ok(())
+        }
         Command::Trace {
             scene,
             pixel,

@@ -55,6 +55,12 @@ pub(crate) fn bench(
         renderer.device_info().name,
         renderer.device_info().driver_info
     );
+    if renderer.device_info().driver_name == "llvmpipe" {
+        say!(
+            "texture sampling: {}",
+            texstage_vk::software_sampling::software_sampling()
+        );
+    }
     say!("| scene | size | tier | glslang ms | pipeline ms | first frame ms | ms/frame (median of {frames}) | Mpix/s | max err /255 | mean err /255 | > 1/255 | yardstick ms/frame | yardstick / texstage |");
     say!("|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for path in scenes {
@@ -87,6 +93,33 @@ pub(crate) fn bench(
             e.max,
             e.mean,
             100.0 * e.share_over_one()
+        );
+    }
+    Ok(())
+}
+
+/// Re-runs this `bench` command line in a child process with llvmpipe's
+/// 8-bit AoS sampling shortcut allowed (`GALLIVM_PERF` removed,
+/// `TEXSTAGE_LAVAPIPE_FAST_SAMPLING=1`); its table follows ours.
+pub(crate) fn bench_fast_sampling_child() -> Result<()> {
+    use texstage_vk::software_sampling::{GALLIVM_PERF, KEEP_FAST_ENV};
+    let exe = std::env::current_exe().context("cannot find the texstage binary to re-run")?;
+    let args: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| a != "--both-sampling-paths")
+        .collect();
+    say!("");
+    let out = std::process::Command::new(exe)
+        .args(&args)
+        .env_remove(GALLIVM_PERF)
+        .env(KEEP_FAST_ENV, "1")
+        .output()
+        .context("cannot run the fast-sampling bench child")?;
+    say!("{}", String::from_utf8_lossy(&out.stdout).trim_end());
+    if !out.status.success() {
+        anyhow::bail!(
+            "the fast-sampling bench child failed: {}",
+            String::from_utf8_lossy(&out.stderr)
         );
     }
     Ok(())
