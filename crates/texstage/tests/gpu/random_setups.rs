@@ -1,5 +1,6 @@
-//! Property test: random setups of up to four stages with random constant
-//! inputs render on the GPU as the CPU reference computes them.
+//! Property test: random setups of up to eight stages (Direct3D's maximum)
+//! with random constant inputs render on the GPU as the CPU reference
+//! computes them.
 
 use proptest::prelude::*;
 use texstage_model::stage::{Arg, ArgSource, ResultTarget, TextureOp};
@@ -51,12 +52,12 @@ fn unit() -> impl Strategy<Value = [f32; 4]> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 40, failure_persistence: None, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 64, failure_persistence: None, ..ProptestConfig::default() })]
 
     #[test]
     fn gpu_random_setups_match_the_reference(
-        stages in prop::collection::vec(stage(), 1..=4),
-        texels in prop::collection::vec(any::<[u8; 4]>(), 4),
+        stages in prop::collection::vec(stage(), 1..=8),
+        texels in prop::collection::vec(any::<[u8; 4]>(), 8),
         diffuse in unit(),
         specular in unit(),
         tfactor in any::<u32>(),
