@@ -7,7 +7,9 @@
 //! - [`tss`]: the `.tss` stage-setup parser (pasted Direct3D code and the
 //!   native syntax), both producing one [`setup::StageSetup`].
 //! - [`sampler`]: per-stage sampler state (addressing, filters, mipmaps).
-//! - [`scene`]: TOML scene files (geometry, camera, light, textures).
+//! - [`scene`]: TOML scene files (geometry, camera, light, textures);
+//!   [`scene_texture`] is one texture entry (PNG path or inline texels).
+//! - [`format`]: Direct3D texture formats and their decoding ([`dxt`]).
 //! - [`post_cascade`]: the render state applied after the cascade
 //!   (specular add, fog, alpha test, blending, colour write mask).
 //! - [`color`]: `D3DCOLOR` packing helpers.
@@ -19,10 +21,13 @@
 
 pub mod color;
 pub mod diag;
+pub mod dxt;
+pub mod format;
 pub mod half;
 pub mod post_cascade;
 pub mod sampler;
 pub mod scene;
+pub mod scene_texture;
 pub mod setup;
 pub mod stage;
 pub mod texcoord;

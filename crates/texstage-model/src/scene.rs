@@ -30,6 +30,9 @@
 //!
 //! [textures]
 //! 0 = "normal.png"                # overrides the setup's SetTexture for stage 0
+//! [textures.1]                    # or a table: file and/or format, inline texels
+//! format = "R5G6B5"               # or DXT blocks ([`crate::scene_texture`])
+//! texels = [[0xF800, 0x07E0]]
 //! ```
 
 use std::collections::BTreeMap;
@@ -38,6 +41,7 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 use crate::diag::{Diagnostic, Severity, SourceLocation};
+use crate::scene_texture::{SceneTexture, TextureSource};
 use crate::texture::MAX_TEXTURE_DIMENSION;
 
 /// A colour written as a `D3DCOLOR` string (`"0xAARRGGBB"`) or `[r, g, b, a]` in 0..1.
@@ -247,9 +251,13 @@ pub struct Scene {
     /// The light.
     #[serde(default)]
     pub light: Light,
-    /// Texture per stage index (`"0"`..`"7"`), overriding the setup's `SetTexture`.
+    /// Texture per stage index (`"0"`..`"7"`), overriding the setup's
+    /// `SetTexture`: a path or a table ([`crate::scene_texture`]).
     #[serde(default)]
-    pub textures: BTreeMap<String, PathBuf>,
+    pub textures: BTreeMap<String, toml::Spanned<SceneTexture>>,
+    /// The checked `textures` by stage (set by [`Scene::parse`]).
+    #[serde(skip)]
+    pub texture_sources: Vec<(usize, TextureSource)>,
     /// The directory of the scene file (set by [`Scene::load`]).
     #[serde(skip)]
     pub base_dir: PathBuf,
@@ -323,6 +331,7 @@ impl Scene {
         scene.base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
         scene.file = path.to_path_buf();
         scene.validate(text)?;
+        scene.texture_sources = scene.resolve_textures(text)?;
         Ok(scene)
     }
 
@@ -414,27 +423,51 @@ impl Scene {
                 "keep one of them",
             ));
         }
-        for k in self.textures.keys() {
+        for (k, entry) in &self.textures {
             match k.parse::<usize>() {
                 Ok(n) if n < crate::MAX_STAGES => {}
                 _ => {
-                    return Err(self.error_at(
-                        text,
-                        "[textures]",
-                        format!("texture key {k:?} is not a stage index"),
-                        "use \"0\" to \"7\"",
-                    ));
+                    // Point at the entry itself (its value's span).
+                    let (line, col) = line_col(text, entry.span().start);
+                    return Err(SceneError::Invalid(Diagnostic {
+                        severity: Severity::Error,
+                        location: SourceLocation::new(&self.file, line, col),
+                        message: format!("texture key {k:?} is not a stage index"),
+                        help: Some("use \"0\" to \"7\"".into()),
+                    }));
                 }
             }
         }
         Ok(())
     }
 
-    /// The scene's texture overrides, by stage, resolved against the scene's directory.
+    /// Checks and decodes every texture entry, errors located in `text`.
+    fn resolve_textures(&self, text: &str) -> Result<Vec<(usize, TextureSource)>, SceneError> {
+        let mut out = Vec::new();
+        for (k, entry) in &self.textures {
+            let stage = k.parse::<usize>().unwrap_or_default();
+            let source = entry.get_ref().resolve().map_err(|e| {
+                let span = e.span.unwrap_or(entry.span());
+                let (line, col) = line_col(text, span.start);
+                SceneError::Invalid(Diagnostic {
+                    severity: Severity::Error,
+                    location: SourceLocation::new(&self.file, line, col),
+                    message: e.message,
+                    help: Some(e.help),
+                })
+            })?;
+            out.push((stage, source));
+        }
+        Ok(out)
+    }
+
+    /// The scene's PNG texture overrides (path and table `file` forms), by
+    /// stage, resolved against the scene's directory; see
+    /// [`Scene::texture_sources`] for every entry.
     pub fn texture_overrides(&self) -> Vec<(usize, PathBuf)> {
         self.textures
             .iter()
-            .filter_map(|(k, p)| Some((k.parse::<usize>().ok()?, self.base_dir.join(p))))
+            .filter_map(|(k, e)| Some((k.parse::<usize>().ok()?, self.base_dir.join(e.get_ref().file()?))))
             .collect()
     }
 

@@ -78,14 +78,14 @@ pub fn prepare(scene: &Scene) -> Result<PreparedSetup, RenderError> {
     }
     let mut textures: [Option<TextureImage>; MAX_STAGES] = Default::default();
     let setup_name = setup_path.display().to_string();
-    let scene_name = scene.file.display().to_string();
     for (stage, binding) in setup.textures.iter().enumerate() {
         if let Some(b) = binding {
             textures[stage] = Some(load_texture(&b.path, stage, &setup_name)?);
         }
     }
-    for (stage, path) in scene.texture_overrides() {
-        textures[stage] = Some(load_texture(&path, stage, &scene_name)?);
+    for (stage, source) in &scene.texture_sources {
+        let image = crate::textures::load_scene_texture(scene, *stage, source)?;
+        textures[*stage] = Some(crate::samplers::bump_view(&setup, *stage, source, image));
     }
     Ok(PreparedSetup { setup, textures })
 }

@@ -19,6 +19,7 @@
 //!   same levels and states.
 
 use texstage_model::sampler::{MipFilter, SamplerState, TextureAddress, TextureFilter};
+use texstage_model::scene_texture::TextureSource;
 use texstage_model::setup::StateRef;
 use texstage_model::texture::{self, TextureImage};
 use texstage_model::{StageSetup, TextureOp, MAX_STAGES};
@@ -93,6 +94,34 @@ pub fn stage_image(setup: &StageSetup, stage: usize, image: &TextureImage) -> Te
     } else {
         image.clone()
     }
+}
+
+/// A scene texture as bump stage `stage` reads it, before [`stage_image`]:
+/// a texture in a named unsigned format is read as the unsigned values it
+/// holds (du, dv in 0..1, as Direct3D reads unsigned data; BUMPENVMAP
+/// over such formats failed ValidateDevice on most cards), so it is
+/// float-stored here and [`stage_image`] leaves it alone. Signed formats
+/// are float already; a PNG of no named format keeps the `X8L8V8U8`-like
+/// reading; any other stage gets `image` unchanged.
+pub fn bump_view(
+    setup: &StageSetup,
+    stage: usize,
+    source: &TextureSource,
+    image: TextureImage,
+) -> TextureImage {
+    let named_unsigned = match source {
+        TextureSource::File { format, .. } => format.is_some_and(|f| !f.is_signed()),
+        TextureSource::Inline { format, .. } => !format.is_signed(),
+    };
+    if !is_bump_stage(setup, stage) || !named_unsigned || image.is_float() {
+        return image;
+    }
+    let texels: Vec<[f32; 4]> = image
+        .rgba8
+        .chunks_exact(4)
+        .map(|t| [0, 1, 2, 3].map(|c| f32::from(t[c]) / 255.0))
+        .collect();
+    TextureImage::from_f32(image.width, image.height, &texels)
 }
 
 /// The mip levels below `image` (already [`stage_image`]) that stage

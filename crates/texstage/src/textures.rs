@@ -4,6 +4,8 @@
 
 use std::path::{Path, PathBuf};
 
+use texstage_model::scene::Scene;
+use texstage_model::scene_texture::TextureSource;
 use texstage_model::texture::{TextureImage, MAX_TEXTURE_DIMENSION};
 
 /// A texture could not be loaded.
@@ -87,6 +89,28 @@ pub fn load_texture(path: &Path, stage: usize, named_in: &str) -> Result<Texture
         rgba8: image.into_raw(),
         rgba16f: Vec::new(),
     })
+}
+
+/// The image of one scene texture entry: an inline texture as decoded, or
+/// a PNG (relative to the scene file) quantised to the entry's format
+/// when it names one.
+pub fn load_scene_texture(
+    scene: &Scene,
+    stage: usize,
+    source: &TextureSource,
+) -> Result<TextureImage, TextureError> {
+    match source {
+        TextureSource::Inline { image, .. } => Ok(image.clone()),
+        TextureSource::File { path, format } => {
+            let image = load_texture(
+                &scene.base_dir.join(path),
+                stage,
+                &scene.file.display().to_string(),
+            )?;
+            // Scene validation only lets through formats a PNG quantises to.
+            Ok(format.and_then(|f| f.quantise(&image)).unwrap_or(image))
+        }
+    }
 }
 
 /// Writes RGBA8 pixels to a PNG file.
