@@ -6,6 +6,7 @@
 mod bump_filter;
 mod constant_inputs;
 mod disk_cache;
+mod formats;
 mod harness;
 mod post_cascade;
 mod random_setups;
