@@ -82,10 +82,11 @@ fn spirv_tool(tool: &str, args: &[&str], words: &[u32]) -> Option<Result<String,
     })
 }
 
-/// Which stages have a texture: the setup's `SetTexture` or the scene's override.
+/// Which stages have a texture: the setup's `SetTexture` or the scene's
+/// entry (a PNG or inline texels).
 fn bound_mask(setup: &texstage_model::StageSetup, scene: &Scene) -> [bool; MAX_STAGES] {
     let mut bound: [bool; MAX_STAGES] = std::array::from_fn(|n| setup.textures[n].is_some());
-    for (n, _) in scene.texture_overrides() {
+    for &(n, _) in &scene.texture_sources {
         bound[n] = true;
     }
     bound
