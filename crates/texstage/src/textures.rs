@@ -117,3 +117,45 @@ pub fn load_scene_texture(
 pub fn write_png(path: &Path, width: u32, height: u32, rgba8: &[u8]) -> Result<(), image::ImageError> {
     image::save_buffer(path, rgba8, width, height, image::ExtendedColorType::Rgba8)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scene(body: &str) -> Scene {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes/x.toml");
+        Scene::parse(&format!("setup = \"dot3.tss\"\n{body}"), &dir).unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    #[test]
+    fn png_with_a_format_is_quantised_to_it() {
+        let s = scene("[textures.0]\nfile = \"textures/bricks.png\"\nformat = \"A4R4G4B4\"\n");
+        let (stage, source) = &s.texture_sources[0];
+        let img = load_scene_texture(&s, *stage, source).unwrap();
+        let png = load_texture(&s.base_dir.join("textures/bricks.png"), 0, "test").unwrap();
+        assert_eq!((img.width, img.height), (png.width, png.height));
+        // 4-bit channels read back as multiples of 17, each the nearest to the PNG's byte.
+        for (q, p) in img.rgba8.iter().zip(&png.rgba8) {
+            assert_eq!(q % 17, 0);
+            assert!((i32::from(*q) - i32::from(*p)).abs() <= 8, "{p} -> {q}");
+        }
+        assert_ne!(img.rgba8, png.rgba8, "bricks.png is not already 4-bit");
+    }
+
+    #[test]
+    fn png_with_a_signed_format_is_float_stored() {
+        let s = scene("[textures.0]\nfile = \"textures/bump.png\"\nformat = \"V8U8\"\n");
+        let (stage, source) = &s.texture_sources[0];
+        let img = load_scene_texture(&s, *stage, source).unwrap();
+        assert!(img.is_float());
+        let png = load_texture(&s.base_dir.join("textures/bump.png"), 0, "test").unwrap();
+        // du = R as a signed byte / 127; B and A read 1 (V8U8 has neither).
+        let t = img.texel_f32(3, 5).unwrap();
+        let r = png.texel(3, 5)[0] as i8;
+        assert_eq!(
+            t[0],
+            texstage_model::half::round((f32::from(r) / 127.0).max(-1.0))
+        );
+        assert_eq!(t[2..], [1.0, 1.0]);
+    }
+}
