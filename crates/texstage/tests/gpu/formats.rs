@@ -10,7 +10,7 @@ use texstage::samplers::bump_view;
 use texstage::textures::load_scene_texture;
 use texstage::PreparedSetup;
 use texstage_model::format::TextureFormat;
-use texstage_model::sampler::TextureFilter;
+use texstage_model::sampler::{MipFilter, TextureFilter};
 use texstage_model::scene::Scene;
 use texstage_model::stage::Combiner;
 use texstage_model::{Arg, ArgSource, StageSetup, TextureImage, TextureOp, MAX_STAGES};
@@ -144,6 +144,34 @@ fn gpu_bilinear_formats_match_the_reference() {
             let cmp = render_and_compare(r, &prepared, [1.0; 4], [0.0; 4], [16, 16]);
             eprintln!("{format} bilinear: max error {:.3}/255", cmp.max_error);
             assert_within(&cmp, 1.0, &format!("{format} bilinear"));
+        }
+    });
+}
+
+#[test]
+fn gpu_format_mip_chains_match_the_reference() {
+    // A 16×16 texture on a 4×4 target: λ = 2, so MIPFILTER POINT samples
+    // level 2 (4×4) at its texel centres; the box-filtered chain of the
+    // decoded texels (RGBA8 or f16) is what both sides read.
+    let mut setup = show_texture();
+    let sampler = &mut setup.samplers[0];
+    (sampler.mag_filter, sampler.min_filter) = (TextureFilter::Linear, TextureFilter::Linear);
+    sampler.mip_filter = MipFilter::Point;
+    with_renderer(|r| {
+        for format in [
+            TextureFormat::A1R5G5B5,
+            TextureFormat::P8,
+            TextureFormat::Dxt1,
+            TextureFormat::V8U8,
+            TextureFormat::L6V5U5,
+        ] {
+            let prepared = PreparedSetup {
+                setup: setup.clone(),
+                textures: scene_textures(&setup, &inline_entry(0, format, 16, 16)),
+            };
+            let cmp = render_and_compare(r, &prepared, [1.0; 4], [0.0; 4], [4, 4]);
+            eprintln!("{format} mip level 2: max error {:.3}/255", cmp.max_error);
+            assert_within(&cmp, 1.0, &format!("{format} mip level 2"));
         }
     });
 }
