@@ -10,6 +10,7 @@
 //! - [`scene`]: TOML scene files (geometry, camera, light, textures).
 //! - [`post_cascade`]: the render state applied after the cascade
 //!   (specular add, fog, alpha test, blending, colour write mask).
+//! - [`vertices`]: a scene's explicit vertices (XYZRHW or clip/world space).
 //! - [`color`]: `D3DCOLOR` packing helpers.
 //!
 //! Nothing here assumes float arithmetic for the combiner: colours are kept
@@ -19,6 +20,7 @@
 
 pub mod color;
 pub mod diag;
+pub mod fvf;
 pub mod half;
 pub mod post_cascade;
 pub mod sampler;
@@ -28,6 +30,7 @@ pub mod stage;
 pub mod texcoord;
 pub mod texture;
 pub mod tss;
+pub mod vertices;
 
 pub use diag::{Diagnostic, Severity, SourceLocation};
 pub use setup::{RenderState, StageSetup};

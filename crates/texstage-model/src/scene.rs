@@ -88,6 +88,60 @@ pub enum Shape {
     FullscreenQuad,
     /// A square in the z = 0 plane split into `divisions`² quads.
     TessellatedQuad,
+    /// `[[geometry.vertices]]`, every three a triangle (`D3DPT_TRIANGLELIST`).
+    Triangles,
+    /// `[[geometry.vertices]]` as a triangle strip (`D3DPT_TRIANGLESTRIP`).
+    Strip,
+}
+
+impl Shape {
+    /// The primitive of an explicit-vertex shape; `None` for generated shapes.
+    pub fn primitive(self) -> Option<crate::vertices::Primitive> {
+        use crate::vertices::Primitive;
+        match self {
+            Shape::Triangles => Some(Primitive::TriangleList),
+            Shape::Strip => Some(Primitive::TriangleStrip),
+            Shape::FullscreenQuad | Shape::TessellatedQuad => None,
+        }
+    }
+}
+
+/// The API whose rasterisation conventions the scene follows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Api {
+    /// Direct3D 7: pixel centres at integer coordinates, as Direct3D 9.
+    D3d7,
+    /// Direct3D 8: as Direct3D 9.
+    D3d8,
+    /// Direct3D 9: pixel (x, y) is shaded at screen position (x, y).
+    #[default]
+    D3d9,
+    /// Direct3D 10 and later: pixel centres at (x + 0.5, y + 0.5), as Vulkan.
+    D3d10,
+    /// Vulkan: pixel centres at (x + 0.5, y + 0.5).
+    Vulkan,
+}
+
+/// Where a pixel's sample point lies relative to its integer coordinates.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum PixelCentre {
+    /// At (x + 0.5, y + 0.5): Vulkan, OpenGL, Direct3D 10+.
+    #[default]
+    HalfIntegers,
+    /// At (x, y): Direct3D 9 and earlier ("Directly Mapping Texels to
+    /// Pixels (Direct3D 9)", MSDN).
+    Integers,
+}
+
+impl Api {
+    /// The API's pixel-centre convention.
+    pub fn pixel_centre(self) -> PixelCentre {
+        match self {
+            Api::D3d7 | Api::D3d8 | Api::D3d9 => PixelCentre::Integers,
+            Api::D3d10 | Api::Vulkan => PixelCentre::HalfIntegers,
+        }
+    }
 }
 
 /// Emboss texture-coordinate offsetting (the lecture's §1).
@@ -136,6 +190,9 @@ pub struct Geometry {
     /// missing components get Direct3D's values ([`crate::texcoord`]).
     #[serde(default)]
     pub texcoord_sizes: crate::texcoord::TexCoordSizes,
+    /// Explicit vertices (`shape = "triangles"` or `"strip"`), see [`crate::vertices`].
+    #[serde(default)]
+    pub vertices: Vec<toml::Spanned<crate::vertices::SceneVertex>>,
 }
 
 impl Default for Geometry {
@@ -151,6 +208,7 @@ impl Default for Geometry {
             emboss: None,
             rotate_deg: [0.0; 3],
             texcoord_sizes: Default::default(),
+            vertices: Vec::new(),
         }
     }
 }
@@ -238,6 +296,9 @@ pub struct Scene {
     /// Clear colour.
     #[serde(default = "opaque_black")]
     pub clear: ColorValue,
+    /// The API whose pixel-centre convention the scene follows (default `"d3d9"`).
+    #[serde(default)]
+    pub api: Api,
     /// Geometry.
     #[serde(default)]
     pub geometry: Geometry,
@@ -349,6 +410,7 @@ impl Scene {
             ));
         }
         let g = &self.geometry;
+        self.validate_vertices(text)?;
         if g.divisions == 0 || g.divisions > 512 {
             return Err(self.error_at(
                 text,
@@ -428,6 +490,59 @@ impl Scene {
             }
         }
         Ok(())
+    }
+
+    fn validate_vertices(&self, text: &str) -> Result<(), SceneError> {
+        let g = &self.geometry;
+        let located = |offset: usize, message: String, help: &str| {
+            let (line, col) = line_col(text, offset);
+            SceneError::Invalid(Diagnostic {
+                severity: Severity::Error,
+                location: SourceLocation::new(&self.file, line, col),
+                message,
+                help: Some(help.into()),
+            })
+        };
+        let Some(primitive) = g.shape.primitive() else {
+            if let Some(v) = g.vertices.first() {
+                return Err(located(
+                    v.span().start,
+                    format!("vertices are given but shape is {:?}", g.shape),
+                    "set shape = \"triangles\" or \"strip\" to draw them",
+                ));
+            }
+            return Ok(());
+        };
+        let generated_only = [
+            ("light_in_diffuse", g.light_in_diffuse),
+            ("emboss", g.emboss.is_some()),
+            ("texcoord_sizes", g.texcoord_sizes != Default::default()),
+            ("rotate_deg", g.rotate_deg != [0.0; 3]),
+        ];
+        if let Some((key, _)) = generated_only.iter().find(|(_, set)| *set) {
+            return Err(self.error_at(
+                text,
+                key,
+                format!("{key} applies to generated quads, not to explicit vertices"),
+                "give each vertex its own colours and coordinates (tex = [[u, v], ...])",
+            ));
+        }
+        let vertices: Vec<_> = g.vertices.iter().map(|v| v.get_ref().clone()).collect();
+        if vertices.is_empty() {
+            return Err(self.error_at(
+                text,
+                "shape",
+                format!("shape {:?} needs [[geometry.vertices]]", g.shape),
+                "add vertices: [[geometry.vertices]] with xyzrhw = [x, y, z, rhw] or position = [x, y, z]",
+            ));
+        }
+        crate::vertices::check_vertices(&vertices, primitive).map_err(|p| {
+            let offset = match p.vertex {
+                Some(i) => g.vertices[i].span().start,
+                None => text.find("shape").unwrap_or(0),
+            };
+            located(offset, p.message, &p.help)
+        })
     }
 
     /// The scene's texture overrides, by stage, resolved against the scene's directory.

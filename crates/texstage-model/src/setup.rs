@@ -132,6 +132,8 @@ pub struct StageSetup {
     pub textures: [Option<TextureBinding>; MAX_STAGES],
     /// Sampler state of each stage (`SetSamplerState`; DX7/DX8 stage states).
     pub samplers: [SamplerState; MAX_STAGES],
+    /// The vertex format `SetFVF` declared, if any ([`crate::fvf`]).
+    pub vertex_format: Option<crate::fvf::VertexFormat>,
     /// Where each explicitly written value came from.
     pub origins: BTreeMap<StateRef, SourceLocation>,
     /// Warnings: lines and states the file contains that texstage does not model.
@@ -145,6 +147,7 @@ impl Default for StageSetup {
             render: RenderState::default(),
             textures: Default::default(),
             samplers: [SamplerState::default(); MAX_STAGES],
+            vertex_format: None,
             origins: BTreeMap::new(),
             warnings: Vec::new(),
         }
@@ -173,5 +176,6 @@ impl StageSetup {
             && self.render == other.render
             && self.textures == other.textures
             && self.samplers == other.samplers
+            && self.vertex_format == other.vertex_format
     }
 }

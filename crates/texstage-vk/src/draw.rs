@@ -151,8 +151,8 @@ pub(crate) fn draw(ctx: &Context, pipeline: &Pipeline, inputs: &DrawInputs<'_>) 
         // SAFETY: inside the render pass the pipeline was created for.
         unsafe { dev.cmd_bind_pipeline(cb, vk::PipelineBindPoint::GRAPHICS, pipeline.raw) };
         let viewport = vk::Viewport {
-            x: 0.0,
-            y: 0.0,
+            x: inputs.viewport_offset[0],
+            y: inputs.viewport_offset[1],
             width: width as f32,
             height: height as f32,
             min_depth: 0.0,

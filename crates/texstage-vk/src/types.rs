@@ -324,6 +324,12 @@ pub struct DrawInputs<'a> {
     /// How many times to submit the recorded frame (>= 1); the output is
     /// the last one.
     pub frames: u32,
+    /// Added to the viewport's x and y, in pixels: `[0.0, 0.0]` samples
+    /// Vulkan's pixel centres (x + 0.5, y + 0.5); `[0.5, 0.5]` moves the
+    /// image so each pixel is shaded at the integer screen position the
+    /// geometry names, Direct3D 9's convention (DXVK's viewport correction,
+    /// doitsujin/dxvk#1864).
+    pub viewport_offset: [f32; 2],
 }
 
 /// The rendered image and timings.

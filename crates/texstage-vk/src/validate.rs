@@ -191,6 +191,16 @@ pub(crate) fn draw_inputs(
     if inputs.frames == 0 {
         return invalid("frames must be at least 1");
     }
+    if inputs
+        .viewport_offset
+        .iter()
+        .any(|v| !v.is_finite() || v.abs() > 1.0)
+    {
+        return invalid(format!(
+            "viewport_offset {:?} must be finite and within one pixel",
+            inputs.viewport_offset
+        ));
+    }
     if inputs.vertex_count == 0 {
         return invalid("vertex_count is 0");
     }

@@ -188,6 +188,7 @@ fn inputs<'a>(verts: &'a [f32], textures: &'a [TextureData<'a>]) -> DrawInputs<'
         textures,
         clear_color: [0.0; 4],
         frames: 1,
+        viewport_offset: [0.0, 0.0],
     }
 }
 

@@ -384,6 +384,7 @@ impl Renderer {
                 textures: &textures,
                 clear_color: clear,
                 frames: frames.max(1),
+                viewport_offset: [0.0, 0.0],
             },
         )?;
         Ok(Rendered {

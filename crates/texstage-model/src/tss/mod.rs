@@ -166,6 +166,8 @@ mod tests_d3d;
 #[cfg(test)]
 mod tests_errors;
 #[cfg(test)]
+mod tests_fvf;
+#[cfg(test)]
 mod tests_native;
 #[cfg(test)]
 mod tests_prop;

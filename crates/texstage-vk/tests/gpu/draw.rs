@@ -49,6 +49,7 @@ fn gpu_ubo_color_fills_every_pixel() {
                     textures: &[],
                     clear_color: [1.0, 0.0, 1.0, 1.0],
                     frames: 1,
+                    viewport_offset: [0.0, 0.0],
                 },
             )
             .expect("draw");
@@ -115,6 +116,7 @@ fn gpu_texture_nearest_texels_come_back_exactly_row0_on_top() {
                     textures: &textures,
                     clear_color: [0.0; 4],
                     frames: 1,
+                    viewport_offset: [0.0, 0.0],
                 },
             )
             .unwrap();
@@ -196,6 +198,7 @@ fn gpu_four_stages_two_textures_at_bindings_1_and_2() {
                     textures: &textures,
                     clear_color: [0.0; 4],
                     frames: 1,
+                    viewport_offset: [0.0, 0.0],
                 },
             )
             .unwrap();
@@ -252,6 +255,7 @@ fn gpu_alpha_blend_over_clear_color() {
                     textures: &[],
                     clear_color: [0.0, 0.0, 1.0, 1.0],
                     frames: 1,
+                    viewport_offset: [0.0, 0.0],
                 },
             )
             .unwrap();
@@ -303,6 +307,7 @@ fn gpu_strip_without_attributes_and_256_timing() {
                     textures: &[],
                     clear_color: [1.0, 0.0, 0.0, 1.0],
                     frames: 5,
+                    viewport_offset: [0.0, 0.0],
                 },
             )
             .unwrap();
@@ -349,6 +354,7 @@ fn gpu_pipeline_is_reusable_across_sizes_and_outlives_context() {
                     textures: &[],
                     clear_color: [0.0; 4],
                     frames: 2,
+                    viewport_offset: [0.0, 0.0],
                 },
             )
             .unwrap();
@@ -427,6 +433,7 @@ fn gpu_address_modes_including_mirror_once() {
                         textures: &tex,
                         clear_color: [0.0; 4],
                         frames: 1,
+                        viewport_offset: [0.0, 0.0],
                     },
                 )
                 .unwrap();

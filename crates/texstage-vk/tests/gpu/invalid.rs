@@ -53,6 +53,7 @@ fn gpu_invalid_draw_inputs_are_rejected() {
             textures: &good_tex,
             clear_color: [0.0; 4],
             frames: 1,
+            viewport_offset: [0.0, 0.0],
         };
         assert!(ctx.draw(&pipeline, &good).is_ok());
 
@@ -245,6 +246,7 @@ fn gpu_pipeline_from_another_context_is_rejected() {
             textures: &tex,
             clear_color: [0.0; 4],
             frames: 1,
+            viewport_offset: [0.0, 0.0],
         };
         expect_invalid(ctx_a.draw(&pipeline, &inputs), "another Context");
         assert!(ctx_b.draw(&pipeline, &inputs).is_ok());

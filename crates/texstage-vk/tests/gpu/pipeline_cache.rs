@@ -55,6 +55,7 @@ fn draw_works(ctx: &Context) {
                 textures: &[],
                 clear_color: [1.0, 0.0, 1.0, 1.0],
                 frames: 1,
+                viewport_offset: [0.0, 0.0],
             },
         )
         .expect("draw");

@@ -45,6 +45,7 @@ fn sample_one(
             textures: &[tex],
             clear_color: [0.0; 4],
             frames: 1,
+            viewport_offset: [0.0, 0.0],
         },
     )
     .expect("draw")

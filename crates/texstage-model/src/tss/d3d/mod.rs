@@ -9,6 +9,7 @@
 //! honoured or dropped.
 
 mod calls;
+mod fvf;
 mod render;
 mod samplers;
 mod transform;
@@ -43,6 +44,7 @@ enum Method {
     Texture,
     SamplerState,
     Transform,
+    Fvf,
 }
 
 /// The device method a name calls, and whether it is the C macro form
@@ -58,6 +60,7 @@ fn method(name: &str) -> Option<(Method, bool)> {
         "SetTexture" => Method::Texture,
         "SetSamplerState" => Method::SamplerState,
         "SetTransform" => Method::Transform,
+        "SetFVF" => Method::Fvf,
         _ => return None,
     };
     Some((m, macro_form))
@@ -292,6 +295,7 @@ impl Parser<'_> {
             Method::RenderState => "state, value",
             Method::Texture => "stage, texture",
             Method::Transform => "state, matrix",
+            Method::Fvf => "fvf",
         };
         let params = if macro_form {
             format!("device, {base}")
@@ -312,6 +316,7 @@ impl Parser<'_> {
             Method::Texture => self.texture(&mut c, &call)?,
             Method::SamplerState => self.sampler_state(&mut c, &call)?,
             Method::Transform => self.set_transform(&mut c, &call)?,
+            Method::Fvf => self.set_fvf(&mut c, &call)?,
         }
         for _ in 0..opens {
             c.expect(")", "to close the parenthesis around the call")?;
