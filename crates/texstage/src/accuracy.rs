@@ -31,14 +31,41 @@ impl ErrorStats {
     }
 }
 
-/// Compares `rgba8` (the GPU's image of `scene`) with the reference.
+/// The CPU rasteriser's interpolants for every pixel of `scene` as
+/// `prepared` draws it (primitive, vertex format, pixel centres, shade mode).
+pub fn scene_samples(
+    scene: &Scene,
+    prepared: &PreparedSetup,
+) -> Result<Vec<Option<crate::raster::Sample>>, crate::vertices::FormatMismatch> {
+    let drawn = crate::vertices::build(scene, prepared.setup.vertex_format.as_ref())?;
+    let vertices = crate::vertices::as_triangle_list(&drawn.data, drawn.primitive);
+    let options = crate::raster::RasterOptions {
+        centre: scene.api.pixel_centre(),
+        flat: false,
+    };
+    Ok(crate::raster::rasterize_with(&vertices, scene.size, options))
+}
+
+/// Why a comparison could not be made.
+#[derive(Debug, thiserror::Error)]
+pub enum AccuracyError {
+    /// The reference failed.
+    #[error(transparent)]
+    Reference(#[from] ReferenceError),
+    /// The scene's vertices and the setup's vertex format disagree.
+    #[error(transparent)]
+    Geometry(#[from] crate::vertices::FormatMismatch),
+}
+
+/// Compares `rgba8` (the GPU's image of `scene`) with the reference, on
+/// the pixels the CPU rasteriser covers with the scene's primitive,
+/// pixel-centre convention and shade mode.
 pub fn compare_with_reference(
     scene: &Scene,
     prepared: &PreparedSetup,
     rgba8: &[u8],
-) -> Result<ErrorStats, ReferenceError> {
-    let (vertices, _) = crate::geometry::build(scene);
-    let samples = crate::raster::rasterize(&vertices, scene.size);
+) -> Result<ErrorStats, AccuracyError> {
+    let samples = scene_samples(scene, prepared)?;
     // Each stage's mip chain and sampler state, as the GPU samples them.
     let chains: [Option<Vec<TextureImage>>; MAX_STAGES] = std::array::from_fn(|i| {
         let image = prepared.textures[i].as_ref()?;

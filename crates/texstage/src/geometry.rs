@@ -28,7 +28,8 @@ pub struct Vertex {
 }
 
 impl Vertex {
-    fn write(&self, out: &mut Vec<f32>) {
+    /// Appends the vertex in the host layout.
+    pub fn write(&self, out: &mut Vec<f32>) {
         for v in [self.position, self.diffuse, self.specular]
             .iter()
             .chain(self.texcoords.iter())
@@ -97,9 +98,18 @@ pub fn view_projection(scene: &Scene) -> Mat4 {
     }
 }
 
-/// Builds the vertex data (triangle list) and returns it with its vertex count.
+/// Builds the vertex data (triangle list) and returns it with its vertex
+/// count; explicit vertices (a strip expanded) without a vertex format.
 pub fn build(scene: &Scene) -> (Vec<f32>, u32) {
     let g = &scene.geometry;
+    if let Some(primitive) = g.shape.primitive() {
+        let Ok(drawn) = crate::vertices::build(scene, None) else {
+            unreachable!("without a vertex format nothing can mismatch")
+        };
+        let list = crate::vertices::as_triangle_list(&drawn.data, primitive);
+        let count = (list.len() / (VERTEX_VEC4S * 4)) as u32;
+        return (list, count);
+    }
     let (grid, to_world): (u32, Box<dyn Fn(f32, f32) -> Vec3>) = match g.shape {
         // Clip space directly: x, y in −1..1; the camera does not apply.
         Shape::FullscreenQuad => (1, Box::new(|s, t| Vec3::new(2.0 * s - 1.0, 1.0 - 2.0 * t, 0.0))),
@@ -111,10 +121,11 @@ pub fn build(scene: &Scene) -> (Vec<f32>, u32) {
                 Box::new(move |s, t| r * Vec3::new((s - 0.5) * e, (0.5 - t) * e, 0.0)),
             )
         }
+        Shape::Triangles | Shape::Strip => unreachable!("explicit vertices returned above"),
     };
     let vp = match g.shape {
         Shape::FullscreenQuad => Mat4::IDENTITY,
-        Shape::TessellatedQuad => view_projection(scene),
+        _ => view_projection(scene),
     };
     let diffuse = Vec4::from(g.diffuse.to_unit());
     let specular = Vec4::from(g.specular.to_unit());

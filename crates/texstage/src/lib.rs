@@ -2,7 +2,8 @@
 //! and drawn through Vulkan (lavapipe by default).
 //!
 //! This crate is the glue the `texstage` binary and the GPU tests share:
-//! [`geometry`] builds a scene's vertices, [`textures`] loads its PNGs,
+//! [`geometry`] builds a scene's generated quads, [`vertices`] its explicit
+//! vertices and the setup's vertex format, [`textures`] loads its PNGs,
 //! [`render`] runs key → shader → pipeline → draw with in-memory caches,
 //! [`pipeline_state`] maps blending and the colour write mask to Vulkan,
 //! [`samplers`] maps each stage's sampler state (and its mip chain).
@@ -16,5 +17,6 @@ pub mod raster;
 pub mod render;
 pub mod samplers;
 pub mod textures;
+pub mod vertices;
 
 pub use render::{prepare, PreparedSetup, RenderError, Rendered, Renderer};

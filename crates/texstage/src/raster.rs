@@ -7,11 +7,18 @@
 //! wins), so comparisons should skip pixels on triangle edges; interior
 //! pixels are what the tests compare.
 //!
+//! Pixel (x, y) is sampled at (x + 0.5, y + 0.5) in Vulkan's convention
+//! and at (x, y) in Direct3D 9's ([`RasterOptions::centre`]; the GPU gets
+//! the same by a half-pixel viewport shift). With flat shading
+//! ([`RasterOptions::flat`]) diffuse and specular are the first vertex's
+//! of each triangle (D3DSHADE_FLAT; MSDN "Flat Shading (Direct3D 9)").
+//!
 //! Texture-coordinate derivatives are coarse 2×2-quad differences, as
 //! lavapipe takes them: every pixel of the quad whose top-left pixel is
 //! (x & !1, y & !1) gets that pixel's right and lower neighbour minus it,
 //! on the covering triangle's (perspective-correct) plane.
 
+use texstage_model::scene::PixelCentre;
 use texstage_model::MAX_STAGES;
 use texstage_reference::{Derivatives, PixelInputs};
 use texstage_shadergen::VERTEX_VEC4S;
@@ -28,6 +35,25 @@ pub struct Sample {
     pub edge_distance: f32,
     /// Screen-space derivatives of each texture-coordinate set's (u, v).
     pub texcoord_derivatives: [Derivatives; MAX_STAGES],
+}
+
+/// How pixels are sampled and colours interpolated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct RasterOptions {
+    /// The pixel-centre convention.
+    pub centre: PixelCentre,
+    /// Flat shading: diffuse and specular from each triangle's first vertex.
+    pub flat: bool,
+}
+
+impl RasterOptions {
+    /// Where pixel `p`'s sample lies: `p + offset`.
+    fn offset(&self) -> f32 {
+        match self.centre {
+            PixelCentre::HalfIntegers => 0.5,
+            PixelCentre::Integers => 0.0,
+        }
+    }
 }
 
 struct ScreenVertex {
@@ -56,10 +82,20 @@ fn to_screen(v: &[f32], size: [u32; 2]) -> Option<ScreenVertex> {
 
 /// Interpolates the triangle list `vertices` at the centre of pixel (px, py).
 pub fn sample_at(vertices: &[f32], size: [u32; 2], px: u32, py: u32) -> Option<Sample> {
-    let (cx, cy) = (px as f32 + 0.5, py as f32 + 0.5);
+    sample_at_with(vertices, size, px, py, RasterOptions::default())
+}
+
+/// [`sample_at`] with the given options.
+pub fn sample_at_with(
+    vertices: &[f32],
+    size: [u32; 2],
+    px: u32,
+    py: u32,
+    options: RasterOptions,
+) -> Option<Sample> {
     vertices.chunks_exact(3 * FLOATS).find_map(|tri| {
         let screen = screen_triangle(tri, size)?;
-        sample_triangle(tri, &screen, cx, cy)
+        sample_triangle(tri, &screen, px, py, options)
     })
 }
 
@@ -67,6 +103,11 @@ pub fn sample_at(vertices: &[f32], size: [u32; 2], px: u32, py: u32) -> Option<S
 /// where no triangle covers the pixel centre). Linear in pixels: each
 /// triangle only visits the pixels of its bounding box.
 pub fn rasterize(vertices: &[f32], size: [u32; 2]) -> Vec<Option<Sample>> {
+    rasterize_with(vertices, size, RasterOptions::default())
+}
+
+/// [`rasterize`] with the given options.
+pub fn rasterize_with(vertices: &[f32], size: [u32; 2], options: RasterOptions) -> Vec<Option<Sample>> {
     let mut out = vec![None; size[0] as usize * size[1] as usize];
     for tri in vertices.chunks_exact(3 * FLOATS) {
         let Some(screen) = screen_triangle(tri, size) else {
@@ -77,17 +118,17 @@ pub fn rasterize(vertices: &[f32], size: [u32; 2]) -> Vec<Option<Sample>> {
         let clamp = |v: f32, max: u32| (v.max(0.0) as u32).min(max);
         let (x0, x1) = (
             clamp(xs.clone().fold(f32::MAX, f32::min).floor(), size[0]),
-            clamp(xs.fold(f32::MIN, f32::max).ceil(), size[0]),
+            clamp(xs.fold(f32::MIN, f32::max).ceil() + 1.0, size[0]),
         );
         let (y0, y1) = (
             clamp(ys.clone().fold(f32::MAX, f32::min).floor(), size[1]),
-            clamp(ys.fold(f32::MIN, f32::max).ceil(), size[1]),
+            clamp(ys.fold(f32::MIN, f32::max).ceil() + 1.0, size[1]),
         );
         for y in y0..y1 {
             for x in x0..x1 {
                 let slot = &mut out[(y * size[0] + x) as usize];
                 if slot.is_none() {
-                    *slot = sample_triangle(tri, &screen, x as f32 + 0.5, y as f32 + 0.5);
+                    *slot = sample_triangle(tri, &screen, x, y, options);
                 }
             }
         }
@@ -103,7 +144,15 @@ fn screen_triangle(tri: &[f32], size: [u32; 2]) -> Option<[ScreenVertex; 3]> {
     ])
 }
 
-fn sample_triangle(tri: &[f32], screen: &[ScreenVertex; 3], cx: f32, cy: f32) -> Option<Sample> {
+fn sample_triangle(
+    tri: &[f32],
+    screen: &[ScreenVertex; 3],
+    px: u32,
+    py: u32,
+    options: RasterOptions,
+) -> Option<Sample> {
+    let offset = options.offset();
+    let (cx, cy) = (px as f32 + offset, py as f32 + offset);
     let verts = [&tri[..FLOATS], &tri[FLOATS..2 * FLOATS], &tri[2 * FLOATS..]];
     let [a, b, c] = screen;
     let area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
@@ -130,9 +179,15 @@ fn sample_triangle(tri: &[f32], screen: &[ScreenVertex; 3], cx: f32, cy: f32) ->
             (pa * verts[0][offset + k] + pb * verts[1][offset + k] + pc * verts[2][offset + k]) / sum
         })
     };
+    let first = |o: usize| -> [f32; 4] { std::array::from_fn(|k| verts[0][o + k]) };
+    let (diffuse, specular) = if options.flat {
+        (first(4), first(8))
+    } else {
+        (lerp(4), lerp(8))
+    };
     let inputs = PixelInputs {
-        diffuse: lerp(4),
-        specular: lerp(8),
+        diffuse,
+        specular,
         texcoords: std::array::from_fn(|set| lerp(12 + 4 * set)),
         // Depth is interpolated linearly in screen space, not perspective-correctly.
         depth: wa * a.z + wb * b.z + wc * c.z,
@@ -140,18 +195,18 @@ fn sample_triangle(tri: &[f32], screen: &[ScreenVertex; 3], cx: f32, cy: f32) ->
     Some(Sample {
         inputs,
         edge_distance,
-        texcoord_derivatives: quad_derivatives(verts, screen, area, cx, cy),
+        texcoord_derivatives: quad_derivatives(verts, screen, area, [px, py], offset),
     })
 }
 
-/// Coarse derivatives of every set's (u, v) for the 2×2 quad holding the
-/// pixel centred at (cx, cy), on the plane of the triangle `verts`.
+/// Coarse derivatives of every set's (u, v) for the 2×2 quad holding
+/// `pixel` (sampled at pixel + `offset`), on the plane of the triangle `verts`.
 fn quad_derivatives(
     verts: [&[f32]; 3],
     screen: &[ScreenVertex; 3],
     area: f32,
-    cx: f32,
-    cy: f32,
+    pixel: [u32; 2],
+    offset: f32,
 ) -> [Derivatives; MAX_STAGES] {
     let [a, b, c] = screen;
     let uv_at = |x: f32, y: f32| -> [[f32; 2]; MAX_STAGES] {
@@ -166,8 +221,8 @@ fn quad_derivatives(
             })
         })
     };
-    let corner = |p: f32| ((p.floor() as i64) & !1) as f32 + 0.5;
-    let (qx, qy) = (corner(cx), corner(cy));
+    let corner = |p: u32| (p & !1) as f32 + offset;
+    let (qx, qy) = (corner(pixel[0]), corner(pixel[1]));
     let (t00, t10, t01) = (uv_at(qx, qy), uv_at(qx + 1.0, qy), uv_at(qx, qy + 1.0));
     std::array::from_fn(|set| Derivatives {
         dx: [t10[set][0] - t00[set][0], t10[set][1] - t00[set][1]],

@@ -47,9 +47,61 @@ pub enum RenderError {
         /// What the device lacks.
         error: crate::samplers::SamplerError,
     },
+    /// The scene's vertices and the setup's `SetFVF` disagree; `file` is
+    /// `path:line:col` of the `SetFVF` call when the setup made one.
+    #[error("{file}: error: {error}\n  help: {}", error.help)]
+    Geometry {
+        /// The setup (or scene) file, located where it can be.
+        file: String,
+        /// What disagrees.
+        error: crate::vertices::FormatMismatch,
+    },
     /// The Vulkan layer.
     #[error(transparent)]
     Vulkan(#[from] vk::VkError),
+}
+
+/// How a draw assembles and samples its vertices.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct DrawOptions {
+    /// Triangle list or strip.
+    pub primitive: texstage_model::vertices::Primitive,
+    /// Pixel-centre convention: the default, Vulkan's half-integer
+    /// centres, is what the fullscreen-quad tests sample texel centres
+    /// with; scenes use their `api`'s (Direct3D 9: integer centres).
+    pub centre: texstage_model::scene::PixelCentre,
+}
+
+impl DrawOptions {
+    /// The viewport shift that gives `centre` on Vulkan: half a pixel
+    /// towards +x, +y for Direct3D 9's integer centres, as DXVK corrects
+    /// its D3D9 viewports (doitsujin/dxvk#1864, `d3d9_device.cpp`
+    /// viewport "cf" offset; SPIRV-Cross#2291 recommends the same fix-up).
+    pub fn viewport_offset(&self) -> [f32; 2] {
+        match self.centre {
+            texstage_model::scene::PixelCentre::HalfIntegers => [0.0, 0.0],
+            texstage_model::scene::PixelCentre::Integers => [0.5, 0.5],
+        }
+    }
+
+    fn topology(&self) -> vk::Topology {
+        match self.primitive {
+            texstage_model::vertices::Primitive::TriangleList => vk::Topology::TriangleList,
+            texstage_model::vertices::Primitive::TriangleStrip => vk::Topology::TriangleStrip,
+        }
+    }
+}
+
+/// What `scene` draws under `setup`'s vertex format, located on error.
+pub fn scene_geometry(
+    scene: &Scene,
+    setup: &StageSetup,
+) -> Result<crate::vertices::DrawGeometry, RenderError> {
+    crate::vertices::build(scene, setup.vertex_format.as_ref()).map_err(|error| {
+        let at = setup.origin(texstage_model::setup::StateRef::render("FVF"));
+        let file = at.map_or_else(|| scene.file.display().to_string(), |loc| loc.to_string());
+        RenderError::Geometry { file, error }
+    })
 }
 
 /// A stage setup with its textures loaded: everything a draw needs besides geometry.
@@ -69,12 +121,20 @@ impl PreparedSetup {
 }
 
 /// Loads the scene's setup file and textures, and applies the scene's
-/// overrides (texture bindings, light in TEXTUREFACTOR).
+/// overrides (texture bindings, light in TEXTUREFACTOR). For
+/// pre-transformed vertices the texture matrices become the identity:
+/// Direct3D does not apply them to XYZRHW vertices (the TEXTURETRANSFORMFLAGS
+/// count and projection still apply; peers-fixed-function.md d.14, DXVK PR #4015).
 pub fn prepare(scene: &Scene) -> Result<PreparedSetup, RenderError> {
     let setup_path = scene.setup_path();
     let mut setup = load_tss(&setup_path)?;
     if scene.light.tfactor {
         setup.render.texture_factor = geometry::light_tfactor(scene);
+    }
+    if scene_geometry(scene, &setup)?.pretransformed {
+        for stage in &mut setup.stages {
+            stage.transform.matrix = texstage_model::stage::IDENTITY;
+        }
     }
     let mut textures: [Option<TextureImage>; MAX_STAGES] = Default::default();
     let setup_name = setup_path.display().to_string();
@@ -159,8 +219,8 @@ pub struct Rendered {
 /// saved on drop (or by [`Renderer::save_pipeline_cache`]).
 pub struct Renderer {
     ctx: vk::Context,
-    /// Keyed by the shader and the blend / write-mask state.
-    pipelines: HashMap<(ShaderKey, PipelineState), CachedPipeline>,
+    /// Keyed by the shader, the blend / write-mask state and the topology.
+    pipelines: HashMap<(ShaderKey, PipelineState, vk::Topology), CachedPipeline>,
     options: Options,
     disk: Option<DiskCache>,
     cache_events: Vec<CacheEvent>,
@@ -263,20 +323,26 @@ impl Renderer {
     /// Renders a scene file.
     pub fn render_scene(&mut self, scene: &Scene, frames: u32) -> Result<Rendered, RenderError> {
         let prepared = prepare(scene)?;
-        let (vertices, count) = geometry::build(scene);
+        let drawn = scene_geometry(scene, &prepared.setup)?;
         let setup_name = scene.setup_path().display().to_string();
-        self.draw(
+        let options = DrawOptions {
+            primitive: drawn.primitive,
+            centre: scene.api.pixel_centre(),
+        };
+        self.draw_with(
             &prepared,
             &setup_name,
-            &vertices,
-            count,
+            &drawn.data,
+            drawn.count,
             scene.size,
             scene.clear.to_unit(),
             frames,
+            options,
         )
     }
 
-    /// Draws a prepared setup over the given vertices.
+    /// Draws a prepared setup over the given triangle list, Vulkan pixel
+    /// centres ([`DrawOptions::default`]).
     #[allow(clippy::too_many_arguments)]
     pub fn draw(
         &mut self,
@@ -288,6 +354,33 @@ impl Renderer {
         clear: [f32; 4],
         frames: u32,
     ) -> Result<Rendered, RenderError> {
+        let options = DrawOptions::default();
+        self.draw_with(
+            prepared,
+            setup_name,
+            vertices,
+            vertex_count,
+            size,
+            clear,
+            frames,
+            options,
+        )
+    }
+
+    /// Draws a prepared setup over the given vertices, assembled and
+    /// sampled as `options` says.
+    #[allow(clippy::too_many_arguments)]
+    pub fn draw_with(
+        &mut self,
+        prepared: &PreparedSetup,
+        setup_name: &str,
+        vertices: &[f32],
+        vertex_count: u32,
+        size: [u32; 2],
+        clear: [f32; 4],
+        frames: u32,
+        options: DrawOptions,
+    ) -> Result<Rendered, RenderError> {
         let located = |error: GenError| {
             let at = error.state().and_then(|state| prepared.setup.origin(state));
             let file = at.map_or_else(|| setup_name.to_string(), |loc| loc.to_string());
@@ -296,11 +389,12 @@ impl Renderer {
         texstage_shadergen::validate(&prepared.setup).map_err(located)?;
         let key = ShaderKey::new(&prepared.setup, &prepared.bound(), self.options.tier);
         let state = PipelineState::new(&prepared.setup.render);
-        let pipeline_key = (key.clone(), state);
+        let topology = options.topology();
+        let pipeline_key = (key.clone(), state, topology);
         let (mut compile_ms, mut pipeline_ms) = (0.0, 0.0);
         if !self.pipelines.contains_key(&pipeline_key) {
             // Another blend state may already have compiled this shader.
-            let built = self.pipelines.iter().find(|((k, _), _)| *k == key);
+            let built = self.pipelines.iter().find(|((k, _, _), _)| *k == key);
             let shader = match built.map(|(_, c)| c.shader.clone()) {
                 Some(shader) => shader,
                 None => {
@@ -328,7 +422,7 @@ impl Renderer {
                 fragment_spirv: &shader.fragment_spirv,
                 vertex_stride: (VERTEX_VEC4S * 16) as u32,
                 attributes: &attributes,
-                topology: vk::Topology::TriangleList,
+                topology,
                 uniform_binding: (!shader.glsl.interface.uniforms.is_empty())
                     .then_some(texstage_shadergen::interface::UNIFORM_BINDING),
                 sampler_bindings: &samplers,
@@ -384,7 +478,7 @@ impl Renderer {
                 textures: &textures,
                 clear_color: clear,
                 frames: frames.max(1),
-                viewport_offset: [0.0, 0.0],
+                viewport_offset: options.viewport_offset(),
             },
         )?;
         Ok(Rendered {

@@ -24,8 +24,8 @@ pub(crate) fn trace(scene_path: &Path, pixel: [u32; 2], device: &DeviceArgs) -> 
     let i = ((y * out.width + x) * 4) as usize;
     let gpu = &out.rgba8[i..i + 4];
     say!("{}: pixel ({x}, {y}), key {}", scene_path.display(), out.key);
-    let (vertices, _) = texstage::geometry::build(&scene);
-    let Some(sample) = texstage::raster::sample_at(&vertices, scene.size, x, y) else {
+    let samples = texstage::accuracy::scene_samples(&scene, &prepared)?;
+    let Some(sample) = samples[(y * scene.size[0] + x) as usize] else {
         say!("no triangle covers this pixel: GPU {gpu:?} (the clear colour)");
         return Ok(());
     };

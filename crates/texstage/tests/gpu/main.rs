@@ -15,3 +15,4 @@ mod scenes;
 mod semantics;
 mod texcoords;
 mod textured;
+mod vertices;
