@@ -173,7 +173,7 @@ pub fn check_vertices(vertices: &[SceneVertex], primitive: Primitive) -> Result<
     }
     let n = vertices.len();
     match primitive {
-        Primitive::TriangleList if n < 3 || n % 3 != 0 => {
+        Primitive::TriangleList if n < 3 || !n.is_multiple_of(3) => {
             return Err(problem(
                 None,
                 format!("a triangle list needs a multiple of 3 vertices, found {n}"),
