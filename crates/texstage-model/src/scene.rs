@@ -609,22 +609,61 @@ mod tests {
         let head = "setup = \"a.tss\"\n[geometry]\nshape = \"triangles\"\n";
         let cases = [
             // Vertex 2 (line 8) has rhw 0.
-            (format!("{head}{good}{good}{}", v("xyzrhw = [1.0, 0.0, 0.5, 0.0]")), "s.toml:8:1:", "rhw"),
-            (format!("{head}{good}{good}{}", v("position = [0.0, 0.0, 0.5]")), "s.toml:8:1:", "mixes"),
-            (format!("{head}{good}{good}{}", v("xyzrhw = [nan, 0.0, 0.5, 1.0]")), "s.toml:8:1:", "non-finite"),
-            (format!("{head}{good}{}", v("position = [0.0, 0.0, 0.5]\nxyzrhw = [0.0, 0.0, 0.5, 1.0]")), "s.toml:6:1:", "both"),
+            (
+                format!("{head}{good}{good}{}", v("xyzrhw = [1.0, 0.0, 0.5, 0.0]")),
+                "s.toml:8:1:",
+                "rhw",
+            ),
+            (
+                format!("{head}{good}{good}{}", v("position = [0.0, 0.0, 0.5]")),
+                "s.toml:8:1:",
+                "mixes",
+            ),
+            (
+                format!("{head}{good}{good}{}", v("xyzrhw = [nan, 0.0, 0.5, 1.0]")),
+                "s.toml:8:1:",
+                "non-finite",
+            ),
+            (
+                format!(
+                    "{head}{good}{}",
+                    v("position = [0.0, 0.0, 0.5]\nxyzrhw = [0.0, 0.0, 0.5, 1.0]")
+                ),
+                "s.toml:6:1:",
+                "both",
+            ),
             (format!("{head}{good}{good}"), "s.toml:3:1:", "multiple of 3"),
-            (format!("setup = \"a.tss\"\n[geometry]\nshape = \"strip\"\n{good}{good}"), "s.toml:3:1:", "at least 3"),
-            (format!("setup = \"a.tss\"\n[geometry]\n{good}"), "s.toml:3:1:", "shape is"),
-            (format!("{head}emboss = {{ set = 1, scale = 0.1 }}\n{good}{good}{good}"), "s.toml:4:1:", "generated quads"),
-            ("setup = \"a.tss\"\napi = \"d3d11\"\n".to_string(), "s.toml:2:7:", "unknown variant"),
+            (
+                format!("setup = \"a.tss\"\n[geometry]\nshape = \"strip\"\n{good}{good}"),
+                "s.toml:3:1:",
+                "at least 3",
+            ),
+            (
+                format!("setup = \"a.tss\"\n[geometry]\n{good}"),
+                "s.toml:3:1:",
+                "shape is",
+            ),
+            (
+                format!("{head}emboss = {{ set = 1, scale = 0.1 }}\n{good}{good}{good}"),
+                "s.toml:4:1:",
+                "generated quads",
+            ),
+            (
+                "setup = \"a.tss\"\napi = \"d3d11\"\n".to_string(),
+                "s.toml:2:7:",
+                "unknown variant",
+            ),
         ];
         for (text, at, needle) in cases {
             let e = Scene::parse(&text, Path::new("s.toml")).unwrap_err().to_string();
             assert!(e.starts_with(at) && e.contains(needle), "{e}\n---\n{text}");
             assert!(e.contains("help:"), "{e}");
         }
-        let ok = Scene::parse(&format!("api = \"vulkan\"\n{head}{good}{good}{good}"), Path::new("s.toml")).unwrap();
+        let ok = Scene::parse(
+            &format!("api = \"vulkan\"\n{head}{good}{good}{good}"),
+            Path::new("s.toml"),
+        )
+        .unwrap();
         assert_eq!(ok.api.pixel_centre(), PixelCentre::HalfIntegers);
         assert_eq!(ok.geometry.vertices.len(), 3);
     }

@@ -92,6 +92,14 @@ impl DrawOptions {
     }
 }
 
+/// Makes every stage's texture matrix the identity, as Direct3D treats
+/// them for pre-transformed vertices (see [`prepare`]).
+pub fn skip_texture_matrices(setup: &mut StageSetup) {
+    for stage in &mut setup.stages {
+        stage.transform.matrix = texstage_model::stage::IDENTITY;
+    }
+}
+
 /// What `scene` draws under `setup`'s vertex format, located on error.
 pub fn scene_geometry(
     scene: &Scene,
@@ -132,9 +140,7 @@ pub fn prepare(scene: &Scene) -> Result<PreparedSetup, RenderError> {
         setup.render.texture_factor = geometry::light_tfactor(scene);
     }
     if scene_geometry(scene, &setup)?.pretransformed {
-        for stage in &mut setup.stages {
-            stage.transform.matrix = texstage_model::stage::IDENTITY;
-        }
+        skip_texture_matrices(&mut setup);
     }
     let mut textures: [Option<TextureImage>; MAX_STAGES] = Default::default();
     let setup_name = setup_path.display().to_string();

@@ -20,7 +20,7 @@
 //! | 13 signed bump texels | `semantics_13_bump_texels_are_signed` |
 //! | 14 coordinates | `semantics_14_coordinates_pass_through_unprojected` |
 //! | 14 COUNT3\|PROJECTED | `semantics_14_count3_projected_divides_by_z` |
-//! | 14, ignored (SetFVF / XYZRHW not modelled yet) | `semantics_14_missing_components_and_texture_matrices` |
+//! | 14 SetFVF, XYZRHW: w = 0, no texture matrix | `semantics_14_missing_components_and_texture_matrices` |
 //! | 15 arg modifier bits | `semantics_15_argument_modifier_bits_are_masked` |
 //!
 //! Textured tests sample at texel centres only (bump tests: a 1×1 bump
@@ -537,18 +537,44 @@ fn semantics_14_count3_projected_divides_by_z() {
 
 /// Point 14: missing texcoord components read w = 0 in Direct3D (Vulkan
 /// supplies 1), and texture matrices are not applied to pre-transformed
-/// (XYZRHW) vertices (DXVK PR #4015). Texture matrices and the missing
-/// components (scenes' `texcoord_sizes`, `texstage_model::texcoord`) are
-/// modelled and rendered in `texcoords.rs`
-/// (`two_component_sets_read_one_in_z_and_zero_in_w`); `SetFVF` (XYZRHW,
-/// TEXCOORDSIZEn) is not parsed yet, so this stays ignored until it is and
-/// must then grow the XYZRHW render.
+/// (XYZRHW) vertices (DXVK PR #4015). `SetFVF(D3DFVF_XYZRHW | D3DFVF_TEX1)`
+/// declares set 0 with two components, so it reaches the stage as
+/// (u, v, 1, 0); COUNT3|PROJECTED divides by that 1, and the ×2 texture
+/// matrix is skipped: an XYZRHW quad from (−0.5, −0.5) to (7.5, 7.5) with
+/// uv 0..1 shows the 8×8 texture texel for texel. Were the matrix applied,
+/// pixels would read texel (2x mod 8, 2y mod 8); were the missing
+/// components Vulkan's (u, v, 0, 1), the projection would divide by 0.
 #[test]
-#[ignore = "not modelled yet: SetFVF / pre-transformed (XYZRHW) vertices (issue 3)"]
 fn semantics_14_missing_components_and_texture_matrices() {
-    let more = "D3DXMATRIX m(1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1);\nSetTransform(D3DTS_TEXTURE0, &m);\nSetFVF(D3DFVF_XYZRHW | D3DFVF_TEX1);";
-    let warned = unmodelled_warnings(&format!("{TTFF_PROJECTED}\n{more}"));
+    let more = "D3DXMATRIX m(2,0,0,0, 0,2,0,0, 0,0,1,0, 0,0,0,1);\nSetTransform(D3DTS_TEXTURE0, &m);\nSetFVF(D3DFVF_XYZRHW | D3DFVF_TEX1);";
+    let text = format!("{TTFF_PROJECTED}\n{more}");
+    let warned = unmodelled_warnings(&text);
     assert!(warned.is_empty(), "{warned:?}");
+    let s = parse_tss(&text, Path::new("semantics.tss")).expect("parses");
+    assert_eq!(s.stages[0].transform.matrix[0], 2.0);
+    let tex = crate::vertices::texels_8x8();
+    let scene = crate::vertices::scene(
+        "setup = \"semantics.tss\"\nsize = [8, 8]\n[geometry]\nshape = \"strip\"\n\
+         [[geometry.vertices]]\nxyzrhw = [-0.5, -0.5, 0.5, 1.0]\ntex = [[0.0, 0.0]]\n\
+         [[geometry.vertices]]\nxyzrhw = [7.5, -0.5, 0.5, 1.0]\ntex = [[1.0, 0.0]]\n\
+         [[geometry.vertices]]\nxyzrhw = [-0.5, 7.5, 0.5, 1.0]\ntex = [[0.0, 1.0]]\n\
+         [[geometry.vertices]]\nxyzrhw = [7.5, 7.5, 0.5, 1.0]\ntex = [[1.0, 1.0]]\n",
+    );
+    let drawn = texstage::render::scene_geometry(&scene, &s).expect("geometry builds");
+    assert!(drawn.pretransformed);
+    // What `texstage::prepare` does for pre-transformed vertices.
+    let mut setup = s.clone();
+    texstage::render::skip_texture_matrices(&mut setup);
+    let p = prepared(setup, vec![(0, tex.clone())]);
+    with_renderer(|r| {
+        let out = crate::vertices::draw(r, &p, &scene, scene.api.pixel_centre());
+        for y in 0..8u32 {
+            for x in 0..8u32 {
+                let i = ((y * 8 + x) * 4) as usize;
+                assert_eq!(out.rgba8[i..i + 4], tex.texel(x, y), "pixel ({x}, {y})");
+            }
+        }
+    });
 }
 
 /// Point 15: argument words carry COMPLEMENT and ALPHAREPLICATE above
