@@ -113,6 +113,24 @@ d3d_enum!(
     Linear = 3, "LINEAR";
 });
 
+d3d_enum!(
+    /// A `D3DSHADEMODE` (`D3DRS_SHADEMODE`, default GOURAUD). PHONG is "not
+    /// supported" by Direct3D 9 (MSDN "D3DSHADEMODE"), which shades it as
+    /// GOURAUD; texstage does the same ([`ShadeMode::is_flat`]).
+    ShadeMode, "D3DSHADE_", {
+    Flat = 1, "FLAT";
+    Gouraud = 2, "GOURAUD";
+    Phong = 3, "PHONG";
+});
+
+impl ShadeMode {
+    /// True for FLAT: diffuse and specular come from each triangle's first
+    /// vertex (MSDN "Flat Shading (Direct3D 9)").
+    pub fn is_flat(self) -> bool {
+        self == ShadeMode::Flat
+    }
+}
+
 impl CompareFunc {
     /// Whether `value` passes the test against `reference`: `value func reference`
     /// (D3D9 docs of `D3DCMPFUNC`: "accept the new pixel if its value is ...").

@@ -53,6 +53,11 @@ pub struct RenderState {
     pub fog_end: f32,
     /// `D3DRS_FOGDENSITY` (38; DX7 also `FOGTABLEDENSITY`), default 1.0.
     pub fog_density: f32,
+    /// `D3DRS_SHADEMODE` (9), default `D3DSHADE_GOURAUD`.
+    pub shade_mode: crate::post_cascade::ShadeMode,
+    /// `D3DRS_DITHERENABLE` (26), default FALSE. Recorded; it changes
+    /// nothing texstage draws (see docs/render-state.md).
+    pub dither_enable: bool,
 }
 
 impl Default for RenderState {
@@ -77,6 +82,8 @@ impl Default for RenderState {
             fog_start: 0.0,
             fog_end: 1.0,
             fog_density: 1.0,
+            shade_mode: crate::post_cascade::ShadeMode::Gouraud,
+            dither_enable: false,
         }
     }
 }

@@ -301,6 +301,17 @@ impl Writer<'_> {
     }
 }
 
+/// True when the shader of `key` reads the diffuse or specular vertex
+/// colour (what `D3DRS_SHADEMODE` changes).
+pub fn reads_vertex_colours(key: &ShaderKey) -> bool {
+    generate(key).is_ok_and(|g| {
+        g.interface
+            .vertex_inputs
+            .iter()
+            .any(|v| matches!(v, VertexInput::Diffuse | VertexInput::Specular))
+    })
+}
+
 /// Generates the vertex and fragment shader for `key`.
 pub fn generate(key: &ShaderKey) -> Result<GeneratedGlsl, GenError> {
     let mut w = Writer {
@@ -341,9 +352,14 @@ fn assemble(key: &ShaderKey, needs: Needs, body: String) -> GeneratedGlsl {
     for (loc, v) in needs.varyings.iter().enumerate() {
         let name = v.varying();
         let attr = name.replacen("v_", "a_", 1);
-        let _ = writeln!(fs, "layout(location = {loc}) in vec4 {name};");
+        // FLAT shading: colours from the provoking (first) vertex.
+        let flat = match v {
+            VertexInput::Diffuse | VertexInput::Specular if key.flat_colours => "flat ",
+            _ => "",
+        };
+        let _ = writeln!(fs, "layout(location = {loc}) {flat}in vec4 {name};");
         let _ = writeln!(vs, "layout(location = {}) in vec4 {attr};", v.location());
-        let _ = writeln!(vs, "layout(location = {loc}) out vec4 {name};");
+        let _ = writeln!(vs, "layout(location = {loc}) {flat}out vec4 {name};");
         let _ = writeln!(vs_body, "    {name} = {attr};");
     }
     let mut extra_inputs = Vec::new();

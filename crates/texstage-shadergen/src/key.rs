@@ -152,6 +152,13 @@ pub struct ShaderKey {
     pub tier: Tier,
     /// What happens after the cascade (specular add, fog, alpha test).
     pub post: crate::post::PostKey,
+    /// `D3DRS_SHADEMODE` FLAT, recorded only when the shader reads a vertex
+    /// colour (diffuse or specular): those varyings are then `flat`, taken
+    /// from the provoking vertex, which Vulkan's default convention makes
+    /// the first vertex of each triangle, as Direct3D's flat shading does
+    /// (MSDN "Flat Shading (Direct3D 9)"; strips agree, see texstage's
+    /// `vertices::triangles`).
+    pub flat_colours: bool,
 }
 
 fn is_bump(op: TextureOp) -> bool {
@@ -247,11 +254,16 @@ impl ShaderKey {
         if !temp_read {
             stages.retain(|st| st.result == ResultTarget::Current || is_bump(st.color.op));
         }
-        Self {
+        let mut key = Self {
             stages,
             tier,
             post: crate::post::PostKey::new(&setup.render),
+            flat_colours: false,
+        };
+        if setup.render.shade_mode.is_flat() {
+            key.flat_colours = crate::glsl::reads_vertex_colours(&key);
         }
+        key
     }
 
     /// True when any active stage reads `source` (in colour or alpha).
@@ -298,6 +310,9 @@ impl fmt::Display for ShaderKey {
         }
         if !self.post.is_empty() {
             write!(f, " | post: {}", self.post)?;
+        }
+        if self.flat_colours {
+            write!(f, " | shade=flat")?;
         }
         Ok(())
     }

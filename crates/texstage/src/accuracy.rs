@@ -41,7 +41,7 @@ pub fn scene_samples(
     let vertices = crate::vertices::as_triangle_list(&drawn.data, drawn.primitive);
     let options = crate::raster::RasterOptions {
         centre: scene.api.pixel_centre(),
-        flat: false,
+        flat: prepared.setup.render.shade_mode.is_flat(),
     };
     Ok(crate::raster::rasterize_with(&vertices, scene.size, options))
 }

@@ -39,6 +39,8 @@ pub(crate) enum Family {
     BlendOp,
     /// `D3DFOG_*`.
     Fog,
+    /// `D3DSHADE_*`.
+    Shade,
     /// `D3DCOLORWRITEENABLE_*`.
     ColorWrite,
     /// `D3DTADDRESS_*`, `D3DTEXF_*` and DX7's `D3DTFG_*`/`D3DTFN_*`/`D3DTFP_*`.
@@ -57,6 +59,7 @@ impl Family {
             Family::Blend => "a blend factor (D3DBLEND_*)",
             Family::BlendOp => "a blend op (D3DBLENDOP_*)",
             Family::Fog => "a fog mode (D3DFOG_*)",
+            Family::Shade => "a shade mode (D3DSHADE_*)",
             Family::ColorWrite => "a colour-write flag (D3DCOLORWRITEENABLE_*)",
             Family::Sampler => "a sampler value (D3DTADDRESS_*, D3DTEXF_*)",
         }

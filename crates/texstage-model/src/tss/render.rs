@@ -3,7 +3,7 @@
 //! `D3DBLENDOP_*`, `D3DFOG_*`, `D3DCOLORWRITEENABLE_*`), and the checks of
 //! a written value, shared by both syntaxes.
 
-use crate::post_cascade::{Blend, BlendOp, CompareFunc, FogMode, COLORWRITEENABLE_NAMES};
+use crate::post_cascade::{Blend, BlendOp, CompareFunc, FogMode, ShadeMode, COLORWRITEENABLE_NAMES};
 use crate::setup::StateRef;
 
 use super::build::{Builder, Note, PResult, Pos};
@@ -32,6 +32,8 @@ pub(crate) enum RenderField {
     FogStart,
     FogEnd,
     FogDensity,
+    ShadeMode,
+    DitherEnable,
 }
 
 /// What kind of value a render state takes.
@@ -46,6 +48,7 @@ pub(crate) enum RenderKind {
     Fog,
     Float,
     WriteMask,
+    Shade,
 }
 
 /// One `D3DRS_*` state texstage models.
@@ -64,12 +67,14 @@ const fn def(name: &'static str, code: u32, field: RenderField) -> RenderDef {
 
 /// The modelled render states (D3D9 codes, `d3d9types.h`; DX7 agrees).
 pub(crate) const RENDER_STATES: &[RenderDef] = &[
+    def("SHADEMODE", 9, RenderField::ShadeMode),
     def("ALPHATESTENABLE", 15, RenderField::AlphaTestEnable),
     def("SRCBLEND", 19, RenderField::SrcBlend),
     def("DESTBLEND", 20, RenderField::DestBlend),
     def("ALPHAREF", 24, RenderField::AlphaRef),
     def("ALPHAFUNC", 25, RenderField::AlphaFunc),
     def("ALPHABLENDENABLE", 27, RenderField::AlphaBlendEnable),
+    def("DITHERENABLE", 26, RenderField::DitherEnable),
     def("FOGENABLE", 28, RenderField::FogEnable),
     def("SPECULARENABLE", 29, RenderField::SpecularEnable),
     def("FOGCOLOR", 34, RenderField::FogColor),
@@ -100,7 +105,10 @@ impl RenderField {
         use RenderField::*;
         match self {
             TextureFactor | BlendFactor | FogColor => RenderKind::Color,
-            SpecularEnable | AlphaTestEnable | AlphaBlendEnable | FogEnable => RenderKind::Bool,
+            SpecularEnable | AlphaTestEnable | AlphaBlendEnable | FogEnable | DitherEnable => {
+                RenderKind::Bool
+            }
+            ShadeMode => RenderKind::Shade,
             AlphaRef => RenderKind::AlphaRef,
             AlphaFunc => RenderKind::Cmp,
             SrcBlend | DestBlend => RenderKind::Blend,
@@ -161,6 +169,12 @@ fn family_names(family: Family) -> Vec<(String, u32)> {
         Family::Blend => named(Blend::ALL, Blend::PREFIX, Blend::d3d_name, Blend::code),
         Family::BlendOp => named(BlendOp::ALL, BlendOp::PREFIX, BlendOp::d3d_name, BlendOp::code),
         Family::Fog => named(FogMode::ALL, FogMode::PREFIX, FogMode::d3d_name, FogMode::code),
+        Family::Shade => named(
+            ShadeMode::ALL,
+            ShadeMode::PREFIX,
+            ShadeMode::d3d_name,
+            ShadeMode::code,
+        ),
         Family::ColorWrite => COLORWRITEENABLE_NAMES
             .iter()
             .map(|(n, v)| (n.to_string(), *v))
@@ -177,6 +191,7 @@ fn family_of(name: &str) -> Option<Family> {
         (BlendOp::PREFIX, Family::BlendOp),
         (Blend::PREFIX, Family::Blend),
         (FogMode::PREFIX, Family::Fog),
+        (ShadeMode::PREFIX, Family::Shade),
         ("D3DCOLORWRITEENABLE_", Family::ColorWrite),
     ]
     .into_iter()
@@ -232,6 +247,7 @@ pub(crate) enum RenderValue {
     Blend(Blend),
     BlendOp(BlendOp),
     Fog(FogMode),
+    Shade(ShadeMode),
     Float(f32),
 }
 
@@ -318,6 +334,7 @@ pub(crate) fn check(
             RenderValue::BlendOp(enum_value(v, Family::BlendOp, &state, BlendOp::from_code)?)
         }
         RenderKind::Fog => RenderValue::Fog(enum_value(v, Family::Fog, &state, FogMode::from_code)?),
+        RenderKind::Shade => RenderValue::Shade(enum_value(v, Family::Shade, &state, ShadeMode::from_code)?),
         RenderKind::WriteMask => {
             let help =
                 "COLORWRITEENABLE takes D3DCOLORWRITEENABLE_RED | _GREEN | _BLUE | _ALPHA (0x0 to 0xF)";
@@ -357,6 +374,8 @@ impl Builder {
             (RenderField::FogStart, RenderValue::Float(f)) => r.fog_start = f,
             (RenderField::FogEnd, RenderValue::Float(f)) => r.fog_end = f,
             (RenderField::FogDensity, RenderValue::Float(f)) => r.fog_density = f,
+            (RenderField::ShadeMode, RenderValue::Shade(m)) => r.shade_mode = m,
+            (RenderField::DitherEnable, RenderValue::Bool(b)) => r.dither_enable = b,
             _ => return,
         }
         self.record(StateRef::render(def.name), pos);

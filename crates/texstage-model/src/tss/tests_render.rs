@@ -337,3 +337,29 @@ fn native_render_errors() {
         assert!(e.contains(msg), "{src}: want {msg:?}, got {e}");
     }
 }
+
+#[test]
+fn shade_mode_and_dither_parse_in_both_syntaxes() {
+    use crate::post_cascade::ShadeMode;
+    assert_eq!(RenderState::default().shade_mode, ShadeMode::Gouraud);
+    assert!(!RenderState::default().dither_enable);
+    assert_eq!(
+        d3d("D3DRS_SHADEMODE", "D3DSHADE_FLAT").shade_mode,
+        ShadeMode::Flat
+    );
+    assert_eq!(d3d("D3DRENDERSTATE_SHADEMODE", "3").shade_mode, ShadeMode::Phong);
+    assert!(!ShadeMode::Phong.is_flat() && ShadeMode::Flat.is_flat());
+    assert_eq!(d3d("9", "D3DSHADE_GOURAUD").shade_mode, ShadeMode::Gouraud);
+    assert!(d3d("D3DRS_DITHERENABLE", "TRUE").dither_enable);
+    assert!(d3d("26", "1").dither_enable);
+    let n = parse_ok("shademode = flat\ndither = on\n");
+    assert_eq!(n.render.shade_mode, ShadeMode::Flat);
+    assert!(n.render.dither_enable);
+    assert!(n.origin(StateRef::render("SHADEMODE")).is_some());
+    let e = parse_err("SetRenderState(D3DRS_SHADEMODE, D3DSHADE_FLET);");
+    assert!(e.contains("D3DSHADE_FLAT"), "{e}");
+    let e = parse_err("SetRenderState(D3DRS_SHADEMODE, 4);");
+    assert!(e.starts_with("setup.tss:1:33: error:"), "{e}");
+    let e = parse_err("shademode = smooth\n");
+    assert!(e.contains("gouraud") || e.contains("shade mode"), "{e}");
+}

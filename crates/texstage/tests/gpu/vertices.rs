@@ -355,3 +355,60 @@ SetFVF(D3DFVF_XYZRHW | D3DFVF_TEX1);";
         }
     });
 }
+
+/// D3DSHADE_FLAT: every triangle of a strip shows its first vertex's
+/// diffuse (vertex i for triangle i, windings alternating), against the
+/// reference rasterised flat; GOURAUD (and PHONG, shaded as GOURAUD)
+/// interpolates and is far from the flat image.
+#[test]
+fn gpu_flat_shading_takes_each_triangles_first_vertex() {
+    let pts = [
+        (2.0, 4.0, "0xffff0000"),
+        (10.0, 28.0, "0xff00ff00"),
+        (20.0, 2.0, "0x800000ff"),
+        (28.0, 30.0, "0xffffffff"),
+        (44.0, 6.0, "0x40ff8000"),
+    ];
+    let v: String = pts
+        .iter()
+        .map(|(x, y, d)| format!("[[geometry.vertices]]\nxyzrhw = [{x}, {y}, 0.5, 1.0]\ndiffuse = \"{d}\"\n"))
+        .collect();
+    let strip = scene(&format!(
+        "setup = \"x.tss\"\nsize = [48, 32]\n[geometry]\nshape = \"strip\"\n{v}"
+    ));
+    let with_mode = |mode: &str| {
+        prepared(
+            setup(&format!(
+                "{SELECT_DIFFUSE}\nSetRenderState(D3DRS_SHADEMODE, {mode});"
+            )),
+            vec![],
+        )
+    };
+    let opts = |flat| RasterOptions {
+        centre: PixelCentre::Integers,
+        flat,
+    };
+    with_renderer(|r| {
+        let flat = with_mode("D3DSHADE_FLAT");
+        let out = draw(r, &flat, &strip, PixelCentre::Integers);
+        assert!(out.key.flat_colours, "key {}", out.key);
+        let (err, n) = compare(&flat, &strip, &out, opts(true), 1.0);
+        let (gouraud_err, _) = compare(&flat, &strip, &out, opts(false), 1.0);
+        println!("flat: max {err:.2}/255 over {n} px; against Gouraud {gouraud_err:.2}/255");
+        assert!(n > 200 && err <= 0.5, "flat: {err}/255 over {n} px");
+        assert!(
+            gouraud_err > 64.0,
+            "flat image is only {gouraud_err}/255 from Gouraud"
+        );
+        // Triangle 1 is (1, 3, 2): its interior shows vertex 1's green.
+        let at = |x: u32, y: u32| &out.rgba8[((y * 48 + x) * 4) as usize..][..4];
+        assert_eq!(at(19, 20), [0, 255, 0, 255]);
+        for mode in ["D3DSHADE_GOURAUD", "D3DSHADE_PHONG"] {
+            let p = with_mode(mode);
+            let out = draw(r, &p, &strip, PixelCentre::Integers);
+            assert!(!out.key.flat_colours, "key {}", out.key);
+            let (err, n) = compare(&p, &strip, &out, opts(false), 1.0);
+            assert!(n > 200 && err <= 1.0, "{mode}: {err}/255 over {n} px");
+        }
+    });
+}

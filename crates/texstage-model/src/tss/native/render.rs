@@ -2,7 +2,7 @@
 //! described in [`crate::tss`]): one key per Direct3D state, plus the
 //! compound `alphatest`, `blend`, `fog` and `colorwrite`.
 
-use crate::post_cascade::{Blend, BlendOp, CompareFunc, FogMode};
+use crate::post_cascade::{Blend, BlendOp, CompareFunc, FogMode, ShadeMode};
 
 use super::super::build::{Note, PResult, Pos};
 use super::super::expr::Want;
@@ -13,6 +13,9 @@ use super::Parser;
 
 /// The render-state keys (lower case).
 pub(super) const KEYS: &[&str] = &[
+    "shademode",
+    "ditherenable",
+    "dither",
     "specularenable",
     "specular",
     "alphatest",
@@ -59,6 +62,16 @@ impl Parser<'_, '_> {
             "alphatestenable" => self.bool_setting(F::AlphaTestEnable),
             "alphablendenable" => self.bool_setting(F::AlphaBlendEnable),
             "fogenable" => self.bool_setting(F::FogEnable),
+            "ditherenable" | "dither" => self.bool_setting(F::DitherEnable),
+            "shademode" => {
+                let (m, pos) = self.named(
+                    "a shade mode",
+                    ShadeMode::from_name,
+                    lower_names(ShadeMode::ALL, ShadeMode::d3d_name),
+                )?;
+                self.b.set_render_field(F::ShadeMode, RenderValue::Shade(m), pos);
+                Ok(())
+            }
             "alpharef" => self.checked(F::AlphaRef, Want::Render),
             "blendfactor" => self.checked(F::BlendFactor, Want::Color),
             "fogcolor" => self.checked(F::FogColor, Want::Color),
