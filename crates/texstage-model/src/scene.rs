@@ -284,6 +284,19 @@ pub enum LightSpace {
     World,
 }
 
+/// A further pass (`[[passes]]`): drawn after the scene's own setup, over
+/// the same geometry, into the same framebuffer, blended by its own
+/// render state.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Pass {
+    /// The pass's stage-setup file, relative to the scene file.
+    pub setup: PathBuf,
+    /// Texture per stage index, overriding the pass setup's `SetTexture`.
+    #[serde(default)]
+    pub textures: BTreeMap<String, PathBuf>,
+}
+
 /// A parsed scene file.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -311,6 +324,10 @@ pub struct Scene {
     /// Texture per stage index (`"0"`..`"7"`), overriding the setup's `SetTexture`.
     #[serde(default)]
     pub textures: BTreeMap<String, PathBuf>,
+    /// Further passes after the scene's own setup (the first pass, which
+    /// clears the target); each loads what the earlier ones drew.
+    #[serde(default)]
+    pub passes: Vec<toml::Spanned<Pass>>,
     /// The directory of the scene file (set by [`Scene::load`]).
     #[serde(skip)]
     pub base_dir: PathBuf,
@@ -318,6 +335,9 @@ pub struct Scene {
     #[serde(skip)]
     pub file: PathBuf,
 }
+
+/// The most `[[passes]]` a scene may list.
+pub const MAX_PASSES: usize = 8;
 
 fn default_size() -> [u32; 2] {
     [256, 256]
@@ -476,7 +496,19 @@ impl Scene {
                 "keep one of them",
             ));
         }
-        for k in self.textures.keys() {
+        if self.passes.len() > MAX_PASSES {
+            return Err(self.error_at(
+                text,
+                "[[passes]]",
+                format!(
+                    "{} passes; texstage draws at most {MAX_PASSES}",
+                    self.passes.len()
+                ),
+                "merge passes, or split the scene",
+            ));
+        }
+        let pass_keys = self.passes.iter().flat_map(|p| p.get_ref().textures.keys());
+        for k in self.textures.keys().chain(pass_keys) {
             match k.parse::<usize>() {
                 Ok(n) if n < crate::MAX_STAGES => {}
                 _ => {
@@ -548,6 +580,14 @@ impl Scene {
     /// The scene's texture overrides, by stage, resolved against the scene's directory.
     pub fn texture_overrides(&self) -> Vec<(usize, PathBuf)> {
         self.textures
+            .iter()
+            .filter_map(|(k, p)| Some((k.parse::<usize>().ok()?, self.base_dir.join(p))))
+            .collect()
+    }
+
+    /// Texture overrides of `pass`, by stage, resolved against the scene's directory.
+    pub fn pass_texture_overrides(&self, pass: &Pass) -> Vec<(usize, PathBuf)> {
+        pass.textures
             .iter()
             .filter_map(|(k, p)| Some((k.parse::<usize>().ok()?, self.base_dir.join(p))))
             .collect()

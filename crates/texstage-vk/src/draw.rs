@@ -101,10 +101,29 @@ pub(crate) fn draw(ctx: &Context, pipeline: &Pipeline, inputs: &DrawInputs<'_>) 
         shared,
         (width, height, 1),
         crate::image::FORMAT,
-        vk::ImageUsageFlags::COLOR_ATTACHMENT | vk::ImageUsageFlags::TRANSFER_SRC,
+        vk::ImageUsageFlags::COLOR_ATTACHMENT
+            | vk::ImageUsageFlags::TRANSFER_SRC
+            | vk::ImageUsageFlags::TRANSFER_DST,
         "render target",
     )?;
-    let framebuffer = Framebuffer::new(shared, pipeline.render_pass, &target)?;
+    let render_pass = match inputs.initial_rgba8 {
+        Some(_) => pipeline.load_render_pass,
+        None => pipeline.render_pass,
+    };
+    let framebuffer = Framebuffer::new(shared, render_pass, &target)?;
+    let initial = match inputs.initial_rgba8 {
+        Some(bytes) => {
+            let buffer = Buffer::host_visible(
+                shared,
+                bytes.len() as u64,
+                vk::BufferUsageFlags::TRANSFER_SRC,
+                "initial target contents",
+            )?;
+            buffer.write(bytes)?;
+            Some(buffer)
+        }
+        None => None,
+    };
     let readback = Buffer::host_visible(
         shared,
         target_bytes as u64,
@@ -141,8 +160,51 @@ pub(crate) fn draw(ctx: &Context, pipeline: &Pipeline, inputs: &DrawInputs<'_>) 
             offset: vk::Offset2D { x: 0, y: 0 },
             extent: target.extent,
         };
+        if let Some(initial) = &initial {
+            let to_dst = vk::ImageMemoryBarrier::default()
+                .old_layout(vk::ImageLayout::UNDEFINED)
+                .new_layout(vk::ImageLayout::TRANSFER_DST_OPTIMAL)
+                .src_access_mask(vk::AccessFlags::TRANSFER_READ)
+                .dst_access_mask(vk::AccessFlags::TRANSFER_WRITE)
+                .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+                .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+                .image(target.raw)
+                .subresource_range(color_range(1));
+            // SAFETY: outside a render pass; orders this frame's upload after
+            // the previous frame's readback copy of the same image.
+            unsafe {
+                dev.cmd_pipeline_barrier(
+                    cb,
+                    vk::PipelineStageFlags::TRANSFER,
+                    vk::PipelineStageFlags::TRANSFER,
+                    vk::DependencyFlags::empty(),
+                    &[],
+                    &[],
+                    &[to_dst],
+                )
+            };
+            let region = vk::BufferImageCopy {
+                buffer_offset: 0,
+                buffer_row_length: 0,
+                buffer_image_height: 0,
+                image_subresource: COLOR_LAYERS,
+                image_offset: vk::Offset3D::default(),
+                image_extent: target.extent.into(),
+            };
+            // SAFETY: the target is in TRANSFER_DST_OPTIMAL (barrier above);
+            // the buffer holds width * height * 4 bytes (validated).
+            unsafe {
+                dev.cmd_copy_buffer_to_image(
+                    cb,
+                    initial.raw,
+                    target.raw,
+                    vk::ImageLayout::TRANSFER_DST_OPTIMAL,
+                    &[region],
+                )
+            };
+        }
         let begin = vk::RenderPassBeginInfo::default()
-            .render_pass(pipeline.render_pass)
+            .render_pass(render_pass)
             .framebuffer(framebuffer.raw)
             .render_area(area)
             .clear_values(&clear);

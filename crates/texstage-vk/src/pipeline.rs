@@ -30,6 +30,10 @@ pub struct Pipeline {
     pub(crate) set_layout: vk::DescriptorSetLayout,
     pub(crate) layout: vk::PipelineLayout,
     pub(crate) render_pass: vk::RenderPass,
+    /// The same pass loading the target instead of clearing it (compatible
+    /// with `render_pass`: load ops do not affect compatibility), for draws
+    /// with [`crate::DrawInputs::initial_rgba8`].
+    pub(crate) load_render_pass: vk::RenderPass,
     pub(crate) raw: vk::Pipeline,
     create_ms: f64,
 }
@@ -66,6 +70,7 @@ impl Pipeline {
             set_layout: vk::DescriptorSetLayout::null(),
             layout: vk::PipelineLayout::null(),
             render_pass: vk::RenderPass::null(),
+            load_render_pass: vk::RenderPass::null(),
             raw: vk::Pipeline::null(),
             create_ms: 0.0,
         };
@@ -81,8 +86,10 @@ impl Pipeline {
         shared.name(p.layout, &format!("{name} layout"));
 
         let blending = desc.blend.is_some_and(|b| !b.is_replace());
-        p.render_pass = create_render_pass(shared, blending)?;
+        p.render_pass = create_render_pass(shared, false)?;
         shared.name(p.render_pass, &format!("{name} render pass"));
+        p.load_render_pass = create_render_pass(shared, true)?;
+        shared.name(p.load_render_pass, &format!("{name} load render pass"));
 
         let start = Instant::now();
         for (slot, (code, stage)) in [(desc.vertex_spirv, "vs"), (desc.fragment_spirv, "fs")]
@@ -190,15 +197,24 @@ impl Pipeline {
     }
 }
 
-fn create_render_pass(shared: &DeviceShared, blending: bool) -> Result<vk::RenderPass> {
+/// The draw's render pass: clearing the target, or (`load`) keeping the
+/// contents a transfer wrote (initial layout TRANSFER_DST_OPTIMAL). Both
+/// have the same dependencies (transfer writes before colour-attachment
+/// reads and writes), which render-pass compatibility requires.
+fn create_render_pass(shared: &DeviceShared, load: bool) -> Result<vk::RenderPass> {
+    let (load_op, initial_layout) = if load {
+        (vk::AttachmentLoadOp::LOAD, vk::ImageLayout::TRANSFER_DST_OPTIMAL)
+    } else {
+        (vk::AttachmentLoadOp::CLEAR, vk::ImageLayout::UNDEFINED)
+    };
     let attachment = [vk::AttachmentDescription::default()
         .format(FORMAT)
         .samples(vk::SampleCountFlags::TYPE_1)
-        .load_op(vk::AttachmentLoadOp::CLEAR)
+        .load_op(load_op)
         .store_op(vk::AttachmentStoreOp::STORE)
         .stencil_load_op(vk::AttachmentLoadOp::DONT_CARE)
         .stencil_store_op(vk::AttachmentStoreOp::DONT_CARE)
-        .initial_layout(vk::ImageLayout::UNDEFINED)
+        .initial_layout(initial_layout)
         .final_layout(vk::ImageLayout::TRANSFER_SRC_OPTIMAL)];
     let color_ref = [vk::AttachmentReference {
         attachment: 0,
@@ -207,10 +223,7 @@ fn create_render_pass(shared: &DeviceShared, blending: bool) -> Result<vk::Rende
     let subpass = [vk::SubpassDescription::default()
         .pipeline_bind_point(vk::PipelineBindPoint::GRAPHICS)
         .color_attachments(&color_ref)];
-    let mut attachment_access = vk::AccessFlags::COLOR_ATTACHMENT_WRITE;
-    if blending {
-        attachment_access |= vk::AccessFlags::COLOR_ATTACHMENT_READ;
-    }
+    let attachment_access = vk::AccessFlags::COLOR_ATTACHMENT_WRITE | vk::AccessFlags::COLOR_ATTACHMENT_READ;
     let dependencies = [
         vk::SubpassDependency::default()
             .src_subpass(vk::SUBPASS_EXTERNAL)
@@ -218,7 +231,7 @@ fn create_render_pass(shared: &DeviceShared, blending: bool) -> Result<vk::Rende
             .src_stage_mask(
                 vk::PipelineStageFlags::TRANSFER | vk::PipelineStageFlags::COLOR_ATTACHMENT_OUTPUT,
             )
-            .src_access_mask(vk::AccessFlags::empty())
+            .src_access_mask(vk::AccessFlags::TRANSFER_WRITE)
             .dst_stage_mask(vk::PipelineStageFlags::COLOR_ATTACHMENT_OUTPUT)
             .dst_access_mask(attachment_access),
         vk::SubpassDependency::default()
@@ -250,6 +263,8 @@ impl Drop for Pipeline {
         unsafe { dev.destroy_shader_module(self.modules[1], None) };
         // SAFETY: see above.
         unsafe { dev.destroy_shader_module(self.modules[0], None) };
+        // SAFETY: see above.
+        unsafe { dev.destroy_render_pass(self.load_render_pass, None) };
         // SAFETY: see above.
         unsafe { dev.destroy_render_pass(self.render_pass, None) };
         // SAFETY: see above.

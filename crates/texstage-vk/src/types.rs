@@ -330,6 +330,11 @@ pub struct DrawInputs<'a> {
     /// geometry names, Direct3D 9's convention (DXVK's viewport correction,
     /// doitsujin/dxvk#1864).
     pub viewport_offset: [f32; 2],
+    /// The target's contents before the draw (`width * height * 4` RGBA8
+    /// bytes, rows top first), loaded instead of clearing: a later pass of
+    /// a multipass scene blending over the earlier ones. `None` clears to
+    /// `clear_color`.
+    pub initial_rgba8: Option<&'a [u8]>,
 }
 
 /// The rendered image and timings.

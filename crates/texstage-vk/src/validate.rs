@@ -191,6 +191,16 @@ pub(crate) fn draw_inputs(
     if inputs.frames == 0 {
         return invalid("frames must be at least 1");
     }
+    if let Some(initial) = inputs.initial_rgba8 {
+        if initial.len() != target_bytes {
+            return invalid(format!(
+                "initial_rgba8 has {} bytes; a {}x{} target has {target_bytes}",
+                initial.len(),
+                inputs.width,
+                inputs.height
+            ));
+        }
+    }
     if inputs
         .viewport_offset
         .iter()

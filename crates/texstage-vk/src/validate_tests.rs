@@ -189,6 +189,7 @@ fn inputs<'a>(verts: &'a [f32], textures: &'a [TextureData<'a>]) -> DrawInputs<'
         clear_color: [0.0; 4],
         frames: 1,
         viewport_offset: [0.0, 0.0],
+        initial_rgba8: None,
     }
 }
 

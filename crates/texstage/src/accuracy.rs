@@ -59,35 +59,102 @@ pub enum AccuracyError {
 
 /// Compares `rgba8` (the GPU's image of `scene`) with the reference, on
 /// the pixels the CPU rasteriser covers with the scene's primitive,
-/// pixel-centre convention and shade mode.
+/// pixel-centre convention and shade mode. One pass: the cascade's colour
+/// (as before multipass scenes existed).
 pub fn compare_with_reference(
     scene: &Scene,
     prepared: &PreparedSetup,
     rgba8: &[u8],
 ) -> Result<ErrorStats, AccuracyError> {
-    let samples = scene_samples(scene, prepared)?;
-    // Each stage's mip chain and sampler state, as the GPU samples them.
-    let chains: [Option<Vec<TextureImage>>; MAX_STAGES] = std::array::from_fn(|i| {
-        let image = prepared.textures[i].as_ref()?;
-        Some(crate::samplers::reference_chain(&prepared.setup, i, image))
-    });
-    let textures: [Option<&[TextureImage]>; MAX_STAGES] = std::array::from_fn(|i| chains[i].as_deref());
-    let samplers = crate::samplers::reference_samplers(&prepared.setup);
+    compare_passes_with_reference(scene, std::slice::from_ref(prepared), rgba8)
+}
+
+/// One pass's rasterised pixels and what the reference samples with.
+struct PassReference<'p> {
+    prepared: &'p PreparedSetup,
+    samples: Vec<Option<crate::raster::Sample>>,
+    chains: [Option<Vec<TextureImage>>; MAX_STAGES],
+    samplers: [texstage_reference::SamplerState; MAX_STAGES],
+}
+
+impl<'p> PassReference<'p> {
+    fn new(scene: &Scene, prepared: &'p PreparedSetup) -> Result<Self, AccuracyError> {
+        Ok(Self {
+            prepared,
+            samples: scene_samples(scene, prepared)?,
+            // Each stage's mip chain and sampler state, as the GPU samples them.
+            chains: std::array::from_fn(|i| {
+                let image = prepared.textures[i].as_ref()?;
+                Some(crate::samplers::reference_chain(&prepared.setup, i, image))
+            }),
+            samplers: crate::samplers::reference_samplers(&prepared.setup),
+        })
+    }
+
+    fn evaluate(
+        &self,
+        sample: &crate::raster::Sample,
+    ) -> Result<texstage_reference::PixelResult, ReferenceError> {
+        let textures: [Option<&[TextureImage]>; MAX_STAGES] =
+            std::array::from_fn(|i| self.chains[i].as_deref());
+        evaluate_pixel_lod::<FloatArith>(
+            &self.prepared.setup,
+            &textures,
+            &self.samplers,
+            &sample.inputs,
+            Some(&sample.texcoord_derivatives),
+        )
+    }
+}
+
+/// A unit value as the RGBA8 target stores it (round to nearest).
+fn stored(c: [f32; 4]) -> [f32; 4] {
+    c.map(|v| (v.clamp(0.0, 1.0) * 255.0).round() / 255.0)
+}
+
+/// [`compare_with_reference`] for every pass of a scene ([`crate::render::prepare_passes`]).
+/// With more than one pass, the reference draws them as the GPU does: the
+/// target starts as the clear colour, each pass's pixel goes through the
+/// reference's own alpha test, blend and write mask
+/// ([`texstage_reference::framebuffer`]) against the stored (8-bit) value
+/// the earlier passes left, and is stored as 8 bits for the next pass.
+/// Pixels on a triangle edge in any pass are skipped.
+pub fn compare_passes_with_reference(
+    scene: &Scene,
+    passes: &[PreparedSetup],
+    rgba8: &[u8],
+) -> Result<ErrorStats, AccuracyError> {
+    let refs = passes
+        .iter()
+        .map(|p| PassReference::new(scene, p))
+        .collect::<Result<Vec<_>, _>>()?;
     let mut e = ErrorStats::default();
     let mut sum = 0.0f64;
-    for (i, sample) in samples.iter().enumerate() {
-        let Some(sample) = sample.filter(|s| s.edge_distance >= 1.0) else {
-            continue;
+    let pixels = scene.size[0] as usize * scene.size[1] as usize;
+    'pixel: for i in 0..pixels {
+        let want = if let [only] = &refs[..] {
+            let Some(sample) = only.samples[i].filter(|s| s.edge_distance >= 1.0) else {
+                continue;
+            };
+            only.evaluate(&sample)?.color
+        } else {
+            let mut dst = stored(scene.clear.to_unit());
+            let mut covered = false;
+            for (n, pass) in refs.iter().enumerate() {
+                let Some(sample) = pass.samples[i] else { continue };
+                if sample.edge_distance < 1.0 {
+                    continue 'pixel;
+                }
+                covered = true;
+                let px = pass.evaluate(&sample)?;
+                let out = texstage_reference::framebuffer(&px, dst, &pass.prepared.setup.render);
+                dst = if n + 1 == refs.len() { out } else { stored(out) };
+            }
+            if !covered {
+                continue;
+            }
+            dst
         };
-        let derivatives = Some(&sample.texcoord_derivatives);
-        let want = evaluate_pixel_lod::<FloatArith>(
-            &prepared.setup,
-            &textures,
-            &samplers,
-            &sample.inputs,
-            derivatives,
-        )?
-        .color;
         let err = (0..4)
             .map(|c| (f32::from(rgba8[i * 4 + c]) - want[c].clamp(0.0, 1.0) * 255.0).abs())
             .fold(0.0f32, f32::max);

@@ -61,18 +61,22 @@ pub enum RenderError {
     Vulkan(#[from] vk::VkError),
 }
 
-/// How a draw assembles and samples its vertices.
+/// How a draw assembles and samples its vertices, and what the target
+/// holds before it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct DrawOptions {
+pub struct DrawOptions<'a> {
     /// Triangle list or strip.
     pub primitive: texstage_model::vertices::Primitive,
     /// Pixel-centre convention: the default, Vulkan's half-integer
     /// centres, is what the fullscreen-quad tests sample texel centres
     /// with; scenes use their `api`'s (Direct3D 9: integer centres).
     pub centre: texstage_model::scene::PixelCentre,
+    /// The target's RGBA8 contents before the draw (a later pass); `None`
+    /// clears to the clear colour.
+    pub initial_rgba8: Option<&'a [u8]>,
 }
 
-impl DrawOptions {
+impl DrawOptions<'_> {
     /// The viewport shift that gives `centre` on Vulkan: half a pixel
     /// towards +x, +y for Direct3D 9's integer centres, as DXVK corrects
     /// its D3D9 viewports (doitsujin/dxvk#1864, `d3d9_device.cpp`
@@ -134,7 +138,28 @@ impl PreparedSetup {
 /// Direct3D does not apply them to XYZRHW vertices (the TEXTURETRANSFORMFLAGS
 /// count and projection still apply; peers-fixed-function.md d.14, DXVK PR #4015).
 pub fn prepare(scene: &Scene) -> Result<PreparedSetup, RenderError> {
-    let setup_path = scene.setup_path();
+    prepare_setup(scene, &scene.setup_path(), &scene.texture_overrides())
+}
+
+/// Every pass of `scene` prepared, the scene's own setup first, then its
+/// `[[passes]]` in order (each with the scene's overrides of light and
+/// pre-transformed texture matrices, and its own texture overrides).
+pub fn prepare_passes(scene: &Scene) -> Result<Vec<PreparedSetup>, RenderError> {
+    let mut out = vec![prepare(scene)?];
+    for pass in &scene.passes {
+        let pass = pass.get_ref();
+        let path = scene.base_dir.join(&pass.setup);
+        out.push(prepare_setup(scene, &path, &scene.pass_texture_overrides(pass))?);
+    }
+    Ok(out)
+}
+
+fn prepare_setup(
+    scene: &Scene,
+    setup_path: &Path,
+    overrides: &[(usize, std::path::PathBuf)],
+) -> Result<PreparedSetup, RenderError> {
+    let setup_path = setup_path.to_path_buf();
     let mut setup = load_tss(&setup_path)?;
     if scene.light.tfactor {
         setup.render.texture_factor = geometry::light_tfactor(scene);
@@ -150,8 +175,8 @@ pub fn prepare(scene: &Scene) -> Result<PreparedSetup, RenderError> {
             textures[stage] = Some(load_texture(&b.path, stage, &setup_name)?);
         }
     }
-    for (stage, path) in scene.texture_overrides() {
-        textures[stage] = Some(load_texture(&path, stage, &scene_name)?);
+    for (stage, path) in overrides {
+        textures[*stage] = Some(load_texture(path, *stage, &scene_name)?);
     }
     Ok(PreparedSetup { setup, textures })
 }
@@ -326,25 +351,47 @@ impl Renderer {
         self.pipelines.len()
     }
 
-    /// Renders a scene file.
+    /// Renders a scene file: its own setup into the cleared target, then
+    /// each `[[passes]]` entry loading what the earlier passes drew. The
+    /// result is the last pass's, with every pass's compile and pipeline
+    /// times added up.
     pub fn render_scene(&mut self, scene: &Scene, frames: u32) -> Result<Rendered, RenderError> {
-        let prepared = prepare(scene)?;
-        let drawn = scene_geometry(scene, &prepared.setup)?;
-        let setup_name = scene.setup_path().display().to_string();
-        let options = DrawOptions {
-            primitive: drawn.primitive,
-            centre: scene.api.pixel_centre(),
+        let passes = prepare_passes(scene)?;
+        let names = std::iter::once(scene.setup_path()).chain(
+            scene
+                .passes
+                .iter()
+                .map(|p| scene.base_dir.join(&p.get_ref().setup)),
+        );
+        let mut last: Option<Rendered> = None;
+        for (prepared, setup_path) in passes.iter().zip(names) {
+            let drawn = scene_geometry(scene, &prepared.setup)?;
+            let setup_name = setup_path.display().to_string();
+            let options = DrawOptions {
+                primitive: drawn.primitive,
+                centre: scene.api.pixel_centre(),
+                initial_rgba8: last.as_ref().map(|r| &r.rgba8[..]),
+            };
+            let mut out = self.draw_with(
+                prepared,
+                &setup_name,
+                &drawn.data,
+                drawn.count,
+                scene.size,
+                scene.clear.to_unit(),
+                frames,
+                options,
+            )?;
+            if let Some(prev) = &last {
+                out.compile_ms += prev.compile_ms;
+                out.pipeline_ms += prev.pipeline_ms;
+            }
+            last = Some(out);
+        }
+        let Some(out) = last else {
+            unreachable!("a scene has at least its own setup")
         };
-        self.draw_with(
-            &prepared,
-            &setup_name,
-            &drawn.data,
-            drawn.count,
-            scene.size,
-            scene.clear.to_unit(),
-            frames,
-            options,
-        )
+        Ok(out)
     }
 
     /// Draws a prepared setup over the given triangle list, Vulkan pixel
@@ -385,7 +432,7 @@ impl Renderer {
         size: [u32; 2],
         clear: [f32; 4],
         frames: u32,
-        options: DrawOptions,
+        options: DrawOptions<'_>,
     ) -> Result<Rendered, RenderError> {
         let located = |error: GenError| {
             let at = error.state().and_then(|state| prepared.setup.origin(state));
@@ -485,6 +532,7 @@ impl Renderer {
                 clear_color: clear,
                 frames: frames.max(1),
                 viewport_offset: options.viewport_offset(),
+                initial_rgba8: options.initial_rgba8,
             },
         )?;
         Ok(Rendered {

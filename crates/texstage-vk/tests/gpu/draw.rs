@@ -50,6 +50,7 @@ fn gpu_ubo_color_fills_every_pixel() {
                     clear_color: [1.0, 0.0, 1.0, 1.0],
                     frames: 1,
                     viewport_offset: [0.0, 0.0],
+                    initial_rgba8: None,
                 },
             )
             .expect("draw");
@@ -117,6 +118,7 @@ fn gpu_texture_nearest_texels_come_back_exactly_row0_on_top() {
                     clear_color: [0.0; 4],
                     frames: 1,
                     viewport_offset: [0.0, 0.0],
+                    initial_rgba8: None,
                 },
             )
             .unwrap();
@@ -199,6 +201,7 @@ fn gpu_four_stages_two_textures_at_bindings_1_and_2() {
                     clear_color: [0.0; 4],
                     frames: 1,
                     viewport_offset: [0.0, 0.0],
+                    initial_rgba8: None,
                 },
             )
             .unwrap();
@@ -256,6 +259,7 @@ fn gpu_alpha_blend_over_clear_color() {
                     clear_color: [0.0, 0.0, 1.0, 1.0],
                     frames: 1,
                     viewport_offset: [0.0, 0.0],
+                    initial_rgba8: None,
                 },
             )
             .unwrap();
@@ -308,6 +312,7 @@ fn gpu_strip_without_attributes_and_256_timing() {
                     clear_color: [1.0, 0.0, 0.0, 1.0],
                     frames: 5,
                     viewport_offset: [0.0, 0.0],
+                    initial_rgba8: None,
                 },
             )
             .unwrap();
@@ -355,6 +360,7 @@ fn gpu_pipeline_is_reusable_across_sizes_and_outlives_context() {
                     clear_color: [0.0; 4],
                     frames: 2,
                     viewport_offset: [0.0, 0.0],
+                    initial_rgba8: None,
                 },
             )
             .unwrap();
@@ -434,6 +440,7 @@ fn gpu_address_modes_including_mirror_once() {
                         clear_color: [0.0; 4],
                         frames: 1,
                         viewport_offset: [0.0, 0.0],
+                        initial_rgba8: None,
                     },
                 )
                 .unwrap();

@@ -54,6 +54,7 @@ fn gpu_invalid_draw_inputs_are_rejected() {
             clear_color: [0.0; 4],
             frames: 1,
             viewport_offset: [0.0, 0.0],
+            initial_rgba8: None,
         };
         assert!(ctx.draw(&pipeline, &good).is_ok());
 
@@ -247,6 +248,7 @@ fn gpu_pipeline_from_another_context_is_rejected() {
             clear_color: [0.0; 4],
             frames: 1,
             viewport_offset: [0.0, 0.0],
+            initial_rgba8: None,
         };
         expect_invalid(ctx_a.draw(&pipeline, &inputs), "another Context");
         assert!(ctx_b.draw(&pipeline, &inputs).is_ok());

@@ -56,6 +56,7 @@ fn draw_works(ctx: &Context) {
                 clear_color: [1.0, 0.0, 1.0, 1.0],
                 frames: 1,
                 viewport_offset: [0.0, 0.0],
+                initial_rgba8: None,
             },
         )
         .expect("draw");

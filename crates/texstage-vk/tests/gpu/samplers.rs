@@ -46,6 +46,7 @@ fn sample_one(
             clear_color: [0.0; 4],
             frames: 1,
             viewport_offset: [0.0, 0.0],
+            initial_rgba8: None,
         },
     )
     .expect("draw")

@@ -59,12 +59,12 @@ pub(crate) fn bench(
     say!("|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for path in scenes {
         let scene = Scene::load(path)?;
-        let prepared = texstage::prepare(&scene)?;
+        let passes = texstage::render::prepare_passes(&scene)?;
         let out = renderer.render_scene(&scene, frames + 1)?;
         let first = out.frame_ms.first().copied().unwrap_or(0.0);
         let ms = median(&mut out.frame_ms[1..].to_vec());
         let mpix = f64::from(scene.size[0]) * f64::from(scene.size[1]) / (ms * 1e3);
-        let e = texstage::accuracy::compare_with_reference(&scene, &prepared, &out.rgba8)?;
+        let e = texstage::accuracy::compare_passes_with_reference(&scene, &passes, &out.rgba8)?;
         let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or_default();
         let (yard, ratio) = match yardstick {
             Some(bin) if ["const", "tex1", "dot3", "emboss", "emboss3"].contains(&stem) => {

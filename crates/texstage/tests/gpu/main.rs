@@ -7,6 +7,7 @@ mod bump_filter;
 mod constant_inputs;
 mod disk_cache;
 mod harness;
+mod passes;
 mod post_cascade;
 mod random_setups;
 mod samplers;

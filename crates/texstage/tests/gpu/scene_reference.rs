@@ -3,7 +3,7 @@
 //! Pixels within one pixel of a triangle edge are skipped (coverage rules
 //! differ); everything else is compared.
 
-use texstage::accuracy::compare_with_reference;
+use texstage::accuracy::compare_passes_with_reference;
 use texstage_model::scene::Scene;
 
 use crate::harness::with_renderer;
@@ -23,9 +23,9 @@ fn gpu_every_scene_matches_the_reference_pixel_by_pixel() {
         for file in scene_files() {
             let mut scene = Scene::load(&file).expect("scene loads");
             scene.size = [192, 192];
-            let prepared = texstage::prepare(&scene).expect("scene prepares");
+            let passes = texstage::render::prepare_passes(&scene).expect("scene prepares");
             let out = r.render_scene(&scene, 1).expect("scene renders");
-            let e = compare_with_reference(&scene, &prepared, &out.rgba8).expect("reference evaluates");
+            let e = compare_passes_with_reference(&scene, &passes, &out.rgba8).expect("reference evaluates");
             println!(
                 "{}: {} pixels, max {:.2}/255 at {:?}, mean {:.3}, {:.3}% over 1/255",
                 file.display(),

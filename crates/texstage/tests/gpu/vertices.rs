@@ -58,6 +58,7 @@ pub fn draw(r: &mut Renderer, p: &PreparedSetup, scene: &Scene, centre: PixelCen
     let options = DrawOptions {
         primitive: drawn.primitive,
         centre,
+        initial_rgba8: None,
     };
     let clear = scene.clear.to_unit();
     r.draw_with(
