@@ -413,3 +413,25 @@ fn gpu_flat_shading_takes_each_triangles_first_vertex() {
         }
     });
 }
+
+/// D3DRS_DITHERENABLE is recorded but has no effect (docs/render-state.md):
+/// TRUE draws the same image with the same key as FALSE.
+#[test]
+fn gpu_ditherenable_changes_nothing() {
+    let quad = screen_quad("d3d9", -0.5, 7.5, "diffuse = \"0xff7f3f1f\"\n");
+    let off = prepared(setup(SELECT_DIFFUSE), vec![]);
+    let on = prepared(
+        setup(&format!(
+            "{SELECT_DIFFUSE}\nSetRenderState(D3DRS_DITHERENABLE, TRUE);"
+        )),
+        vec![],
+    );
+    assert!(on.setup.render.dither_enable && !off.setup.render.dither_enable);
+    with_renderer(|r| {
+        let a = draw(r, &off, &quad, PixelCentre::Integers);
+        let b = draw(r, &on, &quad, PixelCentre::Integers);
+        assert_eq!(a.key, b.key);
+        assert_eq!(a.rgba8, b.rgba8);
+        assert_eq!(&a.rgba8[..4], &[0x7f, 0x3f, 0x1f, 0xff]);
+    });
+}
