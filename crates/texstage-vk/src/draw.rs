@@ -100,7 +100,7 @@ pub(crate) fn draw(ctx: &Context, pipeline: &Pipeline, inputs: &DrawInputs<'_>) 
     let target = Image::new_2d(
         shared,
         (width, height, 1),
-        crate::image::FORMAT,
+        pipeline.target_format.vk(),
         vk::ImageUsageFlags::COLOR_ATTACHMENT
             | vk::ImageUsageFlags::TRANSFER_SRC
             | vk::ImageUsageFlags::TRANSFER_DST,
@@ -111,7 +111,7 @@ pub(crate) fn draw(ctx: &Context, pipeline: &Pipeline, inputs: &DrawInputs<'_>) 
         None => pipeline.render_pass,
     };
     let framebuffer = Framebuffer::new(shared, render_pass, &target)?;
-    let initial = match inputs.initial_rgba8 {
+    let initial = match inputs.initial_rgba8.map(|b| pipeline.target_format.pack(b)) {
         Some(bytes) => {
             let buffer = Buffer::host_visible(
                 shared,
@@ -119,14 +119,17 @@ pub(crate) fn draw(ctx: &Context, pipeline: &Pipeline, inputs: &DrawInputs<'_>) 
                 vk::BufferUsageFlags::TRANSFER_SRC,
                 "initial target contents",
             )?;
-            buffer.write(bytes)?;
+            buffer.write(&bytes)?;
             Some(buffer)
         }
         None => None,
     };
+    // The attachment's own bytes (2 a pixel for 16-bit targets), expanded
+    // to RGBA8 after the read.
+    let readback_bytes = target_bytes / 4 * pipeline.target_format.bytes_per_pixel();
     let readback = Buffer::host_visible(
         shared,
-        target_bytes as u64,
+        readback_bytes as u64,
         vk::BufferUsageFlags::TRANSFER_DST,
         "readback",
     )?;
@@ -256,7 +259,7 @@ pub(crate) fn draw(ctx: &Context, pipeline: &Pipeline, inputs: &DrawInputs<'_>) 
         };
         // SAFETY: the target is in TRANSFER_SRC_OPTIMAL (render pass final
         // layout, ordered by its external dependency); the buffer holds
-        // exactly width * height * 4 bytes.
+        // exactly width * height * bytes-per-pixel bytes.
         unsafe {
             dev.cmd_copy_image_to_buffer(
                 cb,
@@ -297,8 +300,9 @@ pub(crate) fn draw(ctx: &Context, pipeline: &Pipeline, inputs: &DrawInputs<'_>) 
         }
         frame_ms.push(pool.submit_recorded(cb, &fence)?);
     }
-    let mut rgba8 = vec![0u8; target_bytes];
-    readback.read_into(&mut rgba8)?;
+    let mut raw = vec![0u8; readback_bytes];
+    readback.read_into(&mut raw)?;
+    let rgba8 = pipeline.target_format.expand(&raw);
     Ok(RenderOutput {
         width,
         height,

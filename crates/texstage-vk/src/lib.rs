@@ -51,6 +51,7 @@ mod instance;
 mod pipeline;
 mod pipeline_cache;
 mod spirv;
+mod target;
 mod types;
 mod validate;
 
@@ -62,7 +63,8 @@ pub use pipeline::Pipeline;
 pub use pipeline_cache::PipelineCacheStatus;
 pub use types::{
     AddressMode, BlendFactor, BlendOp, BlendState, BorderColor, ContextDesc, DrawInputs, Filter, MipmapMode,
-    PipelineDesc, RenderOutput, TexelFormat, TextureData, Topology, ValidationMode, VertexAttribute,
+    PipelineDesc, RenderOutput, TargetFormat, TexelFormat, TextureData, Topology, ValidationMode,
+    VertexAttribute,
 };
 
 #[cfg(test)]

@@ -17,7 +17,6 @@ use ash::vk;
 use crate::conv::{map_blend_factor, map_blend_op, map_float_format, map_topology};
 use crate::device::DeviceShared;
 use crate::error::{vk_err, Result};
-use crate::image::FORMAT;
 use crate::types::PipelineDesc;
 use crate::validate::Interface;
 
@@ -35,6 +34,8 @@ pub struct Pipeline {
     /// with [`crate::DrawInputs::initial_rgba8`].
     pub(crate) load_render_pass: vk::RenderPass,
     pub(crate) raw: vk::Pipeline,
+    /// The colour attachment's format.
+    pub(crate) target_format: crate::types::TargetFormat,
     create_ms: f64,
 }
 
@@ -72,6 +73,7 @@ impl Pipeline {
             render_pass: vk::RenderPass::null(),
             load_render_pass: vk::RenderPass::null(),
             raw: vk::Pipeline::null(),
+            target_format: desc.target_format,
             create_ms: 0.0,
         };
 
@@ -86,9 +88,10 @@ impl Pipeline {
         shared.name(p.layout, &format!("{name} layout"));
 
         let blending = desc.blend.is_some_and(|b| !b.is_replace());
-        p.render_pass = create_render_pass(shared, false)?;
+        let format = desc.target_format.vk();
+        p.render_pass = create_render_pass(shared, false, format)?;
         shared.name(p.render_pass, &format!("{name} render pass"));
-        p.load_render_pass = create_render_pass(shared, true)?;
+        p.load_render_pass = create_render_pass(shared, true, format)?;
         shared.name(p.load_render_pass, &format!("{name} load render pass"));
 
         let start = Instant::now();
@@ -201,14 +204,14 @@ impl Pipeline {
 /// contents a transfer wrote (initial layout TRANSFER_DST_OPTIMAL). Both
 /// have the same dependencies (transfer writes before colour-attachment
 /// reads and writes), which render-pass compatibility requires.
-fn create_render_pass(shared: &DeviceShared, load: bool) -> Result<vk::RenderPass> {
+fn create_render_pass(shared: &DeviceShared, load: bool, format: vk::Format) -> Result<vk::RenderPass> {
     let (load_op, initial_layout) = if load {
         (vk::AttachmentLoadOp::LOAD, vk::ImageLayout::TRANSFER_DST_OPTIMAL)
     } else {
         (vk::AttachmentLoadOp::CLEAR, vk::ImageLayout::UNDEFINED)
     };
     let attachment = [vk::AttachmentDescription::default()
-        .format(FORMAT)
+        .format(format)
         .samples(vk::SampleCountFlags::TYPE_1)
         .load_op(load_op)
         .store_op(vk::AttachmentStoreOp::STORE)

@@ -187,6 +187,20 @@ pub struct PipelineDesc<'a> {
     pub sampler_bindings: &'a [u32],
     /// Colour blending; `None` writes the fragment colour unchanged.
     pub blend: Option<BlendState>,
+    /// The colour attachment's format.
+    pub target_format: TargetFormat,
+}
+
+/// The render target's format (see `target.rs` for the conversions).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum TargetFormat {
+    /// `R8G8B8A8_UNORM` (Direct3D's A8R8G8B8 and X8R8G8B8).
+    #[default]
+    Rgba8Unorm,
+    /// `R5G6B5_UNORM_PACK16` (Direct3D's R5G6B5).
+    R5G6B5Unorm,
+    /// `A1R5G5B5_UNORM_PACK16` (Direct3D's A1R5G5B5 and X1R5G5B5).
+    A1R5G5B5Unorm,
 }
 
 /// Texture filtering within one mip level (`VkFilter`).

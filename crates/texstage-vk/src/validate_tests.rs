@@ -80,6 +80,7 @@ fn desc<'a>(attrs: &'a [VertexAttribute], samplers: &'a [u32]) -> PipelineDesc<'
         uniform_binding: Some(0),
         sampler_bindings: samplers,
         blend: None,
+        target_format: Default::default(),
     }
 }
 

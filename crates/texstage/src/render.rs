@@ -480,6 +480,7 @@ impl Renderer {
                     .then_some(texstage_shadergen::interface::UNIFORM_BINDING),
                 sampler_bindings: &samplers,
                 blend: state.to_vk(),
+                target_format: Default::default(),
             })?;
             pipeline_ms = pipeline.create_ms();
             self.pipelines

@@ -31,6 +31,7 @@ fn gpu_ubo_color_fills_every_pixel() {
                 uniform_binding: Some(0),
                 sampler_bindings: &[],
                 blend: None,
+                target_format: Default::default(),
             })
             .expect("create_pipeline");
         // 0.2 * 255 = 51, 0.4 * 255 = 102, 0.6 * 255 = 153: exact in UNORM8.
@@ -86,6 +87,7 @@ fn gpu_texture_nearest_texels_come_back_exactly_row0_on_top() {
                 uniform_binding: None,
                 sampler_bindings: &[1],
                 blend: None,
+                target_format: Default::default(),
             })
             .unwrap();
         #[rustfmt::skip]
@@ -162,6 +164,7 @@ fn gpu_four_stages_two_textures_at_bindings_1_and_2() {
                 uniform_binding: Some(0),
                 sampler_bindings: &[1, 2],
                 blend: None,
+                target_format: Default::default(),
             })
             .unwrap();
         #[rustfmt::skip]
@@ -243,6 +246,7 @@ fn gpu_alpha_blend_over_clear_color() {
                 uniform_binding: None,
                 sampler_bindings: &[],
                 blend: Some(BlendState::ALPHA),
+                target_format: Default::default(),
             })
             .unwrap();
         let verts = quad([1.0, 0.0, 0.0, 0.5]);
@@ -297,6 +301,7 @@ fn gpu_strip_without_attributes_and_256_timing() {
                 uniform_binding: None,
                 sampler_bindings: &[],
                 blend: None,
+                target_format: Default::default(),
             })
             .unwrap();
         let out = ctx
@@ -343,6 +348,7 @@ fn gpu_pipeline_is_reusable_across_sizes_and_outlives_context() {
             uniform_binding: None,
             sampler_bindings: &[],
             blend: None,
+            target_format: Default::default(),
         })
         .unwrap();
     let verts = quad([0.0, 0.0, 1.0, 1.0]);
@@ -400,6 +406,7 @@ fn gpu_address_modes_including_mirror_once() {
                 uniform_binding: None,
                 sampler_bindings: &[1],
                 blend: None,
+                target_format: Default::default(),
             })
             .unwrap();
         let texels: [u8; 8] = [10, 20, 30, 40, 200, 150, 100, 50];

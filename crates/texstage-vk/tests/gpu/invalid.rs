@@ -33,6 +33,7 @@ fn gpu_invalid_draw_inputs_are_rejected() {
             uniform_binding: None,
             sampler_bindings: &[1],
             blend: None,
+            target_format: Default::default(),
         };
         let pipeline = ctx.create_pipeline(&desc).unwrap();
         let verts = quad([1.0; 4]);
@@ -157,6 +158,7 @@ fn gpu_shader_layout_mismatch_is_invalid_input() {
             uniform_binding: None,
             sampler_bindings: &[1],
             blend: None,
+            target_format: Default::default(),
         };
         // The shader samples binding 1; the layout declares 2.
         expect_invalid(
@@ -227,6 +229,7 @@ fn gpu_pipeline_from_another_context_is_rejected() {
                 uniform_binding: None,
                 sampler_bindings: &[1],
                 blend: None,
+                target_format: Default::default(),
             })
             .unwrap();
         let verts = quad([1.0; 4]);

@@ -40,6 +40,7 @@ fn draw_works(ctx: &Context) {
             uniform_binding: None,
             sampler_bindings: &[],
             blend: None,
+            target_format: Default::default(),
         })
         .expect("create_pipeline");
     let verts = quad([0.2, 0.4, 0.6, 1.0]);

@@ -65,6 +65,7 @@ fn lod_pipeline(ctx: &texstage_vk::Context) -> texstage_vk::Pipeline {
         uniform_binding: Some(0),
         sampler_bindings: &[1],
         blend: None,
+        target_format: Default::default(),
     })
     .expect("create_pipeline")
 }
