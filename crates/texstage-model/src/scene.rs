@@ -123,6 +123,55 @@ pub enum Api {
     Vulkan,
 }
 
+/// The render target's `D3DFORMAT`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Deserialize, Default)]
+pub enum TargetFormat {
+    /// 8 bits per channel with alpha (`D3DFMT_A8R8G8B8`).
+    #[default]
+    A8R8G8B8,
+    /// 8 bits per colour channel, no alpha: destination alpha reads 1.
+    X8R8G8B8,
+    /// 5-6-5 bits, no alpha.
+    R5G6B5,
+    /// 5-5-5 bits and 1 bit of alpha.
+    A1R5G5B5,
+    /// 5-5-5 bits, no alpha.
+    X1R5G5B5,
+}
+
+impl TargetFormat {
+    /// Bits of r, g, b, a the format stores (0: the channel reads as 1).
+    pub fn bits(self) -> [u32; 4] {
+        match self {
+            TargetFormat::A8R8G8B8 => [8, 8, 8, 8],
+            TargetFormat::X8R8G8B8 => [8, 8, 8, 0],
+            TargetFormat::R5G6B5 => [5, 6, 5, 0],
+            TargetFormat::A1R5G5B5 => [5, 5, 5, 1],
+            TargetFormat::X1R5G5B5 => [5, 5, 5, 0],
+        }
+    }
+
+    /// True when the format stores no alpha: what is written there is
+    /// dropped and the destination alpha reads as 1.
+    pub fn lacks_alpha(self) -> bool {
+        self.bits()[3] == 0
+    }
+
+    /// A unit colour as the target stores it, read back as unit floats:
+    /// each channel rounded to its bits (round to nearest), 1 where the
+    /// format has no such channel.
+    pub fn store(self, c: [f32; 4]) -> [f32; 4] {
+        let bits = self.bits();
+        std::array::from_fn(|i| {
+            if bits[i] == 0 {
+                return 1.0;
+            }
+            let max = ((1u32 << bits[i]) - 1) as f32;
+            (c[i].clamp(0.0, 1.0) * max).round() / max
+        })
+    }
+}
+
 /// Where a pixel's sample point lies relative to its integer coordinates.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum PixelCentre {
@@ -312,6 +361,9 @@ pub struct Scene {
     /// The API whose pixel-centre convention the scene follows (default `"d3d9"`).
     #[serde(default)]
     pub api: Api,
+    /// The render target's format (default `"A8R8G8B8"`).
+    #[serde(default)]
+    pub format: TargetFormat,
     /// Geometry.
     #[serde(default)]
     pub geometry: Geometry,

@@ -107,18 +107,19 @@ impl<'p> PassReference<'p> {
     }
 }
 
-/// A unit value as the RGBA8 target stores it (round to nearest).
-fn stored(c: [f32; 4]) -> [f32; 4] {
-    c.map(|v| (v.clamp(0.0, 1.0) * 255.0).round() / 255.0)
-}
-
 /// [`compare_with_reference`] for every pass of a scene ([`crate::render::prepare_passes`]).
 /// With more than one pass, the reference draws them as the GPU does: the
 /// target starts as the clear colour, each pass's pixel goes through the
 /// reference's own alpha test, blend and write mask
 /// ([`texstage_reference::framebuffer`]) against the stored (8-bit) value
 /// the earlier passes left, and is stored as 8 bits for the next pass.
-/// Pixels on a triangle edge in any pass are skipped.
+/// Pixels on a triangle edge in any pass are skipped. A target format
+/// other than A8R8G8B8 takes the same path even for one pass: its stored
+/// bits ([`TargetFormat::store`], round to nearest) and, without alpha,
+/// the dropped alpha writes and destination alpha 1
+/// ([`crate::render::target_render_state`]).
+///
+/// [`TargetFormat::store`]: texstage_model::scene::TargetFormat::store
 pub fn compare_passes_with_reference(
     scene: &Scene,
     passes: &[PreparedSetup],
@@ -132,13 +133,15 @@ pub fn compare_passes_with_reference(
     let mut sum = 0.0f64;
     let pixels = scene.size[0] as usize * scene.size[1] as usize;
     'pixel: for i in 0..pixels {
-        let want = if let [only] = &refs[..] {
+        let format = scene.format;
+        let want = if let ([only], texstage_model::scene::TargetFormat::A8R8G8B8) = (&refs[..], format) {
             let Some(sample) = only.samples[i].filter(|s| s.edge_distance >= 1.0) else {
                 continue;
             };
             only.evaluate(&sample)?.color
         } else {
-            let mut dst = stored(scene.clear.to_unit());
+            let mut dst = format.store(crate::render::target_clear(scene.clear.to_unit(), format));
+            let eight_bit = format.bits()[0] == 8;
             let mut covered = false;
             for (n, pass) in refs.iter().enumerate() {
                 let Some(sample) = pass.samples[i] else { continue };
@@ -147,8 +150,14 @@ pub fn compare_passes_with_reference(
                 }
                 covered = true;
                 let px = pass.evaluate(&sample)?;
-                let out = texstage_reference::framebuffer(&px, dst, &pass.prepared.setup.render);
-                dst = if n + 1 == refs.len() { out } else { stored(out) };
+                let render = crate::render::target_render_state(&pass.prepared.setup.render, format);
+                let out = texstage_reference::framebuffer(&px, dst, &render);
+                // The last pass of an 8-bit target is compared unrounded, as one pass is.
+                dst = if n + 1 == refs.len() && eight_bit {
+                    out
+                } else {
+                    format.store(out)
+                };
             }
             if !covered {
                 continue;

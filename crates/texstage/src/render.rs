@@ -74,6 +74,43 @@ pub struct DrawOptions<'a> {
     /// The target's RGBA8 contents before the draw (a later pass); `None`
     /// clears to the clear colour.
     pub initial_rgba8: Option<&'a [u8]>,
+    /// The render target's format.
+    pub format: texstage_model::scene::TargetFormat,
+}
+
+/// The Vulkan attachment format of a Direct3D target format: the X
+/// formats share their A format's attachment, with alpha never written.
+pub fn vk_target_format(format: texstage_model::scene::TargetFormat) -> vk::TargetFormat {
+    use texstage_model::scene::TargetFormat as F;
+    match format {
+        F::A8R8G8B8 | F::X8R8G8B8 => vk::TargetFormat::Rgba8Unorm,
+        F::R5G6B5 => vk::TargetFormat::R5G6B5Unorm,
+        F::A1R5G5B5 | F::X1R5G5B5 => vk::TargetFormat::A1R5G5B5Unorm,
+    }
+}
+
+/// `render` as a target of `format` applies it: a format without alpha
+/// (X8R8G8B8, X1R5G5B5, R5G6B5) drops written alpha, so its write mask
+/// loses ALPHA; with the clear alpha of 1 ([`target_clear`]) the
+/// destination alpha blending reads is 1, as Direct3D reads an X channel.
+pub fn target_render_state(
+    render: &texstage_model::RenderState,
+    format: texstage_model::scene::TargetFormat,
+) -> texstage_model::RenderState {
+    let mut r = *render;
+    if format.lacks_alpha() {
+        r.color_write_enable &= 0x7;
+    }
+    r
+}
+
+/// The clear colour a target of `format` stores: alpha 1 without alpha bits.
+pub fn target_clear(clear: [f32; 4], format: texstage_model::scene::TargetFormat) -> [f32; 4] {
+    if format.lacks_alpha() {
+        [clear[0], clear[1], clear[2], 1.0]
+    } else {
+        clear
+    }
 }
 
 impl DrawOptions<'_> {
@@ -251,7 +288,7 @@ pub struct Rendered {
 pub struct Renderer {
     ctx: vk::Context,
     /// Keyed by the shader, the blend / write-mask state and the topology.
-    pipelines: HashMap<(ShaderKey, PipelineState, vk::Topology), CachedPipeline>,
+    pipelines: HashMap<(ShaderKey, PipelineState, vk::Topology, vk::TargetFormat), CachedPipeline>,
     options: Options,
     disk: Option<DiskCache>,
     cache_events: Vec<CacheEvent>,
@@ -371,6 +408,7 @@ impl Renderer {
                 primitive: drawn.primitive,
                 centre: scene.api.pixel_centre(),
                 initial_rgba8: last.as_ref().map(|r| &r.rgba8[..]),
+                format: scene.format,
             };
             let mut out = self.draw_with(
                 prepared,
@@ -441,13 +479,14 @@ impl Renderer {
         };
         texstage_shadergen::validate(&prepared.setup).map_err(located)?;
         let key = ShaderKey::new(&prepared.setup, &prepared.bound(), self.options.tier);
-        let state = PipelineState::new(&prepared.setup.render);
+        let state = PipelineState::new(&target_render_state(&prepared.setup.render, options.format));
         let topology = options.topology();
-        let pipeline_key = (key.clone(), state, topology);
+        let target_format = vk_target_format(options.format);
+        let pipeline_key = (key.clone(), state, topology, target_format);
         let (mut compile_ms, mut pipeline_ms) = (0.0, 0.0);
         if !self.pipelines.contains_key(&pipeline_key) {
             // Another blend state may already have compiled this shader.
-            let built = self.pipelines.iter().find(|((k, _, _), _)| *k == key);
+            let built = self.pipelines.iter().find(|((k, ..), _)| *k == key);
             let shader = match built.map(|(_, c)| c.shader.clone()) {
                 Some(shader) => shader,
                 None => {
@@ -480,7 +519,7 @@ impl Renderer {
                     .then_some(texstage_shadergen::interface::UNIFORM_BINDING),
                 sampler_bindings: &samplers,
                 blend: state.to_vk(),
-                target_format: Default::default(),
+                target_format,
             })?;
             pipeline_ms = pipeline.create_ms();
             self.pipelines
@@ -530,7 +569,7 @@ impl Renderer {
                 vertex_count,
                 uniform_data: (!uniforms.is_empty()).then_some(&uniforms[..]),
                 textures: &textures,
-                clear_color: clear,
+                clear_color: target_clear(clear, options.format),
                 frames: frames.max(1),
                 viewport_offset: options.viewport_offset(),
                 initial_rgba8: options.initial_rgba8,

@@ -10,6 +10,7 @@ mod harness;
 mod passes;
 mod post_cascade;
 mod random_setups;
+mod render_target;
 mod samplers;
 mod scene_reference;
 mod scenes;

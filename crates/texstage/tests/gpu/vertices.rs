@@ -59,6 +59,7 @@ pub fn draw(r: &mut Renderer, p: &PreparedSetup, scene: &Scene, centre: PixelCen
         primitive: drawn.primitive,
         centre,
         initial_rgba8: None,
+        format: scene.format,
     };
     let clear = scene.clear.to_unit();
     r.draw_with(
