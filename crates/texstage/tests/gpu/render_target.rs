@@ -85,8 +85,10 @@ fn gpu_each_target_format_stores_its_bits() {
                 for c in 0..4 {
                     let got = out.rgba8[i + c];
                     let nearest = through_bits(input[c], bits[c]);
-                    // lavapipe stores a 5- or 6-bit channel as the top bits of
-                    // the 8-bit value (measured: 0xc0 -> 24/31, not 23/31).
+                    // lavapipe (Mesa 22.3) stores a 5- or 6-bit channel as the
+                    // top bits of the 8-bit value, c >> (8 - n): measured for
+                    // c = 0x04..0xfc, e.g. 0xc0 -> 24/31 (round to nearest:
+                    // 23/31), 0xfc -> 63/63 (62/63).
                     let truncated = through_bits_truncated(input[c], bits[c]);
                     assert!(
                         got == nearest || (bits[c] < 8 && got == truncated),
