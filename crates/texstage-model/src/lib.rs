@@ -12,6 +12,7 @@
 //! - [`format`]: Direct3D texture formats and their decoding ([`dxt`]).
 //! - [`post_cascade`]: the render state applied after the cascade
 //!   (specular add, fog, alpha test, blending, colour write mask).
+//! - [`vertices`]: a scene's explicit vertices (XYZRHW or clip/world space).
 //! - [`color`]: `D3DCOLOR` packing helpers.
 //!
 //! Nothing here assumes float arithmetic for the combiner: colours are kept
@@ -23,6 +24,7 @@ pub mod color;
 pub mod diag;
 pub mod dxt;
 pub mod format;
+pub mod fvf;
 pub mod half;
 pub mod post_cascade;
 pub mod sampler;
@@ -33,6 +35,7 @@ pub mod stage;
 pub mod texcoord;
 pub mod texture;
 pub mod tss;
+pub mod vertices;
 
 pub use diag::{Diagnostic, Severity, SourceLocation};
 pub use setup::{RenderState, StageSetup};

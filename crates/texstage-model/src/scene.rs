@@ -92,6 +92,109 @@ pub enum Shape {
     FullscreenQuad,
     /// A square in the z = 0 plane split into `divisions`² quads.
     TessellatedQuad,
+    /// `[[geometry.vertices]]`, every three a triangle (`D3DPT_TRIANGLELIST`).
+    Triangles,
+    /// `[[geometry.vertices]]` as a triangle strip (`D3DPT_TRIANGLESTRIP`).
+    Strip,
+}
+
+impl Shape {
+    /// The primitive of an explicit-vertex shape; `None` for generated shapes.
+    pub fn primitive(self) -> Option<crate::vertices::Primitive> {
+        use crate::vertices::Primitive;
+        match self {
+            Shape::Triangles => Some(Primitive::TriangleList),
+            Shape::Strip => Some(Primitive::TriangleStrip),
+            Shape::FullscreenQuad | Shape::TessellatedQuad => None,
+        }
+    }
+}
+
+/// The API whose rasterisation conventions the scene follows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Api {
+    /// Direct3D 7: pixel centres at integer coordinates, as Direct3D 9.
+    D3d7,
+    /// Direct3D 8: as Direct3D 9.
+    D3d8,
+    /// Direct3D 9: pixel (x, y) is shaded at screen position (x, y).
+    #[default]
+    D3d9,
+    /// Direct3D 10 and later: pixel centres at (x + 0.5, y + 0.5), as Vulkan.
+    D3d10,
+    /// Vulkan: pixel centres at (x + 0.5, y + 0.5).
+    Vulkan,
+}
+
+/// The render target's `D3DFORMAT`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Deserialize, Default)]
+pub enum TargetFormat {
+    /// 8 bits per channel with alpha (`D3DFMT_A8R8G8B8`).
+    #[default]
+    A8R8G8B8,
+    /// 8 bits per colour channel, no alpha: destination alpha reads 1.
+    X8R8G8B8,
+    /// 5-6-5 bits, no alpha.
+    R5G6B5,
+    /// 5-5-5 bits and 1 bit of alpha.
+    A1R5G5B5,
+    /// 5-5-5 bits, no alpha.
+    X1R5G5B5,
+}
+
+impl TargetFormat {
+    /// Bits of r, g, b, a the format stores (0: the channel reads as 1).
+    pub fn bits(self) -> [u32; 4] {
+        match self {
+            TargetFormat::A8R8G8B8 => [8, 8, 8, 8],
+            TargetFormat::X8R8G8B8 => [8, 8, 8, 0],
+            TargetFormat::R5G6B5 => [5, 6, 5, 0],
+            TargetFormat::A1R5G5B5 => [5, 5, 5, 1],
+            TargetFormat::X1R5G5B5 => [5, 5, 5, 0],
+        }
+    }
+
+    /// True when the format stores no alpha: what is written there is
+    /// dropped and the destination alpha reads as 1.
+    pub fn lacks_alpha(self) -> bool {
+        self.bits()[3] == 0
+    }
+
+    /// A unit colour as the target stores it, read back as unit floats:
+    /// each channel rounded to its bits (round to nearest), 1 where the
+    /// format has no such channel.
+    pub fn store(self, c: [f32; 4]) -> [f32; 4] {
+        let bits = self.bits();
+        std::array::from_fn(|i| {
+            if bits[i] == 0 {
+                return 1.0;
+            }
+            let max = ((1u32 << bits[i]) - 1) as f32;
+            (c[i].clamp(0.0, 1.0) * max).round() / max
+        })
+    }
+}
+
+/// Where a pixel's sample point lies relative to its integer coordinates.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum PixelCentre {
+    /// At (x + 0.5, y + 0.5): Vulkan, OpenGL, Direct3D 10+.
+    #[default]
+    HalfIntegers,
+    /// At (x, y): Direct3D 9 and earlier ("Directly Mapping Texels to
+    /// Pixels (Direct3D 9)", MSDN).
+    Integers,
+}
+
+impl Api {
+    /// The API's pixel-centre convention.
+    pub fn pixel_centre(self) -> PixelCentre {
+        match self {
+            Api::D3d7 | Api::D3d8 | Api::D3d9 => PixelCentre::Integers,
+            Api::D3d10 | Api::Vulkan => PixelCentre::HalfIntegers,
+        }
+    }
 }
 
 /// Emboss texture-coordinate offsetting (the lecture's §1).
@@ -140,6 +243,9 @@ pub struct Geometry {
     /// missing components get Direct3D's values ([`crate::texcoord`]).
     #[serde(default)]
     pub texcoord_sizes: crate::texcoord::TexCoordSizes,
+    /// Explicit vertices (`shape = "triangles"` or `"strip"`), see [`crate::vertices`].
+    #[serde(default)]
+    pub vertices: Vec<toml::Spanned<crate::vertices::SceneVertex>>,
 }
 
 impl Default for Geometry {
@@ -155,6 +261,7 @@ impl Default for Geometry {
             emboss: None,
             rotate_deg: [0.0; 3],
             texcoord_sizes: Default::default(),
+            vertices: Vec::new(),
         }
     }
 }
@@ -230,6 +337,19 @@ pub enum LightSpace {
     World,
 }
 
+/// A further pass (`[[passes]]`): drawn after the scene's own setup, over
+/// the same geometry, into the same framebuffer, blended by its own
+/// render state.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Pass {
+    /// The pass's stage-setup file, relative to the scene file.
+    pub setup: PathBuf,
+    /// Texture per stage index, overriding the pass setup's `SetTexture`.
+    #[serde(default)]
+    pub textures: BTreeMap<String, PathBuf>,
+}
+
 /// A parsed scene file.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -242,6 +362,12 @@ pub struct Scene {
     /// Clear colour.
     #[serde(default = "opaque_black")]
     pub clear: ColorValue,
+    /// The API whose pixel-centre convention the scene follows (default `"d3d9"`).
+    #[serde(default)]
+    pub api: Api,
+    /// The render target's format (default `"A8R8G8B8"`).
+    #[serde(default)]
+    pub format: TargetFormat,
     /// Geometry.
     #[serde(default)]
     pub geometry: Geometry,
@@ -258,6 +384,10 @@ pub struct Scene {
     /// The checked `textures` by stage (set by [`Scene::parse`]).
     #[serde(skip)]
     pub texture_sources: Vec<(usize, TextureSource)>,
+    /// Further passes after the scene's own setup (the first pass, which
+    /// clears the target); each loads what the earlier ones drew.
+    #[serde(default)]
+    pub passes: Vec<toml::Spanned<Pass>>,
     /// The directory of the scene file (set by [`Scene::load`]).
     #[serde(skip)]
     pub base_dir: PathBuf,
@@ -265,6 +395,9 @@ pub struct Scene {
     #[serde(skip)]
     pub file: PathBuf,
 }
+
+/// The most `[[passes]]` a scene may list.
+pub const MAX_PASSES: usize = 8;
 
 fn default_size() -> [u32; 2] {
     [256, 256]
@@ -358,6 +491,7 @@ impl Scene {
             ));
         }
         let g = &self.geometry;
+        self.validate_vertices(text)?;
         if g.divisions == 0 || g.divisions > 512 {
             return Err(self.error_at(
                 text,
@@ -423,6 +557,27 @@ impl Scene {
                 "keep one of them",
             ));
         }
+        if self.passes.len() > MAX_PASSES {
+            return Err(self.error_at(
+                text,
+                "[[passes]]",
+                format!(
+                    "{} passes; texstage draws at most {MAX_PASSES}",
+                    self.passes.len()
+                ),
+                "merge passes, or split the scene",
+            ));
+        }
+        for k in self.passes.iter().flat_map(|p| p.get_ref().textures.keys()) {
+            if !matches!(k.parse::<usize>(), Ok(n) if n < crate::MAX_STAGES) {
+                return Err(self.error_at(
+                    text,
+                    "[passes.textures]",
+                    format!("pass texture key {k:?} is not a stage index"),
+                    "use \"0\" to \"7\"",
+                ));
+            }
+        }
         for (k, entry) in &self.textures {
             match k.parse::<usize>() {
                 Ok(n) if n < crate::MAX_STAGES => {}
@@ -439,6 +594,59 @@ impl Scene {
             }
         }
         Ok(())
+    }
+
+    fn validate_vertices(&self, text: &str) -> Result<(), SceneError> {
+        let g = &self.geometry;
+        let located = |offset: usize, message: String, help: &str| {
+            let (line, col) = line_col(text, offset);
+            SceneError::Invalid(Diagnostic {
+                severity: Severity::Error,
+                location: SourceLocation::new(&self.file, line, col),
+                message,
+                help: Some(help.into()),
+            })
+        };
+        let Some(primitive) = g.shape.primitive() else {
+            if let Some(v) = g.vertices.first() {
+                return Err(located(
+                    v.span().start,
+                    format!("vertices are given but shape is {:?}", g.shape),
+                    "set shape = \"triangles\" or \"strip\" to draw them",
+                ));
+            }
+            return Ok(());
+        };
+        let generated_only = [
+            ("light_in_diffuse", g.light_in_diffuse),
+            ("emboss", g.emboss.is_some()),
+            ("texcoord_sizes", g.texcoord_sizes != Default::default()),
+            ("rotate_deg", g.rotate_deg != [0.0; 3]),
+        ];
+        if let Some((key, _)) = generated_only.iter().find(|(_, set)| *set) {
+            return Err(self.error_at(
+                text,
+                key,
+                format!("{key} applies to generated quads, not to explicit vertices"),
+                "give each vertex its own colours and coordinates (tex = [[u, v], ...])",
+            ));
+        }
+        let vertices: Vec<_> = g.vertices.iter().map(|v| v.get_ref().clone()).collect();
+        if vertices.is_empty() {
+            return Err(self.error_at(
+                text,
+                "shape",
+                format!("shape {:?} needs [[geometry.vertices]]", g.shape),
+                "add vertices: [[geometry.vertices]] with xyzrhw = [x, y, z, rhw] or position = [x, y, z]",
+            ));
+        }
+        crate::vertices::check_vertices(&vertices, primitive).map_err(|p| {
+            let offset = match p.vertex {
+                Some(i) => g.vertices[i].span().start,
+                None => text.find("shape").unwrap_or(0),
+            };
+            located(offset, p.message, &p.help)
+        })
     }
 
     /// Checks and decodes every texture entry, errors located in `text`.
@@ -468,6 +676,14 @@ impl Scene {
         self.textures
             .iter()
             .filter_map(|(k, e)| Some((k.parse::<usize>().ok()?, self.base_dir.join(e.get_ref().file()?))))
+            .collect()
+    }
+
+    /// Texture overrides of `pass`, by stage, resolved against the scene's directory.
+    pub fn pass_texture_overrides(&self, pass: &Pass) -> Vec<(usize, PathBuf)> {
+        pass.textures
+            .iter()
+            .filter_map(|(k, p)| Some((k.parse::<usize>().ok()?, self.base_dir.join(p))))
             .collect()
     }
 
@@ -518,5 +734,71 @@ mod tests {
             let e = Scene::parse(text, Path::new("s.toml")).unwrap_err().to_string();
             assert!(e.contains(needle), "{e}");
         }
+    }
+
+    #[test]
+    fn vertex_errors_are_located_at_the_vertex() {
+        let v = |body: &str| format!("[[geometry.vertices]]\n{body}\n");
+        let good = v("xyzrhw = [0.0, 0.0, 0.5, 1.0]");
+        let head = "setup = \"a.tss\"\n[geometry]\nshape = \"triangles\"\n";
+        let cases = [
+            // Vertex 2 (line 8) has rhw 0.
+            (
+                format!("{head}{good}{good}{}", v("xyzrhw = [1.0, 0.0, 0.5, 0.0]")),
+                "s.toml:8:1:",
+                "rhw",
+            ),
+            (
+                format!("{head}{good}{good}{}", v("position = [0.0, 0.0, 0.5]")),
+                "s.toml:8:1:",
+                "mixes",
+            ),
+            (
+                format!("{head}{good}{good}{}", v("xyzrhw = [nan, 0.0, 0.5, 1.0]")),
+                "s.toml:8:1:",
+                "non-finite",
+            ),
+            (
+                format!(
+                    "{head}{good}{}",
+                    v("position = [0.0, 0.0, 0.5]\nxyzrhw = [0.0, 0.0, 0.5, 1.0]")
+                ),
+                "s.toml:6:1:",
+                "both",
+            ),
+            (format!("{head}{good}{good}"), "s.toml:3:1:", "multiple of 3"),
+            (
+                format!("setup = \"a.tss\"\n[geometry]\nshape = \"strip\"\n{good}{good}"),
+                "s.toml:3:1:",
+                "at least 3",
+            ),
+            (
+                format!("setup = \"a.tss\"\n[geometry]\n{good}"),
+                "s.toml:3:1:",
+                "shape is",
+            ),
+            (
+                format!("{head}emboss = {{ set = 1, scale = 0.1 }}\n{good}{good}{good}"),
+                "s.toml:4:1:",
+                "generated quads",
+            ),
+            (
+                "setup = \"a.tss\"\napi = \"d3d11\"\n".to_string(),
+                "s.toml:2:7:",
+                "unknown variant",
+            ),
+        ];
+        for (text, at, needle) in cases {
+            let e = Scene::parse(&text, Path::new("s.toml")).unwrap_err().to_string();
+            assert!(e.starts_with(at) && e.contains(needle), "{e}\n---\n{text}");
+            assert!(e.contains("help:"), "{e}");
+        }
+        let ok = Scene::parse(
+            &format!("api = \"vulkan\"\n{head}{good}{good}{good}"),
+            Path::new("s.toml"),
+        )
+        .unwrap();
+        assert_eq!(ok.api.pixel_centre(), PixelCentre::HalfIntegers);
+        assert_eq!(ok.geometry.vertices.len(), 3);
     }
 }

@@ -53,6 +53,11 @@ pub struct RenderState {
     pub fog_end: f32,
     /// `D3DRS_FOGDENSITY` (38; DX7 also `FOGTABLEDENSITY`), default 1.0.
     pub fog_density: f32,
+    /// `D3DRS_SHADEMODE` (9), default `D3DSHADE_GOURAUD`.
+    pub shade_mode: crate::post_cascade::ShadeMode,
+    /// `D3DRS_DITHERENABLE` (26), default FALSE. Recorded; it changes
+    /// nothing texstage draws (see docs/render-state.md).
+    pub dither_enable: bool,
 }
 
 impl Default for RenderState {
@@ -77,6 +82,8 @@ impl Default for RenderState {
             fog_start: 0.0,
             fog_end: 1.0,
             fog_density: 1.0,
+            shade_mode: crate::post_cascade::ShadeMode::Gouraud,
+            dither_enable: false,
         }
     }
 }
@@ -132,6 +139,8 @@ pub struct StageSetup {
     pub textures: [Option<TextureBinding>; MAX_STAGES],
     /// Sampler state of each stage (`SetSamplerState`; DX7/DX8 stage states).
     pub samplers: [SamplerState; MAX_STAGES],
+    /// The vertex format `SetFVF` declared, if any ([`crate::fvf`]).
+    pub vertex_format: Option<crate::fvf::VertexFormat>,
     /// Where each explicitly written value came from.
     pub origins: BTreeMap<StateRef, SourceLocation>,
     /// Warnings: lines and states the file contains that texstage does not model.
@@ -145,6 +154,7 @@ impl Default for StageSetup {
             render: RenderState::default(),
             textures: Default::default(),
             samplers: [SamplerState::default(); MAX_STAGES],
+            vertex_format: None,
             origins: BTreeMap::new(),
             warnings: Vec::new(),
         }
@@ -173,5 +183,6 @@ impl StageSetup {
             && self.render == other.render
             && self.textures == other.textures
             && self.samplers == other.samplers
+            && self.vertex_format == other.vertex_format
     }
 }

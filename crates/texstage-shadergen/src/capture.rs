@@ -50,6 +50,9 @@ pub enum CaptureScalar {
 pub struct CaptureLayout {
     /// Coordinate sets 0..=7, ascending, without repeats.
     pub sets: Vec<u8>,
+    /// Diffuse and specular are `flat` varyings (SHADEMODE FLAT), as the
+    /// stage shader declares them then.
+    pub flat_colors: bool,
 }
 
 impl CaptureLayout {
@@ -58,7 +61,16 @@ impl CaptureLayout {
         let mut sets: Vec<u8> = sets.into_iter().filter(|&s| s < 8).collect();
         sets.sort_unstable();
         sets.dedup();
-        Self { sets }
+        Self {
+            sets,
+            flat_colors: false,
+        }
+    }
+
+    /// The same layout with flat (provoking-vertex) colours when `flat`.
+    pub fn with_flat_colors(mut self, flat: bool) -> Self {
+        self.flat_colors = flat;
+        self
     }
 
     /// Every scalar, in the order of the selector values 0, 1, ….
@@ -125,9 +137,11 @@ pub fn generate(layout: &CaptureLayout) -> CaptureGlsl {
     for (loc, v) in inputs.iter().skip(1).enumerate() {
         let name = v.varying();
         let attr = name.replacen("v_", "a_", 1);
+        let colour = matches!(v, VertexInput::Diffuse | VertexInput::Specular);
+        let q = if colour && layout.flat_colors { "flat " } else { "" };
         let _ = writeln!(vs, "layout(location = {}) in vec4 {attr};", v.location());
-        let _ = writeln!(vs, "layout(location = {loc}) out vec4 {name};");
-        let _ = writeln!(fs, "layout(location = {loc}) in vec4 {name};");
+        let _ = writeln!(vs, "layout(location = {loc}) {q}out vec4 {name};");
+        let _ = writeln!(fs, "layout(location = {loc}) {q}in vec4 {name};");
         let _ = writeln!(vs_body, "    {name} = {attr};");
     }
     let _ = write!(vs, "\nvoid main() {{\n{vs_body}}}\n");

@@ -52,6 +52,7 @@ mod pipeline;
 mod pipeline_cache;
 pub mod software_sampling;
 mod spirv;
+mod target;
 mod types;
 mod validate;
 
@@ -63,7 +64,8 @@ pub use pipeline::Pipeline;
 pub use pipeline_cache::PipelineCacheStatus;
 pub use types::{
     AddressMode, BlendFactor, BlendOp, BlendState, BorderColor, ContextDesc, DrawInputs, Filter, MipmapMode,
-    PipelineDesc, RenderOutput, TexelFormat, TextureData, Topology, ValidationMode, VertexAttribute,
+    PipelineDesc, RenderOutput, TargetFormat, TexelFormat, TextureData, Topology, ValidationMode,
+    VertexAttribute,
 };
 
 #[cfg(test)]

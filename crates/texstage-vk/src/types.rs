@@ -187,6 +187,20 @@ pub struct PipelineDesc<'a> {
     pub sampler_bindings: &'a [u32],
     /// Colour blending; `None` writes the fragment colour unchanged.
     pub blend: Option<BlendState>,
+    /// The colour attachment's format.
+    pub target_format: TargetFormat,
+}
+
+/// The render target's format (see `target.rs` for the conversions).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum TargetFormat {
+    /// `R8G8B8A8_UNORM` (Direct3D's A8R8G8B8 and X8R8G8B8).
+    #[default]
+    Rgba8Unorm,
+    /// `R5G6B5_UNORM_PACK16` (Direct3D's R5G6B5).
+    R5G6B5Unorm,
+    /// `A1R5G5B5_UNORM_PACK16` (Direct3D's A1R5G5B5 and X1R5G5B5).
+    A1R5G5B5Unorm,
 }
 
 /// Texture filtering within one mip level (`VkFilter`).
@@ -324,6 +338,17 @@ pub struct DrawInputs<'a> {
     /// How many times to submit the recorded frame (>= 1); the output is
     /// the last one.
     pub frames: u32,
+    /// Added to the viewport's x and y, in pixels: `[0.0, 0.0]` samples
+    /// Vulkan's pixel centres (x + 0.5, y + 0.5); `[0.5, 0.5]` moves the
+    /// image so each pixel is shaded at the integer screen position the
+    /// geometry names, Direct3D 9's convention (DXVK's viewport correction,
+    /// doitsujin/dxvk#1864).
+    pub viewport_offset: [f32; 2],
+    /// The target's contents before the draw (`width * height * 4` RGBA8
+    /// bytes, rows top first), loaded instead of clearing: a later pass of
+    /// a multipass scene blending over the earlier ones. `None` clears to
+    /// `clear_color`.
+    pub initial_rgba8: Option<&'a [u8]>,
 }
 
 /// The rendered image and timings.

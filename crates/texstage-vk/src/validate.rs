@@ -191,6 +191,26 @@ pub(crate) fn draw_inputs(
     if inputs.frames == 0 {
         return invalid("frames must be at least 1");
     }
+    if let Some(initial) = inputs.initial_rgba8 {
+        if initial.len() != target_bytes {
+            return invalid(format!(
+                "initial_rgba8 has {} bytes; a {}x{} target has {target_bytes}",
+                initial.len(),
+                inputs.width,
+                inputs.height
+            ));
+        }
+    }
+    if inputs
+        .viewport_offset
+        .iter()
+        .any(|v| !v.is_finite() || v.abs() > 1.0)
+    {
+        return invalid(format!(
+            "viewport_offset {:?} must be finite and within one pixel",
+            inputs.viewport_offset
+        ));
+    }
     if inputs.vertex_count == 0 {
         return invalid("vertex_count is 0");
     }

@@ -80,6 +80,7 @@ fn desc<'a>(attrs: &'a [VertexAttribute], samplers: &'a [u32]) -> PipelineDesc<'
         uniform_binding: Some(0),
         sampler_bindings: samplers,
         blend: None,
+        target_format: Default::default(),
     }
 }
 
@@ -188,6 +189,8 @@ fn inputs<'a>(verts: &'a [f32], textures: &'a [TextureData<'a>]) -> DrawInputs<'
         textures,
         clear_color: [0.0; 4],
         frames: 1,
+        viewport_offset: [0.0, 0.0],
+        initial_rgba8: None,
     }
 }
 

@@ -1,11 +1,13 @@
-//! Measured error of a rendered scene against the CPU reference: every
-//! pixel the CPU rasteriser covers (minus triangle-edge pixels, where
-//! coverage rules differ) is evaluated by the reference and compared.
+//! Measured error of a rendered scene against the CPU reference. The
+//! reference's per-pixel inputs come either from texstage's CPU rasteriser
+//! (triangle-edge pixels skipped, where coverage rules differ) or from the
+//! GPU's own captured interpolants ([`crate::capture`]: every covered
+//! pixel, edges included).
 
 use texstage_model::scene::Scene;
 use texstage_model::texture::TextureImage;
 use texstage_model::MAX_STAGES;
-use texstage_reference::{evaluate_pixel_lod, framebuffer, FloatArith, ReferenceError};
+use texstage_reference::{evaluate_pixel_lod, FloatArith, ReferenceError};
 
 use crate::raster::Sample;
 use crate::render::PreparedSetup;
@@ -32,17 +34,33 @@ impl ErrorStats {
     }
 }
 
-/// Compares `rgba8` (the GPU's image of `scene`) with the reference fed by
-/// texstage's CPU rasteriser; pixels within one pixel of a triangle edge
-/// are skipped (the rasteriser follows no fill rule).
-pub fn compare_with_reference(
+/// The CPU rasteriser's interpolants for every pixel of `scene` as
+/// `prepared` draws it (primitive, vertex format, pixel centres, shade mode).
+pub fn scene_samples(
     scene: &Scene,
     prepared: &PreparedSetup,
-    rgba8: &[u8],
-) -> Result<ErrorStats, ReferenceError> {
-    let (vertices, _) = crate::geometry::build(scene);
-    let samples = crate::raster::rasterize(&vertices, scene.size);
-    compare_samples(scene, prepared, &samples, rgba8)
+) -> Result<Vec<Option<Sample>>, crate::vertices::FormatMismatch> {
+    let drawn = crate::vertices::build(scene, prepared.setup.vertex_format.as_ref())?;
+    let vertices = crate::vertices::as_triangle_list(&drawn.data, drawn.primitive);
+    let options = crate::raster::RasterOptions {
+        centre: scene.api.pixel_centre(),
+        flat: prepared.setup.render.shade_mode.is_flat(),
+    };
+    Ok(crate::raster::rasterize_with(&vertices, scene.size, options))
+}
+
+/// Why a comparison could not be made.
+#[derive(Debug, thiserror::Error)]
+pub enum AccuracyError {
+    /// The reference failed.
+    #[error(transparent)]
+    Reference(#[from] ReferenceError),
+    /// The scene's vertices and the setup's vertex format disagree.
+    #[error(transparent)]
+    Geometry(#[from] crate::vertices::FormatMismatch),
+    /// Capturing the GPU's interpolants failed.
+    #[error(transparent)]
+    Capture(#[from] Box<crate::RenderError>),
 }
 
 /// The coordinate sets the active stages of `prepared` read: what an
@@ -55,56 +73,160 @@ pub fn sets_read(prepared: &PreparedSetup) -> Vec<u8> {
         .collect()
 }
 
-/// Compares `rgba8` with the reference evaluated on the GPU's own
-/// interpolants ([`crate::capture`]): every pixel the GPU covered, edges
-/// included.
-pub fn compare_with_reference_captured(
+/// The GPU's own interpolants for every pixel of `scene` as `prepared`
+/// draws it (same vertices, primitive, pixel centres and shade mode as
+/// [`crate::Renderer::render_scene`]).
+pub fn captured_samples(
     renderer: &mut crate::Renderer,
     scene: &Scene,
     prepared: &PreparedSetup,
-    rgba8: &[u8],
-) -> Result<ErrorStats, crate::RenderError> {
-    let (vertices, count) = crate::geometry::build(scene);
-    let captured = renderer.capture_interpolants(&vertices, count, scene.size, sets_read(prepared))?;
-    compare_samples(scene, prepared, &captured.samples, rgba8).map_err(crate::RenderError::Reference)
+) -> Result<Vec<Option<Sample>>, AccuracyError> {
+    let drawn = crate::vertices::build(scene, prepared.setup.vertex_format.as_ref())?;
+    let options = crate::render::DrawOptions {
+        primitive: drawn.primitive,
+        centre: scene.api.pixel_centre(),
+        ..Default::default()
+    };
+    let flat = prepared.setup.render.shade_mode.is_flat();
+    let captured = renderer
+        .capture_interpolants(
+            &drawn.data,
+            drawn.count,
+            scene.size,
+            sets_read(prepared),
+            options,
+            flat,
+        )
+        .map_err(Box::new)?;
+    Ok(captured.samples)
 }
 
-/// The comparison itself: each sample (edge pixels of CPU-rasterised
-/// samples skipped) through the reference, then into the target over the
-/// clear colour as the GPU stores it (blending, alpha test, write mask).
-pub fn compare_samples(
+/// [`compare_passes_with_reference`] on the GPU's captured interpolants:
+/// every pixel the GPU covered in every pass, triangle edges included.
+pub fn compare_passes_with_reference_captured(
+    renderer: &mut crate::Renderer,
+    scene: &Scene,
+    passes: &[PreparedSetup],
+    rgba8: &[u8],
+) -> Result<ErrorStats, AccuracyError> {
+    let samples = passes
+        .iter()
+        .map(|p| captured_samples(renderer, scene, p))
+        .collect::<Result<Vec<_>, _>>()?;
+    compare_passes_on(scene, passes, samples, rgba8)
+}
+
+/// Compares `rgba8` (the GPU's image of `scene`) with the reference, on
+/// the pixels the CPU rasteriser covers with the scene's primitive,
+/// pixel-centre convention and shade mode, for a scene of one pass.
+pub fn compare_with_reference(
     scene: &Scene,
     prepared: &PreparedSetup,
-    samples: &[Option<Sample>],
     rgba8: &[u8],
-) -> Result<ErrorStats, ReferenceError> {
-    // Each stage's mip chain and sampler state, as the GPU samples them.
-    let chains: [Option<Vec<TextureImage>>; MAX_STAGES] = std::array::from_fn(|i| {
-        let image = prepared.textures[i].as_ref()?;
-        Some(crate::samplers::reference_chain(&prepared.setup, i, image))
-    });
-    let textures: [Option<&[TextureImage]>; MAX_STAGES] = std::array::from_fn(|i| chains[i].as_deref());
-    let samplers = crate::samplers::reference_samplers(&prepared.setup);
-    // The target holds the clear colour at 8 bits before the draw.
-    let clear = scene
-        .clear
-        .to_unit()
-        .map(|c| (c.clamp(0.0, 1.0) * 255.0).round() / 255.0);
+) -> Result<ErrorStats, AccuracyError> {
+    compare_passes_with_reference(scene, std::slice::from_ref(prepared), rgba8)
+}
+
+/// One pass's rasterised pixels and what the reference samples with.
+struct PassReference<'p> {
+    prepared: &'p PreparedSetup,
+    samples: Vec<Option<Sample>>,
+    chains: [Option<Vec<TextureImage>>; MAX_STAGES],
+    samplers: [texstage_reference::SamplerState; MAX_STAGES],
+}
+
+impl<'p> PassReference<'p> {
+    fn new(prepared: &'p PreparedSetup, samples: Vec<Option<Sample>>) -> Result<Self, AccuracyError> {
+        Ok(Self {
+            prepared,
+            samples,
+            // Each stage's mip chain and sampler state, as the GPU samples them.
+            chains: std::array::from_fn(|i| {
+                let image = prepared.textures[i].as_ref()?;
+                Some(crate::samplers::reference_chain(&prepared.setup, i, image))
+            }),
+            samplers: crate::samplers::reference_samplers(&prepared.setup),
+        })
+    }
+
+    fn evaluate(&self, sample: &Sample) -> Result<texstage_reference::PixelResult, ReferenceError> {
+        let textures: [Option<&[TextureImage]>; MAX_STAGES] =
+            std::array::from_fn(|i| self.chains[i].as_deref());
+        evaluate_pixel_lod::<FloatArith>(
+            &self.prepared.setup,
+            &textures,
+            &self.samplers,
+            &sample.inputs,
+            Some(&sample.texcoord_derivatives),
+        )
+    }
+}
+
+/// [`compare_with_reference`] for every pass of a scene ([`crate::render::prepare_passes`]).
+/// The reference draws the passes as the GPU does: the target starts as
+/// the clear colour, each pass's pixel goes through the reference's own
+/// alpha test, blend and write mask ([`texstage_reference::framebuffer`])
+/// against the stored value the earlier passes left, and is stored in the
+/// target's bits ([`TargetFormat::store`], round to nearest) for the next
+/// pass; a target without alpha drops alpha writes and reads destination
+/// alpha 1 ([`crate::render::target_render_state`]). Pixels on a
+/// CPU-rasterised triangle edge in any pass are skipped.
+///
+/// [`TargetFormat::store`]: texstage_model::scene::TargetFormat::store
+pub fn compare_passes_with_reference(
+    scene: &Scene,
+    passes: &[PreparedSetup],
+    rgba8: &[u8],
+) -> Result<ErrorStats, AccuracyError> {
+    let samples = passes
+        .iter()
+        .map(|p| scene_samples(scene, p))
+        .collect::<Result<Vec<_>, _>>()?;
+    compare_passes_on(scene, passes, samples, rgba8)
+}
+
+/// The comparison itself, on one set of samples per pass.
+fn compare_passes_on(
+    scene: &Scene,
+    passes: &[PreparedSetup],
+    samples: Vec<Vec<Option<Sample>>>,
+    rgba8: &[u8],
+) -> Result<ErrorStats, AccuracyError> {
+    let refs = passes
+        .iter()
+        .zip(samples)
+        .map(|(p, s)| PassReference::new(p, s))
+        .collect::<Result<Vec<_>, _>>()?;
     let mut e = ErrorStats::default();
     let mut sum = 0.0f64;
-    for (i, sample) in samples.iter().enumerate() {
-        let Some(sample) = sample.filter(|s| s.edge_distance >= 1.0) else {
-            continue;
+    let pixels = scene.size[0] as usize * scene.size[1] as usize;
+    'pixel: for i in 0..pixels {
+        let format = scene.format;
+        let want = {
+            let mut dst = format.store(crate::render::target_clear(scene.clear.to_unit(), format));
+            let eight_bit = format.bits()[0] == 8;
+            let mut covered = false;
+            for (n, pass) in refs.iter().enumerate() {
+                let Some(sample) = pass.samples[i] else { continue };
+                if sample.edge_distance < 1.0 {
+                    continue 'pixel;
+                }
+                covered = true;
+                let px = pass.evaluate(&sample)?;
+                let render = crate::render::target_render_state(&pass.prepared.setup.render, format);
+                let out = texstage_reference::framebuffer(&px, dst, &render);
+                // The last pass of an 8-bit target is compared unrounded, as one pass is.
+                dst = if n + 1 == refs.len() && eight_bit {
+                    out
+                } else {
+                    format.store(out)
+                };
+            }
+            if !covered {
+                continue;
+            }
+            dst
         };
-        let derivatives = Some(&sample.texcoord_derivatives);
-        let result = evaluate_pixel_lod::<FloatArith>(
-            &prepared.setup,
-            &textures,
-            &samplers,
-            &sample.inputs,
-            derivatives,
-        )?;
-        let want = framebuffer(&result, clear, &prepared.setup.render);
         let err = (0..4)
             .map(|c| (f32::from(rgba8[i * 4 + c]) - want[c].clamp(0.0, 1.0) * 255.0).abs())
             .fold(0.0f32, f32::max);

@@ -13,7 +13,7 @@ use texstage_shadergen::{interface::UNIFORM_BINDING, VertexInput, VERTEX_VEC4S};
 use texstage_vk as vk;
 
 use crate::raster::Sample;
-use crate::render::{RenderError, Renderer};
+use crate::render::{DrawOptions, RenderError, Renderer};
 
 /// Per-pixel GPU interpolants of one draw, rows top first.
 #[derive(Debug, Clone)]
@@ -41,18 +41,21 @@ impl CapturedInterpolants {
 }
 
 impl Renderer {
-    /// Draws `vertices` (a triangle list in the host layout) with the
-    /// capture shaders and reads back diffuse, specular, depth, and the
-    /// coordinates and coarse derivatives of `sets`, as the GPU
-    /// interpolated them.
+    /// Draws `vertices` (host layout, assembled as `options.primitive`,
+    /// pixel centres `options.centre`) with the capture shaders and reads
+    /// back diffuse, specular (`flat`: the provoking vertex's, as
+    /// SHADEMODE FLAT draws them), depth, and the coordinates and coarse
+    /// derivatives of `sets`, as the GPU interpolated them.
     pub fn capture_interpolants(
         &mut self,
         vertices: &[f32],
         vertex_count: u32,
         size: [u32; 2],
         sets: impl IntoIterator<Item = u8>,
+        options: DrawOptions<'_>,
+        flat: bool,
     ) -> Result<CapturedInterpolants, RenderError> {
-        let layout = CaptureLayout::new(sets);
+        let layout = CaptureLayout::new(sets).with_flat_colors(flat);
         let glsl = capture::generate(&layout);
         let shader_error = |error| RenderError::Shader {
             file: "interpolant capture shader".into(),
@@ -77,10 +80,11 @@ impl Renderer {
             fragment_spirv: &fragment_spirv,
             vertex_stride: (VERTEX_VEC4S * 16) as u32,
             attributes: &attributes,
-            topology: vk::Topology::TriangleList,
+            topology: options.topology(),
             uniform_binding: Some(UNIFORM_BINDING),
             sampler_bindings: &[],
             blend: None,
+            target_format: vk::TargetFormat::Rgba8Unorm,
         })?;
         let scalars = layout.scalars();
         let pixels = (size[0] * size[1]) as usize;
@@ -98,6 +102,8 @@ impl Renderer {
                     textures: &[],
                     clear_color: [0.0; 4],
                     frames: 1,
+                    viewport_offset: options.viewport_offset(),
+                    initial_rgba8: None,
                 },
             )?;
             let plane = out

@@ -47,12 +47,114 @@ pub enum RenderError {
         /// What the device lacks.
         error: crate::samplers::SamplerError,
     },
+    /// The scene's vertices and the setup's `SetFVF` disagree; `file` is
+    /// `path:line:col` of the `SetFVF` call when the setup made one.
+    #[error("{file}: error: {error}\n  help: {}", error.help)]
+    Geometry {
+        /// The setup (or scene) file, located where it can be.
+        file: String,
+        /// What disagrees.
+        error: crate::vertices::FormatMismatch,
+    },
     /// The Vulkan layer.
     #[error(transparent)]
     Vulkan(#[from] vk::VkError),
     /// The CPU reference could not evaluate a pixel.
     #[error(transparent)]
     Reference(#[from] texstage_reference::ReferenceError),
+}
+
+/// How a draw assembles and samples its vertices, and what the target
+/// holds before it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct DrawOptions<'a> {
+    /// Triangle list or strip.
+    pub primitive: texstage_model::vertices::Primitive,
+    /// Pixel-centre convention: the default, Vulkan's half-integer
+    /// centres, is what the fullscreen-quad tests sample texel centres
+    /// with; scenes use their `api`'s (Direct3D 9: integer centres).
+    pub centre: texstage_model::scene::PixelCentre,
+    /// The target's RGBA8 contents before the draw (a later pass); `None`
+    /// clears to the clear colour.
+    pub initial_rgba8: Option<&'a [u8]>,
+    /// The render target's format.
+    pub format: texstage_model::scene::TargetFormat,
+}
+
+/// The Vulkan attachment format of a Direct3D target format: the X
+/// formats share their A format's attachment, with alpha never written.
+pub fn vk_target_format(format: texstage_model::scene::TargetFormat) -> vk::TargetFormat {
+    use texstage_model::scene::TargetFormat as F;
+    match format {
+        F::A8R8G8B8 | F::X8R8G8B8 => vk::TargetFormat::Rgba8Unorm,
+        F::R5G6B5 => vk::TargetFormat::R5G6B5Unorm,
+        F::A1R5G5B5 | F::X1R5G5B5 => vk::TargetFormat::A1R5G5B5Unorm,
+    }
+}
+
+/// `render` as a target of `format` applies it: a format without alpha
+/// (X8R8G8B8, X1R5G5B5, R5G6B5) drops written alpha, so its write mask
+/// loses ALPHA; with the clear alpha of 1 ([`target_clear`]) the
+/// destination alpha blending reads is 1, as Direct3D reads an X channel.
+pub fn target_render_state(
+    render: &texstage_model::RenderState,
+    format: texstage_model::scene::TargetFormat,
+) -> texstage_model::RenderState {
+    let mut r = *render;
+    if format.lacks_alpha() {
+        r.color_write_enable &= 0x7;
+    }
+    r
+}
+
+/// The clear colour a target of `format` stores: alpha 1 without alpha bits.
+pub fn target_clear(clear: [f32; 4], format: texstage_model::scene::TargetFormat) -> [f32; 4] {
+    if format.lacks_alpha() {
+        [clear[0], clear[1], clear[2], 1.0]
+    } else {
+        clear
+    }
+}
+
+impl DrawOptions<'_> {
+    /// The viewport shift that gives `centre` on Vulkan: half a pixel
+    /// towards +x, +y for Direct3D 9's integer centres, as DXVK corrects
+    /// its D3D9 viewports (doitsujin/dxvk#1864, `d3d9_device.cpp`
+    /// viewport "cf" offset; SPIRV-Cross#2291 recommends the same fix-up).
+    pub fn viewport_offset(&self) -> [f32; 2] {
+        match self.centre {
+            texstage_model::scene::PixelCentre::HalfIntegers => [0.0, 0.0],
+            texstage_model::scene::PixelCentre::Integers => [0.5, 0.5],
+        }
+    }
+
+    /// The Vulkan topology of `primitive`.
+    pub fn topology(&self) -> vk::Topology {
+        match self.primitive {
+            texstage_model::vertices::Primitive::TriangleList => vk::Topology::TriangleList,
+            texstage_model::vertices::Primitive::TriangleStrip => vk::Topology::TriangleStrip,
+        }
+    }
+}
+
+/// Makes every stage's texture matrix the identity, as Direct3D treats
+/// them for pre-transformed vertices (see [`prepare`]).
+pub fn skip_texture_matrices(setup: &mut StageSetup) {
+    for stage in &mut setup.stages {
+        stage.transform.matrix = texstage_model::stage::IDENTITY;
+    }
+}
+
+/// What `scene` draws under `setup`'s vertex format, located on error.
+pub fn scene_geometry(
+    scene: &Scene,
+    setup: &StageSetup,
+) -> Result<crate::vertices::DrawGeometry, RenderError> {
+    crate::vertices::build(scene, setup.vertex_format.as_ref()).map_err(|error| {
+        let at = setup.origin(texstage_model::setup::StateRef::render("FVF"));
+        let file = at.map_or_else(|| scene.file.display().to_string(), |loc| loc.to_string());
+        RenderError::Geometry { file, error }
+    })
 }
 
 /// A stage setup with its textures loaded: everything a draw needs besides geometry.
@@ -72,21 +174,58 @@ impl PreparedSetup {
 }
 
 /// Loads the scene's setup file and textures, and applies the scene's
-/// overrides (texture bindings, light in TEXTUREFACTOR).
+/// overrides (texture bindings, light in TEXTUREFACTOR). For
+/// pre-transformed vertices the texture matrices become the identity:
+/// Direct3D does not apply them to XYZRHW vertices (the TEXTURETRANSFORMFLAGS
+/// count and projection still apply; peers-fixed-function.md d.14, DXVK PR #4015).
 pub fn prepare(scene: &Scene) -> Result<PreparedSetup, RenderError> {
-    let setup_path = scene.setup_path();
+    prepare_setup(scene, &scene.setup_path(), &[], &scene.texture_sources)
+}
+
+/// Every pass of `scene` prepared, the scene's own setup first, then its
+/// `[[passes]]` in order (each with the scene's overrides of light and
+/// pre-transformed texture matrices, and its own texture overrides).
+pub fn prepare_passes(scene: &Scene) -> Result<Vec<PreparedSetup>, RenderError> {
+    let mut out = vec![prepare(scene)?];
+    for pass in &scene.passes {
+        let pass = pass.get_ref();
+        let path = scene.base_dir.join(&pass.setup);
+        out.push(prepare_setup(
+            scene,
+            &path,
+            &scene.pass_texture_overrides(pass),
+            &[],
+        )?);
+    }
+    Ok(out)
+}
+
+fn prepare_setup(
+    scene: &Scene,
+    setup_path: &Path,
+    overrides: &[(usize, std::path::PathBuf)],
+    sources: &[(usize, texstage_model::scene_texture::TextureSource)],
+) -> Result<PreparedSetup, RenderError> {
+    let setup_path = setup_path.to_path_buf();
     let mut setup = load_tss(&setup_path)?;
     if scene.light.tfactor {
         setup.render.texture_factor = geometry::light_tfactor(scene);
     }
+    if scene_geometry(scene, &setup)?.pretransformed {
+        skip_texture_matrices(&mut setup);
+    }
     let mut textures: [Option<TextureImage>; MAX_STAGES] = Default::default();
     let setup_name = setup_path.display().to_string();
+    let scene_name = scene.file.display().to_string();
     for (stage, binding) in setup.textures.iter().enumerate() {
         if let Some(b) = binding {
             textures[stage] = Some(load_texture(&b.path, stage, &setup_name)?);
         }
     }
-    for (stage, source) in &scene.texture_sources {
+    for (stage, path) in overrides {
+        textures[*stage] = Some(load_texture(path, *stage, &scene_name)?);
+    }
+    for (stage, source) in sources {
         let image = crate::textures::load_scene_texture(scene, *stage, source)?;
         textures[*stage] = Some(crate::samplers::bump_view(&setup, *stage, source, image));
     }
@@ -162,8 +301,8 @@ pub struct Rendered {
 /// saved on drop (or by [`Renderer::save_pipeline_cache`]).
 pub struct Renderer {
     ctx: vk::Context,
-    /// Keyed by the shader and the blend / write-mask state.
-    pipelines: HashMap<(ShaderKey, PipelineState), CachedPipeline>,
+    /// Keyed by the shader, the blend / write-mask state and the topology.
+    pipelines: HashMap<(ShaderKey, PipelineState, vk::Topology, vk::TargetFormat), CachedPipeline>,
     options: Options,
     disk: Option<DiskCache>,
     cache_events: Vec<CacheEvent>,
@@ -269,23 +408,52 @@ impl Renderer {
         self.pipelines.len()
     }
 
-    /// Renders a scene file.
+    /// Renders a scene file: its own setup into the cleared target, then
+    /// each `[[passes]]` entry loading what the earlier passes drew. The
+    /// result is the last pass's, with every pass's compile and pipeline
+    /// times added up.
     pub fn render_scene(&mut self, scene: &Scene, frames: u32) -> Result<Rendered, RenderError> {
-        let prepared = prepare(scene)?;
-        let (vertices, count) = geometry::build(scene);
-        let setup_name = scene.setup_path().display().to_string();
-        self.draw(
-            &prepared,
-            &setup_name,
-            &vertices,
-            count,
-            scene.size,
-            scene.clear.to_unit(),
-            frames,
-        )
+        let passes = prepare_passes(scene)?;
+        let names = std::iter::once(scene.setup_path()).chain(
+            scene
+                .passes
+                .iter()
+                .map(|p| scene.base_dir.join(&p.get_ref().setup)),
+        );
+        let mut last: Option<Rendered> = None;
+        for (prepared, setup_path) in passes.iter().zip(names) {
+            let drawn = scene_geometry(scene, &prepared.setup)?;
+            let setup_name = setup_path.display().to_string();
+            let options = DrawOptions {
+                primitive: drawn.primitive,
+                centre: scene.api.pixel_centre(),
+                initial_rgba8: last.as_ref().map(|r| &r.rgba8[..]),
+                format: scene.format,
+            };
+            let mut out = self.draw_with(
+                prepared,
+                &setup_name,
+                &drawn.data,
+                drawn.count,
+                scene.size,
+                scene.clear.to_unit(),
+                frames,
+                options,
+            )?;
+            if let Some(prev) = &last {
+                out.compile_ms += prev.compile_ms;
+                out.pipeline_ms += prev.pipeline_ms;
+            }
+            last = Some(out);
+        }
+        let Some(out) = last else {
+            unreachable!("a scene has at least its own setup")
+        };
+        Ok(out)
     }
 
-    /// Draws a prepared setup over the given vertices.
+    /// Draws a prepared setup over the given triangle list, Vulkan pixel
+    /// centres ([`DrawOptions::default`]).
     #[allow(clippy::too_many_arguments)]
     pub fn draw(
         &mut self,
@@ -297,6 +465,33 @@ impl Renderer {
         clear: [f32; 4],
         frames: u32,
     ) -> Result<Rendered, RenderError> {
+        let options = DrawOptions::default();
+        self.draw_with(
+            prepared,
+            setup_name,
+            vertices,
+            vertex_count,
+            size,
+            clear,
+            frames,
+            options,
+        )
+    }
+
+    /// Draws a prepared setup over the given vertices, assembled and
+    /// sampled as `options` says.
+    #[allow(clippy::too_many_arguments)]
+    pub fn draw_with(
+        &mut self,
+        prepared: &PreparedSetup,
+        setup_name: &str,
+        vertices: &[f32],
+        vertex_count: u32,
+        size: [u32; 2],
+        clear: [f32; 4],
+        frames: u32,
+        options: DrawOptions<'_>,
+    ) -> Result<Rendered, RenderError> {
         let located = |error: GenError| {
             let at = error.state().and_then(|state| prepared.setup.origin(state));
             let file = at.map_or_else(|| setup_name.to_string(), |loc| loc.to_string());
@@ -304,12 +499,14 @@ impl Renderer {
         };
         texstage_shadergen::validate(&prepared.setup).map_err(located)?;
         let key = ShaderKey::new(&prepared.setup, &prepared.bound(), self.options.tier);
-        let state = PipelineState::new(&prepared.setup.render);
-        let pipeline_key = (key.clone(), state);
+        let state = PipelineState::new(&target_render_state(&prepared.setup.render, options.format));
+        let topology = options.topology();
+        let target_format = vk_target_format(options.format);
+        let pipeline_key = (key.clone(), state, topology, target_format);
         let (mut compile_ms, mut pipeline_ms) = (0.0, 0.0);
         if !self.pipelines.contains_key(&pipeline_key) {
             // Another blend state may already have compiled this shader.
-            let built = self.pipelines.iter().find(|((k, _), _)| *k == key);
+            let built = self.pipelines.iter().find(|((k, ..), _)| *k == key);
             let shader = match built.map(|(_, c)| c.shader.clone()) {
                 Some(shader) => shader,
                 None => {
@@ -337,11 +534,12 @@ impl Renderer {
                 fragment_spirv: &shader.fragment_spirv,
                 vertex_stride: (VERTEX_VEC4S * 16) as u32,
                 attributes: &attributes,
-                topology: vk::Topology::TriangleList,
+                topology,
                 uniform_binding: (!shader.glsl.interface.uniforms.is_empty())
                     .then_some(texstage_shadergen::interface::UNIFORM_BINDING),
                 sampler_bindings: &samplers,
                 blend: state.to_vk(),
+                target_format,
             })?;
             pipeline_ms = pipeline.create_ms();
             self.pipelines
@@ -391,8 +589,10 @@ impl Renderer {
                 vertex_count,
                 uniform_data: (!uniforms.is_empty()).then_some(&uniforms[..]),
                 textures: &textures,
-                clear_color: clear,
+                clear_color: target_clear(clear, options.format),
                 frames: frames.max(1),
+                viewport_offset: options.viewport_offset(),
+                initial_rgba8: options.initial_rgba8,
             },
         )?;
         Ok(Rendered {

@@ -31,6 +31,7 @@ fn gpu_ubo_color_fills_every_pixel() {
                 uniform_binding: Some(0),
                 sampler_bindings: &[],
                 blend: None,
+                target_format: Default::default(),
             })
             .expect("create_pipeline");
         // 0.2 * 255 = 51, 0.4 * 255 = 102, 0.6 * 255 = 153: exact in UNORM8.
@@ -49,6 +50,8 @@ fn gpu_ubo_color_fills_every_pixel() {
                     textures: &[],
                     clear_color: [1.0, 0.0, 1.0, 1.0],
                     frames: 1,
+                    viewport_offset: [0.0, 0.0],
+                    initial_rgba8: None,
                 },
             )
             .expect("draw");
@@ -84,6 +87,7 @@ fn gpu_texture_nearest_texels_come_back_exactly_row0_on_top() {
                 uniform_binding: None,
                 sampler_bindings: &[1],
                 blend: None,
+                target_format: Default::default(),
             })
             .unwrap();
         #[rustfmt::skip]
@@ -115,6 +119,8 @@ fn gpu_texture_nearest_texels_come_back_exactly_row0_on_top() {
                     textures: &textures,
                     clear_color: [0.0; 4],
                     frames: 1,
+                    viewport_offset: [0.0, 0.0],
+                    initial_rgba8: None,
                 },
             )
             .unwrap();
@@ -158,6 +164,7 @@ fn gpu_four_stages_two_textures_at_bindings_1_and_2() {
                 uniform_binding: Some(0),
                 sampler_bindings: &[1, 2],
                 blend: None,
+                target_format: Default::default(),
             })
             .unwrap();
         #[rustfmt::skip]
@@ -196,6 +203,8 @@ fn gpu_four_stages_two_textures_at_bindings_1_and_2() {
                     textures: &textures,
                     clear_color: [0.0; 4],
                     frames: 1,
+                    viewport_offset: [0.0, 0.0],
+                    initial_rgba8: None,
                 },
             )
             .unwrap();
@@ -237,6 +246,7 @@ fn gpu_alpha_blend_over_clear_color() {
                 uniform_binding: None,
                 sampler_bindings: &[],
                 blend: Some(BlendState::ALPHA),
+                target_format: Default::default(),
             })
             .unwrap();
         let verts = quad([1.0, 0.0, 0.0, 0.5]);
@@ -252,6 +262,8 @@ fn gpu_alpha_blend_over_clear_color() {
                     textures: &[],
                     clear_color: [0.0, 0.0, 1.0, 1.0],
                     frames: 1,
+                    viewport_offset: [0.0, 0.0],
+                    initial_rgba8: None,
                 },
             )
             .unwrap();
@@ -289,6 +301,7 @@ fn gpu_strip_without_attributes_and_256_timing() {
                 uniform_binding: None,
                 sampler_bindings: &[],
                 blend: None,
+                target_format: Default::default(),
             })
             .unwrap();
         let out = ctx
@@ -303,6 +316,8 @@ fn gpu_strip_without_attributes_and_256_timing() {
                     textures: &[],
                     clear_color: [1.0, 0.0, 0.0, 1.0],
                     frames: 5,
+                    viewport_offset: [0.0, 0.0],
+                    initial_rgba8: None,
                 },
             )
             .unwrap();
@@ -333,6 +348,7 @@ fn gpu_pipeline_is_reusable_across_sizes_and_outlives_context() {
             uniform_binding: None,
             sampler_bindings: &[],
             blend: None,
+            target_format: Default::default(),
         })
         .unwrap();
     let verts = quad([0.0, 0.0, 1.0, 1.0]);
@@ -349,6 +365,8 @@ fn gpu_pipeline_is_reusable_across_sizes_and_outlives_context() {
                     textures: &[],
                     clear_color: [0.0; 4],
                     frames: 2,
+                    viewport_offset: [0.0, 0.0],
+                    initial_rgba8: None,
                 },
             )
             .unwrap();
@@ -388,6 +406,7 @@ fn gpu_address_modes_including_mirror_once() {
                 uniform_binding: None,
                 sampler_bindings: &[1],
                 blend: None,
+                target_format: Default::default(),
             })
             .unwrap();
         let texels: [u8; 8] = [10, 20, 30, 40, 200, 150, 100, 50];
@@ -427,6 +446,8 @@ fn gpu_address_modes_including_mirror_once() {
                         textures: &tex,
                         clear_color: [0.0; 4],
                         frames: 1,
+                        viewport_offset: [0.0, 0.0],
+                        initial_rgba8: None,
                     },
                 )
                 .unwrap();

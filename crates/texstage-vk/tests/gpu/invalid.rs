@@ -33,6 +33,7 @@ fn gpu_invalid_draw_inputs_are_rejected() {
             uniform_binding: None,
             sampler_bindings: &[1],
             blend: None,
+            target_format: Default::default(),
         };
         let pipeline = ctx.create_pipeline(&desc).unwrap();
         let verts = quad([1.0; 4]);
@@ -53,6 +54,8 @@ fn gpu_invalid_draw_inputs_are_rejected() {
             textures: &good_tex,
             clear_color: [0.0; 4],
             frames: 1,
+            viewport_offset: [0.0, 0.0],
+            initial_rgba8: None,
         };
         assert!(ctx.draw(&pipeline, &good).is_ok());
 
@@ -155,6 +158,7 @@ fn gpu_shader_layout_mismatch_is_invalid_input() {
             uniform_binding: None,
             sampler_bindings: &[1],
             blend: None,
+            target_format: Default::default(),
         };
         // The shader samples binding 1; the layout declares 2.
         expect_invalid(
@@ -225,6 +229,7 @@ fn gpu_pipeline_from_another_context_is_rejected() {
                 uniform_binding: None,
                 sampler_bindings: &[1],
                 blend: None,
+                target_format: Default::default(),
             })
             .unwrap();
         let verts = quad([1.0; 4]);
@@ -245,6 +250,8 @@ fn gpu_pipeline_from_another_context_is_rejected() {
             textures: &tex,
             clear_color: [0.0; 4],
             frames: 1,
+            viewport_offset: [0.0, 0.0],
+            initial_rgba8: None,
         };
         expect_invalid(ctx_a.draw(&pipeline, &inputs), "another Context");
         assert!(ctx_b.draw(&pipeline, &inputs).is_ok());

@@ -40,6 +40,7 @@ fn draw_works(ctx: &Context) {
             uniform_binding: None,
             sampler_bindings: &[],
             blend: None,
+            target_format: Default::default(),
         })
         .expect("create_pipeline");
     let verts = quad([0.2, 0.4, 0.6, 1.0]);
@@ -55,6 +56,8 @@ fn draw_works(ctx: &Context) {
                 textures: &[],
                 clear_color: [1.0, 0.0, 1.0, 1.0],
                 frames: 1,
+                viewport_offset: [0.0, 0.0],
+                initial_rgba8: None,
             },
         )
         .expect("draw");

@@ -45,6 +45,8 @@ fn sample_one(
             textures: &[tex],
             clear_color: [0.0; 4],
             frames: 1,
+            viewport_offset: [0.0, 0.0],
+            initial_rgba8: None,
         },
     )
     .expect("draw")
@@ -63,6 +65,7 @@ fn lod_pipeline(ctx: &texstage_vk::Context) -> texstage_vk::Pipeline {
         uniform_binding: Some(0),
         sampler_bindings: &[1],
         blend: None,
+        target_format: Default::default(),
     })
     .expect("create_pipeline")
 }

@@ -29,12 +29,11 @@ pub(crate) fn trace(
     let i = ((y * out.width + x) * 4) as usize;
     let gpu = &out.rgba8[i..i + 4];
     say!("{}: pixel ({x}, {y}), key {}", scene_path.display(), out.key);
-    let (vertices, count) = texstage::geometry::build(&scene);
-    let cpu = texstage::raster::sample_at(&vertices, scene.size, x, y);
+    let pixel = (y * scene.size[0] + x) as usize;
+    let cpu = texstage::accuracy::scene_samples(&scene, &prepared)?[pixel];
     // The GPU's own interpolants for this pixel (texstage::capture).
     let sets = texstage::accuracy::sets_read(&prepared);
-    let captured = renderer.capture_interpolants(&vertices, count, scene.size, sets.iter().copied())?;
-    let gpu_sample = captured.at(x, y).copied();
+    let gpu_sample = texstage::accuracy::captured_samples(&mut renderer, &scene, &prepared)?[pixel];
     let sample = if cpu_interpolants { cpu } else { gpu_sample };
     let source = if cpu_interpolants {
         "CPU rasteriser"

@@ -1,9 +1,10 @@
-//! Every scene in `scenes/`, pixel by pixel against the CPU reference fed
-//! by texstage's own CPU rasteriser (perspective-correct interpolants).
-//! Pixels within one pixel of a triangle edge are skipped (coverage rules
-//! differ); everything else is compared.
+//! Every scene in `scenes/`, pixel by pixel against the CPU reference, fed
+//! twice: by texstage's own CPU rasteriser (perspective-correct
+//! interpolants; pixels within one pixel of a triangle edge are skipped,
+//! coverage rules differ), and by the GPU's captured interpolants (every
+//! covered pixel, edges included).
 
-use texstage::accuracy::compare_with_reference;
+use texstage::accuracy::compare_passes_with_reference;
 use texstage_model::scene::Scene;
 
 use crate::harness::with_renderer;
@@ -17,6 +18,14 @@ use crate::scenes::scene_files;
 /// 2.38/255 and 10 % of emboss pixels over 1/255.
 const MAX_ERROR: f32 = 1.0;
 const MAX_SHARE_OVER_ONE: f64 = 0.0;
+/// A scene of several passes fed by the CPU rasteriser: its interpolants
+/// differ from the GPU's in the last float bits, which can flip the 8-bit
+/// rounding of an intermediate pass (one step), which a DESTCOLOR blend
+/// then carries into the final pixel. Measured 1.12/255 on dot3_two_pass
+/// (0.006 % of pixels); on the GPU's captured interpolants the same scene
+/// stays under 1/255.
+const MAX_ERROR_CPU_MULTIPASS: f32 = 1.5;
+const MAX_SHARE_OVER_ONE_CPU_MULTIPASS: f64 = 0.001;
 
 #[test]
 fn gpu_every_scene_matches_the_reference_pixel_by_pixel() {
@@ -24,9 +33,14 @@ fn gpu_every_scene_matches_the_reference_pixel_by_pixel() {
         for file in scene_files() {
             let mut scene = Scene::load(&file).expect("scene loads");
             scene.size = [192, 192];
-            let prepared = texstage::prepare(&scene).expect("scene prepares");
+            let passes = texstage::render::prepare_passes(&scene).expect("scene prepares");
             let out = r.render_scene(&scene, 1).expect("scene renders");
-            let e = compare_with_reference(&scene, &prepared, &out.rgba8).expect("reference evaluates");
+            let e = compare_passes_with_reference(&scene, &passes, &out.rgba8).expect("reference evaluates");
+            let (max_error, max_share) = if passes.len() > 1 {
+                (MAX_ERROR_CPU_MULTIPASS, MAX_SHARE_OVER_ONE_CPU_MULTIPASS)
+            } else {
+                (MAX_ERROR, MAX_SHARE_OVER_ONE)
+            };
             println!(
                 "{}: {} pixels, max {:.2}/255 at {:?}, mean {:.3}, {:.3}% over 1/255",
                 file.display(),
@@ -42,14 +56,14 @@ fn gpu_every_scene_matches_the_reference_pixel_by_pixel() {
                 file.display()
             );
             assert!(
-                e.max <= MAX_ERROR,
+                e.max <= max_error,
                 "{}: max error {:.2}/255 at {:?}",
                 file.display(),
                 e.max,
                 e.worst
             );
             assert!(
-                e.share_over_one() <= MAX_SHARE_OVER_ONE,
+                e.share_over_one() <= max_share,
                 "{}: {:.3}% of pixels over 1/255",
                 file.display(),
                 100.0 * e.share_over_one()
@@ -68,10 +82,11 @@ fn gpu_every_scene_pixel_including_edges_matches_the_reference_on_captured_inter
         for file in scene_files() {
             let mut scene = Scene::load(&file).expect("scene loads");
             scene.size = [96, 96];
-            let prepared = texstage::prepare(&scene).expect("scene prepares");
+            let passes = texstage::render::prepare_passes(&scene).expect("scene prepares");
             let out = r.render_scene(&scene, 1).expect("scene renders");
-            let e = texstage::accuracy::compare_with_reference_captured(r, &scene, &prepared, &out.rgba8)
-                .expect("capture and reference evaluate");
+            let e =
+                texstage::accuracy::compare_passes_with_reference_captured(r, &scene, &passes, &out.rgba8)
+                    .expect("capture and reference evaluate");
             println!(
                 "{} (captured): {} pixels, max {:.2}/255 at {:?}, mean {:.3}, {:.3}% over 1/255",
                 file.display(),
