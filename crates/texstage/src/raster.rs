@@ -302,4 +302,23 @@ mod tests {
             }
         }
     }
+
+    #[test]
+    fn integer_centres_sample_half_a_pixel_earlier_and_flat_takes_the_first_vertex() {
+        // u runs 0..1 across 8 pixels: Vulkan's pixel 0 reads 1/16, Direct3D 9's 0.
+        let mut data = vertex(-1.0, -1.0, 1.0, 0.0);
+        data.extend(vertex(1.0, -1.0, 1.0, 1.0));
+        data.extend(vertex(-1.0, 1.0, 1.0, 0.0));
+        data[FLOATS + 4] = 0.0; // vertex 1's diffuse red
+        let at = |centre, flat| {
+            let options = RasterOptions { centre, flat };
+            sample_at_with(&data, [8, 8], 1, 6, options).unwrap().inputs
+        };
+        let half = at(PixelCentre::HalfIntegers, false);
+        let whole = at(PixelCentre::Integers, false);
+        assert!((half.texcoords[0][0] - 1.5 / 8.0).abs() < 1e-5, "{half:?}");
+        assert!((whole.texcoords[0][0] - 1.0 / 8.0).abs() < 1e-5, "{whole:?}");
+        assert!(half.diffuse[0] < 1.0);
+        assert_eq!(at(PixelCentre::HalfIntegers, true).diffuse, [1.0, 0.5, 0.25, 1.0]);
+    }
 }
