@@ -1,5 +1,6 @@
 //! Tests of `SetFVF` in pasted Direct3D code.
 
+use super::parse_tss;
 use super::tests_d3d::{parse_err, parse_ok};
 use crate::fvf::FvfPosition;
 use crate::setup::StateRef;
@@ -28,11 +29,29 @@ fn set_fvf_reads_names_sizes_and_numbers() {
 }
 
 #[test]
-fn bad_fvf_words_are_located_errors() {
-    let e = parse_err("\n  SetFVF(D3DFVF_XYZ | D3DFVF_COLOUR);");
+fn bad_fvf_words_are_located_errors_and_unknown_names_warnings() {
+    // An unknown name (a #define, a misspelling) warns, located, and sets nothing.
+    let s = parse_tss(
+        "\n  SetFVF(D3DFVF_XYZ | D3DFVF_DIFUSE);",
+        std::path::Path::new("setup.tss"),
+    )
+    .unwrap();
+    assert!(s.vertex_format.is_none());
+    let w = s
+        .warnings
+        .iter()
+        .map(|w| w.to_string())
+        .collect::<Vec<_>>()
+        .join("\n");
     assert!(
-        e.starts_with("setup.tss:2:23: error:") && e.contains("D3DFVF_COLOUR"),
-        "{e}"
+        w.contains("setup.tss:2:23: warning:") && w.contains("D3DFVF_DIFFUSE"),
+        "{w}"
+    );
+    let s = parse_tss("SetFVF(D3DFVF_CUSTOMVERTEX);", std::path::Path::new("setup.tss")).unwrap();
+    assert!(
+        s.vertex_format.is_none() && s.warnings.len() == 1,
+        "{:?}",
+        s.warnings
     );
     let e = parse_err("SetFVF(D3DFVF_DIFFUSE);");
     assert!(e.contains("no position"), "{e}");

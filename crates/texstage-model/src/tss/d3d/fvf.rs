@@ -1,6 +1,12 @@
 //! `SetFVF(D3DFVF_XYZRHW | D3DFVF_DIFFUSE | D3DFVF_TEX1)`: the vertex
 //! format, as `|`-joined `D3DFVF_*` names, `D3DFVF_TEXCOORDSIZE1..4(n)`
 //! macros, numbers and parentheses ([`crate::fvf`] decodes the word).
+//!
+//! A name that is no `D3DFVF_*` flag (the SDK samples' `#define
+//! D3DFVF_CUSTOMVERTEX (...)`, whose `#define` line is only warned about,
+//! or a misspelling) makes the call a located warning that leaves the
+//! vertex format unset, as every unmodelled call is; a malformed word
+//! (no position, a bad size, unknown bits) is an error.
 
 use super::calls::Call;
 use super::Parser;
@@ -17,6 +23,12 @@ impl Parser<'_> {
     /// `SetFVF(fvf)`, after its `(`.
     pub(super) fn set_fvf(&mut self, c: &mut Cursor<'_>, call: &Call<'_>) -> PResult<()> {
         let pos = c.pos();
+        if let Some(note) = unknown_name(c.rest()) {
+            c.skip_arg();
+            call.close(c)?;
+            self.b.warn(note);
+            return Ok(());
+        }
         let code = fvf_or(c, 0)?;
         call.close(c)?;
         let format = VertexFormat::decode(code).map_err(|e| Note::new(pos, e).help(HELP))?;
@@ -24,6 +36,39 @@ impl Parser<'_> {
         self.b.record(StateRef::render("FVF"), pos);
         Ok(())
     }
+}
+
+/// The first name in the argument (up to its closing `)`) that is neither
+/// a `D3DFVF_*` flag nor a `D3DFVF_TEXCOORDSIZEn` macro, as a warning.
+fn unknown_name(toks: &[crate::tss::lexer::Token]) -> Option<Note> {
+    let mut depth = 0usize;
+    for t in toks {
+        match &t.tok {
+            Tok::Punct("(") => depth += 1,
+            Tok::Punct(")") if depth == 0 => return None,
+            Tok::Punct(")") => depth -= 1,
+            Tok::Ident(name)
+                if !name.starts_with("D3DFVF_TEXCOORDSIZE") && !FVF_NAMES.iter().any(|(n, _)| n == name) =>
+            {
+                let names: Vec<String> = FVF_NAMES.iter().map(|(n, _)| n.to_string()).collect();
+                return Some(
+                    Note::new(
+                        t.pos,
+                        format!(
+                            "`{}` is not a D3DFVF_* flag texstage knows (a #define?): SetFVF is not modelled here; the vertex format stays unset",
+                            clip(name)
+                        ),
+                    )
+                    .help(format!(
+                        "{}; or write the flags themselves",
+                        crate::tss::states::suggest(name, &names)
+                    )),
+                );
+            }
+            _ => {}
+        }
+    }
+    None
 }
 
 /// `term ('|' term)*`.
