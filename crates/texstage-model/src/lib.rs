@@ -26,6 +26,7 @@ pub mod scene;
 pub mod setup;
 pub mod stage;
 pub mod texcoord;
+pub mod texgen;
 pub mod texture;
 pub mod tss;
 

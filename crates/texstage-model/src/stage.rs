@@ -254,8 +254,11 @@ pub struct Stage {
     /// `D3DTSS_RESULTARG`.
     pub result: ResultTarget,
     /// `D3DTSS_TEXCOORDINDEX`: the texture-coordinate set this stage samples
-    /// with (low 16 bits; texgen flags are a later issue).
+    /// with (low 16 bits).
     pub texcoord_index: u32,
+    /// The texgen flag of `D3DTSS_TEXCOORDINDEX` (high 16 bits); with a
+    /// generating flag `texcoord_index` is unused.
+    pub texgen: crate::texgen::TexGen,
     /// `D3DTSS_BUMPENVMAT00, 01, 10, 11`, in that order.
     pub bump_env_mat: [f32; 4],
     /// `D3DTSS_BUMPENVLSCALE`.
@@ -337,6 +340,7 @@ impl Stage {
             alpha: Combiner { op: alpha_op, args },
             result: ResultTarget::Current,
             texcoord_index: index as u32,
+            texgen: crate::texgen::TexGen::PassThru,
             bump_env_mat: [0.0; 4],
             bump_env_lscale: 0.0,
             bump_env_loffset: 0.0,

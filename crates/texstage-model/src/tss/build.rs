@@ -57,7 +57,7 @@ pub(crate) enum Written {
     Op(TextureOp),
     Arg(Arg),
     Result(ResultTarget),
-    TexCoord(u32),
+    TexCoord(u32, crate::texgen::TexGen),
     Float(f32),
     Color(u32),
     /// `D3DTSS_TEXTURETRANSFORMFLAGS`, already checked.
@@ -107,7 +107,10 @@ impl Builder {
                 }
             }
             (StateKind::Result, Written::Result(r)) => s.result = r,
-            (StateKind::TexCoord, Written::TexCoord(i)) => s.texcoord_index = i,
+            (StateKind::TexCoord, Written::TexCoord(i, g)) => {
+                s.texcoord_index = i;
+                s.texgen = g;
+            }
             (StateKind::Float(slot), Written::Float(f)) => match slot {
                 FloatSlot::Mat(i) => {
                     if let Some(m) = s.bump_env_mat.get_mut(i) {

@@ -47,7 +47,7 @@
 //!   `MIPMAPLODBIAS`, `MAXMIPLEVEL`, `MAXANISOTROPY`); `TEXTURETRANSFORMFLAGS`
 //!   and `D3DSAMP_SRGBTEXTURE/ELEMENTINDEX/DMAPOFFSET` warn.
 //! - Values: `D3DTOP_*`, `D3DTA_*` combined with `|`, `D3DTSS_TCI_*`
-//!   (texgen flags warn; the low 16 bits are the set), `D3DTADDRESS_*`,
+//!   (the camera-space texgen flags are kept, SPHEREMAP warns; the low 16 bits are the set), `D3DTADDRESS_*`,
 //!   `D3DTEXF_*` and DX7's `D3DTFG_*`/`D3DTFN_*`/`D3DTFP_*` (decoded by
 //!   their own numbering; a raw number on a filter state is a `D3DTEXF_*`
 //!   code, whichever call wrote it; ANISOTROPIC, PYRAMIDALQUAD,

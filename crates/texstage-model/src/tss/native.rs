@@ -11,7 +11,7 @@ use super::cursor::Cursor;
 use super::expr::{value, Env, Spanned, Vars, Want};
 use super::lexer::{clip, lex, Mode, Tok};
 use super::states::{closest, state_of, suggest, Channel, FloatSlot, StateKind};
-use super::values::{as_color, as_float, as_texcoord, result_of};
+use super::values::{as_color, as_float, as_texcoord, result_of, unmodelled_texgen};
 
 /// Settings allowed outside a stage block (besides `stage`).
 const GLOBAL_KEYS: &[&str] = &["tfactor", "texturefactor"];
@@ -410,13 +410,20 @@ impl Parser<'_, '_> {
                     .help("Direct3D 7-9 vertices carry coordinate sets 0 to 7"),
             );
         }
-        if let Some(flag) = texgen {
-            self.b.warn(Note::new(
-                v.pos,
-                format!("texgen ({flag}) not modelled yet; set {index} is used as is"),
-            ));
+        if let Some(note) = unmodelled_texgen(texgen, index, v.pos) {
+            self.b.warn(note);
         }
-        self.write(stage, StateKind::TexCoord, Written::TexCoord(index), v.pos);
+        let texgen = if texgen.generates() {
+            texgen
+        } else {
+            crate::texgen::TexGen::PassThru
+        };
+        self.write(
+            stage,
+            StateKind::TexCoord,
+            Written::TexCoord(index, texgen),
+            v.pos,
+        );
         Ok(())
     }
 

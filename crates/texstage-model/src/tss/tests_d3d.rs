@@ -193,13 +193,28 @@ fn texcoordindex_flags() {
         ],
         [0, 3, 1]
     );
-    assert!(warned(
-        &s,
-        2,
-        "texgen (D3DTSS_TCI_CAMERASPACEREFLECTIONVECTOR) not modelled yet"
-    ));
-    assert!(warned(&s, 3, "D3DTSS_TCI_SPHEREMAP"));
-    assert_eq!(s.warnings.len(), 2);
+    use crate::texgen::TexGen;
+    assert_eq!(s.stages[1].texgen, TexGen::PassThru);
+    assert_eq!(s.stages[2].texgen, TexGen::CameraSpaceReflectionVector);
+    // SPHEREMAP is not generated: it warns and stays PASSTHRU.
+    assert_eq!(s.stages[3].texgen, TexGen::PassThru);
+    assert!(warned(&s, 3, "texgen (D3DTSS_TCI_SPHEREMAP) not modelled yet"));
+    assert_eq!(s.warnings.len(), 1);
+}
+
+#[test]
+fn texgen_flags_of_every_camera_space_mode() {
+    let s = parse_ok(
+        "SetTextureStageState(0, D3DTSS_TEXCOORDINDEX, D3DTSS_TCI_CAMERASPACENORMAL);
+         SetTextureStageState(1, D3DTSS_TEXCOORDINDEX, 0x20001);",
+    );
+    use crate::texgen::TexGen;
+    assert_eq!(s.stages[0].texgen, TexGen::CameraSpaceNormal);
+    assert_eq!(
+        (s.stages[1].texgen, s.stages[1].texcoord_index),
+        (TexGen::CameraSpacePosition, 1)
+    );
+    assert!(s.warnings.is_empty());
 }
 
 #[test]

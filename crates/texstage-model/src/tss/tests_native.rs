@@ -306,3 +306,14 @@ fn native_texgen_flag_warns() {
     assert_eq!(s.stages[0].texcoord_index, 1);
     assert!(warned(&s, 2, "texgen (D3DTSS_TCI_SPHEREMAP) not modelled yet"));
 }
+
+#[test]
+fn native_texgen_flag_sets_the_mode() {
+    let s = parse_ok("stage 0 {\n  texcoord = 2 | D3DTSS_TCI_CAMERASPACEREFLECTIONVECTOR\n}");
+    assert_eq!(
+        s.stages[0].texgen,
+        crate::texgen::TexGen::CameraSpaceReflectionVector
+    );
+    assert_eq!(s.stages[0].texcoord_index, 2);
+    assert!(s.warnings.is_empty());
+}

@@ -6,13 +6,13 @@ use crate::stage::{Arg, ArgSource, ResultTarget, TextureOp};
 
 use super::build::{Note, PResult};
 use super::expr::{Family, IntVal, Spanned, Val};
-use super::states::TCI_FLAGS;
+use crate::texgen::TexGen;
 
 const OP_HELP: &str = "COLOROP and ALPHAOP take a D3DTOP_* value, e.g. D3DTOP_MODULATE";
 const ARG_HELP: &str =
     "an argument is D3DTA_DIFFUSE, CURRENT, TEXTURE, TFACTOR, SPECULAR, TEMP or CONSTANT, \
                         optionally | D3DTA_COMPLEMENT and/or | D3DTA_ALPHAREPLICATE";
-const TCI_HELP: &str = "TEXCOORDINDEX takes a coordinate set number, optionally | D3DTSS_TCI_PASSTHRU";
+const TCI_HELP: &str = "TEXCOORDINDEX takes a coordinate set number, optionally | D3DTSS_TCI_PASSTHRU, CAMERASPACENORMAL, CAMERASPACEPOSITION or CAMERASPACEREFLECTIONVECTOR";
 const COLOR_HELP: &str = "write a D3DCOLOR such as 0x80ff8040 or D3DCOLOR_ARGB(128, 255, 128, 64)";
 
 pub(crate) fn family_error(i: &IntVal, fallback: super::build::Pos, expected: &str) -> Note {
@@ -102,15 +102,28 @@ pub(crate) fn as_result(v: &Spanned) -> PResult<ResultTarget> {
     result_of(as_arg(v)?, v.pos)
 }
 
-/// A `TEXCOORDINDEX` value: the coordinate set (low 16 bits) and the texgen flag's name, if any.
-pub(crate) fn as_texcoord(v: &Spanned) -> PResult<(u32, Option<&'static str>)> {
+/// A `TEXCOORDINDEX` value: the coordinate set (low 16 bits) and the texgen flag (high 16 bits).
+pub(crate) fn as_texcoord(v: &Spanned) -> PResult<(u32, TexGen)> {
     let n = int_of(v, Family::Tci, "a texture-coordinate index", TCI_HELP)?;
     let flags = n & 0xffff_0000;
-    match TCI_FLAGS.iter().find(|(_, f)| *f == flags) {
-        Some((_, 0)) => Ok((n & 0xffff, None)),
-        Some((name, _)) => Ok((n & 0xffff, Some(name))),
+    match TexGen::from_flags(flags) {
+        Some(g) => Ok((n & 0xffff, g)),
         None => Err(Note::new(v.pos, format!("unknown texture-coordinate flags {flags:#x}")).help(TCI_HELP)),
     }
+}
+
+/// The warning for a texgen flag texstage does not generate (SPHEREMAP),
+/// and the flag it uses instead (PASSTHRU); `None` for the modelled flags.
+pub(crate) fn unmodelled_texgen(g: TexGen, index: u32, pos: super::build::Pos) -> Option<Note> {
+    (g == TexGen::SphereMap).then(|| {
+        Note::new(
+            pos,
+            format!(
+                "texgen (D3DTSS_TCI_{}) not modelled yet; set {index} is used as is",
+                g.d3d_name()
+            ),
+        )
+    })
 }
 
 /// A `D3DTSS_TEXTURETRANSFORMFLAGS` value: DISABLE, COUNT1..COUNT4, optionally `| D3DTTFF_PROJECTED`.

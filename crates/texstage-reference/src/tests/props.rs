@@ -52,6 +52,7 @@ fn stage_state(
                     },
                     texcoord_index,
                     bump_env_mat,
+                    texgen: Default::default(),
                     bump_env_lscale: lscale,
                     bump_env_loffset: loffset,
                     constant,

@@ -71,6 +71,7 @@ pub fn stage_with(
                 },
                 texcoord_index: tc,
                 bump_env_mat: mat,
+                texgen: Default::default(),
                 bump_env_lscale: lscale,
                 bump_env_loffset: loffset,
                 constant,

@@ -2,6 +2,7 @@
 //! after their opening `(` (`SetRenderState` is in `render.rs`).
 
 use super::{snippet, Parser};
+use crate::texgen::TexGen;
 use crate::tss::build::{stage_index, Note, PResult, Written};
 use crate::tss::cursor::Cursor;
 use crate::tss::expr::{cast_len, value, Env, Val, Want};
@@ -9,6 +10,7 @@ use crate::tss::lexer::{clip, Tok};
 use crate::tss::states::{state_by_code, state_by_name, state_names, suggest, StateDef, StateKind};
 use crate::tss::values::{
     as_arg, as_color, as_float, as_index, as_op, as_result, as_texcoord, as_transform_flags,
+    unmodelled_texgen,
 };
 
 impl Parser<'_> {
@@ -49,15 +51,15 @@ impl Parser<'_> {
             StateKind::Result => Written::Result(as_result(&v)?),
             StateKind::TexCoord => {
                 let (index, texgen) = as_texcoord(&v)?;
-                if let Some(flag) = texgen {
-                    self.b.warn(Note::new(
-                        v.pos,
-                        format!(
-                            "texgen ({flag}) not modelled yet; texture-coordinate set {index} is used as is"
-                        ),
-                    ));
+                if let Some(note) = unmodelled_texgen(texgen, index, v.pos) {
+                    self.b.warn(note);
                 }
-                Written::TexCoord(index)
+                let texgen = if texgen.generates() {
+                    texgen
+                } else {
+                    TexGen::PassThru
+                };
+                Written::TexCoord(index, texgen)
             }
             StateKind::Float(_) => {
                 let f = as_float(&v, true, def.name)?;
