@@ -170,6 +170,30 @@ pub fn evaluate_pixel_lod<A: CombinerArith>(
     inputs: &PixelInputs,
     derivatives: Option<&[Derivatives; MAX_STAGES]>,
 ) -> Result<PixelResult, ReferenceError> {
+    evaluate_pixel_kinds::<A>(
+        setup,
+        textures,
+        &[false; MAX_STAGES],
+        samplers,
+        inputs,
+        derivatives,
+    )
+}
+
+/// [`evaluate_pixel_lod`] where `cubes[n]` says stage n's texture is a cube
+/// map: `textures[n][0]` holds its six faces stacked ([`crate::cube`]),
+/// sampled with (u, v, w) of the stage's coordinate after the texture
+/// transform (COUNT components, the rest 0; PROJECTED is not applied to
+/// cube coordinates, as Wine never projects them, peers-fixed-function.md
+/// d.14), level 0 only, and without a preceding bump stage's offset.
+pub fn evaluate_pixel_kinds<A: CombinerArith>(
+    setup: &StageSetup,
+    textures: &[Option<&[TextureImage]>; MAX_STAGES],
+    cubes: &[bool; MAX_STAGES],
+    samplers: &[SamplerState; MAX_STAGES],
+    inputs: &PixelInputs,
+    derivatives: Option<&[Derivatives; MAX_STAGES]>,
+) -> Result<PixelResult, ReferenceError> {
     let diffuse = A::from_unit(inputs.diffuse);
     let specular = A::from_unit(inputs.specular);
     let tfactor = A::from_d3dcolor(setup.render.texture_factor);
@@ -208,7 +232,12 @@ pub fn evaluate_pixel_lod<A: CombinerArith>(
         }
         let sampler = &samplers[n];
         let mut texture = A::from_unit(image.map_or(UNBOUND_TEXTURE, |img| {
-            sample_levels(img, sampler, u, v, derivs, decode_unorm)
+            if cubes[n] {
+                let dir = cube_direction(&stage.transform, inputs.texcoords[set]);
+                crate::cube::sample_cube(&img[0], sampler, dir)
+            } else {
+                sample_levels(img, sampler, u, v, derivs, decode_unorm)
+            }
         }));
         if let Some((l, lscale, loffset)) = carry.and_then(|c| c.luminance) {
             texture = A::luminance(texture, l, lscale, loffset);
@@ -412,6 +441,22 @@ fn bump_carry(
 /// count, the row vector (u, v, w, q) times the texture matrix; COUNTn keeps
 /// n components (the rest read 0); PROJECTED divides the first n−1 by the
 /// n-th. DISABLE (count 0) leaves the coordinate alone.
+/// The (u, v, w) a cube stage samples with: the coordinate times the
+/// matrix, COUNT components passed on (the others 0), no projective divide.
+fn cube_direction(t: &texstage_model::stage::TextureTransform, tc: [f32; 4]) -> [f32; 3] {
+    let count = (t.flags & 0xff) as usize;
+    if count == 0 {
+        return [tc[0], tc[1], tc[2]];
+    }
+    std::array::from_fn(|j| {
+        if j < count {
+            (0..4).map(|i| tc[i] * t.matrix[4 * i + j]).sum()
+        } else {
+            0.0
+        }
+    })
+}
+
 fn transformed(t: &texstage_model::stage::TextureTransform, tc: [f32; 4]) -> [f32; 2] {
     let count = (t.flags & 0xff) as usize;
     if count == 0 {

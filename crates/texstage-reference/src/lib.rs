@@ -62,7 +62,8 @@
 //!    argument reads TEXTURE (peers (b)).
 //! 10. **Texture coordinates** are `texcoords[TEXCOORDINDEX].xy`; an index
 //!     above 7 on an active stage is an error. Non-finite coordinates
-//!     sample as 0. No projection or texgen yet. The MAG/MIN choice and
+//!     sample as 0. Texgen is per vertex ([`texgen`]); the host rasterises
+//!     its results into the set slots. Cube stages sample with [`cube`]. The MAG/MIN choice and
 //!     the mip levels follow Vulkan's level-of-detail rules ([`lod`]) over
 //!     texstage's own box-filtered chain (`texstage_model::texture::mip_chain`).
 //! 11. **After the cascade** ([`post`]): the specular add (rgb, unclamped),
@@ -74,9 +75,11 @@
 #![warn(missing_docs)]
 
 pub mod arith;
+pub mod cube;
 pub mod evaluate;
 pub mod lod;
 pub mod post;
+pub mod texgen;
 pub mod texture;
 pub mod trace;
 
@@ -85,7 +88,8 @@ mod tests;
 
 pub use arith::{CombinerArith, FloatArith, OpContext};
 pub use evaluate::{
-    evaluate_pixel, evaluate_pixel_lod, PixelInputs, PixelResult, ReferenceError, UNBOUND_TEXTURE,
+    evaluate_pixel, evaluate_pixel_kinds, evaluate_pixel_lod, PixelInputs, PixelResult, ReferenceError,
+    UNBOUND_TEXTURE,
 };
 pub use lod::Derivatives;
 pub use post::{blend, framebuffer, AlphaTestTrace, FogTrace, PostTrace};
