@@ -18,6 +18,7 @@
 #![forbid(unsafe_code)]
 
 pub mod color;
+pub mod cube;
 pub mod diag;
 pub mod half;
 pub mod post_cascade;
