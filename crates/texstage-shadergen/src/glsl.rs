@@ -3,10 +3,11 @@
 //! inputs the body used (collected while the body is written, then emitted
 //! first, naga-style sections).
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write as _;
 
 use texstage_model::stage::{Arg, ArgSource, ResultTarget, TextureOp};
+use texstage_model::texgen::TexGen;
 
 use crate::interface::{SamplerSlot, ShaderInterface, UniformSlot, VertexInput, UNIFORM_BINDING};
 use crate::key::{KeyCombiner, KeyStage, ShaderKey, StageTexture};
@@ -28,13 +29,23 @@ struct Needs {
     varyings: BTreeSet<VertexInput>,
     uniforms: BTreeSet<UniformSlot>,
     samplers: BTreeSet<u8>,
-    /// (stage, set): the vertex shader writes `v_stc<stage>`, set `set`
-    /// times the stage's texture matrix.
-    stage_coords: BTreeSet<(u8, u8)>,
+    /// stage -> (source, matrix): the vertex shader writes `v_stc<stage>`,
+    /// the source coordinate (a set, or texgen) times the stage's texture
+    /// matrix when `matrix`.
+    stage_coords: BTreeMap<u8, (CoordSource, bool)>,
     temp: bool,
     /// CURRENT is read before the cascade has fully written it, so it must
     /// start as the diffuse colour.
     initial_current: bool,
+}
+
+/// Where a stage's coordinate comes from before its texture matrix.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum CoordSource {
+    /// A vertex's texture-coordinate set.
+    Set(u8),
+    /// Generated per vertex in camera space.
+    Gen(TexGen),
 }
 
 struct Writer<'k> {
@@ -144,12 +155,13 @@ impl<'k> Writer<'k> {
                 self.needs.samplers.insert(n);
                 let uv = self.coordinate(st, texcoord);
                 let coord = match bump {
-                    Some((prev, _)) => {
+                    // A cube stage keeps its (u, v, w): the 2D offset does not apply.
+                    Some((prev, _)) if !st.cube => {
                         // The offset is added after the projective divide (peers §b).
                         let m = self.uniform(UniformSlot::BumpEnvMat(prev));
                         format!("{uv} + ts_bump_offset(t{prev}, {m})")
                     }
-                    None => uv,
+                    _ => uv,
                 };
                 let _ = writeln!(self.body, "    vec4 t{n} = texture(ts_tex{n}, {coord});");
                 if let Some((prev, true)) = bump {
@@ -164,21 +176,42 @@ impl<'k> Writer<'k> {
     /// `D3DTSS_TEXTURETRANSFORMFLAGS`: the matrix (vertex shader), then
     /// COUNT (missing components read 0) and the per-pixel projective divide
     /// by component COUNT (COUNT3|PROJECTED divides by z).
+    ///
+    /// A texgen stage reads `v_stc<n>`, generated in the vertex shader. A cube
+    /// stage gets (u, v, w): COUNT components, the rest 0, never projected.
     fn coordinate(&mut self, st: &KeyStage, set: u8) -> String {
-        let Some(t) = st.transform else {
-            let tc = self.varying(VertexInput::TexCoord(set));
-            return format!("{tc}.xy");
-        };
         let n = st.index;
-        let c = if t.matrix {
-            for r in 0..4 {
-                self.needs.uniforms.insert(UniformSlot::TexMatrix(n, r));
+        let matrix = st.transform.is_some_and(|t| t.matrix);
+        let c = if st.texgen != TexGen::PassThru || matrix {
+            if matrix {
+                for r in 0..4 {
+                    self.needs.uniforms.insert(UniformSlot::TexMatrix(n, r));
+                }
             }
-            self.needs.stage_coords.insert((n, set));
+            let source = if st.texgen == TexGen::PassThru {
+                CoordSource::Set(set)
+            } else {
+                CoordSource::Gen(st.texgen)
+            };
+            self.needs.stage_coords.insert(n, (source, matrix));
             format!("v_stc{n}")
         } else {
             self.varying(VertexInput::TexCoord(set))
         };
+        let Some(t) = st.transform else {
+            return if st.cube {
+                format!("{c}.xyz")
+            } else {
+                format!("{c}.xy")
+            };
+        };
+        if st.cube {
+            return match t.count {
+                1 => format!("vec3({c}.x, 0.0, 0.0)"),
+                2 => format!("vec3({c}.xy, 0.0)"),
+                _ => format!("{c}.xyz"),
+            };
+        }
         match (t.projected, t.count) {
             (false, 1) => format!("vec2({c}.x, 0.0)"),
             (false, _) => format!("{c}.xy"),
@@ -347,25 +380,65 @@ fn assemble(key: &ShaderKey, needs: Needs, body: String) -> GeneratedGlsl {
         let _ = writeln!(vs_body, "    {name} = {attr};");
     }
     let mut extra_inputs = Vec::new();
-    for (j, &(n, set)) in needs.stage_coords.iter().enumerate() {
-        let input = VertexInput::TexCoord(set);
-        if !needs.varyings.contains(&input) && !extra_inputs.contains(&input) {
-            let _ = writeln!(vs, "layout(location = {}) in vec4 a_tc{set};", input.location());
-            extra_inputs.push(input);
+    let declare = |vs: &mut String, input: VertexInput, extra: &mut Vec<VertexInput>| {
+        if !needs.varyings.contains(&input) && !extra.contains(&input) {
+            let attr = input.varying().replacen("v_", "a_", 1);
+            let _ = writeln!(vs, "layout(location = {}) in vec4 {attr};", input.location());
+            extra.push(input);
         }
+    };
+    for (j, (&n, &(source, matrix))) in needs.stage_coords.iter().enumerate() {
         let loc = needs.varyings.len() + j;
         let _ = writeln!(fs, "layout(location = {loc}) in vec4 v_stc{n};");
         let _ = writeln!(vs, "layout(location = {loc}) out vec4 v_stc{n};");
-        // Direct3D's row vector times the matrix: out = in · M, row by row.
-        let row = |r: u8| format!("u.{}", UniformSlot::TexMatrix(n, r).member());
-        let _ = writeln!(
-            vs_body,
-            "    v_stc{n} = a_tc{set}.x * {} + a_tc{set}.y * {} + a_tc{set}.z * {} + a_tc{set}.w * {};",
-            row(0),
-            row(1),
-            row(2),
-            row(3)
-        );
+        let input = match source {
+            CoordSource::Set(set) => {
+                declare(&mut vs, VertexInput::TexCoord(set), &mut extra_inputs);
+                format!("a_tc{set}")
+            }
+            CoordSource::Gen(g) => {
+                // Per vertex, in camera space (texstage-reference texgen.rs
+                // has the Direct3D formulas); as a 3-component coordinate,
+                // w = 1 (texcoord.rs).
+                let v = match g {
+                    TexGen::CameraSpaceNormal => {
+                        declare(&mut vs, VertexInput::CameraNormal, &mut extra_inputs);
+                        "a_cnorm.xyz".to_string()
+                    }
+                    TexGen::CameraSpacePosition => {
+                        declare(&mut vs, VertexInput::CameraPosition, &mut extra_inputs);
+                        "a_cpos.xyz".to_string()
+                    }
+                    _ => {
+                        declare(&mut vs, VertexInput::CameraNormal, &mut extra_inputs);
+                        declare(&mut vs, VertexInput::CameraPosition, &mut extra_inputs);
+                        // LOCALVIEWER: R = 2(E·N)N − E, E = −normalize(P).
+                        let _ = writeln!(vs_body, "    vec3 eye{n} = -normalize(a_cpos.xyz);");
+                        format!("2.0 * dot(eye{n}, a_cnorm.xyz) * a_cnorm.xyz - eye{n}")
+                    }
+                };
+                let _ = writeln!(
+                    vs_body,
+                    "    vec4 gen{n} = vec4({v}, 1.0); // D3DTSS_TCI_{}",
+                    g.d3d_name()
+                );
+                format!("gen{n}")
+            }
+        };
+        if matrix {
+            // Direct3D's row vector times the matrix: out = in · M, row by row.
+            let row = |r: u8| format!("u.{}", UniformSlot::TexMatrix(n, r).member());
+            let _ = writeln!(
+                vs_body,
+                "    v_stc{n} = {input}.x * {} + {input}.y * {} + {input}.z * {} + {input}.w * {};",
+                row(0),
+                row(1),
+                row(2),
+                row(3)
+            );
+        } else {
+            let _ = writeln!(vs_body, "    v_stc{n} = {input};");
+        }
     }
     let uniforms: Vec<UniformSlot> = needs.uniforms.iter().copied().collect();
     if !uniforms.is_empty() {
@@ -376,7 +449,7 @@ fn assemble(key: &ShaderKey, needs: Needs, body: String) -> GeneratedGlsl {
         }
         block.push_str("} u;\n");
         fs.push_str(&block);
-        if !needs.stage_coords.is_empty() {
+        if needs.stage_coords.values().any(|&(_, matrix)| matrix) {
             vs.push_str(&block);
         }
     }
@@ -389,10 +462,13 @@ fn assemble(key: &ShaderKey, needs: Needs, body: String) -> GeneratedGlsl {
         })
         .collect();
     for s in &samplers {
+        let cube = key.stages.iter().any(|st| st.index == s.stage && st.cube);
         let _ = writeln!(
             fs,
-            "layout(set = 0, binding = {}) uniform sampler2D ts_tex{};",
-            s.binding, s.stage
+            "layout(set = 0, binding = {}) uniform {} ts_tex{};",
+            s.binding,
+            if cube { "samplerCube" } else { "sampler2D" },
+            s.stage
         );
     }
     let _ = writeln!(fs, "layout(location = 0) out vec4 o_color;\n\nvoid main() {{");

@@ -4,7 +4,9 @@
 /// The fixed vertex layout the host fills: one `vec4` per attribute.
 ///
 /// `Position` is clip space with Direct3D's y-up convention (the vertex
-/// shader flips y for Vulkan); `TexCoord(n)` is coordinate set n.
+/// shader flips y for Vulkan); `TexCoord(n)` is coordinate set n;
+/// `CameraPosition` and `CameraNormal` are the vertex in Direct3D's camera
+/// space (x right, y up, z away from the eye), read only by texgen.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum VertexInput {
     /// Clip-space position.
@@ -15,10 +17,15 @@ pub enum VertexInput {
     Specular,
     /// Texture-coordinate set 0..=7.
     TexCoord(u8),
+    /// Camera-space position (x, y, z, 1), for texgen.
+    CameraPosition,
+    /// Camera-space normal (x, y, z, 0), for texgen.
+    CameraNormal,
 }
 
-/// Number of `vec4`s in one host vertex (position, diffuse, specular, 8 sets).
-pub const VERTEX_VEC4S: usize = 11;
+/// Number of `vec4`s in one host vertex (position, diffuse, specular, 8
+/// sets, camera-space position and normal).
+pub const VERTEX_VEC4S: usize = 13;
 
 impl VertexInput {
     /// The attribute location, equal to its `vec4` slot in the host vertex.
@@ -28,6 +35,8 @@ impl VertexInput {
             VertexInput::Diffuse => 1,
             VertexInput::Specular => 2,
             VertexInput::TexCoord(n) => 3 + u32::from(n),
+            VertexInput::CameraPosition => 11,
+            VertexInput::CameraNormal => 12,
         }
     }
 
@@ -38,6 +47,8 @@ impl VertexInput {
             VertexInput::Diffuse => "v_diffuse".into(),
             VertexInput::Specular => "v_specular".into(),
             VertexInput::TexCoord(n) => format!("v_tc{n}"),
+            VertexInput::CameraPosition => "v_cpos".into(),
+            VertexInput::CameraNormal => "v_cnorm".into(),
         }
     }
 }

@@ -13,6 +13,7 @@
 use std::fmt;
 
 use texstage_model::stage::{Arg, ArgSource, Combiner, ResultTarget, TextureOp};
+use texstage_model::texgen::TexGen;
 use texstage_model::{StageSetup, MAX_STAGES};
 
 /// The precision tier a shader is generated for.
@@ -110,6 +111,12 @@ pub struct KeyStage {
     /// The stage's coordinate transform, when it changes the (u, v) sampled;
     /// only recorded for a stage that samples a bound texture.
     pub transform: Option<KeyTransform>,
+    /// The texgen flag of TEXCOORDINDEX (PASSTHRU unless a camera-space mode
+    /// and the stage samples a bound texture); with texgen the set number
+    /// in [`StageTexture::Bound`] is 0 (unused).
+    pub texgen: TexGen,
+    /// The bound texture is a cube map, sampled with (u, v, w).
+    pub cube: bool,
 }
 
 /// `D3DTSS_TEXTURETRANSFORMFLAGS` as the shader sees it: the matrix is
@@ -126,6 +133,23 @@ pub struct KeyTransform {
 }
 
 impl KeyTransform {
+    /// The canonical transform of a cube stage: `None` when (u, v, w) are the
+    /// coordinate's own (DISABLE, or COUNT3+ with the identity). PROJECTED is
+    /// dropped: cube coordinates are not projected (Wine never projects cube
+    /// maps, peers-fixed-function.md d.14).
+    pub fn new_cube(t: &texstage_model::stage::TextureTransform) -> Option<Self> {
+        let count = t.count() as u8;
+        let matrix = t.matrix != texstage_model::stage::IDENTITY;
+        if count == 0 || (count >= 3 && !matrix) {
+            return None;
+        }
+        Some(Self {
+            count,
+            projected: false,
+            matrix,
+        })
+    }
+
     /// The canonical transform of `t`: `None` when the sampled (u, v) are
     /// the set's own (DISABLE; or COUNT2+ unprojected with the identity).
     pub fn new(t: &texstage_model::stage::TextureTransform) -> Option<Self> {
@@ -159,8 +183,19 @@ fn is_bump(op: TextureOp) -> bool {
 }
 
 impl ShaderKey {
-    /// Derives the key of `setup`; `bound[n]` says whether stage n has a texture.
+    /// Derives the key of `setup`; `bound[n]` says whether stage n has a
+    /// (2D) texture.
     pub fn new(setup: &StageSetup, bound: &[bool; MAX_STAGES], tier: Tier) -> Self {
+        Self::with_cubes(setup, bound, &[false; MAX_STAGES], tier)
+    }
+
+    /// [`ShaderKey::new`] where `cubes[n]` says stage n's texture is a cube map.
+    pub fn with_cubes(
+        setup: &StageSetup,
+        bound: &[bool; MAX_STAGES],
+        cubes: &[bool; MAX_STAGES],
+        tier: Tier,
+    ) -> Self {
         let active = setup.active_stage_count();
         let mut stages = Vec::with_capacity(active);
         for (n, s) in setup.stages.iter().enumerate().take(active) {
@@ -206,15 +241,27 @@ impl ShaderKey {
                             TextureOp::BlendTextureAlpha | TextureOp::BlendTextureAlphaPm
                         )
                 });
+            let sampled = samples && bound[n];
+            let texgen = if sampled && s.texgen.generates() {
+                s.texgen
+            } else {
+                TexGen::PassThru
+            };
+            let cube = sampled && cubes[n];
             let texture = match (samples, bound[n]) {
                 (false, _) => StageTexture::None,
                 (true, true) => StageTexture::Bound {
-                    texcoord: (s.texcoord_index & 0x7) as u8,
+                    texcoord: if texgen == TexGen::PassThru {
+                        (s.texcoord_index & 0x7) as u8
+                    } else {
+                        0
+                    },
                 },
                 (true, false) => StageTexture::Unbound,
             };
-            let transform = match texture {
-                StageTexture::Bound { .. } => KeyTransform::new(&s.transform),
+            let transform = match (texture, cube) {
+                (StageTexture::Bound { .. }, false) => KeyTransform::new(&s.transform),
+                (StageTexture::Bound { .. }, true) => KeyTransform::new_cube(&s.transform),
                 _ => None,
             };
             let bumped_by_previous = n
@@ -236,6 +283,8 @@ impl ShaderKey {
                 premodulated,
                 bumped_by_previous,
                 transform,
+                texgen,
+                cube,
             });
         }
         // TEMP is only modelled when something reads it. A stage that writes
@@ -276,8 +325,14 @@ impl fmt::Display for ShaderKey {
             }
             match st.texture {
                 StageTexture::None => {}
+                StageTexture::Bound { .. } if st.texgen != TexGen::PassThru => {
+                    write!(f, " tex@{}", st.texgen.d3d_name().to_ascii_lowercase())?
+                }
                 StageTexture::Bound { texcoord } => write!(f, " tex@tc{texcoord}")?,
                 StageTexture::Unbound => write!(f, " tex=unbound")?,
+            }
+            if st.cube {
+                write!(f, " cube")?;
             }
             if st.premodulated != (false, false) {
                 write!(
