@@ -289,9 +289,10 @@ fn upload_textures(
         }
         offsets.push(level_offsets);
         let name = format!("texture b{}", t.binding);
-        let image = Image::new_2d(
+        let image = Image::new(
             shared,
             (t.width, t.height, 1 + t.mip_levels.len() as u32),
+            t.cube,
             crate::image::texel_format(t.format),
             vk::ImageUsageFlags::TRANSFER_DST | vk::ImageUsageFlags::SAMPLED,
             &name,
@@ -320,7 +321,7 @@ fn upload_textures(
                 .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
                 .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
                 .image(image.raw)
-                .subresource_range(color_range(image.levels))
+                .subresource_range(color_range(image.levels, image.layers))
         };
         let to_dst: Vec<_> = out
             .iter()
@@ -355,7 +356,9 @@ fn upload_textures(
                     buffer_offset: *offset,
                     buffer_row_length: 0,
                     buffer_image_height: 0,
-                    image_subresource: color_layers(level as u32),
+                    // A cube's faces lie one after another at this level's
+                    // offset: one region copies all six layers.
+                    image_subresource: color_layers(level as u32, t.image.layers),
                     image_offset: vk::Offset3D::default(),
                     image_extent: vk::Extent3D {
                         width: (extent.width >> level).max(1),

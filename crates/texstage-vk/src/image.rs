@@ -1,7 +1,8 @@
-//! 2D images with memory and a view, samplers and framebuffers (RAII).
+//! 2D and cube images with memory and a view, samplers and framebuffers (RAII).
 //!
-//! All images are `R8G8B8A8_UNORM`, OPTIMAL tiling, one layer, exclusive
-//! to the single queue family; textures may have mip levels (uploaded by
+//! All images are OPTIMAL tiling, exclusive to the single queue family; a
+//! 2D image has one layer, a cube six (`CUBE_COMPATIBLE`, viewed as
+//! `VK_IMAGE_VIEW_TYPE_CUBE`, layers +X −X +Y −Y +Z −Z); textures may have mip levels (uploaded by
 //! the caller, never generated on the device). Layouts are managed by the
 //! caller (`draw.rs`): textures go UNDEFINED -> TRANSFER_DST ->
 //! SHADER_READ_ONLY_OPTIMAL, the render target is transitioned by the
@@ -27,28 +28,28 @@ pub(crate) fn texel_format(f: crate::types::TexelFormat) -> vk::Format {
     }
 }
 
-/// Levels `0..levels` of the one layer.
-pub(crate) const fn color_range(levels: u32) -> vk::ImageSubresourceRange {
+/// Levels `0..levels` of layers `0..layers`.
+pub(crate) const fn color_range(levels: u32, layers: u32) -> vk::ImageSubresourceRange {
     vk::ImageSubresourceRange {
         aspect_mask: vk::ImageAspectFlags::COLOR,
         base_mip_level: 0,
         level_count: levels,
         base_array_layer: 0,
-        layer_count: 1,
+        layer_count: layers,
     }
 }
 
-/// Mip level `level` of the one layer.
-pub(crate) const fn color_layers(level: u32) -> vk::ImageSubresourceLayers {
+/// Mip level `level` of layers `0..layers`.
+pub(crate) const fn color_layers(level: u32, layers: u32) -> vk::ImageSubresourceLayers {
     vk::ImageSubresourceLayers {
         aspect_mask: vk::ImageAspectFlags::COLOR,
         mip_level: level,
         base_array_layer: 0,
-        layer_count: 1,
+        layer_count: layers,
     }
 }
 
-pub(crate) const COLOR_LAYERS: vk::ImageSubresourceLayers = color_layers(0);
+pub(crate) const COLOR_LAYERS: vk::ImageSubresourceLayers = color_layers(0, 1);
 
 pub(crate) struct Image {
     shared: Arc<DeviceShared>,
@@ -57,6 +58,8 @@ pub(crate) struct Image {
     pub(crate) view: vk::ImageView,
     pub(crate) extent: vk::Extent2D,
     pub(crate) levels: u32,
+    /// 1, or 6 for a cube.
+    pub(crate) layers: u32,
 }
 
 impl Image {
@@ -66,26 +69,49 @@ impl Image {
     /// <https://registry.khronos.org/vulkan/specs/1.3-extensions/man/html/vkCreateImage.html>
     pub(crate) fn new_2d(
         shared: &Arc<DeviceShared>,
+        dims: (u32, u32, u32),
+        format: vk::Format,
+        usage: vk::ImageUsageFlags,
+        name: &str,
+    ) -> Result<Self> {
+        Self::new(shared, dims, false, format, usage, name)
+    }
+
+    /// [`Image::new_2d`], or with `cube` a six-layer `CUBE_COMPATIBLE` image
+    /// (square, pre-validated) with a `CUBE` view.
+    ///
+    /// <https://registry.khronos.org/vulkan/specs/1.3-extensions/man/html/VkImageViewType.html>
+    pub(crate) fn new(
+        shared: &Arc<DeviceShared>,
         (width, height, levels): (u32, u32, u32),
+        cube: bool,
         format: vk::Format,
         usage: vk::ImageUsageFlags,
         name: &str,
     ) -> Result<Self> {
         let dev = &shared.raw;
         let extent = vk::Extent2D { width, height };
+        let layers = if cube { 6 } else { 1 };
+        let flags = if cube {
+            vk::ImageCreateFlags::CUBE_COMPATIBLE
+        } else {
+            vk::ImageCreateFlags::empty()
+        };
         let info = vk::ImageCreateInfo::default()
+            .flags(flags)
             .image_type(vk::ImageType::TYPE_2D)
             .format(format)
             .extent(extent.into())
             .mip_levels(levels)
-            .array_layers(1)
+            .array_layers(layers)
             .samples(vk::SampleCountFlags::TYPE_1)
             .tiling(vk::ImageTiling::OPTIMAL)
             .usage(usage)
             .sharing_mode(vk::SharingMode::EXCLUSIVE)
             .initial_layout(vk::ImageLayout::UNDEFINED);
         // SAFETY: valid create info; extent checked against
-        // maxImageDimension2D and `levels` against the full chain by the caller.
+        // maxImageDimension2D (a cube: square) and `levels` against the full
+        // chain by the caller.
         let raw = unsafe { dev.create_image(&info, None) }.map_err(vk_err("vkCreateImage"))?;
         let mut image = Image {
             shared: Arc::clone(shared),
@@ -94,6 +120,7 @@ impl Image {
             view: vk::ImageView::null(),
             extent,
             levels,
+            layers,
         };
         shared.name(raw, name);
 
@@ -114,9 +141,13 @@ impl Image {
 
         let view_info = vk::ImageViewCreateInfo::default()
             .image(raw)
-            .view_type(vk::ImageViewType::TYPE_2D)
+            .view_type(if cube {
+                vk::ImageViewType::CUBE
+            } else {
+                vk::ImageViewType::TYPE_2D
+            })
             .format(format)
-            .subresource_range(color_range(levels));
+            .subresource_range(color_range(levels, layers));
         // SAFETY: `raw` is bound to memory; format and range match it.
         image.view =
             unsafe { dev.create_image_view(&view_info, None) }.map_err(vk_err("vkCreateImageView"))?;

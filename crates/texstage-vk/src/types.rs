@@ -302,6 +302,10 @@ pub struct TextureData<'a> {
     pub address_v: AddressMode,
     /// Border colour for `ClampToBorder`.
     pub border: BorderColor,
+    /// A cube map: six square `width`×`height` faces (+X −X +Y −Y +Z −Z,
+    /// Vulkan's layer order, which is `D3DCUBEMAP_FACES`); `rgba8` and every
+    /// mip level hold the six faces of that level one after another.
+    pub cube: bool,
 }
 
 /// Everything [`crate::Context::draw`] needs besides the pipeline.

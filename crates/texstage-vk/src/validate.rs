@@ -249,7 +249,14 @@ pub(crate) fn draw_inputs(
             dim,
             dim,
         )?;
-        let expected = u64::from(t.width) * u64::from(t.height) * t.format.texel_bytes();
+        if t.cube && t.width != t.height {
+            return invalid(format!(
+                "cube texture for binding {} is {}x{}; cube faces are square",
+                t.binding, t.width, t.height
+            ));
+        }
+        let layers = if t.cube { 6 } else { 1 };
+        let expected = layers * u64::from(t.width) * u64::from(t.height) * t.format.texel_bytes();
         if t.rgba8.len() as u64 != expected {
             return invalid(format!(
                 "texture for binding {} is {}x{} {:?} but rgba8 has {} bytes (expected {expected})",
@@ -297,7 +304,8 @@ pub(crate) fn texture_samplers(
         for (i, level) in t.mip_levels.iter().enumerate() {
             let shift = i as u32 + 1;
             let (w, h) = ((t.width >> shift).max(1), (t.height >> shift).max(1));
-            let expected = u64::from(w) * u64::from(h) * t.format.texel_bytes();
+            let layers = if t.cube { 6 } else { 1 };
+            let expected = layers * u64::from(w) * u64::from(h) * t.format.texel_bytes();
             if level.len() as u64 != expected {
                 return invalid(format!(
                     "texture for binding {b}: mip level {shift} is {w}x{h} but has {} bytes (expected {expected})",

@@ -230,6 +230,27 @@ fn draw_errors_name_the_problem() {
         ..tex()
     }];
     is_invalid(draw_inputs(&i, &inputs(&verts, &short), &l, false), "15 bytes");
+    // A cube needs six faces' bytes and square faces.
+    let cube = [TextureData { cube: true, ..tex() }];
+    is_invalid(draw_inputs(&i, &inputs(&verts, &cube), &l, false), "expected 96");
+    let six = [0u8; 6 * 16];
+    let cube = [TextureData {
+        cube: true,
+        rgba8: &six,
+        ..tex()
+    }];
+    assert!(draw_inputs(&i, &inputs(&verts, &cube), &l, false).is_ok());
+    let flat = [0u8; 6 * 8];
+    let oblong = [TextureData {
+        cube: true,
+        height: 1,
+        rgba8: &flat,
+        ..tex()
+    }];
+    is_invalid(
+        draw_inputs(&i, &inputs(&verts, &oblong), &l, false),
+        "cube faces are square",
+    );
     let wrong = [TextureData { binding: 2, ..tex() }];
     is_invalid(draw_inputs(&i, &inputs(&verts, &wrong), &l, false), "binding 2");
     is_invalid(draw_inputs(&i, &inputs(&verts, &[]), &l, false), "no texture");
