@@ -24,6 +24,7 @@ pub mod half;
 pub mod post_cascade;
 pub mod sampler;
 pub mod scene;
+pub mod scene_cube;
 pub mod setup;
 pub mod stage;
 pub mod texcoord;

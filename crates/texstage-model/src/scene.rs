@@ -18,6 +18,7 @@
 //! emboss = { set = 1, scale = 0.004 }  # set 1 = set 0 + (du, dv)·scale
 //! rotate_deg = [0.0, 30.0, 0.0]   # turn the quad (x, then y, then z), tangent frame with it
 //! texcoord_sizes = [2, 2]         # components of sets 0, 1.. (default 4); see `texcoord`
+//! light_in_texcoord = 1           # set 1 := unnormalised tangent-space vector to the light
 //!
 //! [camera]                        # optional; absent = geometry in clip space
 //! eye = [0.0, -1.2, 2.2]
@@ -30,6 +31,10 @@
 //!
 //! [textures]
 //! 0 = "normal.png"                # overrides the setup's SetTexture for stage 0
+//!
+//! [cubes.1]                       # a cube texture for stage 1 (crate::scene_cube)
+//! generate = "normalization_cube"
+//! size = 16
 //! ```
 
 use std::collections::BTreeMap;
@@ -136,6 +141,11 @@ pub struct Geometry {
     /// missing components get Direct3D's values ([`crate::texcoord`]).
     #[serde(default)]
     pub texcoord_sizes: crate::texcoord::TexCoordSizes,
+    /// Put the unnormalised tangent-space vector to the light (L − V, or the
+    /// light direction) in this coordinate set as (x, y, z, 1), for a
+    /// normalisation cube map.
+    #[serde(default)]
+    pub light_in_texcoord: Option<u8>,
 }
 
 impl Default for Geometry {
@@ -151,6 +161,7 @@ impl Default for Geometry {
             emboss: None,
             rotate_deg: [0.0; 3],
             texcoord_sizes: Default::default(),
+            light_in_texcoord: None,
         }
     }
 }
@@ -250,6 +261,9 @@ pub struct Scene {
     /// Texture per stage index (`"0"`..`"7"`), overriding the setup's `SetTexture`.
     #[serde(default)]
     pub textures: BTreeMap<String, PathBuf>,
+    /// Cube texture per stage index (`[cubes.N]`, [`crate::scene_cube`]).
+    #[serde(default)]
+    pub cubes: BTreeMap<String, crate::scene_cube::CubeEntry>,
     /// The directory of the scene file (set by [`Scene::load`]).
     #[serde(skip)]
     pub base_dir: PathBuf,
@@ -414,6 +428,39 @@ impl Scene {
                 "keep one of them",
             ));
         }
+        if let Some(set) = self.geometry.light_in_texcoord.filter(|&s| s > 7) {
+            return Err(self.error_at(
+                text,
+                "light_in_texcoord",
+                format!("light_in_texcoord = {set} is not a coordinate set"),
+                "use a set from 0 to 7",
+            ));
+        }
+        for (k, entry) in &self.cubes {
+            let key = format!("[cubes.{k}]");
+            match k.parse::<usize>() {
+                Ok(n) if n < crate::MAX_STAGES => {}
+                _ => {
+                    return Err(self.error_at(
+                        text,
+                        &key,
+                        format!("cube key {k:?} is not a stage index"),
+                        "use [cubes.0] to [cubes.7]",
+                    ));
+                }
+            }
+            if self.textures.contains_key(k) {
+                return Err(self.error_at(
+                    text,
+                    &key,
+                    format!("stage {k} has both a [textures] entry and a cube"),
+                    "a stage samples one texture: keep one of them",
+                ));
+            }
+            if let Err((message, help)) = entry.source(&self.base_dir) {
+                return Err(self.error_at(text, &key, message, help));
+            }
+        }
         for k in self.textures.keys() {
             match k.parse::<usize>() {
                 Ok(n) if n < crate::MAX_STAGES => {}
@@ -428,6 +475,14 @@ impl Scene {
             }
         }
         Ok(())
+    }
+
+    /// The scene's cube textures, by stage (checked by [`Scene::parse`]).
+    pub fn cube_sources(&self) -> Vec<(usize, crate::scene_cube::CubeSource)> {
+        self.cubes
+            .iter()
+            .filter_map(|(k, e)| Some((k.parse::<usize>().ok()?, e.source(&self.base_dir).ok()?)))
+            .collect()
     }
 
     /// The scene's texture overrides, by stage, resolved against the scene's directory.
@@ -484,6 +539,48 @@ mod tests {
         ] {
             let e = Scene::parse(text, Path::new("s.toml")).unwrap_err().to_string();
             assert!(e.contains(needle), "{e}");
+        }
+    }
+
+    #[test]
+    fn cubes_parse_and_bad_entries_are_located() {
+        let ok = "setup = \"a.tss\"\n[geometry]\nlight_in_texcoord = 1\n[cubes.0]\ngenerate = \"normalization_cube\"\nsize = 8\n[cubes.2]\nfaces = [\"a\", \"b\", \"c\", \"d\", \"e\", \"f\"]\n";
+        let s = Scene::parse(ok, Path::new("scenes/c.toml")).unwrap();
+        assert_eq!(s.geometry.light_in_texcoord, Some(1));
+        let c = s.cube_sources();
+        assert_eq!(c[0], (0, crate::scene_cube::CubeSource::Normalization(8)));
+        match &c[1] {
+            (2, crate::scene_cube::CubeSource::Files(f)) => assert_eq!(f[5], Path::new("scenes/f")),
+            other => panic!("{other:?}"),
+        }
+        let bad = [
+            ("[cubes.0]\nsize = 4\n", "needs faces or generate", 2),
+            ("[cubes.0]\ngenerate = \"sky\"\n", "unknown generated cube", 2),
+            ("[cubes.0]\nfaces = [\"a\"]\n", "six faces, found 1", 2),
+            (
+                "[cubes.0]\ngenerate = \"normalization_cube\"\nsize = 0\n",
+                "size 0",
+                2,
+            ),
+            (
+                "[cubes.9]\ngenerate = \"normalization_cube\"\n",
+                "not a stage index",
+                2,
+            ),
+            (
+                "[textures]\n0 = \"x.png\"\n[cubes.0]\ngenerate = \"normalization_cube\"\n",
+                "both",
+                4,
+            ),
+            ("[geometry]\nlight_in_texcoord = 8\n", "not a coordinate set", 3),
+        ];
+        for (tail, want, line) in bad {
+            let text = format!("setup = \"a.tss\"\n{tail}");
+            let e = Scene::parse(&text, Path::new("c.toml")).unwrap_err().to_string();
+            assert!(
+                e.contains(want) && e.contains(&format!("c.toml:{line}:")),
+                "{tail}: {e}"
+            );
         }
     }
 }
