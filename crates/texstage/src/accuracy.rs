@@ -5,7 +5,7 @@
 use texstage_model::scene::Scene;
 use texstage_model::texture::TextureImage;
 use texstage_model::MAX_STAGES;
-use texstage_reference::{evaluate_pixel_lod, FloatArith, ReferenceError};
+use texstage_reference::{evaluate_pixel_kinds, FloatArith, ReferenceError};
 
 use crate::render::PreparedSetup;
 
@@ -38,12 +38,11 @@ pub fn compare_with_reference(
     rgba8: &[u8],
 ) -> Result<ErrorStats, ReferenceError> {
     let (vertices, _) = crate::geometry::build(scene);
+    // Texgen on the CPU, per vertex, then rasterised like the GPU's.
+    let (vertices, setup) = crate::texgen::reference_vertices(&prepared.setup, &vertices);
     let samples = crate::raster::rasterize(&vertices, scene.size);
     // Each stage's mip chain and sampler state, as the GPU samples them.
-    let chains: [Option<Vec<TextureImage>>; MAX_STAGES] = std::array::from_fn(|i| {
-        let image = prepared.textures[i].as_ref()?;
-        Some(crate::samplers::reference_chain(&prepared.setup, i, image))
-    });
+    let chains: [Option<Vec<TextureImage>>; MAX_STAGES] = std::array::from_fn(|i| prepared.chain(i));
     let textures: [Option<&[TextureImage]>; MAX_STAGES] = std::array::from_fn(|i| chains[i].as_deref());
     let samplers = crate::samplers::reference_samplers(&prepared.setup);
     let mut e = ErrorStats::default();
@@ -53,9 +52,10 @@ pub fn compare_with_reference(
             continue;
         };
         let derivatives = Some(&sample.texcoord_derivatives);
-        let want = evaluate_pixel_lod::<FloatArith>(
-            &prepared.setup,
+        let want = evaluate_pixel_kinds::<FloatArith>(
+            &setup,
             &textures,
+            &prepared.cubes,
             &samplers,
             &sample.inputs,
             derivatives,

@@ -1,6 +1,13 @@
 //! Builds the scene's vertices in the host layout the generated vertex
-//! shader reads: 11 `vec4`s per vertex (clip position, diffuse, specular,
-//! texture-coordinate sets 0–7), triangle list.
+//! shader reads: 13 `vec4`s per vertex (clip position, diffuse, specular,
+//! texture-coordinate sets 0–7, camera-space position and normal),
+//! triangle list.
+//!
+//! Camera space is Direct3D's (left-handed: x right, y up, z away from the
+//! eye): the right-handed view of the camera with z negated. Without a
+//! camera (and always for the fullscreen quad) the implied eye sits at
+//! world (0, 0, 1) looking towards −z with y up, so the unrotated quad lies
+//! at camera-space z = 1 with normal (0, 0, −1), facing the eye.
 //!
 //! Positions follow Direct3D's clip-space convention (y up, z in 0..1);
 //! texture coordinates have (0,0) at the top left, so v grows downwards.
@@ -25,6 +32,10 @@ pub struct Vertex {
     /// default); a shorter set (`[geometry] texcoord_sizes`) gets Direct3D's
     /// missing components ([`texstage_model::texcoord::complete`]).
     pub texcoords: [Vec4; 8],
+    /// Camera-space position (x, y, z, 1), read by texgen.
+    pub camera_position: Vec4,
+    /// Camera-space normal (x, y, z, 0), read by texgen.
+    pub camera_normal: Vec4,
 }
 
 impl Vertex {
@@ -32,6 +43,7 @@ impl Vertex {
         for v in [self.position, self.diffuse, self.specular]
             .iter()
             .chain(self.texcoords.iter())
+            .chain([self.camera_position, self.camera_normal].iter())
         {
             out.extend_from_slice(&v.to_array());
         }
@@ -69,6 +81,38 @@ pub fn tangent_light(scene: &Scene, world: Vec3) -> Vec3 {
         ),
         LightSpace::World => l,
     }
+}
+
+/// The vector from `world` to the scene's light in tangent space, not
+/// normalised (L − V for a point light, the direction for a directional
+/// one): what a normalisation cube map is addressed with.
+pub fn tangent_light_unnormalized(scene: &Scene, world: Vec3) -> Vec3 {
+    let frame = model_rotation(scene);
+    let l = match (scene.light.position, scene.light.direction) {
+        (Some(p), _) => Vec3::from(p) - world,
+        (None, Some(d)) => Vec3::from(d),
+        (None, None) => Vec3::Z,
+    };
+    match scene.light.space {
+        LightSpace::Tangent => Vec3::new(
+            l.dot(frame * TANGENT),
+            l.dot(frame * BITANGENT),
+            l.dot(frame * NORMAL),
+        ),
+        LightSpace::World => l,
+    }
+}
+
+/// World to Direct3D camera space (see the module notes).
+pub fn camera_view(scene: &Scene) -> Mat4 {
+    let flip = Mat4::from_scale(Vec3::new(1.0, 1.0, -1.0));
+    let view = match (scene.camera, scene.geometry.shape) {
+        (Some(c), Shape::TessellatedQuad) => {
+            glam::camera::rh::view::look_at_mat4(c.eye.into(), c.target.into(), c.up.into())
+        }
+        _ => glam::camera::rh::view::look_at_mat4(Vec3::Z, Vec3::ZERO, Vec3::Y),
+    };
+    flip * view
 }
 
 /// The tessellated quad's rotation (x, then y, then z).
@@ -118,6 +162,12 @@ pub fn build(scene: &Scene) -> (Vec<f32>, u32) {
     };
     let diffuse = Vec4::from(g.diffuse.to_unit());
     let specular = Vec4::from(g.specular.to_unit());
+    let camera = camera_view(scene);
+    let normal_world = match g.shape {
+        Shape::FullscreenQuad => NORMAL,
+        Shape::TessellatedQuad => model_rotation(scene) * NORMAL,
+    };
+    let camera_normal = camera.transform_vector3(normal_world).extend(0.0);
     let vertex_at = |i: u32, j: u32| -> Vertex {
         let s = i as f32 / grid as f32;
         let t = j as f32 / grid as f32;
@@ -132,6 +182,10 @@ pub fn build(scene: &Scene) -> (Vec<f32>, u32) {
         if let Some(e) = g.emboss {
             texcoords[e.set as usize] = uv + Vec4::new(light.x * e.scale, light.y * e.scale, 0.0, 0.0);
         }
+        if let Some(set) = g.light_in_texcoord {
+            let l = tangent_light_unnormalized(scene, world);
+            texcoords[usize::from(set & 7)] = l.extend(1.0);
+        }
         for (tc, &size) in texcoords.iter_mut().zip(&g.texcoord_sizes.0) {
             *tc = Vec4::from(texstage_model::texcoord::complete(size, tc.to_array()));
         }
@@ -145,6 +199,8 @@ pub fn build(scene: &Scene) -> (Vec<f32>, u32) {
             diffuse,
             specular,
             texcoords,
+            camera_position: camera.transform_point3(world).extend(1.0),
+            camera_normal,
         }
     };
     let mut data = Vec::with_capacity((grid * grid * 6) as usize * VERTEX_VEC4S * 4);

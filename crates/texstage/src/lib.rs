@@ -15,6 +15,7 @@ pub mod pipeline_state;
 pub mod raster;
 pub mod render;
 pub mod samplers;
+pub mod texgen;
 pub mod textures;
 
 pub use render::{prepare, PreparedSetup, RenderError, Rendered, Renderer};

@@ -57,14 +57,38 @@ pub enum RenderError {
 pub struct PreparedSetup {
     /// The setup.
     pub setup: StageSetup,
-    /// The texture of each stage.
+    /// The texture of each stage; a cube's six faces stacked
+    /// (`texstage_model::cube::CubeTexture::stacked`).
     pub textures: [Option<TextureImage>; MAX_STAGES],
+    /// Which stages' textures are cube maps.
+    pub cubes: [bool; MAX_STAGES],
 }
 
 impl PreparedSetup {
+    /// A setup with 2D textures only.
+    pub fn flat(setup: StageSetup, textures: [Option<TextureImage>; MAX_STAGES]) -> Self {
+        Self {
+            setup,
+            textures,
+            cubes: [false; MAX_STAGES],
+        }
+    }
+
     /// Which stages have a texture.
     pub fn bound(&self) -> [bool; MAX_STAGES] {
         std::array::from_fn(|i| self.textures[i].is_some())
+    }
+
+    /// Stage `stage`'s levels as the GPU uploads them and the reference
+    /// samples them: a 2D texture's chain ([`crate::samplers::reference_chain`]),
+    /// or a cube's stacked faces alone (cube maps are sampled at level 0).
+    pub fn chain(&self, stage: usize) -> Option<Vec<TextureImage>> {
+        let image = self.textures[stage].as_ref()?;
+        Some(if self.cubes[stage] {
+            vec![image.clone()]
+        } else {
+            crate::samplers::reference_chain(&self.setup, stage, image)
+        })
     }
 }
 
@@ -87,7 +111,16 @@ pub fn prepare(scene: &Scene) -> Result<PreparedSetup, RenderError> {
     for (stage, path) in scene.texture_overrides() {
         textures[stage] = Some(load_texture(&path, stage, &scene_name)?);
     }
-    Ok(PreparedSetup { setup, textures })
+    let mut cubes = [false; MAX_STAGES];
+    for (stage, source) in scene.cube_sources() {
+        textures[stage] = Some(crate::textures::load_cube(&source, stage, &scene_name)?);
+        cubes[stage] = true;
+    }
+    Ok(PreparedSetup {
+        setup,
+        textures,
+        cubes,
+    })
 }
 
 /// The uniform block contents for `slots`, one `vec4` each.
@@ -294,7 +327,12 @@ impl Renderer {
             RenderError::Shader { file, error }
         };
         texstage_shadergen::validate(&prepared.setup).map_err(located)?;
-        let key = ShaderKey::new(&prepared.setup, &prepared.bound(), self.options.tier);
+        let key = ShaderKey::with_cubes(
+            &prepared.setup,
+            &prepared.bound(),
+            &prepared.cubes,
+            self.options.tier,
+        );
         let state = PipelineState::new(&prepared.setup.render);
         let pipeline_key = (key.clone(), state);
         let (mut compile_ms, mut pipeline_ms) = (0.0, 0.0);
@@ -342,20 +380,19 @@ impl Renderer {
         let interface = &cached.shader.glsl.interface;
         let uniforms = uniform_bytes(&prepared.setup, &interface.uniforms);
         // Each bound stage's image, its mip levels (when it mipmaps) and sampler.
-        let bound: Vec<(u32, usize, &TextureImage)> = interface
+        let bound: Vec<(u32, usize)> = interface
             .samplers
             .iter()
-            .map(|slot| {
-                let Some(tex) = prepared.textures[slot.stage as usize].as_ref() else {
-                    unreachable!("the key only binds samplers for stages with a texture")
-                };
-                (slot.binding, slot.stage as usize, tex)
-            })
+            .map(|slot| (slot.binding, slot.stage as usize))
             .collect();
         // Level 0 is the stage image (a bump texture decoded to signed f16).
         let chains: Vec<Vec<TextureImage>> = bound
             .iter()
-            .map(|&(_, stage, tex)| crate::samplers::reference_chain(&prepared.setup, stage, tex))
+            .map(|&(_, stage)| {
+                prepared
+                    .chain(stage)
+                    .unwrap_or_else(|| unreachable!("the key only binds samplers for stages with a texture"))
+            })
             .collect();
         let level_bytes: Vec<Vec<&[u8]>> = chains
             .iter()
@@ -363,14 +400,19 @@ impl Renderer {
             .collect();
         let caps = crate::samplers::DeviceCaps::of(&self.ctx);
         let mut textures = Vec::with_capacity(bound.len());
-        for ((&(binding, stage, _), chain), levels) in bound.iter().zip(&chains).zip(&level_bytes) {
+        for ((&(binding, stage), chain), levels) in bound.iter().zip(&chains).zip(&level_bytes) {
             let tex = &chain[0];
-            let data = crate::samplers::texture_data(&prepared.setup, stage, binding, tex, levels, caps)
+            let mut data = crate::samplers::texture_data(&prepared.setup, stage, binding, tex, levels, caps)
                 .map_err(|error| {
                     let at = prepared.setup.origin(error.state);
                     let file = at.map_or_else(|| setup_name.to_string(), |loc| loc.to_string());
                     RenderError::Sampler { file, error }
                 })?;
+            if prepared.cubes[stage] {
+                // Six stacked square faces: one face's size, six layers.
+                data.cube = true;
+                data.height = data.width;
+            }
             textures.push(data);
         }
         let out = self.ctx.draw(

@@ -215,6 +215,7 @@ pub fn texture_data<'a>(
         address_u: address(s.address_u, "ADDRESSU")?,
         address_v: address(s.address_v, "ADDRESSV")?,
         border,
+        cube: false,
     })
 }
 

@@ -4,6 +4,8 @@
 
 use std::path::{Path, PathBuf};
 
+use texstage_model::cube::{CubeError, CubeTexture};
+use texstage_model::scene_cube::CubeSource;
 use texstage_model::texture::{TextureImage, MAX_TEXTURE_DIMENSION};
 
 /// A texture could not be loaded.
@@ -31,6 +33,16 @@ pub enum TextureError {
         /// The decoder's message.
         message: String,
     },
+    /// Six faces that do not make a cube.
+    #[error("{path}: the cube for stage {stage} is malformed: {error}\n  help: cube faces are square PNG files of one size")]
+    Cube {
+        /// The first face's file.
+        path: PathBuf,
+        /// Which stage binds it.
+        stage: usize,
+        /// What is wrong.
+        error: CubeError,
+    },
     /// The image is empty or too large.
     #[error("{path}: texture for stage {stage} is {width}x{height}; texstage accepts 1..={max} per side\n  help: scale the image down")]
     Size {
@@ -45,6 +57,27 @@ pub enum TextureError {
         /// The limit.
         max: u32,
     },
+}
+
+/// Loads a scene's cube for `stage`: six PNG faces (square, one size) or a
+/// generated cube, returned stacked ([`CubeTexture::stacked`]).
+pub fn load_cube(source: &CubeSource, stage: usize, named_in: &str) -> Result<TextureImage, TextureError> {
+    let cube = match source {
+        CubeSource::Normalization(size) => CubeTexture::normalization(*size),
+        CubeSource::Files(paths) => {
+            let mut faces = Vec::with_capacity(6);
+            for p in paths {
+                faces.push(load_texture(p, stage, named_in)?);
+            }
+            let faces: [TextureImage; 6] = faces.try_into().unwrap_or_else(|_| unreachable!("six paths"));
+            CubeTexture::new(faces).map_err(|error| TextureError::Cube {
+                path: paths[0].clone(),
+                stage,
+                error,
+            })?
+        }
+    };
+    Ok(cube.stacked())
 }
 
 /// Loads `path` as RGBA8; `stage` and `named_in` go into errors.

@@ -46,7 +46,7 @@ fn linear_bump_filter_crosses_the_sign_change() {
     let mut textures: [Option<TextureImage>; MAX_STAGES] = Default::default();
     textures[0] = Some(bump);
     textures[1] = Some(ramp(64));
-    let prepared = PreparedSetup { setup: s, textures };
+    let prepared = PreparedSetup::flat(s, textures);
     with_renderer(|r| {
         let cmp = render_and_compare(r, &prepared, [0.5; 4], [0.0; 4], [32, 8]);
         eprintln!("linear bump sign change: max error {:.3}/255", cmp.max_error);

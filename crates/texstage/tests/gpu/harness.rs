@@ -7,7 +7,7 @@ use texstage::render::PreparedSetup;
 use texstage::Renderer;
 use texstage_model::texture::TextureImage;
 use texstage_model::{StageSetup, MAX_STAGES};
-use texstage_reference::{evaluate_pixel_lod, Derivatives, FloatArith, PixelInputs};
+use texstage_reference::{evaluate_pixel_kinds, evaluate_pixel_lod, Derivatives, FloatArith, PixelInputs};
 use texstage_shadergen::VERTEX_VEC4S;
 use texstage_vk::{ContextDesc, ValidationMode};
 
@@ -43,6 +43,13 @@ pub fn fullscreen_quad(diffuse: [f32; 4], specular: [f32; 4]) -> (Vec<f32>, u32)
     fullscreen_quad_uv(diffuse, specular, UNIT_UV)
 }
 
+/// The camera-space position and normal of the fullscreen quad's point at
+/// clip (x, y), as `texstage::geometry` defines them: the quad one unit in
+/// front of the eye, (x, y, 1, 1), facing it, normal (0, 0, −1, 0).
+pub fn fullscreen_camera_space(x: f32, y: f32) -> [f32; 8] {
+    [x, y, 1.0, 1.0, 0.0, 0.0, -1.0, 0.0]
+}
+
 /// Texture coordinates of a quad's top-left and bottom-right corners.
 pub type UvRange = ([f32; 2], [f32; 2]);
 
@@ -63,6 +70,7 @@ pub fn fullscreen_quad_uv(diffuse: [f32; 4], specular: [f32; 4], uv: UvRange) ->
         for _ in 0..8 {
             v.extend_from_slice(&[tu, tv, 0.0, 1.0]);
         }
+        v.extend_from_slice(&fullscreen_camera_space(2.0 * x - 1.0, 1.0 - 2.0 * y));
         v
     };
     let corners = [
@@ -102,10 +110,7 @@ pub fn render_and_compare(
 /// Each stage's mip chain (level 0 first) as `prepared`'s sampler state
 /// makes the GPU sample it; index with [`chain_refs`].
 pub fn reference_chains(prepared: &PreparedSetup) -> [Option<Vec<TextureImage>>; MAX_STAGES] {
-    std::array::from_fn(|i| {
-        let image = prepared.textures[i].as_ref()?;
-        Some(texstage::samplers::reference_chain(&prepared.setup, i, image))
-    })
+    std::array::from_fn(|i| prepared.chain(i))
 }
 
 /// The chains of [`reference_chains`] as `evaluate_pixel_lod` takes them.
@@ -202,7 +207,7 @@ pub fn with_solid_textures(setup: StageSetup, colours: &[[u8; 4]]) -> PreparedSe
     for (i, c) in colours.iter().enumerate() {
         textures[i] = Some(TextureImage::solid(1, 1, *c));
     }
-    PreparedSetup { setup, textures }
+    PreparedSetup::flat(setup, textures)
 }
 
 /// [`Comparison`] for whole-framebuffer checks, plus how many covered
@@ -249,7 +254,9 @@ pub fn render_and_compare_framebuffer(
         covered: 0,
         discarded: 0,
     };
-    let samples = texstage::raster::rasterize(vertices, size);
+    // Texgen per vertex on the CPU, rasterised like the GPU's output.
+    let (vertices, setup) = texstage::texgen::reference_vertices(&prepared.setup, vertices);
+    let samples = texstage::raster::rasterize(&vertices, size);
     for y in 0..size[1] {
         for x in 0..size[0] {
             let want = match &samples[(y * size[0] + x) as usize] {
@@ -257,9 +264,10 @@ pub fn render_and_compare_framebuffer(
                 Some(sample) => {
                     fb.covered += 1;
                     let derivatives = Some(&sample.texcoord_derivatives);
-                    let px = evaluate_pixel_lod::<FloatArith>(
-                        &prepared.setup,
+                    let px = evaluate_pixel_kinds::<FloatArith>(
+                        &setup,
                         &textures,
+                        &prepared.cubes,
                         &samplers,
                         &sample.inputs,
                         derivatives,

@@ -29,6 +29,7 @@ fn vertex(x: f32, y: f32, z: f32, diffuse: [f32; 4], specular: [f32; 4]) -> Vec<
     for _ in 0..8 {
         v.extend_from_slice(&[(x + 1.0) / 2.0, (1.0 - y) / 2.0, 0.0, 1.0]);
     }
+    v.extend_from_slice(&crate::harness::fullscreen_camera_space(x, y));
     v
 }
 

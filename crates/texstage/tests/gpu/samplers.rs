@@ -55,7 +55,7 @@ fn one_stage(texture: TextureImage, sampler: SamplerState) -> PreparedSetup {
     setup.samplers[0] = sampler;
     let mut textures: [Option<TextureImage>; MAX_STAGES] = Default::default();
     textures[0] = Some(texture);
-    PreparedSetup { setup, textures }
+    PreparedSetup::flat(setup, textures)
 }
 
 fn filters(mag: TextureFilter, min: TextureFilter) -> SamplerState {

@@ -78,7 +78,7 @@ fn prepared(setup: StageSetup, textures: Vec<(usize, TextureImage)>) -> Prepared
     for (n, img) in textures {
         t[n] = Some(img);
     }
-    PreparedSetup { setup, textures: t }
+    PreparedSetup::flat(setup, t)
 }
 
 fn solid(c: [u8; 4]) -> TextureImage {

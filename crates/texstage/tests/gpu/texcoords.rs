@@ -53,7 +53,7 @@ fn prepared(transform: TextureTransform) -> PreparedSetup {
     }
     let mut textures: [Option<TextureImage>; MAX_STAGES] = Default::default();
     textures[0] = Some(env());
-    PreparedSetup { setup: s, textures }
+    PreparedSetup::flat(s, textures)
 }
 
 fn xf(flags: u32, matrix: [f32; 16]) -> TextureTransform {

@@ -32,7 +32,7 @@ fn dot3_modulate() -> texstage::PreparedSetup {
     let mut textures: [Option<TextureImage>; 8] = Default::default();
     textures[0] = Some(scene_texture("normal.png"));
     textures[1] = Some(scene_texture("bricks.png"));
-    texstage::PreparedSetup { setup: s, textures }
+    texstage::PreparedSetup::flat(s, textures)
 }
 
 #[test]
