@@ -36,7 +36,7 @@ pub fn face_coords(dir: [f32; 3]) -> (usize, f32, f32) {
     // (face, sc, tc, ma) from the Vulkan table.
     let (face, sc, tc, ma) = if ax >= ay && ax >= az {
         if rx >= 0.0 {
-            (0, -rz, -ry, ax)
+            (0, rz, -ry, ax)
         } else {
             (1, rz, -ry, ax)
         }

@@ -5,6 +5,7 @@
 
 mod bump_filter;
 mod constant_inputs;
+mod cube;
 mod disk_cache;
 mod harness;
 mod post_cascade;
@@ -14,4 +15,5 @@ mod scene_reference;
 mod scenes;
 mod semantics;
 mod texcoords;
+mod texgen;
 mod textured;

@@ -131,7 +131,7 @@ fn draw(r: &mut Renderer, p: &PreparedSetup, what: &str, tc: Coords) -> Rendered
     let (mut vertices, count) = fullscreen_quad(DIFFUSE, SPECULAR);
     for v in vertices.chunks_mut(VERTEX_VEC4S * 4) {
         let c = tc((v[0] + 1.0) / 2.0, (1.0 - v[1]) / 2.0);
-        v[12..].chunks_mut(4).for_each(|set| set.copy_from_slice(&c));
+        v[12..44].chunks_mut(4).for_each(|set| set.copy_from_slice(&c));
     }
     let out = r.draw(p, what, &vertices, count, SIZE, [0.0; 4], 1);
     out.unwrap_or_else(|e| panic!("{what}: render failed: {e}"))

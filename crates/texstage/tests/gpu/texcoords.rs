@@ -72,7 +72,7 @@ fn check(
     let (mut vertices, count) = fullscreen_quad([1.0; 4], [0.0; 4]);
     for v in vertices.chunks_mut(VERTEX_VEC4S * 4) {
         let c = tc((v[0] + 1.0) / 2.0, (1.0 - v[1]) / 2.0);
-        v[12..].chunks_mut(4).for_each(|set| set.copy_from_slice(&c));
+        v[12..44].chunks_mut(4).for_each(|set| set.copy_from_slice(&c));
     }
     let out = r.draw(p, what, &vertices, count, SIZE, [0.0; 4], 1);
     let out = out.unwrap_or_else(|e| panic!("{what}: render failed: {e}"));

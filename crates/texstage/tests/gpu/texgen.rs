@@ -1,0 +1,127 @@
+//! Texgen (`D3DTSS_TCI_CAMERASPACE*`) on the GPU against the CPU reference
+//! (texstage-reference `texgen.rs`, computed per vertex and rasterised) and
+//! hand values.
+//!
+//! The fullscreen quad's camera space (texstage::geometry): position
+//! (x, y, 1) for clip (x, y), normal (0, 0, −1) (facing the eye in
+//! Direct3D's left-handed camera space). The generated vector addresses a
+//! normalisation cube (odd face size, point sampled), so each pixel shows
+//! the encoded direction 128 + 127·normalize(g), which is derived by hand:
+//!
+//! - CAMERASPACENORMAL: g = (0, 0, −1) everywhere -> (128, 128, 1).
+//! - CAMERASPACEPOSITION: g = (x, y, 1) at the pixel centre.
+//! - CAMERASPACEREFLECTIONVECTOR: E = −(x, y, 1)/L, E·N = 1/L, so
+//!   R = 2(E·N)N − E = (x, y, −1)/L: the view ray mirrored in the z = 1 plane.
+//!
+//! Position and reflection vary across the quad: interpolated per vertex
+//! (the GPU) the position is exact, the reflection is the interpolation of
+//! the vertices' reflections, which the reference reproduces; the hand
+//! values allow the cube's direction quantisation (2/255 on 65² faces) and,
+//! for the reflection, the per-vertex interpolation (checked against the
+//! per-pixel formula only loosely).
+
+use texstage::{PreparedSetup, Renderer};
+use texstage_model::cube::CubeTexture;
+use texstage_model::sampler::TextureFilter;
+use texstage_model::stage::TextureTransform;
+use texstage_model::texgen::TexGen;
+
+use crate::cube::cube_setup;
+use crate::harness::{fullscreen_quad, render_and_compare_framebuffer, with_renderer};
+
+const SIZE: [u32; 2] = [16, 16];
+
+fn texgen_setup(mode: TexGen, transform: TextureTransform) -> PreparedSetup {
+    let mut p = cube_setup(CubeTexture::normalization(65).stacked(), TextureFilter::Point);
+    p.setup.stages[0].texgen = mode;
+    // The set the stage names is ignored with texgen.
+    p.setup.stages[0].texcoord_index = 6;
+    p.setup.stages[0].transform = transform;
+    p
+}
+
+fn encode(v: [f32; 3]) -> [f32; 3] {
+    let l = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    v.map(|c| 128.0 + 127.0 * c / l)
+}
+
+/// Renders, compares with the reference (≤ 1/255) and with `hand(x, y)`
+/// at each pixel centre (clip x, y) within `tolerance`.
+fn check(
+    r: &mut Renderer,
+    p: &PreparedSetup,
+    what: &str,
+    hand: &dyn Fn(f32, f32) -> [f32; 3],
+    tolerance: f32,
+) {
+    let (v, n) = fullscreen_quad([1.0; 4], [0.0; 4]);
+    let fb = render_and_compare_framebuffer(r, p, &v, n, SIZE, [0.0; 4]);
+    let (x, y, got, want) = fb.cmp.worst;
+    assert!(
+        fb.cmp.max_error <= 1.0,
+        "{what}: GPU and reference differ by {}/255 at ({x}, {y}): GPU {got:?}, reference {:?}",
+        fb.cmp.max_error,
+        want.map(|c| c * 255.0)
+    );
+    let out = r.draw(p, what, &v, n, SIZE, [0.0; 4], 1).expect("renders");
+    for py in 0..SIZE[1] {
+        for px in 0..SIZE[0] {
+            let cx = 2.0 * (px as f32 + 0.5) / SIZE[0] as f32 - 1.0;
+            let cy = 1.0 - 2.0 * (py as f32 + 0.5) / SIZE[1] as f32;
+            let want = hand(cx, cy);
+            let i = 4 * (py * SIZE[0] + px) as usize;
+            for c in 0..3 {
+                let err = (f32::from(out.rgba8[i + c]) - want[c]).abs();
+                assert!(
+                    err <= tolerance,
+                    "{what}: pixel ({px}, {py}) channel {c}: GPU {} vs hand {want:?}",
+                    out.rgba8[i + c]
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn camera_space_normal_of_a_facing_quad_is_minus_z() {
+    let p = texgen_setup(TexGen::CameraSpaceNormal, TextureTransform::default());
+    with_renderer(|r| check(r, &p, "CAMERASPACENORMAL", &|_, _| [128.0, 128.0, 1.0], 0.0));
+}
+
+#[test]
+fn camera_space_position_is_the_view_ray() {
+    let p = texgen_setup(TexGen::CameraSpacePosition, TextureTransform::default());
+    with_renderer(|r| check(r, &p, "CAMERASPACEPOSITION", &|x, y| encode([x, y, 1.0]), 2.0));
+}
+
+#[test]
+fn camera_space_reflection_mirrors_the_view_ray() {
+    let p = texgen_setup(TexGen::CameraSpaceReflectionVector, TextureTransform::default());
+    // Per-vertex reflections interpolated differ from the per-pixel formula
+    // by up to ~4/255 inside this quad; the reference comparison is exact.
+    with_renderer(|r| {
+        check(
+            r,
+            &p,
+            "CAMERASPACEREFLECTIONVECTOR",
+            &|x, y| encode([x, y, -1.0]),
+            6.0,
+        )
+    });
+}
+
+#[test]
+fn texgen_goes_through_a_count3_texture_matrix() {
+    // A 90° turn about y as a row-vector matrix: (x, y, z, 1)·M = (z, y, −x):
+    // rows _1 = (0, 0, −1, 0), _2 = (0, 1, 0, 0), _3 = (1, 0, 0, 0), _4 = (0, 0, 0, 1).
+    let m = [
+        0.0, 0.0, -1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0,
+    ];
+    let t = TextureTransform { flags: 3, matrix: m };
+    // The normal (0, 0, −1) becomes (−1, 0, 0): the −X face's centre.
+    let p = texgen_setup(TexGen::CameraSpaceNormal, t);
+    with_renderer(|r| check(r, &p, "NORMAL COUNT3", &|_, _| [1.0, 128.0, 128.0], 0.0));
+    // The position (x, y, 1) becomes (1, y, −x).
+    let p = texgen_setup(TexGen::CameraSpacePosition, t);
+    with_renderer(|r| check(r, &p, "POSITION COUNT3", &|x, y| encode([1.0, y, -x]), 2.0));
+}
