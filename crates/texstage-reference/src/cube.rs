@@ -14,11 +14,13 @@
 //! (`width` = face size, `height` = 6 × face size), as
 //! `texstage_model::cube::CubeTexture::stacked` builds it.
 //!
-//! Edges: Vulkan filters cube maps seamlessly (a bilinear footprint that
-//! crosses a face edge reads the neighbouring face); Direct3D 9 cards
-//! clamped inside the face. The reference clamps inside the face, so the
-//! two agree except within half a texel of a face edge; tests and scenes
-//! compare away from those texels (docs/scene-format.md, "Cube textures").
+//! Edges: Vulkan filters cube maps seamlessly, and so does the reference:
+//! a bilinear footprint texel beyond a face edge is read from the adjacent
+//! face (Vulkan specification, "Cube Map Edge Handling": the texel's
+//! direction re-selects the face), and beyond a corner it is the average of
+//! the three texels at that corner. Direct3D 9 cards clamped inside each
+//! face instead; texstage follows Vulkan (and Direct3D 10's seamless cube
+//! filtering), documented in docs/scene-format.md, "Cube textures".
 //! Only level 0 is sampled and the filter is MAGFILTER (cube stages are
 //! expected to set MINFILTER = MAGFILTER and no MIPFILTER).
 
@@ -36,7 +38,7 @@ pub fn face_coords(dir: [f32; 3]) -> (usize, f32, f32) {
     // (face, sc, tc, ma) from the Vulkan table.
     let (face, sc, tc, ma) = if ax >= ay && ax >= az {
         if rx >= 0.0 {
-            (0, rz, -ry, ax)
+            (0, -rz, -ry, ax)
         } else {
             (1, rz, -ry, ax)
         }
@@ -65,12 +67,7 @@ pub fn sample_cube(image: &TextureImage, sampler: &SamplerState, dir: [f32; 3]) 
         return [0.0, 0.0, 0.0, 1.0];
     }
     let (face, s, t) = face_coords(dir);
-    let fetch = |x: i64, y: i64| -> [f32; 4] {
-        let clamp = |v: i64| v.clamp(0, i64::from(size) - 1) as u32;
-        image
-            .texel_f32(clamp(x), face as u32 * size + clamp(y))
-            .unwrap_or([0.0; 4])
-    };
+    let fetch = |x: i64, y: i64| seamless_texel(image, size, face, x, y);
     let n = f64::from(size);
     match sampler.mag_filter {
         Filter::Point => fetch(
@@ -94,6 +91,52 @@ pub fn sample_cube(image: &TextureImage, sampler: &SamplerState, dir: [f32; 3]) 
                 top + (bottom - top) * fy
             })
         }
+    }
+}
+
+/// Texel (x, y) of `face`, where x or y may be one texel outside the face:
+/// then the texel of the adjacent face that the texel centre's direction
+/// selects; outside in both, the average of the three corner texels.
+fn seamless_texel(image: &TextureImage, size: u32, face: usize, x: i64, y: i64) -> [f32; 4] {
+    let n = i64::from(size);
+    let inside = |v: i64| (0..n).contains(&v);
+    let read = |f: usize, x: i64, y: i64| {
+        image
+            .texel_f32(
+                x.clamp(0, n - 1) as u32,
+                f as u32 * size + y.clamp(0, n - 1) as u32,
+            )
+            .unwrap_or([0.0; 4])
+    };
+    let across = |x: i64, y: i64| {
+        // The texel centre as face coordinates in -1..1 (beyond ±1 outside).
+        let sc = 2.0 * (x as f32 + 0.5) / size as f32 - 1.0;
+        let tc = 2.0 * (y as f32 + 0.5) / size as f32 - 1.0;
+        let (f, s, t) = face_coords(direction(face, sc, tc));
+        let texel = |c: f32| ((c * size as f32).floor() as i64).clamp(0, n - 1);
+        read(f, texel(s), texel(t))
+    };
+    match (inside(x), inside(y)) {
+        (true, true) => read(face, x, y),
+        (false, true) | (true, false) => across(x, y),
+        (false, false) => {
+            let (cx, cy) = (x.clamp(0, n - 1), y.clamp(0, n - 1));
+            let (a, b, c) = (read(face, cx, cy), across(x, cy), across(cx, y));
+            std::array::from_fn(|k| (a[k] + b[k] + c[k]) / 3.0)
+        }
+    }
+}
+
+/// The direction through face coordinates (sc, tc) of `face`: the face
+/// table solved for (rx, ry, rz) with |ma| = 1.
+fn direction(face: usize, sc: f32, tc: f32) -> [f32; 3] {
+    match face {
+        0 => [1.0, -tc, -sc],
+        1 => [-1.0, -tc, sc],
+        2 => [sc, 1.0, tc],
+        3 => [sc, -1.0, -tc],
+        4 => [sc, -tc, 1.0],
+        _ => [-sc, -tc, -1.0],
     }
 }
 
@@ -133,6 +176,33 @@ mod tests {
         assert_eq!(face_coords([0.5, 0.5, -1.0]), (5, 0.25, 0.25));
         // The major axis wins whatever the length: (0.2, -3, 0.1) is -Y.
         assert_eq!(face_coords([0.2, -3.0, 0.1]).0, 3);
+    }
+
+    #[test]
+    fn texels_beyond_an_edge_come_from_the_adjacent_face() {
+        // Face f, texel i holds red 40 f + i (2x2 faces).
+        let mut rgba8 = Vec::new();
+        for f in 0..6u8 {
+            for i in 0..4u8 {
+                rgba8.extend([40 * f + i, 0, 0, 255]);
+            }
+        }
+        let img = TextureImage {
+            width: 2,
+            height: 12,
+            rgba8,
+            rgba16f: Vec::new(),
+        };
+        let red = |face, x, y| (seamless_texel(&img, 2, face, x, y)[0] * 255.0).round() as u8;
+        // Right of +X (sc > 1: z < 0 wins) is -Z's left column (sc' = -rx < 0):
+        // +X texel (2, 0) -> -Z texel (0, 0) = 200.
+        assert_eq!(red(0, 2, 0), 200);
+        // Above +Z (tc < -1: y > 0 wins) is +Y's bottom row (tc' = rz > 0):
+        // +Z texel (1, -1) -> +Y texel (1, 1) = 83.
+        assert_eq!(red(4, 1, -1), 83);
+        // A corner averages three texels: +Z (-1, -1) -> +Z (0, 0) = 160,
+        // -X beyond x (texel (1, 0) = 41), +Y beyond y (+Y (0, 1) = 82).
+        assert_eq!(red(4, -1, -1), ((160.0 + 41.0 + 82.0) / 3.0f32).round() as u8);
     }
 
     #[test]

@@ -414,7 +414,7 @@ fn assemble(key: &ShaderKey, needs: Needs, body: String) -> GeneratedGlsl {
                         declare(&mut vs, VertexInput::CameraPosition, &mut extra_inputs);
                         // LOCALVIEWER: R = 2(E·N)N − E, E = −normalize(P).
                         let _ = writeln!(vs_body, "    vec3 eye{n} = -normalize(a_cpos.xyz);");
-                        format!("2.0 * dot(eye{n}, a_cnorm.xyz) * a_cnorm.xyz + eye{n}")
+                        format!("2.0 * dot(eye{n}, a_cnorm.xyz) * a_cnorm.xyz - eye{n}")
                     }
                 };
                 let _ = writeln!(

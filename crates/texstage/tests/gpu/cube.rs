@@ -204,3 +204,33 @@ fn normalisation_cube_returns_the_encoded_axis_and_matches_the_reference() {
         );
     });
 }
+
+#[test]
+fn bilinear_across_face_edges_and_corners_is_seamless_like_the_reference() {
+    // Footprints that straddle an edge (one coordinate within half a texel
+    // of ±1) or a corner (both): Vulkan reads the adjacent face, and the
+    // reference does the same (texstage-reference cube.rs).
+    let mut dirs = Vec::new();
+    for &edge in &[0.97f32, 0.99, 1.0] {
+        for &(a, b) in &[(0.3f32, 1.0f32), (-0.55, 1.0), (1.0, 1.0), (-1.0, 1.0)] {
+            for sign in [1.0f32, -1.0] {
+                dirs.push([sign, a * edge, b * edge]);
+                dirs.push([b * edge, sign, a * edge]);
+                dirs.push([a * edge, -b * edge, sign]);
+            }
+        }
+    }
+    let p = cube_setup(labelled_cube(8), TextureFilter::Linear);
+    with_renderer(|r| {
+        let (v, n, size) = direction_quads(&dirs);
+        let fb = render_and_compare_framebuffer(r, &p, &v, n, size, [0.0; 4]);
+        let (x, _, got, want) = fb.cmp.worst;
+        assert!(
+            fb.cmp.max_error <= 1.0,
+            "seamless cube differs by {}/255 at {:?}: GPU {got:?}, reference {:?}",
+            fb.cmp.max_error,
+            dirs[x as usize],
+            want.map(|c| c * 255.0)
+        );
+    });
+}
