@@ -28,7 +28,7 @@ use std::process::{Command, Stdio};
 use texstage_model::scene::Scene;
 use texstage_model::tss::load_tss;
 use texstage_model::MAX_STAGES;
-use texstage_shadergen::{compile, CompiledShader, Options};
+use texstage_shadergen::{compile, compile_key, CompiledShader, Options, ShaderKey};
 
 fn scenes_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes")
@@ -88,7 +88,19 @@ fn bound_mask(setup: &texstage_model::StageSetup, scene: &Scene) -> [bool; MAX_S
     for (n, _) in scene.texture_overrides() {
         bound[n] = true;
     }
+    for (n, _) in scene.cube_sources() {
+        bound[n] = true;
+    }
     bound
+}
+
+/// Which stages the scene binds a cube to (`[cubes.N]`).
+fn cube_mask(scene: &Scene) -> [bool; MAX_STAGES] {
+    let mut cubes = [false; MAX_STAGES];
+    for (n, _) in scene.cube_sources() {
+        cubes[n] = true;
+    }
+    cubes
 }
 
 struct SceneShader {
@@ -102,8 +114,15 @@ fn compile_scene(path: &Path) -> SceneShader {
     let scene = Scene::load(path).unwrap_or_else(|e| panic!("{e}"));
     let setup = load_tss(&scene.setup_path()).unwrap_or_else(|e| panic!("{e}"));
     let bound = bound_mask(&setup, &scene);
-    let shader =
-        compile(&setup, &bound, &Options::default()).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let shader = if scene.cubes.is_empty() {
+        compile(&setup, &bound, &Options::default())
+    } else {
+        texstage_shadergen::validate(&setup).and_then(|()| {
+            let key = ShaderKey::with_cubes(&setup, &bound, &cube_mask(&scene), Options::default().tier);
+            compile_key(key)
+        })
+    }
+    .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     let stem = path
         .file_stem()
         .expect("file stem")
