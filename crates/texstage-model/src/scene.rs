@@ -31,9 +31,12 @@
 //!
 //! [textures]
 //! 0 = "normal.png"                # overrides the setup's SetTexture for stage 0
-//!
-//! [cubes.1]                       # a cube texture for stage 1 (crate::scene_cube)
-//! generate = "normalization_cube"
+//! [textures.1]                    # or a table: file and/or format, inline texels
+//! format = "R5G6B5"               # or DXT blocks ([`crate::scene_texture`])
+//! texels = [[0xF800, 0x07E0]]
+//! [textures.2]                    # a cube map ([`crate::scene_texture`], "Cube textures")
+//! kind = "cube"
+//! generate = "normalization_cube" # or faces = ["+x.png", "-x.png", ... six files]
 //! size = 16
 //! ```
 
@@ -43,6 +46,7 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 use crate::diag::{Diagnostic, Severity, SourceLocation};
+use crate::scene_texture::{SceneTexture, TextureSource};
 use crate::texture::MAX_TEXTURE_DIMENSION;
 
 /// A colour written as a `D3DCOLOR` string (`"0xAARRGGBB"`) or `[r, g, b, a]` in 0..1.
@@ -258,12 +262,13 @@ pub struct Scene {
     /// The light.
     #[serde(default)]
     pub light: Light,
-    /// Texture per stage index (`"0"`..`"7"`), overriding the setup's `SetTexture`.
+    /// Texture per stage index (`"0"`..`"7"`), overriding the setup's
+    /// `SetTexture`: a path or a table ([`crate::scene_texture`]).
     #[serde(default)]
-    pub textures: BTreeMap<String, PathBuf>,
-    /// Cube texture per stage index (`[cubes.N]`, [`crate::scene_cube`]).
-    #[serde(default)]
-    pub cubes: BTreeMap<String, crate::scene_cube::CubeEntry>,
+    pub textures: BTreeMap<String, toml::Spanned<SceneTexture>>,
+    /// The checked `textures` by stage (set by [`Scene::parse`]).
+    #[serde(skip)]
+    pub texture_sources: Vec<(usize, TextureSource)>,
     /// The directory of the scene file (set by [`Scene::load`]).
     #[serde(skip)]
     pub base_dir: PathBuf,
@@ -337,6 +342,7 @@ impl Scene {
         scene.base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
         scene.file = path.to_path_buf();
         scene.validate(text)?;
+        scene.texture_sources = scene.resolve_textures(text)?;
         Ok(scene)
     }
 
@@ -436,60 +442,62 @@ impl Scene {
                 "use a set from 0 to 7",
             ));
         }
-        for (k, entry) in &self.cubes {
-            let key = format!("[cubes.{k}]");
+        for (k, entry) in &self.textures {
             match k.parse::<usize>() {
                 Ok(n) if n < crate::MAX_STAGES => {}
                 _ => {
-                    return Err(self.error_at(
-                        text,
-                        &key,
-                        format!("cube key {k:?} is not a stage index"),
-                        "use [cubes.0] to [cubes.7]",
-                    ));
-                }
-            }
-            if self.textures.contains_key(k) {
-                return Err(self.error_at(
-                    text,
-                    &key,
-                    format!("stage {k} has both a [textures] entry and a cube"),
-                    "a stage samples one texture: keep one of them",
-                ));
-            }
-            if let Err((message, help)) = entry.source(&self.base_dir) {
-                return Err(self.error_at(text, &key, message, help));
-            }
-        }
-        for k in self.textures.keys() {
-            match k.parse::<usize>() {
-                Ok(n) if n < crate::MAX_STAGES => {}
-                _ => {
-                    return Err(self.error_at(
-                        text,
-                        "[textures]",
-                        format!("texture key {k:?} is not a stage index"),
-                        "use \"0\" to \"7\"",
-                    ));
+                    // Point at the entry itself (its value's span).
+                    let (line, col) = line_col(text, entry.span().start);
+                    return Err(SceneError::Invalid(Diagnostic {
+                        severity: Severity::Error,
+                        location: SourceLocation::new(&self.file, line, col),
+                        message: format!("texture key {k:?} is not a stage index"),
+                        help: Some("use \"0\" to \"7\"".into()),
+                    }));
                 }
             }
         }
         Ok(())
     }
 
-    /// The scene's cube textures, by stage (checked by [`Scene::parse`]).
+    /// The scene's cube textures (`kind = "cube"` entries), by stage.
     pub fn cube_sources(&self) -> Vec<(usize, crate::scene_cube::CubeSource)> {
-        self.cubes
+        self.texture_sources
             .iter()
-            .filter_map(|(k, e)| Some((k.parse::<usize>().ok()?, e.source(&self.base_dir).ok()?)))
+            .filter_map(|(n, s)| match s {
+                TextureSource::Cube(c) => Some((*n, c.clone())),
+                _ => None,
+            })
             .collect()
     }
 
-    /// The scene's texture overrides, by stage, resolved against the scene's directory.
+    /// Checks and decodes every texture entry, errors located in `text`.
+    fn resolve_textures(&self, text: &str) -> Result<Vec<(usize, TextureSource)>, SceneError> {
+        let mut out = Vec::new();
+        for (k, entry) in &self.textures {
+            let stage = k.parse::<usize>().unwrap_or_default();
+            let source = entry.get_ref().resolve().map_err(|e| {
+                let span = e.span.unwrap_or(entry.span());
+                let (line, col) = line_col(text, span.start);
+                SceneError::Invalid(Diagnostic {
+                    severity: Severity::Error,
+                    location: SourceLocation::new(&self.file, line, col),
+                    message: e.message,
+                    help: Some(e.help),
+                })
+            })?;
+            out.push((stage, source));
+        }
+        Ok(out)
+    }
+
+    /// The scene's PNG texture overrides (path and table `file` forms), by
+    /// stage, resolved against the scene's directory; see
+    /// [`Scene::texture_sources`] for every entry.
     pub fn texture_overrides(&self) -> Vec<(usize, PathBuf)> {
         self.textures
             .iter()
-            .filter_map(|(k, p)| Some((k.parse::<usize>().ok()?, self.base_dir.join(p))))
+            .filter_map(|(k, e)| Some((k.parse::<usize>().ok()?, self.base_dir.join(e.get_ref().file()?))))
             .collect()
     }
 
@@ -543,36 +551,52 @@ mod tests {
     }
 
     #[test]
-    fn cubes_parse_and_bad_entries_are_located() {
-        let ok = "setup = \"a.tss\"\n[geometry]\nlight_in_texcoord = 1\n[cubes.0]\ngenerate = \"normalization_cube\"\nsize = 8\n[cubes.2]\nfaces = [\"a\", \"b\", \"c\", \"d\", \"e\", \"f\"]\n";
+    fn cube_entries_parse_and_bad_ones_are_located() {
+        let ok = "setup = \"a.tss\"\n[geometry]\nlight_in_texcoord = 1\n[textures.0]\nkind = \"cube\"\ngenerate = \"normalization_cube\"\nsize = 8\n[textures.2]\nkind = \"cube\"\nfaces = [\"a\", \"b\", \"c\", \"d\", \"e\", \"f\"]\n[textures.3]\nkind = \"2d\"\nfile = \"x.png\"\n";
         let s = Scene::parse(ok, Path::new("scenes/c.toml")).unwrap();
         assert_eq!(s.geometry.light_in_texcoord, Some(1));
         let c = s.cube_sources();
+        assert_eq!(c.len(), 2);
         assert_eq!(c[0], (0, crate::scene_cube::CubeSource::Normalization(8)));
         match &c[1] {
-            (2, crate::scene_cube::CubeSource::Files(f)) => assert_eq!(f[5], Path::new("scenes/f")),
+            (2, crate::scene_cube::CubeSource::Files(f)) => assert_eq!(f[5], Path::new("f")),
             other => panic!("{other:?}"),
         }
+        let cube = "[textures.0]\nkind = \"cube\"\n";
         let bad = [
-            ("[cubes.0]\nsize = 4\n", "needs faces or generate", 2),
-            ("[cubes.0]\ngenerate = \"sky\"\n", "unknown generated cube", 2),
-            ("[cubes.0]\nfaces = [\"a\"]\n", "six faces, found 1", 2),
+            (format!("{cube}size = 4\n"), "needs faces or generate", 3),
+            (format!("{cube}generate = \"sky\"\n"), "unknown generated cube", 4),
+            (format!("{cube}faces = [\"a\"]\n"), "six faces, found 1", 4),
             (
-                "[cubes.0]\ngenerate = \"normalization_cube\"\nsize = 0\n",
+                format!("{cube}generate = \"normalization_cube\"\nsize = 0\n"),
                 "size 0",
-                2,
+                5,
             ),
             (
-                "[cubes.9]\ngenerate = \"normalization_cube\"\n",
-                "not a stage index",
-                2,
+                format!("{cube}faces = [\"a\",\"b\",\"c\",\"d\",\"e\",\"f\"]\nsize = 4\n"),
+                "only applies to a generated",
+                5,
             ),
             (
-                "[textures]\n0 = \"x.png\"\n[cubes.0]\ngenerate = \"normalization_cube\"\n",
-                "both",
+                format!("{cube}file = \"x.png\"\ngenerate = \"normalization_cube\"\n"),
+                "not 2D texture keys",
                 4,
             ),
-            ("[geometry]\nlight_in_texcoord = 8\n", "not a coordinate set", 3),
+            (
+                "[textures.0]\ngenerate = \"normalization_cube\"\n".to_string(),
+                "add kind",
+                3,
+            ),
+            (
+                "[textures.0]\nkind = \"volume\"\nfile = \"x.png\"\n".to_string(),
+                "unknown texture kind",
+                3,
+            ),
+            (
+                "[geometry]\nlight_in_texcoord = 8\n".to_string(),
+                "not a coordinate set",
+                3,
+            ),
         ];
         for (tail, want, line) in bad {
             let text = format!("setup = \"a.tss\"\n{tail}");

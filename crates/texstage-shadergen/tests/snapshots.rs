@@ -82,19 +82,17 @@ fn spirv_tool(tool: &str, args: &[&str], words: &[u32]) -> Option<Result<String,
     })
 }
 
-/// Which stages have a texture: the setup's `SetTexture` or the scene's override.
+/// Which stages have a texture: the setup's `SetTexture` or the scene's
+/// entry (a PNG or inline texels).
 fn bound_mask(setup: &texstage_model::StageSetup, scene: &Scene) -> [bool; MAX_STAGES] {
     let mut bound: [bool; MAX_STAGES] = std::array::from_fn(|n| setup.textures[n].is_some());
-    for (n, _) in scene.texture_overrides() {
-        bound[n] = true;
-    }
-    for (n, _) in scene.cube_sources() {
+    for &(n, _) in &scene.texture_sources {
         bound[n] = true;
     }
     bound
 }
 
-/// Which stages the scene binds a cube to (`[cubes.N]`).
+/// Which stages the scene binds a cube to (`kind = "cube"`).
 fn cube_mask(scene: &Scene) -> [bool; MAX_STAGES] {
     let mut cubes = [false; MAX_STAGES];
     for (n, _) in scene.cube_sources() {
@@ -114,7 +112,7 @@ fn compile_scene(path: &Path) -> SceneShader {
     let scene = Scene::load(path).unwrap_or_else(|e| panic!("{e}"));
     let setup = load_tss(&scene.setup_path()).unwrap_or_else(|e| panic!("{e}"));
     let bound = bound_mask(&setup, &scene);
-    let shader = if scene.cubes.is_empty() {
+    let shader = if scene.cube_sources().is_empty() {
         compile(&setup, &bound, &Options::default())
     } else {
         texstage_shadergen::validate(&setup).and_then(|()| {

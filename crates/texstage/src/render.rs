@@ -102,19 +102,17 @@ pub fn prepare(scene: &Scene) -> Result<PreparedSetup, RenderError> {
     }
     let mut textures: [Option<TextureImage>; MAX_STAGES] = Default::default();
     let setup_name = setup_path.display().to_string();
-    let scene_name = scene.file.display().to_string();
     for (stage, binding) in setup.textures.iter().enumerate() {
         if let Some(b) = binding {
             textures[stage] = Some(load_texture(&b.path, stage, &setup_name)?);
         }
     }
-    for (stage, path) in scene.texture_overrides() {
-        textures[stage] = Some(load_texture(&path, stage, &scene_name)?);
-    }
     let mut cubes = [false; MAX_STAGES];
-    for (stage, source) in scene.cube_sources() {
-        textures[stage] = Some(crate::textures::load_cube(&source, stage, &scene_name)?);
-        cubes[stage] = true;
+    for (stage, source) in &scene.texture_sources {
+        let image = crate::textures::load_scene_texture(scene, *stage, source)?;
+        textures[*stage] = Some(crate::samplers::bump_view(&setup, *stage, source, image));
+        // A cube's faces are stacked in the image (`load_cube`).
+        cubes[*stage] = matches!(source, texstage_model::scene_texture::TextureSource::Cube(_));
     }
     Ok(PreparedSetup {
         setup,

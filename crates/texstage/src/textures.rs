@@ -5,7 +5,9 @@
 use std::path::{Path, PathBuf};
 
 use texstage_model::cube::{CubeError, CubeTexture};
+use texstage_model::scene::Scene;
 use texstage_model::scene_cube::CubeSource;
+use texstage_model::scene_texture::TextureSource;
 use texstage_model::texture::{TextureImage, MAX_TEXTURE_DIMENSION};
 
 /// A texture could not be loaded.
@@ -59,19 +61,25 @@ pub enum TextureError {
     },
 }
 
-/// Loads a scene's cube for `stage`: six PNG faces (square, one size) or a
-/// generated cube, returned stacked ([`CubeTexture::stacked`]).
-pub fn load_cube(source: &CubeSource, stage: usize, named_in: &str) -> Result<TextureImage, TextureError> {
+/// Loads a scene's cube for `stage`: six PNG faces (square, one size;
+/// paths relative to `base`) or a generated cube, returned stacked
+/// ([`CubeTexture::stacked`]).
+pub fn load_cube(
+    source: &CubeSource,
+    base: &Path,
+    stage: usize,
+    named_in: &str,
+) -> Result<TextureImage, TextureError> {
     let cube = match source {
         CubeSource::Normalization(size) => CubeTexture::normalization(*size),
         CubeSource::Files(paths) => {
             let mut faces = Vec::with_capacity(6);
             for p in paths {
-                faces.push(load_texture(p, stage, named_in)?);
+                faces.push(load_texture(&base.join(p), stage, named_in)?);
             }
             let faces: [TextureImage; 6] = faces.try_into().unwrap_or_else(|_| unreachable!("six paths"));
             CubeTexture::new(faces).map_err(|error| TextureError::Cube {
-                path: paths[0].clone(),
+                path: base.join(&paths[0]),
                 stage,
                 error,
             })?
@@ -122,7 +130,74 @@ pub fn load_texture(path: &Path, stage: usize, named_in: &str) -> Result<Texture
     })
 }
 
+/// The image of one scene texture entry: an inline texture as decoded, or
+/// a PNG (relative to the scene file) quantised to the entry's format
+/// when it names one.
+pub fn load_scene_texture(
+    scene: &Scene,
+    stage: usize,
+    source: &TextureSource,
+) -> Result<TextureImage, TextureError> {
+    match source {
+        TextureSource::Inline { image, .. } => Ok(image.clone()),
+        TextureSource::Cube(cube) => {
+            load_cube(cube, &scene.base_dir, stage, &scene.file.display().to_string())
+        }
+        TextureSource::File { path, format } => {
+            let image = load_texture(
+                &scene.base_dir.join(path),
+                stage,
+                &scene.file.display().to_string(),
+            )?;
+            // Scene validation only lets through formats a PNG quantises to.
+            Ok(format.and_then(|f| f.quantise(&image)).unwrap_or(image))
+        }
+    }
+}
+
 /// Writes RGBA8 pixels to a PNG file.
 pub fn write_png(path: &Path, width: u32, height: u32, rgba8: &[u8]) -> Result<(), image::ImageError> {
     image::save_buffer(path, rgba8, width, height, image::ExtendedColorType::Rgba8)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scene(body: &str) -> Scene {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes/x.toml");
+        Scene::parse(&format!("setup = \"dot3.tss\"\n{body}"), &dir).unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    #[test]
+    fn png_with_a_format_is_quantised_to_it() {
+        let s = scene("[textures.0]\nfile = \"textures/bricks.png\"\nformat = \"A4R4G4B4\"\n");
+        let (stage, source) = &s.texture_sources[0];
+        let img = load_scene_texture(&s, *stage, source).unwrap();
+        let png = load_texture(&s.base_dir.join("textures/bricks.png"), 0, "test").unwrap();
+        assert_eq!((img.width, img.height), (png.width, png.height));
+        // 4-bit channels read back as multiples of 17, each the nearest to the PNG's byte.
+        for (q, p) in img.rgba8.iter().zip(&png.rgba8) {
+            assert_eq!(q % 17, 0);
+            assert!((i32::from(*q) - i32::from(*p)).abs() <= 8, "{p} -> {q}");
+        }
+        assert_ne!(img.rgba8, png.rgba8, "bricks.png is not already 4-bit");
+    }
+
+    #[test]
+    fn png_with_a_signed_format_is_float_stored() {
+        let s = scene("[textures.0]\nfile = \"textures/bump.png\"\nformat = \"V8U8\"\n");
+        let (stage, source) = &s.texture_sources[0];
+        let img = load_scene_texture(&s, *stage, source).unwrap();
+        assert!(img.is_float());
+        let png = load_texture(&s.base_dir.join("textures/bump.png"), 0, "test").unwrap();
+        // du = R as a signed byte / 127; B and A read 1 (V8U8 has neither).
+        let t = img.texel_f32(3, 5).unwrap();
+        let r = png.texel(3, 5)[0] as i8;
+        assert_eq!(
+            t[0],
+            texstage_model::half::round((f32::from(r) / 127.0).max(-1.0))
+        );
+        assert_eq!(t[2..], [1.0, 1.0]);
+    }
 }
