@@ -234,3 +234,55 @@ fn bilinear_across_face_edges_and_corners_is_seamless_like_the_reference() {
         );
     });
 }
+
+/// The shortest and longest light vector a scene's stage 0 delivers, its
+/// setup cut down to stage 0 alone (colour = the stage's `arg`), decoded
+/// with `decode` from each covered pixel.
+fn light_vector_lengths(r: &mut Renderer, scene: &str, arg: ArgSource, decode: fn(u8) -> f32) -> (f32, f32) {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../scenes")
+        .join(scene);
+    let scene = texstage_model::scene::Scene::load(&path).expect("scene loads");
+    let mut p = texstage::prepare(&scene).expect("scene prepares");
+    let s = &mut p.setup.stages;
+    s[0].color = Combiner {
+        op: TextureOp::SelectArg1,
+        args: [ArgSource::Current, arg, ArgSource::Current].map(Arg::plain),
+    };
+    s[1].color.op = TextureOp::Disable;
+    let (v, n) = texstage::geometry::build(&scene);
+    let out = r
+        .draw(&p, "light vector", &v, n, scene.size, [0.0; 4], 1)
+        .expect("renders");
+    let mut range = (f32::MAX, 0.0f32);
+    for px in out.rgba8.chunks_exact(4).filter(|px| px[3] == 255) {
+        let l = px[..3].iter().map(|&c| decode(c).powi(2)).sum::<f32>().sqrt();
+        range = (range.0.min(l), range.1.max(l));
+    }
+    range
+}
+
+#[test]
+fn normalisation_cube_keeps_the_light_vector_unit_length_where_the_vertex_colour_shortens() {
+    // The lecture's shortcoming (§3, "Problem with the vertex colour") and its
+    // fix, on the scenes themselves: dot3_diffuse interpolates the encoded
+    // unit vector in the diffuse colour (0.5 v + 0.5) and it shortens between
+    // vertices; dot3_normcube renormalises per pixel (128 + 127 v).
+    with_renderer(|r| {
+        let diffuse = light_vector_lengths(r, "dot3_diffuse.toml", ArgSource::Diffuse, |c| {
+            2.0 * f32::from(c) / 255.0 - 1.0
+        });
+        let cube = light_vector_lengths(r, "dot3_normcube.toml", ArgSource::Texture, |c| {
+            (f32::from(c) - 128.0) / 127.0
+        });
+        eprintln!("light vector length: vertex colour {diffuse:?}, normalisation cube {cube:?}");
+        assert!(
+            diffuse.0 < 0.8,
+            "the vertex colour should shorten visibly: {diffuse:?}"
+        );
+        assert!(
+            cube.0 > 0.98 && cube.1 < 1.02,
+            "the cube keeps unit length: {cube:?}"
+        );
+    });
+}
