@@ -125,3 +125,31 @@ fn texgen_goes_through_a_count3_texture_matrix() {
     let p = texgen_setup(TexGen::CameraSpacePosition, t);
     with_renderer(|r| check(r, &p, "POSITION COUNT3", &|x, y| encode([1.0, y, -x]), 2.0));
 }
+
+#[test]
+fn texgen_feeds_a_2d_stage_through_a_count2_matrix() {
+    // CAMERASPACEPOSITION (x, y, 1) times rows _1 = (0.5, 0, 0, 0),
+    // _2 = (0, -0.5, 0, 0), _3 = (0.5, 0.5, 0, 0), _4 = 0 gives
+    // (u, v) = (0.5 x + 0.5, 0.5 − 0.5 y): the pixel's position on the
+    // screen, so a 4×4 texture point-sampled on the 16×16 target shows
+    // texel (px / 4, py / 4) at pixel (px, py).
+    let m = [
+        0.5, 0.0, 0.0, 0.0, 0.0, -0.5, 0.0, 0.0, 0.5, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+    ];
+    let mut p = texgen_setup(
+        TexGen::CameraSpacePosition,
+        TextureTransform { flags: 2, matrix: m },
+    );
+    let mut tex = texstage_model::TextureImage::solid(4, 4, [0; 4]);
+    tex.rgba8 = (0..16u8)
+        .flat_map(|i| [i * 16, 255 - i * 16, 7 * i, 255])
+        .collect();
+    p.textures[0] = Some(tex);
+    p.cubes[0] = false;
+    let texel = |x: f32, y: f32| {
+        let (px, py) = (((x + 1.0) * 8.0) as u32, ((1.0 - y) * 8.0) as u32);
+        let i = (py / 4 * 4 + px / 4) as f32;
+        [i * 16.0, 255.0 - i * 16.0, 7.0 * i]
+    };
+    with_renderer(|r| check(r, &p, "POSITION COUNT2 on 2D", &texel, 0.0));
+}
