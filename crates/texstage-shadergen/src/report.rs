@@ -194,7 +194,13 @@ pub fn modelled_stages(key: &ShaderKey) -> Vec<String> {
             match s.texture {
                 StageTexture::None => {}
                 StageTexture::Bound { texcoord } => {
-                    line.push_str(&format!(", samples its texture with set {texcoord}"))
+                    let kind = if s.cube { "cube texture" } else { "texture" };
+                    if s.texgen == texstage_model::texgen::TexGen::PassThru {
+                        line.push_str(&format!(", samples its {kind} with set {texcoord}"))
+                    } else {
+                        let g = s.texgen.d3d_name();
+                        line.push_str(&format!(", samples its {kind} with D3DTSS_TCI_{g} (per vertex)"))
+                    }
                 }
                 StageTexture::Unbound => line.push_str(", reads TEXTURE but none is bound: (0,0,0,1)"),
             }

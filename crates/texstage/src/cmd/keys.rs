@@ -19,9 +19,14 @@ pub(crate) fn keys(scenes: &[PathBuf]) -> Result<()> {
             "{:?}|{:?}|{:?}",
             prepared.setup.stages,
             prepared.setup.render,
-            prepared.bound()
+            prepared.bound(),
         ));
-        let key = texstage_shadergen::ShaderKey::new(&prepared.setup, &prepared.bound(), Default::default());
+        let key = texstage_shadergen::ShaderKey::with_cubes(
+            &prepared.setup,
+            &prepared.bound(),
+            &prepared.cubes,
+            Default::default(),
+        );
         if !by_key.contains_key(&key) {
             order.push(key.clone());
         }

@@ -25,6 +25,9 @@ pub(crate) fn trace(scene_path: &Path, pixel: [u32; 2], device: &DeviceArgs) -> 
     let gpu = &out.rgba8[i..i + 4];
     say!("{}: pixel ({x}, {y}), key {}", scene_path.display(), out.key);
     let (vertices, _) = texstage::geometry::build(&scene);
+    // Texgen per vertex on the CPU; the traced setup reads stage n's
+    // coordinate from set n when a stage generates (texstage::texgen).
+    let (vertices, setup) = texstage::texgen::reference_vertices(&prepared.setup, &vertices);
     let Some(sample) = texstage::raster::sample_at(&vertices, scene.size, x, y) else {
         say!("no triangle covers this pixel: GPU {gpu:?} (the clear colour)");
         return Ok(());
@@ -36,27 +39,25 @@ pub(crate) fn trace(scene_path: &Path, pixel: [u32; 2], device: &DeviceArgs) -> 
         inputs.specular
     );
     for set in 0..MAX_STAGES {
-        if prepared
-            .setup
+        if setup
             .stages
             .iter()
-            .take(prepared.setup.active_stage_count())
+            .take(setup.active_stage_count())
             .any(|s| s.texcoord_index as usize == set)
         {
             say!("  texcoord set {set}: {:?}", inputs.texcoords[set]);
         }
     }
     // The stages' mip chains and sampler states, as the GPU samples them.
-    let chains: [Option<Vec<texstage_model::TextureImage>>; MAX_STAGES] = std::array::from_fn(|i| {
-        let image = prepared.textures[i].as_ref()?;
-        Some(texstage::samplers::reference_chain(&prepared.setup, i, image))
-    });
+    let chains: [Option<Vec<texstage_model::TextureImage>>; MAX_STAGES] =
+        std::array::from_fn(|i| prepared.chain(i));
     let textures: [Option<&[texstage_model::TextureImage]>; MAX_STAGES] =
         std::array::from_fn(|i| chains[i].as_deref());
     let samplers = texstage::samplers::reference_samplers(&prepared.setup);
-    let result = texstage_reference::evaluate_pixel_lod::<texstage_reference::FloatArith>(
-        &prepared.setup,
+    let result = texstage_reference::evaluate_pixel_kinds::<texstage_reference::FloatArith>(
+        &setup,
         &textures,
+        &prepared.cubes,
         &samplers,
         inputs,
         Some(&sample.texcoord_derivatives),
