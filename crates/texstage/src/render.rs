@@ -400,12 +400,16 @@ impl Renderer {
         let mut textures = Vec::with_capacity(bound.len());
         for ((&(binding, stage), chain), levels) in bound.iter().zip(&chains).zip(&level_bytes) {
             let tex = &chain[0];
+            let sampler_error = |error: crate::samplers::SamplerError| {
+                let at = prepared.setup.origin(error.state);
+                let file = at.map_or_else(|| setup_name.to_string(), |loc| loc.to_string());
+                RenderError::Sampler { file, error }
+            };
+            if prepared.cubes[stage] {
+                crate::samplers::check_cube_sampler(&prepared.setup, stage).map_err(sampler_error)?;
+            }
             let mut data = crate::samplers::texture_data(&prepared.setup, stage, binding, tex, levels, caps)
-                .map_err(|error| {
-                    let at = prepared.setup.origin(error.state);
-                    let file = at.map_or_else(|| setup_name.to_string(), |loc| loc.to_string());
-                    RenderError::Sampler { file, error }
-                })?;
+                .map_err(sampler_error)?;
             if prepared.cubes[stage] {
                 // Six stacked square faces: one face's size, six layers.
                 data.cube = true;

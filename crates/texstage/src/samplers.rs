@@ -156,6 +156,35 @@ fn filter(f: TextureFilter) -> vk::Filter {
     }
 }
 
+/// Checks what a cube stage's sampler state may ask for: cube maps are
+/// sampled at level 0 with one filter (docs/scene-format.md, "Cube
+/// textures"), so MIPFILTER must be NONE and MINFILTER equal MAGFILTER;
+/// otherwise GPU and reference would differ, so it is an error.
+pub fn check_cube_sampler(setup: &StageSetup, stage: usize) -> Result<(), SamplerError> {
+    let s = sampler(setup, stage);
+    let error = |name: &'static str, message: &str, help: &str| SamplerError {
+        stage,
+        state: StateRef::stage(stage, name),
+        message: message.to_string(),
+        help: help.to_string(),
+    };
+    if s.mip_filter != MipFilter::None {
+        return Err(error(
+            "MIPFILTER",
+            "mipmapped cube textures are not modelled (a cube is sampled at level 0)",
+            "leave MIPFILTER at D3DTEXF_NONE on a stage with a cube texture",
+        ));
+    }
+    if s.min_filter != s.mag_filter {
+        return Err(error(
+            "MINFILTER",
+            "a cube texture is sampled with one filter; MINFILTER differs from MAGFILTER",
+            "set MINFILTER and MAGFILTER to the same filter (native: `filter = linear`)",
+        ));
+    }
+    Ok(())
+}
+
 /// The Vulkan texture for stage `stage`: `image` with `levels` (its
 /// [`mip_levels`]' bytes) at `binding`, sampled as the stage's state says.
 pub fn texture_data<'a>(
@@ -265,6 +294,19 @@ mod tests {
         let mut setup = StageSetup::default();
         setup.samplers[1] = s;
         texture_data(&setup, 1, 2, image, &[], caps)
+    }
+
+    #[test]
+    fn cube_stages_refuse_mipmaps_and_split_filters() {
+        let mut setup = StageSetup::default();
+        assert!(check_cube_sampler(&setup, 2).is_ok());
+        setup.samplers[2].min_filter = TextureFilter::Linear;
+        assert_eq!(check_cube_sampler(&setup, 2).unwrap_err().state.name, "MINFILTER");
+        setup.samplers[2].mag_filter = TextureFilter::Linear;
+        assert!(check_cube_sampler(&setup, 2).is_ok());
+        setup.samplers[2].mip_filter = MipFilter::Linear;
+        let e = check_cube_sampler(&setup, 2).unwrap_err();
+        assert_eq!((e.stage, e.state.name), (2, "MIPFILTER"));
     }
 
     #[test]
