@@ -21,6 +21,7 @@
 #![forbid(unsafe_code)]
 
 pub mod color;
+pub mod cube;
 pub mod diag;
 pub mod dxt;
 pub mod format;
@@ -29,10 +30,12 @@ pub mod half;
 pub mod post_cascade;
 pub mod sampler;
 pub mod scene;
+pub mod scene_cube;
 pub mod scene_texture;
 pub mod setup;
 pub mod stage;
 pub mod texcoord;
+pub mod texgen;
 pub mod texture;
 pub mod tss;
 pub mod vertices;

@@ -18,6 +18,7 @@
 //! emboss = { set = 1, scale = 0.004 }  # set 1 = set 0 + (du, dv)·scale
 //! rotate_deg = [0.0, 30.0, 0.0]   # turn the quad (x, then y, then z), tangent frame with it
 //! texcoord_sizes = [2, 2]         # components of sets 0, 1.. (default 4); see `texcoord`
+//! light_in_texcoord = 1           # set 1 := unnormalised tangent-space vector to the light
 //!
 //! [camera]                        # optional; absent = geometry in clip space
 //! eye = [0.0, -1.2, 2.2]
@@ -33,6 +34,10 @@
 //! [textures.1]                    # or a table: file and/or format, inline texels
 //! format = "R5G6B5"               # or DXT blocks ([`crate::scene_texture`])
 //! texels = [[0xF800, 0x07E0]]
+//! [textures.2]                    # a cube map ([`crate::scene_texture`], "Cube textures")
+//! kind = "cube"
+//! generate = "normalization_cube" # or faces = ["+x.png", "-x.png", ... six files]
+//! size = 16
 //! ```
 
 use std::collections::BTreeMap;
@@ -246,6 +251,11 @@ pub struct Geometry {
     /// Explicit vertices (`shape = "triangles"` or `"strip"`), see [`crate::vertices`].
     #[serde(default)]
     pub vertices: Vec<toml::Spanned<crate::vertices::SceneVertex>>,
+    /// Put the unnormalised tangent-space vector to the light (L − V, or the
+    /// light direction) in this coordinate set as (x, y, z, 1), for a
+    /// normalisation cube map.
+    #[serde(default)]
+    pub light_in_texcoord: Option<u8>,
 }
 
 impl Default for Geometry {
@@ -262,6 +272,7 @@ impl Default for Geometry {
             rotate_deg: [0.0; 3],
             texcoord_sizes: Default::default(),
             vertices: Vec::new(),
+            light_in_texcoord: None,
         }
     }
 }
@@ -578,6 +589,14 @@ impl Scene {
                 ));
             }
         }
+        if let Some(set) = self.geometry.light_in_texcoord.filter(|&s| s > 7) {
+            return Err(self.error_at(
+                text,
+                "light_in_texcoord",
+                format!("light_in_texcoord = {set} is not a coordinate set"),
+                "use a set from 0 to 7",
+            ));
+        }
         for (k, entry) in &self.textures {
             match k.parse::<usize>() {
                 Ok(n) if n < crate::MAX_STAGES => {}
@@ -647,6 +666,17 @@ impl Scene {
             };
             located(offset, p.message, &p.help)
         })
+    }
+
+    /// The scene's cube textures (`kind = "cube"` entries), by stage.
+    pub fn cube_sources(&self) -> Vec<(usize, crate::scene_cube::CubeSource)> {
+        self.texture_sources
+            .iter()
+            .filter_map(|(n, s)| match s {
+                TextureSource::Cube(c) => Some((*n, c.clone())),
+                _ => None,
+            })
+            .collect()
     }
 
     /// Checks and decodes every texture entry, errors located in `text`.
@@ -800,5 +830,63 @@ mod tests {
         .unwrap();
         assert_eq!(ok.api.pixel_centre(), PixelCentre::HalfIntegers);
         assert_eq!(ok.geometry.vertices.len(), 3);
+    }
+
+    #[test]
+    fn cube_entries_parse_and_bad_ones_are_located() {
+        let ok = "setup = \"a.tss\"\n[geometry]\nlight_in_texcoord = 1\n[textures.0]\nkind = \"cube\"\ngenerate = \"normalization_cube\"\nsize = 8\n[textures.2]\nkind = \"cube\"\nfaces = [\"a\", \"b\", \"c\", \"d\", \"e\", \"f\"]\n[textures.3]\nkind = \"2d\"\nfile = \"x.png\"\n";
+        let s = Scene::parse(ok, Path::new("scenes/c.toml")).unwrap();
+        assert_eq!(s.geometry.light_in_texcoord, Some(1));
+        let c = s.cube_sources();
+        assert_eq!(c.len(), 2);
+        assert_eq!(c[0], (0, crate::scene_cube::CubeSource::Normalization(8)));
+        match &c[1] {
+            (2, crate::scene_cube::CubeSource::Files(f)) => assert_eq!(f[5], Path::new("f")),
+            other => panic!("{other:?}"),
+        }
+        let cube = "[textures.0]\nkind = \"cube\"\n";
+        let bad = [
+            (format!("{cube}size = 4\n"), "needs faces or generate", 3),
+            (format!("{cube}generate = \"sky\"\n"), "unknown generated cube", 4),
+            (format!("{cube}faces = [\"a\"]\n"), "six faces, found 1", 4),
+            (
+                format!("{cube}generate = \"normalization_cube\"\nsize = 0\n"),
+                "size 0",
+                5,
+            ),
+            (
+                format!("{cube}faces = [\"a\",\"b\",\"c\",\"d\",\"e\",\"f\"]\nsize = 4\n"),
+                "only applies to a generated",
+                5,
+            ),
+            (
+                format!("{cube}file = \"x.png\"\ngenerate = \"normalization_cube\"\n"),
+                "not 2D texture keys",
+                4,
+            ),
+            (
+                "[textures.0]\ngenerate = \"normalization_cube\"\n".to_string(),
+                "add kind",
+                3,
+            ),
+            (
+                "[textures.0]\nkind = \"volume\"\nfile = \"x.png\"\n".to_string(),
+                "unknown texture kind",
+                3,
+            ),
+            (
+                "[geometry]\nlight_in_texcoord = 8\n".to_string(),
+                "not a coordinate set",
+                3,
+            ),
+        ];
+        for (tail, want, line) in bad {
+            let text = format!("setup = \"a.tss\"\n{tail}");
+            let e = Scene::parse(&text, Path::new("c.toml")).unwrap_err().to_string();
+            assert!(
+                e.contains(want) && e.contains(&format!("c.toml:{line}:")),
+                "{tail}: {e}"
+            );
+        }
     }
 }

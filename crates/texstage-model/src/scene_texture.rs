@@ -15,6 +15,10 @@
 //! [textures.3]
 //! format = "DXT1"
 //! blocks = [["00F8E007AAAAAAAA"]]   # rows of 4×4 blocks, bytes in memory order
+//! [textures.4]
+//! kind = "cube"                     # a cube map (crate::scene_cube)
+//! generate = "normalization_cube"   # or faces = [six PNG files, +X −X +Y −Y +Z −Z]
+//! size = 16
 //! ```
 //!
 //! The raw entry keeps each value's byte span so [`SceneTexture::resolve`]
@@ -71,6 +75,18 @@ pub struct TextureTable {
     /// Rows of DXT blocks, each a hex string of its bytes in memory order.
     #[serde(default)]
     pub blocks: Option<SpannedRows<String>>,
+    /// `"2d"` (the default) or `"cube"`.
+    #[serde(default)]
+    pub kind: Option<Spanned<String>>,
+    /// A cube's six face files, +X −X +Y −Y +Z −Z.
+    #[serde(default)]
+    pub faces: Option<Spanned<Vec<PathBuf>>>,
+    /// A generated cube: `"normalization_cube"`.
+    #[serde(default)]
+    pub generate: Option<Spanned<String>>,
+    /// A generated cube's face size in texels.
+    #[serde(default)]
+    pub size: Option<Spanned<u32>>,
 }
 
 impl<'de> Deserialize<'de> for SceneTexture {
@@ -111,6 +127,8 @@ pub enum TextureSource {
         /// The decoded image.
         image: TextureImage,
     },
+    /// A cube map (`kind = "cube"`).
+    Cube(crate::scene_cube::CubeSource),
 }
 
 /// A texture entry that does not make sense, with the span it is about.
@@ -172,6 +190,32 @@ impl TextureTable {
     }
 
     fn resolve(&self) -> Result<TextureSource, EntryError> {
+        match self.kind.as_ref().map(|k| (k.get_ref().as_str(), k.span())) {
+            Some(("cube", span)) => return self.resolve_cube(span).map(TextureSource::Cube),
+            Some(("2d", _)) | None => {}
+            Some((other, span)) => {
+                return err(
+                    span,
+                    format!("unknown texture kind {other:?}"),
+                    "use kind = \"2d\" (the default) or kind = \"cube\"",
+                )
+            }
+        }
+        let cube_key = [
+            self.faces.as_ref().map(Spanned::span),
+            self.generate.as_ref().map(Spanned::span),
+            self.size.as_ref().map(Spanned::span),
+        ]
+        .into_iter()
+        .flatten()
+        .next();
+        if let Some(span) = cube_key {
+            return err(
+                span,
+                "faces, generate and size describe a cube texture".into(),
+                "add kind = \"cube\"",
+            );
+        }
         let format = self.format()?;
         let any_span = [
             self.file.as_ref().map(Spanned::span),
@@ -196,6 +240,80 @@ impl TextureTable {
                 message: "texture entry has more than one of file, texels and blocks".into(),
                 help: "keep exactly one of them".into(),
             }),
+        }
+    }
+
+    /// A `kind = "cube"` entry: six face files or a generated cube, and
+    /// none of the 2D keys.
+    fn resolve_cube(&self, kind: Range<usize>) -> Result<crate::scene_cube::CubeSource, EntryError> {
+        use crate::scene_cube::{CubeSource, DEFAULT_CUBE_SIZE, MAX_GENERATED_CUBE_SIZE};
+        let flat = [
+            self.file.as_ref().map(Spanned::span),
+            self.format.as_ref().map(Spanned::span),
+            self.width.as_ref().map(Spanned::span),
+            self.height.as_ref().map(Spanned::span),
+            self.texels.as_ref().map(Spanned::span),
+            self.palette.as_ref().map(Spanned::span),
+            self.blocks.as_ref().map(Spanned::span),
+        ]
+        .into_iter()
+        .flatten()
+        .next();
+        if let Some(span) = flat {
+            return err(
+                span,
+                "a cube texture takes faces or generate (and size), not 2D texture keys".into(),
+                "remove file, format, width, height, texels, palette and blocks",
+            );
+        }
+        match (&self.faces, &self.generate) {
+            (Some(_), Some(g)) => err(
+                g.span(),
+                "a cube has both faces and generate".into(),
+                "keep one: six face files or generate = \"normalization_cube\"",
+            ),
+            (None, None) => err(
+                kind,
+                "a cube needs faces or generate".into(),
+                "write faces = [\"+x.png\", ...] (six files) or generate = \"normalization_cube\"",
+            ),
+            (Some(f), None) => {
+                if let Some(size) = &self.size {
+                    return err(
+                        size.span(),
+                        "size only applies to a generated cube".into(),
+                        "the faces' PNG files give the size",
+                    );
+                }
+                <[PathBuf; 6]>::try_from(f.get_ref().clone())
+                    .map(CubeSource::Files)
+                    .or_else(|v| {
+                        err(
+                            f.span(),
+                            format!("a cube has six faces, found {}", v.len()),
+                            "list +X, -X, +Y, -Y, +Z, -Z in that order",
+                        )
+                    })
+            }
+            (None, Some(g)) if g.get_ref() == "normalization_cube" => {
+                let (size, span) = self
+                    .size
+                    .as_ref()
+                    .map_or((DEFAULT_CUBE_SIZE, g.span()), |s| (*s.get_ref(), s.span()));
+                if !(1..=MAX_GENERATED_CUBE_SIZE).contains(&size) {
+                    return err(
+                        span,
+                        format!("cube size {size} is out of range"),
+                        format!("use 1..={MAX_GENERATED_CUBE_SIZE} texels"),
+                    );
+                }
+                Ok(CubeSource::Normalization(size))
+            }
+            (None, Some(g)) => err(
+                g.span(),
+                format!("unknown generated cube {:?}", g.get_ref()),
+                "texstage generates \"normalization_cube\"",
+            ),
         }
     }
 

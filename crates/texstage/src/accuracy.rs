@@ -2,15 +2,18 @@
 //! reference's per-pixel inputs come either from texstage's CPU rasteriser
 //! (triangle-edge pixels skipped, where coverage rules differ) or from the
 //! GPU's own captured interpolants ([`crate::capture`]: every covered
-//! pixel, edges included).
+//! pixel, edges included). Either way texgen is done per vertex on the CPU
+//! by the reference's own formulas ([`crate::texgen`]) before the
+//! coordinates are interpolated.
 
 use texstage_model::scene::Scene;
 use texstage_model::texture::TextureImage;
-use texstage_model::MAX_STAGES;
-use texstage_reference::{evaluate_pixel_lod, FloatArith, ReferenceError};
+use texstage_model::{StageSetup, MAX_STAGES};
+use texstage_reference::{evaluate_pixel_kinds, FloatArith, ReferenceError};
 
 use crate::raster::Sample;
 use crate::render::PreparedSetup;
+use crate::vertices::{DrawGeometry, FormatMismatch};
 
 /// How far a GPU image is from the reference, in 1/255 steps.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -34,21 +37,6 @@ impl ErrorStats {
     }
 }
 
-/// The CPU rasteriser's interpolants for every pixel of `scene` as
-/// `prepared` draws it (primitive, vertex format, pixel centres, shade mode).
-pub fn scene_samples(
-    scene: &Scene,
-    prepared: &PreparedSetup,
-) -> Result<Vec<Option<Sample>>, crate::vertices::FormatMismatch> {
-    let drawn = crate::vertices::build(scene, prepared.setup.vertex_format.as_ref())?;
-    let vertices = crate::vertices::as_triangle_list(&drawn.data, drawn.primitive);
-    let options = crate::raster::RasterOptions {
-        centre: scene.api.pixel_centre(),
-        flat: prepared.setup.render.shade_mode.is_flat(),
-    };
-    Ok(crate::raster::rasterize_with(&vertices, scene.size, options))
-}
-
 /// Why a comparison could not be made.
 #[derive(Debug, thiserror::Error)]
 pub enum AccuracyError {
@@ -57,109 +45,123 @@ pub enum AccuracyError {
     Reference(#[from] ReferenceError),
     /// The scene's vertices and the setup's vertex format disagree.
     #[error(transparent)]
-    Geometry(#[from] crate::vertices::FormatMismatch),
+    Geometry(#[from] FormatMismatch),
     /// Capturing the GPU's interpolants failed.
     #[error(transparent)]
     Capture(#[from] Box<crate::RenderError>),
 }
 
-/// The coordinate sets the active stages of `prepared` read: what an
-/// interpolant capture must record for the reference.
-pub fn sets_read(prepared: &PreparedSetup) -> Vec<u8> {
-    let setup = &prepared.setup;
-    setup.stages[..setup.active_stage_count()]
-        .iter()
-        .map(|s| (s.texcoord_index & 7) as u8)
-        .collect()
+/// What the reference evaluates for one pass: the drawn vertices with
+/// texgen done on the CPU, and the setup that reads them (a generating
+/// stage n reads set n).
+#[derive(Debug, Clone)]
+pub struct ReferenceDraw {
+    /// The vertices, host layout, as the scene draws them.
+    pub geometry: DrawGeometry,
+    /// The setup the reference evaluates.
+    pub setup: StageSetup,
 }
 
-/// The GPU's own interpolants for every pixel of `scene` as `prepared`
-/// draws it (same vertices, primitive, pixel centres and shade mode as
-/// [`crate::Renderer::render_scene`]).
-pub fn captured_samples(
-    renderer: &mut crate::Renderer,
-    scene: &Scene,
-    prepared: &PreparedSetup,
-) -> Result<Vec<Option<Sample>>, AccuracyError> {
-    let drawn = crate::vertices::build(scene, prepared.setup.vertex_format.as_ref())?;
-    let options = crate::render::DrawOptions {
-        primitive: drawn.primitive,
-        centre: scene.api.pixel_centre(),
-        ..Default::default()
-    };
-    let flat = prepared.setup.render.shade_mode.is_flat();
-    let captured = renderer
-        .capture_interpolants(
-            &drawn.data,
-            drawn.count,
-            scene.size,
-            sets_read(prepared),
-            options,
-            flat,
-        )
-        .map_err(Box::new)?;
-    Ok(captured.samples)
+impl ReferenceDraw {
+    /// The reference's view of `prepared` drawn over `scene`.
+    pub fn new(scene: &Scene, prepared: &PreparedSetup) -> Result<Self, FormatMismatch> {
+        let mut geometry = crate::vertices::build(scene, prepared.setup.vertex_format.as_ref())?;
+        let (data, setup) = crate::texgen::reference_vertices(&prepared.setup, &geometry.data);
+        geometry.data = data;
+        Ok(Self { geometry, setup })
+    }
+
+    /// The coordinate sets the active stages read: what an interpolant
+    /// capture must record.
+    pub fn sets_read(&self) -> Vec<u8> {
+        let setup = &self.setup;
+        setup.stages[..setup.active_stage_count()]
+            .iter()
+            .map(|s| (s.texcoord_index & 7) as u8)
+            .collect()
+    }
+
+    /// The CPU rasteriser's interpolants for every pixel (primitive,
+    /// pixel centres and shade mode as the scene draws).
+    pub fn cpu_samples(&self, scene: &Scene) -> Vec<Option<Sample>> {
+        let vertices = crate::vertices::as_triangle_list(&self.geometry.data, self.geometry.primitive);
+        let options = crate::raster::RasterOptions {
+            centre: scene.api.pixel_centre(),
+            flat: self.setup.render.shade_mode.is_flat(),
+        };
+        crate::raster::rasterize_with(&vertices, scene.size, options)
+    }
+
+    /// The GPU's own interpolants for every pixel, drawn with the same
+    /// vertices, primitive, pixel centres and shade mode.
+    pub fn captured_samples(
+        &self,
+        renderer: &mut crate::Renderer,
+        scene: &Scene,
+    ) -> Result<Vec<Option<Sample>>, AccuracyError> {
+        let options = crate::render::DrawOptions {
+            primitive: self.geometry.primitive,
+            centre: scene.api.pixel_centre(),
+            ..Default::default()
+        };
+        let flat = self.setup.render.shade_mode.is_flat();
+        let captured = renderer
+            .capture_interpolants(
+                &self.geometry.data,
+                self.geometry.count,
+                scene.size,
+                self.sets_read(),
+                options,
+                flat,
+            )
+            .map_err(Box::new)?;
+        Ok(captured.samples)
+    }
 }
 
-/// [`compare_passes_with_reference`] on the GPU's captured interpolants:
-/// every pixel the GPU covered in every pass, triangle edges included.
-pub fn compare_passes_with_reference_captured(
-    renderer: &mut crate::Renderer,
-    scene: &Scene,
-    passes: &[PreparedSetup],
-    rgba8: &[u8],
-) -> Result<ErrorStats, AccuracyError> {
-    let samples = passes
-        .iter()
-        .map(|p| captured_samples(renderer, scene, p))
-        .collect::<Result<Vec<_>, _>>()?;
-    compare_passes_on(scene, passes, samples, rgba8)
-}
-
-/// Compares `rgba8` (the GPU's image of `scene`) with the reference, on
-/// the pixels the CPU rasteriser covers with the scene's primitive,
-/// pixel-centre convention and shade mode, for a scene of one pass.
-pub fn compare_with_reference(
-    scene: &Scene,
-    prepared: &PreparedSetup,
-    rgba8: &[u8],
-) -> Result<ErrorStats, AccuracyError> {
-    compare_passes_with_reference(scene, std::slice::from_ref(prepared), rgba8)
-}
-
-/// One pass's rasterised pixels and what the reference samples with.
+/// One pass's pixels and what the reference samples with.
 struct PassReference<'p> {
     prepared: &'p PreparedSetup,
+    setup: StageSetup,
     samples: Vec<Option<Sample>>,
     chains: [Option<Vec<TextureImage>>; MAX_STAGES],
     samplers: [texstage_reference::SamplerState; MAX_STAGES],
 }
 
 impl<'p> PassReference<'p> {
-    fn new(prepared: &'p PreparedSetup, samples: Vec<Option<Sample>>) -> Result<Self, AccuracyError> {
-        Ok(Self {
+    fn new(prepared: &'p PreparedSetup, setup: StageSetup, samples: Vec<Option<Sample>>) -> Self {
+        Self {
             prepared,
             samples,
-            // Each stage's mip chain and sampler state, as the GPU samples them.
-            chains: std::array::from_fn(|i| {
-                let image = prepared.textures[i].as_ref()?;
-                Some(crate::samplers::reference_chain(&prepared.setup, i, image))
-            }),
+            // Each stage's levels and sampler state, as the GPU samples them.
+            chains: std::array::from_fn(|i| prepared.chain(i)),
             samplers: crate::samplers::reference_samplers(&prepared.setup),
-        })
+            setup,
+        }
     }
 
     fn evaluate(&self, sample: &Sample) -> Result<texstage_reference::PixelResult, ReferenceError> {
         let textures: [Option<&[TextureImage]>; MAX_STAGES] =
             std::array::from_fn(|i| self.chains[i].as_deref());
-        evaluate_pixel_lod::<FloatArith>(
-            &self.prepared.setup,
+        evaluate_pixel_kinds::<FloatArith>(
+            &self.setup,
             &textures,
+            &self.prepared.cubes,
             &self.samplers,
             &sample.inputs,
             Some(&sample.texcoord_derivatives),
         )
     }
+}
+
+/// Compares `rgba8` (the GPU's image of `scene`) with the reference, on
+/// the pixels the CPU rasteriser covers, for a scene of one pass.
+pub fn compare_with_reference(
+    scene: &Scene,
+    prepared: &PreparedSetup,
+    rgba8: &[u8],
+) -> Result<ErrorStats, AccuracyError> {
+    compare_passes_with_reference(scene, std::slice::from_ref(prepared), rgba8)
 }
 
 /// [`compare_with_reference`] for every pass of a scene ([`crate::render::prepare_passes`]).
@@ -178,57 +180,67 @@ pub fn compare_passes_with_reference(
     passes: &[PreparedSetup],
     rgba8: &[u8],
 ) -> Result<ErrorStats, AccuracyError> {
-    let samples = passes
-        .iter()
-        .map(|p| scene_samples(scene, p))
-        .collect::<Result<Vec<_>, _>>()?;
-    compare_passes_on(scene, passes, samples, rgba8)
+    let mut refs = Vec::with_capacity(passes.len());
+    for p in passes {
+        let draw = ReferenceDraw::new(scene, p)?;
+        let samples = draw.cpu_samples(scene);
+        refs.push(PassReference::new(p, draw.setup, samples));
+    }
+    compare_passes_on(scene, &refs, rgba8)
 }
 
-/// The comparison itself, on one set of samples per pass.
-fn compare_passes_on(
+/// [`compare_passes_with_reference`] on the GPU's captured interpolants:
+/// every pixel the GPU covered in every pass, triangle edges included.
+pub fn compare_passes_with_reference_captured(
+    renderer: &mut crate::Renderer,
     scene: &Scene,
     passes: &[PreparedSetup],
-    samples: Vec<Vec<Option<Sample>>>,
     rgba8: &[u8],
 ) -> Result<ErrorStats, AccuracyError> {
-    let refs = passes
-        .iter()
-        .zip(samples)
-        .map(|(p, s)| PassReference::new(p, s))
-        .collect::<Result<Vec<_>, _>>()?;
+    let mut refs = Vec::with_capacity(passes.len());
+    for p in passes {
+        let draw = ReferenceDraw::new(scene, p)?;
+        let samples = draw.captured_samples(renderer, scene)?;
+        refs.push(PassReference::new(p, draw.setup, samples));
+    }
+    compare_passes_on(scene, &refs, rgba8)
+}
+
+/// The comparison itself.
+fn compare_passes_on(
+    scene: &Scene,
+    refs: &[PassReference<'_>],
+    rgba8: &[u8],
+) -> Result<ErrorStats, AccuracyError> {
     let mut e = ErrorStats::default();
     let mut sum = 0.0f64;
     let pixels = scene.size[0] as usize * scene.size[1] as usize;
+    let format = scene.format;
     'pixel: for i in 0..pixels {
-        let format = scene.format;
-        let want = {
-            let mut dst = format.store(crate::render::target_clear(scene.clear.to_unit(), format));
-            let eight_bit = format.bits()[0] == 8;
-            let mut covered = false;
-            for (n, pass) in refs.iter().enumerate() {
-                let Some(sample) = pass.samples[i] else { continue };
-                if sample.edge_distance < 1.0 {
-                    continue 'pixel;
-                }
-                covered = true;
-                let px = pass.evaluate(&sample)?;
-                let render = crate::render::target_render_state(&pass.prepared.setup.render, format);
-                let out = texstage_reference::framebuffer(&px, dst, &render);
-                // The last pass of an 8-bit target is compared unrounded, as one pass is.
-                dst = if n + 1 == refs.len() && eight_bit {
-                    out
-                } else {
-                    format.store(out)
-                };
+        let mut dst = format.store(crate::render::target_clear(scene.clear.to_unit(), format));
+        let eight_bit = format.bits()[0] == 8;
+        let mut covered = false;
+        for (n, pass) in refs.iter().enumerate() {
+            let Some(sample) = pass.samples[i] else { continue };
+            if sample.edge_distance < 1.0 {
+                continue 'pixel;
             }
-            if !covered {
-                continue;
-            }
-            dst
-        };
+            covered = true;
+            let px = pass.evaluate(&sample)?;
+            let render = crate::render::target_render_state(&pass.prepared.setup.render, format);
+            let out = texstage_reference::framebuffer(&px, dst, &render);
+            // The last pass of an 8-bit target is compared unrounded.
+            dst = if n + 1 == refs.len() && eight_bit {
+                out
+            } else {
+                format.store(out)
+            };
+        }
+        if !covered {
+            continue;
+        }
         let err = (0..4)
-            .map(|c| (f32::from(rgba8[i * 4 + c]) - want[c].clamp(0.0, 1.0) * 255.0).abs())
+            .map(|c| (f32::from(rgba8[i * 4 + c]) - dst[c].clamp(0.0, 1.0) * 255.0).abs())
             .fold(0.0f32, f32::max);
         e.compared += 1;
         sum += f64::from(err);

@@ -17,6 +17,7 @@ pub mod pipeline_state;
 pub mod raster;
 pub mod render;
 pub mod samplers;
+pub mod texgen;
 pub mod textures;
 pub mod vertices;
 

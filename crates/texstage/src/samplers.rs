@@ -112,6 +112,7 @@ pub fn bump_view(
     let named_unsigned = match source {
         TextureSource::File { format, .. } => format.is_some_and(|f| !f.is_signed()),
         TextureSource::Inline { format, .. } => !format.is_signed(),
+        TextureSource::Cube(_) => false,
     };
     if !is_bump_stage(setup, stage) || !named_unsigned || image.is_float() {
         return image;
@@ -153,6 +154,35 @@ fn filter(f: TextureFilter) -> vk::Filter {
         TextureFilter::Point => vk::Filter::Nearest,
         TextureFilter::Linear => vk::Filter::Linear,
     }
+}
+
+/// Checks what a cube stage's sampler state may ask for: cube maps are
+/// sampled at level 0 with one filter (docs/scene-format.md, "Cube
+/// textures"), so MIPFILTER must be NONE and MINFILTER equal MAGFILTER;
+/// otherwise GPU and reference would differ, so it is an error.
+pub fn check_cube_sampler(setup: &StageSetup, stage: usize) -> Result<(), SamplerError> {
+    let s = sampler(setup, stage);
+    let error = |name: &'static str, message: &str, help: &str| SamplerError {
+        stage,
+        state: StateRef::stage(stage, name),
+        message: message.to_string(),
+        help: help.to_string(),
+    };
+    if s.mip_filter != MipFilter::None {
+        return Err(error(
+            "MIPFILTER",
+            "mipmapped cube textures are not modelled (a cube is sampled at level 0)",
+            "leave MIPFILTER at D3DTEXF_NONE on a stage with a cube texture",
+        ));
+    }
+    if s.min_filter != s.mag_filter {
+        return Err(error(
+            "MINFILTER",
+            "a cube texture is sampled with one filter; MINFILTER differs from MAGFILTER",
+            "set MINFILTER and MAGFILTER to the same filter (native: `filter = linear`)",
+        ));
+    }
+    Ok(())
 }
 
 /// The Vulkan texture for stage `stage`: `image` with `levels` (its
@@ -244,6 +274,7 @@ pub fn texture_data<'a>(
         address_u: address(s.address_u, "ADDRESSU")?,
         address_v: address(s.address_v, "ADDRESSV")?,
         border,
+        cube: false,
     })
 }
 
@@ -263,6 +294,19 @@ mod tests {
         let mut setup = StageSetup::default();
         setup.samplers[1] = s;
         texture_data(&setup, 1, 2, image, &[], caps)
+    }
+
+    #[test]
+    fn cube_stages_refuse_mipmaps_and_split_filters() {
+        let mut setup = StageSetup::default();
+        assert!(check_cube_sampler(&setup, 2).is_ok());
+        setup.samplers[2].min_filter = TextureFilter::Linear;
+        assert_eq!(check_cube_sampler(&setup, 2).unwrap_err().state.name, "MINFILTER");
+        setup.samplers[2].mag_filter = TextureFilter::Linear;
+        assert!(check_cube_sampler(&setup, 2).is_ok());
+        setup.samplers[2].mip_filter = MipFilter::Linear;
+        let e = check_cube_sampler(&setup, 2).unwrap_err();
+        assert_eq!((e.stage, e.state.name), (2, "MIPFILTER"));
     }
 
     #[test]

@@ -149,12 +149,18 @@ fn read_vertex(v: &[f32]) -> Vertex {
         diffuse: at(1),
         specular: at(2),
         texcoords: std::array::from_fn(|set| at(3 + set)),
+        camera_position: at(11),
+        camera_normal: at(12),
     }
 }
 
 /// One scene vertex in the host layout (positions in Direct3D clip space).
 fn host_vertex(scene: &Scene, v: &SceneVertex) -> Vertex {
     let [width, height] = scene.size.map(|s| s as f32);
+    // Camera space for texgen: a `position` vertex through the scene's view
+    // (a pre-transformed one has none: Direct3D does no vertex processing
+    // on XYZRHW); explicit vertices carry no normal, so it reads 0.
+    let mut camera_position = Vec4::ZERO;
     let position = match (v.xyzrhw, &v.position) {
         (Some([x, y, z, rhw]), _) => {
             let w = 1.0 / rhw;
@@ -167,6 +173,7 @@ fn host_vertex(scene: &Scene, v: &SceneVertex) -> Vertex {
         }
         (None, Some(p)) => {
             let p = Vec4::new(p[0], p[1], p[2], p.get(3).copied().unwrap_or(1.0));
+            camera_position = crate::geometry::camera_view(scene) * p;
             view_projection(scene) * p
         }
         (None, None) => unreachable!("the scene checks every vertex has a position"),
@@ -187,6 +194,8 @@ fn host_vertex(scene: &Scene, v: &SceneVertex) -> Vertex {
         diffuse: color(v.diffuse, DEFAULT_DIFFUSE),
         specular: color(v.specular, DEFAULT_SPECULAR),
         texcoords,
+        camera_position,
+        camera_normal: Vec4::ZERO,
     }
 }
 

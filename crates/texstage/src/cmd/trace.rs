@@ -23,87 +23,86 @@ pub(crate) fn trace(
             scene.size[1]
         );
     }
-    let prepared = texstage::prepare(&scene)?;
+    let passes = texstage::render::prepare_passes(&scene)?;
     let mut renderer = device.renderer()?;
     let out = renderer.render_scene(&scene, 1)?;
     let i = ((y * out.width + x) * 4) as usize;
     let gpu = &out.rgba8[i..i + 4];
     say!("{}: pixel ({x}, {y}), key {}", scene_path.display(), out.key);
     let pixel = (y * scene.size[0] + x) as usize;
-    let cpu = texstage::accuracy::scene_samples(&scene, &prepared)?[pixel];
-    // The GPU's own interpolants for this pixel (texstage::capture).
-    let sets = texstage::accuracy::sets_read(&prepared);
-    let gpu_sample = texstage::accuracy::captured_samples(&mut renderer, &scene, &prepared)?[pixel];
-    let sample = if cpu_interpolants { cpu } else { gpu_sample };
-    let source = if cpu_interpolants {
-        "CPU rasteriser"
-    } else {
-        "GPU (captured)"
-    };
-    if let (Some(c), Some(g)) = (&cpu, &gpu_sample) {
-        let d = interpolant_difference(&c.inputs, &g.inputs, &sets);
-        say!("interpolants from the {source}; CPU rasteriser and GPU differ by at most {d:e}");
-    } else if cpu.is_some() != gpu_sample.is_some() {
-        say!(
-            "coverage differs: CPU rasteriser {}, GPU {}",
-            if cpu.is_some() { "covers" } else { "misses" },
-            if gpu_sample.is_some() { "covers" } else { "misses" }
-        );
-    }
-    let Some(sample) = sample else {
-        say!("no triangle covers this pixel ({source}): GPU {gpu:?} (the clear colour)");
-        return Ok(());
-    };
-    let inputs = &sample.inputs;
-    say!(
-        "interpolated: diffuse {:?} specular {:?}",
-        inputs.diffuse,
-        inputs.specular
-    );
-    for set in 0..MAX_STAGES {
-        if prepared
-            .setup
-            .stages
-            .iter()
-            .take(prepared.setup.active_stage_count())
-            .any(|s| s.texcoord_index as usize == set)
-        {
-            say!("  texcoord set {set}: {:?}", inputs.texcoords[set]);
+    let format = scene.format;
+    // The target before the first pass: the clear colour as stored.
+    let mut dst = format.store(texstage::render::target_clear(scene.clear.to_unit(), format));
+    let mut near_edge = false;
+    for (n, prepared) in passes.iter().enumerate() {
+        if passes.len() > 1 {
+            say!("pass {} of {}:", n + 1, passes.len());
         }
+        // Texgen per vertex on the CPU; the traced setup reads stage n's
+        // coordinate from set n when a stage generates (texstage::texgen).
+        let draw = texstage::accuracy::ReferenceDraw::new(&scene, prepared)?;
+        let cpu = draw.cpu_samples(&scene)[pixel];
+        // The GPU's own interpolants for this pixel (texstage::capture).
+        let sets = draw.sets_read();
+        let gpu_sample = draw.captured_samples(&mut renderer, &scene)?[pixel];
+        let source = if cpu_interpolants {
+            "CPU rasteriser"
+        } else {
+            "GPU (captured)"
+        };
+        if let (Some(c), Some(g)) = (&cpu, &gpu_sample) {
+            let d = interpolant_difference(&c.inputs, &g.inputs, &sets);
+            say!("interpolants from the {source}; CPU rasteriser and GPU differ by at most {d:e}");
+        } else if cpu.is_some() != gpu_sample.is_some() {
+            say!(
+                "coverage differs: CPU rasteriser {}, GPU {}",
+                if cpu.is_some() { "covers" } else { "misses" },
+                if gpu_sample.is_some() { "covers" } else { "misses" }
+            );
+        }
+        let Some(sample) = (if cpu_interpolants { cpu } else { gpu_sample }) else {
+            say!("no triangle covers this pixel ({source}): the target keeps its value");
+            continue;
+        };
+        near_edge |= sample.edge_distance < 1.0;
+        let inputs = &sample.inputs;
+        say!(
+            "interpolated: diffuse {:?} specular {:?}",
+            inputs.diffuse,
+            inputs.specular
+        );
+        for &set in &sets {
+            say!("  texcoord set {set}: {:?}", inputs.texcoords[usize::from(set)]);
+        }
+        // The stages' levels and sampler states, as the GPU samples them.
+        let chains: [Option<Vec<texstage_model::TextureImage>>; MAX_STAGES] =
+            std::array::from_fn(|i| prepared.chain(i));
+        let textures: [Option<&[texstage_model::TextureImage]>; MAX_STAGES] =
+            std::array::from_fn(|i| chains[i].as_deref());
+        let samplers = texstage::samplers::reference_samplers(&prepared.setup);
+        let result = texstage_reference::evaluate_pixel_kinds::<texstage_reference::FloatArith>(
+            &draw.setup,
+            &textures,
+            &prepared.cubes,
+            &samplers,
+            inputs,
+            Some(&sample.texcoord_derivatives),
+        )?;
+        say!("{}", result.trace);
+        if result.discarded {
+            say!("the alpha test discarded the pixel: the target keeps its value");
+        }
+        // Blended over what the target holds, stored in its format's bits.
+        let render = texstage::render::target_render_state(&prepared.setup.render, format);
+        dst = format.store(texstage_reference::framebuffer(&result, dst, &render));
     }
-    // The stages' mip chains and sampler states, as the GPU samples them.
-    let chains: [Option<Vec<texstage_model::TextureImage>>; MAX_STAGES] = std::array::from_fn(|i| {
-        let image = prepared.textures[i].as_ref()?;
-        Some(texstage::samplers::reference_chain(&prepared.setup, i, image))
-    });
-    let textures: [Option<&[texstage_model::TextureImage]>; MAX_STAGES] =
-        std::array::from_fn(|i| chains[i].as_deref());
-    let samplers = texstage::samplers::reference_samplers(&prepared.setup);
-    let result = texstage_reference::evaluate_pixel_lod::<texstage_reference::FloatArith>(
-        &prepared.setup,
-        &textures,
-        &samplers,
-        inputs,
-        Some(&sample.texcoord_derivatives),
-    )?;
-    say!("{}", result.trace);
-    // The target's value: blended over the stored clear colour (or the
-    // clear colour itself when the alpha test discarded the pixel).
-    let clear = scene
-        .clear
-        .to_unit()
-        .map(|c| (c.clamp(0.0, 1.0) * 255.0).round() / 255.0);
-    let stored = texstage_reference::framebuffer(&result, clear, &prepared.setup.render);
-    if result.discarded {
-        say!("the alpha test discarded the pixel: the target keeps the clear colour");
-    }
-    let want = stored.map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8);
+    let want = dst.map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8);
     let diff = (0..4)
         .map(|c| (i32::from(gpu[c]) - i32::from(want[c])).abs())
         .max()
         .unwrap_or(0);
     say!("reference {want:?}  GPU {gpu:?}  max difference {diff}/255");
-    if sample.edge_distance < 1.0 {
+    if near_edge {
         say!("(the pixel is within one pixel of a triangle edge; coverage may differ)");
     }
     Ok(())

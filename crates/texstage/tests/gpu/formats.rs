@@ -113,10 +113,7 @@ fn gpu_every_format_samples_like_the_reference() {
                 textures[0].as_ref().map(|t| t.is_float()),
                 Some(format.is_signed())
             );
-            let prepared = PreparedSetup {
-                setup: setup.clone(),
-                textures,
-            };
+            let prepared = PreparedSetup::flat(setup.clone(), textures);
             let cmp = render_and_compare(r, &prepared, [1.0; 4], [0.0; 4], [16, 16]);
             eprintln!("{format}: max error {:.3}/255", cmp.max_error);
             assert_within(&cmp, 1.0, format.name());
@@ -137,10 +134,10 @@ fn gpu_bilinear_formats_match_the_reference() {
             TextureFormat::Dxt5,
             TextureFormat::Q8W8V8U8,
         ] {
-            let prepared = PreparedSetup {
-                setup: setup.clone(),
-                textures: scene_textures(&setup, &inline_entry(0, format, 4, 4)),
-            };
+            let prepared = PreparedSetup::flat(
+                setup.clone(),
+                scene_textures(&setup, &inline_entry(0, format, 4, 4)),
+            );
             let cmp = render_and_compare(r, &prepared, [1.0; 4], [0.0; 4], [16, 16]);
             eprintln!("{format} bilinear: max error {:.3}/255", cmp.max_error);
             assert_within(&cmp, 1.0, &format!("{format} bilinear"));
@@ -165,10 +162,10 @@ fn gpu_format_mip_chains_match_the_reference() {
             TextureFormat::V8U8,
             TextureFormat::L6V5U5,
         ] {
-            let prepared = PreparedSetup {
-                setup: setup.clone(),
-                textures: scene_textures(&setup, &inline_entry(0, format, 16, 16)),
-            };
+            let prepared = PreparedSetup::flat(
+                setup.clone(),
+                scene_textures(&setup, &inline_entry(0, format, 16, 16)),
+            );
             let cmp = render_and_compare(r, &prepared, [1.0; 4], [0.0; 4], [4, 4]);
             eprintln!("{format} mip level 2: max error {:.3}/255", cmp.max_error);
             assert_within(&cmp, 1.0, &format!("{format} mip level 2"));
@@ -224,7 +221,7 @@ fn gpu_signed_bump_formats_match_the_reference() {
                 let all: Vec<[f32; 4]> = (0..16).filter_map(|i| bump.texel_f32(i % 4, i / 4)).collect();
                 assert!(all.iter().flatten().all(|&v| v >= 0.0), "{format}: {all:?}");
             }
-            let prepared = PreparedSetup { setup, textures };
+            let prepared = PreparedSetup::flat(setup, textures);
             let cmp = render_and_compare(r, &prepared, [0.5; 4], [0.0; 4], [16, 16]);
             let what = format!("{} {format}", op.d3d_name());
             eprintln!("{what}: max error {:.3}/255", cmp.max_error);

@@ -5,6 +5,7 @@
 
 mod bump_filter;
 mod constant_inputs;
+mod cube;
 mod disk_cache;
 mod formats;
 mod harness;
@@ -17,5 +18,6 @@ mod scene_reference;
 mod scenes;
 mod semantics;
 mod texcoords;
+mod texgen;
 mod textured;
 mod vertices;

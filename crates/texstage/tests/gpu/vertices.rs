@@ -49,7 +49,7 @@ pub fn prepared(setup: StageSetup, textures: Vec<TextureImage>) -> PreparedSetup
     for (slot, img) in t.iter_mut().zip(textures) {
         *slot = Some(img);
     }
-    PreparedSetup { setup, textures: t }
+    PreparedSetup::flat(setup, t)
 }
 
 /// Draws `scene`'s geometry with `p`, the pixel centres of `centre`.

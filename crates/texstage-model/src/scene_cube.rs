@@ -1,0 +1,32 @@
+//! Cube textures in a scene: a `[textures.N]` table with `kind = "cube"`
+//! ([`crate::scene_texture`]), from six PNG files or generated.
+//!
+//! ```toml
+//! [textures.0]
+//! kind = "cube"
+//! generate = "normalization_cube"   # Kilgard's normalisation cube (crate::cube)
+//! size = 16                         # face edge in texels (default 16)
+//!
+//! [textures.1]
+//! kind = "cube"
+//! faces = ["px.png", "nx.png", "py.png", "ny.png", "pz.png", "nz.png"]  # +X −X +Y −Y +Z −Z
+//! ```
+
+use std::path::PathBuf;
+
+/// The default face size of a generated cube (Doom 3 used 32, the lecture's
+/// shortcoming shows at 16 and below; hardware-profiles.md §9).
+pub const DEFAULT_CUBE_SIZE: u32 = 16;
+
+/// The largest generated face (2048: a GeForce 2 GTS's largest texture,
+/// hardware-profiles.md).
+pub const MAX_GENERATED_CUBE_SIZE: u32 = 2048;
+
+/// What a cube entry describes.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum CubeSource {
+    /// Six files, +X −X +Y −Y +Z −Z, as written (relative to the scene file).
+    Files([PathBuf; 6]),
+    /// The normalisation cube with faces of this size.
+    Normalization(u32),
+}

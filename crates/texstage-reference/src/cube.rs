@@ -1,0 +1,230 @@
+//! The reference's own cube-map sampling: face selection, the face's
+//! (s, t), and point or bilinear filtering inside the face.
+//!
+//! Face selection and the face coordinates follow the table of the Vulkan
+//! specification, "Cube Map Face Selection and Transformations" (the major
+//! axis picks the face; sc, tc, ma per face; s = (sc/|ma| + 1)/2,
+//! t = (tc/|ma| + 1)/2). Direct3D 9's faces (`D3DCUBEMAP_FACES`, +X −X +Y
+//! −Y +Z −Z) are Vulkan's layers 0–5 in the same order and with the same
+//! orientation when each face is stored top row first: Kilgard's
+//! normalisation-cube code (hardware-profiles.md, "Normalisation cube map
+//! encoding") gives "+X: (1, −t, −s)", which is this table's +X row.
+//!
+//! A cube image here is the six faces stacked top to bottom in that order
+//! (`width` = face size, `height` = 6 × face size), as
+//! `texstage_model::cube::CubeTexture::stacked` builds it.
+//!
+//! Edges: Vulkan filters cube maps seamlessly, and so does the reference:
+//! a bilinear footprint texel beyond a face edge is read from the adjacent
+//! face (Vulkan specification, "Cube Map Edge Handling": the texel's
+//! direction re-selects the face), and beyond a corner it is the average of
+//! the three texels at that corner. Direct3D 9 cards clamped inside each
+//! face instead; texstage follows Vulkan (and Direct3D 10's seamless cube
+//! filtering), documented in docs/scene-format.md, "Cube textures".
+//! Only level 0 is sampled and the filter is MAGFILTER (cube stages are
+//! expected to set MINFILTER = MAGFILTER and no MIPFILTER).
+
+use texstage_model::texture::TextureImage;
+
+use crate::texture::{Filter, SamplerState};
+
+/// The face a direction selects (0 = +X … 5 = −Z) and its (s, t) in 0..1.
+///
+/// Ties between equal-magnitude axes are implementation-dependent in
+/// Vulkan; the reference prefers x, then y, then z.
+pub fn face_coords(dir: [f32; 3]) -> (usize, f32, f32) {
+    let [rx, ry, rz] = dir;
+    let (ax, ay, az) = (rx.abs(), ry.abs(), rz.abs());
+    // (face, sc, tc, ma) from the Vulkan table.
+    let (face, sc, tc, ma) = if ax >= ay && ax >= az {
+        if rx >= 0.0 {
+            (0, -rz, -ry, ax)
+        } else {
+            (1, rz, -ry, ax)
+        }
+    } else if ay >= az {
+        if ry >= 0.0 {
+            (2, rx, rz, ay)
+        } else {
+            (3, rx, -rz, ay)
+        }
+    } else if rz >= 0.0 {
+        (4, rx, -ry, az)
+    } else {
+        (5, -rx, -ry, az)
+    };
+    if ma == 0.0 {
+        return (0, 0.5, 0.5);
+    }
+    (face, 0.5 * (sc / ma + 1.0), 0.5 * (tc / ma + 1.0))
+}
+
+/// Samples the stacked cube `image` in direction `dir` with `sampler`'s
+/// MAGFILTER (see the module notes).
+pub fn sample_cube(image: &TextureImage, sampler: &SamplerState, dir: [f32; 3]) -> [f32; 4] {
+    let size = image.width;
+    if size == 0 || image.height != 6 * size {
+        return [0.0, 0.0, 0.0, 1.0];
+    }
+    let (face, s, t) = face_coords(dir);
+    let fetch = |x: i64, y: i64| seamless_texel(image, size, face, x, y);
+    let n = f64::from(size);
+    match sampler.mag_filter {
+        Filter::Point => fetch(
+            (f64::from(s) * n).floor() as i64,
+            (f64::from(t) * n).floor() as i64,
+        ),
+        Filter::Linear => {
+            let (x, y) = (f64::from(s) * n - 0.5, f64::from(t) * n - 0.5);
+            let (x0, y0) = (x.floor(), y.floor());
+            let (fx, fy) = ((x - x0) as f32, (y - y0) as f32);
+            let (x0, y0) = (x0 as i64, y0 as i64);
+            let (a, b, c, d) = (
+                fetch(x0, y0),
+                fetch(x0 + 1, y0),
+                fetch(x0, y0 + 1),
+                fetch(x0 + 1, y0 + 1),
+            );
+            std::array::from_fn(|k| {
+                let top = a[k] + (b[k] - a[k]) * fx;
+                let bottom = c[k] + (d[k] - c[k]) * fx;
+                top + (bottom - top) * fy
+            })
+        }
+    }
+}
+
+/// Texel (x, y) of `face`, where x or y may be one texel outside the face:
+/// then the texel of the adjacent face that the texel centre's direction
+/// selects; outside in both, the average of the three corner texels.
+fn seamless_texel(image: &TextureImage, size: u32, face: usize, x: i64, y: i64) -> [f32; 4] {
+    let n = i64::from(size);
+    let inside = |v: i64| (0..n).contains(&v);
+    let read = |f: usize, x: i64, y: i64| {
+        image
+            .texel_f32(
+                x.clamp(0, n - 1) as u32,
+                f as u32 * size + y.clamp(0, n - 1) as u32,
+            )
+            .unwrap_or([0.0; 4])
+    };
+    let across = |x: i64, y: i64| {
+        // The texel centre as face coordinates in -1..1 (beyond ±1 outside).
+        let sc = 2.0 * (x as f32 + 0.5) / size as f32 - 1.0;
+        let tc = 2.0 * (y as f32 + 0.5) / size as f32 - 1.0;
+        let (f, s, t) = face_coords(direction(face, sc, tc));
+        let texel = |c: f32| ((c * size as f32).floor() as i64).clamp(0, n - 1);
+        read(f, texel(s), texel(t))
+    };
+    match (inside(x), inside(y)) {
+        (true, true) => read(face, x, y),
+        (false, true) | (true, false) => across(x, y),
+        (false, false) => {
+            let (cx, cy) = (x.clamp(0, n - 1), y.clamp(0, n - 1));
+            let (a, b, c) = (read(face, cx, cy), across(x, cy), across(cx, y));
+            std::array::from_fn(|k| (a[k] + b[k] + c[k]) / 3.0)
+        }
+    }
+}
+
+/// The direction through face coordinates (sc, tc) of `face`: the face
+/// table solved for (rx, ry, rz) with |ma| = 1.
+fn direction(face: usize, sc: f32, tc: f32) -> [f32; 3] {
+    match face {
+        0 => [1.0, -tc, -sc],
+        1 => [-1.0, -tc, sc],
+        2 => [sc, 1.0, tc],
+        3 => [sc, -1.0, -tc],
+        4 => [sc, -tc, 1.0],
+        _ => [-sc, -tc, -1.0],
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn axis_directions_hit_face_centres() {
+        // By hand from the Vulkan table: each axis is its face's centre.
+        let faces = [
+            [1.0, 0.0, 0.0],
+            [-1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, -1.0, 0.0],
+            [0.0, 0.0, 1.0],
+            [0.0, 0.0, -1.0],
+        ];
+        for (i, d) in faces.iter().enumerate() {
+            assert_eq!(face_coords(*d), (i, 0.5, 0.5), "{d:?}");
+        }
+    }
+
+    #[test]
+    fn face_orientation_follows_the_table() {
+        // +X: sc = -rz, tc = -ry. (1, 0.5, 0.5): s = (-0.5 + 1)/2 = 0.25, t = 0.25.
+        assert_eq!(face_coords([1.0, 0.5, 0.5]), (0, 0.25, 0.25));
+        // -X: sc = +rz: s = 0.75, t = 0.25.
+        assert_eq!(face_coords([-1.0, 0.5, 0.5]), (1, 0.75, 0.25));
+        // +Y: sc = rx, tc = rz: (0.5, 1, 0.5) -> s = 0.75, t = 0.75.
+        assert_eq!(face_coords([0.5, 1.0, 0.5]), (2, 0.75, 0.75));
+        // -Y: tc = -rz -> t = 0.25.
+        assert_eq!(face_coords([0.5, -1.0, 0.5]), (3, 0.75, 0.25));
+        // +Z: sc = rx, tc = -ry: (0.5, 0.5, 1) -> s = 0.75, t = 0.25.
+        assert_eq!(face_coords([0.5, 0.5, 1.0]), (4, 0.75, 0.25));
+        // -Z: sc = -rx: s = 0.25.
+        assert_eq!(face_coords([0.5, 0.5, -1.0]), (5, 0.25, 0.25));
+        // The major axis wins whatever the length: (0.2, -3, 0.1) is -Y.
+        assert_eq!(face_coords([0.2, -3.0, 0.1]).0, 3);
+    }
+
+    #[test]
+    fn texels_beyond_an_edge_come_from_the_adjacent_face() {
+        // Face f, texel i holds red 40 f + i (2x2 faces).
+        let mut rgba8 = Vec::new();
+        for f in 0..6u8 {
+            for i in 0..4u8 {
+                rgba8.extend([40 * f + i, 0, 0, 255]);
+            }
+        }
+        let img = TextureImage {
+            width: 2,
+            height: 12,
+            rgba8,
+            rgba16f: Vec::new(),
+        };
+        let red = |face, x, y| (seamless_texel(&img, 2, face, x, y)[0] * 255.0).round() as u8;
+        // Right of +X (sc > 1: z < 0 wins) is -Z's left column (sc' = -rx < 0):
+        // +X texel (2, 0) -> -Z texel (0, 0) = 200.
+        assert_eq!(red(0, 2, 0), 200);
+        // Above +Z (tc < -1: y > 0 wins) is +Y's bottom row (tc' = rz > 0):
+        // +Z texel (1, -1) -> +Y texel (1, 1) = 83.
+        assert_eq!(red(4, 1, -1), 83);
+        // A corner averages three texels: +Z (-1, -1) -> +Z (0, 0) = 160,
+        // -X beyond x (texel (1, 0) = 41), +Y beyond y (+Y (0, 1) = 82).
+        assert_eq!(red(4, -1, -1), ((160.0 + 41.0 + 82.0) / 3.0f32).round() as u8);
+    }
+
+    #[test]
+    fn point_sampling_reads_the_selected_face() {
+        // A 2x2-per-face cube whose face f has red = 40 f + texel index.
+        let mut rgba8 = Vec::new();
+        for f in 0..6u8 {
+            for i in 0..4u8 {
+                rgba8.extend([40 * f + i, 0, 0, 255]);
+            }
+        }
+        let img = TextureImage {
+            width: 2,
+            height: 12,
+            rgba8,
+            rgba16f: Vec::new(),
+        };
+        let s = SamplerState::default();
+        let red = |d| (sample_cube(&img, &s, d)[0] * 255.0).round() as u8;
+        // -Z face, (s, t) = (0.25, 0.25): texel 0.
+        assert_eq!(red([0.5, 0.5, -1.0]), 200);
+        // +Y face, (0.75, 0.75): texel 3.
+        assert_eq!(red([0.5, 1.0, 0.5]), 83);
+    }
+}
