@@ -114,13 +114,11 @@ fn gpu_each_target_format_stores_its_bits() {
                 e.max,
                 100.0 * e.share_over_one()
             );
-            // The reference rounds to nearest; lavapipe's truncating 16-bit
-            // store is at most one step of the channel below it.
-            let step = 255.0 / ((1u32 << bits[0]) - 1) as f32;
-            let share = if bits[0] == 8 { 0.0 } else { 0.7 };
+            // Interpolated colours are stored rounded to nearest, as the
+            // reference stores them (measured 0.48/255 on every format).
             assert!(e.compared > 150, "{name}: {} px", e.compared);
             assert!(
-                e.max <= step + 0.01 && e.share_over_one() <= share,
+                e.max <= 1.0 && e.share_over_one() == 0.0,
                 "{name}: {e:?}"
             );
         }
