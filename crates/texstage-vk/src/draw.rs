@@ -186,14 +186,7 @@ pub(crate) fn draw(ctx: &Context, pipeline: &Pipeline, inputs: &DrawInputs<'_>) 
                     &[to_dst],
                 )
             };
-            let region = vk::BufferImageCopy {
-                buffer_offset: 0,
-                buffer_row_length: 0,
-                buffer_image_height: 0,
-                image_subresource: COLOR_LAYERS,
-                image_offset: vk::Offset3D::default(),
-                image_extent: target.extent.into(),
-            };
+            let region = whole_image(target.extent);
             // SAFETY: the target is in TRANSFER_DST_OPTIMAL (barrier above);
             // the buffer holds width * height * 4 bytes (validated).
             unsafe {
@@ -249,14 +242,7 @@ pub(crate) fn draw(ctx: &Context, pipeline: &Pipeline, inputs: &DrawInputs<'_>) 
         unsafe { dev.cmd_draw(cb, inputs.vertex_count, 1, 0, 0) };
         // SAFETY: matches the begin above; leaves the target in TRANSFER_SRC.
         unsafe { dev.cmd_end_render_pass(cb) };
-        let region = vk::BufferImageCopy {
-            buffer_offset: 0,
-            buffer_row_length: 0,
-            buffer_image_height: 0,
-            image_subresource: COLOR_LAYERS,
-            image_offset: vk::Offset3D::default(),
-            image_extent: target.extent.into(),
-        };
+        let region = whole_image(target.extent);
         // SAFETY: the target is in TRANSFER_SRC_OPTIMAL (render pass final
         // layout, ordered by its external dependency); the buffer holds
         // exactly width * height * bytes-per-pixel bytes.
@@ -310,6 +296,18 @@ pub(crate) fn draw(ctx: &Context, pipeline: &Pipeline, inputs: &DrawInputs<'_>) 
         frame_ms,
         upload_ms,
     })
+}
+
+/// A copy of the whole target (level 0, layer 0) to or from a tightly packed buffer.
+fn whole_image(extent: vk::Extent2D) -> vk::BufferImageCopy {
+    vk::BufferImageCopy {
+        buffer_offset: 0,
+        buffer_row_length: 0,
+        buffer_image_height: 0,
+        image_subresource: COLOR_LAYERS,
+        image_offset: vk::Offset3D::default(),
+        image_extent: extent.into(),
+    }
 }
 
 /// Level 0 then the further mip levels of `t`.

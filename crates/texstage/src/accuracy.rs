@@ -180,12 +180,7 @@ pub fn compare_passes_with_reference(
     passes: &[PreparedSetup],
     rgba8: &[u8],
 ) -> Result<ErrorStats, AccuracyError> {
-    let mut refs = Vec::with_capacity(passes.len());
-    for p in passes {
-        let draw = ReferenceDraw::new(scene, p)?;
-        let samples = draw.cpu_samples(scene);
-        refs.push(PassReference::new(p, draw.setup, samples));
-    }
+    let refs = pass_references(scene, passes, |draw| Ok(draw.cpu_samples(scene)))?;
     compare_passes_on(scene, &refs, rgba8)
 }
 
@@ -197,13 +192,24 @@ pub fn compare_passes_with_reference_captured(
     passes: &[PreparedSetup],
     rgba8: &[u8],
 ) -> Result<ErrorStats, AccuracyError> {
-    let mut refs = Vec::with_capacity(passes.len());
-    for p in passes {
-        let draw = ReferenceDraw::new(scene, p)?;
-        let samples = draw.captured_samples(renderer, scene)?;
-        refs.push(PassReference::new(p, draw.setup, samples));
-    }
+    let refs = pass_references(scene, passes, |draw| draw.captured_samples(renderer, scene))?;
     compare_passes_on(scene, &refs, rgba8)
+}
+
+/// Each pass's reference view with the samples `samples_of` gives it.
+fn pass_references<'p>(
+    scene: &Scene,
+    passes: &'p [PreparedSetup],
+    mut samples_of: impl FnMut(&ReferenceDraw) -> Result<Vec<Option<Sample>>, AccuracyError>,
+) -> Result<Vec<PassReference<'p>>, AccuracyError> {
+    passes
+        .iter()
+        .map(|p| {
+            let draw = ReferenceDraw::new(scene, p)?;
+            let samples = samples_of(&draw)?;
+            Ok(PassReference::new(p, draw.setup, samples))
+        })
+        .collect()
 }
 
 /// The comparison itself.

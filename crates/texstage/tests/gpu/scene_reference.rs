@@ -4,7 +4,7 @@
 //! coverage rules differ), and by the GPU's captured interpolants (every
 //! covered pixel, edges included).
 
-use texstage::accuracy::compare_passes_with_reference;
+use texstage::accuracy::{compare_passes_with_reference, ErrorStats};
 use texstage_model::scene::Scene;
 
 use crate::harness::with_renderer;
@@ -27,6 +27,38 @@ const MAX_SHARE_OVER_ONE: f64 = 0.0;
 const MAX_ERROR_CPU_MULTIPASS: f32 = 1.5;
 const MAX_SHARE_OVER_ONE_CPU_MULTIPASS: f64 = 0.001;
 
+/// Prints a scene's error and holds it to the bounds; `min_compared` pixels at least.
+fn check(file: &std::path::Path, how: &str, e: &ErrorStats, min_compared: usize, bounds: (f32, f64)) {
+    let (max_error, max_share) = bounds;
+    println!(
+        "{}{how}: {} pixels, max {:.2}/255 at {:?}, mean {:.3}, {:.3}% over 1/255",
+        file.display(),
+        e.compared,
+        e.max,
+        e.worst,
+        e.mean,
+        100.0 * e.share_over_one()
+    );
+    assert!(
+        e.compared > min_compared,
+        "{}: too few pixels compared",
+        file.display()
+    );
+    assert!(
+        e.max <= max_error,
+        "{}{how}: max error {:.2}/255 at {:?}",
+        file.display(),
+        e.max,
+        e.worst
+    );
+    assert!(
+        e.share_over_one() <= max_share,
+        "{}{how}: {:.3}% of pixels over 1/255",
+        file.display(),
+        100.0 * e.share_over_one()
+    );
+}
+
 #[test]
 fn gpu_every_scene_matches_the_reference_pixel_by_pixel() {
     with_renderer(|r| {
@@ -36,38 +68,12 @@ fn gpu_every_scene_matches_the_reference_pixel_by_pixel() {
             let passes = texstage::render::prepare_passes(&scene).expect("scene prepares");
             let out = r.render_scene(&scene, 1).expect("scene renders");
             let e = compare_passes_with_reference(&scene, &passes, &out.rgba8).expect("reference evaluates");
-            let (max_error, max_share) = if passes.len() > 1 {
+            let bounds = if passes.len() > 1 {
                 (MAX_ERROR_CPU_MULTIPASS, MAX_SHARE_OVER_ONE_CPU_MULTIPASS)
             } else {
                 (MAX_ERROR, MAX_SHARE_OVER_ONE)
             };
-            println!(
-                "{}: {} pixels, max {:.2}/255 at {:?}, mean {:.3}, {:.3}% over 1/255",
-                file.display(),
-                e.compared,
-                e.max,
-                e.worst,
-                e.mean,
-                100.0 * e.share_over_one()
-            );
-            assert!(
-                e.compared > 192 * 192 / 4,
-                "{}: too few pixels compared",
-                file.display()
-            );
-            assert!(
-                e.max <= max_error,
-                "{}: max error {:.2}/255 at {:?}",
-                file.display(),
-                e.max,
-                e.worst
-            );
-            assert!(
-                e.share_over_one() <= max_share,
-                "{}: {:.3}% of pixels over 1/255",
-                file.display(),
-                100.0 * e.share_over_one()
-            );
+            check(&file, "", &e, 192 * 192 / 4, bounds);
         }
     });
 }
@@ -87,33 +93,13 @@ fn gpu_every_scene_pixel_including_edges_matches_the_reference_on_captured_inter
             let e =
                 texstage::accuracy::compare_passes_with_reference_captured(r, &scene, &passes, &out.rgba8)
                     .expect("capture and reference evaluate");
-            println!(
-                "{} (captured): {} pixels, max {:.2}/255 at {:?}, mean {:.3}, {:.3}% over 1/255",
-                file.display(),
-                e.compared,
-                e.max,
-                e.worst,
-                e.mean,
-                100.0 * e.share_over_one()
-            );
             let covered = out.rgba8.len() / 4;
-            assert!(
-                e.compared > covered / 4,
-                "{}: too few pixels compared",
-                file.display()
-            );
-            assert!(
-                e.max <= MAX_ERROR,
-                "{}: max error {:.2}/255 at {:?}",
-                file.display(),
-                e.max,
-                e.worst
-            );
-            assert!(
-                e.share_over_one() <= MAX_SHARE_OVER_ONE,
-                "{}: {:.3}% of pixels over 1/255",
-                file.display(),
-                100.0 * e.share_over_one()
+            check(
+                &file,
+                " (captured)",
+                &e,
+                covered / 4,
+                (MAX_ERROR, MAX_SHARE_OVER_ONE),
             );
         }
     });
