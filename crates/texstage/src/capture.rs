@@ -9,7 +9,7 @@ use texstage_model::MAX_STAGES;
 use texstage_reference::{Derivatives, PixelInputs};
 use texstage_shadergen::capture::{self, CaptureLayout, CaptureScalar, COVERED};
 use texstage_shadergen::spirv::{compile_glsl, Stage};
-use texstage_shadergen::{interface::UNIFORM_BINDING, VertexInput, VERTEX_VEC4S};
+use texstage_shadergen::{interface::UNIFORM_BINDING, VERTEX_VEC4S};
 use texstage_vk as vk;
 
 use crate::raster::Sample;
@@ -63,16 +63,7 @@ impl Renderer {
         };
         let vertex_spirv = compile_glsl(Stage::Vertex, &glsl.vertex).map_err(shader_error)?;
         let fragment_spirv = compile_glsl(Stage::Fragment, &glsl.fragment).map_err(shader_error)?;
-        let attributes: Vec<vk::VertexAttribute> = glsl
-            .interface
-            .vertex_inputs
-            .iter()
-            .map(|v: &VertexInput| vk::VertexAttribute {
-                location: v.location(),
-                offset: 16 * v.location(),
-                components: 4,
-            })
-            .collect();
+        let attributes = crate::render::vertex_attributes(&glsl.interface.vertex_inputs);
         let ctx = self.context();
         let pipeline = ctx.create_pipeline(&vk::PipelineDesc {
             name: "texstage interpolant capture",

@@ -64,24 +64,12 @@ pub const NORMAL: Vec3 = Vec3::Z;
 /// light straight overhead, which is also what the limit gives for emboss
 /// (du = dv = 0, the lecture's "under the light" shortcoming).
 pub fn tangent_light(scene: &Scene, world: Vec3) -> Vec3 {
-    let frame = model_rotation(scene);
-    let to_light = match (scene.light.position, scene.light.direction) {
-        (Some(p), _) => Vec3::from(p) - world,
-        (None, Some(d)) => Vec3::from(d),
-        (None, None) => Vec3::Z,
-    };
-    let l = to_light.normalize_or_zero();
+    // The tangent frame is a rotation, so normalising after it is the same.
+    let l = tangent_light_unnormalized(scene, world).normalize_or_zero();
     if l == Vec3::ZERO {
         return Vec3::Z;
     }
-    match scene.light.space {
-        LightSpace::Tangent => Vec3::new(
-            l.dot(frame * TANGENT),
-            l.dot(frame * BITANGENT),
-            l.dot(frame * NORMAL),
-        ),
-        LightSpace::World => l,
-    }
+    l
 }
 
 /// The vector from `world` to the scene's light in tangent space, not

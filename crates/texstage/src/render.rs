@@ -263,6 +263,18 @@ fn prepare_setup(
     })
 }
 
+/// The Vulkan attributes of `inputs`: one `vec4` each, at its slot of the host vertex.
+pub fn vertex_attributes(inputs: &[VertexInput]) -> Vec<vk::VertexAttribute> {
+    inputs
+        .iter()
+        .map(|v| vk::VertexAttribute {
+            location: v.location(),
+            offset: 16 * v.location(),
+            components: 4,
+        })
+        .collect()
+}
+
 /// The uniform block contents for `slots`, one `vec4` each.
 pub fn uniform_bytes(setup: &StageSetup, slots: &[UniformSlot]) -> Vec<u8> {
     let mut out = Vec::with_capacity(slots.len() * 16);
@@ -551,17 +563,7 @@ impl Renderer {
                     shader
                 }
             };
-            let attributes: Vec<vk::VertexAttribute> = shader
-                .glsl
-                .interface
-                .vertex_inputs
-                .iter()
-                .map(|v: &VertexInput| vk::VertexAttribute {
-                    location: v.location(),
-                    offset: 16 * v.location(),
-                    components: 4,
-                })
-                .collect();
+            let attributes = vertex_attributes(&shader.glsl.interface.vertex_inputs);
             let samplers: Vec<u32> = shader.glsl.interface.samplers.iter().map(|s| s.binding).collect();
             let name = format!("texstage {key}");
             let pipeline = self.ctx.create_pipeline(&vk::PipelineDesc {
