@@ -60,3 +60,78 @@ fn bad_fvf_words_are_located_errors_and_unknown_names_warnings() {
     let e = parse_err("SetFVF(D3DFVF_XYZ, 1);");
     assert!(e.contains("too many arguments"), "{e}");
 }
+
+#[test]
+fn object_like_defines_expand_as_the_preprocessor_would() {
+    let s = parse_tss(
+        "#define D3DFVF_CUSTOMVERTEX (D3DFVF_XYZRHW | D3DFVF_DIFFUSE | D3DFVF_TEX1)\n\
+         #define BUMP_STAGE 1\n\
+         #define NEXT (BUMP_STAGE + 0)\n\
+         #define OP D3DTOP_BUMPENVMAP\n\
+         pDevice->SetFVF(D3DFVF_CUSTOMVERTEX);\n\
+         pDevice->SetTextureStageState(BUMP_STAGE, D3DTSS_COLOROP, OP);\n\
+         #undef OP\n\
+         #define OP D3DTOP_MODULATE2X\n\
+         pDevice->SetTextureStageState(2, D3DTSS_COLOROP, OP);\n",
+        std::path::Path::new("setup.tss"),
+    )
+    .unwrap();
+    assert!(s.warnings.is_empty(), "{:?}", s.warnings);
+    let f = s.vertex_format.expect("the macro expands to the FVF word");
+    assert_eq!(
+        (f.position, f.diffuse, f.tex_count),
+        (FvfPosition::Xyzrhw, true, 1)
+    );
+    assert_eq!(s.stages[1].color.op, crate::TextureOp::BumpEnvMap);
+    assert_eq!(s.stages[2].color.op, crate::TextureOp::Modulate2x);
+    // An error inside an expansion points at the name that was expanded.
+    let e = parse_tss(
+        "#define BAD D3DTOP_MODULAT\n\nSetTextureStageState(0, D3DTSS_COLOROP, BAD);",
+        std::path::Path::new("setup.tss"),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.starts_with("setup.tss:3:41:") && e.contains("D3DTOP_MODULAT"),
+        "{e}"
+    );
+}
+
+#[test]
+fn function_like_and_self_referential_macros_are_not_expanded() {
+    // A function-like macro stays an unmodelled preprocessor line.
+    let s = parse_tss(
+        "#define STAGE(n) (n)\nSetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_ADD);",
+        std::path::Path::new("setup.tss"),
+    )
+    .unwrap();
+    assert_eq!(s.warnings.len(), 1, "{:?}", s.warnings);
+    assert!(s.warnings[0].to_string().contains("preprocessor line"));
+    // A macro naming itself stops expanding (C's rule) instead of looping.
+    let e = parse_tss(
+        "#define LOOP LOOP\nSetTextureStageState(0, D3DTSS_COLOROP, LOOP);",
+        std::path::Path::new("setup.tss"),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("LOOP"), "{e}");
+}
+
+#[test]
+fn direct3d8_set_vertex_shader_with_an_fvf_code_sets_the_vertex_format() {
+    let f = parse_ok("pDevice->SetVertexShader(D3DFVF_XYZ | D3DFVF_DIFFUSE | D3DFVF_TEX2);")
+        .vertex_format
+        .expect("SetVertexShader(fvf) is Direct3D 8's SetFVF");
+    assert_eq!((f.position, f.diffuse, f.tex_count), (FvfPosition::Xyz, true, 2));
+    // A Direct3D 9 shader object is no FVF: warned, the format stays unset.
+    let s = parse_tss(
+        "pDevice->SetVertexShader(NULL);",
+        std::path::Path::new("setup.tss"),
+    )
+    .unwrap();
+    assert!(
+        s.vertex_format.is_none() && s.warnings.len() == 1,
+        "{:?}",
+        s.warnings
+    );
+}

@@ -2,11 +2,13 @@
 //! format, as `|`-joined `D3DFVF_*` names, `D3DFVF_TEXCOORDSIZE1..4(n)`
 //! macros, numbers and parentheses ([`crate::fvf`] decodes the word).
 //!
-//! A name that is no `D3DFVF_*` flag (the SDK samples' `#define
-//! D3DFVF_CUSTOMVERTEX (...)`, whose `#define` line is only warned about,
-//! or a misspelling) makes the call a located warning that leaves the
-//! vertex format unset, as every unmodelled call is; a malformed word
-//! (no position, a bad size, unknown bits) is an error.
+//! Direct3D 8's `SetVertexShader(fvf)` reads the same way. Object-like
+//! `#define`s (the SDK samples' `#define D3DFVF_CUSTOMVERTEX (...)`) are
+//! expanded before this runs ([`super::macros`]). A name that is still no
+//! `D3DFVF_*` flag (a Direct3D 9 shader object, `NULL`, a misspelling)
+//! makes the call a located warning that leaves the vertex format unset,
+//! as every unmodelled call is; a malformed word (no position, a bad size,
+//! unknown bits) is an error.
 
 use super::calls::Call;
 use super::Parser;
@@ -55,7 +57,7 @@ fn unknown_name(toks: &[crate::tss::lexer::Token]) -> Option<Note> {
                     Note::new(
                         t.pos,
                         format!(
-                            "`{}` is not a D3DFVF_* flag texstage knows (a #define?): SetFVF is not modelled here; the vertex format stays unset",
+                            "`{}` is not a D3DFVF_* flag texstage knows (a shader, or a function-like macro?): not modelled here; the vertex format stays unset",
                             clip(name)
                         ),
                     )

@@ -10,6 +10,7 @@
 
 mod calls;
 mod fvf;
+mod macros;
 mod render;
 mod samplers;
 mod transform;
@@ -26,7 +27,7 @@ const READS: &str = "texstage reads SetTextureStageState, SetRenderState and Set
 
 /// Parses pasted Direct3D code into `b`.
 pub(crate) fn parse(src: &str, b: &mut Builder) -> PResult<()> {
-    let toks = lex(src, Mode::C)?;
+    let toks = macros::expand(lex(src, Mode::C)?);
     Parser {
         toks: &toks,
         i: 0,
@@ -60,7 +61,8 @@ fn method(name: &str) -> Option<(Method, bool)> {
         "SetTexture" => Method::Texture,
         "SetSamplerState" => Method::SamplerState,
         "SetTransform" => Method::Transform,
-        "SetFVF" => Method::Fvf,
+        // Direct3D 8 set the FVF through SetVertexShader(fvf code).
+        "SetFVF" | "SetVertexShader" => Method::Fvf,
         _ => return None,
     };
     Some((m, macro_form))
