@@ -107,6 +107,45 @@ impl CubeTexture {
     }
 }
 
+/// The mip levels below a stacked cube `image` (six `size`×`size` faces,
+/// [`CubeTexture::stacked`]): level 1 down to 1×1 faces, each level six
+/// stacked faces, every face box-filtered on its own by
+/// [`crate::texture::mip_levels`] (no texel of one face leaks into another).
+/// Empty for an image that is not six stacked square faces.
+pub fn cube_mip_levels(image: &TextureImage) -> Vec<TextureImage> {
+    let size = image.width;
+    if size == 0 || image.height != 6 * size {
+        return Vec::new();
+    }
+    let texels = (size as usize).pow(2);
+    // One face's bytes: 4 per RGBA8 texel, 8 per RGBA16F texel.
+    let face_bytes = |bytes: &[u8], per_texel: usize, f: usize| {
+        let n = texels * per_texel;
+        bytes.get(f * n..(f + 1) * n).unwrap_or(&[]).to_vec()
+    };
+    let face_chains: Vec<Vec<TextureImage>> = (0..6)
+        .map(|f| {
+            let face = TextureImage {
+                width: size,
+                height: size,
+                rgba8: face_bytes(&image.rgba8, 4, f),
+                rgba16f: face_bytes(&image.rgba16f, 8, f),
+            };
+            crate::texture::mip_levels(&face)
+        })
+        .collect();
+    (0..face_chains[0].len())
+        .map(|level| {
+            let faces: [TextureImage; 6] = std::array::from_fn(|f| face_chains[f][level].clone());
+            CubeTexture {
+                size: faces[0].width,
+                faces,
+            }
+            .stacked()
+        })
+        .collect()
+}
+
 /// The (unnormalised) direction through face coordinates (sc, tc) in
 /// −1..1 of `face`: the inverse of the Vulkan face-selection table.
 pub fn face_direction(face: usize, sc: f64, tc: f64) -> [f64; 3] {
@@ -136,6 +175,31 @@ mod tests {
         // +X top-left texel: sc = tc = -2/3 -> (1, 2/3, 2/3)/|.| = (0.728, 0.485, 0.485).
         let t = c.faces[0].texel(0, 0);
         assert_eq!(t, [220, 190, 190, 255]);
+    }
+
+    #[test]
+    fn cube_mip_levels_filter_each_face_alone() {
+        // 2x2 faces, face f's texels are red 10 f + (0, 4, 8, 12): level 1
+        // is 1x1 per face holding the face's own mean, 10 f + 6.
+        let faces = std::array::from_fn(|f| {
+            let mut t = TextureImage::solid(2, 2, [0; 4]);
+            t.rgba8 = (0..4u8).flat_map(|i| [10 * f as u8 + 4 * i, 0, 0, 255]).collect();
+            t
+        });
+        let levels = cube_mip_levels(&CubeTexture::new(faces).unwrap().stacked());
+        assert_eq!(levels.len(), 1);
+        assert_eq!((levels[0].width, levels[0].height), (1, 6));
+        for f in 0..6u32 {
+            assert_eq!(levels[0].texel(0, f), [10 * f as u8 + 6, 0, 0, 255]);
+        }
+        // 8x8 faces: 4, 2, 1.
+        let big = CubeTexture::normalization(8).stacked();
+        let sizes: Vec<(u32, u32)> = cube_mip_levels(&big)
+            .iter()
+            .map(|l| (l.width, l.height))
+            .collect();
+        assert_eq!(sizes, [(4, 24), (2, 12), (1, 6)]);
+        assert!(cube_mip_levels(&TextureImage::solid(2, 3, [0; 4])).is_empty());
     }
 
     #[test]

@@ -21,8 +21,20 @@
 //! the three texels at that corner. Direct3D 9 cards clamped inside each
 //! face instead; texstage follows Vulkan (and Direct3D 10's seamless cube
 //! filtering), documented in docs/scene-format.md, "Cube textures".
-//! Only level 0 is sampled and the filter is MAGFILTER (cube stages are
-//! expected to set MINFILTER = MAGFILTER and no MIPFILTER).
+//!
+//! Mip chains ([`sample_cube_levels`]): each level is six stacked faces
+//! (`texstage_model::cube::cube_mip_levels`, every face box-filtered on its
+//! own). The level of detail follows the Vulkan specification, "Cube Map
+//! Derivative Transformations" (in "Cube Map Face Selection and
+//! Transformations"): the screen-space derivatives of the direction give
+//! those of the face coordinates through the major axis chosen for the
+//! pixel,
+//! ∂s_face/∂x = ½ · (|r_A| · ∂s_c/∂x − s_c · ∂|r_A|/∂x) / r_A²
+//! (likewise t_face and ∂/∂y), and these are (u, v) derivatives of a
+//! size×size image for "Scale Factor Operation, Level-of-Detail Operation"
+//! ([`crate::lod`]). The spec writes ∂r_A; with r_A the signed major
+//! component, |r_A|'s derivative is sign(r_A)·∂r_A, used here. Filter and
+//! level blending are the 2D ones (`crate::lod::filter_levels`).
 
 use texstage_model::texture::TextureImage;
 
@@ -33,35 +45,121 @@ use crate::texture::{Filter, SamplerState};
 /// Ties between equal-magnitude axes are implementation-dependent in
 /// Vulkan; the reference prefers x, then y, then z.
 pub fn face_coords(dir: [f32; 3]) -> (usize, f32, f32) {
-    let [rx, ry, rz] = dir;
-    let (ax, ay, az) = (rx.abs(), ry.abs(), rz.abs());
-    // (face, sc, tc, ma) from the Vulkan table.
-    let (face, sc, tc, ma) = if ax >= ay && ax >= az {
-        if rx >= 0.0 {
-            (0, -rz, -ry, ax)
-        } else {
-            (1, rz, -ry, ax)
-        }
-    } else if ay >= az {
-        if ry >= 0.0 {
-            (2, rx, rz, ay)
-        } else {
-            (3, rx, -rz, ay)
-        }
-    } else if rz >= 0.0 {
-        (4, rx, -ry, az)
-    } else {
-        (5, -rx, -ry, az)
-    };
+    let (face, sc, tc, ma) = face_selection(dir).apply(dir);
     if ma == 0.0 {
         return (0, 0.5, 0.5);
     }
     (face, 0.5 * (sc / ma + 1.0), 0.5 * (tc / ma + 1.0))
 }
 
+/// One row of the Vulkan face table: the face, and which components of
+/// the direction (with which signs) are s_c, t_c and |r_A|.
+#[derive(Debug, Clone, Copy)]
+struct FaceRow {
+    face: usize,
+    /// (component, sign) of s_c, t_c and r_A.
+    sc: (usize, f32),
+    tc: (usize, f32),
+    ma: (usize, f32),
+}
+
+impl FaceRow {
+    /// (face, s_c, t_c, |r_A|) of `v` (a direction or, being linear, one
+    /// of its derivatives).
+    fn apply(self, v: [f32; 3]) -> (usize, f32, f32, f32) {
+        let pick = |(i, sign): (usize, f32)| sign * v[i];
+        (self.face, pick(self.sc), pick(self.tc), pick(self.ma))
+    }
+}
+
+/// The face table row `dir`'s major axis selects.
+fn face_selection(dir: [f32; 3]) -> FaceRow {
+    let [rx, ry, rz] = dir;
+    let (ax, ay, az) = (rx.abs(), ry.abs(), rz.abs());
+    let row = |face, sc, tc, ma| FaceRow { face, sc, tc, ma };
+    // (face, sc, tc, ma) from the Vulkan table; ma's sign makes it |r_A|.
+    if ax >= ay && ax >= az {
+        if rx >= 0.0 {
+            row(0, (2, -1.0), (1, -1.0), (0, 1.0))
+        } else {
+            row(1, (2, 1.0), (1, -1.0), (0, -1.0))
+        }
+    } else if ay >= az {
+        if ry >= 0.0 {
+            row(2, (0, 1.0), (2, 1.0), (1, 1.0))
+        } else {
+            row(3, (0, 1.0), (2, -1.0), (1, -1.0))
+        }
+    } else if rz >= 0.0 {
+        row(4, (0, 1.0), (1, -1.0), (2, 1.0))
+    } else {
+        row(5, (0, -1.0), (1, -1.0), (2, -1.0))
+    }
+}
+
+/// Screen-space derivatives of a cube direction: (∂r/∂x, ∂r/∂y).
+pub type DirectionDerivatives = ([f32; 3], [f32; 3]);
+
+/// (∂s_face, ∂t_face) along one screen axis for direction `dir` with
+/// derivative `d` (module notes: Vulkan "Cube Map Derivative
+/// Transformations"). 0 for a zero direction.
+pub fn face_derivatives(dir: [f32; 3], d: [f32; 3]) -> [f32; 2] {
+    let row = face_selection(dir);
+    let (_, sc, tc, ma) = row.apply(dir);
+    let (_, dsc, dtc, dma) = row.apply(d);
+    let (sc, tc, ma, dsc, dtc, dma) = (
+        f64::from(sc),
+        f64::from(tc),
+        f64::from(ma),
+        f64::from(dsc),
+        f64::from(dtc),
+        f64::from(dma),
+    );
+    if ma == 0.0 {
+        return [0.0; 2];
+    }
+    let ma2 = ma * ma;
+    [
+        (0.5 * (ma * dsc - sc * dma) / ma2) as f32,
+        (0.5 * (ma * dtc - tc * dma) / ma2) as f32,
+    ]
+}
+
+/// Samples the cube chain `levels` (level 0 first, each six stacked
+/// faces) in direction `dir`; with `derivatives` the level of detail and
+/// filter follow the module notes, without them level 0 with MAGFILTER.
+pub fn sample_cube_levels(
+    levels: &[TextureImage],
+    sampler: &SamplerState,
+    dir: [f32; 3],
+    derivatives: Option<&DirectionDerivatives>,
+) -> [f32; 4] {
+    let Some(base) = levels.first() else {
+        return [0.0, 0.0, 0.0, 1.0];
+    };
+    let lambda = derivatives.map(|(dx, dy)| {
+        let (fx, fy) = (face_derivatives(dir, *dx), face_derivatives(dir, *dy));
+        let d = crate::lod::Derivatives {
+            dx: [fx[0], fx[1], 0.0, 0.0],
+            dy: [fy[0], fy[1], 0.0, 0.0],
+        };
+        crate::lod::lod(sampler, &d, base.width, base.width, levels.len())
+    });
+    let last = levels.len() - 1;
+    crate::lod::filter_levels(sampler, lambda, last, |level, filter| {
+        sample_face_filtered(&levels[level.min(last)], filter, dir)
+    })
+}
+
 /// Samples the stacked cube `image` in direction `dir` with `sampler`'s
-/// MAGFILTER (see the module notes).
+/// MAGFILTER (see the module notes): level 0 of [`sample_cube_levels`]
+/// without derivatives.
 pub fn sample_cube(image: &TextureImage, sampler: &SamplerState, dir: [f32; 3]) -> [f32; 4] {
+    sample_face_filtered(image, sampler.mag_filter, dir)
+}
+
+/// One level (six stacked faces) sampled in direction `dir` with `filter`.
+fn sample_face_filtered(image: &TextureImage, filter: Filter, dir: [f32; 3]) -> [f32; 4] {
     let size = image.width;
     if size == 0 || image.height != 6 * size {
         return [0.0, 0.0, 0.0, 1.0];
@@ -69,7 +167,7 @@ pub fn sample_cube(image: &TextureImage, sampler: &SamplerState, dir: [f32; 3]) 
     let (face, s, t) = face_coords(dir);
     let fetch = |x: i64, y: i64| seamless_texel(image, size, face, x, y);
     let n = f64::from(size);
-    match sampler.mag_filter {
+    match filter {
         Filter::Point => fetch(
             (f64::from(s) * n).floor() as i64,
             (f64::from(t) * n).floor() as i64,
@@ -226,5 +324,51 @@ mod tests {
         assert_eq!(red([0.5, 0.5, -1.0]), 200);
         // +Y face, (0.75, 0.75): texel 3.
         assert_eq!(red([0.5, 1.0, 0.5]), 83);
+    }
+
+    #[test]
+    fn face_derivatives_follow_the_quotient_rule() {
+        // +Z: s_c = rx, t_c = -ry, r_A = rz. At (0.5, 0, 1):
+        // moving along x: ∂s = ½ (1·1 − 0.5·0)/1 = 0.5, ∂t = 0;
+        // moving along z: ∂s = ½ (1·0 − 0.5·1)/1 = −0.25.
+        assert_eq!(face_derivatives([0.5, 0.0, 1.0], [1.0, 0.0, 0.0]), [0.5, 0.0]);
+        assert_eq!(face_derivatives([0.5, 0.0, 1.0], [0.0, 0.0, 1.0]), [-0.25, 0.0]);
+        // -X (r_A = rx < 0, |r_A| = -rx; s_c = rz, t_c = -ry): at (-2, 1, 0.5),
+        // moving along x by +1 shrinks |r_A|: ∂s = ½ (2·0 − 0.5·(−1))/4 = 1/16,
+        // ∂t = ½ (2·0 − (−1)·(−1))/4 = −1/8. A finite difference agrees.
+        let (dir, d) = ([-2.0f32, 1.0, 0.5], [1.0f32, 0.0, 0.0]);
+        assert_eq!(face_derivatives(dir, d), [0.0625, -0.125]);
+        let h = 1e-3f32;
+        let (_, s0, t0) = face_coords(dir);
+        let (_, s1, t1) = face_coords([dir[0] + h, dir[1], dir[2]]);
+        assert!(((s1 - s0) / h - 0.0625).abs() < 1e-3 && ((t1 - t0) / h + 0.125).abs() < 1e-3);
+    }
+
+    #[test]
+    fn mipmapped_cubes_pick_the_level_of_the_face_footprint() {
+        // 4x4 faces red, 2x2 green, 1x1 blue (all faces alike).
+        let level = |size: u32, c: [u8; 4]| TextureImage::solid(size, 6 * size, c);
+        let chain = [
+            level(4, [255, 0, 0, 255]),
+            level(2, [0, 255, 0, 255]),
+            level(1, [0, 0, 255, 255]),
+        ];
+        let s = SamplerState {
+            mip_filter: crate::texture::MipFilter::Point,
+            ..SamplerState::default()
+        };
+        // +Z centre: ∂s/∂x = ½ ∂rx; a step of 1 in rx per pixel is 0.5 face
+        // = 2 texels per pixel: λ = 1, green; 0.25 per pixel: λ = -1, red.
+        let at = |step: f32| {
+            let d = ([step, 0.0, 0.0], [0.0, step, 0.0]);
+            sample_cube_levels(&chain, &s, [0.0, 0.0, 1.0], Some(&d))
+        };
+        assert_eq!(at(1.0), [0.0, 1.0, 0.0, 1.0]);
+        assert_eq!(at(0.25), [1.0, 0.0, 0.0, 1.0]);
+        assert_eq!(at(8.0), [0.0, 0.0, 1.0, 1.0]);
+        assert_eq!(
+            sample_cube_levels(&chain, &s, [0.0, 0.0, 1.0], None),
+            [1.0, 0.0, 0.0, 1.0]
+        );
     }
 }

@@ -185,7 +185,8 @@ pub fn evaluate_pixel_lod<A: CombinerArith>(
 /// sampled with (u, v, w) of the stage's coordinate after the texture
 /// transform (COUNT components, the rest 0; PROJECTED is not applied to
 /// cube coordinates, as Wine never projects them, peers-fixed-function.md
-/// d.14), level 0 only, and without a preceding bump stage's offset.
+/// d.14), with its chain's levels (each six stacked faces) and the level
+/// of detail of [`crate::cube`], and without a preceding bump stage's offset.
 pub fn evaluate_pixel_kinds<A: CombinerArith>(
     setup: &StageSetup,
     textures: &[Option<&[TextureImage]>; MAX_STAGES],
@@ -234,7 +235,15 @@ pub fn evaluate_pixel_kinds<A: CombinerArith>(
         let mut texture = A::from_unit(image.map_or(UNBOUND_TEXTURE, |img| {
             if cubes[n] {
                 let dir = cube_direction(&stage.transform, inputs.texcoords[set]);
-                crate::cube::sample_cube(&img[0], sampler, dir)
+                // The transform is linear: the direction's derivatives are
+                // the transformed derivatives of the coordinate set.
+                let d = derivs.map(|d| {
+                    (
+                        cube_direction(&stage.transform, d.dx),
+                        cube_direction(&stage.transform, d.dy),
+                    )
+                });
+                crate::cube::sample_cube_levels(img, sampler, dir, d.as_ref())
             } else {
                 sample_levels(img, sampler, u, v, derivs, decode_unorm)
             }

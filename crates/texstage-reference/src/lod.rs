@@ -20,15 +20,17 @@
 
 use texstage_model::TextureImage;
 
-use crate::texture::{filtered, MipFilter, SamplerState};
+use crate::texture::{filtered, Filter, MipFilter, SamplerState};
 
-/// Screen-space derivatives of one texture-coordinate set at a pixel.
+/// Screen-space derivatives of one texture-coordinate set at a pixel, all
+/// four components (u, v, w, q): 2D textures read (u, v), cube maps the
+/// direction (u, v, w) after the texture transform ([`crate::cube`]).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Derivatives {
-    /// (∂u/∂x, ∂v/∂x): per pixel to the right.
-    pub dx: [f32; 2],
-    /// (∂u/∂y, ∂v/∂y): per pixel down.
-    pub dy: [f32; 2],
+    /// (∂u/∂x, ∂v/∂x, ∂w/∂x, ∂q/∂x): per pixel to the right.
+    pub dx: [f32; 4],
+    /// (∂u/∂y, ∂v/∂y, ∂w/∂y, ∂q/∂y): per pixel down.
+    pub dy: [f32; 4],
 }
 
 /// `D3DSAMP_MIPMAPLODBIAS` limit (Direct3D 9 mip limits, DXVK's clamp).
@@ -38,7 +40,7 @@ pub const MAX_LOD_BIAS: f32 = 15.0;
 /// non-finite derivatives (which neither API defines).
 pub fn lod_base(d: &Derivatives, width: u32, height: u32) -> f64 {
     let (w, h) = (f64::from(width), f64::from(height));
-    if !d.dx.iter().chain(&d.dy).all(|x| x.is_finite()) {
+    if !d.dx[..2].iter().chain(&d.dy[..2]).all(|x| x.is_finite()) {
         return 0.0;
     }
     let rx = (f64::from(d.dx[0]) * w).hypot(f64::from(d.dx[1]) * h);
@@ -75,17 +77,32 @@ pub fn sample_levels(
     let Some(base) = levels.first() else {
         return [0.0; 4];
     };
-    let Some(d) = derivatives else {
-        return filtered(base, sampler, sampler.mag_filter, u, v, &decode);
+    let lambda = derivatives.map(|d| lod(sampler, d, base.width, base.height, levels.len()));
+    let last = levels.len() - 1;
+    filter_levels(sampler, lambda, last, |level, filter| {
+        filtered(&levels[level.min(last)], sampler, filter, u, v, &decode)
+    })
+}
+
+/// The filter and level blend of the module docs for a clamped `lambda`
+/// (`None`: no derivatives, so MAGFILTER at level 0) over levels
+/// `0..=last`; `at(level, filter)` samples one level. Shared by 2D and cube
+/// textures (`crate::cube`).
+pub(crate) fn filter_levels(
+    sampler: &SamplerState,
+    lambda: Option<f64>,
+    last: usize,
+    at: impl Fn(usize, Filter) -> [f32; 4],
+) -> [f32; 4] {
+    let Some(lambda) = lambda else {
+        return at(0, sampler.mag_filter);
     };
-    let lambda = lod(sampler, d, base.width, base.height, levels.len());
     let filter = if lambda <= 0.0 {
         sampler.mag_filter
     } else {
         sampler.min_filter
     };
-    let last = levels.len() - 1;
-    let at = |level: usize| filtered(&levels[level.min(last)], sampler, filter, u, v, &decode);
+    let at = |level: usize| at(level.min(last), filter);
     let d = lambda.clamp(0.0, last as f64);
     match sampler.mip_filter {
         MipFilter::None => at(0),
@@ -113,7 +130,7 @@ pub fn sample_levels(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::texture::{decode_unorm, Address, Filter};
+    use crate::texture::{decode_unorm, Address};
 
     fn chain() -> Vec<TextureImage> {
         // 4×4 red, 2×2 green, 1×1 blue: each level tells which was read.
@@ -126,8 +143,8 @@ mod tests {
 
     fn scale(texels_per_pixel: f32) -> Derivatives {
         Derivatives {
-            dx: [texels_per_pixel / 4.0, 0.0],
-            dy: [0.0, texels_per_pixel / 4.0],
+            dx: [texels_per_pixel / 4.0, 0.0, 0.0, 0.0],
+            dy: [0.0, texels_per_pixel / 4.0, 0.0, 0.0],
         }
     }
 
@@ -157,14 +174,14 @@ mod tests {
         assert_eq!(lod_base(&scale(4.0), 4, 4), 2.0);
         assert_eq!(lod_base(&scale(0.5), 4, 4), -1.0);
         let rotated = Derivatives {
-            dx: [0.75, 0.0],
-            dy: [0.0, 0.25],
+            dx: [0.75, 0.0, 0.0, 0.0],
+            dy: [0.0, 0.25, 0.0, 0.0],
         };
         assert_eq!(lod_base(&rotated, 4, 4), 3.0f64.log2());
         assert_eq!(lod_base(&Derivatives::default(), 4, 4), f64::NEG_INFINITY);
         let bad = Derivatives {
-            dx: [f32::NAN, 0.0],
-            dy: [0.0, 0.0],
+            dx: [f32::NAN, 0.0, 0.0, 0.0],
+            dy: [0.0; 4],
         };
         assert_eq!(lod_base(&bad, 4, 4), 0.0);
     }
@@ -218,8 +235,8 @@ mod tests {
             ..SamplerState::default()
         };
         let d = |t: f32| Derivatives {
-            dx: [t / 2.0, 0.0],
-            dy: [0.0, t],
+            dx: [t / 2.0, 0.0, 0.0, 0.0],
+            dy: [0.0, t, 0.0, 0.0],
         };
         // u = 0.5 is the edge between the texels: point picks white, linear mixes.
         let mag = sample_levels(&img, &s, 0.5, 0.5, Some(&d(0.5)), decode_unorm);

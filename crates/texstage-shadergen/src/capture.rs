@@ -38,7 +38,8 @@ pub enum CaptureScalar {
     Specular(u8),
     /// Component `.1` of coordinate set `.0`.
     TexCoord(u8, u8),
-    /// `dFdxCoarse` of component `.1` (0 = u, 1 = v) of set `.0`.
+    /// `dFdxCoarse` of component `.1` (0 = u … 3 = q) of set `.0` (cube
+    /// maps need w, and a texture transform may mix in q).
     TexCoordDx(u8, u8),
     /// `dFdyCoarse` of component `.1` of set `.0`.
     TexCoordDy(u8, u8),
@@ -81,8 +82,8 @@ impl CaptureLayout {
         out.extend((0..4).map(S::Specular));
         for &set in &self.sets {
             out.extend((0..4).map(|c| S::TexCoord(set, c)));
-            out.extend((0..2).map(|c| S::TexCoordDx(set, c)));
-            out.extend((0..2).map(|c| S::TexCoordDy(set, c)));
+            out.extend((0..4).map(|c| S::TexCoordDx(set, c)));
+            out.extend((0..4).map(|c| S::TexCoordDy(set, c)));
         }
         out
     }
@@ -190,8 +191,8 @@ mod tests {
     fn scalars_cover_every_requested_set() {
         let l = CaptureLayout::new([3, 0, 3, 9]);
         assert_eq!(l.sets, vec![0, 3]);
-        assert_eq!(l.scalars().len(), 2 + 8 + 2 * 8);
-        assert!(l.scalars().contains(&CaptureScalar::TexCoordDy(3, 1)));
+        assert_eq!(l.scalars().len(), 2 + 8 + 2 * 12);
+        assert!(l.scalars().contains(&CaptureScalar::TexCoordDy(3, 2)));
     }
 
     #[test]

@@ -33,7 +33,7 @@ pub struct Sample {
     pub inputs: PixelInputs,
     /// Distance in pixels from the pixel centre to the closest edge.
     pub edge_distance: f32,
-    /// Screen-space derivatives of each texture-coordinate set's (u, v).
+    /// Screen-space derivatives of each texture-coordinate set (all four components).
     pub texcoord_derivatives: [Derivatives; MAX_STAGES],
 }
 
@@ -199,7 +199,7 @@ fn sample_triangle(
     })
 }
 
-/// Coarse derivatives of every set's (u, v) for the 2×2 quad holding
+/// Coarse derivatives of every set (u, v, w, q) for the 2×2 quad holding
 /// `pixel` (sampled at pixel + `offset`), on the plane of the triangle `verts`.
 fn quad_derivatives(
     verts: [&[f32]; 3],
@@ -209,7 +209,7 @@ fn quad_derivatives(
     offset: f32,
 ) -> [Derivatives; MAX_STAGES] {
     let [a, b, c] = screen;
-    let uv_at = |x: f32, y: f32| -> [[f32; 2]; MAX_STAGES] {
+    let uv_at = |x: f32, y: f32| -> [[f32; 4]; MAX_STAGES] {
         let edge =
             |p: &ScreenVertex, q: &ScreenVertex| ((q.x - p.x) * (y - p.y) - (q.y - p.y) * (x - p.x)) / area;
         let (pa, pb, pc) = (edge(b, c) * a.inv_w, edge(c, a) * b.inv_w, edge(a, b) * c.inv_w);
@@ -225,8 +225,8 @@ fn quad_derivatives(
     let (qx, qy) = (corner(pixel[0]), corner(pixel[1]));
     let (t00, t10, t01) = (uv_at(qx, qy), uv_at(qx + 1.0, qy), uv_at(qx, qy + 1.0));
     std::array::from_fn(|set| Derivatives {
-        dx: [t10[set][0] - t00[set][0], t10[set][1] - t00[set][1]],
-        dy: [t01[set][0] - t00[set][0], t01[set][1] - t00[set][1]],
+        dx: std::array::from_fn(|k| t10[set][k] - t00[set][k]),
+        dy: std::array::from_fn(|k| t01[set][k] - t00[set][k]),
     })
 }
 

@@ -186,11 +186,11 @@ impl PreparedSetup {
 
     /// Stage `stage`'s levels as the GPU uploads them and the reference
     /// samples them: a 2D texture's chain ([`crate::samplers::reference_chain`]),
-    /// or a cube's stacked faces alone (cube maps are sampled at level 0).
+    /// or a cube's chain of stacked faces ([`crate::samplers::cube_chain`]).
     pub fn chain(&self, stage: usize) -> Option<Vec<TextureImage>> {
         let image = self.textures[stage].as_ref()?;
         Some(if self.cubes[stage] {
-            vec![image.clone()]
+            crate::samplers::cube_chain(&self.setup, stage, image)
         } else {
             crate::samplers::reference_chain(&self.setup, stage, image)
         })
@@ -612,9 +612,6 @@ impl Renderer {
                 let file = at.map_or_else(|| setup_name.to_string(), |loc| loc.to_string());
                 RenderError::Sampler { file, error }
             };
-            if prepared.cubes[stage] {
-                crate::samplers::check_cube_sampler(&prepared.setup, stage).map_err(sampler_error)?;
-            }
             let mut data = crate::samplers::texture_data(&prepared.setup, stage, binding, tex, levels, caps)
                 .map_err(sampler_error)?;
             if prepared.cubes[stage] {

@@ -144,6 +144,18 @@ pub fn reference_chain(setup: &StageSetup, stage: usize, image: &TextureImage) -
     chain
 }
 
+/// A cube stage's chain, level 0 (six stacked faces) first, then with
+/// MIPFILTER POINT or LINEAR the per-face box-filtered levels of
+/// `texstage_model::cube::cube_mip_levels`: what the GPU uploads (all
+/// levels × six layers) and the reference samples.
+pub fn cube_chain(setup: &StageSetup, stage: usize, stacked: &TextureImage) -> Vec<TextureImage> {
+    let mut chain = vec![stacked.clone()];
+    if sampler(setup, stage).uses_mips() {
+        chain.extend(texstage_model::cube::cube_mip_levels(stacked));
+    }
+    chain
+}
+
 /// Every stage's sampler state as the reference reads it.
 pub fn reference_samplers(setup: &StageSetup) -> [texstage_reference::SamplerState; MAX_STAGES] {
     std::array::from_fn(|i| texstage_reference::SamplerState::from(&sampler(setup, i)))
@@ -154,35 +166,6 @@ fn filter(f: TextureFilter) -> vk::Filter {
         TextureFilter::Point => vk::Filter::Nearest,
         TextureFilter::Linear => vk::Filter::Linear,
     }
-}
-
-/// Checks what a cube stage's sampler state may ask for: cube maps are
-/// sampled at level 0 with one filter (docs/scene-format.md, "Cube
-/// textures"), so MIPFILTER must be NONE and MINFILTER equal MAGFILTER;
-/// otherwise GPU and reference would differ, so it is an error.
-pub fn check_cube_sampler(setup: &StageSetup, stage: usize) -> Result<(), SamplerError> {
-    let s = sampler(setup, stage);
-    let error = |name: &'static str, message: &str, help: &str| SamplerError {
-        stage,
-        state: StateRef::stage(stage, name),
-        message: message.to_string(),
-        help: help.to_string(),
-    };
-    if s.mip_filter != MipFilter::None {
-        return Err(error(
-            "MIPFILTER",
-            "mipmapped cube textures are not modelled (a cube is sampled at level 0)",
-            "leave MIPFILTER at D3DTEXF_NONE on a stage with a cube texture",
-        ));
-    }
-    if s.min_filter != s.mag_filter {
-        return Err(error(
-            "MINFILTER",
-            "a cube texture is sampled with one filter; MINFILTER differs from MAGFILTER",
-            "set MINFILTER and MAGFILTER to the same filter (native: `filter = linear`)",
-        ));
-    }
-    Ok(())
 }
 
 /// The Vulkan texture for stage `stage`: `image` with `levels` (its
@@ -297,16 +280,13 @@ mod tests {
     }
 
     #[test]
-    fn cube_stages_refuse_mipmaps_and_split_filters() {
+    fn cube_chains_have_face_mips_only_when_the_stage_mipmaps() {
         let mut setup = StageSetup::default();
-        assert!(check_cube_sampler(&setup, 2).is_ok());
-        setup.samplers[2].min_filter = TextureFilter::Linear;
-        assert_eq!(check_cube_sampler(&setup, 2).unwrap_err().state.name, "MINFILTER");
-        setup.samplers[2].mag_filter = TextureFilter::Linear;
-        assert!(check_cube_sampler(&setup, 2).is_ok());
-        setup.samplers[2].mip_filter = MipFilter::Linear;
-        let e = check_cube_sampler(&setup, 2).unwrap_err();
-        assert_eq!((e.stage, e.state.name), (2, "MIPFILTER"));
+        let cube = texstage_model::cube::CubeTexture::normalization(4).stacked();
+        assert_eq!(cube_chain(&setup, 2, &cube).len(), 1);
+        setup.samplers[2].mip_filter = MipFilter::Point;
+        let heights: Vec<u32> = cube_chain(&setup, 2, &cube).iter().map(|l| l.height).collect();
+        assert_eq!(heights, [24, 12, 6]);
     }
 
     #[test]

@@ -157,8 +157,8 @@ pub fn render_and_compare_uv(
     let samplers = texstage::samplers::reference_samplers(&prepared.setup);
     let (du, dv) = (uv.1[0] - uv.0[0], uv.1[1] - uv.0[1]);
     let derivatives = [Derivatives {
-        dx: [du / size[0] as f32, 0.0],
-        dy: [0.0, dv / size[1] as f32],
+        dx: [du / size[0] as f32, 0.0, 0.0, 0.0],
+        dy: [0.0, dv / size[1] as f32, 0.0, 0.0],
     }; MAX_STAGES];
     let mut cmp = Comparison {
         max_error: 0.0,

@@ -117,10 +117,7 @@ fn gpu_each_target_format_stores_its_bits() {
             // Interpolated colours are stored rounded to nearest, as the
             // reference stores them (measured 0.48/255 on every format).
             assert!(e.compared > 150, "{name}: {} px", e.compared);
-            assert!(
-                e.max <= 1.0 && e.share_over_one() == 0.0,
-                "{name}: {e:?}"
-            );
+            assert!(e.max <= 1.0 && e.share_over_one() == 0.0, "{name}: {e:?}");
         }
     });
 }
