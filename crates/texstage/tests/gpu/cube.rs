@@ -286,20 +286,3 @@ fn normalisation_cube_keeps_the_light_vector_unit_length_where_the_vertex_colour
         );
     });
 }
-
-#[test]
-fn a_mipmapped_cube_stage_is_a_located_error_not_a_silent_mismatch() {
-    let mut p = cube_setup(labelled_cube(4), TextureFilter::Linear);
-    p.setup.samplers[0].mip_filter = texstage_model::sampler::MipFilter::Point;
-    with_renderer(|r| {
-        let (v, n, size) = direction_quads(&[[1.0, 0.0, 0.0]]);
-        let e = r
-            .draw(&p, "cube.tss", &v, n, size, [0.0; 4], 1)
-            .unwrap_err()
-            .to_string();
-        assert!(
-            e.contains("cube.tss") && e.contains("MIPFILTER") && e.contains("level 0"),
-            "{e}"
-        );
-    });
-}

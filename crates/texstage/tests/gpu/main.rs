@@ -6,6 +6,7 @@
 mod bump_filter;
 mod constant_inputs;
 mod cube;
+mod cube_mips;
 mod disk_cache;
 mod formats;
 mod harness;

@@ -1,0 +1,248 @@
+//! Mipmapped cube maps on the GPU against the CPU reference: per-face
+//! box-filtered chains and the level of detail of the Vulkan
+//! specification's cube-map derivative rule (texstage-reference `cube.rs`).
+//!
+//! The textures make a wrong level visible: each channel of level 0 is a
+//! checkerboard of its own period (R 2, G 4, B 8, A 16 texels), so the box
+//! filter flattens R to grey at level 1, G at level 2, and so on, and the
+//! level a pixel read shows in which channels still alternate.
+//!
+//! Directions vary across one full-screen quad (each corner its own), so
+//! the derivatives and λ vary from pixel to pixel and cross level
+//! boundaries.
+
+use texstage::{PreparedSetup, Renderer};
+use texstage_model::cube::CubeTexture;
+use texstage_model::sampler::{MipFilter, TextureFilter};
+use texstage_model::TextureImage;
+use texstage_reference::{evaluate_pixel_kinds, FloatArith};
+use texstage_shadergen::VERTEX_VEC4S;
+
+use crate::cube::cube_setup;
+use crate::harness::{chain_refs, fullscreen_camera_space, reference_chains, with_renderer};
+
+/// A cube of `size`² faces (a power of two ≥ 16) whose channel c is a
+/// checkerboard of 2^c-texel squares (0 / 255), inverted on odd faces.
+fn checker_cube(size: u32) -> TextureImage {
+    let faces = std::array::from_fn(|f| {
+        let mut t = TextureImage::solid(size, size, [0; 4]);
+        t.rgba8 = (0..size * size)
+            .flat_map(|i| {
+                let (x, y, f) = (i % size, i / size, f as u32);
+                [0, 1, 2, 3].map(|c| {
+                    if ((x >> c) ^ (y >> c) ^ f) & 1 == 1 {
+                        255
+                    } else {
+                        0
+                    }
+                })
+            })
+            .collect();
+        t
+    });
+    CubeTexture::new(faces).expect("square faces").stacked()
+}
+
+/// A full-screen quad whose set 0 holds `corners` (top-left, top-right,
+/// bottom-left, bottom-right directions), interpolated across.
+fn direction_gradient(corners: [[f32; 3]; 4]) -> (Vec<f32>, u32) {
+    let mut data = Vec::new();
+    let at = |x: f32, y: f32, d: [f32; 3]| {
+        let mut v = vec![x, y, 0.5, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0];
+        for _ in 0..8 {
+            v.extend_from_slice(&[d[0], d[1], d[2], 1.0]);
+        }
+        v.extend_from_slice(&fullscreen_camera_space(x, y));
+        v
+    };
+    let c = [
+        at(-1.0, -1.0, corners[0]),
+        at(1.0, -1.0, corners[1]),
+        at(-1.0, 1.0, corners[2]),
+        at(1.0, 1.0, corners[3]),
+    ];
+    for k in [0, 2, 1, 1, 2, 3] {
+        data.extend_from_slice(&c[k]);
+    }
+    assert_eq!(data.len() % (VERTEX_VEC4S * 4), 0);
+    let count = (data.len() / (VERTEX_VEC4S * 4)) as u32;
+    (data, count)
+}
+
+/// Per-pixel largest channel error (in 1/255) of the GPU against the
+/// reference, with the reference fed the CPU rasteriser's inputs and
+/// 2×2-quad derivatives.
+fn pixel_errors(r: &mut Renderer, p: &PreparedSetup, corners: [[f32; 3]; 4], size: [u32; 2]) -> Vec<f32> {
+    let (v, n) = direction_gradient(corners);
+    let out = r
+        .draw(p, "cube mip test", &v, n, size, [0.0; 4], 1)
+        .unwrap_or_else(|e| panic!("render failed: {e}"));
+    let chains = reference_chains(p);
+    let textures = chain_refs(&chains);
+    let samplers = texstage::samplers::reference_samplers(&p.setup);
+    let samples = texstage::raster::rasterize(&v, size);
+    let mut errors = Vec::new();
+    for (i, s) in samples.iter().enumerate() {
+        let s = s.as_ref().expect("the quad covers the target");
+        let want = evaluate_pixel_kinds::<FloatArith>(
+            &p.setup,
+            &textures,
+            &p.cubes,
+            &samplers,
+            &s.inputs,
+            Some(&s.texcoord_derivatives),
+        )
+        .expect("reference evaluates")
+        .color;
+        let got = &out.rgba8[4 * i..4 * i + 4];
+        let err = (0..4)
+            .map(|c| (f32::from(got[c]) - want[c].clamp(0.0, 1.0) * 255.0).abs())
+            .fold(0.0, f32::max);
+        errors.push(err);
+    }
+    errors
+}
+
+fn mip_setup(cube: TextureImage, mip: MipFilter, filter: TextureFilter) -> PreparedSetup {
+    let mut p = cube_setup(cube, filter);
+    p.setup.samplers[0].mip_filter = mip;
+    p
+}
+
+/// Footprints from magnified to the last level: near the +Z centre, across
+/// the +X/+Z edge, and a wide view over five faces. The odd offsets keep
+/// pixel centres off texel boundaries, where point sampling would turn on
+/// the last bit of the coordinate.
+const GRADIENTS: [[[f32; 3]; 4]; 3] = [
+    [
+        [-0.31, 0.29, 1.0],
+        [0.33, 0.307, 1.0],
+        [-0.293, -0.311, 3.0],
+        [0.3, -0.29, 3.0],
+    ],
+    [
+        [0.613, 0.511, 1.0],
+        [1.41, 0.49, 1.0],
+        [0.607, -0.503, 1.0],
+        [1.397, -0.51, 1.0],
+    ],
+    [
+        [-3.03, 2.01, 1.0],
+        [2.97, 1.99, 1.0],
+        [-2.99, -2.02, 1.0],
+        [3.01, -1.97, 1.0],
+    ],
+];
+
+/// Target sizes: each gradient at three scales, so λ spans −2 … 3.
+const SIZES: [[u32; 2]; 3] = [[8, 8], [16, 16], [40, 24]];
+
+/// The largest error over every gradient and size, and how many pixels of
+/// all are over 1/255.
+fn worst(r: &mut Renderer, p: &PreparedSetup) -> (f32, usize) {
+    worst_of(r, p, &GRADIENTS)
+}
+
+/// [`worst`] over `gradients` only.
+fn worst_of(r: &mut Renderer, p: &PreparedSetup, gradients: &[[[f32; 3]; 4]]) -> (f32, usize) {
+    let mut out = (0.0f32, 0);
+    for &corners in gradients {
+        for size in SIZES {
+            let e = pixel_errors(r, p, corners, size);
+            out.0 = e.iter().copied().fold(out.0, f32::max);
+            out.1 += e.iter().filter(|&&x| x > 1.0).count();
+        }
+    }
+    out
+}
+
+/// Pixels (of every gradient and size) where `a` and `b` render
+/// differently by more than 64/255 in some channel.
+fn differing_pixels(r: &mut Renderer, a: &PreparedSetup, b: &PreparedSetup) -> usize {
+    let mut n = 0;
+    for corners in GRADIENTS {
+        for size in SIZES {
+            let (v, count) = direction_gradient(corners);
+            let draw = |r: &mut Renderer, p: &PreparedSetup| {
+                r.draw(p, "cube mip test", &v, count, size, [0.0; 4], 1)
+                    .unwrap_or_else(|e| panic!("render failed: {e}"))
+                    .rgba8
+            };
+            let (x, y) = (draw(r, a), draw(r, b));
+            n += x
+                .chunks_exact(4)
+                .zip(y.chunks_exact(4))
+                .filter(|(p, q)| p.iter().zip(*q).any(|(&c, &d)| c.abs_diff(d) > 64))
+                .count();
+        }
+    }
+    n
+}
+
+#[test]
+fn point_mips_on_a_cube_read_the_level_the_reference_reads() {
+    // A wrong level flips whole channels of the checker cube (0 vs 128 or
+    // 255), so "within 1/255 everywhere" means the same level everywhere.
+    with_renderer(|r| {
+        for filter in [TextureFilter::Point, TextureFilter::Linear] {
+            let p = mip_setup(checker_cube(16), MipFilter::Point, filter);
+            let (max, over) = worst(r, &p);
+            eprintln!("cube, MIPFILTER POINT, {filter:?}: max {max:.2}/255, {over} pixels over 1/255");
+            assert!(max <= 1.0, "{filter:?}: {max}/255 ({over} pixels over 1/255)");
+            // The draws do minify: without mips they look different.
+            let flat = mip_setup(checker_cube(16), MipFilter::None, filter);
+            let changed = differing_pixels(r, &p, &flat);
+            eprintln!("  {changed} pixels differ from level 0 by more than 64/255");
+            assert!(changed > 50, "only {changed} pixels read below level 0");
+        }
+        // MAXMIPLEVEL 1 (no level above 1) and MIPMAPLODBIAS +1.
+        let mut p = mip_setup(checker_cube(16), MipFilter::Point, TextureFilter::Linear);
+        p.setup.samplers[0].max_mip_level = 1;
+        p.setup.samplers[0].mip_lod_bias = 1.0;
+        let (max, over) = worst(r, &p);
+        eprintln!("cube, MAXMIPLEVEL 1, MIPMAPLODBIAS 1: max {max:.2}/255, {over} pixels over 1/255");
+        assert!(max <= 1.0, "{max}/255 ({over} pixels over 1/255)");
+    });
+}
+
+#[test]
+fn linear_mips_on_a_cube_blend_levels_like_the_reference() {
+    // On one face (gradient 0) lavapipe blends as the reference does.
+    // Across face edges (gradients 1 and 2), where the major axis changes
+    // within 2×2 quads and |r_A| varies fast, its blend weight frac(λ) differs from
+    // the reference's by up to about 0.02 (measured 5.31/255 on this
+    // texture, whose neighbouring levels differ by up to 255 in a channel;
+    // per-quad λ, tried, is far worse, so lavapipe's λ is per pixel like the
+    // reference's): the bound there is 6/255, far below a wrong level's 64/255.
+    with_renderer(|r| {
+        let p = mip_setup(checker_cube(16), MipFilter::Linear, TextureFilter::Linear);
+        let (max, over) = worst_of(r, &p, &GRADIENTS[..1]);
+        eprintln!("cube, MIPFILTER LINEAR, one face: max {max:.2}/255, {over} pixels over 1/255");
+        assert!(max <= 1.0, "trilinear cube on one face differs by {max}/255");
+        let (max, over) = worst_of(r, &p, &GRADIENTS[1..]);
+        eprintln!("cube, MIPFILTER LINEAR, across edges: max {max:.2}/255, {over} pixels over 1/255");
+        assert!(max <= 6.0, "trilinear cube differs by {max}/255");
+        let flat = mip_setup(checker_cube(16), MipFilter::None, TextureFilter::Linear);
+        let changed = differing_pixels(r, &p, &flat);
+        eprintln!("  {changed} pixels differ from level 0 by more than 64/255");
+        assert!(changed > 50, "only {changed} pixels read below level 0");
+    });
+}
+
+#[test]
+fn a_minified_normalisation_cube_matches_the_reference() {
+    // 32² faces seen 16 or 40 pixels across five faces: levels 1–3, whose
+    // box-filtered texels average directions (shorter than unit length).
+    with_renderer(|r| {
+        for mip in [MipFilter::Point, MipFilter::Linear] {
+            let p = mip_setup(
+                CubeTexture::normalization(32).stacked(),
+                mip,
+                TextureFilter::Linear,
+            );
+            let (max, over) = worst(r, &p);
+            eprintln!("normalisation cube, MIPFILTER {mip:?}: max {max:.2}/255, {over} pixels over 1/255");
+            assert!(max <= 1.0, "{mip:?}: {max}/255 ({over} pixels over 1/255)");
+        }
+    });
+}
