@@ -84,11 +84,18 @@ fn pixel_errors(r: &mut Renderer, p: &PreparedSetup, corners: [[f32; 3]; 4], siz
     let mut errors = Vec::new();
     let rho = |s: &texstage::raster::Sample, maxnorm: bool| {
         let d = &s.texcoord_derivatives[0];
-        let dir = [s.inputs.texcoords[0][0], s.inputs.texcoords[0][1], s.inputs.texcoords[0][2]];
+        let dir = [
+            s.inputs.texcoords[0][0],
+            s.inputs.texcoords[0][1],
+            s.inputs.texcoords[0][2],
+        ];
         let fx = texstage_reference::cube::face_derivatives(dir, [d.dx[0], d.dx[1], d.dx[2]]);
         let fy = texstage_reference::cube::face_derivatives(dir, [d.dy[0], d.dy[1], d.dy[2]]);
-        if maxnorm { fx[0].abs().max(fx[1].abs()).max(fy[0].abs()).max(fy[1].abs()) } else {
-        fx[0].hypot(fx[1]).max(fy[0].hypot(fy[1])) }
+        if maxnorm {
+            fx[0].abs().max(fx[1].abs()).max(fy[0].abs()).max(fy[1].abs())
+        } else {
+            fx[0].hypot(fx[1]).max(fy[0].hypot(fy[1]))
+        }
     };
     for (i, s) in samples.iter().enumerate() {
         let s = s.as_ref().expect("the quad covers the target");
@@ -97,7 +104,10 @@ fn pixel_errors(r: &mut Renderer, p: &PreparedSetup, corners: [[f32; 3]; 4], siz
             let k = rho(&s, true) / rho(&s, false);
             if k.is_finite() {
                 let d = &mut s.texcoord_derivatives[0];
-                for c in 0..4 { d.dx[c] *= k; d.dy[c] *= k; }
+                for c in 0..4 {
+                    d.dx[c] *= k;
+                    d.dy[c] *= k;
+                }
             }
         }
         let s = &s;
@@ -261,5 +271,49 @@ fn a_minified_normalisation_cube_matches_the_reference() {
             eprintln!("normalisation cube, MIPFILTER {mip:?}: max {max:.2}/255, {over} pixels over 1/255");
             assert!(max <= 1.0, "{mip:?}: {max}/255 ({over} pixels over 1/255)");
         }
+    });
+}
+
+/// The vector lengths a normalisation cube (decoded as (c − 128)/127)
+/// gives over `corners` on a `size` target.
+fn normal_lengths(r: &mut Renderer, p: &PreparedSetup, corners: [[f32; 3]; 4], size: [u32; 2]) -> Vec<f32> {
+    let (v, n) = direction_gradient(corners);
+    let out = r
+        .draw(p, "normalisation cube", &v, n, size, [0.0; 4], 1)
+        .unwrap_or_else(|e| panic!("render failed: {e}"));
+    out.rgba8
+        .chunks_exact(4)
+        .map(|px| {
+            px[..3]
+                .iter()
+                .map(|&c| ((f32::from(c) - 128.0) / 127.0).powi(2))
+                .sum::<f32>()
+                .sqrt()
+        })
+        .collect()
+}
+
+#[test]
+fn a_minified_normalisation_cube_returns_shortened_vectors() {
+    // The box filter averages directions: where the vector turns by tens of
+    // degrees per pixel (the wide view on 8×8 pixels, 143° across, about
+    // 18° a pixel), the levels it reads hold vectors under unit length
+    // (measured: shortest 0.907, against 0.994 at level 0); without
+    // mips every texel is a unit vector. In a DOT3 scene this happens only
+    // where the light vector turns that fast, a few pixels around the
+    // light's foot (measured: 12 of 128² pixels under 0.95 with the light
+    // 0.01 above a bumped plane), which is why no scene shows it.
+    with_renderer(|r| {
+        let cube = || CubeTexture::normalization(32).stacked();
+        let mipped = mip_setup(cube(), MipFilter::Linear, TextureFilter::Linear);
+        let flat = mip_setup(cube(), MipFilter::None, TextureFilter::Linear);
+        let min = |l: Vec<f32>| l.into_iter().fold(f32::MAX, f32::min);
+        let (with, without) = (
+            min(normal_lengths(r, &mipped, GRADIENTS[2], [8, 8])),
+            min(normal_lengths(r, &flat, GRADIENTS[2], [8, 8])),
+        );
+        eprintln!("shortest vector: with mips {with:.3}, without {without:.3}");
+        assert!(without > 0.98, "level 0 holds unit vectors: {without}");
+        assert!(with < 0.95, "the levels average directions: {with}");
     });
 }
