@@ -82,35 +82,8 @@ fn pixel_errors(r: &mut Renderer, p: &PreparedSetup, corners: [[f32; 3]; 4], siz
     let samplers = texstage::samplers::reference_samplers(&p.setup);
     let samples = texstage::raster::rasterize(&v, size);
     let mut errors = Vec::new();
-    let rho = |s: &texstage::raster::Sample, maxnorm: bool| {
-        let d = &s.texcoord_derivatives[0];
-        let dir = [
-            s.inputs.texcoords[0][0],
-            s.inputs.texcoords[0][1],
-            s.inputs.texcoords[0][2],
-        ];
-        let fx = texstage_reference::cube::face_derivatives(dir, [d.dx[0], d.dx[1], d.dx[2]]);
-        let fy = texstage_reference::cube::face_derivatives(dir, [d.dy[0], d.dy[1], d.dy[2]]);
-        if maxnorm {
-            fx[0].abs().max(fx[1].abs()).max(fy[0].abs()).max(fy[1].abs())
-        } else {
-            fx[0].hypot(fx[1]).max(fy[0].hypot(fy[1]))
-        }
-    };
     for (i, s) in samples.iter().enumerate() {
         let s = s.as_ref().expect("the quad covers the target");
-        let mut s = s.clone();
-        if std::env::var_os("CUBE_MAXNORM").is_some() {
-            let k = rho(&s, true) / rho(&s, false);
-            if k.is_finite() {
-                let d = &mut s.texcoord_derivatives[0];
-                for c in 0..4 {
-                    d.dx[c] *= k;
-                    d.dy[c] *= k;
-                }
-            }
-        }
-        let s = &s;
         let want = evaluate_pixel_kinds::<FloatArith>(
             &p.setup,
             &textures,
