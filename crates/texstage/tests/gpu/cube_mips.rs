@@ -98,6 +98,23 @@ fn pixel_errors(r: &mut Renderer, p: &PreparedSetup, corners: [[f32; 3]; 4], siz
         let err = (0..4)
             .map(|c| (f32::from(got[c]) - want[c].clamp(0.0, 1.0) * 255.0).abs())
             .fold(0.0, f32::max);
+        if err > 3.0 {
+            let d = &s.texcoord_derivatives[0];
+            let t = &p.setup.stages[0].transform;
+            let tc = s.inputs.texcoords[0];
+            let m = |v: [f32; 4]| -> [f32; 3] {
+                std::array::from_fn(|j| (0..4).map(|i| v[i] * t.matrix[4 * i + j]).sum())
+            };
+            let dir = m(tc);
+            let fx = texstage_reference::cube::face_derivatives(dir, m(d.dx));
+            let fy = texstage_reference::cube::face_derivatives(dir, m(d.dy));
+            let lam = (fx[0].hypot(fx[1]).max(fy[0].hypot(fy[1])) * 16.0).log2();
+            eprintln!(
+                "px {i} size {size:?} got {got:?} want {:?} dir {dir:?} face {:?} lambda {lam}",
+                want.map(|c| c * 255.0),
+                texstage_reference::cube::face_coords(dir)
+            );
+        }
         errors.push(err);
     }
     errors
@@ -288,5 +305,37 @@ fn a_minified_normalisation_cube_returns_shortened_vectors() {
         eprintln!("shortest vector: with mips {with:.3}, without {without:.3}");
         assert!(without > 0.98, "level 0 holds unit vectors: {without}");
         assert!(with < 0.95, "the levels average directions: {with}");
+    });
+}
+
+#[test]
+fn a_texture_matrix_changes_the_cube_footprint_like_the_reference() {
+    // COUNT3 with a matrix that stretches x by 3, squashes z to 0.5 and
+    // adds x into y: the GPU differentiates the transformed direction, the
+    // reference transforms the coordinate's derivatives (the map is
+    // linear). Point mips, so a different level shows as a flipped channel.
+    // Measured: one pixel of 2560, near the +X/+Z edge with the reference's
+    // λ at 1.56, reads level 1 on lavapipe and level 2 in the reference
+    // (lavapipe's λ about 0.06 lower there: the residual the trilinear test
+    // bounds); all others agree within 1/255. So at most 2 pixels may flip.
+    with_renderer(|r| {
+        let mut p = mip_setup(checker_cube(16), MipFilter::Point, TextureFilter::Linear);
+        #[rustfmt::skip]
+        let matrix = [
+            3.0, 1.0, 0.0, 0.0,
+            0.0, 1.0, 0.0, 0.0,
+            0.0, 0.0, 0.5, 0.0,
+            0.0, 0.0, 0.0, 1.0,
+        ];
+        p.setup.stages[0].transform = texstage_model::stage::TextureTransform { flags: 3, matrix };
+        let (max, over) = worst_of(r, &p, &GRADIENTS[..2]);
+        eprintln!("cube, COUNT3 matrix, MIPFILTER POINT: max {max:.2}/255, {over} pixels over 1/255");
+        assert!(over <= 2, "{over} pixels over 1/255 (max {max}/255)");
+        let plain = mip_setup(checker_cube(16), MipFilter::Point, TextureFilter::Linear);
+        let changed = differing_pixels(r, &p, &plain);
+        assert!(
+            changed > 50,
+            "the matrix should change what is read: {changed} pixels"
+        );
     });
 }
