@@ -270,6 +270,18 @@ mod tests {
         let d = sample_at(&data, [64, 64], 3, 60).unwrap().texcoord_derivatives[0];
         assert!((d.dx[0] - 1.0 / 64.0).abs() < 1e-6, "{d:?}");
         assert!(d.dy[0].abs() < 1e-6 && d.dx[1].abs() < 1e-6, "{d:?}");
+        // w (for cube maps) is differentiated too: w = 2u here, dw/dx = 2/64.
+        let mut data = vertex(-1.0, -1.0, 1.0, 0.0);
+        data.extend(vertex(1.0, -1.0, 1.0, 1.0));
+        data.extend(vertex(-1.0, 1.0, 1.0, 0.0));
+        for v in data.chunks_exact_mut(FLOATS) {
+            v[14] = 2.0 * v[12];
+        }
+        let d = sample_at(&data, [64, 64], 3, 60).unwrap().texcoord_derivatives[0];
+        assert!(
+            (d.dx[2] - 2.0 / 64.0).abs() < 1e-6 && d.dy[2].abs() < 1e-6,
+            "{d:?}"
+        );
         // Under perspective both pixels of a quad share the quad's difference.
         let mut data = vertex(-1.0, -1.0, 1.0, 0.0);
         data.extend(vertex(1.0, -1.0, 2.0, 1.0));
