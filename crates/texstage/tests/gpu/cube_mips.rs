@@ -225,12 +225,13 @@ fn point_mips_on_a_cube_read_the_level_the_reference_reads() {
 #[test]
 fn linear_mips_on_a_cube_blend_levels_like_the_reference() {
     // On one face (gradient 0) lavapipe blends as the reference does.
-    // Across face edges (gradients 1 and 2), where the major axis changes
-    // within 2×2 quads and |r_A| varies fast, its blend weight frac(λ) differs from
-    // the reference's by up to about 0.02 (measured 5.31/255 on this
-    // texture, whose neighbouring levels differ by up to 255 in a channel;
-    // per-quad λ, tried, is far worse, so lavapipe's λ is per pixel like the
-    // reference's): the bound there is 6/255, far below a wrong level's 64/255.
+    // Across face edges (gradients 1 and 2), where |r_A| varies fast,
+    // lavapipe's λ is lower than the reference's: probed from frac(λ) on
+    // the wide view's ±X/±Y faces, by up to 0.06, 0.03 on average over 515
+    // pixels, never higher (the signature of an approximate log2; per-quad
+    // and max-norm ρ, tried, are far worse). On this texture, whose
+    // neighbouring levels differ by up to 255 in a channel, that measured
+    // 5.31/255: the bound there is 6/255, far below a wrong level's 64/255.
     with_renderer(|r| {
         let p = mip_setup(checker_cube(16), MipFilter::Linear, TextureFilter::Linear);
         let (max, over) = worst_of(r, &p, &GRADIENTS[..1]);
