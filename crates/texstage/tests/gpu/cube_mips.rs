@@ -70,8 +70,11 @@ fn direction_gradient(corners: [[f32; 3]; 4]) -> (Vec<f32>, u32) {
 }
 
 /// Per-pixel largest channel error (in 1/255) of the GPU against the
-/// reference, with the reference fed the CPU rasteriser's inputs and
-/// 2×2-quad derivatives.
+/// reference, with the reference fed the GPU's own interpolants and coarse
+/// derivatives (`texstage::capture`): the quad's diagonal runs through
+/// pixel centres on the square targets, and there the CPU rasteriser's tie
+/// rule picks the other triangle (whose plane differs by the corners'
+/// jitter) than the device's.
 fn pixel_errors(r: &mut Renderer, p: &PreparedSetup, corners: [[f32; 3]; 4], size: [u32; 2]) -> Vec<f32> {
     let (v, n) = direction_gradient(corners);
     let out = r
@@ -80,7 +83,10 @@ fn pixel_errors(r: &mut Renderer, p: &PreparedSetup, corners: [[f32; 3]; 4], siz
     let chains = reference_chains(p);
     let textures = chain_refs(&chains);
     let samplers = texstage::samplers::reference_samplers(&p.setup);
-    let samples = texstage::raster::rasterize(&v, size);
+    let samples = r
+        .capture_interpolants(&v, n, size, [0], texstage::render::DrawOptions::default(), false)
+        .unwrap_or_else(|e| panic!("capture failed: {e}"))
+        .samples;
     let mut errors = Vec::new();
     for (i, s) in samples.iter().enumerate() {
         let s = s.as_ref().expect("the quad covers the target");
@@ -224,21 +230,24 @@ fn point_mips_on_a_cube_read_the_level_the_reference_reads() {
 
 #[test]
 fn linear_mips_on_a_cube_blend_levels_like_the_reference() {
-    // On one face (gradient 0) lavapipe blends as the reference does.
-    // Across face edges (gradients 1 and 2), where |r_A| varies fast,
-    // lavapipe's λ is lower than the reference's: probed from frac(λ) on
-    // the wide view's ±X/±Y faces, by up to 0.06, 0.03 on average over 515
-    // pixels, never higher (the signature of an approximate log2; per-quad
-    // and max-norm ρ, tried, are far worse). On this texture, whose
-    // neighbouring levels differ by up to 255 in a channel, that measured
-    // 5.31/255: the bound there is 6/255, far below a wrong level's 64/255.
+    // lavapipe's λ for a linear mip filter is not the spec's log2: probed
+    // from frac(λ) on this texture (GPU interpolants, 501 pixels; the test
+    // `lavapipe_cube_lambda_is_a_piecewise_linear_log2_for_linear_mips`), it is
+    // ½·(e + m − 1) for ρ² = m·2^e (a piecewise-linear log2 of ρ², as
+    // gallivm's fast log2 is) within ±0.004, i.e. 0 to 0.043 below the
+    // reference's exact ½·log2(ρ²), 0.029 on average. A blend weight off by
+    // 0.043 between levels that differ by up to 128 in a channel (the
+    // checker against its flattened next level) is 5.5/255; measured 5.31/255
+    // over the views that cross face edges, 0.54/255 on the one-face view
+    // (mostly magnified, λ ≤ 0). The bound is 6/255,
+    // far below a wrong level's 64/255 or more.
     with_renderer(|r| {
         let p = mip_setup(checker_cube(16), MipFilter::Linear, TextureFilter::Linear);
         let (max, over) = worst_of(r, &p, &GRADIENTS[..1]);
         eprintln!("cube, MIPFILTER LINEAR, one face: max {max:.2}/255, {over} pixels over 1/255");
         assert!(max <= 1.0, "trilinear cube on one face differs by {max}/255");
         let (max, over) = worst_of(r, &p, &GRADIENTS[1..]);
-        eprintln!("cube, MIPFILTER LINEAR, across edges: max {max:.2}/255, {over} pixels over 1/255");
+        eprintln!("cube, MIPFILTER LINEAR, across face edges: max {max:.2}/255, {over} pixels over 1/255");
         assert!(max <= 6.0, "trilinear cube differs by {max}/255");
         let flat = mip_setup(checker_cube(16), MipFilter::None, TextureFilter::Linear);
         let changed = differing_pixels(r, &p, &flat);
@@ -315,10 +324,6 @@ fn a_texture_matrix_changes_the_cube_footprint_like_the_reference() {
     // adds x into y: the GPU differentiates the transformed direction, the
     // reference transforms the coordinate's derivatives (the map is
     // linear). Point mips, so a different level shows as a flipped channel.
-    // Measured: one pixel of 2560, near the +X/+Z edge with the reference's
-    // λ at 1.56, reads level 1 on lavapipe and level 2 in the reference
-    // (lavapipe's λ about 0.06 lower there: the residual the trilinear test
-    // bounds); all others agree within 1/255. So at most 2 pixels may flip.
     with_renderer(|r| {
         let mut p = mip_setup(checker_cube(16), MipFilter::Point, TextureFilter::Linear);
         #[rustfmt::skip]
@@ -331,12 +336,133 @@ fn a_texture_matrix_changes_the_cube_footprint_like_the_reference() {
         p.setup.stages[0].transform = texstage_model::stage::TextureTransform { flags: 3, matrix };
         let (max, over) = worst_of(r, &p, &GRADIENTS[..2]);
         eprintln!("cube, COUNT3 matrix, MIPFILTER POINT: max {max:.2}/255, {over} pixels over 1/255");
-        assert!(over <= 2, "{over} pixels over 1/255 (max {max}/255)");
+        assert!(max <= 1.0, "{max}/255 ({over} pixels over 1/255)");
         let plain = mip_setup(checker_cube(16), MipFilter::Point, TextureFilter::Linear);
         let changed = differing_pixels(r, &p, &plain);
         assert!(
             changed > 50,
             "the matrix should change what is read: {changed} pixels"
+        );
+    });
+}
+
+#[test]
+fn captured_derivatives_of_all_four_components_match_the_cpu_rasteriser() {
+    // The capture records dFdxCoarse/dFdyCoarse of u, v, w and q (cube maps
+    // need w, which varies here: z runs 1 → 3 down the quad). Away from
+    // the triangles' shared edge they must be the CPU rasteriser's 2×2-quad
+    // differences. On the edge (the diagonal runs through pixel centres on
+    // this square target) the device's tie rule and the CPU rasteriser's
+    // pick different triangles, whose planes differ by the corners' jitter:
+    // those pixels are left out and counted.
+    with_renderer(|r| {
+        let size = [16, 16];
+        let (v, n) = direction_gradient(GRADIENTS[0]);
+        let captured = r
+            .capture_interpolants(&v, n, size, [0], texstage::render::DrawOptions::default(), false)
+            .unwrap_or_else(|e| panic!("capture failed: {e}"));
+        let cpu = texstage::raster::rasterize(&v, size);
+        let (mut worst, mut on_edge, mut dw) = (0.0f32, 0, 0.0f32);
+        for (c, g) in cpu.iter().zip(&captured.samples) {
+            let c = c.as_ref().expect("covered");
+            let g = g.as_ref().expect("the GPU covered it too");
+            if c.edge_distance < 0.5 {
+                on_edge += 1;
+                continue;
+            }
+            let (cd, gd) = (c.texcoord_derivatives[0], g.texcoord_derivatives[0]);
+            for k in 0..4 {
+                worst = worst
+                    .max((cd.dx[k] - gd.dx[k]).abs())
+                    .max((cd.dy[k] - gd.dy[k]).abs());
+            }
+            dw = dw.max(gd.dy[2].abs());
+        }
+        eprintln!("largest derivative difference {worst:e} ({on_edge} edge pixels left out), |dw/dy| {dw}");
+        assert!(dw > 0.1, "w should vary down the quad: {dw}");
+        assert!(worst < 1e-5, "captured derivatives differ by {worst}");
+        assert!(on_edge <= 2 * 16, "{on_edge} pixels on the edge");
+    });
+}
+
+#[test]
+fn lavapipe_cube_lambda_is_a_piecewise_linear_log2_for_linear_mips() {
+    // What the trilinear bound rests on, measured: with POINT filtering and
+    // LINEAR mips, channel k of the checker cube at λ in (k, k + 1) blends a
+    // 0 or 255 texel of level k with 128 (flat at level k + 1), so
+    // frac(λ) = |out − v| / |128 − v|. The device's frac(λ) is compared with
+    // ½·(e + m − 1) for ρ² = m·2^e, ρ from the GPU's own derivatives by the
+    // Vulkan cube rule (texstage-reference `cube.rs`), over every probed
+    // pixel away from integer λ (where the checker cannot tell).
+    with_renderer(|r| {
+        let p = mip_setup(checker_cube(16), MipFilter::Linear, TextureFilter::Point);
+        let chains = reference_chains(&p);
+        let textures = chain_refs(&chains);
+        let samplers = texstage::samplers::reference_samplers(&p.setup);
+        let (mut probed, mut worst_fast, mut worst_exact) = (0, 0.0f64, 0.0f64);
+        for corners in GRADIENTS {
+            for size in SIZES {
+                let (v, n) = direction_gradient(corners);
+                let out = r
+                    .draw(&p, "cube lambda probe", &v, n, size, [0.0; 4], 1)
+                    .unwrap_or_else(|e| panic!("render failed: {e}"))
+                    .rgba8;
+                let samples = r
+                    .capture_interpolants(&v, n, size, [0], texstage::render::DrawOptions::default(), false)
+                    .unwrap_or_else(|e| panic!("capture failed: {e}"))
+                    .samples;
+                for (i, s) in samples.iter().enumerate() {
+                    let s = s.as_ref().expect("covered");
+                    let d = &s.texcoord_derivatives[0];
+                    let dir = [
+                        s.inputs.texcoords[0][0],
+                        s.inputs.texcoords[0][1],
+                        s.inputs.texcoords[0][2],
+                    ];
+                    let face =
+                        |d: [f32; 4]| texstage_reference::cube::face_derivatives(dir, [d[0], d[1], d[2]]);
+                    let (fx, fy) = (face(d.dx), face(d.dy));
+                    let sq = |f: [f32; 2]| f64::from(f[0]).powi(2) + f64::from(f[1]).powi(2);
+                    let rho2 = sq(fx).max(sq(fy)) * 16.0 * 16.0;
+                    let exact = 0.5 * rho2.log2();
+                    let e = rho2.log2().floor();
+                    let fast = 0.5 * (e + rho2 / e.exp2() - 1.0);
+                    let near_integer = (exact - exact.round()).abs() < 0.06;
+                    if !(0.0..4.0).contains(&exact) || near_integer || fast.floor() != exact.floor() {
+                        continue;
+                    }
+                    let k = exact.floor() as usize;
+                    let want = evaluate_pixel_kinds::<FloatArith>(
+                        &p.setup,
+                        &textures,
+                        &p.cubes,
+                        &samplers,
+                        &s.inputs,
+                        Some(&s.texcoord_derivatives),
+                    )
+                    .expect("reference evaluates")
+                    .color;
+                    // The level-k texel: 0 or 255 (the reference read it too).
+                    let texel = if want[k] < 0.5 { 0.0 } else { 255.0 };
+                    let frac = (f64::from(out[4 * i + k]) - texel) / (128.0 - texel);
+                    worst_fast = worst_fast.max((frac - fast.fract()).abs());
+                    worst_exact = worst_exact.max((frac - exact.fract()).abs());
+                    probed += 1;
+                }
+            }
+        }
+        eprintln!(
+            "frac(λ) over {probed} pixels: within {worst_fast:.4} of ½(e + m − 1), {worst_exact:.4} of ½log2(ρ²)"
+        );
+        assert!(probed > 300, "only {probed} pixels probed");
+        // 1/255 of output is 1/128 of frac(λ): the quantisation bound.
+        assert!(
+            worst_fast < 1.0 / 128.0,
+            "not the piecewise-linear log2: {worst_fast}"
+        );
+        assert!(
+            worst_exact > 0.02,
+            "lavapipe now matches the exact log2: update the docs"
         );
     });
 }
