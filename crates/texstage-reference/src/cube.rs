@@ -34,7 +34,10 @@
 //! size×size image for "Scale Factor Operation, Level-of-Detail Operation"
 //! ([`crate::lod`]). The spec writes ∂r_A; with r_A the signed major
 //! component, |r_A|'s derivative is sign(r_A)·∂r_A, used here. Filter and
-//! level blending are the 2D ones (`crate::lod::filter_levels`).
+//! level blending are the 2D ones (`crate::lod::filter_levels`). This is
+//! the spec's exact λ; lavapipe's, for LINEAR mips, is measured to be a
+//! piecewise-linear log2 up to 0.043 lower (docs/scene-format.md, "Cube
+//! textures"), which the GPU tests bound rather than model.
 
 use texstage_model::texture::TextureImage;
 

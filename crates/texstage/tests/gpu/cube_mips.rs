@@ -9,7 +9,8 @@
 //!
 //! Directions vary across one full-screen quad (each corner its own), so
 //! the derivatives and λ vary from pixel to pixel and cross level
-//! boundaries.
+//! boundaries. The reference is fed the GPU's captured interpolants and
+//! derivatives (`texstage::capture`).
 
 use texstage::{PreparedSetup, Renderer};
 use texstage_model::cube::CubeTexture;
