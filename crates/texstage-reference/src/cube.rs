@@ -229,7 +229,9 @@ fn seamless_texel(image: &TextureImage, size: u32, face: usize, x: i64, y: i64) 
 }
 
 /// The direction through face coordinates (sc, tc) of `face`: the face
-/// table solved for (rx, ry, rz) with |ma| = 1.
+/// table solved for (rx, ry, rz) with |ma| = 1. The model's normalisation
+/// cube generator has its own copy (`texstage_model::cube::face_direction`)
+/// on purpose: the oracle does not borrow the table it checks.
 fn direction(face: usize, sc: f32, tc: f32) -> [f32; 3] {
     match face {
         0 => [1.0, -tc, -sc],
@@ -244,6 +246,22 @@ fn direction(face: usize, sc: f32, tc: f32) -> [f32; 3] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// 2×2 faces stacked; face f, texel i holds red 40 f + i.
+    fn numbered_cube() -> TextureImage {
+        let mut rgba8 = Vec::new();
+        for f in 0..6u8 {
+            for i in 0..4u8 {
+                rgba8.extend([40 * f + i, 0, 0, 255]);
+            }
+        }
+        TextureImage {
+            width: 2,
+            height: 12,
+            rgba8,
+            rgba16f: Vec::new(),
+        }
+    }
 
     #[test]
     fn axis_directions_hit_face_centres() {
@@ -281,19 +299,7 @@ mod tests {
 
     #[test]
     fn texels_beyond_an_edge_come_from_the_adjacent_face() {
-        // Face f, texel i holds red 40 f + i (2x2 faces).
-        let mut rgba8 = Vec::new();
-        for f in 0..6u8 {
-            for i in 0..4u8 {
-                rgba8.extend([40 * f + i, 0, 0, 255]);
-            }
-        }
-        let img = TextureImage {
-            width: 2,
-            height: 12,
-            rgba8,
-            rgba16f: Vec::new(),
-        };
+        let img = numbered_cube();
         let red = |face, x, y| (seamless_texel(&img, 2, face, x, y)[0] * 255.0).round() as u8;
         // Right of +X (sc > 1: z < 0 wins) is -Z's left column (sc' = -rx < 0):
         // +X texel (2, 0) -> -Z texel (0, 0) = 200.
@@ -308,19 +314,7 @@ mod tests {
 
     #[test]
     fn point_sampling_reads_the_selected_face() {
-        // A 2x2-per-face cube whose face f has red = 40 f + texel index.
-        let mut rgba8 = Vec::new();
-        for f in 0..6u8 {
-            for i in 0..4u8 {
-                rgba8.extend([40 * f + i, 0, 0, 255]);
-            }
-        }
-        let img = TextureImage {
-            width: 2,
-            height: 12,
-            rgba8,
-            rgba16f: Vec::new(),
-        };
+        let img = numbered_cube();
         let s = SamplerState::default();
         let red = |d| (sample_cube(&img, &s, d)[0] * 255.0).round() as u8;
         // -Z face, (s, t) = (0.25, 0.25): texel 0.
