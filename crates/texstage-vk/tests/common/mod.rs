@@ -6,7 +6,9 @@
 use glslang::{
     Compiler, CompilerOptions, ShaderInput, ShaderSource, ShaderStage, SpirvVersion, Target, VulkanVersion,
 };
-use texstage_vk::{take_validation_messages, Context, ContextDesc, ValidationMode, VertexAttribute};
+use texstage_vk::{
+    take_validation_messages, Context, ContextDesc, PipelineDesc, Topology, ValidationMode, VertexAttribute,
+};
 
 /// Compiles GLSL 450 for Vulkan 1.1 / SPIR-V 1.3; panics with the log.
 pub fn compile(src: &str, stage: ShaderStage) -> Vec<u32> {
@@ -139,5 +141,28 @@ pub fn assert_close(actual: &[u8], expected: &[u8], tol: u8, what: &str) {
             i / 4,
             i % 4
         );
+    }
+}
+
+/// The pipeline most tests draw with: the [`ATTRIBUTES`] layout, a
+/// triangle list, no blending, the RGBA8 target.
+pub fn quad_desc<'a>(
+    name: &'a str,
+    vertex_spirv: &'a [u32],
+    fragment_spirv: &'a [u32],
+    uniform_binding: Option<u32>,
+    sampler_bindings: &'a [u32],
+) -> PipelineDesc<'a> {
+    PipelineDesc {
+        name,
+        vertex_spirv,
+        fragment_spirv,
+        vertex_stride: STRIDE,
+        attributes: &ATTRIBUTES,
+        topology: Topology::TriangleList,
+        uniform_binding,
+        sampler_bindings,
+        blend: None,
+        target_format: Default::default(),
     }
 }

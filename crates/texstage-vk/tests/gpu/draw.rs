@@ -2,7 +2,9 @@
 
 use texstage_vk::{AddressMode, BlendState, DrawInputs, Filter, PipelineDesc, TextureData, Topology};
 
-use crate::common::{assert_close, fs, quad, unorm8, vs, with_context, ATTRIBUTES, PASSTHROUGH_VS, STRIDE};
+use crate::common::{
+    assert_close, fs, quad, quad_desc, unorm8, vs, with_context, ATTRIBUTES, PASSTHROUGH_VS, STRIDE,
+};
 
 const UBO_COLOR_FS: &str = "#version 450
 layout(set = 0, binding = 0) uniform Params { vec4 color; } params;
@@ -21,18 +23,7 @@ fn gpu_ubo_color_fills_every_pixel() {
     with_context(|ctx| {
         let (v, f) = (vs(PASSTHROUGH_VS), fs(UBO_COLOR_FS));
         let pipeline = ctx
-            .create_pipeline(&PipelineDesc {
-                name: "ubo-color",
-                vertex_spirv: &v,
-                fragment_spirv: &f,
-                vertex_stride: STRIDE,
-                attributes: &ATTRIBUTES,
-                topology: Topology::TriangleList,
-                uniform_binding: Some(0),
-                sampler_bindings: &[],
-                blend: None,
-                target_format: Default::default(),
-            })
+            .create_pipeline(&quad_desc("ubo-color", &v, &f, Some(0), &[]))
             .expect("create_pipeline");
         // 0.2 * 255 = 51, 0.4 * 255 = 102, 0.6 * 255 = 153: exact in UNORM8.
         let color = [0.2f32, 0.4, 0.6, 1.0];
@@ -77,18 +68,7 @@ fn gpu_texture_nearest_texels_come_back_exactly_row0_on_top() {
     with_context(|ctx| {
         let (v, f) = (vs(PASSTHROUGH_VS), fs(TEXTURE_FS));
         let pipeline = ctx
-            .create_pipeline(&PipelineDesc {
-                name: "texture",
-                vertex_spirv: &v,
-                fragment_spirv: &f,
-                vertex_stride: STRIDE,
-                attributes: &ATTRIBUTES,
-                topology: Topology::TriangleList,
-                uniform_binding: None,
-                sampler_bindings: &[1],
-                blend: None,
-                target_format: Default::default(),
-            })
+            .create_pipeline(&quad_desc("texture", &v, &f, None, &[1]))
             .unwrap();
         #[rustfmt::skip]
         let texels: [u8; 16] = [
@@ -338,18 +318,7 @@ fn gpu_pipeline_is_reusable_across_sizes_and_outlives_context() {
     let ctx = crate::common::context();
     let (v, f) = (vs(PASSTHROUGH_VS), fs(HALF_RED_FS));
     let pipeline = ctx
-        .create_pipeline(&PipelineDesc {
-            name: "reuse",
-            vertex_spirv: &v,
-            fragment_spirv: &f,
-            vertex_stride: STRIDE,
-            attributes: &ATTRIBUTES,
-            topology: Topology::TriangleList,
-            uniform_binding: None,
-            sampler_bindings: &[],
-            blend: None,
-            target_format: Default::default(),
-        })
+        .create_pipeline(&quad_desc("reuse", &v, &f, None, &[]))
         .unwrap();
     let verts = quad([0.0, 0.0, 1.0, 1.0]);
     for (w, h) in [(1, 1), (13, 3), (64, 65)] {
@@ -396,18 +365,7 @@ fn gpu_address_modes_including_mirror_once() {
     with_context(|ctx| {
         let (v, f) = (vs(PASSTHROUGH_VS), fs(FIXED_UV_FS));
         let pipeline = ctx
-            .create_pipeline(&PipelineDesc {
-                name: "address-modes",
-                vertex_spirv: &v,
-                fragment_spirv: &f,
-                vertex_stride: STRIDE,
-                attributes: &ATTRIBUTES,
-                topology: Topology::TriangleList,
-                uniform_binding: None,
-                sampler_bindings: &[1],
-                blend: None,
-                target_format: Default::default(),
-            })
+            .create_pipeline(&quad_desc("address-modes", &v, &f, None, &[1]))
             .unwrap();
         let texels: [u8; 8] = [10, 20, 30, 40, 200, 150, 100, 50];
         let (a, b) = (&texels[..4], &texels[4..]);

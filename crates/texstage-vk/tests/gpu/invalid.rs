@@ -1,8 +1,8 @@
 //! Bad inputs are `VkError::InvalidInput`, never a panic or a driver call.
 
-use texstage_vk::{DrawInputs, PipelineDesc, TextureData, Topology, VkError};
+use texstage_vk::{DrawInputs, PipelineDesc, TextureData, VkError};
 
-use crate::common::{fs, quad, vs, with_context, ATTRIBUTES, PASSTHROUGH_VS, STRIDE};
+use crate::common::{fs, quad, quad_desc, vs, with_context, ATTRIBUTES, PASSTHROUGH_VS};
 
 const TEXTURE_FS: &str = "#version 450
 layout(set = 0, binding = 1) uniform sampler2D tex0;
@@ -23,18 +23,7 @@ fn expect_invalid<T: std::fmt::Debug>(r: Result<T, VkError>, needle: &str) {
 fn gpu_invalid_draw_inputs_are_rejected() {
     with_context(|ctx| {
         let (v, f) = (vs(PASSTHROUGH_VS), fs(TEXTURE_FS));
-        let desc = PipelineDesc {
-            name: "invalid-inputs",
-            vertex_spirv: &v,
-            fragment_spirv: &f,
-            vertex_stride: STRIDE,
-            attributes: &ATTRIBUTES,
-            topology: Topology::TriangleList,
-            uniform_binding: None,
-            sampler_bindings: &[1],
-            blend: None,
-            target_format: Default::default(),
-        };
+        let desc = quad_desc("invalid-inputs", &v, &f, None, &[1]);
         let pipeline = ctx.create_pipeline(&desc).unwrap();
         let verts = quad([1.0; 4]);
         let texels = [255u8; 16];
@@ -148,18 +137,7 @@ fn gpu_invalid_draw_inputs_are_rejected() {
 fn gpu_shader_layout_mismatch_is_invalid_input() {
     with_context(|ctx| {
         let (v, f) = (vs(PASSTHROUGH_VS), fs(TEXTURE_FS));
-        let base = PipelineDesc {
-            name: "mismatch",
-            vertex_spirv: &v,
-            fragment_spirv: &f,
-            vertex_stride: STRIDE,
-            attributes: &ATTRIBUTES,
-            topology: Topology::TriangleList,
-            uniform_binding: None,
-            sampler_bindings: &[1],
-            blend: None,
-            target_format: Default::default(),
-        };
+        let base = quad_desc("mismatch", &v, &f, None, &[1]);
         // The shader samples binding 1; the layout declares 2.
         expect_invalid(
             ctx.create_pipeline(&PipelineDesc {
@@ -219,18 +197,7 @@ fn gpu_pipeline_from_another_context_is_rejected() {
         let ctx_b = crate::common::context();
         let (v, f) = (vs(PASSTHROUGH_VS), fs(TEXTURE_FS));
         let pipeline = ctx_b
-            .create_pipeline(&PipelineDesc {
-                name: "foreign",
-                vertex_spirv: &v,
-                fragment_spirv: &f,
-                vertex_stride: STRIDE,
-                attributes: &ATTRIBUTES,
-                topology: Topology::TriangleList,
-                uniform_binding: None,
-                sampler_bindings: &[1],
-                blend: None,
-                target_format: Default::default(),
-            })
+            .create_pipeline(&quad_desc("foreign", &v, &f, None, &[1]))
             .unwrap();
         let verts = quad([1.0; 4]);
         let texels = [255u8; 4];

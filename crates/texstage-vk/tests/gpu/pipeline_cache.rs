@@ -2,11 +2,9 @@
 //! corrupt initial data rejected with a reason while the context still
 //! works.
 
-use texstage_vk::{
-    Context, ContextDesc, DrawInputs, PipelineCacheStatus, PipelineDesc, Topology, ValidationMode,
-};
+use texstage_vk::{Context, ContextDesc, DrawInputs, PipelineCacheStatus, ValidationMode};
 
-use crate::common::{assert_no_validation_messages, fs, quad, vs, ATTRIBUTES, PASSTHROUGH_VS, STRIDE};
+use crate::common::{assert_no_validation_messages, fs, quad, quad_desc, vs, PASSTHROUGH_VS};
 
 const COLOR_FS: &str = "#version 450
 layout(location = 0) in vec4 v_color;
@@ -30,18 +28,7 @@ fn context_with(data: Option<Vec<u8>>) -> Context {
 fn draw_works(ctx: &Context) {
     let (v, f) = (vs(PASSTHROUGH_VS), fs(COLOR_FS));
     let pipeline = ctx
-        .create_pipeline(&PipelineDesc {
-            name: "cached",
-            vertex_spirv: &v,
-            fragment_spirv: &f,
-            vertex_stride: STRIDE,
-            attributes: &ATTRIBUTES,
-            topology: Topology::TriangleList,
-            uniform_binding: None,
-            sampler_bindings: &[],
-            blend: None,
-            target_format: Default::default(),
-        })
+        .create_pipeline(&quad_desc("cached", &v, &f, None, &[]))
         .expect("create_pipeline");
     let verts = quad([0.2, 0.4, 0.6, 1.0]);
     let out = ctx

@@ -2,11 +2,9 @@
 //! (explicit LOD, `min_lod`, `mip_lod_bias`), the MAG/MIN choice without
 //! mipmaps, and custom border colours.
 
-use texstage_vk::{
-    AddressMode, BorderColor, DrawInputs, Filter, MipmapMode, PipelineDesc, TextureData, Topology,
-};
+use texstage_vk::{AddressMode, BorderColor, DrawInputs, Filter, MipmapMode, TextureData};
 
-use crate::common::{assert_close, fs, quad, vs, with_context, ATTRIBUTES, PASSTHROUGH_VS, STRIDE};
+use crate::common::{assert_close, fs, quad, quad_desc, vs, with_context, PASSTHROUGH_VS};
 
 /// Samples at `p.xy` with the explicit level of detail `p.z`.
 const LOD_FS: &str = "#version 450
@@ -55,19 +53,8 @@ fn sample_one(
 
 fn lod_pipeline(ctx: &texstage_vk::Context) -> texstage_vk::Pipeline {
     let (v, f) = (vs(PASSTHROUGH_VS), fs(LOD_FS));
-    ctx.create_pipeline(&PipelineDesc {
-        name: "explicit-lod",
-        vertex_spirv: &v,
-        fragment_spirv: &f,
-        vertex_stride: STRIDE,
-        attributes: &ATTRIBUTES,
-        topology: Topology::TriangleList,
-        uniform_binding: Some(0),
-        sampler_bindings: &[1],
-        blend: None,
-        target_format: Default::default(),
-    })
-    .expect("create_pipeline")
+    ctx.create_pipeline(&quad_desc("explicit-lod", &v, &f, Some(0), &[1]))
+        .expect("create_pipeline")
 }
 
 #[test]
