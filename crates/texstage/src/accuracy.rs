@@ -222,9 +222,16 @@ fn compare_passes_on(
     let mut sum = 0.0f64;
     let pixels = scene.size[0] as usize * scene.size[1] as usize;
     let format = scene.format;
+    // What the target holds before the first pass, and the pass render
+    // states as the target format applies them: the same for every pixel.
+    let cleared = format.store(crate::render::target_clear(scene.clear.to_unit(), format));
+    let eight_bit = format.bits()[0] == 8;
+    let renders: Vec<_> = refs
+        .iter()
+        .map(|pass| crate::render::target_render_state(&pass.prepared.setup.render, format))
+        .collect();
     'pixel: for i in 0..pixels {
-        let mut dst = format.store(crate::render::target_clear(scene.clear.to_unit(), format));
-        let eight_bit = format.bits()[0] == 8;
+        let mut dst = cleared;
         let mut covered = false;
         for (n, pass) in refs.iter().enumerate() {
             let Some(sample) = pass.samples[i] else { continue };
@@ -233,8 +240,7 @@ fn compare_passes_on(
             }
             covered = true;
             let px = pass.evaluate(&sample)?;
-            let render = crate::render::target_render_state(&pass.prepared.setup.render, format);
-            let out = texstage_reference::framebuffer(&px, dst, &render);
+            let out = texstage_reference::framebuffer(&px, dst, &renders[n]);
             // The last pass of an 8-bit target is compared unrounded.
             dst = if n + 1 == refs.len() && eight_bit {
                 out
