@@ -457,6 +457,17 @@ impl Renderer {
     /// times added up.
     pub fn render_scene(&mut self, scene: &Scene, frames: u32) -> Result<Rendered, RenderError> {
         let passes = prepare_passes(scene)?;
+        self.render_passes(scene, &passes, frames)
+    }
+
+    /// [`Renderer::render_scene`] with the passes already prepared
+    /// ([`prepare_passes`]), for callers that also hand them to the reference.
+    pub fn render_passes(
+        &mut self,
+        scene: &Scene,
+        passes: &[PreparedSetup],
+        frames: u32,
+    ) -> Result<Rendered, RenderError> {
         let names = std::iter::once(scene.setup_path()).chain(
             scene
                 .passes

@@ -66,7 +66,7 @@ pub(crate) fn bench(
     for path in scenes {
         let scene = Scene::load(path)?;
         let passes = texstage::render::prepare_passes(&scene)?;
-        let out = renderer.render_scene(&scene, frames + 1)?;
+        let out = renderer.render_passes(&scene, &passes, frames + 1)?;
         let first = out.frame_ms.first().copied().unwrap_or(0.0);
         let ms = median(&mut out.frame_ms[1..].to_vec());
         let mpix = f64::from(scene.size[0]) * f64::from(scene.size[1]) / (ms * 1e3);

@@ -25,7 +25,7 @@ pub(crate) fn trace(
     }
     let passes = texstage::render::prepare_passes(&scene)?;
     let mut renderer = device.renderer()?;
-    let out = renderer.render_scene(&scene, 1)?;
+    let out = renderer.render_passes(&scene, &passes, 1)?;
     let i = ((y * out.width + x) * 4) as usize;
     let gpu = &out.rgba8[i..i + 4];
     say!("{}: pixel ({x}, {y}), key {}", scene_path.display(), out.key);

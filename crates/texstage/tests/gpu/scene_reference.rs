@@ -66,7 +66,7 @@ fn gpu_every_scene_matches_the_reference_pixel_by_pixel() {
             let mut scene = Scene::load(&file).expect("scene loads");
             scene.size = [192, 192];
             let passes = texstage::render::prepare_passes(&scene).expect("scene prepares");
-            let out = r.render_scene(&scene, 1).expect("scene renders");
+            let out = r.render_passes(&scene, &passes, 1).expect("scene renders");
             let e = compare_passes_with_reference(&scene, &passes, &out.rgba8).expect("reference evaluates");
             let bounds = if passes.len() > 1 {
                 (MAX_ERROR_CPU_MULTIPASS, MAX_SHARE_OVER_ONE_CPU_MULTIPASS)
@@ -89,7 +89,7 @@ fn gpu_every_scene_pixel_including_edges_matches_the_reference_on_captured_inter
             let mut scene = Scene::load(&file).expect("scene loads");
             scene.size = [96, 96];
             let passes = texstage::render::prepare_passes(&scene).expect("scene prepares");
-            let out = r.render_scene(&scene, 1).expect("scene renders");
+            let out = r.render_passes(&scene, &passes, 1).expect("scene renders");
             let e =
                 texstage::accuracy::compare_passes_with_reference_captured(r, &scene, &passes, &out.rgba8)
                     .expect("capture and reference evaluate");
