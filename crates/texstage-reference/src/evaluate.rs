@@ -12,7 +12,10 @@
 //! - DOTPRODUCT3 as colour op writes alpha too and ignores ALPHAOP (peers (d) 4).
 //! - ALPHAOP=DISABLE keeps the destination's previous alpha (peers (d) 10).
 //! - Arguments: COMPLEMENT, then ALPHAREPLICATE, never clamped (peers (b)).
-//! - An unbound texture reads as [`UNBOUND_TEXTURE`] (peers (d) 3, DXVK v2).
+//! - An op reading TEXTURE with no texture bound runs as SELECTARG1(CURRENT)
+//!   ([`unbound_op`], Wine's `is_invalid_op`); where an unbound texture is
+//!   still sampled implicitly (BLENDTEXTUREALPHA's α) it reads as
+//!   [`UNBOUND_TEXTURE`] (DXVK v2).
 //! - Bump ops pass the destination through and perturb stage n+1's
 //!   coordinates (peers (b), (d) 11–13).
 
@@ -24,14 +27,15 @@ use crate::lod::{sample_levels, Derivatives};
 use crate::texture::{check_image, decode_unorm, SamplerState};
 use crate::trace::{ArgTrace, CombinerOutcome, CombinerTrace, StageTrace, Trace};
 
-/// What a stage's TEXTURE register reads when no texture is bound.
+/// What a stage's TEXTURE register reads when no texture is bound and the
+/// stage still samples it implicitly (BLENDTEXTUREALPHA's α, a PREMODULATE
+/// product): an op that reads TEXTURE through an argument never gets here,
+/// since it runs as SELECTARG1(CURRENT) ([`unbound_op`]).
 ///
-/// The peers disagree (peers (d) 2 and 3): DXVK v2 returns (0,0,0,1)
-/// (commit 35a9934c, d9vk #306), DXVK v3 returns 0 for alpha-only or
-/// implicit sampling (commit 0b49a398), Mesa returns 0; Wine rewrites a
-/// colour op reading TEXTURE to SELECTARG1(CURRENT) and DXVK v3 ends the
-/// cascade there instead. The reference does neither rewrite: the texture
-/// simply reads as opaque black, DXVK v2's (and d9vk #306's native) value.
+/// The peers disagree on this value: DXVK v2 returns (0,0,0,1) (commit
+/// 35a9934c, d9vk #306), DXVK v3 returns 0 for alpha-only or implicit
+/// sampling (commit 0b49a398), Mesa returns 0. The reference takes DXVK
+/// v2's opaque black, the value d9vk #306 matched to native.
 pub const UNBOUND_TEXTURE: [f32; 4] = [0.0, 0.0, 0.0, 1.0];
 
 /// The interpolated inputs of one pixel, as unit floats.
@@ -283,39 +287,42 @@ pub fn evaluate_pixel_kinds<A: CombinerArith>(
             dest,
         };
 
-        let (color_v, color) = match stage.color.op {
+        // An op that reads TEXTURE with nothing bound runs as SELECTARG1(CURRENT).
+        let (run_color, run_alpha) = match image {
+            Some(_) => (stage.color, stage.alpha),
+            None => (unbound_op(&stage.color), unbound_op(&stage.alpha)),
+        };
+        let (color_v, color) = match run_color.op {
             TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance => {
                 bump = Some(bump_carry(stage, image, sampler, (u, v), derivs));
                 passed_through::<A>(stage.color.op, dest, CombinerOutcome::BumpPassThrough)
             }
-            _ => combine::<A>(&stage.color, &regs, &ctx),
+            _ => combine::<A>(&run_color, &regs, &ctx),
         };
-        let (alpha_v, alpha) = if stage.color.op == TextureOp::DotProduct3 {
+        let (alpha_v, alpha) = if run_color.op == TextureOp::DotProduct3 {
             // peers (d) 4: DOTPRODUCT3 writes all four lanes.
             let outcome = CombinerOutcome::OverriddenByDotProduct3;
             (
                 color_v,
                 CombinerTrace {
-                    op: stage.alpha.op,
+                    op: run_alpha.op,
                     outcome,
                     args: Vec::new(),
                     result: color.result,
                 },
             )
         } else {
-            match stage.alpha.op {
-                TextureOp::Disable => {
-                    passed_through::<A>(stage.alpha.op, dest, CombinerOutcome::KeptPrevious)
-                }
+            match run_alpha.op {
+                TextureOp::Disable => passed_through::<A>(run_alpha.op, dest, CombinerOutcome::KeptPrevious),
                 // A bump stage's alpha op is skipped, as Wine does (peers (b):
                 // DXVK evaluates it; choice 6); bump ops as an alpha op change nothing.
-                _ if stage.color.op.is_bump() => {
-                    passed_through::<A>(stage.alpha.op, dest, CombinerOutcome::BumpPassThrough)
+                _ if run_color.op.is_bump() => {
+                    passed_through::<A>(run_alpha.op, dest, CombinerOutcome::BumpPassThrough)
                 }
                 TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance => {
-                    passed_through::<A>(stage.alpha.op, dest, CombinerOutcome::BumpPassThrough)
+                    passed_through::<A>(run_alpha.op, dest, CombinerOutcome::BumpPassThrough)
                 }
-                _ => combine::<A>(&stage.alpha, &regs, &ctx),
+                _ => combine::<A>(&run_alpha, &regs, &ctx),
             }
         };
         let written = A::merge(color_v, alpha_v);
@@ -324,8 +331,8 @@ pub fn evaluate_pixel_kinds<A: CombinerArith>(
             ResultTarget::Temp => temp = written,
         }
         premodulate = (
-            stage.color.op == TextureOp::PreModulate,
-            alpha.outcome == CombinerOutcome::Evaluated && stage.alpha.op == TextureOp::PreModulate,
+            run_color.op == TextureOp::PreModulate,
+            alpha.outcome == CombinerOutcome::Evaluated && run_alpha.op == TextureOp::PreModulate,
         );
 
         stages.push(StageTrace {
@@ -356,6 +363,39 @@ pub fn evaluate_pixel_kinds<A: CombinerArith>(
             post,
         },
     })
+}
+
+/// The combiner a stage runs when no texture is bound to it: Wine's rule
+/// (`dlls/wined3d/utils.c`, `is_invalid_op`, applied in
+/// `wined3d_ffp_get_fs_settings`), which matches native drivers in Wine's
+/// conformance tests (d3d9 `test_shademode`, ddraw7
+/// `test_texture_wrong_caps`, d3d8 `test_fixed_function_fvf`): an op whose
+/// ARG1 is TEXTURE (unless the op is SELECTARG2), whose ARG2 is TEXTURE
+/// (unless SELECTARG1), or whose ARG0 is TEXTURE (MULTIPLYADD and LERP)
+/// becomes SELECTARG1(CURRENT). DISABLE is left alone; so are the bump ops,
+/// which pass their destination through already (choice 6).
+pub fn unbound_op(combiner: &Combiner) -> Combiner {
+    let op = combiner.op;
+    if op == TextureOp::Disable || op.is_bump() {
+        return *combiner;
+    }
+    let is_texture = |slot: usize| combiner.args[slot].source == ArgSource::Texture;
+    let invalid = (is_texture(1) && op != TextureOp::SelectArg2)
+        || (is_texture(2) && op != TextureOp::SelectArg1)
+        || (is_texture(0) && matches!(op, TextureOp::MultiplyAdd | TextureOp::Lerp));
+    if !invalid {
+        return *combiner;
+    }
+    let mut args = combiner.args;
+    args[1] = Arg {
+        source: ArgSource::Current,
+        complement: false,
+        alpha_replicate: false,
+    };
+    Combiner {
+        op: TextureOp::SelectArg1,
+        args,
+    }
 }
 
 /// Reads the arguments `combiner.op` uses and applies the op.

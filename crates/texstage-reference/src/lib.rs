@@ -26,9 +26,15 @@
 //! 1. **MODULATE is saturated** (DXVK v3 after PR #5643; DXVK v2 and Wine
 //!    leave it unclamped). With every input in [0, 1] the product cannot
 //!    exceed 1, so this only shows with out-of-range inputs.
-//! 2. **Unbound texture reads as (0,0,0,1)** ([`UNBOUND_TEXTURE`]; DXVK v2,
-//!    d9vk #306). Not taken: DXVK v3's 0 and its "end the cascade" rule,
-//!    Wine's rewrite to SELECTARG1(CURRENT) (peers (d) 2, 3).
+//! 2. **An op that reads TEXTURE with no texture bound runs as
+//!    SELECTARG1(CURRENT)** ([`evaluate::unbound_op`]): Wine's wined3d
+//!    `is_invalid_op` rule, which Wine's conformance tests (d3d9
+//!    `test_shademode`, ddraw7 `test_texture_wrong_caps`, d3d8
+//!    `test_fixed_function_fvf`) hold to native drivers; the default
+//!    MODULATE(TEXTURE, CURRENT) with no texture gives the diffuse colour.
+//!    Not taken: DXVK v3's "end the cascade" rule. Where an unbound texture
+//!    is still sampled implicitly (BLENDTEXTUREALPHA) it reads as
+//!    (0,0,0,1) ([`UNBOUND_TEXTURE`]; DXVK v2, d9vk #306).
 //! 3. **No DXVK fix-ups** (peers (d) 9): a last stage writing TEMP is not
 //!    forced to CURRENT; stage 0 with TEMP and ALPHAOP=DISABLE keeps TEMP's
 //!    alpha 0 rather than getting diffuse alpha (Wine does neither).

@@ -14,6 +14,7 @@ use std::fmt;
 
 use texstage_model::stage::{Arg, ArgSource, Combiner, ResultTarget, TextureOp};
 use texstage_model::texgen::TexGen;
+use texstage_model::Stage;
 use texstage_model::{StageSetup, MAX_STAGES};
 
 /// The precision tier a shader is generated for.
@@ -79,14 +80,79 @@ pub enum StageTexture {
         /// The texture-coordinate set.
         texcoord: u8,
     },
-    /// The stage reads TEXTURE but nothing is bound: it reads the constant
-    /// [`UNBOUND_TEXTURE_RGBA`].
+    /// The stage samples but nothing is bound: only implicit sampling is
+    /// left (BLENDTEXTUREALPHA's α, or a PREMODULATE product), since an op
+    /// whose argument reads TEXTURE was rewritten ([`UnboundRewrite`]); it
+    /// reads the constant [`UNBOUND_TEXTURE_RGBA`].
     Unbound,
 }
 
-/// What an unbound but sampled texture returns: (0,0,0,1), as DXVK's D2
-/// generator does (commit 35a9934c, d9vk#306); see peers-fixed-function.md §d.3.
+/// What an unbound texture returns where it is still sampled implicitly
+/// (BLENDTEXTUREALPHA's α, PREMODULATE): (0,0,0,1), as DXVK's D2 generator
+/// does (commit 35a9934c, d9vk#306).
 pub const UNBOUND_TEXTURE_RGBA: [f32; 4] = [0.0, 0.0, 0.0, 1.0];
+
+/// Which of a stage's combiners had an op that reads TEXTURE with no texture
+/// bound, and so became SELECTARG1(CURRENT): the stage passes CURRENT
+/// through, as Direct3D drivers on real hardware do (Wine's conformance
+/// tests d3d9 `test_shademode`, ddraw7 `test_texture_wrong_caps`, d3d8
+/// `test_fixed_function_fvf`) and as wined3d implements it
+/// (`dlls/wined3d/utils.c`, `is_invalid_op`, applied in
+/// `wined3d_ffp_get_fs_settings`). DISABLE and the bump ops are never
+/// rewritten (a bump stage already passes its destination through).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub struct UnboundRewrite {
+    /// The colour op was rewritten.
+    pub color: bool,
+    /// The alpha op was rewritten.
+    pub alpha: bool,
+}
+
+impl UnboundRewrite {
+    /// True when either combiner was rewritten.
+    pub fn any(self) -> bool {
+        self.color || self.alpha
+    }
+}
+
+/// `stage` as it runs with (`bound`) or without a texture, and which of its
+/// combiners the missing texture rewrote. The key holds the stage as it
+/// runs, not the rewrite (a setup that writes SELECTARG1(CURRENT) itself
+/// gives the same shader); `explain` names the rewrite
+/// ([`crate::report::dropped_state`]).
+pub fn as_run(stage: &Stage, bound: bool) -> (Stage, UnboundRewrite) {
+    let mut run = *stage;
+    let mut rewrite = UnboundRewrite::default();
+    if !bound {
+        if let Some(c) = without_texture(&stage.color) {
+            (run.color, rewrite.color) = (c, true);
+        }
+        if let Some(c) = without_texture(&stage.alpha) {
+            (run.alpha, rewrite.alpha) = (c, true);
+        }
+    }
+    (run, rewrite)
+}
+
+/// `c` as the stage runs it when no texture is bound: SELECTARG1(CURRENT)
+/// if the op takes TEXTURE as an argument, else `None`. "Takes" is wined3d's
+/// test, not [`TextureOp::reads_args`]: ARG1 counts for every op but
+/// SELECTARG2, ARG2 for every op but SELECTARG1 (so a PREMODULATE with
+/// TEXTURE in ARG2 is rewritten too), ARG0 for MULTIPLYADD and LERP.
+fn without_texture(c: &Combiner) -> Option<Combiner> {
+    let op = c.op;
+    if op == TextureOp::Disable || op.is_bump() {
+        return None;
+    }
+    let texture_in = |slot: usize| c.args[slot].source == ArgSource::Texture;
+    let takes_texture = (texture_in(1) && op != TextureOp::SelectArg2)
+        || (texture_in(2) && op != TextureOp::SelectArg1)
+        || (texture_in(0) && matches!(op, TextureOp::MultiplyAdd | TextureOp::Lerp));
+    takes_texture.then(|| Combiner {
+        op: TextureOp::SelectArg1,
+        args: [c.args[0], Arg::plain(ArgSource::Current), c.args[2]],
+    })
+}
 
 /// One active stage in canonical form.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -205,7 +271,11 @@ impl ShaderKey {
     ) -> Self {
         let active = setup.active_stage_count();
         let mut stages = Vec::with_capacity(active);
-        for (n, s) in setup.stages.iter().enumerate().take(active) {
+        // An op reading TEXTURE with nothing bound passes CURRENT through:
+        // every later rule sees the stages as they run.
+        let runs: Vec<(Stage, UnboundRewrite)> =
+            (0..active).map(|n| as_run(&setup.stages[n], bound[n])).collect();
+        for (n, (s, _)) in runs.iter().enumerate() {
             let color = KeyCombiner::from_combiner(&s.color);
             let alpha = if s.color.op == TextureOp::DotProduct3 || is_bump(s.color.op) {
                 None
@@ -220,7 +290,7 @@ impl ShaderKey {
                 Some(KeyCombiner::from_combiner(&s.alpha))
             };
             let premodulated = n.checked_sub(1).map_or((false, false), |p| {
-                let prev = &setup.stages[p];
+                let prev = &runs[p].0;
                 let reads_current = color.reads(ArgSource::Current)
                     || color.op == TextureOp::BlendCurrentAlpha
                     || alpha
@@ -273,7 +343,7 @@ impl ShaderKey {
             };
             let bumped_by_previous = n
                 .checked_sub(1)
-                .map(|p| setup.stages[p].color.op)
+                .map(|p| runs[p].0.color.op)
                 .filter(|&op| is_bump(op))
                 .map(|op| op == TextureOp::BumpEnvMapLuminance);
             stages.push(KeyStage {
@@ -346,6 +416,7 @@ impl fmt::Display for ShaderKey {
             if st.cube {
                 write!(f, " cube")?;
             }
+
             if st.premodulated != (false, false) {
                 write!(
                     f,

@@ -8,7 +8,7 @@ use texstage_model::setup::StateRef;
 use texstage_model::stage::{ArgSource, TextureOp};
 use texstage_model::{StageSetup, MAX_STAGES};
 
-use crate::key::{ShaderKey, StageTexture};
+use crate::key::{KeyStage, ShaderKey, StageTexture};
 
 /// One piece of written state the shader does not model.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -29,6 +29,19 @@ const ARG_NAMES: [[&str; 3]; 2] = [
     ["COLORARG0", "COLORARG1", "COLORARG2"],
     ["ALPHAARG0", "ALPHAARG1", "ALPHAARG2"],
 ];
+
+/// Why a combiner's op and arguments are dropped when it reads TEXTURE and
+/// no texture is bound ([`crate::key::UnboundRewrite`]).
+const UNBOUND_REASON: &str =
+    "the op takes TEXTURE and no texture is bound, so the combiner runs as SELECTARG1(CURRENT) (wined3d is_invalid_op)";
+
+/// Which combiners of the written `stage` its key stage `ks` runs as
+/// SELECTARG1(CURRENT) for want of a texture: a stage that reads TEXTURE
+/// samples a bound texture, so anything else means nothing was bound.
+fn unbound_rewrite(stage: &texstage_model::Stage, ks: &KeyStage) -> crate::key::UnboundRewrite {
+    let bound = matches!(ks.texture, StageTexture::Bound { .. });
+    crate::key::as_run(stage, bound).1
+}
 
 fn is_bump(op: TextureOp) -> bool {
     matches!(op, TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance)
@@ -81,6 +94,12 @@ pub fn dropped_state(setup: &StageSetup, key: &ShaderKey) -> Vec<Dropped> {
                 } else {
                     "DOTPRODUCT3 as the colour op writes alpha too".into()
                 })
+            }
+            "COLOROP" | "COLORARG0" | "COLORARG1" | "COLORARG2" if unbound_rewrite(s, ks).color => {
+                Some(UNBOUND_REASON.into())
+            }
+            "ALPHAOP" | "ALPHAARG0" | "ALPHAARG1" | "ALPHAARG2" if unbound_rewrite(s, ks).alpha => {
+                Some(UNBOUND_REASON.into())
             }
             name => {
                 let channel = ARG_NAMES.iter().position(|names| names.contains(&name));
@@ -202,7 +221,9 @@ pub fn modelled_stages(key: &ShaderKey) -> Vec<String> {
                         line.push_str(&format!(", samples its {kind} with D3DTSS_TCI_{g} (per vertex)"))
                     }
                 }
-                StageTexture::Unbound => line.push_str(", reads TEXTURE but none is bound: (0,0,0,1)"),
+                StageTexture::Unbound => {
+                    line.push_str(", samples implicitly with no texture bound: (0,0,0,1)")
+                }
             }
             if let Some(lum) = s.bumped_by_previous {
                 line.push_str(if lum {

@@ -6,6 +6,7 @@ use std::process::{Command, Stdio};
 
 use texstage_model::stage::{Arg, ArgSource, ResultTarget, TextureOp};
 use texstage_model::{StageSetup, MAX_STAGES};
+use texstage_shadergen::key::StageTexture;
 use texstage_shadergen::{compile, Options, ShaderKey, Tier, UniformSlot, VertexInput};
 
 const ALL_BOUND: [bool; MAX_STAGES] = [true; MAX_STAGES];
@@ -164,11 +165,36 @@ fn temp_is_modelled_only_when_read() {
 }
 
 #[test]
-fn unbound_texture_reads_a_constant_and_binds_nothing() {
+fn an_op_reading_an_unbound_texture_selects_current_and_binds_nothing() {
     let mut bound = ALL_BOUND;
     bound[0] = false;
     let shader = compile(&dot3_setup(), &bound, &Options::default()).unwrap();
     assert_eq!(shader.glsl.interface.samplers.len(), 1);
+    let st = &shader.key.stages[0];
+    assert_eq!(
+        (st.color.op, st.texture),
+        (TextureOp::SelectArg1, StageTexture::None)
+    );
+    assert_eq!(st.color.args[1].map(|a| a.source), Some(ArgSource::Current));
+    assert!(!shader.glsl.fragment.contains("t0"), "{}", shader.glsl.fragment);
+    // DOTPRODUCT3 no longer runs, so the alpha op is the stage's own again.
+    assert!(st.alpha.is_some(), "{}", shader.key);
+}
+
+#[test]
+fn implicit_sampling_of_an_unbound_texture_reads_a_constant() {
+    let mut s = StageSetup::default();
+    set(
+        &mut s,
+        0,
+        TextureOp::BlendTextureAlpha,
+        arg(ArgSource::TFactor),
+        arg(ArgSource::Diffuse),
+    );
+    let shader = compile(&s, &[false; MAX_STAGES], &Options::default()).unwrap();
+    assert!(shader.glsl.interface.samplers.is_empty());
+    assert_eq!(shader.key.stages[0].texture, StageTexture::Unbound);
+    assert_eq!(shader.key.stages[0].color.op, TextureOp::BlendTextureAlpha);
     assert!(shader.glsl.fragment.contains("unbound texture"));
 }
 

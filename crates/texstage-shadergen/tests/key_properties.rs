@@ -18,6 +18,12 @@
 //! - (g) the bound bit and coordinate set of an active stage that does not
 //!   sample, and the coordinate set of a sampling stage with nothing bound.
 //!
+//! The setups are generated in the form Direct3D runs them ([`as_run`]:
+//! an op reading TEXTURE with nothing bound is SELECTARG1(CURRENT)), so
+//! the oracles above describe what the pixel observes; a live change must
+//! keep that form. `unbound_reads_run_as_select_current` checks the key
+//! makes the same rewrite itself.
+//!
 //! TFACTOR, constants and bump values are uniforms and never in the key, so
 //! for (d)–(f) the test also checks the generated interface: a dead value
 //! has no uniform slot and a non-sampling stage no sampler.
@@ -209,6 +215,7 @@ proptest! {
         (setup, bound) in setup_with(any_stage()),
         mutations in proptest::collection::vec(mutation(), 1..8),
     ) {
+        let setup = as_run(&setup, &bound);
         let before = key(&setup, &bound);
         let (mut after_setup, mut after_bound) = (setup.clone(), bound);
         for m in &mutations {
@@ -229,6 +236,7 @@ proptest! {
         new_arg in arg(),
         slot in 0usize..3,
     ) {
+        let setup = as_run(&setup, &bound);
         let before = key(&setup, &bound);
         prop_assume!(!before.stages.is_empty());
         let ks = before.stages[pick_stage % before.stages.len()];
@@ -260,8 +268,25 @@ proptest! {
                 st.texcoord_index = (st.texcoord_index + 1 + slot as u32) % 8;
             }
         }
+        // A new op or argument reading an unbound TEXTURE is rewritten away.
+        prop_assume!(change == 2 || as_run(&setup2, &bound2) == setup2);
         let after = key(&setup2, &bound2);
         prop_assert_ne!(&before, &after, "change {} to stage {} kept the key {}", change, s, before);
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+
+    /// The key of a setup equals the key of the setup as Direct3D runs it.
+    #[test]
+    fn unbound_reads_run_as_select_current((setup, bound) in setup_with(any_stage())) {
+        let run = as_run(&setup, &bound);
+        prop_assert_eq!(key(&setup, &bound), key(&run, &bound));
+        let rewritten = (0..setup.active_stage_count()).any(|n| setup.stages[n] != run.stages[n]);
+        let recorded = (0..setup.active_stage_count())
+            .any(|n| texstage_shadergen::key::as_run(&setup.stages[n], bound[n]).1.any());
+        prop_assert_eq!(recorded, rewritten);
     }
 }
 

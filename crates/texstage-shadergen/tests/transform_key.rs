@@ -36,8 +36,9 @@ SetTextureStageState(0, D3DTSS_TEXTURETRANSFORMFLAGS, D3DTTFF_COUNT3 | D3DTTFF_P
             .unwrap_or_else(|| panic!("{dropped:?}"));
         assert!(d.reason.contains("samples no texture"), "{d}");
     }
-    // Sampled but unbound: still dead.
-    let sampled = "SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
+    // Sampled (implicitly, by BLENDTEXTUREALPHA's α) but unbound: still dead.
+    let sampled = "SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_BLENDTEXTUREALPHA);
+SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_TFACTOR);
 SetTextureStageState(0, D3DTSS_TEXTURETRANSFORMFLAGS, D3DTTFF_COUNT3 | D3DTTFF_PROJECTED);";
     let (k, s) = key_of(sampled, &[false; MAX_STAGES]);
     assert!(k.stages[0].transform.is_none());

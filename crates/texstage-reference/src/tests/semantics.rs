@@ -1,6 +1,6 @@
 //! The semantics points of peers (d), one test each, named after the point.
 
-use texstage_model::{ArgSource as Src, ResultTarget, TextureImage, TextureOp as Op};
+use texstage_model::{Arg, ArgSource as Src, ResultTarget, TextureImage, TextureOp as Op};
 
 use super::{a, assert_close, comp, op12, rep, select, Fixture, D, F, K, S, T};
 use crate::texture::Filter;
@@ -102,7 +102,7 @@ fn alphaop_disable_keeps_the_previous_alpha_of_the_destination() {
 #[test]
 fn complement_applies_before_alpha_replicate() {
     let mut f = Fixture::new();
-    let both = texstage_model::Arg {
+    let both = Arg {
         complement: true,
         alpha_replicate: true,
         ..a(TEX)
@@ -149,14 +149,77 @@ fn clamping_happens_only_inside_ops() {
 }
 
 #[test]
-fn unbound_texture_reads_as_opaque_black() {
+fn an_op_reading_an_unbound_texture_passes_current_through() {
+    // SELECTARG1(TEXTURE) in colour and alpha, nothing bound: CURRENT (diffuse).
     let mut f = Fixture::new();
     f.textures[0] = None;
     f.stage(0, select(TEX), select(TEX));
     let r = f.run();
-    assert_eq!(UNBOUND_TEXTURE, [0.0, 0.0, 0.0, 1.0]);
-    assert_close(r.color, UNBOUND_TEXTURE, "unbound TEXTURE");
+    assert_close(r.color, D, "SELECTARG1(unbound TEXTURE)");
     assert!(!r.trace.stages[0].texture_bound);
+    assert_eq!(r.trace.stages[0].color.op, Op::SelectArg1);
+    assert_eq!(r.trace.stages[0].color.args[0].arg.source, Src::Current);
+    // The default MODULATE(TEXTURE, CURRENT) at stage 0: the Gouraud diffuse,
+    // not black and not diffuse².
+    let mut f = Fixture::new();
+    f.textures[0] = None;
+    f.stage(
+        0,
+        op12(Op::Modulate, a(TEX), a(Src::Current)),
+        op12(Op::Modulate, a(TEX), a(Src::Current)),
+    );
+    assert_close(f.run().color, D, "MODULATE(unbound TEXTURE, CURRENT)");
+    // ARG0 counts only for the ops that read it: LERP(TEXTURE, TFACTOR, DIFFUSE)
+    // is rewritten, SELECTARG2 of TEXTURE in ARG1 is not.
+    let mut f = Fixture::new();
+    f.textures[0] = None;
+    f.stage(0, op12(Op::SelectArg2, a(TEX), a(Src::TFactor)), select(DIF));
+    assert_close(f.run().color, [F[0], F[1], F[2], D[3]], "SELECTARG2 ignores ARG1");
+}
+
+#[test]
+fn unbound_op_follows_wines_argument_rule() {
+    use texstage_model::stage::Combiner;
+    let comb = |op, a0, a1, a2| Combiner {
+        op,
+        args: [a0, a1, a2].map(Arg::plain),
+    };
+    let rewritten =
+        |c: Combiner| crate::evaluate::unbound_op(&c).op == Op::SelectArg1 && c.op != Op::SelectArg1;
+    assert!(rewritten(comb(Op::Lerp, TEX, Src::Diffuse, Src::TFactor)));
+    assert!(rewritten(comb(Op::MultiplyAdd, TEX, Src::Diffuse, Src::TFactor)));
+    assert!(
+        !rewritten(comb(Op::Modulate, TEX, Src::Diffuse, Src::TFactor)),
+        "MODULATE ignores ARG0"
+    );
+    assert!(rewritten(comb(Op::Modulate, Src::Current, Src::Diffuse, TEX)));
+    assert!(!rewritten(comb(Op::SelectArg2, Src::Current, TEX, Src::Diffuse)));
+    assert!(
+        !rewritten(comb(Op::BumpEnvMap, Src::Current, TEX, Src::Current)),
+        "bump ops pass through already"
+    );
+    assert!(!rewritten(comb(Op::Disable, Src::Current, TEX, Src::Current)));
+    let sel = crate::evaluate::unbound_op(&comb(Op::SelectArg1, Src::Current, TEX, Src::Current));
+    assert_eq!((sel.op, sel.args[1]), (Op::SelectArg1, Arg::plain(Src::Current)));
+}
+
+#[test]
+fn implicit_sampling_of_an_unbound_texture_reads_opaque_black() {
+    // BLENDTEXTUREALPHA(TFACTOR, DIFFUSE) reads no TEXTURE argument, so it is
+    // not rewritten; its α is the unbound texture's alpha, 1: TFACTOR.
+    let mut f = Fixture::new();
+    f.textures[0] = None;
+    f.stage(
+        0,
+        op12(Op::BlendTextureAlpha, a(Src::TFactor), a(Src::Diffuse)),
+        select(DIF),
+    );
+    assert_eq!(UNBOUND_TEXTURE, [0.0, 0.0, 0.0, 1.0]);
+    assert_close(
+        f.run().color,
+        [F[0], F[1], F[2], D[3]],
+        "BLENDTEXTUREALPHA, unbound",
+    );
 }
 
 #[test]

@@ -190,3 +190,33 @@ pub fn tfactor_live(setup: &StageSetup) -> bool {
         .iter()
         .any(|st| stage_reads(st, ArgSource::TFactor) || stage_uses_op(st, TextureOp::BlendFactorAlpha))
 }
+
+/// `setup` as Direct3D drivers run it with the textures of `bound`: in a
+/// stage with nothing bound, an op that reads TEXTURE as ARG1 (but is not
+/// SELECTARG2), as ARG2 (but is not SELECTARG1) or as ARG0 (MULTIPLYADD,
+/// LERP) becomes SELECTARG1(CURRENT) — Wine's `is_invalid_op` in
+/// `dlls/wined3d/utils.c`, written out here from its conditions, not from
+/// `key.rs`. DISABLE and the bump ops are left alone.
+pub fn as_run(setup: &StageSetup, bound: &[bool; MAX_STAGES]) -> StageSetup {
+    let mut out = setup.clone();
+    for (n, st) in out.stages.iter_mut().enumerate() {
+        if bound[n] {
+            continue;
+        }
+        for c in [&mut st.color, &mut st.alpha] {
+            let op = c.op;
+            if op == TextureOp::Disable || is_bump(op) {
+                continue;
+            }
+            let tex = |slot: usize| c.args[slot].source == ArgSource::Texture;
+            let invalid = (tex(1) && op != TextureOp::SelectArg2)
+                || (tex(2) && op != TextureOp::SelectArg1)
+                || (tex(0) && matches!(op, TextureOp::MultiplyAdd | TextureOp::Lerp));
+            if invalid {
+                c.op = TextureOp::SelectArg1;
+                c.args[1] = Arg::plain(ArgSource::Current);
+            }
+        }
+    }
+    out
+}

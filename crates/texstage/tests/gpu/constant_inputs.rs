@@ -122,9 +122,10 @@ fn gpu_stage_zero_disable_outputs_diffuse() {
 }
 
 #[test]
-fn gpu_unbound_texture_reads_the_documented_constant() {
+fn gpu_unbound_texture_passes_current_through_like_the_reference() {
     with_renderer(|r| {
-        // Stage 0 MODULATE(texture, diffuse) with nothing bound.
+        // Stage 0 MODULATE(TEXTURE, CURRENT) with nothing bound runs as
+        // SELECTARG1(CURRENT) on both (wined3d is_invalid_op).
         let prepared = with_solid_textures(StageSetup::default(), &[]);
         let cmp = render_and_compare(r, &prepared, DIFFUSE, [0.0; 4], [4, 4]);
         assert_within(&cmp, 1.0, "unbound texture");

@@ -21,4 +21,5 @@ mod semantics;
 mod texcoords;
 mod texgen;
 mod textured;
+mod unbound;
 mod vertices;

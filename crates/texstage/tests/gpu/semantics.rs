@@ -182,42 +182,49 @@ fn semantics_01_disable_ends_the_cascade() {
     });
 }
 
-/// Point 2: texstage follows **DXVK v2** (commit 35a9934c, d9vk #306): a
-/// null texture read by an active colour argument neither kills that stage
-/// and the later ones (DXVK v3, commit 41939db8, #5730) nor rewrites the op
-/// to SELECTARG1(CURRENT) (Wine `is_invalid_op`); the texture just reads
-/// (0,0,0,1). This is the oracle's documented choice (texstage-reference
-/// "Choices" 2, `UNBOUND_TEXTURE`; shadergen `key::UNBOUND_TEXTURE_RGBA`):
-/// one rule for every read, no op rewriting, matched to native in d9vk #306.
-/// Stage 0 ADD(TEXTURE, TFACTOR) gives TFACTOR (Wine: diffuse; DXVK v3:
-/// diffuse with stage 1 dropped) and stage 1 MODULATE(TEXTURE, CURRENT) runs.
+/// Point 2: texstage follows **Wine** (`dlls/wined3d/utils.c`,
+/// `is_invalid_op`), which its conformance tests hold to native drivers
+/// (d3d9 `test_shademode`, ddraw7 `test_texture_wrong_caps`, d3d8
+/// `test_fixed_function_fvf`): an op that reads TEXTURE through an argument
+/// with no texture bound runs as SELECTARG1(CURRENT), and the cascade goes
+/// on (DXVK v3 kills the stage and the later ones, commit 41939db8, #5730;
+/// DXVK v2 reads (0,0,0,1), commit 35a9934c). Stage 0 ADD(TEXTURE, TFACTOR)
+/// and SELECTARG1(TEXTURE) give the diffuse; stage 1 MODULATE(TEXTURE,
+/// CURRENT) runs on it.
 #[test]
 fn semantics_02_null_texture_through_active_colour_argument() {
     let m = op2(Op::Modulate, Texture, Current);
     let s = setup(&[(op2(Op::Add, Texture, TFactor), sel(Texture)), (m, m)]);
     let p = prepared(s, vec![(1, solid(K))]);
-    let t = tf();
-    let want = mul(unit(K), [t[0], t[1], t[2], 1.0]);
+    let want = mul(unit(K), DIFFUSE);
     with_renderer(|r| {
         let out = check(r, &p, "unbound TEXTURE in ADD", &|_, _| want);
         assert_eq!(out.key.stages.len(), 2, "key {}", out.key);
-        assert_eq!(out.key.stages[0].texture, StageTexture::Unbound);
+        assert_eq!(out.key.stages[0].texture, StageTexture::None, "key {}", out.key);
+        let current = Some(Arg::plain(Current));
+        let alpha = out.key.stages[0].alpha.map(|a| (a.op, a.args[1]));
+        assert_eq!(
+            (out.key.stages[0].color.op, out.key.stages[0].color.args[1]),
+            (Op::SelectArg1, current)
+        );
+        assert_eq!(alpha, Some((Op::SelectArg1, current)), "key {}", out.key);
     });
 }
 
-/// Point 3: an unbound sampler that is still sampled reads (0,0,0,1), DXVK
-/// v2's value (commit 35a9934c, d9vk #306) that the oracle and the
-/// generator document, also for alpha-only and implicit (BLENDTEXTUREALPHA)
-/// sampling, where DXVK v3 (commit 0b49a398) and Mesa return 0. Same
-/// rationale as point 2.
+/// Point 3: an unbound sampler that is still sampled implicitly
+/// (BLENDTEXTUREALPHA's α, no TEXTURE argument, so no rewrite) reads
+/// (0,0,0,1), DXVK v2's value (commit 35a9934c, d9vk #306) that the oracle
+/// and the generator document, where DXVK v3 (commit 0b49a398) and Mesa
+/// return 0. A TEXTURE argument in colour or alpha alone rewrites just
+/// that combiner to SELECTARG1(CURRENT) (point 2).
 #[test]
 fn semantics_03_unbound_sampler_reads_opaque_black() {
     assert_eq!([UNBOUND_TEXTURE, UNBOUND_TEXTURE_RGBA], [[0.0, 0.0, 0.0, 1.0]; 2]);
     let (d, t) = (DIFFUSE, tf());
     let blend = op2(Op::BlendTextureAlpha, TFactor, Diffuse);
     let cases = [
-        ("colour and alpha", sel(Texture), sel(Texture), UNBOUND_TEXTURE),
-        ("alpha only", sel(Diffuse), sel(Texture), [d[0], d[1], d[2], 1.0]),
+        ("colour and alpha", sel(Texture), sel(Texture), d),
+        ("alpha only", sel(TFactor), sel(Texture), [t[0], t[1], t[2], d[3]]),
         ("BLENDTEXTUREALPHA", blend, sel(Diffuse), [t[0], t[1], t[2], d[3]]),
     ];
     with_renderer(|r| {
