@@ -81,6 +81,10 @@ enum Command {
         /// Replace the output file if it exists.
         #[arg(long)]
         force: bool,
+        /// Keep the framebuffer's alpha in the PNG. By default the PNG holds
+        /// what the screen showed (RGB): a monitor never showed alpha.
+        #[arg(long)]
+        alpha: bool,
         /// Draw the frame N times and report the median ms/frame (the first
         /// frame, which includes lavapipe's shader JIT, is reported apart).
         #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=10000))]
@@ -179,9 +183,17 @@ fn run(cli: Cli) -> Result<()> {
             output,
             size,
             force,
+            alpha,
             frames,
             device,
-        } => cmd::render::render(&scene, &output, size, force, frames, &device),
+        } => {
+            let channels = if alpha {
+                texstage::textures::PngChannels::Rgba
+            } else {
+                texstage::textures::PngChannels::Rgb
+            };
+            cmd::render::render(&scene, &output, size, force, frames, channels, &device)
+        }
         Command::Info { device } => cmd::info::info(&device),
         Command::Keys { scenes } => cmd::keys::keys(&scenes),
         Command::Bench {

@@ -155,9 +155,39 @@ pub fn load_scene_texture(
     }
 }
 
-/// Writes RGBA8 pixels to a PNG file.
-pub fn write_png(path: &Path, width: u32, height: u32, rgba8: &[u8]) -> Result<(), image::ImageError> {
-    image::save_buffer(path, rgba8, width, height, image::ExtendedColorType::Rgba8)
+/// Which channels of the framebuffer a PNG keeps.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum PngChannels {
+    /// What the screen showed: red, green and blue. A monitor never showed
+    /// the framebuffer's alpha, and an image viewer that honours it would
+    /// wash out a picture whose alpha is a by-product (DOT3's N·L in alpha).
+    #[default]
+    Rgb,
+    /// The framebuffer as stored, alpha included (`texstage render --alpha`).
+    Rgba,
+}
+
+/// `rgba8` with only the channels `channels` keeps, as the PNG stores them.
+pub fn png_pixels(rgba8: &[u8], channels: PngChannels) -> Vec<u8> {
+    match channels {
+        PngChannels::Rgba => rgba8.to_vec(),
+        PngChannels::Rgb => rgba8.chunks_exact(4).flat_map(|p| [p[0], p[1], p[2]]).collect(),
+    }
+}
+
+/// Writes RGBA8 pixels to a PNG file with the channels `channels` keeps.
+pub fn write_png(
+    path: &Path,
+    width: u32,
+    height: u32,
+    rgba8: &[u8],
+    channels: PngChannels,
+) -> Result<(), image::ImageError> {
+    let color = match channels {
+        PngChannels::Rgb => image::ExtendedColorType::Rgb8,
+        PngChannels::Rgba => image::ExtendedColorType::Rgba8,
+    };
+    image::save_buffer(path, &png_pixels(rgba8, channels), width, height, color)
 }
 
 #[cfg(test)]

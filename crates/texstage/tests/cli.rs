@@ -349,3 +349,28 @@ fn gpu_bench_prints_cost_and_error_per_scene() {
         "one-stage MODULATE stays within 1/255 of the reference: {row}"
     );
 }
+
+/// The PNG holds what the screen showed (RGB) unless `--alpha` asks for the
+/// framebuffer's alpha too: TFACTOR with alpha 0x40 in colour and alpha.
+#[test]
+fn png_is_rgb_by_default_and_keeps_alpha_on_request() {
+    let dir = scratch("alpha");
+    let setup = "SetRenderState(D3DRS_TEXTUREFACTOR, 0x40c08020);\n\
+                 SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);\n\
+                 SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_TFACTOR);\n\
+                 SetTextureStageState(0, D3DTSS_ALPHAOP, D3DTOP_SELECTARG1);\n\
+                 SetTextureStageState(0, D3DTSS_ALPHAARG1, D3DTA_TFACTOR);\n";
+    let scene = write_scene(&dir, setup, "");
+    let (rgb, rgba) = (dir.join("rgb.png"), dir.join("rgba.png"));
+    let scene = scene.to_str().unwrap();
+    let o = texstage(&["render", scene, "-o", rgb.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = texstage(&["render", scene, "-o", rgba.to_str().unwrap(), "--alpha"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let rgb = image::open(&rgb).expect("a real PNG");
+    assert_eq!(rgb.color(), image::ColorType::Rgb8);
+    assert_eq!(rgb.into_rgb8().get_pixel(3, 3).0, [0xc0, 0x80, 0x20]);
+    let rgba = image::open(&rgba).expect("a real PNG");
+    assert_eq!(rgba.color(), image::ColorType::Rgba8);
+    assert_eq!(rgba.into_rgba8().get_pixel(3, 3).0, [0xc0, 0x80, 0x20, 0x40]);
+}

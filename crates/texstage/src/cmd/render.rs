@@ -6,7 +6,7 @@ use anyhow::{bail, Context as _, Result};
 use texstage_model::scene::Scene;
 
 use crate::DeviceArgs;
-use texstage::textures::write_png;
+use texstage::textures::{write_png, PngChannels};
 
 pub(crate) fn render(
     scene_path: &Path,
@@ -14,6 +14,7 @@ pub(crate) fn render(
     size: Option<[u32; 2]>,
     force: bool,
     frames: u32,
+    channels: PngChannels,
     device: &DeviceArgs,
 ) -> Result<()> {
     if output.exists() && !force {
@@ -48,7 +49,7 @@ pub(crate) fn render(
         std::fs::create_dir_all(dir)
             .with_context(|| format!("{}: cannot create directory", dir.display()))?;
     }
-    write_png(output, out.width, out.height, &out.rgba8)
+    write_png(output, out.width, out.height, &out.rgba8, channels)
         .with_context(|| format!("{}: cannot write PNG", output.display()))?;
     let messages = texstage_vk::take_validation_messages();
     for m in &messages {

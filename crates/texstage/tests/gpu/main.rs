@@ -13,6 +13,7 @@ mod harness;
 mod passes;
 mod post_cascade;
 mod random_setups;
+mod readme_images;
 mod render_target;
 mod samplers;
 mod scene_reference;
