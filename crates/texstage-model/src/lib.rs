@@ -13,6 +13,8 @@
 //! - [`post_cascade`]: the render state applied after the cascade
 //!   (specular add, fog, alpha test, blending, colour write mask).
 //! - [`vertices`]: a scene's explicit vertices (XYZRHW or clip/world space).
+//! - [`host_vertex`]: [`HostVertex`], the one vertex layout every draw uploads;
+//!   [`assembly`] turns a list or strip of them into triangles.
 //! - [`color`]: `D3DCOLOR` packing helpers.
 //!
 //! Nothing here assumes float arithmetic for the combiner: colours are kept
@@ -20,6 +22,7 @@
 //! tier can consume the same model. This crate has no GPU dependency.
 #![forbid(unsafe_code)]
 
+pub mod assembly;
 pub mod color;
 pub mod cube;
 pub mod diag;
@@ -27,6 +30,7 @@ pub mod dxt;
 pub mod format;
 pub mod fvf;
 pub mod half;
+pub mod host_vertex;
 pub mod post_cascade;
 pub mod sampler;
 pub mod scene;
@@ -41,6 +45,7 @@ pub mod tss;
 pub mod vertices;
 
 pub use diag::{Diagnostic, Severity, SourceLocation};
+pub use host_vertex::{HostVertex, VertexSlot};
 pub use setup::{RenderState, StageSetup};
 pub use stage::{Arg, ArgSource, ResultTarget, Stage, TextureOp, MAX_STAGES};
 pub use texture::TextureImage;

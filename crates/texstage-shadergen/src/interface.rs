@@ -1,7 +1,9 @@
 //! What a generated shader pair expects from the host: vertex inputs,
 //! uniform slots and sampler bindings. Only what the shader reads is listed.
 
-/// The fixed vertex layout the host fills: one `vec4` per attribute.
+use texstage_model::host_vertex::VertexSlot;
+
+/// An attribute of the fixed host vertex ([`HostVertex`](texstage_model::HostVertex)): one `vec4` each.
 ///
 /// `Position` is clip space with Direct3D's y-up convention (the vertex
 /// shader flips y for Vulkan); `TexCoord(n)` is coordinate set n;
@@ -23,21 +25,22 @@ pub enum VertexInput {
     CameraNormal,
 }
 
-/// Number of `vec4`s in one host vertex (position, diffuse, specular, 8
-/// sets, camera-space position and normal).
-pub const VERTEX_VEC4S: usize = 13;
-
 impl VertexInput {
-    /// The attribute location, equal to its `vec4` slot in the host vertex.
-    pub fn location(self) -> u32 {
+    /// The slot of the host vertex ([`HostVertex`](texstage_model::HostVertex)) the attribute reads.
+    pub fn slot(self) -> VertexSlot {
         match self {
-            VertexInput::Position => 0,
-            VertexInput::Diffuse => 1,
-            VertexInput::Specular => 2,
-            VertexInput::TexCoord(n) => 3 + u32::from(n),
-            VertexInput::CameraPosition => 11,
-            VertexInput::CameraNormal => 12,
+            VertexInput::Position => VertexSlot::Position,
+            VertexInput::Diffuse => VertexSlot::Diffuse,
+            VertexInput::Specular => VertexSlot::Specular,
+            VertexInput::TexCoord(n) => VertexSlot::TexCoord(n),
+            VertexInput::CameraPosition => VertexSlot::CameraPosition,
+            VertexInput::CameraNormal => VertexSlot::CameraNormal,
         }
+    }
+
+    /// The attribute location: the index of its slot in the host vertex.
+    pub fn location(self) -> u32 {
+        self.slot().index() as u32
     }
 
     /// The GLSL name of the varying carrying it.

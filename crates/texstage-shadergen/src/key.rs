@@ -181,7 +181,7 @@ pub struct ShaderKey {
     /// from the provoking vertex, which Vulkan's default convention makes
     /// the first vertex of each triangle, as Direct3D's flat shading does
     /// (MSDN "Flat Shading (Direct3D 9)"; strips agree, see texstage's
-    /// `vertices::triangles`).
+    /// `texstage_model::assembly::triangles`).
     pub flat_colours: bool,
 }
 

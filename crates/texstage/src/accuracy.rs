@@ -56,7 +56,7 @@ pub enum AccuracyError {
 /// stage n reads set n).
 #[derive(Debug, Clone)]
 pub struct ReferenceDraw {
-    /// The vertices, host layout, as the scene draws them.
+    /// The vertices as the scene draws them.
     pub geometry: DrawGeometry,
     /// The setup the reference evaluates.
     pub setup: StageSetup,
@@ -84,7 +84,8 @@ impl ReferenceDraw {
     /// The CPU rasteriser's interpolants for every pixel (primitive,
     /// pixel centres and shade mode as the scene draws).
     pub fn cpu_samples(&self, scene: &Scene) -> Vec<Option<Sample>> {
-        let vertices = crate::vertices::as_triangle_list(&self.geometry.data, self.geometry.primitive);
+        let vertices =
+            texstage_model::assembly::as_triangle_list(&self.geometry.data, self.geometry.primitive);
         let options = crate::raster::RasterOptions {
             centre: scene.api.pixel_centre(),
             flat: self.setup.render.shade_mode.is_flat(),

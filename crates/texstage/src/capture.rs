@@ -5,11 +5,12 @@
 //! reference can evaluate exactly the pixels the GPU shaded — every covered
 //! pixel, triangle edges included, with the device's derivatives.
 
+use texstage_model::HostVertex;
 use texstage_model::MAX_STAGES;
 use texstage_reference::{Derivatives, PixelInputs};
 use texstage_shadergen::capture::{self, CaptureLayout, CaptureScalar, COVERED};
+use texstage_shadergen::interface::UNIFORM_BINDING;
 use texstage_shadergen::spirv::{compile_glsl, Stage};
-use texstage_shadergen::{interface::UNIFORM_BINDING, VERTEX_VEC4S};
 use texstage_vk as vk;
 
 use crate::raster::Sample;
@@ -41,14 +42,14 @@ impl CapturedInterpolants {
 }
 
 impl Renderer {
-    /// Draws `vertices` (host layout, assembled as `options.primitive`,
+    /// Draws `vertices` (assembled as `options.primitive`,
     /// pixel centres `options.centre`) with the capture shaders and reads
     /// back diffuse, specular (`flat`: the provoking vertex's, as
     /// SHADEMODE FLAT draws them), depth, and the coordinates and coarse
     /// derivatives of `sets`, as the GPU interpolated them.
     pub fn capture_interpolants(
         &mut self,
-        vertices: &[f32],
+        vertices: &[HostVertex],
         vertex_count: u32,
         size: [u32; 2],
         sets: impl IntoIterator<Item = u8>,
@@ -69,7 +70,7 @@ impl Renderer {
             name: "texstage interpolant capture",
             vertex_spirv: &vertex_spirv,
             fragment_spirv: &fragment_spirv,
-            vertex_stride: (VERTEX_VEC4S * 16) as u32,
+            vertex_stride: HostVertex::STRIDE,
             attributes: &attributes,
             topology: options.topology(),
             uniform_binding: Some(UNIFORM_BINDING),
@@ -77,6 +78,7 @@ impl Renderer {
             blend: None,
             target_format: vk::TargetFormat::Rgba8Unorm,
         })?;
+        let vertex_data = HostVertex::to_floats(vertices);
         let scalars = layout.scalars();
         let pixels = (size[0] * size[1]) as usize;
         let mut planes: Vec<Vec<f32>> = Vec::with_capacity(scalars.len());
@@ -87,7 +89,7 @@ impl Renderer {
                 &vk::DrawInputs {
                     width: size[0],
                     height: size[1],
-                    vertex_data: vertices,
+                    vertex_data: &vertex_data,
                     vertex_count,
                     uniform_data: Some(&select),
                     textures: &[],

@@ -1,7 +1,5 @@
-//! Builds the scene's vertices in the host layout the generated vertex
-//! shader reads: 13 `vec4`s per vertex (clip position, diffuse, specular,
-//! texture-coordinate sets 0–7, camera-space position and normal),
-//! triangle list.
+//! Builds the scene's vertices as [`HostVertex`]es (the layout the
+//! generated vertex shader reads), triangle list.
 //!
 //! Camera space is Direct3D's (left-handed: x right, y up, z away from the
 //! eye): the right-handed view of the camera with z negated. Without a
@@ -17,39 +15,7 @@
 
 use glam::{Mat4, Vec3, Vec4};
 use texstage_model::scene::{LightSpace, Scene, Shape};
-use texstage_shadergen::VERTEX_VEC4S;
-
-/// One host vertex.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Vertex {
-    /// Clip-space position (Direct3D convention).
-    pub position: Vec4,
-    /// Diffuse colour, unit RGBA.
-    pub diffuse: Vec4,
-    /// Specular colour, unit RGBA.
-    pub specular: Vec4,
-    /// Texture-coordinate sets: (u, v, 0, 1) for a 4-component set (the
-    /// default); a shorter set (`[geometry] texcoord_sizes`) gets Direct3D's
-    /// missing components ([`texstage_model::texcoord::complete`]).
-    pub texcoords: [Vec4; 8],
-    /// Camera-space position (x, y, z, 1), read by texgen.
-    pub camera_position: Vec4,
-    /// Camera-space normal (x, y, z, 0), read by texgen.
-    pub camera_normal: Vec4,
-}
-
-impl Vertex {
-    /// Appends the vertex in the host layout.
-    pub fn write(&self, out: &mut Vec<f32>) {
-        for v in [self.position, self.diffuse, self.specular]
-            .iter()
-            .chain(self.texcoords.iter())
-            .chain([self.camera_position, self.camera_normal].iter())
-        {
-            out.extend_from_slice(&v.to_array());
-        }
-    }
-}
+use texstage_model::HostVertex;
 
 /// The tangent frame of the quad (see the module notes).
 pub const TANGENT: Vec3 = Vec3::X;
@@ -130,16 +96,16 @@ pub fn view_projection(scene: &Scene) -> Mat4 {
     }
 }
 
-/// Builds the vertex data (triangle list) and returns it with its vertex
+/// Builds the vertices (triangle list) and returns them with their
 /// count; explicit vertices (a strip expanded) without a vertex format.
-pub fn build(scene: &Scene) -> (Vec<f32>, u32) {
+pub fn build(scene: &Scene) -> (Vec<HostVertex>, u32) {
     let g = &scene.geometry;
     if let Some(primitive) = g.shape.primitive() {
         let Ok(drawn) = crate::vertices::build(scene, None) else {
             unreachable!("without a vertex format nothing can mismatch")
         };
-        let list = crate::vertices::as_triangle_list(&drawn.data, primitive);
-        let count = (list.len() / (VERTEX_VEC4S * 4)) as u32;
+        let list = texstage_model::assembly::as_triangle_list(&drawn.data, primitive);
+        let count = list.len() as u32;
         return (list, count);
     }
     let (grid, to_world): (u32, Box<dyn Fn(f32, f32) -> Vec3>) = match g.shape {
@@ -168,7 +134,7 @@ pub fn build(scene: &Scene) -> (Vec<f32>, u32) {
         Shape::Triangles | Shape::Strip => unreachable!("explicit vertices returned above"),
     };
     let camera_normal = camera.transform_vector3(normal_world).extend(0.0);
-    let vertex_at = |i: u32, j: u32| -> Vertex {
+    let vertex_at = |i: u32, j: u32| -> HostVertex {
         let s = i as f32 / grid as f32;
         let t = j as f32 / grid as f32;
         let world = to_world(s, t);
@@ -194,16 +160,16 @@ pub fn build(scene: &Scene) -> (Vec<f32>, u32) {
         } else {
             diffuse
         };
-        Vertex {
-            position,
-            diffuse,
-            specular,
-            texcoords,
-            camera_position: camera.transform_point3(world).extend(1.0),
-            camera_normal,
+        HostVertex {
+            position: position.to_array(),
+            diffuse: diffuse.to_array(),
+            specular: specular.to_array(),
+            texcoords: texcoords.map(|t| t.to_array()),
+            camera_position: camera.transform_point3(world).extend(1.0).to_array(),
+            camera_normal: camera_normal.to_array(),
         }
     };
-    let mut data = Vec::with_capacity((grid * grid * 6) as usize * VERTEX_VEC4S * 4);
+    let mut data = Vec::with_capacity((grid * grid * 6) as usize);
     for j in 0..grid {
         for i in 0..grid {
             let quad = [
@@ -213,11 +179,11 @@ pub fn build(scene: &Scene) -> (Vec<f32>, u32) {
                 vertex_at(i + 1, j + 1),
             ];
             for k in [0, 2, 1, 1, 2, 3] {
-                quad[k].write(&mut data);
+                data.push(quad[k]);
             }
         }
     }
-    let count = (data.len() / (VERTEX_VEC4S * 4)) as u32;
+    let count = data.len() as u32;
     (data, count)
 }
 
@@ -244,8 +210,8 @@ mod tests {
         let (data, n) = build(&s);
         assert_eq!(n, 6);
         // Vertex 0: top-left, uv (0, 0).
-        assert_eq!(&data[0..4], &[-1.0, 1.0, 0.5, 1.0]);
-        assert_eq!(&data[12..14], &[0.0, 0.0]);
+        assert_eq!(&data[0].position, &[-1.0, 1.0, 0.5, 1.0]);
+        assert_eq!(&data[0].texcoords[0][0..2], &[0.0, 0.0]);
     }
 
     #[test]
@@ -264,8 +230,8 @@ mod tests {
     fn light_along_plus_u_shifts_emboss_coordinates_along_u() {
         let s = scene("setup = \"a.tss\"\n[light]\ndirection = [1.0, 0.0, 0.0]\n[geometry]\nemboss = { set = 1, scale = 0.01 }\n");
         let (data, _) = build(&s);
-        let tc0 = &data[12..14];
-        let tc1 = &data[16..18];
+        let tc0 = &data[0].texcoords[0][0..2];
+        let tc1 = &data[0].texcoords[1][0..2];
         assert!((tc1[0] - tc0[0] - 0.01).abs() < 1e-6 && (tc1[1] - tc0[1]).abs() < 1e-6);
     }
     #[test]
@@ -274,7 +240,7 @@ mod tests {
         let (data, _) = build(&s);
         // Vertex 0 (uv 0, 0): set 0 (u, v, 1, 0), set 1 (u, 1, 0, 0), set 2 (u, v, 0, 1), set 3 as is.
         assert_eq!(
-            &data[12..28],
+            data[0].texcoords[..4].concat(),
             &[0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
         );
         let bad = "setup = \"a.tss\"\n[geometry]\ntexcoord_sizes = [5]\n";

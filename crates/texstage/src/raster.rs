@@ -19,11 +19,8 @@
 //! on the covering triangle's (perspective-correct) plane.
 
 use texstage_model::scene::PixelCentre;
-use texstage_model::MAX_STAGES;
+use texstage_model::{HostVertex, VertexSlot, MAX_STAGES};
 use texstage_reference::{Derivatives, PixelInputs};
-use texstage_shadergen::VERTEX_VEC4S;
-
-const FLOATS: usize = VERTEX_VEC4S * 4;
 
 /// The interpolated inputs at one pixel, and how far the pixel centre is
 /// from the nearest triangle edge (in pixels), for skipping edge pixels.
@@ -64,8 +61,8 @@ struct ScreenVertex {
     z: f32,
 }
 
-fn to_screen(v: &[f32], size: [u32; 2]) -> Option<ScreenVertex> {
-    let (x, y, w) = (v[0], v[1], v[3]);
+fn to_screen(v: &HostVertex, size: [u32; 2]) -> Option<ScreenVertex> {
+    let [x, y, z, w] = v.position;
     if !(w.is_finite() && w > 0.0) {
         return None;
     }
@@ -76,24 +73,24 @@ fn to_screen(v: &[f32], size: [u32; 2]) -> Option<ScreenVertex> {
         x: (ndc_x * 0.5 + 0.5) * size[0] as f32,
         y: (0.5 - ndc_y * 0.5) * size[1] as f32,
         inv_w: 1.0 / w,
-        z: v[2] / w,
+        z: z / w,
     })
 }
 
 /// Interpolates the triangle list `vertices` at the centre of pixel (px, py).
-pub fn sample_at(vertices: &[f32], size: [u32; 2], px: u32, py: u32) -> Option<Sample> {
+pub fn sample_at(vertices: &[HostVertex], size: [u32; 2], px: u32, py: u32) -> Option<Sample> {
     sample_at_with(vertices, size, px, py, RasterOptions::default())
 }
 
 /// [`sample_at`] with the given options.
 pub fn sample_at_with(
-    vertices: &[f32],
+    vertices: &[HostVertex],
     size: [u32; 2],
     px: u32,
     py: u32,
     options: RasterOptions,
 ) -> Option<Sample> {
-    vertices.chunks_exact(3 * FLOATS).find_map(|tri| {
+    vertices.chunks_exact(3).find_map(|tri| {
         let screen = screen_triangle(tri, size)?;
         sample_triangle(tri, &screen, px, py, options)
     })
@@ -102,14 +99,18 @@ pub fn sample_at_with(
 /// Interpolants for every pixel of a `size` target (row-major; `None`
 /// where no triangle covers the pixel centre). Linear in pixels: each
 /// triangle only visits the pixels of its bounding box.
-pub fn rasterize(vertices: &[f32], size: [u32; 2]) -> Vec<Option<Sample>> {
+pub fn rasterize(vertices: &[HostVertex], size: [u32; 2]) -> Vec<Option<Sample>> {
     rasterize_with(vertices, size, RasterOptions::default())
 }
 
 /// [`rasterize`] with the given options.
-pub fn rasterize_with(vertices: &[f32], size: [u32; 2], options: RasterOptions) -> Vec<Option<Sample>> {
+pub fn rasterize_with(
+    vertices: &[HostVertex],
+    size: [u32; 2],
+    options: RasterOptions,
+) -> Vec<Option<Sample>> {
     let mut out = vec![None; size[0] as usize * size[1] as usize];
-    for tri in vertices.chunks_exact(3 * FLOATS) {
+    for tri in vertices.chunks_exact(3) {
         let Some(screen) = screen_triangle(tri, size) else {
             continue;
         };
@@ -136,16 +137,16 @@ pub fn rasterize_with(vertices: &[f32], size: [u32; 2], options: RasterOptions) 
     out
 }
 
-fn screen_triangle(tri: &[f32], size: [u32; 2]) -> Option<[ScreenVertex; 3]> {
+fn screen_triangle(tri: &[HostVertex], size: [u32; 2]) -> Option<[ScreenVertex; 3]> {
     Some([
-        to_screen(&tri[..FLOATS], size)?,
-        to_screen(&tri[FLOATS..2 * FLOATS], size)?,
-        to_screen(&tri[2 * FLOATS..], size)?,
+        to_screen(&tri[0], size)?,
+        to_screen(&tri[1], size)?,
+        to_screen(&tri[2], size)?,
     ])
 }
 
 fn sample_triangle(
-    tri: &[f32],
+    tri: &[HostVertex],
     screen: &[ScreenVertex; 3],
     px: u32,
     py: u32,
@@ -153,7 +154,7 @@ fn sample_triangle(
 ) -> Option<Sample> {
     let offset = options.offset();
     let (cx, cy) = (px as f32 + offset, py as f32 + offset);
-    let verts = [&tri[..FLOATS], &tri[FLOATS..2 * FLOATS], &tri[2 * FLOATS..]];
+    let verts = [&tri[0], &tri[1], &tri[2]];
     let [a, b, c] = screen;
     let area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
     if area.abs() < 1e-12 {
@@ -174,21 +175,19 @@ fn sample_triangle(
     // Perspective-correct weights.
     let (pa, pb, pc) = (wa * a.inv_w, wb * b.inv_w, wc * c.inv_w);
     let sum = pa + pb + pc;
-    let lerp = |offset: usize| -> [f32; 4] {
-        std::array::from_fn(|k| {
-            (pa * verts[0][offset + k] + pb * verts[1][offset + k] + pc * verts[2][offset + k]) / sum
-        })
+    let lerp = |slot: VertexSlot| -> [f32; 4] {
+        let [a, b, c] = verts.map(|v| v.slot(slot));
+        std::array::from_fn(|k| (pa * a[k] + pb * b[k] + pc * c[k]) / sum)
     };
-    let first = |o: usize| -> [f32; 4] { std::array::from_fn(|k| verts[0][o + k]) };
     let (diffuse, specular) = if options.flat {
-        (first(4), first(8))
+        (verts[0].diffuse, verts[0].specular)
     } else {
-        (lerp(4), lerp(8))
+        (lerp(VertexSlot::Diffuse), lerp(VertexSlot::Specular))
     };
     let inputs = PixelInputs {
         diffuse,
         specular,
-        texcoords: std::array::from_fn(|set| lerp(12 + 4 * set)),
+        texcoords: std::array::from_fn(|set| lerp(VertexSlot::TexCoord(set as u8))),
         // Depth is interpolated linearly in screen space, not perspective-correctly.
         depth: wa * a.z + wb * b.z + wc * c.z,
     };
@@ -202,7 +201,7 @@ fn sample_triangle(
 /// Coarse derivatives of every set (u, v, w, q) for the 2×2 quad holding
 /// `pixel` (sampled at pixel + `offset`), on the plane of the triangle `verts`.
 fn quad_derivatives(
-    verts: [&[f32]; 3],
+    verts: [&HostVertex; 3],
     screen: &[ScreenVertex; 3],
     area: f32,
     pixel: [u32; 2],
@@ -215,10 +214,8 @@ fn quad_derivatives(
         let (pa, pb, pc) = (edge(b, c) * a.inv_w, edge(c, a) * b.inv_w, edge(a, b) * c.inv_w);
         let sum = pa + pb + pc;
         std::array::from_fn(|set| {
-            let o = 12 + 4 * set;
-            std::array::from_fn(|k| {
-                (pa * verts[0][o + k] + pb * verts[1][o + k] + pc * verts[2][o + k]) / sum
-            })
+            let [a, b, c] = verts.map(|v| v.texcoords[set]);
+            std::array::from_fn(|k| (pa * a[k] + pb * b[k] + pc * c[k]) / sum)
         })
     };
     let corner = |p: u32| (p & !1) as f32 + offset;
@@ -234,14 +231,14 @@ fn quad_derivatives(
 mod tests {
     use super::*;
 
-    fn vertex(x: f32, y: f32, w: f32, u: f32) -> Vec<f32> {
-        let mut v = vec![0.0; FLOATS];
-        v[0] = x * w;
-        v[1] = y * w;
-        v[3] = w;
-        v[4..8].copy_from_slice(&[1.0, 0.5, 0.25, 1.0]);
-        v[12] = u;
-        v
+    fn vertex(x: f32, y: f32, w: f32, u: f32) -> Vec<HostVertex> {
+        let mut v = HostVertex {
+            position: [x * w, y * w, 0.0, w],
+            diffuse: [1.0, 0.5, 0.25, 1.0],
+            ..Default::default()
+        };
+        v.texcoords[0][0] = u;
+        vec![v]
     }
 
     #[test]
@@ -274,8 +271,8 @@ mod tests {
         let mut data = vertex(-1.0, -1.0, 1.0, 0.0);
         data.extend(vertex(1.0, -1.0, 1.0, 1.0));
         data.extend(vertex(-1.0, 1.0, 1.0, 0.0));
-        for v in data.chunks_exact_mut(FLOATS) {
-            v[14] = 2.0 * v[12];
+        for v in &mut data {
+            v.texcoords[0][2] = 2.0 * v.texcoords[0][0];
         }
         let d = sample_at(&data, [64, 64], 3, 60).unwrap().texcoord_derivatives[0];
         assert!(
@@ -321,7 +318,7 @@ mod tests {
         let mut data = vertex(-1.0, -1.0, 1.0, 0.0);
         data.extend(vertex(1.0, -1.0, 1.0, 1.0));
         data.extend(vertex(-1.0, 1.0, 1.0, 0.0));
-        data[FLOATS + 4] = 0.0; // vertex 1's diffuse red
+        data[1].diffuse[0] = 0.0; // vertex 1's diffuse red
         let at = |centre, flat| {
             let options = RasterOptions { centre, flat };
             sample_at_with(&data, [8, 8], 1, 6, options).unwrap().inputs

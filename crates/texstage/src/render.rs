@@ -7,10 +7,8 @@ use std::path::Path;
 use texstage_model::scene::Scene;
 use texstage_model::texture::TextureImage;
 use texstage_model::tss::{load_tss, TssError};
-use texstage_model::{color, StageSetup, MAX_STAGES};
-use texstage_shadergen::{
-    CompiledShader, GenError, Options, ShaderKey, UniformSlot, VertexInput, VERTEX_VEC4S,
-};
+use texstage_model::{color, HostVertex, StageSetup, MAX_STAGES};
+use texstage_shadergen::{CompiledShader, GenError, Options, ShaderKey, UniformSlot, VertexInput};
 use texstage_vk as vk;
 
 use crate::cache::{CacheEvent, DiskCache};
@@ -269,7 +267,7 @@ pub fn vertex_attributes(inputs: &[VertexInput]) -> Vec<vk::VertexAttribute> {
         .iter()
         .map(|v| vk::VertexAttribute {
             location: v.location(),
-            offset: 16 * v.location(),
+            offset: HostVertex::offset_of(v.slot()),
             components: 4,
         })
         .collect()
@@ -513,7 +511,7 @@ impl Renderer {
         &mut self,
         prepared: &PreparedSetup,
         setup_name: &str,
-        vertices: &[f32],
+        vertices: &[HostVertex],
         vertex_count: u32,
         size: [u32; 2],
         clear: [f32; 4],
@@ -539,7 +537,7 @@ impl Renderer {
         &mut self,
         prepared: &PreparedSetup,
         setup_name: &str,
-        vertices: &[f32],
+        vertices: &[HostVertex],
         vertex_count: u32,
         size: [u32; 2],
         clear: [f32; 4],
@@ -581,7 +579,7 @@ impl Renderer {
                 name: &name,
                 vertex_spirv: &shader.vertex_spirv,
                 fragment_spirv: &shader.fragment_spirv,
-                vertex_stride: (VERTEX_VEC4S * 16) as u32,
+                vertex_stride: HostVertex::STRIDE,
                 attributes: &attributes,
                 topology,
                 uniform_binding: (!shader.glsl.interface.uniforms.is_empty())
@@ -639,7 +637,7 @@ impl Renderer {
             &vk::DrawInputs {
                 width: size[0],
                 height: size[1],
-                vertex_data: vertices,
+                vertex_data: &HostVertex::to_floats(vertices),
                 vertex_count,
                 uniform_data: (!uniforms.is_empty()).then_some(&uniforms[..]),
                 textures: &textures,

@@ -11,44 +11,25 @@
 //! no texgen. The texture transform then applies to the generated
 //! coordinate, as in Direct3D.
 
-use texstage_model::{StageSetup, MAX_STAGES};
-use texstage_shadergen::{VertexInput, VERTEX_VEC4S};
-
-const FLOATS: usize = VERTEX_VEC4S * 4;
-
-fn slot(input: VertexInput) -> usize {
-    4 * input.location() as usize
-}
+use texstage_model::{HostVertex, StageSetup, MAX_STAGES};
 
 /// The vertices and setup the reference evaluates for `setup` drawn over
-/// `vertices` (host layout). Unchanged when no active stage generates.
-pub fn reference_vertices(setup: &StageSetup, vertices: &[f32]) -> (Vec<f32>, StageSetup) {
+/// `vertices`. Unchanged when no active stage generates.
+pub fn reference_vertices(setup: &StageSetup, vertices: &[HostVertex]) -> (Vec<HostVertex>, StageSetup) {
     let active = setup.active_stage_count();
     let generates = setup.stages[..active].iter().any(|s| s.texgen.generates());
     if !generates || setup.stages[..active].iter().any(|s| s.texcoord_index > 7) {
         return (vertices.to_vec(), setup.clone());
     }
     let mut out = vertices.to_vec();
-    for (v, src) in out.chunks_exact_mut(FLOATS).zip(vertices.chunks_exact(FLOATS)) {
-        let three = |input: VertexInput| {
-            let o = slot(input);
-            [src[o], src[o + 1], src[o + 2]]
-        };
-        let (p, n) = (
-            three(VertexInput::CameraPosition),
-            three(VertexInput::CameraNormal),
-        );
+    for (v, src) in out.iter_mut().zip(vertices) {
+        let three = |[x, y, z, _]: [f32; 4]| [x, y, z];
+        let (p, n) = (three(src.camera_position), three(src.camera_normal));
         for (i, stage) in setup.stages.iter().enumerate().take(active) {
-            let set = stage.texcoord_index as u8;
-            let o = slot(VertexInput::TexCoord(set));
-            let coord = texstage_reference::texgen::generate(stage.texgen, p, n).unwrap_or([
-                src[o],
-                src[o + 1],
-                src[o + 2],
-                src[o + 3],
-            ]);
-            let d = slot(VertexInput::TexCoord(i as u8));
-            v[d..d + 4].copy_from_slice(&coord);
+            let set = stage.texcoord_index as usize;
+            let coord =
+                texstage_reference::texgen::generate(stage.texgen, p, n).unwrap_or(src.texcoords[set]);
+            v.texcoords[i] = coord;
         }
     }
     let mut remapped = setup.clone();
@@ -73,12 +54,11 @@ mod tests {
         setup.stages[0].texcoord_index = 3;
         setup.stages[1].color.op = TextureOp::Modulate;
         setup.stages[1].texgen = TexGen::CameraSpaceNormal;
-        let mut v = vec![0.0f32; FLOATS];
-        v[slot(VertexInput::TexCoord(3))] = 0.25;
-        let n = slot(VertexInput::CameraNormal);
-        v[n..n + 3].copy_from_slice(&[0.0, 0.6, -0.8]);
+        let mut v = vec![HostVertex::default()];
+        v[0].texcoords[3][0] = 0.25;
+        v[0].camera_normal[..3].copy_from_slice(&[0.0, 0.6, -0.8]);
         let (out, s) = reference_vertices(&setup, &v);
-        let at = |set: u8| &out[slot(VertexInput::TexCoord(set))..][..4];
+        let at = |set: usize| &out[0].texcoords[set][..];
         assert_eq!(at(0), &[0.25, 0.0, 0.0, 0.0]);
         assert_eq!(at(1), &[0.0, 0.6, -0.8, 1.0]);
         assert_eq!(

@@ -18,11 +18,9 @@ use texstage_model::fvf::{FvfPosition, VertexFormat};
 use texstage_model::scene::{Scene, Shape};
 use texstage_model::texcoord::complete;
 use texstage_model::vertices::{Primitive, SceneVertex};
-use texstage_shadergen::VERTEX_VEC4S;
+use texstage_model::HostVertex;
 
-use crate::geometry::{view_projection, Vertex};
-
-const FLOATS: usize = VERTEX_VEC4S * 4;
+use crate::geometry::view_projection;
 
 /// Direct3D's diffuse colour for a vertex without one: opaque white
 /// (DXVK `D3D9FFShaderKeyVSData::HasColor0`; MSDN "D3DDECLUSAGE").
@@ -33,11 +31,11 @@ pub const DEFAULT_SPECULAR: Vec4 = Vec4::ZERO;
 /// Direct3D leaves it undefined; this is texstage's choice.
 pub const MISSING_SET: Vec4 = Vec4::ZERO;
 
-/// The vertices of a draw, in the host layout, with how they form triangles.
+/// The vertices of a draw, with how they form triangles.
 #[derive(Debug, Clone, PartialEq)]
 pub struct DrawGeometry {
-    /// `VERTEX_VEC4S` vec4s per vertex.
-    pub data: Vec<f32>,
+    /// The vertices as the host uploads them.
+    pub data: Vec<HostVertex>,
     /// Number of vertices.
     pub count: u32,
     /// List or strip.
@@ -86,7 +84,7 @@ pub fn build(scene: &Scene, fvf: Option<&VertexFormat>) -> Result<DrawGeometry, 
                     "remove the scene's [camera], or declare D3DFVF_XYZ",
                 ));
             }
-            let vertices = data.chunks_exact(FLOATS).map(read_vertex).collect();
+            let vertices = data;
             let pre = fvf.is_some_and(VertexFormat::is_pretransformed);
             (vertices, Primitive::TriangleList, pre)
         }
@@ -113,49 +111,33 @@ pub fn build(scene: &Scene, fvf: Option<&VertexFormat>) -> Result<DrawGeometry, 
             apply_format(v, f);
         }
     }
-    let mut data = Vec::with_capacity(vertices.len() * FLOATS);
-    for v in &vertices {
-        v.write(&mut data);
-    }
     Ok(DrawGeometry {
         count: vertices.len() as u32,
-        data,
+        data: vertices,
         primitive,
         pretransformed,
     })
 }
 
 /// Keeps what `f` declares and gives the rest Direct3D's defaults.
-pub fn apply_format(v: &mut Vertex, f: &VertexFormat) {
+pub fn apply_format(v: &mut HostVertex, f: &VertexFormat) {
     if !f.diffuse {
-        v.diffuse = DEFAULT_DIFFUSE;
+        v.diffuse = DEFAULT_DIFFUSE.to_array();
     }
     if !f.specular {
-        v.specular = DEFAULT_SPECULAR;
+        v.specular = DEFAULT_SPECULAR.to_array();
     }
     for (set, tc) in v.texcoords.iter_mut().enumerate() {
         *tc = if set < usize::from(f.tex_count) {
-            Vec4::from(complete(f.tex_sizes[set], tc.to_array()))
+            complete(f.tex_sizes[set], *tc)
         } else {
-            MISSING_SET
+            MISSING_SET.to_array()
         };
     }
 }
 
-fn read_vertex(v: &[f32]) -> Vertex {
-    let at = |k: usize| Vec4::from_slice(&v[4 * k..4 * k + 4]);
-    Vertex {
-        position: at(0),
-        diffuse: at(1),
-        specular: at(2),
-        texcoords: std::array::from_fn(|set| at(3 + set)),
-        camera_position: at(11),
-        camera_normal: at(12),
-    }
-}
-
 /// One scene vertex in the host layout (positions in Direct3D clip space).
-fn host_vertex(scene: &Scene, v: &SceneVertex) -> Vertex {
+fn host_vertex(scene: &Scene, v: &SceneVertex) -> HostVertex {
     let [width, height] = scene.size.map(|s| s as f32);
     // Camera space for texgen: a `position` vertex through the scene's view
     // (a pre-transformed one has none: Direct3D does no vertex processing
@@ -185,50 +167,18 @@ fn host_vertex(scene: &Scene, v: &SceneVertex) -> Vertex {
         Some(t) => {
             let mut c = [0.0; 4];
             c[..t.len()].copy_from_slice(t);
-            Vec4::from(complete(t.len() as u8, c))
+            complete(t.len() as u8, c)
         }
-        None => MISSING_SET,
+        None => MISSING_SET.to_array(),
     });
-    Vertex {
-        position,
-        diffuse: color(v.diffuse, DEFAULT_DIFFUSE),
-        specular: color(v.specular, DEFAULT_SPECULAR),
+    HostVertex {
+        position: position.to_array(),
+        diffuse: color(v.diffuse, DEFAULT_DIFFUSE).to_array(),
+        specular: color(v.specular, DEFAULT_SPECULAR).to_array(),
         texcoords,
-        camera_position,
-        camera_normal: Vec4::ZERO,
+        camera_position: camera_position.to_array(),
+        camera_normal: [0.0; 4],
     }
-}
-
-/// The triangles of `count` vertices drawn as `primitive`, as vertex
-/// indices, provoking (first) vertex first. A strip's triangle i is
-/// (i, i+1, i+2) for even i and (i+1, i, i+2) for odd i, the order
-/// Vulkan's TRIANGLE_STRIP uses (its first vertex is vertex i, the
-/// provoking vertex of Vulkan's default first-vertex convention and the
-/// vertex Direct3D's flat shading takes colours from: MSDN "Flat Shading
-/// (Direct3D 9)" names the first vertex of the triangle).
-pub fn triangles(count: usize, primitive: Primitive) -> Vec<[usize; 3]> {
-    match primitive {
-        Primitive::TriangleList => (0..count / 3).map(|t| [3 * t, 3 * t + 1, 3 * t + 2]).collect(),
-        Primitive::TriangleStrip => (0..count.saturating_sub(2))
-            .map(|i| {
-                if i % 2 == 0 {
-                    [i, i + 1, i + 2]
-                } else {
-                    [i, i + 2, i + 1]
-                }
-            })
-            .collect(),
-    }
-}
-
-/// `data` drawn as `primitive`, expanded to a triangle list (for the CPU rasteriser).
-pub fn as_triangle_list(data: &[f32], primitive: Primitive) -> Vec<f32> {
-    let count = data.len() / FLOATS;
-    triangles(count, primitive)
-        .into_iter()
-        .flatten()
-        .flat_map(|i| data[i * FLOATS..(i + 1) * FLOATS].iter().copied())
-        .collect()
 }
 
 #[cfg(test)]
@@ -253,13 +203,19 @@ mod tests {
         assert!(g.pretransformed);
         assert_eq!(g.count, 3);
         // (0, 0) with rhw 0.5: w = 2, clip = (-1, 1, 0.25)·2.
-        assert_eq!(&g.data[0..4], &[-2.0, 2.0, 0.5, 2.0]);
+        assert_eq!(&g.data[0].position, &[-2.0, 2.0, 0.5, 2.0]);
         // Diffuse defaults to white, specular to 0; set 0 (u, v, 1, 0); set 1 missing.
-        assert_eq!(&g.data[4..12], &[1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0]);
-        assert_eq!(&g.data[12..20], &[0.5, 0.25, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+        assert_eq!(
+            [g.data[0].diffuse, g.data[0].specular].concat(),
+            &[1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0]
+        );
+        assert_eq!(
+            g.data[0].texcoords[..2].concat(),
+            &[0.5, 0.25, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+        );
         // (100, 50): the bottom-right corner.
-        assert_eq!(&g.data[FLOATS..FLOATS + 4], &[1.0, -1.0, 0.5, 1.0]);
-        assert_eq!(&g.data[FLOATS + 8..FLOATS + 12], &[0.0, 1.0, 0.0, 1.0]);
+        assert_eq!(&g.data[1].position, &[1.0, -1.0, 0.5, 1.0]);
+        assert_eq!(&g.data[1].specular, &[0.0, 1.0, 0.0, 1.0]);
     }
 
     #[test]
@@ -274,23 +230,13 @@ mod tests {
         let f = VertexFormat::decode(0x102).unwrap();
         let g = build(&s, Some(&f)).unwrap();
         assert!(!g.pretransformed);
-        assert_eq!(&g.data[4..8], &[1.0; 4]);
-        assert_eq!(&g.data[12..20], &[0.5, 0.25, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+        assert_eq!(&g.data[0].diffuse, &[1.0; 4]);
+        assert_eq!(
+            g.data[0].texcoords[..2].concat(),
+            &[0.5, 0.25, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+        );
         let rhw = VertexFormat::decode(0x104).unwrap();
         let e = build(&s, Some(&rhw)).unwrap_err();
         assert!(e.message.contains("XYZRHW"), "{e}");
-    }
-
-    #[test]
-    fn strips_alternate_winding_and_keep_the_first_vertex_first() {
-        assert_eq!(
-            triangles(5, Primitive::TriangleStrip),
-            vec![[0, 1, 2], [1, 3, 2], [2, 3, 4]]
-        );
-        assert_eq!(triangles(6, Primitive::TriangleList), vec![[0, 1, 2], [3, 4, 5]]);
-        let data: Vec<f32> = (0..4 * FLOATS).map(|i| (i / FLOATS) as f32).collect();
-        let list = as_triangle_list(&data, Primitive::TriangleStrip);
-        let order: Vec<f32> = list.chunks_exact(FLOATS).map(|v| v[0]).collect();
-        assert_eq!(order, vec![0.0, 1.0, 2.0, 1.0, 3.0, 2.0]);
     }
 }

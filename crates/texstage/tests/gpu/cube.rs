@@ -12,10 +12,9 @@ use texstage::{PreparedSetup, Renderer};
 use texstage_model::cube::CubeTexture;
 use texstage_model::sampler::TextureFilter;
 use texstage_model::stage::{Arg, ArgSource, Combiner};
-use texstage_model::{StageSetup, TextureImage, TextureOp, MAX_STAGES};
-use texstage_shadergen::VERTEX_VEC4S;
+use texstage_model::{HostVertex, StageSetup, TextureImage, TextureOp, MAX_STAGES};
 
-use crate::harness::{fullscreen_camera_space, render_and_compare_framebuffer, with_renderer};
+use crate::harness::{quad_triangles, quad_vertex, render_and_compare_framebuffer, with_renderer};
 
 /// Stage 0 selects its cube texture (colour and alpha) with `filter`.
 pub fn cube_setup(cube: TextureImage, filter: TextureFilter) -> PreparedSetup {
@@ -37,31 +36,21 @@ pub fn cube_setup(cube: TextureImage, filter: TextureFilter) -> PreparedSetup {
 
 /// One one-pixel quad per direction, left to right on a `dirs.len()`×1
 /// target; every set holds (x, y, z, 1).
-pub fn direction_quads(dirs: &[[f32; 3]]) -> (Vec<f32>, u32, [u32; 2]) {
+pub fn direction_quads(dirs: &[[f32; 3]]) -> (Vec<HostVertex>, u32, [u32; 2]) {
     let n = dirs.len() as f32;
     let mut data = Vec::new();
     for (i, d) in dirs.iter().enumerate() {
         let (x0, x1) = (2.0 * i as f32 / n - 1.0, 2.0 * (i + 1) as f32 / n - 1.0);
-        let corner = |x: f32, y: f32| {
-            let mut v = vec![x, y, 0.5, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0];
-            for _ in 0..8 {
-                v.extend_from_slice(&[d[0], d[1], d[2], 1.0]);
-            }
-            v.extend_from_slice(&fullscreen_camera_space(x, y));
-            v
-        };
+        let corner = |x: f32, y: f32| quad_vertex(x, y, 0.5, [1.0; 4], [0.0; 4], [d[0], d[1], d[2], 1.0]);
         let c = [
             corner(x0, 1.0),
             corner(x1, 1.0),
             corner(x0, -1.0),
             corner(x1, -1.0),
         ];
-        for k in [0, 2, 1, 1, 2, 3] {
-            data.extend_from_slice(&c[k]);
-        }
+        data.extend(quad_triangles(c));
     }
-    assert_eq!(data.len() % (VERTEX_VEC4S * 4), 0);
-    let count = (data.len() / (VERTEX_VEC4S * 4)) as u32;
+    let count = data.len() as u32;
     (data, count, [dirs.len() as u32, 1])
 }
 

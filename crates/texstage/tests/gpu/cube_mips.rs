@@ -15,12 +15,11 @@
 use texstage::{PreparedSetup, Renderer};
 use texstage_model::cube::CubeTexture;
 use texstage_model::sampler::{MipFilter, TextureFilter};
-use texstage_model::TextureImage;
+use texstage_model::{HostVertex, TextureImage};
 use texstage_reference::{evaluate_pixel_kinds, FloatArith};
-use texstage_shadergen::VERTEX_VEC4S;
 
 use crate::cube::cube_setup;
-use crate::harness::{chain_refs, fullscreen_camera_space, reference_chains, with_renderer};
+use crate::harness::{chain_refs, quad_triangles, quad_vertex, reference_chains, with_renderer};
 
 /// A cube of `size`² faces (a power of two ≥ 16) whose channel c is a
 /// checkerboard of 2^c-texel squares (0 / 255), inverted on odd faces.
@@ -46,27 +45,17 @@ fn checker_cube(size: u32) -> TextureImage {
 
 /// A full-screen quad whose set 0 holds `corners` (top-left, top-right,
 /// bottom-left, bottom-right directions), interpolated across.
-fn direction_gradient(corners: [[f32; 3]; 4]) -> (Vec<f32>, u32) {
-    let mut data = Vec::new();
-    let at = |x: f32, y: f32, d: [f32; 3]| {
-        let mut v = vec![x, y, 0.5, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0];
-        for _ in 0..8 {
-            v.extend_from_slice(&[d[0], d[1], d[2], 1.0]);
-        }
-        v.extend_from_slice(&fullscreen_camera_space(x, y));
-        v
-    };
+fn direction_gradient(corners: [[f32; 3]; 4]) -> (Vec<HostVertex>, u32) {
+    let at =
+        |x: f32, y: f32, d: [f32; 3]| quad_vertex(x, y, 0.5, [1.0; 4], [0.0; 4], [d[0], d[1], d[2], 1.0]);
     let c = [
         at(-1.0, -1.0, corners[0]),
         at(1.0, -1.0, corners[1]),
         at(-1.0, 1.0, corners[2]),
         at(1.0, 1.0, corners[3]),
     ];
-    for k in [0, 2, 1, 1, 2, 3] {
-        data.extend_from_slice(&c[k]);
-    }
-    assert_eq!(data.len() % (VERTEX_VEC4S * 4), 0);
-    let count = (data.len() / (VERTEX_VEC4S * 4)) as u32;
+    let data = quad_triangles(c).to_vec();
+    let count = data.len() as u32;
     (data, count)
 }
 

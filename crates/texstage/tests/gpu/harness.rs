@@ -6,9 +6,8 @@ use std::sync::Mutex;
 use texstage::render::PreparedSetup;
 use texstage::Renderer;
 use texstage_model::texture::TextureImage;
-use texstage_model::{StageSetup, MAX_STAGES};
+use texstage_model::{HostVertex, StageSetup, MAX_STAGES};
 use texstage_reference::{evaluate_pixel_kinds, evaluate_pixel_lod, Derivatives, FloatArith, PixelInputs};
-use texstage_shadergen::VERTEX_VEC4S;
 use texstage_vk::{ContextDesc, ValidationMode};
 
 static GPU: Mutex<()> = Mutex::new(());
@@ -47,18 +46,38 @@ pub fn with_renderer<T>(f: impl FnOnce(&mut Renderer) -> T) -> T {
     out
 }
 
-/// A full-screen quad (two triangles) in the host layout, constant diffuse
-/// and specular, texture coordinates (0,0) top left to (1,1) bottom right
-/// in every set.
-pub fn fullscreen_quad(diffuse: [f32; 4], specular: [f32; 4]) -> (Vec<f32>, u32) {
+/// A full-screen quad (two triangles), constant diffuse and specular,
+/// texture coordinates (0,0) top left to (1,1) bottom right in every set.
+pub fn fullscreen_quad(diffuse: [f32; 4], specular: [f32; 4]) -> (Vec<HostVertex>, u32) {
     fullscreen_quad_uv(diffuse, specular, UNIT_UV)
 }
 
-/// The camera-space position and normal of the fullscreen quad's point at
-/// clip (x, y), as `texstage::geometry` defines them: the quad one unit in
-/// front of the eye, (x, y, 1, 1), facing it, normal (0, 0, −1, 0).
-pub fn fullscreen_camera_space(x: f32, y: f32) -> [f32; 8] {
-    [x, y, 1.0, 1.0, 0.0, 0.0, -1.0, 0.0]
+/// A vertex of the fullscreen quad's plane at clip (x, y, z, 1) with
+/// `texcoord` in every set. Its camera-space position and normal are as
+/// `texstage::geometry` defines them: the quad one unit in front of the
+/// eye, (x, y, 1, 1), facing it, normal (0, 0, −1, 0).
+pub fn quad_vertex(
+    x: f32,
+    y: f32,
+    z: f32,
+    diffuse: [f32; 4],
+    specular: [f32; 4],
+    texcoord: [f32; 4],
+) -> HostVertex {
+    HostVertex {
+        position: [x, y, z, 1.0],
+        diffuse,
+        specular,
+        texcoords: [texcoord; 8],
+        camera_position: [x, y, 1.0, 1.0],
+        camera_normal: [0.0, 0.0, -1.0, 0.0],
+    }
+}
+
+/// The two triangles of a quad with corners (top-left, top-right,
+/// bottom-left, bottom-right).
+pub fn quad_triangles(corners: [HostVertex; 4]) -> [HostVertex; 6] {
+    [0, 2, 1, 1, 2, 3].map(|k| corners[k])
 }
 
 /// Texture coordinates of a quad's top-left and bottom-right corners.
@@ -69,20 +88,20 @@ pub const UNIT_UV: UvRange = ([0.0, 0.0], [1.0, 1.0]);
 
 /// [`fullscreen_quad`] with texture coordinates `uv.0` at the top-left
 /// corner to `uv.1` at the bottom-right one (affine: no perspective).
-pub fn fullscreen_quad_uv(diffuse: [f32; 4], specular: [f32; 4], uv: UvRange) -> (Vec<f32>, u32) {
-    let corner = |x: f32, y: f32| -> Vec<f32> {
-        let mut v = vec![2.0 * x - 1.0, 1.0 - 2.0 * y, 0.5, 1.0];
-        v.extend_from_slice(&diffuse);
-        v.extend_from_slice(&specular);
+pub fn fullscreen_quad_uv(diffuse: [f32; 4], specular: [f32; 4], uv: UvRange) -> (Vec<HostVertex>, u32) {
+    let corner = |x: f32, y: f32| -> HostVertex {
         let (tu, tv) = (
             uv.0[0] + x * (uv.1[0] - uv.0[0]),
             uv.0[1] + y * (uv.1[1] - uv.0[1]),
         );
-        for _ in 0..8 {
-            v.extend_from_slice(&[tu, tv, 0.0, 1.0]);
-        }
-        v.extend_from_slice(&fullscreen_camera_space(2.0 * x - 1.0, 1.0 - 2.0 * y));
-        v
+        quad_vertex(
+            2.0 * x - 1.0,
+            1.0 - 2.0 * y,
+            0.5,
+            diffuse,
+            specular,
+            [tu, tv, 0.0, 1.0],
+        )
     };
     let corners = [
         corner(0.0, 0.0),
@@ -90,12 +109,7 @@ pub fn fullscreen_quad_uv(diffuse: [f32; 4], specular: [f32; 4], uv: UvRange) ->
         corner(0.0, 1.0),
         corner(1.0, 1.0),
     ];
-    let mut data = Vec::new();
-    for k in [0, 2, 1, 1, 2, 3] {
-        data.extend_from_slice(&corners[k]);
-    }
-    assert_eq!(data.len(), 6 * VERTEX_VEC4S * 4);
-    (data, 6)
+    (quad_triangles(corners).to_vec(), 6)
 }
 
 /// The largest per-channel difference, in 1/255 steps, between the GPU
@@ -245,7 +259,7 @@ pub fn quantised(clear: [f32; 4]) -> [f32; 4] {
 pub fn render_and_compare_framebuffer(
     renderer: &mut Renderer,
     prepared: &PreparedSetup,
-    vertices: &[f32],
+    vertices: &[HostVertex],
     vertex_count: u32,
     size: [u32; 2],
     clear: [f32; 4],

@@ -12,8 +12,7 @@ use texstage::render::PreparedSetup;
 use texstage::Renderer;
 use texstage_model::post_cascade::{Blend, BlendOp, CompareFunc, FogMode};
 use texstage_model::stage::{Arg, ArgSource, TextureOp};
-use texstage_model::{RenderState, StageSetup};
-use texstage_shadergen::VERTEX_VEC4S;
+use texstage_model::{HostVertex, RenderState, StageSetup};
 
 use crate::harness::{assert_within, render_and_compare_framebuffer, with_renderer, with_solid_textures};
 
@@ -22,22 +21,16 @@ const CLEAR: [f32; 4] = [0.2, 0.4, 0.6, 0.5];
 
 /// One host vertex: clip position (w = 1), diffuse, specular, texture
 /// coordinates (u, v) in every set.
-fn vertex(x: f32, y: f32, z: f32, diffuse: [f32; 4], specular: [f32; 4]) -> Vec<f32> {
-    let mut v = vec![x, y, z, 1.0];
-    v.extend_from_slice(&diffuse);
-    v.extend_from_slice(&specular);
-    for _ in 0..8 {
-        v.extend_from_slice(&[(x + 1.0) / 2.0, (1.0 - y) / 2.0, 0.0, 1.0]);
-    }
-    v.extend_from_slice(&crate::harness::fullscreen_camera_space(x, y));
-    v
+fn vertex(x: f32, y: f32, z: f32, diffuse: [f32; 4], specular: [f32; 4]) -> HostVertex {
+    let uv = [(x + 1.0) / 2.0, (1.0 - y) / 2.0, 0.0, 1.0];
+    crate::harness::quad_vertex(x, y, z, diffuse, specular, uv)
 }
 
 /// A quad from clip x0 to x1 (full height) whose attributes run linearly
 /// from `left` to `right`: (z, diffuse, specular).
 type Edge = (f32, [f32; 4], [f32; 4]);
 
-fn quad_between(x0: f32, x1: f32, left: Edge, right: Edge, out: &mut Vec<f32>) {
+fn quad_between(x0: f32, x1: f32, left: Edge, right: Edge, out: &mut Vec<HostVertex>) {
     let at = |x: f32, y: f32, e: Edge| vertex(x, y, e.0, e.1, e.2);
     let corners = [
         at(x0, 1.0, left),
@@ -45,16 +38,14 @@ fn quad_between(x0: f32, x1: f32, left: Edge, right: Edge, out: &mut Vec<f32>) {
         at(x0, -1.0, left),
         at(x1, -1.0, right),
     ];
-    for k in [0, 2, 1, 1, 2, 3] {
-        out.extend_from_slice(&corners[k]);
-    }
+    out.extend(crate::harness::quad_triangles(corners));
 }
 
 /// A full-screen quad.
-fn quad(left: Edge, right: Edge) -> (Vec<f32>, u32) {
+fn quad(left: Edge, right: Edge) -> (Vec<HostVertex>, u32) {
     let mut v = Vec::new();
     quad_between(-1.0, 1.0, left, right, &mut v);
-    assert_eq!(v.len(), 6 * VERTEX_VEC4S * 4);
+    assert_eq!(v.len(), 6);
     (v, 6)
 }
 
@@ -73,7 +64,7 @@ fn diffuse_setup(render: RenderState) -> PreparedSetup {
 fn check(
     r: &mut Renderer,
     p: &PreparedSetup,
-    (v, n): &(Vec<f32>, u32),
+    (v, n): &(Vec<HostVertex>, u32),
     what: &str,
     tol: f32,
 ) -> (f32, usize) {
@@ -92,7 +83,7 @@ const DIFFUSE_R: [f32; 4] = [0.3, 0.8, 0.05, 0.9];
 const SPEC_L: [f32; 4] = [0.5, 0.0, 0.3, 0.0];
 const SPEC_R: [f32; 4] = [0.05, 0.6, 0.2, 1.0];
 
-fn gradient() -> (Vec<f32>, u32) {
+fn gradient() -> (Vec<HostVertex>, u32) {
     quad((0.0, DIFFUSE_L, SPEC_L), (1.0, DIFFUSE_R, SPEC_R))
 }
 

@@ -37,7 +37,6 @@ use texstage_model::tss::parse_tss;
 use texstage_model::{Arg, ArgSource, ResultTarget, StageSetup, TextureImage, TextureOp, MAX_STAGES};
 use texstage_reference::{evaluate_pixel, FloatArith, PixelInputs, SamplerState, UNBOUND_TEXTURE};
 use texstage_shadergen::key::{StageTexture, UNBOUND_TEXTURE_RGBA};
-use texstage_shadergen::VERTEX_VEC4S;
 
 use crate::harness::{assert_within, fullscreen_quad, render_and_compare, with_renderer};
 
@@ -129,9 +128,9 @@ fn assert_pixels(out: &Rendered, what: &str, who: &str, want: Want) {
 /// (affine in u and v, so interpolation is exact).
 fn draw(r: &mut Renderer, p: &PreparedSetup, what: &str, tc: Coords) -> Rendered {
     let (mut vertices, count) = fullscreen_quad(DIFFUSE, SPECULAR);
-    for v in vertices.chunks_mut(VERTEX_VEC4S * 4) {
-        let c = tc((v[0] + 1.0) / 2.0, (1.0 - v[1]) / 2.0);
-        v[12..44].chunks_mut(4).for_each(|set| set.copy_from_slice(&c));
+    for v in &mut vertices {
+        let c = tc((v.position[0] + 1.0) / 2.0, (1.0 - v.position[1]) / 2.0);
+        v.texcoords = [c; 8];
     }
     let out = r.draw(p, what, &vertices, count, SIZE, [0.0; 4], 1);
     out.unwrap_or_else(|e| panic!("{what}: render failed: {e}"))

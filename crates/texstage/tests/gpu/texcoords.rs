@@ -14,7 +14,6 @@ use texstage_model::sampler::TextureFilter;
 use texstage_model::stage::{Arg, ArgSource, Combiner, TextureTransform, IDENTITY};
 use texstage_model::{StageSetup, TextureImage, TextureOp, MAX_STAGES};
 use texstage_reference::{evaluate_pixel, FloatArith, PixelInputs, SamplerState};
-use texstage_shadergen::VERTEX_VEC4S;
 
 use crate::harness::{fullscreen_quad, with_renderer};
 
@@ -70,9 +69,9 @@ fn check(
     want: &dyn Fn(i32, i32) -> [f32; 4],
 ) -> Rendered {
     let (mut vertices, count) = fullscreen_quad([1.0; 4], [0.0; 4]);
-    for v in vertices.chunks_mut(VERTEX_VEC4S * 4) {
-        let c = tc((v[0] + 1.0) / 2.0, (1.0 - v[1]) / 2.0);
-        v[12..44].chunks_mut(4).for_each(|set| set.copy_from_slice(&c));
+    for v in &mut vertices {
+        let c = tc((v.position[0] + 1.0) / 2.0, (1.0 - v.position[1]) / 2.0);
+        v.texcoords = [c; 8];
     }
     let out = r.draw(p, what, &vertices, count, SIZE, [0.0; 4], 1);
     let out = out.unwrap_or_else(|e| panic!("{what}: render failed: {e}"));

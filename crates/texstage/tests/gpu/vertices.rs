@@ -108,7 +108,7 @@ pub fn compare_off_texel_edges(
         })
     };
     let drawn = texstage::render::scene_geometry(scene, &p.setup).expect("geometry builds");
-    let list = texstage::vertices::as_triangle_list(&drawn.data, drawn.primitive);
+    let list = texstage_model::assembly::as_triangle_list(&drawn.data, drawn.primitive);
     let samples = rasterize_with(&list, scene.size, options);
     let chains = reference_chains(p);
     let textures = chain_refs(&chains);
@@ -271,7 +271,7 @@ fn gpu_strips_and_lists_of_coloured_vertices_match_the_reference() {
         "{head}shape = \"strip\"\n{}",
         (0..6).map(v).collect::<String>()
     ));
-    let order = texstage::vertices::triangles(6, texstage_model::vertices::Primitive::TriangleStrip);
+    let order = texstage_model::assembly::triangles(6, texstage_model::vertices::Primitive::TriangleStrip);
     let list_text: String = order.iter().flatten().map(|&i| v(i)).collect();
     let list = scene(&format!("{head}shape = \"triangles\"\n{list_text}"));
     with_renderer(|r| {
