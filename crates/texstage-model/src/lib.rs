@@ -15,6 +15,8 @@
 //! - [`vertices`]: a scene's explicit vertices (XYZRHW or clip/world space).
 //! - [`host_vertex`]: [`HostVertex`], the one vertex layout every draw uploads;
 //!   [`assembly`] turns a list or strip of them into triangles.
+//! - [`render_target`]: what the target format does to the clear value and
+//!   the render state.
 //! - [`color`]: `D3DCOLOR` packing helpers.
 //!
 //! Nothing here assumes float arithmetic for the combiner: colours are kept
@@ -32,6 +34,7 @@ pub mod fvf;
 pub mod half;
 pub mod host_vertex;
 pub mod post_cascade;
+pub mod render_target;
 pub mod sampler;
 pub mod scene;
 pub mod scene_cube;

@@ -20,6 +20,8 @@
 //! - [`post`]: after the cascade (specular add, fog, alpha test), then
 //!   [`blend`] and [`framebuffer`] against the render target.
 //! - [`trace`]: [`Trace`], every value of every stage, for `texstage trace`.
+//! - [`frame`]: the whole CPU frame: per-vertex texgen, the rasteriser and
+//!   the per-pass framebuffer walk the accuracy comparison and `trace` share.
 //!
 //! # Choices where the sources disagree or are silent
 //!
@@ -77,6 +79,7 @@
 pub mod arith;
 pub mod cube;
 pub mod evaluate;
+pub mod frame;
 pub mod lod;
 pub mod post;
 pub mod texgen;

@@ -1,19 +1,20 @@
 //! Measured error of a rendered scene against the CPU reference. The
-//! reference's per-pixel inputs come either from texstage's CPU rasteriser
-//! (triangle-edge pixels skipped, where coverage rules differ) or from the
-//! GPU's own captured interpolants ([`crate::capture`]: every covered
-//! pixel, edges included). Either way texgen is done per vertex on the CPU
-//! by the reference's own formulas ([`crate::texgen`]) before the
-//! coordinates are interpolated.
+//! reference draws the frame itself ([`texstage_reference::frame`]:
+//! per-vertex texgen, rasteriser, per-pass framebuffer walk); its per-pixel
+//! inputs come either from that CPU rasteriser (triangle-edge pixels
+//! skipped, where coverage rules differ) or from the GPU's own captured
+//! interpolants ([`crate::capture`]: every covered pixel, edges included).
+//! This module only builds each pass's reference inputs from the prepared
+//! scene and counts the differences.
 
 use texstage_model::scene::Scene;
 use texstage_model::texture::TextureImage;
-use texstage_model::{StageSetup, MAX_STAGES};
-use texstage_reference::{evaluate_pixel_kinds, FloatArith, ReferenceError};
+use texstage_model::MAX_STAGES;
+use texstage_reference::frame::{Frame, PassInput, ReferenceDraw, Sample};
+use texstage_reference::{ReferenceError, SamplerState};
 
-use crate::raster::Sample;
 use crate::render::PreparedSetup;
-use crate::vertices::{DrawGeometry, FormatMismatch};
+use crate::vertices::FormatMismatch;
 
 /// How far a GPU image is from the reference, in 1/255 steps.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -51,46 +52,34 @@ pub enum AccuracyError {
     Capture(#[from] Box<crate::RenderError>),
 }
 
-/// What the reference evaluates for one pass: the drawn vertices with
-/// texgen done on the CPU, and the setup that reads them (a generating
-/// stage n reads set n).
+/// One pass of a prepared scene as the reference draws it: the drawn
+/// vertices with texgen done on the CPU, and each stage's levels and
+/// sampler state as the GPU samples them.
 #[derive(Debug, Clone)]
-pub struct ReferenceDraw {
-    /// The vertices as the scene draws them.
-    pub geometry: DrawGeometry,
-    /// The setup the reference evaluates.
-    pub setup: StageSetup,
+pub struct PassReference<'p> {
+    prepared: &'p PreparedSetup,
+    /// The vertices and setup the reference evaluates.
+    pub draw: ReferenceDraw,
+    chains: [Option<Vec<TextureImage>>; MAX_STAGES],
+    samplers: [SamplerState; MAX_STAGES],
 }
 
-impl ReferenceDraw {
+impl<'p> PassReference<'p> {
     /// The reference's view of `prepared` drawn over `scene`.
-    pub fn new(scene: &Scene, prepared: &PreparedSetup) -> Result<Self, FormatMismatch> {
-        let mut geometry = crate::vertices::build(scene, prepared.setup.vertex_format.as_ref())?;
-        let (data, setup) = crate::texgen::reference_vertices(&prepared.setup, &geometry.data);
-        geometry.data = data;
-        Ok(Self { geometry, setup })
-    }
-
-    /// The coordinate sets the active stages read: what an interpolant
-    /// capture must record.
-    pub fn sets_read(&self) -> Vec<u8> {
-        let setup = &self.setup;
-        setup.stages[..setup.active_stage_count()]
-            .iter()
-            .map(|s| (s.texcoord_index & 7) as u8)
-            .collect()
+    pub fn new(scene: &Scene, prepared: &'p PreparedSetup) -> Result<Self, FormatMismatch> {
+        let geometry = crate::vertices::build(scene, prepared.setup.vertex_format.as_ref())?;
+        Ok(Self {
+            prepared,
+            draw: ReferenceDraw::new(&prepared.setup, &geometry.data, geometry.primitive),
+            chains: std::array::from_fn(|i| prepared.chain(i)),
+            samplers: crate::samplers::reference_samplers(&prepared.setup),
+        })
     }
 
     /// The CPU rasteriser's interpolants for every pixel (primitive,
     /// pixel centres and shade mode as the scene draws).
     pub fn cpu_samples(&self, scene: &Scene) -> Vec<Option<Sample>> {
-        let vertices =
-            texstage_model::assembly::as_triangle_list(&self.geometry.data, self.geometry.primitive);
-        let options = crate::raster::RasterOptions {
-            centre: scene.api.pixel_centre(),
-            flat: self.setup.render.shade_mode.is_flat(),
-        };
-        crate::raster::rasterize_with(&vertices, scene.size, options)
+        self.draw.rasterize(scene.size, scene.api.pixel_centre())
     }
 
     /// The GPU's own interpolants for every pixel, drawn with the same
@@ -100,58 +89,35 @@ impl ReferenceDraw {
         renderer: &mut crate::Renderer,
         scene: &Scene,
     ) -> Result<Vec<Option<Sample>>, AccuracyError> {
+        let draw = &self.draw;
         let options = crate::render::DrawOptions {
-            primitive: self.geometry.primitive,
+            primitive: draw.primitive,
             centre: scene.api.pixel_centre(),
             ..Default::default()
         };
-        let flat = self.setup.render.shade_mode.is_flat();
+        let flat = draw.setup.render.shade_mode.is_flat();
         let captured = renderer
             .capture_interpolants(
-                &self.geometry.data,
-                self.geometry.count,
+                &draw.vertices,
+                draw.vertices.len() as u32,
                 scene.size,
-                self.sets_read(),
+                draw.sets_read(),
                 options,
                 flat,
             )
             .map_err(Box::new)?;
         Ok(captured.samples)
     }
-}
 
-/// One pass's pixels and what the reference samples with.
-struct PassReference<'p> {
-    prepared: &'p PreparedSetup,
-    setup: StageSetup,
-    samples: Vec<Option<Sample>>,
-    chains: [Option<Vec<TextureImage>>; MAX_STAGES],
-    samplers: [texstage_reference::SamplerState; MAX_STAGES],
-}
-
-impl<'p> PassReference<'p> {
-    fn new(prepared: &'p PreparedSetup, setup: StageSetup, samples: Vec<Option<Sample>>) -> Self {
-        Self {
-            prepared,
+    /// The reference's input for this pass with the interpolants `samples`.
+    pub fn input<'a>(&'a self, samples: &'a [Option<Sample>]) -> PassInput<'a> {
+        PassInput {
+            setup: &self.draw.setup,
+            textures: std::array::from_fn(|i| self.chains[i].as_deref()),
+            cubes: self.prepared.cubes,
+            samplers: self.samplers,
             samples,
-            // Each stage's levels and sampler state, as the GPU samples them.
-            chains: std::array::from_fn(|i| prepared.chain(i)),
-            samplers: crate::samplers::reference_samplers(&prepared.setup),
-            setup,
         }
-    }
-
-    fn evaluate(&self, sample: &Sample) -> Result<texstage_reference::PixelResult, ReferenceError> {
-        let textures: [Option<&[TextureImage]>; MAX_STAGES] =
-            std::array::from_fn(|i| self.chains[i].as_deref());
-        evaluate_pixel_kinds::<FloatArith>(
-            &self.setup,
-            &textures,
-            &self.prepared.cubes,
-            &self.samplers,
-            &sample.inputs,
-            Some(&sample.texcoord_derivatives),
-        )
     }
 }
 
@@ -165,24 +131,18 @@ pub fn compare_with_reference(
     compare_passes_with_reference(scene, std::slice::from_ref(prepared), rgba8)
 }
 
-/// [`compare_with_reference`] for every pass of a scene ([`crate::render::prepare_passes`]).
-/// The reference draws the passes as the GPU does: the target starts as
-/// the clear colour, each pass's pixel goes through the reference's own
-/// alpha test, blend and write mask ([`texstage_reference::framebuffer`])
-/// against the stored value the earlier passes left, and is stored in the
-/// target's bits ([`TargetFormat::store`], round to nearest) for the next
-/// pass; a target without alpha drops alpha writes and reads destination
-/// alpha 1 ([`crate::render::target_render_state`]). Pixels on a
+/// [`compare_with_reference`] for every pass of a scene
+/// ([`crate::render::prepare_passes`]), the reference drawing the passes as
+/// the GPU does ([`texstage_reference::frame::walk`]). Pixels on a
 /// CPU-rasterised triangle edge in any pass are skipped.
-///
-/// [`TargetFormat::store`]: texstage_model::scene::TargetFormat::store
 pub fn compare_passes_with_reference(
     scene: &Scene,
     passes: &[PreparedSetup],
     rgba8: &[u8],
 ) -> Result<ErrorStats, AccuracyError> {
-    let refs = pass_references(scene, passes, |draw| Ok(draw.cpu_samples(scene)))?;
-    compare_passes_on(scene, &refs, rgba8)
+    let refs = pass_references(scene, passes)?;
+    let samples: Vec<_> = refs.iter().map(|r| r.cpu_samples(scene)).collect();
+    compare_passes_on(scene, &refs, &samples, rgba8)
 }
 
 /// [`compare_passes_with_reference`] on the GPU's captured interpolants:
@@ -193,65 +153,40 @@ pub fn compare_passes_with_reference_captured(
     passes: &[PreparedSetup],
     rgba8: &[u8],
 ) -> Result<ErrorStats, AccuracyError> {
-    let refs = pass_references(scene, passes, |draw| draw.captured_samples(renderer, scene))?;
-    compare_passes_on(scene, &refs, rgba8)
+    let refs = pass_references(scene, passes)?;
+    let samples = refs
+        .iter()
+        .map(|r| r.captured_samples(renderer, scene))
+        .collect::<Result<Vec<_>, _>>()?;
+    compare_passes_on(scene, &refs, &samples, rgba8)
 }
 
-/// Each pass's reference view with the samples `samples_of` gives it.
-fn pass_references<'p>(
+/// Each pass's reference view.
+pub fn pass_references<'p>(
     scene: &Scene,
     passes: &'p [PreparedSetup],
-    mut samples_of: impl FnMut(&ReferenceDraw) -> Result<Vec<Option<Sample>>, AccuracyError>,
-) -> Result<Vec<PassReference<'p>>, AccuracyError> {
-    passes
-        .iter()
-        .map(|p| {
-            let draw = ReferenceDraw::new(scene, p)?;
-            let samples = samples_of(&draw)?;
-            Ok(PassReference::new(p, draw.setup, samples))
-        })
-        .collect()
+) -> Result<Vec<PassReference<'p>>, FormatMismatch> {
+    passes.iter().map(|p| PassReference::new(scene, p)).collect()
 }
 
-/// The comparison itself.
+/// The comparison itself: the reference's frame walk at every pixel some
+/// pass covers and none samples near a triangle edge.
 fn compare_passes_on(
     scene: &Scene,
     refs: &[PassReference<'_>],
+    samples: &[Vec<Option<Sample>>],
     rgba8: &[u8],
 ) -> Result<ErrorStats, AccuracyError> {
+    let inputs: Vec<PassInput<'_>> = refs.iter().zip(samples).map(|(r, s)| r.input(s)).collect();
+    let frame = Frame::new(&inputs, scene.clear.to_unit(), scene.format);
     let mut e = ErrorStats::default();
     let mut sum = 0.0f64;
     let pixels = scene.size[0] as usize * scene.size[1] as usize;
-    let format = scene.format;
-    // What the target holds before the first pass, and the pass render
-    // states as the target format applies them: the same for every pixel.
-    let cleared = format.store(crate::render::target_clear(scene.clear.to_unit(), format));
-    let eight_bit = format.bits()[0] == 8;
-    let renders: Vec<_> = refs
-        .iter()
-        .map(|pass| crate::render::target_render_state(&pass.prepared.setup.render, format))
-        .collect();
-    'pixel: for i in 0..pixels {
-        let mut dst = cleared;
-        let mut covered = false;
-        for (n, pass) in refs.iter().enumerate() {
-            let Some(sample) = pass.samples[i] else { continue };
-            if sample.edge_distance < 1.0 {
-                continue 'pixel;
-            }
-            covered = true;
-            let px = pass.evaluate(&sample)?;
-            let out = texstage_reference::framebuffer(&px, dst, &renders[n]);
-            // The last pass of an 8-bit target is compared unrounded.
-            dst = if n + 1 == refs.len() && eight_bit {
-                out
-            } else {
-                format.store(out)
-            };
-        }
-        if !covered {
+    for i in 0..pixels {
+        if !frame.covered(i) || frame.near_edge(i) {
             continue;
         }
+        let dst = frame.walk_pixel(i)?.value;
         let err = (0..4)
             .map(|c| (f32::from(rgba8[i * 4 + c]) - dst[c].clamp(0.0, 1.0) * 255.0).abs())
             .fold(0.0f32, f32::max);

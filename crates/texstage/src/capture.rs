@@ -13,8 +13,8 @@ use texstage_shadergen::interface::UNIFORM_BINDING;
 use texstage_shadergen::spirv::{compile_glsl, Stage};
 use texstage_vk as vk;
 
-use crate::raster::Sample;
 use crate::render::{DrawOptions, RenderError, Renderer};
+use texstage_reference::frame::Sample;
 
 /// Per-pixel GPU interpolants of one draw, rows top first.
 #[derive(Debug, Clone)]

@@ -6,7 +6,10 @@
 //! vertices and the setup's vertex format, [`textures`] loads its PNGs,
 //! [`render`] runs key → shader → pipeline → draw with in-memory caches,
 //! [`pipeline_state`] maps blending and the colour write mask to Vulkan,
-//! [`samplers`] maps each stage's sampler state (and its mip chain).
+//! [`samplers`] maps each stage's sampler state (and its mip chain),
+//! [`capture`] reads back the GPU's own interpolants, and [`accuracy`]
+//! measures an image against the CPU reference's frame
+//! (`texstage_reference::frame`).
 #![forbid(unsafe_code)]
 
 pub mod accuracy;
@@ -14,10 +17,8 @@ pub mod cache;
 pub mod capture;
 pub mod geometry;
 pub mod pipeline_state;
-pub mod raster;
 pub mod render;
 pub mod samplers;
-pub mod texgen;
 pub mod textures;
 pub mod vertices;
 

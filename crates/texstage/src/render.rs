@@ -4,6 +4,7 @@
 use std::collections::HashMap;
 use std::path::Path;
 
+use texstage_model::render_target::{target_clear, target_render_state};
 use texstage_model::scene::Scene;
 use texstage_model::texture::TextureImage;
 use texstage_model::tss::{load_tss, TssError};
@@ -87,30 +88,6 @@ pub fn vk_target_format(format: texstage_model::scene::TargetFormat) -> vk::Targ
         F::A8R8G8B8 | F::X8R8G8B8 => vk::TargetFormat::Rgba8Unorm,
         F::R5G6B5 => vk::TargetFormat::R5G6B5Unorm,
         F::A1R5G5B5 | F::X1R5G5B5 => vk::TargetFormat::A1R5G5B5Unorm,
-    }
-}
-
-/// `render` as a target of `format` applies it: a format without alpha
-/// (X8R8G8B8, X1R5G5B5, R5G6B5) drops written alpha, so its write mask
-/// loses ALPHA; with the clear alpha of 1 ([`target_clear`]) the
-/// destination alpha blending reads is 1, as Direct3D reads an X channel.
-pub fn target_render_state(
-    render: &texstage_model::RenderState,
-    format: texstage_model::scene::TargetFormat,
-) -> texstage_model::RenderState {
-    let mut r = *render;
-    if format.lacks_alpha() {
-        r.color_write_enable &= 0x7;
-    }
-    r
-}
-
-/// The clear colour a target of `format` stores: alpha 1 without alpha bits.
-pub fn target_clear(clear: [f32; 4], format: texstage_model::scene::TargetFormat) -> [f32; 4] {
-    if format.lacks_alpha() {
-        [clear[0], clear[1], clear[2], 1.0]
-    } else {
-        clear
     }
 }
 

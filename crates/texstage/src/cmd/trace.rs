@@ -4,6 +4,7 @@ use std::path::Path;
 
 use anyhow::{bail, Result};
 use texstage_model::scene::Scene;
+use texstage_reference::frame::Frame;
 
 use crate::DeviceArgs;
 
@@ -13,7 +14,6 @@ pub(crate) fn trace(
     cpu_interpolants: bool,
     device: &DeviceArgs,
 ) -> Result<()> {
-    use texstage_model::MAX_STAGES;
     let scene = Scene::load(scene_path)?;
     let [x, y] = pixel;
     if x >= scene.size[0] || y >= scene.size[1] {
@@ -30,42 +30,49 @@ pub(crate) fn trace(
     let gpu = &out.rgba8[i..i + 4];
     say!("{}: pixel ({x}, {y}), key {}", scene_path.display(), out.key);
     let pixel = (y * scene.size[0] + x) as usize;
-    let format = scene.format;
-    // The target before the first pass: the clear colour as stored.
-    let mut dst = format.store(texstage::render::target_clear(scene.clear.to_unit(), format));
+    // Each pass as the reference draws it (texgen per vertex on the CPU:
+    // the traced setup reads stage n's coordinate from set n when a stage
+    // generates), with the CPU rasteriser's and the GPU's own interpolants
+    // (texstage::capture).
+    let refs = texstage::accuracy::pass_references(&scene, &passes)?;
+    let cpu: Vec<_> = refs.iter().map(|r| r.cpu_samples(&scene)).collect();
+    let captured = refs
+        .iter()
+        .map(|r| r.captured_samples(&mut renderer, &scene))
+        .collect::<Result<Vec<_>, _>>()?;
+    let chosen = if cpu_interpolants { &cpu } else { &captured };
+    let inputs: Vec<_> = refs.iter().zip(chosen).map(|(r, s)| r.input(s)).collect();
+    // The same walk the accuracy comparison makes: blended over what the
+    // target holds, stored in its format's bits.
+    let walk = Frame::new(&inputs, scene.clear.to_unit(), scene.format).walk_pixel(pixel)?;
+    let source = if cpu_interpolants {
+        "CPU rasteriser"
+    } else {
+        "GPU (captured)"
+    };
     let mut near_edge = false;
-    for (n, prepared) in passes.iter().enumerate() {
+    for (n, pass) in refs.iter().enumerate() {
         if passes.len() > 1 {
             say!("pass {} of {}:", n + 1, passes.len());
         }
-        // Texgen per vertex on the CPU; the traced setup reads stage n's
-        // coordinate from set n when a stage generates (texstage::texgen).
-        let draw = texstage::accuracy::ReferenceDraw::new(&scene, prepared)?;
-        let cpu = draw.cpu_samples(&scene)[pixel];
-        // The GPU's own interpolants for this pixel (texstage::capture).
-        let sets = draw.sets_read();
-        let gpu_sample = draw.captured_samples(&mut renderer, &scene)?[pixel];
-        let source = if cpu_interpolants {
-            "CPU rasteriser"
-        } else {
-            "GPU (captured)"
-        };
-        if let (Some(c), Some(g)) = (&cpu, &gpu_sample) {
+        let sets = pass.draw.sets_read();
+        let (c, g) = (&cpu[n][pixel], &captured[n][pixel]);
+        if let (Some(c), Some(g)) = (c, g) {
             let d = interpolant_difference(&c.inputs, &g.inputs, &sets);
             say!("interpolants from the {source}; CPU rasteriser and GPU differ by at most {d:e}");
-        } else if cpu.is_some() != gpu_sample.is_some() {
+        } else if c.is_some() != g.is_some() {
             say!(
                 "coverage differs: CPU rasteriser {}, GPU {}",
-                if cpu.is_some() { "covers" } else { "misses" },
-                if gpu_sample.is_some() { "covers" } else { "misses" }
+                if c.is_some() { "covers" } else { "misses" },
+                if g.is_some() { "covers" } else { "misses" }
             );
         }
-        let Some(sample) = (if cpu_interpolants { cpu } else { gpu_sample }) else {
+        let Some(step) = &walk.steps[n] else {
             say!("no triangle covers this pixel ({source}): the target keeps its value");
             continue;
         };
-        near_edge |= sample.edge_distance < 1.0;
-        let inputs = &sample.inputs;
+        near_edge |= step.sample.is_near_edge();
+        let inputs = &step.sample.inputs;
         say!(
             "interpolated: diffuse {:?} specular {:?}",
             inputs.diffuse,
@@ -74,29 +81,12 @@ pub(crate) fn trace(
         for &set in &sets {
             say!("  texcoord set {set}: {:?}", inputs.texcoords[usize::from(set)]);
         }
-        // The stages' levels and sampler states, as the GPU samples them.
-        let chains: [Option<Vec<texstage_model::TextureImage>>; MAX_STAGES] =
-            std::array::from_fn(|i| prepared.chain(i));
-        let textures: [Option<&[texstage_model::TextureImage]>; MAX_STAGES] =
-            std::array::from_fn(|i| chains[i].as_deref());
-        let samplers = texstage::samplers::reference_samplers(&prepared.setup);
-        let result = texstage_reference::evaluate_pixel_kinds::<texstage_reference::FloatArith>(
-            &draw.setup,
-            &textures,
-            &prepared.cubes,
-            &samplers,
-            inputs,
-            Some(&sample.texcoord_derivatives),
-        )?;
-        say!("{}", result.trace);
-        if result.discarded {
+        say!("{}", step.result.trace);
+        if step.result.discarded {
             say!("the alpha test discarded the pixel: the target keeps its value");
         }
-        // Blended over what the target holds, stored in its format's bits.
-        let render = texstage::render::target_render_state(&prepared.setup.render, format);
-        dst = format.store(texstage_reference::framebuffer(&result, dst, &render));
     }
-    let want = dst.map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8);
+    let want = walk.value.map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8);
     let diff = (0..4)
         .map(|c| (i32::from(gpu[c]) - i32::from(want[c])).abs())
         .max()

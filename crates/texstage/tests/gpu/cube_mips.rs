@@ -351,7 +351,7 @@ fn captured_derivatives_of_all_four_components_match_the_cpu_rasteriser() {
         let captured = r
             .capture_interpolants(&v, n, size, [0], texstage::render::DrawOptions::default(), false)
             .unwrap_or_else(|e| panic!("capture failed: {e}"));
-        let cpu = texstage::raster::rasterize(&v, size);
+        let cpu = texstage_reference::frame::rasterize(&v, size);
         let (mut worst, mut on_edge, mut dw) = (0.0f32, 0, 0.0f32);
         for (c, g) in cpu.iter().zip(&captured.samples) {
             let c = c.as_ref().expect("covered");

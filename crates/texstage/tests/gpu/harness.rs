@@ -252,7 +252,7 @@ pub fn quantised(clear: [f32; 4]) -> [f32; 4] {
 
 /// Renders `vertices` over a target cleared to `clear` and compares every
 /// pixel with the reference's framebuffer value: the inputs rasterised at
-/// the pixel centre (depth included, [`texstage::raster`]), the
+/// the pixel centre (depth included, [`texstage_reference::frame::raster`]), the
 /// post-cascade, the alpha test (a discarded pixel must show the clear
 /// colour), blending against the stored clear colour and the colour write
 /// mask. Pixels nothing covers must keep the clear colour.
@@ -280,8 +280,8 @@ pub fn render_and_compare_framebuffer(
         discarded: 0,
     };
     // Texgen per vertex on the CPU, rasterised like the GPU's output.
-    let (vertices, setup) = texstage::texgen::reference_vertices(&prepared.setup, vertices);
-    let samples = texstage::raster::rasterize(&vertices, size);
+    let (vertices, setup) = texstage_reference::frame::reference_vertices(&prepared.setup, vertices);
+    let samples = texstage_reference::frame::rasterize(&vertices, size);
     for y in 0..size[1] {
         for x in 0..size[0] {
             let want = match &samples[(y * size[0] + x) as usize] {

@@ -6,13 +6,13 @@
 
 use std::path::Path;
 
-use texstage::raster::{rasterize_with, RasterOptions};
 use texstage::render::DrawOptions;
 use texstage::{PreparedSetup, Rendered, Renderer};
 use texstage_model::sampler::TextureFilter;
 use texstage_model::scene::{PixelCentre, Scene};
 use texstage_model::tss::parse_tss;
 use texstage_model::{StageSetup, TextureImage, MAX_STAGES};
+use texstage_reference::frame::{rasterize_with, RasterOptions};
 use texstage_reference::{evaluate_pixel_lod, FloatArith};
 
 use crate::harness::{chain_refs, reference_chains, with_renderer};

@@ -1,8 +1,8 @@
-//! Texgen for the reference: each vertex's generated coordinates computed on
-//! the CPU with the reference's own formulas (`texstage_reference::texgen`)
-//! from the host vertex's camera-space position and normal, written into the
-//! vertex so the CPU rasteriser interpolates them exactly as the GPU
-//! interpolates the vertex shader's output (Direct3D texgen is per vertex).
+//! What the reference draws for one pass: the pass's vertices with texgen
+//! done per vertex on the CPU by the reference's own formulas
+//! ([`crate::texgen`]), so the rasteriser interpolates the generated
+//! coordinates exactly as the GPU interpolates the vertex shader's output
+//! (Direct3D texgen is per vertex).
 //!
 //! The rasteriser interpolates coordinate *sets*, but texgen is per
 //! *stage*; so when a stage generates, every active stage n gets the
@@ -11,7 +11,13 @@
 //! no texgen. The texture transform then applies to the generated
 //! coordinate, as in Direct3D.
 
+use texstage_model::assembly::as_triangle_list;
+use texstage_model::scene::PixelCentre;
+use texstage_model::texgen::TexGen;
+use texstage_model::vertices::Primitive;
 use texstage_model::{HostVertex, StageSetup, MAX_STAGES};
+
+use super::raster::{rasterize_with, RasterOptions, Sample};
 
 /// The vertices and setup the reference evaluates for `setup` drawn over
 /// `vertices`. Unchanged when no active stage generates.
@@ -27,8 +33,7 @@ pub fn reference_vertices(setup: &StageSetup, vertices: &[HostVertex]) -> (Vec<H
         let (p, n) = (three(src.camera_position), three(src.camera_normal));
         for (i, stage) in setup.stages.iter().enumerate().take(active) {
             let set = stage.texcoord_index as usize;
-            let coord =
-                texstage_reference::texgen::generate(stage.texgen, p, n).unwrap_or(src.texcoords[set]);
+            let coord = crate::texgen::generate(stage.texgen, p, n).unwrap_or(src.texcoords[set]);
             v.texcoords[i] = coord;
         }
     }
@@ -36,17 +41,64 @@ pub fn reference_vertices(setup: &StageSetup, vertices: &[HostVertex]) -> (Vec<H
     for (i, stage) in remapped.stages.iter_mut().enumerate().take(MAX_STAGES) {
         if i < active {
             stage.texcoord_index = i as u32;
-            stage.texgen = texstage_model::texgen::TexGen::PassThru;
+            stage.texgen = TexGen::PassThru;
         }
     }
     (out, remapped)
+}
+
+/// One pass as the reference draws it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReferenceDraw {
+    /// The vertices with texgen done ([`reference_vertices`]).
+    pub vertices: Vec<HostVertex>,
+    /// How they form triangles.
+    pub primitive: Primitive,
+    /// The setup the reference evaluates (a generating stage n reads set n).
+    pub setup: StageSetup,
+}
+
+impl ReferenceDraw {
+    /// `setup` drawn over `vertices` assembled as `primitive`.
+    pub fn new(setup: &StageSetup, vertices: &[HostVertex], primitive: Primitive) -> Self {
+        let (vertices, setup) = reference_vertices(setup, vertices);
+        Self {
+            vertices,
+            primitive,
+            setup,
+        }
+    }
+
+    /// The coordinate sets the active stages read: what an interpolant
+    /// capture must record.
+    pub fn sets_read(&self) -> Vec<u8> {
+        let setup = &self.setup;
+        setup.stages[..setup.active_stage_count()]
+            .iter()
+            .map(|s| (s.texcoord_index & 7) as u8)
+            .collect()
+    }
+
+    /// The rasteriser's options for this draw: pixel centres `centre`,
+    /// flat shading as the setup's SHADEMODE says.
+    pub fn raster_options(&self, centre: PixelCentre) -> RasterOptions {
+        RasterOptions {
+            centre,
+            flat: self.setup.render.shade_mode.is_flat(),
+        }
+    }
+
+    /// The CPU rasteriser's interpolants for every pixel of a `size` target.
+    pub fn rasterize(&self, size: [u32; 2], centre: PixelCentre) -> Vec<Option<Sample>> {
+        let list = as_triangle_list(&self.vertices, self.primitive);
+        rasterize_with(&list, size, self.raster_options(centre))
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use texstage_model::stage::TextureOp;
-    use texstage_model::texgen::TexGen;
 
     #[test]
     fn generating_stages_get_their_coordinate_in_their_own_slot() {

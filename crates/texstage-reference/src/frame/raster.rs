@@ -1,5 +1,5 @@
-//! A CPU rasteriser of texstage's own vertex data, so the reference can
-//! evaluate exactly the pixels the GPU shades: for a pixel centre it finds
+//! A CPU rasteriser of texstage's own vertices ([`HostVertex`]), so the
+//! reference can evaluate exactly the pixels the GPU shades: for a pixel centre it finds
 //! the covering triangle and interpolates every attribute perspective-
 //! correctly (barycentrics divided by clip w), as Vulkan does.
 //!
@@ -18,13 +18,14 @@
 //! (x & !1, y & !1) gets that pixel's right and lower neighbour minus it,
 //! on the covering triangle's (perspective-correct) plane.
 
+use crate::{Derivatives, PixelInputs};
 use texstage_model::scene::PixelCentre;
 use texstage_model::{HostVertex, VertexSlot, MAX_STAGES};
-use texstage_reference::{Derivatives, PixelInputs};
 
 /// The interpolated inputs at one pixel, and how far the pixel centre is
 /// from the nearest triangle edge (in pixels), for skipping edge pixels.
-#[derive(Debug, Clone, Copy)]
+/// A capture of the GPU's own interpolants produces the same type.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sample {
     /// Diffuse, specular and texture coordinates at the pixel centre.
     pub inputs: PixelInputs,
@@ -32,6 +33,14 @@ pub struct Sample {
     pub edge_distance: f32,
     /// Screen-space derivatives of each texture-coordinate set (all four components).
     pub texcoord_derivatives: [Derivatives; MAX_STAGES],
+}
+
+impl Sample {
+    /// True within one pixel of a triangle edge, where the CPU
+    /// rasteriser's coverage (no fill rule) and the GPU's may differ.
+    pub fn is_near_edge(&self) -> bool {
+        self.edge_distance < 1.0
+    }
 }
 
 /// How pixels are sampled and colours interpolated.

@@ -1,0 +1,215 @@
+//! The per-pass framebuffer walk: one pixel through every pass of a frame
+//! as the GPU draws it. The target starts as the clear colour as its
+//! format stores it; each pass that covers the pixel evaluates the cascade
+//! on its [`Sample`], goes through the alpha test, blend and write mask
+//! ([`crate::framebuffer`]) against the value the earlier passes left,
+//! and is stored in the target's bits (`TargetFormat::store`, round to
+//! nearest) for the next pass. A target without alpha drops alpha writes
+//! and reads destination alpha 1
+//! ([`texstage_model::render_target::target_render_state`]).
+
+use texstage_model::render_target::{target_clear, target_render_state};
+use texstage_model::scene::TargetFormat;
+use texstage_model::texture::TextureImage;
+use texstage_model::{RenderState, StageSetup, MAX_STAGES};
+
+use super::raster::Sample;
+use crate::{evaluate_pixel_kinds, FloatArith, PixelResult, ReferenceError, SamplerState};
+
+/// What the reference needs to draw one pass.
+#[derive(Debug, Clone, Copy)]
+pub struct PassInput<'a> {
+    /// The setup the reference evaluates ([`super::ReferenceDraw::setup`]).
+    pub setup: &'a StageSetup,
+    /// Each stage's levels (level 0 first) as the GPU samples them.
+    pub textures: [Option<&'a [TextureImage]>; MAX_STAGES],
+    /// Which stages' textures are cube maps (six stacked faces).
+    pub cubes: [bool; MAX_STAGES],
+    /// Each stage's sampler state.
+    pub samplers: [SamplerState; MAX_STAGES],
+    /// The pass's interpolants at every pixel (row-major; `None` where it
+    /// covers nothing).
+    pub samples: &'a [Option<Sample>],
+}
+
+impl PassInput<'_> {
+    /// The cascade and post-cascade of this pass at `sample`.
+    pub fn evaluate(&self, sample: &Sample) -> Result<PixelResult, ReferenceError> {
+        evaluate_pixel_kinds::<FloatArith>(
+            self.setup,
+            &self.textures,
+            &self.cubes,
+            &self.samplers,
+            &sample.inputs,
+            Some(&sample.texcoord_derivatives),
+        )
+    }
+}
+
+/// One pass at one pixel it covers.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PassStep {
+    /// The interpolants the pass was evaluated at.
+    pub sample: Sample,
+    /// What the cascade made of them (with its trace).
+    pub result: PixelResult,
+}
+
+/// One pixel after every pass.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PixelWalk {
+    /// What the target holds after the last pass. Stored in the format's
+    /// bits after every pass but the last one of an 8-bit target, which is
+    /// left unrounded (the comparison with an RGBA8 readback rounds it).
+    pub value: [f32; 4],
+    /// Each pass's step, `None` where the pass does not cover the pixel.
+    pub steps: Vec<Option<PassStep>>,
+}
+
+/// The passes of one frame over a target of one format.
+#[derive(Debug, Clone)]
+pub struct Frame<'a> {
+    passes: &'a [PassInput<'a>],
+    format: TargetFormat,
+    cleared: [f32; 4],
+    /// Each pass's render state as the target format applies it: the same
+    /// for every pixel, so computed once.
+    renders: Vec<RenderState>,
+}
+
+impl<'a> Frame<'a> {
+    /// `passes` drawn in order into a target of `format` cleared to `clear`
+    /// (unit RGBA).
+    pub fn new(passes: &'a [PassInput<'a>], clear: [f32; 4], format: TargetFormat) -> Self {
+        Self {
+            passes,
+            format,
+            cleared: format.store(target_clear(clear, format)),
+            renders: passes
+                .iter()
+                .map(|p| target_render_state(&p.setup.render, format))
+                .collect(),
+        }
+    }
+
+    /// What the target holds before the first pass.
+    pub fn cleared(&self) -> [f32; 4] {
+        self.cleared
+    }
+
+    /// True when some pass covers `pixel` (row-major index).
+    pub fn covered(&self, pixel: usize) -> bool {
+        self.passes.iter().any(|p| p.samples[pixel].is_some())
+    }
+
+    /// True when some pass samples `pixel` within a pixel of a triangle
+    /// edge ([`Sample::is_near_edge`]), where coverage rules may differ.
+    pub fn near_edge(&self, pixel: usize) -> bool {
+        self.passes
+            .iter()
+            .any(|p| p.samples[pixel].is_some_and(|s| s.is_near_edge()))
+    }
+
+    /// `pixel` (row-major index) through every pass.
+    pub fn walk_pixel(&self, pixel: usize) -> Result<PixelWalk, ReferenceError> {
+        let mut dst = self.cleared;
+        let eight_bit = self.format.bits()[0] == 8;
+        let mut steps = Vec::with_capacity(self.passes.len());
+        for (n, pass) in self.passes.iter().enumerate() {
+            let Some(sample) = pass.samples[pixel] else {
+                steps.push(None);
+                continue;
+            };
+            let result = pass.evaluate(&sample)?;
+            let out = crate::framebuffer(&result, dst, &self.renders[n]);
+            dst = if n + 1 == self.passes.len() && eight_bit {
+                out
+            } else {
+                self.format.store(out)
+            };
+            steps.push(Some(PassStep { sample, result }));
+        }
+        Ok(PixelWalk { value: dst, steps })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{Derivatives, PixelInputs};
+    use texstage_model::post_cascade::Blend;
+    use texstage_model::stage::{Arg, ArgSource, TextureOp};
+
+    /// Colour and alpha SELECTARG1(DIFFUSE) under `render`.
+    fn diffuse_setup(render: RenderState) -> StageSetup {
+        let mut s = StageSetup {
+            render,
+            ..StageSetup::default()
+        };
+        s.stages[0].color.op = TextureOp::SelectArg1;
+        s.stages[0].color.args[1] = Arg::plain(ArgSource::Diffuse);
+        s.stages[0].alpha = s.stages[0].color;
+        s
+    }
+
+    fn sample(diffuse: [f32; 4], edge_distance: f32) -> Option<Sample> {
+        Some(Sample {
+            inputs: PixelInputs {
+                diffuse,
+                specular: [0.0; 4],
+                texcoords: [[0.0; 4]; MAX_STAGES],
+                depth: 0.5,
+            },
+            edge_distance,
+            texcoord_derivatives: [Derivatives::default(); MAX_STAGES],
+        })
+    }
+
+    fn input<'a>(setup: &'a StageSetup, samples: &'a [Option<Sample>]) -> PassInput<'a> {
+        PassInput {
+            setup,
+            textures: [None; MAX_STAGES],
+            cubes: [false; MAX_STAGES],
+            samplers: [SamplerState::default(); MAX_STAGES],
+            samples,
+        }
+    }
+
+    #[test]
+    fn later_passes_blend_into_what_earlier_ones_stored() {
+        let opaque = diffuse_setup(RenderState::default());
+        let blended = diffuse_setup(RenderState {
+            alpha_blend_enable: true,
+            src_blend: Blend::SrcAlpha,
+            dest_blend: Blend::InvSrcAlpha,
+            ..RenderState::default()
+        });
+        // Pixel 0: both passes; pixel 1: the first only, near an edge; pixel 2: neither.
+        let first = [
+            sample([0.2, 0.4, 0.6, 0.25], 4.0),
+            sample([0.2, 0.4, 0.6, 0.25], 0.5),
+            None,
+        ];
+        let second = [sample([1.0, 0.0, 0.5, 0.5], 4.0), None, None];
+        let passes = [input(&opaque, &first), input(&blended, &second)];
+        // X8R8G8B8: alpha writes dropped, destination alpha reads 1.
+        let frame = Frame::new(&passes, [0.0, 1.0, 0.0, 0.0], TargetFormat::X8R8G8B8);
+        assert_eq!(frame.cleared(), [0.0, 1.0, 0.0, 1.0]);
+        let close = |a: [f32; 4], b: [f32; 4]| a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-6);
+        // 0.5 · (1, 0, 0.5) + 0.5 · (0.2, 0.4, 0.6) over the stored first pass.
+        let both = frame.walk_pixel(0).unwrap();
+        assert!(close(both.value, [0.6, 0.2, 0.55, 1.0]), "{:?}", both.value);
+        assert!(both.steps.iter().all(Option::is_some));
+        assert!(!frame.near_edge(0) && frame.covered(0));
+        // The first pass alone is stored in 8 bits (it is not the last pass).
+        let one = frame.walk_pixel(1).unwrap();
+        assert!(
+            close(one.value, [51.0 / 255.0, 102.0 / 255.0, 153.0 / 255.0, 1.0]),
+            "{:?}",
+            one.value
+        );
+        assert!(one.steps[1].is_none() && frame.near_edge(1));
+        assert!(!frame.covered(2));
+        assert_eq!(frame.walk_pixel(2).unwrap().value, frame.cleared());
+    }
+}
