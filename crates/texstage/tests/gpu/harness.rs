@@ -5,9 +5,10 @@ use std::sync::Mutex;
 
 use texstage::render::PreparedSetup;
 use texstage::Renderer;
+use texstage_model::scene::TargetFormat;
 use texstage_model::texture::TextureImage;
 use texstage_model::{HostVertex, StageSetup, MAX_STAGES};
-use texstage_reference::{evaluate_pixel_kinds, evaluate_pixel_lod, Derivatives, FloatArith, PixelInputs};
+use texstage_reference::{evaluate_pixel_lod, Derivatives, FloatArith, PixelInputs};
 use texstage_vk::{ContextDesc, ValidationMode};
 
 static GPU: Mutex<()> = Mutex::new(());
@@ -245,11 +246,6 @@ pub struct FramebufferComparison {
     pub discarded: usize,
 }
 
-/// The clear colour as the RGBA8 target stores it (what blending reads).
-pub fn quantised(clear: [f32; 4]) -> [f32; 4] {
-    clear.map(|c| (c.clamp(0.0, 1.0) * 255.0).round() / 255.0)
-}
-
 /// Renders `vertices` over a target cleared to `clear` and compares every
 /// pixel with the reference's framebuffer value: the inputs rasterised at
 /// the pixel centre (depth included, [`texstage_reference::frame::raster`]), the
@@ -268,9 +264,6 @@ pub fn render_and_compare_framebuffer(
         .draw(prepared, "test setup", vertices, vertex_count, size, clear, 1)
         .unwrap_or_else(|e| panic!("render failed: {e}"));
     let chains = reference_chains(prepared);
-    let textures = chain_refs(&chains);
-    let samplers = texstage::samplers::reference_samplers(&prepared.setup);
-    let dst = quantised(clear);
     let mut fb = FramebufferComparison {
         cmp: Comparison {
             max_error: 0.0,
@@ -282,26 +275,27 @@ pub fn render_and_compare_framebuffer(
     // Texgen per vertex on the CPU, rasterised like the GPU's output.
     let (vertices, setup) = texstage_reference::frame::reference_vertices(&prepared.setup, vertices);
     let samples = texstage_reference::frame::rasterize(&vertices, size);
+    // The reference's frame walk over the RGBA8 target: one pass blended
+    // into the stored clear colour.
+    let pass = texstage_reference::frame::PassInput {
+        setup: &setup,
+        textures: chain_refs(&chains),
+        cubes: prepared.cubes,
+        samplers: texstage::samplers::reference_samplers(&prepared.setup),
+        samples: &samples,
+    };
+    let passes = [pass];
+    let frame = texstage_reference::frame::Frame::new(&passes, clear, TargetFormat::A8R8G8B8);
     for y in 0..size[1] {
         for x in 0..size[0] {
-            let want = match &samples[(y * size[0] + x) as usize] {
-                None => dst,
-                Some(sample) => {
-                    fb.covered += 1;
-                    let derivatives = Some(&sample.texcoord_derivatives);
-                    let px = evaluate_pixel_kinds::<FloatArith>(
-                        &setup,
-                        &textures,
-                        &prepared.cubes,
-                        &samplers,
-                        &sample.inputs,
-                        derivatives,
-                    )
-                    .expect("reference evaluates");
-                    fb.discarded += usize::from(px.discarded);
-                    texstage_reference::framebuffer(&px, dst, &prepared.setup.render)
-                }
-            };
+            let walk = frame
+                .walk_pixel((y * size[0] + x) as usize)
+                .expect("reference evaluates");
+            if let Some(step) = &walk.steps[0] {
+                fb.covered += 1;
+                fb.discarded += usize::from(step.result.discarded);
+            }
+            let want = walk.value;
             let i = ((y * size[0] + x) * 4) as usize;
             let got: [u8; 4] = out.rgba8[i..i + 4].try_into().expect("four bytes");
             for c in 0..4 {
