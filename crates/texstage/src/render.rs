@@ -4,13 +4,12 @@
 use std::collections::HashMap;
 use std::path::Path;
 
+use texstage_model::render_target::{target_clear, target_render_state};
 use texstage_model::scene::Scene;
 use texstage_model::texture::TextureImage;
 use texstage_model::tss::{load_tss, TssError};
-use texstage_model::{color, StageSetup, MAX_STAGES};
-use texstage_shadergen::{
-    CompiledShader, GenError, Options, ShaderKey, UniformSlot, VertexInput, VERTEX_VEC4S,
-};
+use texstage_model::{color, HostVertex, StageSetup, MAX_STAGES};
+use texstage_shadergen::{CompiledShader, GenError, Options, ShaderKey, UniformSlot, VertexInput};
 use texstage_vk as vk;
 
 use crate::cache::{CacheEvent, DiskCache};
@@ -89,30 +88,6 @@ pub fn vk_target_format(format: texstage_model::scene::TargetFormat) -> vk::Targ
         F::A8R8G8B8 | F::X8R8G8B8 => vk::TargetFormat::Rgba8Unorm,
         F::R5G6B5 => vk::TargetFormat::R5G6B5Unorm,
         F::A1R5G5B5 | F::X1R5G5B5 => vk::TargetFormat::A1R5G5B5Unorm,
-    }
-}
-
-/// `render` as a target of `format` applies it: a format without alpha
-/// (X8R8G8B8, X1R5G5B5, R5G6B5) drops written alpha, so its write mask
-/// loses ALPHA; with the clear alpha of 1 ([`target_clear`]) the
-/// destination alpha blending reads is 1, as Direct3D reads an X channel.
-pub fn target_render_state(
-    render: &texstage_model::RenderState,
-    format: texstage_model::scene::TargetFormat,
-) -> texstage_model::RenderState {
-    let mut r = *render;
-    if format.lacks_alpha() {
-        r.color_write_enable &= 0x7;
-    }
-    r
-}
-
-/// The clear colour a target of `format` stores: alpha 1 without alpha bits.
-pub fn target_clear(clear: [f32; 4], format: texstage_model::scene::TargetFormat) -> [f32; 4] {
-    if format.lacks_alpha() {
-        [clear[0], clear[1], clear[2], 1.0]
-    } else {
-        clear
     }
 }
 
@@ -269,7 +244,7 @@ pub fn vertex_attributes(inputs: &[VertexInput]) -> Vec<vk::VertexAttribute> {
         .iter()
         .map(|v| vk::VertexAttribute {
             location: v.location(),
-            offset: 16 * v.location(),
+            offset: HostVertex::offset_of(v.slot()),
             components: 4,
         })
         .collect()
@@ -513,7 +488,7 @@ impl Renderer {
         &mut self,
         prepared: &PreparedSetup,
         setup_name: &str,
-        vertices: &[f32],
+        vertices: &[HostVertex],
         vertex_count: u32,
         size: [u32; 2],
         clear: [f32; 4],
@@ -539,7 +514,7 @@ impl Renderer {
         &mut self,
         prepared: &PreparedSetup,
         setup_name: &str,
-        vertices: &[f32],
+        vertices: &[HostVertex],
         vertex_count: u32,
         size: [u32; 2],
         clear: [f32; 4],
@@ -581,7 +556,7 @@ impl Renderer {
                 name: &name,
                 vertex_spirv: &shader.vertex_spirv,
                 fragment_spirv: &shader.fragment_spirv,
-                vertex_stride: (VERTEX_VEC4S * 16) as u32,
+                vertex_stride: HostVertex::STRIDE,
                 attributes: &attributes,
                 topology,
                 uniform_binding: (!shader.glsl.interface.uniforms.is_empty())
@@ -639,7 +614,7 @@ impl Renderer {
             &vk::DrawInputs {
                 width: size[0],
                 height: size[1],
-                vertex_data: vertices,
+                vertex_data: &HostVertex::to_floats(vertices),
                 vertex_count,
                 uniform_data: (!uniforms.is_empty()).then_some(&uniforms[..]),
                 textures: &textures,
