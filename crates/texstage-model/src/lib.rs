@@ -7,6 +7,8 @@
 //! - [`tss`]: the `.tss` stage-setup parser (pasted Direct3D code and the
 //!   native syntax), both producing one [`setup::StageSetup`].
 //! - [`sampler`]: per-stage sampler state (addressing, filters, mipmaps).
+//! - [`binding`]: what each stage has bound (kind, mip levels, sampler),
+//!   built once when a scene is prepared.
 //! - [`scene`]: TOML scene files (geometry, camera, light, textures);
 //!   [`scene_texture`] is one texture entry (PNG path or inline texels).
 //! - [`format`]: Direct3D texture formats and their decoding ([`dxt`]).
@@ -20,6 +22,7 @@
 //! tier can consume the same model. This crate has no GPU dependency.
 #![forbid(unsafe_code)]
 
+pub mod binding;
 pub mod color;
 pub mod cube;
 pub mod diag;
@@ -40,6 +43,7 @@ pub mod texture;
 pub mod tss;
 pub mod vertices;
 
+pub use binding::{Bindings, StageBinding, StageKinds, TextureKind};
 pub use diag::{Diagnostic, Severity, SourceLocation};
 pub use setup::{RenderState, StageSetup};
 pub use stage::{Arg, ArgSource, ResultTarget, Stage, TextureOp, MAX_STAGES};

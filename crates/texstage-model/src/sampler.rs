@@ -114,6 +114,21 @@ impl MipFilter {
     }
 }
 
+/// The largest `D3DSAMP_MIPMAPLODBIAS` magnitude honoured (Direct3D 9's
+/// mip limits, DXVK's clamp): the GPU sampler mapping and the CPU
+/// reference's level of detail both clamp to it.
+pub const MAX_LOD_BIAS: f32 = 15.0;
+
+/// `bias` as the device uses it: clamped to ±[`MAX_LOD_BIAS`]; a
+/// non-finite bias (which neither API defines) reads as 0.
+pub fn clamp_lod_bias(bias: f32) -> f32 {
+    if bias.is_finite() {
+        bias.clamp(-MAX_LOD_BIAS, MAX_LOD_BIAS)
+    } else {
+        0.0
+    }
+}
+
 /// One stage's sampler state, with Direct3D 9's defaults.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SamplerState {
@@ -161,6 +176,11 @@ impl SamplerState {
     /// True when either axis reads the border colour.
     pub fn uses_border(&self) -> bool {
         self.address_u == TextureAddress::Border || self.address_v == TextureAddress::Border
+    }
+
+    /// `D3DSAMP_MIPMAPLODBIAS` as the device uses it ([`clamp_lod_bias`]).
+    pub fn lod_bias(&self) -> f32 {
+        clamp_lod_bias(self.mip_lod_bias)
     }
 
     /// True when the stage samples a mip chain (MIPFILTER is POINT or LINEAR).

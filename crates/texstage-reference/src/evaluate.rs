@@ -17,7 +17,10 @@
 //!   coordinates (peers (b), (d) 11–13).
 
 use texstage_model::stage::Combiner;
-use texstage_model::{Arg, ArgSource, ResultTarget, StageSetup, TextureImage, TextureOp, MAX_STAGES};
+use texstage_model::{
+    Arg, ArgSource, Bindings, ResultTarget, StageBinding, StageSetup, TextureImage, TextureKind, TextureOp,
+    MAX_STAGES,
+};
 
 use crate::arith::{CombinerArith, OpContext};
 use crate::lod::{sample_levels, Derivatives};
@@ -136,62 +139,64 @@ struct BumpCarry {
     luminance: Option<(f32, f32, f32)>,
 }
 
-/// Evaluates the texture-stage cascade of `setup` for one pixel.
-///
-/// `textures[n]` and `samplers[n]` are what stage n samples (its
-/// `SetTexture` binding and `D3DSAMP_*` state). The result is CURRENT after
-/// the last active stage, then the specular add and fog, and whether the
-/// alpha test discards the pixel ([`crate::post`]; [`crate::framebuffer`]
-/// blends it into the target). Never panics; malformed input gives an error.
-///
-/// Without mip levels or derivatives, every stage reads its image with the
-/// MAG filter: exact for MIPFILTER NONE when MAG and MIN agree (or the
-/// texture is magnified). [`evaluate_pixel_lod`] has both.
-pub fn evaluate_pixel<A: CombinerArith>(
-    setup: &StageSetup,
-    textures: &[Option<&TextureImage>; MAX_STAGES],
-    samplers: &[SamplerState; MAX_STAGES],
-    inputs: &PixelInputs,
-) -> Result<PixelResult, ReferenceError> {
-    let chains = textures.map(|t| t.map(std::slice::from_ref));
-    evaluate_pixel_lod::<A>(setup, &chains, samplers, inputs, None)
+/// What one stage samples, as the evaluator reads it: the levels (level 0
+/// first), whether they are a cube's stacked faces, and the reference's
+/// reading of the stage's sampler state.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct StageTexture<'a> {
+    /// Level 0 first; an empty slice reads as unbound.
+    pub levels: &'a [TextureImage],
+    /// The levels are six stacked faces each.
+    pub cube: bool,
+    /// `D3DSAMP_*`.
+    pub sampler: SamplerState,
 }
 
-/// [`evaluate_pixel`] with mip chains and level of detail: `textures[n]`
-/// is stage n's chain, level 0 first (one level when the stage does not
-/// mipmap), and `derivatives[set]` the screen-space derivatives of
+impl<'a> StageTexture<'a> {
+    fn of(binding: &'a StageBinding) -> Self {
+        Self {
+            levels: binding.levels(),
+            cube: binding.kind() == TextureKind::Cube,
+            sampler: SamplerState::from(binding.sampler()),
+        }
+    }
+}
+
+/// Evaluates the texture-stage cascade of `setup` for one pixel.
+///
+/// `bindings` says what each stage samples: its levels (level 0 first; one
+/// level when the stage does not mipmap), 2D or cube, and its `D3DSAMP_*`
+/// state. `derivatives[set]` are the screen-space derivatives of
 /// coordinate set `set` ([`crate::lod`] says how they choose the filter
-/// and the levels). A bump-perturbed stage uses its set's derivatives
+/// and the levels); without them every stage reads level 0 with the MAG
+/// filter (exact for MIPFILTER NONE when MAG and MIN agree, or the texture
+/// is magnified). A bump-perturbed stage uses its set's derivatives
 /// without the perturbation's own.
-pub fn evaluate_pixel_lod<A: CombinerArith>(
+///
+/// A cube stage samples its six stacked faces ([`crate::cube`]) with
+/// (u, v, w) of the stage's coordinate after the texture transform (COUNT
+/// components, the rest 0; PROJECTED is not applied to cube coordinates, as
+/// Wine never projects them), with the level of detail of [`crate::cube`],
+/// and without a preceding bump stage's offset.
+///
+/// The result is CURRENT after the last active stage, then the specular
+/// add and fog, and whether the alpha test discards the pixel
+/// ([`crate::post`]; [`crate::framebuffer`] blends it into the target).
+/// Never panics; malformed input gives an error.
+pub fn evaluate_pixel<A: CombinerArith>(
     setup: &StageSetup,
-    textures: &[Option<&[TextureImage]>; MAX_STAGES],
-    samplers: &[SamplerState; MAX_STAGES],
+    bindings: &Bindings,
     inputs: &PixelInputs,
     derivatives: Option<&[Derivatives; MAX_STAGES]>,
 ) -> Result<PixelResult, ReferenceError> {
-    evaluate_pixel_kinds::<A>(
-        setup,
-        textures,
-        &[false; MAX_STAGES],
-        samplers,
-        inputs,
-        derivatives,
-    )
+    let textures = std::array::from_fn(|n| bindings.get(n).map(StageTexture::of));
+    evaluate_stages::<A>(setup, &textures, inputs, derivatives)
 }
 
-/// [`evaluate_pixel_lod`] where `cubes[n]` says stage n's texture is a cube
-/// map: `textures[n][0]` holds its six faces stacked ([`crate::cube`]),
-/// sampled with (u, v, w) of the stage's coordinate after the texture
-/// transform (COUNT components, the rest 0; PROJECTED is not applied to
-/// cube coordinates, as Wine never projects them, peers-fixed-function.md
-/// d.14), with its chain's levels (each six stacked faces) and the level
-/// of detail of [`crate::cube`], and without a preceding bump stage's offset.
-pub fn evaluate_pixel_kinds<A: CombinerArith>(
+/// [`evaluate_pixel`] over the evaluator's own view of each stage's texture.
+pub(crate) fn evaluate_stages<A: CombinerArith>(
     setup: &StageSetup,
-    textures: &[Option<&[TextureImage]>; MAX_STAGES],
-    cubes: &[bool; MAX_STAGES],
-    samplers: &[SamplerState; MAX_STAGES],
+    textures: &[Option<StageTexture<'_>>; MAX_STAGES],
     inputs: &PixelInputs,
     derivatives: Option<&[Derivatives; MAX_STAGES]>,
 ) -> Result<PixelResult, ReferenceError> {
@@ -213,7 +218,8 @@ pub fn evaluate_pixel_kinds<A: CombinerArith>(
             stage: n,
             index: stage.texcoord_index,
         })?;
-        let image = textures[n].filter(|levels| !levels.is_empty());
+        let bound = textures[n].filter(|t| !t.levels.is_empty());
+        let image = bound.map(|t| t.levels);
         for img in image.unwrap_or_default() {
             check_image(img).map_err(|e| ReferenceError::MalformedTexture {
                 stage: n,
@@ -231,9 +237,9 @@ pub fn evaluate_pixel_kinds<A: CombinerArith>(
             u += c.offset[0];
             v += c.offset[1];
         }
-        let sampler = &samplers[n];
+        let sampler = &bound.map_or_else(SamplerState::default, |t| t.sampler);
         let mut texture = A::from_unit(image.map_or(UNBOUND_TEXTURE, |img| {
-            if cubes[n] {
+            if bound.is_some_and(|t| t.cube) {
                 let dir = cube_direction(&stage.transform, inputs.texcoords[set]);
                 // The transform is linear: the direction's derivatives are
                 // the transformed derivatives of the coordinate set.

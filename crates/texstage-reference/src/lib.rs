@@ -87,10 +87,7 @@ pub mod trace;
 mod tests;
 
 pub use arith::{CombinerArith, FloatArith, OpContext};
-pub use evaluate::{
-    evaluate_pixel, evaluate_pixel_kinds, evaluate_pixel_lod, PixelInputs, PixelResult, ReferenceError,
-    UNBOUND_TEXTURE,
-};
+pub use evaluate::{evaluate_pixel, PixelInputs, PixelResult, ReferenceError, UNBOUND_TEXTURE};
 pub use lod::Derivatives;
 pub use post::{blend, framebuffer, AlphaTestTrace, FogTrace, PostTrace};
 pub use texture::{Address, Filter, MipFilter, SamplerState};

@@ -33,9 +33,6 @@ pub struct Derivatives {
     pub dy: [f32; 4],
 }
 
-/// `D3DSAMP_MIPMAPLODBIAS` limit (Direct3D 9 mip limits, DXVK's clamp).
-pub const MAX_LOD_BIAS: f32 = 15.0;
-
 /// λ_base for a `width`×`height` level 0; −∞ for a zero footprint, 0 for
 /// non-finite derivatives (which neither API defines).
 pub fn lod_base(d: &Derivatives, width: u32, height: u32) -> f64 {
@@ -50,11 +47,8 @@ pub fn lod_base(d: &Derivatives, width: u32, height: u32) -> f64 {
 
 /// The clamped λ for `sampler` over a chain of `levels` levels.
 pub fn lod(sampler: &SamplerState, d: &Derivatives, width: u32, height: u32, levels: usize) -> f64 {
-    let bias = if sampler.lod_bias.is_finite() {
-        sampler.lod_bias.clamp(-MAX_LOD_BIAS, MAX_LOD_BIAS)
-    } else {
-        0.0
-    };
+    // The model's limit (texstage_model::sampler::MAX_LOD_BIAS).
+    let bias = texstage_model::sampler::clamp_lod_bias(sampler.lod_bias);
     let lambda = lod_base(d, width, height) + f64::from(bias);
     let last = levels.saturating_sub(1) as f64;
     let (min, max) = match sampler.mip_filter {

@@ -19,6 +19,7 @@
 
 use std::fmt::Write as _;
 
+use crate::glsl::GeneratedGlsl;
 use crate::interface::{ShaderInterface, VertexInput, UNIFORM_BINDING};
 
 /// The value a pixel's coverage scalar holds when a triangle covered it
@@ -54,6 +55,19 @@ pub struct CaptureLayout {
     /// Diffuse and specular are `flat` varyings (SHADEMODE FLAT), as the
     /// stage shader declares them then.
     pub flat_colors: bool,
+}
+
+impl std::fmt::Display for CaptureLayout {
+    /// `capture sets=0,3` (and ` flat` with flat colours): the canonical
+    /// text persistent caches key the capture pair by.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let sets: Vec<String> = self.sets.iter().map(u8::to_string).collect();
+        write!(f, "capture sets={}", sets.join(","))?;
+        if self.flat_colors {
+            write!(f, " flat")?;
+        }
+        Ok(())
+    }
 }
 
 impl CaptureLayout {
@@ -96,18 +110,6 @@ impl CaptureLayout {
     }
 }
 
-/// The capture shader pair's GLSL.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct CaptureGlsl {
-    /// The vertex shader.
-    pub vertex: String,
-    /// The fragment shader; the uniform block at [`UNIFORM_BINDING`] holds
-    /// one `ivec4` whose `x` selects the scalar.
-    pub fragment: String,
-    /// Vertex inputs (no samplers, no stage uniforms).
-    pub interface: ShaderInterface,
-}
-
 fn component(c: u8) -> char {
     ['x', 'y', 'z', 'w'][usize::from(c) & 3]
 }
@@ -126,8 +128,11 @@ fn expression(s: CaptureScalar) -> String {
     }
 }
 
-/// Writes the capture shaders for `layout`.
-pub fn generate(layout: &CaptureLayout) -> CaptureGlsl {
+/// Writes the capture shaders for `layout`. The fragment shader's uniform
+/// block at [`UNIFORM_BINDING`] holds one `ivec4` whose `x` selects the
+/// scalar ([`select_bytes`]); the interface lists the vertex inputs only
+/// (no samplers, no stage uniforms).
+pub fn generate(layout: &CaptureLayout) -> GeneratedGlsl {
     let inputs = layout.vertex_inputs();
     let mut vs = String::from("#version 450\n// texstage interpolant capture: vertex shader\n");
     let mut fs = String::from("#version 450\n// texstage interpolant capture: fragment shader\n");
@@ -159,7 +164,7 @@ pub fn generate(layout: &CaptureLayout) -> CaptureGlsl {
     let _ = writeln!(fs, "    default: break;\n    }}");
     // Byte k of the bit pattern as k/255 in channel k (R = lowest byte).
     let _ = writeln!(fs, "    o_color = unpackUnorm4x8(floatBitsToUint(value));\n}}");
-    CaptureGlsl {
+    GeneratedGlsl {
         vertex: vs,
         fragment: fs,
         interface: ShaderInterface {

@@ -14,7 +14,7 @@ use std::fmt;
 
 use texstage_model::stage::{Arg, ArgSource, Combiner, ResultTarget, TextureOp};
 use texstage_model::texgen::TexGen;
-use texstage_model::{StageSetup, MAX_STAGES};
+use texstage_model::{StageKinds, StageSetup, TextureKind};
 
 /// The precision tier a shader is generated for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
@@ -185,31 +185,18 @@ pub struct ShaderKey {
     pub flat_colours: bool,
 }
 
-fn is_bump(op: TextureOp) -> bool {
-    matches!(op, TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance)
-}
-
 impl ShaderKey {
-    /// Derives the key of `setup`; `bound[n]` says whether stage n has a
-    /// (2D) texture.
-    pub fn new(setup: &StageSetup, bound: &[bool; MAX_STAGES], tier: Tier) -> Self {
-        Self::with_cubes(setup, bound, &[false; MAX_STAGES], tier)
-    }
-
-    /// [`ShaderKey::new`] where `cubes[n]` says stage n's texture is a cube map.
-    pub fn with_cubes(
-        setup: &StageSetup,
-        bound: &[bool; MAX_STAGES],
-        cubes: &[bool; MAX_STAGES],
-        tier: Tier,
-    ) -> Self {
+    /// Derives the key of `setup` with `kinds[n]` bound to stage n (2D,
+    /// cube, or nothing): the kinds of the stage bindings
+    /// (`texstage_model::Bindings::kinds`), all the key reads of them.
+    pub fn new(setup: &StageSetup, kinds: &StageKinds, tier: Tier) -> Self {
         let active = setup.active_stage_count();
         let mut stages = Vec::with_capacity(active);
         for (n, s) in setup.stages.iter().enumerate().take(active) {
             let color = KeyCombiner::from_combiner(&s.color);
-            let alpha = if s.color.op == TextureOp::DotProduct3 || is_bump(s.color.op) {
+            let alpha = if s.color.op == TextureOp::DotProduct3 || s.color.op.is_bump() {
                 None
-            } else if is_bump(s.alpha.op) {
+            } else if s.alpha.op.is_bump() {
                 // A bump op as the alpha op computes nothing: the destination
                 // keeps its alpha, exactly as ALPHAOP = DISABLE.
                 Some(KeyCombiner {
@@ -227,15 +214,15 @@ impl ShaderKey {
                         .is_some_and(|a| a.reads(ArgSource::Current) || a.op == TextureOp::BlendCurrentAlpha);
                 let alpha_pm = prev.alpha.op == TextureOp::PreModulate
                     && prev.color.op != TextureOp::DotProduct3
-                    && !is_bump(prev.color.op);
-                if reads_current && !is_bump(s.color.op) {
+                    && !prev.color.op.is_bump();
+                if reads_current && !s.color.op.is_bump() {
                     (prev.color.op == TextureOp::PreModulate, alpha_pm)
                 } else {
                     (false, false)
                 }
             });
             let samples = premodulated != (false, false)
-                || is_bump(s.color.op)
+                || s.color.op.is_bump()
                 || matches!(
                     s.color.op,
                     TextureOp::BlendTextureAlpha | TextureOp::BlendTextureAlphaPm
@@ -248,14 +235,14 @@ impl ShaderKey {
                             TextureOp::BlendTextureAlpha | TextureOp::BlendTextureAlphaPm
                         )
                 });
-            let sampled = samples && bound[n];
+            let sampled = samples && kinds[n].is_some();
             let texgen = if sampled && s.texgen.generates() {
                 s.texgen
             } else {
                 TexGen::PassThru
             };
-            let cube = sampled && cubes[n];
-            let texture = match (samples, bound[n]) {
+            let cube = sampled && kinds[n] == Some(TextureKind::Cube);
+            let texture = match (samples, kinds[n].is_some()) {
                 (false, _) => StageTexture::None,
                 (true, true) => StageTexture::Bound {
                     texcoord: if texgen == TexGen::PassThru {
@@ -274,14 +261,14 @@ impl ShaderKey {
             let bumped_by_previous = n
                 .checked_sub(1)
                 .map(|p| setup.stages[p].color.op)
-                .filter(|&op| is_bump(op))
+                .filter(|op| op.is_bump())
                 .map(|op| op == TextureOp::BumpEnvMapLuminance);
             stages.push(KeyStage {
                 index: n as u8,
                 color,
                 alpha,
                 // A bump stage writes nothing, so where it would write is dead.
-                result: if is_bump(s.color.op) {
+                result: if s.color.op.is_bump() {
                     ResultTarget::Current
                 } else {
                     s.result
@@ -301,7 +288,7 @@ impl ShaderKey {
             .iter()
             .any(|st| st.color.reads(ArgSource::Temp) || st.alpha.is_some_and(|a| a.reads(ArgSource::Temp)));
         if !temp_read {
-            stages.retain(|st| st.result == ResultTarget::Current || is_bump(st.color.op));
+            stages.retain(|st| st.result == ResultTarget::Current || st.color.op.is_bump());
         }
         let mut key = Self {
             stages,

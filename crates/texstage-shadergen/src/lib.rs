@@ -26,7 +26,7 @@ pub use interface::{SamplerSlot, ShaderInterface, UniformSlot, VertexInput, VERT
 pub use key::{ShaderKey, Tier};
 pub use post::PostKey;
 pub use report::{dropped_state, modelled_stages, spirv_instruction_count, Dropped};
-use texstage_model::{StageSetup, MAX_STAGES};
+use texstage_model::{StageKinds, StageSetup, MAX_STAGES};
 
 /// The generator's version, part of any persisted cache key.
 pub const GENERATOR_VERSION: &str = concat!("texstage-shadergen ", env!("CARGO_PKG_VERSION"));
@@ -99,6 +99,60 @@ pub struct CompiledShader {
     pub compile_ms: f64,
 }
 
+/// What a shader pair is generated from: what shader caches key it by.
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub enum ShaderSource {
+    /// The stage cascade of a canonical key ([`glsl::generate`]).
+    Stages(ShaderKey),
+    /// The interpolant-capture pair ([`capture::generate`]).
+    Capture(capture::CaptureLayout),
+}
+
+impl From<ShaderKey> for ShaderSource {
+    fn from(key: ShaderKey) -> Self {
+        ShaderSource::Stages(key)
+    }
+}
+
+impl std::fmt::Display for ShaderSource {
+    /// The canonical text: the key's, or the capture layout's.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ShaderSource::Stages(key) => key.fmt(f),
+            ShaderSource::Capture(layout) => layout.fmt(f),
+        }
+    }
+}
+
+impl ShaderSource {
+    /// The GLSL pair and its interface.
+    pub fn generate(&self) -> Result<GeneratedGlsl, GenError> {
+        match self {
+            ShaderSource::Stages(key) => glsl::generate(key),
+            ShaderSource::Capture(layout) => Ok(capture::generate(layout)),
+        }
+    }
+
+    /// The binding of the uniform block the pair reads, if any: the stage
+    /// uniforms when the interface lists some, the capture selector always.
+    pub fn uniform_binding(&self, glsl: &GeneratedGlsl) -> Option<u32> {
+        match self {
+            ShaderSource::Stages(_) => {
+                (!glsl.interface.uniforms.is_empty()).then_some(interface::UNIFORM_BINDING)
+            }
+            ShaderSource::Capture(_) => Some(interface::UNIFORM_BINDING),
+        }
+    }
+}
+
+/// Both stages of `glsl` compiled by glslang, with the milliseconds it took.
+pub fn compile_glsl_pair(glsl: &GeneratedGlsl) -> Result<(Vec<u32>, Vec<u32>, f64), GenError> {
+    let start = Instant::now();
+    let vertex_spirv = spirv::compile_glsl(spirv::Stage::Vertex, &glsl.vertex)?;
+    let fragment_spirv = spirv::compile_glsl(spirv::Stage::Fragment, &glsl.fragment)?;
+    Ok((vertex_spirv, fragment_spirv, start.elapsed().as_secs_f64() * 1e3))
+}
+
 /// Checks the setup for values no shader can express.
 pub fn validate(setup: &StageSetup) -> Result<(), GenError> {
     for (n, s) in setup.stages.iter().enumerate().take(setup.active_stage_count()) {
@@ -112,25 +166,26 @@ pub fn validate(setup: &StageSetup) -> Result<(), GenError> {
     Ok(())
 }
 
-/// Derives the key, generates GLSL and compiles it. `bound[n]` says whether
-/// stage n has a texture.
+/// Checks the setup, derives its key with `kinds[n]` bound to stage n
+/// ([`ShaderKey::new`]): what every caller that keys a setup does.
+pub fn key_of(setup: &StageSetup, kinds: &StageKinds, options: &Options) -> Result<ShaderKey, GenError> {
+    validate(setup)?;
+    Ok(ShaderKey::new(setup, kinds, options.tier))
+}
+
+/// Derives the key ([`key_of`]), generates GLSL and compiles it.
 pub fn compile(
     setup: &StageSetup,
-    bound: &[bool; MAX_STAGES],
+    kinds: &StageKinds,
     options: &Options,
 ) -> Result<CompiledShader, GenError> {
-    validate(setup)?;
-    let key = ShaderKey::new(setup, bound, options.tier);
-    compile_key(key)
+    compile_key(key_of(setup, kinds, options)?)
 }
 
 /// Generates and compiles the shader for an already derived key.
 pub fn compile_key(key: ShaderKey) -> Result<CompiledShader, GenError> {
     let glsl = glsl::generate(&key)?;
-    let start = Instant::now();
-    let vertex_spirv = spirv::compile_glsl(spirv::Stage::Vertex, &glsl.vertex)?;
-    let fragment_spirv = spirv::compile_glsl(spirv::Stage::Fragment, &glsl.fragment)?;
-    let compile_ms = start.elapsed().as_secs_f64() * 1e3;
+    let (vertex_spirv, fragment_spirv, compile_ms) = compile_glsl_pair(&glsl)?;
     Ok(CompiledShader {
         key,
         glsl,

@@ -30,10 +30,6 @@ const ARG_NAMES: [[&str; 3]; 2] = [
     ["ALPHAARG0", "ALPHAARG1", "ALPHAARG2"],
 ];
 
-fn is_bump(op: TextureOp) -> bool {
-    matches!(op, TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance)
-}
-
 /// Lists the state `setup` wrote (its origins) that `key` does not model.
 pub fn dropped_state(setup: &StageSetup, key: &ShaderKey) -> Vec<Dropped> {
     let active = setup.active_stage_count();
@@ -76,7 +72,7 @@ pub fn dropped_state(setup: &StageSetup, key: &ShaderKey) -> Vec<Dropped> {
         };
         let reason = match state.name {
             "ALPHAOP" | "ALPHAARG0" | "ALPHAARG1" | "ALPHAARG2" if ks.alpha.is_none() => {
-                Some(if is_bump(s.color.op) {
+                Some(if s.color.op.is_bump() {
                     format!("{} stage: its result is CURRENT unchanged", s.color.op.d3d_name())
                 } else {
                     "DOTPRODUCT3 as the colour op writes alpha too".into()
@@ -135,7 +131,7 @@ pub fn dropped_state(setup: &StageSetup, key: &ShaderKey) -> Vec<Dropped> {
                         }
                         "MAXANISOTROPY" => Some("anisotropic filtering is read as LINEAR".into()),
                         "BUMPENVMAT00" | "BUMPENVMAT01" | "BUMPENVMAT10" | "BUMPENVMAT11"
-                            if !is_bump(s.color.op) =>
+                            if !s.color.op.is_bump() =>
                         {
                             Some("only a BUMPENVMAP(LUMINANCE) stage uses its matrix".into())
                         }
@@ -185,7 +181,7 @@ pub fn modelled_stages(key: &ShaderKey) -> Vec<String> {
             match &s.alpha {
                 Some(a) if a.op == TextureOp::Disable => line.push_str(", alpha kept (ALPHAOP = DISABLE)"),
                 Some(a) => line.push_str(&format!(", alpha {}", crate::key::combiner_text(a))),
-                None if is_bump(s.color.op) => line.push_str(", result = CURRENT unchanged (bump stage)"),
+                None if s.color.op.is_bump() => line.push_str(", result = CURRENT unchanged (bump stage)"),
                 None => line.push_str(", alpha written by DOTPRODUCT3"),
             }
             if s.result == texstage_model::ResultTarget::Temp {

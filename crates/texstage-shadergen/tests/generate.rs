@@ -5,10 +5,10 @@ use std::io::Write as _;
 use std::process::{Command, Stdio};
 
 use texstage_model::stage::{Arg, ArgSource, ResultTarget, TextureOp};
-use texstage_model::{StageSetup, MAX_STAGES};
+use texstage_model::{StageKinds, StageSetup, TextureKind, MAX_STAGES};
 use texstage_shadergen::{compile, Options, ShaderKey, Tier, UniformSlot, VertexInput};
 
-const ALL_BOUND: [bool; MAX_STAGES] = [true; MAX_STAGES];
+const ALL_BOUND: StageKinds = [Some(TextureKind::Flat); MAX_STAGES];
 
 fn arg(s: ArgSource) -> Arg {
     Arg::plain(s)
@@ -166,7 +166,7 @@ fn temp_is_modelled_only_when_read() {
 #[test]
 fn unbound_texture_reads_a_constant_and_binds_nothing() {
     let mut bound = ALL_BOUND;
-    bound[0] = false;
+    bound[0] = None;
     let shader = compile(&dot3_setup(), &bound, &Options::default()).unwrap();
     assert_eq!(shader.glsl.interface.samplers.len(), 1);
     assert!(shader.glsl.fragment.contains("unbound texture"));

@@ -27,6 +27,7 @@ mod common;
 
 use common::*;
 use proptest::prelude::*;
+use texstage_model::binding::flat_kinds;
 use texstage_model::stage::{Arg, ArgSource, ResultTarget, Stage, TextureOp};
 use texstage_model::{StageSetup, MAX_STAGES};
 use texstage_shadergen::key::StageTexture;
@@ -133,7 +134,7 @@ fn apply_dead(setup: &mut StageSetup, bound: &mut [bool; MAX_STAGES], m: &Mutati
         }
         Dead::BumpValues => {
             let Some(s) = pick(m.stage, 0..MAX_STAGES, |s| {
-                s >= active || !is_bump(setup.stages[s].color.op)
+                s >= active || !setup.stages[s].color.op.is_bump()
             }) else {
                 return false;
             };
@@ -166,7 +167,7 @@ fn apply_dead(setup: &mut StageSetup, bound: &mut [bool; MAX_STAGES], m: &Mutati
 /// The generated interface declares nothing for dead state.
 fn check_interface(setup: &StageSetup, bound: &[bool; MAX_STAGES], key: &ShaderKey) {
     let active = active(setup);
-    if active.iter().any(|st| alpha_runs(st) && is_bump(st.alpha.op)) {
+    if active.iter().any(|st| alpha_runs(st) && st.alpha.op.is_bump()) {
         return; // ALPHAOP=BUMPENVMAP* is colour-only; see shader_properties.rs
     }
     let i = glsl::generate(key).expect("generates").interface;
@@ -180,7 +181,7 @@ fn check_interface(setup: &StageSetup, bound: &[bool; MAX_STAGES], key: &ShaderK
                 assert!(stage_reads(&active[usize::from(s)], ArgSource::Constant), "{key}")
             }
             UniformSlot::BumpEnvMat(s) | UniformSlot::BumpEnvLuminance(s) => {
-                assert!(is_bump(active[usize::from(s)].color.op), "{key}")
+                assert!(active[usize::from(s)].color.op.is_bump(), "{key}")
             }
             UniformSlot::AlphaRef | UniformSlot::FogColor | UniformSlot::FogParams => {
                 assert!(!key.post.is_empty(), "{key}")
@@ -198,7 +199,7 @@ fn check_interface(setup: &StageSetup, bound: &[bool; MAX_STAGES], key: &ShaderK
 }
 
 fn key(setup: &StageSetup, bound: &[bool; MAX_STAGES]) -> ShaderKey {
-    ShaderKey::new(setup, bound, Tier::Fast)
+    ShaderKey::new(setup, &flat_kinds(bound), Tier::Fast)
 }
 
 proptest! {
@@ -291,7 +292,7 @@ fn bump_stage_result_target_does_not_change_the_key() {
     let mut b = a.clone();
     b.stages[0].result = ResultTarget::Temp;
     let bound = [true; MAX_STAGES];
-    let [sa, sb] = [&a, &b].map(|s| compile(s, &bound, &Options::default()).expect("compiles"));
+    let [sa, sb] = [&a, &b].map(|s| compile(s, &flat_kinds(&bound), &Options::default()).expect("compiles"));
     assert_eq!(sa.fragment_spirv, sb.fragment_spirv, "the shaders are the same");
     assert_eq!(sa.key, sb.key);
 }

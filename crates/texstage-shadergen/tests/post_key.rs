@@ -9,13 +9,14 @@ mod common;
 
 use common::*;
 use proptest::prelude::*;
+use texstage_model::binding::flat_kinds;
 use texstage_model::post_cascade::{Blend, BlendOp, CompareFunc, FogFormula, FogMode};
 use texstage_model::setup::StateRef;
 use texstage_model::{RenderState, SourceLocation, StageSetup, MAX_STAGES};
 use texstage_shadergen::{compile, dropped_state, glsl, Options, ShaderKey, Tier, UniformSlot, VertexInput};
 
 fn key(setup: &StageSetup, bound: &[bool; MAX_STAGES]) -> ShaderKey {
-    ShaderKey::new(setup, bound, Tier::Fast)
+    ShaderKey::new(setup, &flat_kinds(bound), Tier::Fast)
 }
 
 fn fog_mode() -> impl Strategy<Value = FogMode> {
@@ -174,7 +175,7 @@ fn every_post_combination_compiles_and_declares_only_what_it_uses() {
                 s.render.fog_table_mode = fog.unwrap_or(FogMode::None);
                 s.render.alpha_test_enable = true;
                 s.render.alpha_func = func;
-                let shader = compile(&s, &bound, &Options::default())
+                let shader = compile(&s, &flat_kinds(&bound), &Options::default())
                     .unwrap_or_else(|e| panic!("{specular} {fog:?} {func:?}: {e}"));
                 let i = &shader.glsl.interface;
                 let uses_specular = specular || fog == Some(FogMode::None);

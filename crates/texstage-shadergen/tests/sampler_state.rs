@@ -5,7 +5,7 @@ use std::path::Path;
 
 use texstage_model::sampler::{MipFilter, TextureAddress, TextureFilter};
 use texstage_model::tss::parse_tss;
-use texstage_model::MAX_STAGES;
+use texstage_model::{TextureKind, MAX_STAGES};
 use texstage_shadergen::{dropped_state, ShaderKey, Tier};
 
 const SETUP: &str = "SetTexture(0, \"a.png\");
@@ -22,7 +22,7 @@ SetSamplerState(0, D3DSAMP_MINFILTER, D3DTEXF_LINEAR);
 
 #[test]
 fn sampler_state_never_changes_the_key() {
-    let bound = [true; MAX_STAGES];
+    let bound = [Some(TextureKind::Flat); MAX_STAGES];
     let mut setup = texstage_model::StageSetup::default();
     let plain = ShaderKey::new(&setup, &bound, Tier::Fast);
     for s in &mut setup.samplers {
@@ -39,7 +39,7 @@ fn sampler_state_never_changes_the_key() {
 fn dropped_sampler_state_is_explained() {
     let setup = parse_tss(SETUP, Path::new("s.tss")).expect("parses");
     let dropped = |setup: &texstage_model::StageSetup| {
-        let key = ShaderKey::new(setup, &[true; MAX_STAGES], Tier::Fast);
+        let key = ShaderKey::new(setup, &[Some(TextureKind::Flat); MAX_STAGES], Tier::Fast);
         dropped_state(setup, &key)
             .into_iter()
             .map(|d| format!("{}: {}", d.state, d.reason))

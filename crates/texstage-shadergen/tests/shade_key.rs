@@ -2,7 +2,7 @@
 //! reads a vertex colour, and then makes exactly the colour varyings `flat`.
 
 use texstage_model::post_cascade::ShadeMode;
-use texstage_model::{Arg, ArgSource, StageSetup, TextureOp, MAX_STAGES};
+use texstage_model::{Arg, ArgSource, StageSetup, TextureKind, TextureOp, MAX_STAGES};
 use texstage_shadergen::{compile, glsl, Options, ShaderKey, Tier};
 
 fn select(source: ArgSource, shade: ShadeMode) -> StageSetup {
@@ -17,7 +17,7 @@ fn select(source: ArgSource, shade: ShadeMode) -> StageSetup {
 
 #[test]
 fn flat_is_keyed_only_when_a_vertex_colour_is_read() {
-    let bound = [true; MAX_STAGES];
+    let bound = [Some(TextureKind::Flat); MAX_STAGES];
     let key = |s: &StageSetup| ShaderKey::new(s, &bound, Tier::Fast);
     let gouraud = key(&select(ArgSource::Diffuse, ShadeMode::Gouraud));
     let flat = key(&select(ArgSource::Diffuse, ShadeMode::Flat));

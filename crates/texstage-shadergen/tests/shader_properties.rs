@@ -20,13 +20,14 @@ use std::collections::BTreeSet;
 
 use common::*;
 use proptest::prelude::*;
+use texstage_model::binding::flat_kinds;
 use texstage_model::stage::{Arg, ArgSource, ResultTarget, TextureOp};
-use texstage_model::{StageSetup, MAX_STAGES};
+use texstage_model::{StageSetup, TextureKind, MAX_STAGES};
 use texstage_shadergen::spirv::HELPER_LIBRARIES;
 use texstage_shadergen::{compile, CompiledShader, Options, ShaderKey, Tier};
 
 fn compile_ok(setup: &StageSetup, bound: &[bool; MAX_STAGES]) -> CompiledShader {
-    compile(setup, bound, &Options::default()).unwrap_or_else(|e| panic!("{e}"))
+    compile(setup, &flat_kinds(bound), &Options::default()).unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// Rounding and integer conversion in GLSL source (comments stripped).
@@ -105,7 +106,7 @@ fn spirv_quantisation(words: &[u32]) -> Vec<String> {
 }
 
 fn has_bump_stage(key: &ShaderKey) -> bool {
-    key.stages.iter().any(|st| is_bump(st.color.op))
+    key.stages.iter().any(|st| st.color.op.is_bump())
 }
 
 /// The helper library's functions, by name, with their bodies.
@@ -246,7 +247,7 @@ proptest! {
         prop_assert!(samplers <= 1, "{}", shader.glsl.fragment);
         // A lone stage writing TEMP that nothing reads shows nothing (the pixel is CURRENT).
         let shown = stage0.result == ResultTarget::Current
-            || is_bump(stage0.color.op)
+            || stage0.color.op.is_bump()
             || stage_reads(&stage0, ArgSource::Temp);
         prop_assert_eq!(samplers, usize::from(shown && stage_samples(&stage0) && bound[0]));
     }
@@ -273,7 +274,9 @@ fn alpha_bump_op_is_an_error_not_a_panic() {
     for op in [TextureOp::BumpEnvMap, TextureOp::BumpEnvMapLuminance] {
         let mut s = StageSetup::default();
         s.stages[0].alpha.op = op;
-        let result = std::panic::catch_unwind(|| compile(&s, &[true; MAX_STAGES], &Options::default()));
+        let result = std::panic::catch_unwind(|| {
+            compile(&s, &[Some(TextureKind::Flat); MAX_STAGES], &Options::default())
+        });
         assert!(result.is_ok(), "ALPHAOP={} panicked the generator", op.d3d_name());
     }
 }

@@ -25,10 +25,11 @@ use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
+use texstage_model::binding::declared_kinds;
 use texstage_model::scene::Scene;
 use texstage_model::tss::load_tss;
 use texstage_model::MAX_STAGES;
-use texstage_shadergen::{compile, compile_key, CompiledShader, Options, ShaderKey};
+use texstage_shadergen::{compile, CompiledShader, Options};
 
 fn scenes_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes")
@@ -82,25 +83,6 @@ fn spirv_tool(tool: &str, args: &[&str], words: &[u32]) -> Option<Result<String,
     })
 }
 
-/// Which stages have a texture: the setup's `SetTexture` or the scene's
-/// entry (a PNG or inline texels).
-fn bound_mask(setup: &texstage_model::StageSetup, scene: &Scene) -> [bool; MAX_STAGES] {
-    let mut bound: [bool; MAX_STAGES] = std::array::from_fn(|n| setup.textures[n].is_some());
-    for &(n, _) in &scene.texture_sources {
-        bound[n] = true;
-    }
-    bound
-}
-
-/// Which stages the scene binds a cube to (`kind = "cube"`).
-fn cube_mask(scene: &Scene) -> [bool; MAX_STAGES] {
-    let mut cubes = [false; MAX_STAGES];
-    for (n, _) in scene.cube_sources() {
-        cubes[n] = true;
-    }
-    cubes
-}
-
 struct SceneShader {
     stem: String,
     scene: Scene,
@@ -111,16 +93,11 @@ struct SceneShader {
 fn compile_scene(path: &Path) -> SceneShader {
     let scene = Scene::load(path).unwrap_or_else(|e| panic!("{e}"));
     let setup = load_tss(&scene.setup_path()).unwrap_or_else(|e| panic!("{e}"));
-    let bound = bound_mask(&setup, &scene);
-    let shader = if scene.cube_sources().is_empty() {
-        compile(&setup, &bound, &Options::default())
-    } else {
-        texstage_shadergen::validate(&setup).and_then(|()| {
-            let key = ShaderKey::with_cubes(&setup, &bound, &cube_mask(&scene), Options::default().tier);
-            compile_key(key)
-        })
-    }
-    .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    // What the setup's SetTexture calls and the scene's entries bind.
+    let kinds = declared_kinds(&setup, &scene.texture_sources);
+    let shader =
+        compile(&setup, &kinds, &Options::default()).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let bound = kinds.map(|k| k.is_some());
     let stem = path
         .file_stem()
         .expect("file stem")

@@ -5,10 +5,10 @@
 
 use texstage_model::stage::{TextureOp, IDENTITY};
 use texstage_model::texgen::TexGen;
-use texstage_model::{StageSetup, MAX_STAGES};
+use texstage_model::{StageKinds, StageSetup, TextureKind, MAX_STAGES};
 use texstage_shadergen::{compile_key, ShaderKey, Tier, VertexInput};
 
-const BOUND: [bool; MAX_STAGES] = [true; MAX_STAGES];
+const BOUND: StageKinds = [Some(TextureKind::Flat); MAX_STAGES];
 
 fn one_stage(texgen: TexGen, flags: u32, matrix: [f32; 16]) -> StageSetup {
     let mut s = StageSetup::default();
@@ -20,8 +20,12 @@ fn one_stage(texgen: TexGen, flags: u32, matrix: [f32; 16]) -> StageSetup {
     s
 }
 
-fn cubes(on: bool) -> [bool; MAX_STAGES] {
-    [on; MAX_STAGES]
+fn kinds(cube: bool) -> StageKinds {
+    [Some(if cube {
+        TextureKind::Cube
+    } else {
+        TextureKind::Flat
+    }); MAX_STAGES]
 }
 
 #[test]
@@ -36,7 +40,7 @@ fn each_texgen_mode_reads_only_its_camera_space_inputs() {
     ];
     for (mode, wanted) in cases {
         for cube in [false, true] {
-            let key = ShaderKey::with_cubes(&one_stage(mode, 0, IDENTITY), &BOUND, &cubes(cube), Tier::Fast);
+            let key = ShaderKey::new(&one_stage(mode, 0, IDENTITY), &kinds(cube), Tier::Fast);
             assert_eq!(key.stages[0].texgen, mode);
             let text = key.to_string();
             assert!(
@@ -79,10 +83,9 @@ fn cube_coordinates_take_three_components_and_count3_matrix_compiles() {
     m[2] = 1.0; // x' = z
     m[10] = 0.0;
     m[8] = 1.0; // z' = x
-    let key = ShaderKey::with_cubes(
+    let key = ShaderKey::new(
         &one_stage(TexGen::CameraSpaceReflectionVector, 3, m),
-        &BOUND,
-        &cubes(true),
+        &kinds(true),
         Tier::Fast,
     );
     let t = key.stages[0].transform.expect("a matrix is recorded");
@@ -100,10 +103,9 @@ fn cube_coordinates_take_three_components_and_count3_matrix_compiles() {
     );
     // COUNT3 with the identity on a cube changes nothing and is dropped;
     // PROJECTED is never applied to a cube coordinate.
-    let plain = ShaderKey::with_cubes(
+    let plain = ShaderKey::new(
         &one_stage(TexGen::PassThru, 3 | 256, IDENTITY),
-        &BOUND,
-        &cubes(true),
+        &kinds(true),
         Tier::Fast,
     );
     assert_eq!(plain.stages[0].transform, None);

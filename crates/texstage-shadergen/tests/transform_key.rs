@@ -3,6 +3,7 @@
 
 use std::path::Path;
 
+use texstage_model::binding::flat_kinds;
 use texstage_model::tss::parse_tss;
 use texstage_model::MAX_STAGES;
 use texstage_shadergen::key::KeyTransform;
@@ -13,7 +14,7 @@ const MATRIX: &str = "D3DXMATRIX m(2,0,0,0, 0,2,0,0, 0,0,1,0, 0,0,0,1);";
 
 fn key_of(text: &str, bound: &[bool; MAX_STAGES]) -> (ShaderKey, texstage_model::StageSetup) {
     let s = parse_tss(text, Path::new("t.tss")).expect("parses");
-    (ShaderKey::new(&s, bound, Tier::Fast), s)
+    (ShaderKey::new(&s, &flat_kinds(bound), Tier::Fast), s)
 }
 
 #[test]

@@ -7,9 +7,8 @@
 //! coordinates are interpolated.
 
 use texstage_model::scene::Scene;
-use texstage_model::texture::TextureImage;
-use texstage_model::{StageSetup, MAX_STAGES};
-use texstage_reference::{evaluate_pixel_kinds, FloatArith, ReferenceError};
+use texstage_model::StageSetup;
+use texstage_reference::{evaluate_pixel, FloatArith, ReferenceError};
 
 use crate::raster::Sample;
 use crate::render::PreparedSetup;
@@ -124,8 +123,6 @@ struct PassReference<'p> {
     prepared: &'p PreparedSetup,
     setup: StageSetup,
     samples: Vec<Option<Sample>>,
-    chains: [Option<Vec<TextureImage>>; MAX_STAGES],
-    samplers: [texstage_reference::SamplerState; MAX_STAGES],
 }
 
 impl<'p> PassReference<'p> {
@@ -133,21 +130,15 @@ impl<'p> PassReference<'p> {
         Self {
             prepared,
             samples,
-            // Each stage's levels and sampler state, as the GPU samples them.
-            chains: std::array::from_fn(|i| prepared.chain(i)),
-            samplers: crate::samplers::reference_samplers(&prepared.setup),
             setup,
         }
     }
 
     fn evaluate(&self, sample: &Sample) -> Result<texstage_reference::PixelResult, ReferenceError> {
-        let textures: [Option<&[TextureImage]>; MAX_STAGES] =
-            std::array::from_fn(|i| self.chains[i].as_deref());
-        evaluate_pixel_kinds::<FloatArith>(
+        // Each stage's levels and sampler state, as the GPU samples them.
+        evaluate_pixel::<FloatArith>(
             &self.setup,
-            &textures,
-            &self.prepared.cubes,
-            &self.samplers,
+            &self.prepared.bindings,
             &sample.inputs,
             Some(&sample.texcoord_derivatives),
         )

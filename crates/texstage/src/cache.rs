@@ -1,8 +1,9 @@
-//! The on-disk cache: SPIR-V per [`ShaderKey`], and the Vulkan pipeline
-//! cache blob, in one directory.
+//! The on-disk cache: SPIR-V per [`ShaderSource`] (a stage key or a
+//! capture layout), and the Vulkan pipeline cache blob, in one directory.
+//! [`crate::shader_cache::ShaderCache`] puts memory in front of it.
 //!
 //! ## Shader entries
-//! File name: the 64-bit FNV-1a (hex) of the key's canonical text, the
+//! File name: the 64-bit FNV-1a (hex) of the source's canonical text, the
 //! generator version, the glslang version and a fingerprint of the
 //! generated GLSL plus the helper libraries it includes (so a generator
 //! change without a version bump still misses). Content, little endian:
@@ -25,17 +26,17 @@
 //! data fits the device is `texstage_vk`'s header check
 //! (`Context::pipeline_cache_status`).
 //!
-//! Every write goes to a unique temporary file in the same directory and is
-//! renamed over the entry, so a crash leaves the old entry or the new one,
-//! never a half entry; concurrent writers of one key each rename whole files.
+//! Every write goes to a unique temporary file in the same directory
+//! (`tempfile`) and is persisted over the entry by rename, so a crash
+//! leaves the old entry or the new one, never a half entry; concurrent
+//! writers of one key each rename whole files.
 
 use std::io::{self, Read, Write};
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicU64, Ordering};
 use std::{fmt, fs};
 
 use texstage_shadergen::spirv::{glslang_version, HELPER_LIBRARIES};
-use texstage_shadergen::{GeneratedGlsl, ShaderKey, GENERATOR_VERSION};
+use texstage_shadergen::{GeneratedGlsl, ShaderSource, GENERATOR_VERSION};
 
 const SHADER_MAGIC: &[u8; 8] = b"TSSPV1\0\0";
 const PIPELINE_MAGIC: &[u8; 8] = b"TSPLC1\0\0";
@@ -157,7 +158,7 @@ impl DiskCache {
         &self.dir
     }
 
-    fn entry_id(&self, key: &ShaderKey, glsl: &GeneratedGlsl) -> EntryId {
+    fn entry_id(&self, key: &ShaderSource, glsl: &GeneratedGlsl) -> EntryId {
         let mut source = Fnv::new();
         source
             .field(glsl.vertex.as_bytes())
@@ -180,10 +181,10 @@ impl DiskCache {
         }
     }
 
-    /// Looks `key` up. `glsl` is `texstage_shadergen::glsl::generate(key)`
-    /// (cheap, and needed anyway for the interface on a hit). The event is
-    /// `Hit`, `Miss`, or `Rejected` (the entry was deleted; recompile).
-    pub fn load_shader(&self, key: &ShaderKey, glsl: &GeneratedGlsl) -> (Option<CachedSpirv>, CacheEvent) {
+    /// Looks `key` up. `glsl` is `key.generate()` (cheap, and needed anyway
+    /// for the interface on a hit). The event is `Hit`, `Miss`, or
+    /// `Rejected` (the entry was deleted; recompile).
+    pub fn load_shader(&self, key: &ShaderSource, glsl: &GeneratedGlsl) -> (Option<CachedSpirv>, CacheEvent) {
         let id = self.entry_id(key, glsl);
         load(&id.path, &id.key, |bytes| decode_shader(bytes, &id))
     }
@@ -191,7 +192,7 @@ impl DiskCache {
     /// Writes the entry for `key` atomically (replacing any old one).
     pub fn store_shader(
         &self,
-        key: &ShaderKey,
+        key: &ShaderSource,
         glsl: &GeneratedGlsl,
         vertex: &[u32],
         fragment: &[u32],
@@ -257,24 +258,23 @@ fn read_limited(path: &Path) -> Result<Option<Vec<u8>>, String> {
     Ok(Some(bytes))
 }
 
+/// Writes `bytes` to a fresh temporary file beside `path` and renames it
+/// over `path` (`tempfile::NamedTempFile::persist`); the temporary file is
+/// removed on any failure.
 fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), CacheError> {
-    static COUNTER: AtomicU64 = AtomicU64::new(0);
-    let name = path.file_name().map(|n| n.to_string_lossy()).unwrap_or_default();
-    let n = COUNTER.fetch_add(1, Ordering::Relaxed);
-    let tmp = path.with_file_name(format!(".{name}.{}-{n}.tmp", std::process::id()));
-    let write = || -> io::Result<()> {
-        let mut file = fs::OpenOptions::new().write(true).create_new(true).open(&tmp)?;
-        file.write_all(bytes)?;
-        file.sync_all()?;
-        fs::rename(&tmp, path)
+    let io_err = |source| CacheError::Io {
+        path: path.to_owned(),
+        source,
     };
-    write().map_err(|source| {
-        let _ = fs::remove_file(&tmp);
-        CacheError::Io {
-            path: path.to_owned(),
-            source,
-        }
-    })
+    let dir = path.parent().unwrap_or(Path::new("."));
+    let mut file = tempfile::Builder::new()
+        .prefix(".tmp-")
+        .tempfile_in(dir)
+        .map_err(io_err)?;
+    file.write_all(bytes).map_err(io_err)?;
+    file.as_file().sync_all().map_err(io_err)?;
+    file.persist(path).map_err(|e| io_err(e.error))?;
+    Ok(())
 }
 
 fn encode_shader(id: &EntryId, vertex: &[u32], fragment: &[u32]) -> Vec<u8> {

@@ -6,7 +6,7 @@
 //! vertices and the setup's vertex format, [`textures`] loads its PNGs,
 //! [`render`] runs key → shader → pipeline → draw with in-memory caches,
 //! [`pipeline_state`] maps blending and the colour write mask to Vulkan,
-//! [`samplers`] maps each stage's sampler state (and its mip chain).
+//! [`samplers`] maps each stage binding to Vulkan texture data.
 #![forbid(unsafe_code)]
 
 pub mod accuracy;

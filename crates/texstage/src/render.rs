@@ -4,6 +4,7 @@
 use std::collections::HashMap;
 use std::path::Path;
 
+use texstage_model::binding::{Bindings, StageBinding, TextureKind};
 use texstage_model::scene::Scene;
 use texstage_model::texture::TextureImage;
 use texstage_model::tss::{load_tss, TssError};
@@ -157,43 +158,29 @@ pub fn scene_geometry(
     })
 }
 
-/// A stage setup with its textures loaded: everything a draw needs besides geometry.
+/// A stage setup with its textures bound: everything a draw needs besides geometry.
 #[derive(Debug, Clone)]
 pub struct PreparedSetup {
     /// The setup.
     pub setup: StageSetup,
-    /// The texture of each stage; a cube's six faces stacked
-    /// (`texstage_model::cube::CubeTexture::stacked`).
-    pub textures: [Option<TextureImage>; MAX_STAGES],
-    /// Which stages' textures are cube maps.
-    pub cubes: [bool; MAX_STAGES],
+    /// What each stage samples (levels, kind, sampler state), built once
+    /// from the loaded textures: what the key, the reference and the GPU
+    /// upload all read.
+    pub bindings: Bindings,
 }
 
 impl PreparedSetup {
+    /// `setup` with `textures` (each with its kind; a cube's six faces
+    /// stacked, `texstage_model::cube::CubeTexture::stacked`) bound.
+    pub fn new(setup: StageSetup, textures: [Option<(TextureImage, TextureKind)>; MAX_STAGES]) -> Self {
+        let bindings = Bindings::new(&setup, textures);
+        Self { setup, bindings }
+    }
+
     /// A setup with 2D textures only.
     pub fn flat(setup: StageSetup, textures: [Option<TextureImage>; MAX_STAGES]) -> Self {
-        Self {
-            setup,
-            textures,
-            cubes: [false; MAX_STAGES],
-        }
-    }
-
-    /// Which stages have a texture.
-    pub fn bound(&self) -> [bool; MAX_STAGES] {
-        std::array::from_fn(|i| self.textures[i].is_some())
-    }
-
-    /// Stage `stage`'s levels as the GPU uploads them and the reference
-    /// samples them: a 2D texture's chain ([`crate::samplers::reference_chain`]),
-    /// or a cube's chain of stacked faces ([`crate::samplers::cube_chain`]).
-    pub fn chain(&self, stage: usize) -> Option<Vec<TextureImage>> {
-        let image = self.textures[stage].as_ref()?;
-        Some(if self.cubes[stage] {
-            crate::samplers::cube_chain(&self.setup, stage, image)
-        } else {
-            crate::samplers::reference_chain(&self.setup, stage, image)
-        })
+        let bindings = Bindings::flat(&setup, textures);
+        Self { setup, bindings }
     }
 }
 
@@ -238,29 +225,24 @@ fn prepare_setup(
     if scene_geometry(scene, &setup)?.pretransformed {
         skip_texture_matrices(&mut setup);
     }
-    let mut textures: [Option<TextureImage>; MAX_STAGES] = Default::default();
+    let mut textures: [Option<(TextureImage, TextureKind)>; MAX_STAGES] = Default::default();
     let setup_name = setup_path.display().to_string();
     let scene_name = scene.file.display().to_string();
     for (stage, binding) in setup.textures.iter().enumerate() {
         if let Some(b) = binding {
-            textures[stage] = Some(load_texture(&b.path, stage, &setup_name)?);
+            textures[stage] = Some((load_texture(&b.path, stage, &setup_name)?, TextureKind::Flat));
         }
     }
     for (stage, path) in overrides {
-        textures[*stage] = Some(load_texture(path, *stage, &scene_name)?);
+        textures[*stage] = Some((load_texture(path, *stage, &scene_name)?, TextureKind::Flat));
     }
-    let mut cubes = [false; MAX_STAGES];
     for (stage, source) in sources {
-        let image = crate::textures::load_scene_texture(scene, *stage, source)?;
-        textures[*stage] = Some(crate::samplers::bump_view(&setup, *stage, source, image));
         // A cube's faces are stacked in the image (`load_cube`).
-        cubes[*stage] = matches!(source, texstage_model::scene_texture::TextureSource::Cube(_));
+        let image = crate::textures::load_scene_texture(scene, *stage, source)?;
+        let image = texstage_model::binding::bump_view(&setup, *stage, source, image);
+        textures[*stage] = Some((image, TextureKind::of_source(source)));
     }
-    Ok(PreparedSetup {
-        setup,
-        textures,
-        cubes,
-    })
+    Ok(PreparedSetup::new(setup, textures))
 }
 
 /// The Vulkan attributes of `inputs`: one `vec4` each, at its slot of the host vertex.
@@ -414,9 +396,10 @@ impl Renderer {
         let Some(disk) = &self.disk else {
             return texstage_shadergen::compile_key(key.clone());
         };
+        let source = texstage_shadergen::ShaderSource::Stages(key.clone());
         // Cheap (no glslang), and the interface is needed on a hit too.
         let glsl = texstage_shadergen::glsl::generate(key)?;
-        let (hit, event) = disk.load_shader(key, &glsl);
+        let (hit, event) = disk.load_shader(&source, &glsl);
         self.cache_events.push(event);
         if let Some(spirv) = hit {
             return Ok(CompiledShader {
@@ -428,7 +411,12 @@ impl Renderer {
             });
         }
         let shader = texstage_shadergen::compile_key(key.clone())?;
-        match disk.store_shader(key, &shader.glsl, &shader.vertex_spirv, &shader.fragment_spirv) {
+        match disk.store_shader(
+            &source,
+            &shader.glsl,
+            &shader.vertex_spirv,
+            &shader.fragment_spirv,
+        ) {
             Ok(event) => self.cache_events.push(event),
             Err(e) => self.cache_warnings.push(e.to_string()),
         }
@@ -552,12 +540,7 @@ impl Renderer {
             RenderError::Shader { file, error }
         };
         texstage_shadergen::validate(&prepared.setup).map_err(located)?;
-        let key = ShaderKey::with_cubes(
-            &prepared.setup,
-            &prepared.bound(),
-            &prepared.cubes,
-            self.options.tier,
-        );
+        let key = ShaderKey::new(&prepared.setup, &prepared.bindings.kinds(), self.options.tier);
         let state = PipelineState::new(&target_render_state(&prepared.setup.render, options.format));
         let topology = options.topology();
         let target_format = vk_target_format(options.format);
@@ -597,42 +580,33 @@ impl Renderer {
         let cached = &self.pipelines[&pipeline_key];
         let interface = &cached.shader.glsl.interface;
         let uniforms = uniform_bytes(&prepared.setup, &interface.uniforms);
-        // Each bound stage's image, its mip levels (when it mipmaps) and sampler.
-        let bound: Vec<(u32, usize)> = interface
+        // Each sampled stage's binding, at its descriptor slot.
+        let bound: Vec<(u32, usize, &StageBinding)> = interface
             .samplers
             .iter()
-            .map(|slot| (slot.binding, slot.stage as usize))
-            .collect();
-        // Level 0 is the stage image (a bump texture decoded to signed f16).
-        let chains: Vec<Vec<TextureImage>> = bound
-            .iter()
-            .map(|&(_, stage)| {
-                prepared
-                    .chain(stage)
-                    .unwrap_or_else(|| unreachable!("the key only binds samplers for stages with a texture"))
+            .map(|slot| {
+                let stage = slot.stage as usize;
+                let binding = prepared.bindings.get(stage);
+                let binding = binding
+                    .unwrap_or_else(|| unreachable!("the key only binds samplers for stages with a texture"));
+                (slot.binding, stage, binding)
             })
             .collect();
-        let level_bytes: Vec<Vec<&[u8]>> = chains
+        let mips: Vec<Vec<&[u8]>> = bound
             .iter()
-            .map(|c| c.iter().skip(1).map(TextureImage::bytes).collect())
+            .map(|(_, _, b)| crate::samplers::mip_bytes(b))
             .collect();
         let caps = crate::samplers::DeviceCaps::of(&self.ctx);
         let mut textures = Vec::with_capacity(bound.len());
-        for ((&(binding, stage), chain), levels) in bound.iter().zip(&chains).zip(&level_bytes) {
-            let tex = &chain[0];
+        for (&(slot, stage, binding), mips) in bound.iter().zip(&mips) {
             let sampler_error = |error: crate::samplers::SamplerError| {
                 let at = prepared.setup.origin(error.state);
                 let file = at.map_or_else(|| setup_name.to_string(), |loc| loc.to_string());
                 RenderError::Sampler { file, error }
             };
-            let mut data = crate::samplers::texture_data(&prepared.setup, stage, binding, tex, levels, caps)
-                .map_err(sampler_error)?;
-            if prepared.cubes[stage] {
-                // Six stacked square faces: one face's size, six layers.
-                data.cube = true;
-                data.height = data.width;
-            }
-            textures.push(data);
+            textures.push(
+                crate::samplers::texture_data(stage, binding, slot, mips, caps).map_err(sampler_error)?,
+            );
         }
         let out = self.ctx.draw(
             &cached.pipeline,

@@ -1,29 +1,26 @@
-//! Each stage's sampler state, for the GPU and for the reference.
+//! Each stage's binding as Vulkan texture data: the one mapping from a
+//! `texstage_model::binding::StageBinding` (levels, kind, sampler state) to
+//! [`vk::TextureData`].
 //!
-//! - [`texture_data`] maps a stage's `texstage_model::sampler::SamplerState`
-//!   to Vulkan sampler parameters: POINT/LINEAR to `NEAREST`/`LINEAR`
-//!   (MAG and MIN apart), WRAP/MIRROR/CLAMP/BORDER to
+//! - A cube uploads as six layers of one face size per level (its levels
+//!   hold the faces stacked); a 2D texture as one layer.
+//! - POINT/LINEAR map to `NEAREST`/`LINEAR` (MAG and MIN apart),
+//!   WRAP/MIRROR/CLAMP/BORDER to
 //!   `REPEAT`/`MIRRORED_REPEAT`/`CLAMP_TO_EDGE`/`CLAMP_TO_BORDER`,
 //!   MIRRORONCE to `MIRROR_CLAMP_TO_EDGE` where the device has it,
 //!   BORDERCOLOR 0x00000000 / 0xFF000000 / 0xFFFFFFFF to the three core
 //!   border colours and any other through `VK_EXT_custom_border_color`,
 //!   MIPFILTER to the mipmap mode, MAXMIPLEVEL to `minLod`, and
-//!   MIPMAPLODBIAS (clamped to ±15, Direct3D 9's mip limit) to `mipLodBias`.
-//!   What the device cannot do is a [`SamplerError`] naming the stage, the
-//!   state and the value.
-//! - [`mip_levels`]: with MIPFILTER POINT or LINEAR a stage samples the
-//!   box-filtered chain of `texstage_model::texture::mip_levels` (a bump
-//!   stage's [`stage_image`] is float-stored, so its du/dv average as
-//!   signed values); with NONE, only the image.
-//! - [`reference_chain`] and [`reference_samplers`] give the reference the
-//!   same levels and states.
+//!   MIPMAPLODBIAS (the model's clamp, `texstage_model::sampler::MAX_LOD_BIAS`)
+//!   to `mipLodBias`.
+//!
+//! What the device cannot do is a [`SamplerError`] naming the stage, the
+//! state and the value. Which levels a stage samples, and how a bump
+//! texture is decoded, is the model's (`texstage_model::binding`).
 
-use texstage_model::sampler::{MipFilter, SamplerState, TextureAddress, TextureFilter};
-use texstage_model::scene_texture::TextureSource;
+use texstage_model::binding::{StageBinding, TextureKind};
+use texstage_model::sampler::{MipFilter, TextureAddress, TextureFilter, MAX_LOD_BIAS};
 use texstage_model::setup::StateRef;
-use texstage_model::texture::{self, TextureImage};
-use texstage_model::{StageSetup, TextureOp, MAX_STAGES};
-use texstage_reference::lod::MAX_LOD_BIAS;
 use texstage_vk as vk;
 
 /// A sampler state the device cannot honour.
@@ -73,94 +70,6 @@ impl DeviceCaps {
     }
 }
 
-fn is_bump_stage(setup: &StageSetup, stage: usize) -> bool {
-    setup
-        .stages
-        .get(stage)
-        .is_some_and(|s| matches!(s.color.op, TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance))
-}
-
-fn sampler(setup: &StageSetup, stage: usize) -> SamplerState {
-    setup.samplers.get(stage).copied().unwrap_or_default()
-}
-
-/// The image stage `stage` samples: a bump stage's RGBA8 texture of no
-/// declared format decoded at load as `X8L8V8U8`-like signed du/dv and
-/// unsigned L ([`TextureImage::bump_decoded`], float-stored so the GPU
-/// filters the signed values); any other image as it is.
-pub fn stage_image(setup: &StageSetup, stage: usize, image: &TextureImage) -> TextureImage {
-    if is_bump_stage(setup, stage) {
-        image.bump_decoded()
-    } else {
-        image.clone()
-    }
-}
-
-/// A scene texture as bump stage `stage` reads it, before [`stage_image`]:
-/// a texture in a named unsigned format is read as the unsigned values it
-/// holds (du, dv in 0..1, as Direct3D reads unsigned data; BUMPENVMAP
-/// over such formats failed ValidateDevice on most cards), so it is
-/// float-stored here and [`stage_image`] leaves it alone. Signed formats
-/// are float already; a PNG of no named format keeps the `X8L8V8U8`-like
-/// reading; any other stage gets `image` unchanged.
-pub fn bump_view(
-    setup: &StageSetup,
-    stage: usize,
-    source: &TextureSource,
-    image: TextureImage,
-) -> TextureImage {
-    let named_unsigned = match source {
-        TextureSource::File { format, .. } => format.is_some_and(|f| !f.is_signed()),
-        TextureSource::Inline { format, .. } => !format.is_signed(),
-        TextureSource::Cube(_) => false,
-    };
-    if !is_bump_stage(setup, stage) || !named_unsigned || image.is_float() {
-        return image;
-    }
-    let texels: Vec<[f32; 4]> = image
-        .rgba8
-        .chunks_exact(4)
-        .map(|t| [0, 1, 2, 3].map(|c| f32::from(t[c]) / 255.0))
-        .collect();
-    TextureImage::from_f32(image.width, image.height, &texels)
-}
-
-/// The mip levels below `image` (already [`stage_image`]) that stage
-/// `stage` samples: none unless its MIPFILTER is POINT or LINEAR.
-pub fn mip_levels(setup: &StageSetup, stage: usize, image: &TextureImage) -> Vec<TextureImage> {
-    if !sampler(setup, stage).uses_mips() {
-        return Vec::new();
-    }
-    texture::mip_levels(image)
-}
-
-/// The [`stage_image`] of `image` and its [`mip_levels`] stage `stage`
-/// samples, level 0 first: what the GPU uploads and what
-/// `texstage_reference::evaluate_pixel_lod` samples.
-pub fn reference_chain(setup: &StageSetup, stage: usize, image: &TextureImage) -> Vec<TextureImage> {
-    let base = stage_image(setup, stage, image);
-    let mut chain = vec![base];
-    chain.extend(mip_levels(setup, stage, &chain[0]));
-    chain
-}
-
-/// A cube stage's chain, level 0 (six stacked faces) first, then with
-/// MIPFILTER POINT or LINEAR the per-face box-filtered levels of
-/// `texstage_model::cube::cube_mip_levels`: what the GPU uploads (all
-/// levels × six layers) and the reference samples.
-pub fn cube_chain(setup: &StageSetup, stage: usize, stacked: &TextureImage) -> Vec<TextureImage> {
-    let mut chain = vec![stacked.clone()];
-    if sampler(setup, stage).uses_mips() {
-        chain.extend(texstage_model::cube::cube_mip_levels(stacked));
-    }
-    chain
-}
-
-/// Every stage's sampler state as the reference reads it.
-pub fn reference_samplers(setup: &StageSetup) -> [texstage_reference::SamplerState; MAX_STAGES] {
-    std::array::from_fn(|i| texstage_reference::SamplerState::from(&sampler(setup, i)))
-}
-
 fn filter(f: TextureFilter) -> vk::Filter {
     match f {
         TextureFilter::Point => vk::Filter::Nearest,
@@ -168,17 +77,20 @@ fn filter(f: TextureFilter) -> vk::Filter {
     }
 }
 
-/// The Vulkan texture for stage `stage`: `image` with `levels` (its
-/// [`mip_levels`]' bytes) at `binding`, sampled as the stage's state says.
+/// The Vulkan texture of stage `stage`'s `binding` at descriptor
+/// `slot`: its levels (`mips` holds the bytes of the levels below level 0,
+/// [`mip_bytes`]), one layer of its face size per level for a 2D texture,
+/// six for a cube, sampled as its state says.
 pub fn texture_data<'a>(
-    setup: &StageSetup,
     stage: usize,
-    binding: u32,
-    image: &'a TextureImage,
-    levels: &'a [&'a [u8]],
+    binding: &'a StageBinding,
+    slot: u32,
+    mips: &'a [&'a [u8]],
     caps: DeviceCaps,
 ) -> Result<vk::TextureData<'a>, SamplerError> {
-    let s = sampler(setup, stage);
+    let s = binding.sampler();
+    let image = binding.base();
+    let [width, height] = binding.extent();
     let error = |name: &'static str, message: String, help: &str| SamplerError {
         stage,
         state: StateRef::stage(stage, name),
@@ -223,11 +135,7 @@ pub fn texture_data<'a>(
         MipFilter::Point => vk::MipmapMode::Nearest,
         MipFilter::Linear => vk::MipmapMode::Linear,
     };
-    let bias = if s.mip_lod_bias.is_finite() {
-        s.mip_lod_bias.clamp(-MAX_LOD_BIAS, MAX_LOD_BIAS)
-    } else {
-        0.0
-    };
+    let bias = s.lod_bias();
     if bias.abs() > caps.max_lod_bias {
         return Err(error(
             "MIPMAPLODBIAS",
@@ -239,30 +147,39 @@ pub fn texture_data<'a>(
         ));
     }
     Ok(vk::TextureData {
-        binding,
-        width: image.width,
-        height: image.height,
+        binding: slot,
+        width,
+        height,
         format: if image.is_float() {
             vk::TexelFormat::Rgba16Float
         } else {
             vk::TexelFormat::Rgba8Unorm
         },
         rgba8: image.bytes(),
-        mip_levels: levels,
+        mip_levels: mips,
         mag_filter: filter(s.mag_filter),
         min_filter: filter(s.min_filter),
         mipmap_mode,
         mip_lod_bias: bias,
-        min_lod: s.max_mip_level.min(levels.len() as u32) as f32,
+        min_lod: s.max_mip_level.min(mips.len() as u32) as f32,
         address_u: address(s.address_u, "ADDRESSU")?,
         address_v: address(s.address_v, "ADDRESSV")?,
         border,
-        cube: false,
+        cube: binding.kind() == TextureKind::Cube,
     })
+}
+
+/// The bytes of `binding`'s levels below level 0, as [`texture_data`] takes them.
+pub fn mip_bytes(binding: &StageBinding) -> Vec<&[u8]> {
+    binding.mips().iter().map(|l| l.bytes()).collect()
 }
 
 #[cfg(test)]
 mod tests {
+    use texstage_model::sampler::SamplerState;
+    use texstage_model::texture::TextureImage;
+    use texstage_model::StageSetup;
+
     use super::*;
 
     const ALL: DeviceCaps = DeviceCaps {
@@ -271,22 +188,18 @@ mod tests {
         max_lod_bias: 16.0,
     };
 
-    fn data(s: SamplerState, caps: DeviceCaps) -> Result<vk::TextureData<'static>, SamplerError> {
-        static IMAGE: std::sync::OnceLock<TextureImage> = std::sync::OnceLock::new();
-        let image = IMAGE.get_or_init(|| TextureImage::solid(4, 4, [1, 2, 3, 4]));
+    /// Stage 1's binding of a 4×4 texture under sampler state `s`.
+    fn binding(s: SamplerState, image: TextureImage, kind: TextureKind) -> StageBinding {
         let mut setup = StageSetup::default();
         setup.samplers[1] = s;
-        texture_data(&setup, 1, 2, image, &[], caps)
+        StageBinding::new(&setup, 1, image, kind)
     }
 
-    #[test]
-    fn cube_chains_have_face_mips_only_when_the_stage_mipmaps() {
-        let mut setup = StageSetup::default();
-        let cube = texstage_model::cube::CubeTexture::normalization(4).stacked();
-        assert_eq!(cube_chain(&setup, 2, &cube).len(), 1);
-        setup.samplers[2].mip_filter = MipFilter::Point;
-        let heights: Vec<u32> = cube_chain(&setup, 2, &cube).iter().map(|l| l.height).collect();
-        assert_eq!(heights, [24, 12, 6]);
+    fn data(s: SamplerState, caps: DeviceCaps) -> Result<vk::TextureData<'static>, SamplerError> {
+        // Leaked (a few bytes per call) so the borrowed data can be returned.
+        let image = TextureImage::solid(4, 4, [1, 2, 3, 4]);
+        let b: &'static StageBinding = Box::leak(Box::new(binding(s, image, TextureKind::Flat)));
+        texture_data(1, b, 2, &[], caps)
     }
 
     #[test]
@@ -301,6 +214,17 @@ mod tests {
             (vk::AddressMode::Repeat, vk::AddressMode::Repeat)
         );
         assert_eq!((t.mipmap_mode, t.binding, t.width), (vk::MipmapMode::None, 2, 4));
+    }
+
+    #[test]
+    fn a_cube_is_six_layers_of_its_face_size() {
+        let cube = texstage_model::cube::CubeTexture::normalization(4).stacked();
+        let b = binding(SamplerState::default(), cube, TextureKind::Cube);
+        let t = texture_data(1, &b, 3, &[], DeviceCaps::default()).unwrap();
+        assert_eq!(
+            (t.width, t.height, t.cube, t.rgba8.len()),
+            (4, 4, true, 6 * 4 * 4 * 4)
+        );
     }
 
     #[test]
@@ -350,31 +274,30 @@ mod tests {
     }
 
     #[test]
-    fn mips_follow_the_mip_filter() {
-        let mut setup = StageSetup::default();
-        let image = TextureImage::solid(8, 4, [9; 4]);
-        assert!(mip_levels(&setup, 0, &image).is_empty());
-        setup.samplers[0].mip_filter = MipFilter::Linear;
-        setup.samplers[0].max_mip_level = 7;
-        setup.samplers[0].mip_lod_bias = -40.0;
-        let levels = mip_levels(&setup, 0, &image);
-        assert_eq!(levels.len(), 3);
-        assert_eq!(reference_chain(&setup, 0, &image).len(), 4);
-        let bytes: Vec<&[u8]> = levels.iter().map(|l| l.bytes()).collect();
-        let t = texture_data(&setup, 0, 1, &image, &bytes, DeviceCaps::default()).unwrap();
+    fn mips_map_to_the_mip_filter_min_lod_and_clamped_bias() {
+        let s = SamplerState {
+            mip_filter: MipFilter::Linear,
+            max_mip_level: 7,
+            mip_lod_bias: -40.0,
+            ..SamplerState::default()
+        };
+        let b = binding(s, TextureImage::solid(8, 4, [9; 4]), TextureKind::Flat);
+        let mips = mip_bytes(&b);
+        assert_eq!(mips.len(), 3);
+        let t = texture_data(1, &b, 1, &mips, DeviceCaps::default()).unwrap();
         assert_eq!(
             (t.mipmap_mode, t.min_lod, t.mip_lod_bias),
             (vk::MipmapMode::Linear, 3.0, -15.0)
         );
         assert_eq!(
-            reference_samplers(&setup)[0].mip_filter,
+            texstage_reference::SamplerState::from(b.sampler()).mip_filter,
             texstage_reference::MipFilter::Linear
         );
         let small = DeviceCaps {
             max_lod_bias: 2.0,
             ..DeviceCaps::default()
         };
-        let e = texture_data(&setup, 0, 1, &image, &bytes, small).unwrap_err();
-        assert_eq!(e.state, StateRef::stage(0, "MIPMAPLODBIAS"));
+        let e = texture_data(1, &b, 1, &mips, small).unwrap_err();
+        assert_eq!(e.state, StateRef::stage(1, "MIPMAPLODBIAS"));
     }
 }

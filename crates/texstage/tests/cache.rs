@@ -5,8 +5,8 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 use texstage::cache::{CacheError, CacheEvent, CachedSpirv, DiskCache};
-use texstage_model::{StageSetup, MAX_STAGES};
-use texstage_shadergen::{glsl::generate, GeneratedGlsl, ShaderKey, Tier};
+use texstage_model::{StageSetup, TextureKind, MAX_STAGES};
+use texstage_shadergen::{glsl::generate, GeneratedGlsl, ShaderKey, ShaderSource, Tier};
 
 /// A fresh directory under the system temp dir, removed on drop.
 struct TempDir(PathBuf);
@@ -28,12 +28,12 @@ impl Drop for TempDir {
     }
 }
 
-fn key(bound0: bool) -> (ShaderKey, GeneratedGlsl) {
-    let mut bound = [false; MAX_STAGES];
-    bound[0] = bound0;
-    let key = ShaderKey::new(&StageSetup::default(), &bound, Tier::Fast);
+fn key(bound0: bool) -> (ShaderSource, GeneratedGlsl) {
+    let mut kinds = [None; MAX_STAGES];
+    kinds[0] = bound0.then_some(TextureKind::Flat);
+    let key = ShaderKey::new(&StageSetup::default(), &kinds, Tier::Fast);
     let glsl = generate(&key).expect("the default setup generates");
-    (key, glsl)
+    (key.into(), glsl)
 }
 
 /// A SPIR-V-shaped word stream: magic, version, generator, bound, schema, body.
@@ -65,7 +65,7 @@ fn rejected(event: &CacheEvent) -> &str {
 }
 
 /// One valid entry in a fresh cache; returns its bytes and path.
-fn one_entry(tmp: &TempDir) -> (DiskCache, ShaderKey, GeneratedGlsl, Vec<u8>, PathBuf) {
+fn one_entry(tmp: &TempDir) -> (DiskCache, ShaderSource, GeneratedGlsl, Vec<u8>, PathBuf) {
     let cache = DiskCache::open(&tmp.0).unwrap();
     let (k, g) = key(false);
     cache.store_shader(&k, &g, &spirv(1, 40), &spirv(2, 60)).unwrap();

@@ -16,7 +16,8 @@ mod semantics;
 use texstage_model::stage::Combiner;
 use texstage_model::{Arg, ArgSource, StageSetup, TextureImage, TextureOp, MAX_STAGES};
 
-use crate::{evaluate_pixel, FloatArith, PixelInputs, PixelResult, ReferenceError, SamplerState};
+use crate::evaluate::{evaluate_stages, StageTexture};
+use crate::{FloatArith, PixelInputs, PixelResult, ReferenceError, SamplerState};
 
 pub(crate) const D: [f32; 4] = [0.2, 0.4, 0.6, 0.8];
 pub(crate) const S: [f32; 4] = [0.1, 0.3, 0.5, 0.7];
@@ -102,9 +103,7 @@ impl Fixture {
     }
 
     pub fn try_run(&self) -> Result<PixelResult, ReferenceError> {
-        let textures: [Option<&TextureImage>; MAX_STAGES] =
-            std::array::from_fn(|i| self.textures[i].as_ref());
-        evaluate_pixel::<FloatArith>(&self.setup, &textures, &self.samplers, &self.inputs)
+        evaluate_2d(&self.setup, &self.textures, &self.samplers, &self.inputs)
     }
 
     pub fn run(&self) -> PixelResult {
@@ -113,6 +112,24 @@ impl Fixture {
             Err(e) => panic!("evaluation failed: {e}"),
         }
     }
+}
+
+/// Evaluates `setup` with one-level 2D `textures` sampled with `samplers`,
+/// without derivatives.
+pub(crate) fn evaluate_2d(
+    setup: &StageSetup,
+    textures: &[Option<TextureImage>; MAX_STAGES],
+    samplers: &[SamplerState; MAX_STAGES],
+    inputs: &PixelInputs,
+) -> Result<PixelResult, ReferenceError> {
+    let stages = std::array::from_fn(|n| {
+        textures[n].as_ref().map(|image| StageTexture {
+            levels: std::slice::from_ref(image),
+            cube: false,
+            sampler: samplers[n],
+        })
+    });
+    evaluate_stages::<FloatArith>(setup, &stages, inputs, None)
 }
 
 /// Asserts `got` is within 1e-5 of `want`, lane by lane.

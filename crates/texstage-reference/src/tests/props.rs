@@ -7,7 +7,7 @@ use texstage_model::stage::Combiner;
 use texstage_model::{Arg, ArgSource, ResultTarget, StageSetup, TextureImage, TextureOp, MAX_STAGES};
 
 use crate::texture::{Address, Filter};
-use crate::{evaluate_pixel, FloatArith, PixelInputs, SamplerState};
+use crate::{PixelInputs, SamplerState};
 
 /// f32 rounding in the unclamped blends may overshoot by an ulp or so.
 const SLACK: f32 = 1e-6;
@@ -141,8 +141,7 @@ type Case = (
 );
 
 fn run(case: &Case) -> Result<crate::PixelResult, crate::ReferenceError> {
-    let textures: [Option<&TextureImage>; MAX_STAGES] = std::array::from_fn(|i| case.1[i].as_ref());
-    evaluate_pixel::<FloatArith>(&case.0, &textures, &case.2, &case.3)
+    super::evaluate_2d(&case.0, &case.1, &case.2, &case.3)
 }
 
 fn in_unit_range(v: [f32; 4]) -> bool {

@@ -17,11 +17,7 @@ pub fn ops() -> Vec<TextureOp> {
 /// Ops a stage may use as ALPHAOP in setups that are generated to GLSL:
 /// the BUMPENVMAP ops are colour-only in Direct3D.
 pub fn alpha_ops() -> Vec<TextureOp> {
-    ops().into_iter().filter(|&op| !is_bump(op)).collect()
-}
-
-pub fn is_bump(op: TextureOp) -> bool {
-    matches!(op, TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance)
+    ops().into_iter().filter(|&op| !op.is_bump()).collect()
 }
 
 pub fn arg() -> impl Strategy<Value = Arg> + Clone {
@@ -135,7 +131,7 @@ pub fn read_args(c: &Combiner) -> impl Iterator<Item = Arg> + '_ {
 /// The alpha combiner runs: DOTPRODUCT3 writes alpha itself and a bump
 /// stage passes CURRENT through.
 pub fn alpha_runs(st: &Stage) -> bool {
-    st.color.op != TextureOp::DotProduct3 && !is_bump(st.color.op)
+    st.color.op != TextureOp::DotProduct3 && !st.color.op.is_bump()
 }
 
 /// The combiners that run in an active stage.
@@ -156,7 +152,7 @@ pub fn stage_uses_op(st: &Stage, op: TextureOp) -> bool {
 /// The stage samples its texture (an argument, an implicit texture-alpha
 /// blend, or a bump op).
 pub fn stage_samples(st: &Stage) -> bool {
-    is_bump(st.color.op)
+    st.color.op.is_bump()
         || stage_reads(st, ArgSource::Texture)
         || stage_uses_op(st, TextureOp::BlendTextureAlpha)
         || stage_uses_op(st, TextureOp::BlendTextureAlphaPm)
@@ -172,11 +168,11 @@ pub fn samples_at(stages: &[Stage], s: usize) -> bool {
         prev.color.op == TextureOp::PreModulate
             || (prev.alpha.op == TextureOp::PreModulate
                 && prev.color.op != TextureOp::DotProduct3
-                && !is_bump(prev.color.op))
+                && !prev.color.op.is_bump())
     });
     let reads_current =
         stage_reads(st, ArgSource::Current) || stage_uses_op(st, TextureOp::BlendCurrentAlpha);
-    stage_samples(st) || (after_premodulate && reads_current && !is_bump(st.color.op))
+    stage_samples(st) || (after_premodulate && reads_current && !st.color.op.is_bump())
 }
 
 /// The active stages (before the first COLOROP=DISABLE).

@@ -6,25 +6,21 @@ use anyhow::{bail, Context as _, Result};
 use texstage_model::scene::Scene;
 
 pub(crate) fn explain(file: &Path, spirv: bool) -> Result<()> {
-    let (setup, bound, cubes) = if file.extension().is_some_and(|e| e == "toml") {
+    let (setup, kinds) = if file.extension().is_some_and(|e| e == "toml") {
         let scene = Scene::load(file)?;
         let prepared = texstage::prepare(&scene)?;
-        let bound = prepared.bound();
-        (prepared.setup, bound, prepared.cubes)
+        let kinds = prepared.bindings.kinds();
+        (prepared.setup, kinds)
     } else {
         let setup = texstage_model::tss::load_tss(file)?;
-        let bound = std::array::from_fn(|i| setup.textures[i].is_some());
         // A setup file alone binds 2D textures (cubes come from a scene).
-        (setup, bound, [false; texstage_model::MAX_STAGES])
+        let kinds = texstage_model::binding::declared_kinds(&setup, &[]);
+        (setup, kinds)
     };
     for w in &setup.warnings {
         eprintln!("{w}");
     }
-    let shader = texstage_shadergen::validate(&setup)
-        .and_then(|()| {
-            let key = texstage_shadergen::ShaderKey::with_cubes(&setup, &bound, &cubes, Default::default());
-            texstage_shadergen::compile_key(key)
-        })
+    let shader = texstage_shadergen::compile(&setup, &kinds, &Default::default())
         .with_context(|| format!("{}: cannot generate a shader", file.display()))?;
     let i = &shader.glsl.interface;
     say!("key: {}", shader.key);

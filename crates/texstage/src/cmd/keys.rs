@@ -19,12 +19,11 @@ pub(crate) fn keys(scenes: &[PathBuf]) -> Result<()> {
             "{:?}|{:?}|{:?}",
             prepared.setup.stages,
             prepared.setup.render,
-            prepared.bound(),
+            prepared.bindings.bound_mask(),
         ));
-        let key = texstage_shadergen::ShaderKey::with_cubes(
+        let key = texstage_shadergen::ShaderKey::new(
             &prepared.setup,
-            &prepared.bound(),
-            &prepared.cubes,
+            &prepared.bindings.kinds(),
             Default::default(),
         );
         if !by_key.contains_key(&key) {
@@ -40,7 +39,7 @@ pub(crate) fn keys(scenes: &[PathBuf]) -> Result<()> {
     );
     // glslang's one-time process start-up, measured apart from the shaders.
     let init_ms =
-        texstage_shadergen::compile(&Default::default(), &[false; 8], &Default::default())?.compile_ms;
+        texstage_shadergen::compile(&Default::default(), &[None; 8], &Default::default())?.compile_ms;
     let mut keyed_ms = 0.0;
     for key in &order {
         let shader = texstage_shadergen::compile_key(key.clone())?;
@@ -68,15 +67,20 @@ pub(crate) fn keys(scenes: &[PathBuf]) -> Result<()> {
     for key in &order {
         let start = std::time::Instant::now();
         let glsl = texstage_shadergen::glsl::generate(key)?;
-        let (_, _event) = disk.load_shader(key, &glsl);
+        let (_, _event) = disk.load_shader(&key.clone().into(), &glsl);
         let shader = texstage_shadergen::compile_key(key.clone())?;
-        disk.store_shader(key, &glsl, &shader.vertex_spirv, &shader.fragment_spirv)?;
+        disk.store_shader(
+            &key.clone().into(),
+            &glsl,
+            &shader.vertex_spirv,
+            &shader.fragment_spirv,
+        )?;
         cold_ms += start.elapsed().as_secs_f64() * 1e3;
     }
     for key in &order {
         let start = std::time::Instant::now();
         let glsl = texstage_shadergen::glsl::generate(key)?;
-        let (hit, event) = disk.load_shader(key, &glsl);
+        let (hit, event) = disk.load_shader(&key.clone().into(), &glsl);
         if hit.is_none() {
             bail!("warm disk cache missed: {event}");
         }

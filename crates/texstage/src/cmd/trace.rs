@@ -13,7 +13,6 @@ pub(crate) fn trace(
     cpu_interpolants: bool,
     device: &DeviceArgs,
 ) -> Result<()> {
-    use texstage_model::MAX_STAGES;
     let scene = Scene::load(scene_path)?;
     let [x, y] = pixel;
     if x >= scene.size[0] || y >= scene.size[1] {
@@ -75,16 +74,9 @@ pub(crate) fn trace(
             say!("  texcoord set {set}: {:?}", inputs.texcoords[usize::from(set)]);
         }
         // The stages' levels and sampler states, as the GPU samples them.
-        let chains: [Option<Vec<texstage_model::TextureImage>>; MAX_STAGES] =
-            std::array::from_fn(|i| prepared.chain(i));
-        let textures: [Option<&[texstage_model::TextureImage]>; MAX_STAGES] =
-            std::array::from_fn(|i| chains[i].as_deref());
-        let samplers = texstage::samplers::reference_samplers(&prepared.setup);
-        let result = texstage_reference::evaluate_pixel_kinds::<texstage_reference::FloatArith>(
+        let result = texstage_reference::evaluate_pixel::<texstage_reference::FloatArith>(
             &draw.setup,
-            &textures,
-            &prepared.cubes,
-            &samplers,
+            &prepared.bindings,
             inputs,
             Some(&sample.texcoord_derivatives),
         )?;

@@ -174,17 +174,15 @@ fn gpu_bump_stage_alpha_op_is_skipped_on_gpu_and_reference() {
             );
             // The hand value: CURRENT = diffuse and TEMP = 0 after the bump stage,
             // so stage 1's alpha is diffuse.a (0.7), not TFACTOR.a (0x60/255).
-            let textures: [Option<&texstage_model::TextureImage>; 8] =
-                std::array::from_fn(|i| prepared.textures[i].as_ref());
             let inputs = texstage_reference::PixelInputs {
                 diffuse: DIFFUSE,
                 ..Default::default()
             };
             let want = texstage_reference::evaluate_pixel::<texstage_reference::FloatArith>(
                 &prepared.setup,
-                &textures,
-                &[texstage_reference::SamplerState::default(); 8],
+                &prepared.bindings,
                 &inputs,
+                None,
             )
             .expect("reference evaluates")
             .color;

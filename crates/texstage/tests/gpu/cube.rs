@@ -10,15 +10,25 @@
 
 use texstage::{PreparedSetup, Renderer};
 use texstage_model::cube::CubeTexture;
-use texstage_model::sampler::TextureFilter;
+use texstage_model::sampler::{SamplerState, TextureFilter};
 use texstage_model::stage::{Arg, ArgSource, Combiner};
-use texstage_model::{StageSetup, TextureImage, TextureOp, MAX_STAGES};
+use texstage_model::{StageSetup, TextureImage, TextureKind, TextureOp, MAX_STAGES};
 use texstage_shadergen::VERTEX_VEC4S;
 
 use crate::harness::{fullscreen_camera_space, render_and_compare_framebuffer, with_renderer};
 
 /// Stage 0 selects its cube texture (colour and alpha) with `filter`.
 pub fn cube_setup(cube: TextureImage, filter: TextureFilter) -> PreparedSetup {
+    cube_setup_with(cube, filter, |_| {})
+}
+
+/// [`cube_setup`] with stage 0's sampler state changed by `sampler` before
+/// the cube is bound (the binding's levels follow the sampler state).
+pub fn cube_setup_with(
+    cube: TextureImage,
+    filter: TextureFilter,
+    sampler: impl FnOnce(&mut SamplerState),
+) -> PreparedSetup {
     let mut s = StageSetup::default();
     let sel = Combiner {
         op: TextureOp::SelectArg1,
@@ -28,11 +38,10 @@ pub fn cube_setup(cube: TextureImage, filter: TextureFilter) -> PreparedSetup {
     for sampler in &mut s.samplers {
         (sampler.mag_filter, sampler.min_filter) = (filter, filter);
     }
-    let mut textures: [Option<TextureImage>; MAX_STAGES] = Default::default();
-    textures[0] = Some(cube);
-    let mut p = PreparedSetup::flat(s, textures);
-    p.cubes[0] = true;
-    p
+    sampler(&mut s.samplers[0]);
+    let mut textures: [Option<(TextureImage, TextureKind)>; MAX_STAGES] = Default::default();
+    textures[0] = Some((cube, TextureKind::Cube));
+    PreparedSetup::new(s, textures)
 }
 
 /// One one-pixel quad per direction, left to right on a `dirs.len()`×1

@@ -16,11 +16,11 @@ use texstage::{PreparedSetup, Renderer};
 use texstage_model::cube::CubeTexture;
 use texstage_model::sampler::{MipFilter, TextureFilter};
 use texstage_model::TextureImage;
-use texstage_reference::{evaluate_pixel_kinds, FloatArith};
+use texstage_reference::{evaluate_pixel, FloatArith};
 use texstage_shadergen::VERTEX_VEC4S;
 
-use crate::cube::cube_setup;
-use crate::harness::{chain_refs, fullscreen_camera_space, reference_chains, with_renderer};
+use crate::cube::cube_setup_with;
+use crate::harness::{fullscreen_camera_space, with_renderer};
 
 /// A cube of `size`² faces (a power of two ≥ 16) whose channel c is a
 /// checkerboard of 2^c-texel squares (0 / 255), inverted on odd faces.
@@ -81,9 +81,6 @@ fn pixel_errors(r: &mut Renderer, p: &PreparedSetup, corners: [[f32; 3]; 4], siz
     let out = r
         .draw(p, "cube mip test", &v, n, size, [0.0; 4], 1)
         .unwrap_or_else(|e| panic!("render failed: {e}"));
-    let chains = reference_chains(p);
-    let textures = chain_refs(&chains);
-    let samplers = texstage::samplers::reference_samplers(&p.setup);
     let samples = r
         .capture_interpolants(&v, n, size, [0], texstage::render::DrawOptions::default(), false)
         .unwrap_or_else(|e| panic!("capture failed: {e}"))
@@ -91,16 +88,10 @@ fn pixel_errors(r: &mut Renderer, p: &PreparedSetup, corners: [[f32; 3]; 4], siz
     let mut errors = Vec::new();
     for (i, s) in samples.iter().enumerate() {
         let s = s.as_ref().expect("the quad covers the target");
-        let want = evaluate_pixel_kinds::<FloatArith>(
-            &p.setup,
-            &textures,
-            &p.cubes,
-            &samplers,
-            &s.inputs,
-            Some(&s.texcoord_derivatives),
-        )
-        .expect("reference evaluates")
-        .color;
+        let want =
+            evaluate_pixel::<FloatArith>(&p.setup, &p.bindings, &s.inputs, Some(&s.texcoord_derivatives))
+                .expect("reference evaluates")
+                .color;
         let got = &out.rgba8[4 * i..4 * i + 4];
         let err = (0..4)
             .map(|c| (f32::from(got[c]) - want[c].clamp(0.0, 1.0) * 255.0).abs())
@@ -128,9 +119,7 @@ fn pixel_errors(r: &mut Renderer, p: &PreparedSetup, corners: [[f32; 3]; 4], siz
 }
 
 fn mip_setup(cube: TextureImage, mip: MipFilter, filter: TextureFilter) -> PreparedSetup {
-    let mut p = cube_setup(cube, filter);
-    p.setup.samplers[0].mip_filter = mip;
-    p
+    cube_setup_with(cube, filter, |s| s.mip_filter = mip)
 }
 
 /// Footprints from magnified to the last level: near the +Z centre, across
@@ -220,9 +209,11 @@ fn point_mips_on_a_cube_read_the_level_the_reference_reads() {
             assert!(changed > 50, "only {changed} pixels read below level 0");
         }
         // MAXMIPLEVEL 1 (no level above 1) and MIPMAPLODBIAS +1.
-        let mut p = mip_setup(checker_cube(16), MipFilter::Point, TextureFilter::Linear);
-        p.setup.samplers[0].max_mip_level = 1;
-        p.setup.samplers[0].mip_lod_bias = 1.0;
+        let p = cube_setup_with(checker_cube(16), TextureFilter::Linear, |s| {
+            s.mip_filter = MipFilter::Point;
+            s.max_mip_level = 1;
+            s.mip_lod_bias = 1.0;
+        });
         let (max, over) = worst(r, &p);
         eprintln!("cube, MAXMIPLEVEL 1, MIPMAPLODBIAS 1: max {max:.2}/255, {over} pixels over 1/255");
         assert!(max <= 1.0, "{max}/255 ({over} pixels over 1/255)");
@@ -397,9 +388,6 @@ fn lavapipe_cube_lambda_is_a_piecewise_linear_log2_for_linear_mips() {
     // pixel away from integer λ (where the checker cannot tell).
     with_renderer(|r| {
         let p = mip_setup(checker_cube(16), MipFilter::Linear, TextureFilter::Point);
-        let chains = reference_chains(&p);
-        let textures = chain_refs(&chains);
-        let samplers = texstage::samplers::reference_samplers(&p.setup);
         let (mut probed, mut worst_fast, mut worst_exact) = (0, 0.0f64, 0.0f64);
         for corners in GRADIENTS {
             for size in SIZES {
@@ -433,11 +421,9 @@ fn lavapipe_cube_lambda_is_a_piecewise_linear_log2_for_linear_mips() {
                         continue;
                     }
                     let k = exact.floor() as usize;
-                    let want = evaluate_pixel_kinds::<FloatArith>(
+                    let want = evaluate_pixel::<FloatArith>(
                         &p.setup,
-                        &textures,
-                        &p.cubes,
-                        &samplers,
+                        &p.bindings,
                         &s.inputs,
                         Some(&s.texcoord_derivatives),
                     )

@@ -6,9 +6,9 @@
 
 use std::path::Path;
 
-use texstage::samplers::bump_view;
 use texstage::textures::load_scene_texture;
 use texstage::PreparedSetup;
+use texstage_model::binding::bump_view;
 use texstage_model::format::TextureFormat;
 use texstage_model::sampler::{MipFilter, TextureFilter};
 use texstage_model::scene::Scene;

@@ -7,7 +7,7 @@ use texstage::render::PreparedSetup;
 use texstage::Renderer;
 use texstage_model::texture::TextureImage;
 use texstage_model::{StageSetup, MAX_STAGES};
-use texstage_reference::{evaluate_pixel_kinds, evaluate_pixel_lod, Derivatives, FloatArith, PixelInputs};
+use texstage_reference::{evaluate_pixel, Derivatives, FloatArith, PixelInputs};
 use texstage_shadergen::VERTEX_VEC4S;
 use texstage_vk::{ContextDesc, ValidationMode};
 
@@ -118,17 +118,6 @@ pub fn render_and_compare(
     render_and_compare_uv(renderer, prepared, diffuse, specular, size, UNIT_UV)
 }
 
-/// Each stage's mip chain (level 0 first) as `prepared`'s sampler state
-/// makes the GPU sample it; index with [`chain_refs`].
-pub fn reference_chains(prepared: &PreparedSetup) -> [Option<Vec<TextureImage>>; MAX_STAGES] {
-    std::array::from_fn(|i| prepared.chain(i))
-}
-
-/// The chains of [`reference_chains`] as `evaluate_pixel_lod` takes them.
-pub fn chain_refs(chains: &[Option<Vec<TextureImage>>; MAX_STAGES]) -> [Option<&[TextureImage]>; MAX_STAGES] {
-    std::array::from_fn(|i| chains[i].as_deref())
-}
-
 /// [`render_and_compare`] over a quad with texture coordinates `uv`
 /// ([`fullscreen_quad_uv`]); the reference gets the stages' sampler state,
 /// mip chains and the quad's constant derivatives.
@@ -152,9 +141,6 @@ pub fn render_and_compare_uv(
             1,
         )
         .unwrap_or_else(|e| panic!("render failed: {e}"));
-    let chains = reference_chains(prepared);
-    let textures = chain_refs(&chains);
-    let samplers = texstage::samplers::reference_samplers(&prepared.setup);
     let (du, dv) = (uv.1[0] - uv.0[0], uv.1[1] - uv.0[1]);
     let derivatives = [Derivatives {
         dx: [du / size[0] as f32, 0.0, 0.0, 0.0],
@@ -178,10 +164,9 @@ pub fn render_and_compare_uv(
                 texcoords: [tc; MAX_STAGES],
                 depth: 0.5, // the quad's z / w
             };
-            let want = evaluate_pixel_lod::<FloatArith>(
+            let want = evaluate_pixel::<FloatArith>(
                 &prepared.setup,
-                &textures,
-                &samplers,
+                &prepared.bindings,
                 &inputs,
                 Some(&derivatives),
             )
@@ -253,9 +238,6 @@ pub fn render_and_compare_framebuffer(
     let out = renderer
         .draw(prepared, "test setup", vertices, vertex_count, size, clear, 1)
         .unwrap_or_else(|e| panic!("render failed: {e}"));
-    let chains = reference_chains(prepared);
-    let textures = chain_refs(&chains);
-    let samplers = texstage::samplers::reference_samplers(&prepared.setup);
     let dst = quantised(clear);
     let mut fb = FramebufferComparison {
         cmp: Comparison {
@@ -275,15 +257,9 @@ pub fn render_and_compare_framebuffer(
                 Some(sample) => {
                     fb.covered += 1;
                     let derivatives = Some(&sample.texcoord_derivatives);
-                    let px = evaluate_pixel_kinds::<FloatArith>(
-                        &setup,
-                        &textures,
-                        &prepared.cubes,
-                        &samplers,
-                        &sample.inputs,
-                        derivatives,
-                    )
-                    .expect("reference evaluates");
+                    let px =
+                        evaluate_pixel::<FloatArith>(&setup, &prepared.bindings, &sample.inputs, derivatives)
+                            .expect("reference evaluates");
                     fb.discarded += usize::from(px.discarded);
                     texstage_reference::framebuffer(&px, dst, &prepared.setup.render)
                 }

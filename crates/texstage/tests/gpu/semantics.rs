@@ -35,7 +35,7 @@ use texstage_model::sampler::TextureFilter;
 use texstage_model::stage::Combiner;
 use texstage_model::tss::parse_tss;
 use texstage_model::{Arg, ArgSource, ResultTarget, StageSetup, TextureImage, TextureOp, MAX_STAGES};
-use texstage_reference::{evaluate_pixel, FloatArith, PixelInputs, SamplerState, UNBOUND_TEXTURE};
+use texstage_reference::{evaluate_pixel, FloatArith, PixelInputs, UNBOUND_TEXTURE};
 use texstage_shadergen::key::{StageTexture, UNBOUND_TEXTURE_RGBA};
 use texstage_shadergen::VERTEX_VEC4S;
 
@@ -149,7 +149,6 @@ fn check(r: &mut Renderer, p: &PreparedSetup, what: &str, want: Want) -> Rendere
 /// [`check`] with coordinates `tc(u, v)`, the reference evaluated here.
 fn check_tc(r: &mut Renderer, p: &PreparedSetup, what: &str, tc: Coords, want: Want) -> Rendered {
     let out = draw(r, p, what, tc);
-    let textures: [Option<&TextureImage>; MAX_STAGES] = std::array::from_fn(|i| p.textures[i].as_ref());
     let reference = |x: i32, y: i32| {
         let at = |i: i32, n: u32| (i as f32 + 0.5) / n as f32;
         let texcoords = [tc(at(x, SIZE[0]), at(y, SIZE[1])); MAX_STAGES];
@@ -159,8 +158,7 @@ fn check_tc(r: &mut Renderer, p: &PreparedSetup, what: &str, tc: Coords, want: W
             texcoords,
             ..PixelInputs::default()
         };
-        let samplers = [SamplerState::default(); MAX_STAGES];
-        let px = evaluate_pixel::<FloatArith>(&p.setup, &textures, &samplers, &inputs);
+        let px = evaluate_pixel::<FloatArith>(&p.setup, &p.bindings, &inputs, None);
         px.expect("reference evaluates").color
     };
     assert_pixels(&out, what, "the reference", &reference);

@@ -13,7 +13,7 @@ use texstage::{PreparedSetup, Rendered, Renderer};
 use texstage_model::sampler::TextureFilter;
 use texstage_model::stage::{Arg, ArgSource, Combiner, TextureTransform, IDENTITY};
 use texstage_model::{StageSetup, TextureImage, TextureOp, MAX_STAGES};
-use texstage_reference::{evaluate_pixel, FloatArith, PixelInputs, SamplerState};
+use texstage_reference::{evaluate_pixel, FloatArith, PixelInputs};
 use texstage_shadergen::VERTEX_VEC4S;
 
 use crate::harness::{fullscreen_quad, with_renderer};
@@ -76,7 +76,6 @@ fn check(
     }
     let out = r.draw(p, what, &vertices, count, SIZE, [0.0; 4], 1);
     let out = out.unwrap_or_else(|e| panic!("{what}: render failed: {e}"));
-    let textures: [Option<&TextureImage>; MAX_STAGES] = std::array::from_fn(|i| p.textures[i].as_ref());
     let mut worst = 0.0f32;
     for (n, got) in out.rgba8.chunks(4).enumerate() {
         let (x, y) = ((n as u32 % out.width) as i32, (n as u32 / out.width) as i32);
@@ -86,8 +85,7 @@ fn check(
             texcoords: [tc(at(x, SIZE[0]), at(y, SIZE[1])); MAX_STAGES],
             ..PixelInputs::default()
         };
-        let samplers = [SamplerState::default(); MAX_STAGES];
-        let px = evaluate_pixel::<FloatArith>(&p.setup, &textures, &samplers, &inputs);
+        let px = evaluate_pixel::<FloatArith>(&p.setup, &p.bindings, &inputs, None);
         let reference = px.expect("reference evaluates").color;
         for (who, w) in [("the reference", reference), ("Direct3D", want(x, y))] {
             for c in 0..4 {

@@ -136,7 +136,7 @@ fn texgen_feeds_a_2d_stage_through_a_count2_matrix() {
     let m = [
         0.5, 0.0, 0.0, 0.0, 0.0, -0.5, 0.0, 0.0, 0.5, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
     ];
-    let mut p = texgen_setup(
+    let p = texgen_setup(
         TexGen::CameraSpacePosition,
         TextureTransform { flags: 2, matrix: m },
     );
@@ -144,8 +144,9 @@ fn texgen_feeds_a_2d_stage_through_a_count2_matrix() {
     tex.rgba8 = (0..16u8)
         .flat_map(|i| [i * 16, 255 - i * 16, 7 * i, 255])
         .collect();
-    p.textures[0] = Some(tex);
-    p.cubes[0] = false;
+    let mut textures: [Option<texstage_model::TextureImage>; texstage_model::MAX_STAGES] = Default::default();
+    textures[0] = Some(tex);
+    let p = PreparedSetup::flat(p.setup, textures);
     let texel = |x: f32, y: f32| {
         let (px, py) = (((x + 1.0) * 8.0) as u32, ((1.0 - y) * 8.0) as u32);
         let i = (py / 4 * 4 + px / 4) as f32;

@@ -13,9 +13,9 @@ use texstage_model::sampler::TextureFilter;
 use texstage_model::scene::{PixelCentre, Scene};
 use texstage_model::tss::parse_tss;
 use texstage_model::{StageSetup, TextureImage, MAX_STAGES};
-use texstage_reference::{evaluate_pixel_lod, FloatArith};
+use texstage_reference::{evaluate_pixel, FloatArith};
 
-use crate::harness::{chain_refs, reference_chains, with_renderer};
+use crate::harness::with_renderer;
 
 /// A scene from TOML text (its setup file is not read: tests prepare their own).
 pub fn scene(text: &str) -> Scene {
@@ -110,23 +110,15 @@ pub fn compare_off_texel_edges(
     let drawn = texstage::render::scene_geometry(scene, &p.setup).expect("geometry builds");
     let list = texstage::vertices::as_triangle_list(&drawn.data, drawn.primitive);
     let samples = rasterize_with(&list, scene.size, options);
-    let chains = reference_chains(p);
-    let textures = chain_refs(&chains);
-    let samplers = texstage::samplers::reference_samplers(&p.setup);
     let (mut max, mut n, mut over) = (0.0f32, 0, 0);
     for (i, s) in samples.iter().enumerate() {
         let Some(s) = s.filter(|s| s.edge_distance >= margin && !near_edge(s.inputs.texcoords[0])) else {
             continue;
         };
-        let want = evaluate_pixel_lod::<FloatArith>(
-            &p.setup,
-            &textures,
-            &samplers,
-            &s.inputs,
-            Some(&s.texcoord_derivatives),
-        )
-        .expect("reference evaluates")
-        .color;
+        let want =
+            evaluate_pixel::<FloatArith>(&p.setup, &p.bindings, &s.inputs, Some(&s.texcoord_derivatives))
+                .expect("reference evaluates")
+                .color;
         let err = (0..4)
             .map(|c| (f32::from(out.rgba8[i * 4 + c]) - want[c].clamp(0.0, 1.0) * 255.0).abs())
             .fold(0.0f32, f32::max);
