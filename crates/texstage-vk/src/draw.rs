@@ -5,16 +5,18 @@
 //! `vkQueueSubmit` + `vkWaitForFences` of one pre-recorded command buffer,
 //! so `frame_ms` measures drawing, not setup.
 //!
-//! Order of work:
-//! 1. validate (`validate::draw_inputs`), before any Vulkan call;
-//! 2. host-visible vertex/uniform buffers, written directly;
-//! 3. textures: one staging buffer holding every mip level, one one-shot
-//!    submit with UNDEFINED -> TRANSFER_DST -> SHADER_READ_ONLY_OPTIMAL
+//! Order of work, one function each:
+//! 1. [`check_inputs`]: validate (`validate::draw_inputs`), before any Vulkan call;
+//! 2. [`upload_buffers`]: host-visible vertex/uniform buffers, written directly;
+//! 3. [`upload_textures`]: one staging buffer holding every mip level, one
+//!    one-shot submit with UNDEFINED -> TRANSFER_DST -> SHADER_READ_ONLY_OPTIMAL
 //!    barriers over all levels and one copy per level;
-//! 4. target image + framebuffer + readback buffer + descriptor set;
-//! 5. record: render pass (clear, draw; final layout TRANSFER_SRC),
-//!    copy image -> buffer, TRANSFER_WRITE -> HOST_READ barrier;
-//! 6. submit/wait `frames` times; map and copy the readback.
+//! 4. [`create_target`] (target image + framebuffer + readback buffer) and
+//!    [`write_descriptors`];
+//! 5. record: [`record_initial_load`] for a later pass, [`record_pass`]
+//!    (render pass: clear or load, draw; final layout TRANSFER_SRC),
+//!    [`record_readback`] (copy image -> buffer, TRANSFER_WRITE -> HOST_READ barrier);
+//! 6. [`submit_frames`]: submit/wait `frames` times; map and copy the readback.
 
 use std::sync::Arc;
 use std::time::Instant;
@@ -39,7 +41,69 @@ struct Texture {
     sampler: Sampler,
 }
 
+/// The host-written buffers of one draw: vertices and the uniform block.
+struct HostBuffers {
+    vertices: Option<Buffer>,
+    /// The uniform block with its binding.
+    uniform: Option<(u32, Buffer)>,
+}
+
+/// The render target of one draw and what goes in and out of it. Fields
+/// drop in order: the framebuffer before the image it views.
+struct Target {
+    framebuffer: Framebuffer,
+    image: Image,
+    /// The pipeline's clearing or loading render pass.
+    render_pass: vk::RenderPass,
+    /// The contents to load before the draw (a later pass).
+    initial: Option<Buffer>,
+    readback: Buffer,
+    /// The attachment's own bytes (2 a pixel for 16-bit targets).
+    readback_bytes: usize,
+}
+
 pub(crate) fn draw(ctx: &Context, pipeline: &Pipeline, inputs: &DrawInputs<'_>) -> Result<RenderOutput> {
+    let target_bytes = check_inputs(ctx, pipeline, inputs)?;
+    let shared = &ctx.shared;
+    let pool = CommandPool::new(shared)?;
+
+    // 2 + 3: uploads.
+    let upload_start = Instant::now();
+    let buffers = upload_buffers(shared, pipeline, inputs)?;
+    let textures = upload_textures(shared, &pool, inputs.textures)?;
+    let upload_ms = upload_start.elapsed().as_secs_f64() * 1e3;
+
+    // 4: target, framebuffer, readback, descriptors.
+    let target = create_target(shared, pipeline, inputs, target_bytes)?;
+    let descriptors = write_descriptors(shared, pipeline, &buffers, &textures)?;
+
+    // 5: record once.
+    let dev = &shared.raw;
+    let cb = pool.allocate(&format!("{} frame", pipeline.name()))?;
+    pool.record(cb, vk::CommandBufferUsageFlags::empty(), |cb| {
+        if let Some(initial) = &target.initial {
+            record_initial_load(dev, cb, &target.image, initial);
+        }
+        record_pass(dev, cb, pipeline, inputs, &target, &buffers, descriptors.as_ref());
+        record_readback(dev, cb, &target);
+    })?;
+
+    // 6: submit `frames` times, then read the target back.
+    let frame_ms = submit_frames(shared, &pool, cb, inputs.frames)?;
+    let mut raw = vec![0u8; target.readback_bytes];
+    target.readback.read_into(&mut raw)?;
+    Ok(RenderOutput {
+        width: inputs.width,
+        height: inputs.height,
+        rgba8: pipeline.target_format.expand(&raw),
+        frame_ms,
+        upload_ms,
+    })
+}
+
+/// Step 1: everything Vulkan would otherwise find out the hard way, before
+/// any Vulkan call; returns the target's RGBA8 size in bytes.
+fn check_inputs(ctx: &Context, pipeline: &Pipeline, inputs: &DrawInputs<'_>) -> Result<usize> {
     if !Arc::ptr_eq(&ctx.shared, &pipeline.shared) {
         return invalid(format!(
             "pipeline {:?} was created by another Context",
@@ -57,12 +121,16 @@ pub(crate) fn draw(ctx: &Context, pipeline: &Pipeline, inputs: &DrawInputs<'_>) 
         &ctx.info.limits,
         ctx.shared.enabled.custom_border_color,
     )?;
-    let shared = &ctx.shared;
-    let pool = CommandPool::new(shared)?;
+    Ok(target_bytes)
+}
 
-    // 2 + 3: uploads.
-    let upload_start = Instant::now();
-    let vertex_buffer = if pipeline.iface.vertex_stride > 0 {
+/// Step 2: the host-visible vertex and uniform buffers, written directly.
+fn upload_buffers(
+    shared: &Arc<DeviceShared>,
+    pipeline: &Pipeline,
+    inputs: &DrawInputs<'_>,
+) -> Result<HostBuffers> {
+    let vertices = if pipeline.iface.vertex_stride > 0 {
         let floats = inputs.vertex_count as usize * (pipeline.iface.vertex_stride / 4) as usize;
         let bytes: Vec<u8> = inputs.vertex_data[..floats]
             .iter()
@@ -92,14 +160,20 @@ pub(crate) fn draw(ctx: &Context, pipeline: &Pipeline, inputs: &DrawInputs<'_>) 
         }
         _ => None,
     };
-    let textures = upload_textures(shared, &pool, inputs.textures)?;
-    let upload_ms = upload_start.elapsed().as_secs_f64() * 1e3;
+    Ok(HostBuffers { vertices, uniform })
+}
 
-    // 4: target, framebuffer, readback, descriptors.
-    let (width, height) = (inputs.width, inputs.height);
-    let target = Image::new_2d(
+/// Step 4: the target image and framebuffer, the initial contents to load
+/// (a later pass) and the readback buffer.
+fn create_target(
+    shared: &Arc<DeviceShared>,
+    pipeline: &Pipeline,
+    inputs: &DrawInputs<'_>,
+    target_bytes: usize,
+) -> Result<Target> {
+    let image = Image::new_2d(
         shared,
-        (width, height, 1),
+        (inputs.width, inputs.height, 1),
         pipeline.target_format.vk(),
         vk::ImageUsageFlags::COLOR_ATTACHMENT
             | vk::ImageUsageFlags::TRANSFER_SRC
@@ -110,7 +184,7 @@ pub(crate) fn draw(ctx: &Context, pipeline: &Pipeline, inputs: &DrawInputs<'_>) 
         Some(_) => pipeline.load_render_pass,
         None => pipeline.render_pass,
     };
-    let framebuffer = Framebuffer::new(shared, render_pass, &target)?;
+    let framebuffer = Framebuffer::new(shared, render_pass, &image)?;
     let initial = match inputs.initial_rgba8.map(|b| pipeline.target_format.pack(b)) {
         Some(bytes) => {
             let buffer = Buffer::host_visible(
@@ -133,169 +207,200 @@ pub(crate) fn draw(ctx: &Context, pipeline: &Pipeline, inputs: &DrawInputs<'_>) 
         vk::BufferUsageFlags::TRANSFER_DST,
         "readback",
     )?;
-    let descriptors = if uniform.is_some() || !textures.is_empty() {
-        let pool = DescriptorPool::with_one_set(
-            shared,
-            pipeline.set_layout,
-            uniform.is_some(),
-            textures.len() as u32,
-        )?;
-        let images: Vec<_> = textures
-            .iter()
-            .map(|t| (t.binding, t.image.view, t.sampler.raw))
-            .collect();
-        pool.write(uniform.as_ref().map(|(b, buf)| (*b, buf.raw, buf.size)), &images);
-        Some(pool)
-    } else {
-        None
+    Ok(Target {
+        framebuffer,
+        image,
+        render_pass,
+        initial,
+        readback,
+        readback_bytes,
+    })
+}
+
+/// Step 4: the descriptor set for the uniform block and the textures, when
+/// the pipeline has either.
+fn write_descriptors(
+    shared: &Arc<DeviceShared>,
+    pipeline: &Pipeline,
+    buffers: &HostBuffers,
+    textures: &[Texture],
+) -> Result<Option<DescriptorPool>> {
+    if buffers.uniform.is_none() && textures.is_empty() {
+        return Ok(None);
+    }
+    let pool = DescriptorPool::with_one_set(
+        shared,
+        pipeline.set_layout,
+        buffers.uniform.is_some(),
+        textures.len() as u32,
+    )?;
+    let images: Vec<_> = textures
+        .iter()
+        .map(|t| (t.binding, t.image.view, t.sampler.raw))
+        .collect();
+    let uniform = buffers.uniform.as_ref().map(|(b, buf)| (*b, buf.raw, buf.size));
+    pool.write(uniform, &images);
+    Ok(Some(pool))
+}
+
+/// Step 5, for a later pass: copies the initial contents into the target.
+fn record_initial_load(dev: &ash::Device, cb: vk::CommandBuffer, target: &Image, initial: &Buffer) {
+    let to_dst = vk::ImageMemoryBarrier::default()
+        .old_layout(vk::ImageLayout::UNDEFINED)
+        .new_layout(vk::ImageLayout::TRANSFER_DST_OPTIMAL)
+        .src_access_mask(vk::AccessFlags::TRANSFER_READ)
+        .dst_access_mask(vk::AccessFlags::TRANSFER_WRITE)
+        .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+        .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+        .image(target.raw)
+        .subresource_range(color_range(1, 1));
+    // SAFETY: outside a render pass; orders this frame's upload after
+    // the previous frame's readback copy of the same image.
+    unsafe {
+        dev.cmd_pipeline_barrier(
+            cb,
+            vk::PipelineStageFlags::TRANSFER,
+            vk::PipelineStageFlags::TRANSFER,
+            vk::DependencyFlags::empty(),
+            &[],
+            &[],
+            &[to_dst],
+        )
     };
+    let region = whole_image(target.extent);
+    // SAFETY: the target is in TRANSFER_DST_OPTIMAL (barrier above);
+    // the buffer holds width * height * 4 bytes (validated).
+    unsafe {
+        dev.cmd_copy_buffer_to_image(
+            cb,
+            initial.raw,
+            target.raw,
+            vk::ImageLayout::TRANSFER_DST_OPTIMAL,
+            &[region],
+        )
+    };
+}
 
-    // 5: record once.
-    let dev = &shared.raw;
-    let cb = pool.allocate(&format!("{} frame", pipeline.name()))?;
-    pool.record(cb, vk::CommandBufferUsageFlags::empty(), |cb| {
-        let clear = [vk::ClearValue {
-            color: vk::ClearColorValue {
-                float32: inputs.clear_color,
-            },
-        }];
-        let area = vk::Rect2D {
-            offset: vk::Offset2D { x: 0, y: 0 },
-            extent: target.extent,
-        };
-        if let Some(initial) = &initial {
-            let to_dst = vk::ImageMemoryBarrier::default()
-                .old_layout(vk::ImageLayout::UNDEFINED)
-                .new_layout(vk::ImageLayout::TRANSFER_DST_OPTIMAL)
-                .src_access_mask(vk::AccessFlags::TRANSFER_READ)
-                .dst_access_mask(vk::AccessFlags::TRANSFER_WRITE)
-                .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
-                .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
-                .image(target.raw)
-                .subresource_range(color_range(1, 1));
-            // SAFETY: outside a render pass; orders this frame's upload after
-            // the previous frame's readback copy of the same image.
-            unsafe {
-                dev.cmd_pipeline_barrier(
-                    cb,
-                    vk::PipelineStageFlags::TRANSFER,
-                    vk::PipelineStageFlags::TRANSFER,
-                    vk::DependencyFlags::empty(),
-                    &[],
-                    &[],
-                    &[to_dst],
-                )
-            };
-            let region = whole_image(target.extent);
-            // SAFETY: the target is in TRANSFER_DST_OPTIMAL (barrier above);
-            // the buffer holds width * height * 4 bytes (validated).
-            unsafe {
-                dev.cmd_copy_buffer_to_image(
-                    cb,
-                    initial.raw,
-                    target.raw,
-                    vk::ImageLayout::TRANSFER_DST_OPTIMAL,
-                    &[region],
-                )
-            };
-        }
-        let begin = vk::RenderPassBeginInfo::default()
-            .render_pass(render_pass)
-            .framebuffer(framebuffer.raw)
-            .render_area(area)
-            .clear_values(&clear);
-        // SAFETY: `cb` is recording; framebuffer and render pass match.
-        unsafe { dev.cmd_begin_render_pass(cb, &begin, vk::SubpassContents::INLINE) };
-        // SAFETY: inside the render pass the pipeline was created for.
-        unsafe { dev.cmd_bind_pipeline(cb, vk::PipelineBindPoint::GRAPHICS, pipeline.raw) };
-        let viewport = vk::Viewport {
-            x: inputs.viewport_offset[0],
-            y: inputs.viewport_offset[1],
-            width: width as f32,
-            height: height as f32,
-            min_depth: 0.0,
-            max_depth: 1.0,
-        };
-        // SAFETY: the pipeline declares viewport and scissor dynamic, count 1.
-        unsafe { dev.cmd_set_viewport(cb, 0, &[viewport]) };
-        // SAFETY: as above.
-        unsafe { dev.cmd_set_scissor(cb, 0, &[area]) };
-        if let Some(vb) = &vertex_buffer {
-            // SAFETY: binding 0 is the pipeline's only vertex binding.
-            unsafe { dev.cmd_bind_vertex_buffers(cb, 0, &[vb.raw], &[0]) };
-        }
-        if let Some(d) = &descriptors {
-            // SAFETY: the set was allocated with the pipeline's set layout
-            // and every binding was written above.
-            unsafe {
-                dev.cmd_bind_descriptor_sets(
-                    cb,
-                    vk::PipelineBindPoint::GRAPHICS,
-                    pipeline.layout,
-                    0,
-                    &[d.set],
-                    &[],
-                )
-            };
-        }
-        // SAFETY: vertex data covers `vertex_count` vertices (validated).
-        unsafe { dev.cmd_draw(cb, inputs.vertex_count, 1, 0, 0) };
-        // SAFETY: matches the begin above; leaves the target in TRANSFER_SRC.
-        unsafe { dev.cmd_end_render_pass(cb) };
-        let region = whole_image(target.extent);
-        // SAFETY: the target is in TRANSFER_SRC_OPTIMAL (render pass final
-        // layout, ordered by its external dependency); the buffer holds
-        // exactly width * height * bytes-per-pixel bytes.
+/// Step 5: the render pass (clear or load, then the draw; final layout
+/// TRANSFER_SRC).
+fn record_pass(
+    dev: &ash::Device,
+    cb: vk::CommandBuffer,
+    pipeline: &Pipeline,
+    inputs: &DrawInputs<'_>,
+    target: &Target,
+    buffers: &HostBuffers,
+    descriptors: Option<&DescriptorPool>,
+) {
+    let clear = [vk::ClearValue {
+        color: vk::ClearColorValue {
+            float32: inputs.clear_color,
+        },
+    }];
+    let area = vk::Rect2D {
+        offset: vk::Offset2D { x: 0, y: 0 },
+        extent: target.image.extent,
+    };
+    let begin = vk::RenderPassBeginInfo::default()
+        .render_pass(target.render_pass)
+        .framebuffer(target.framebuffer.raw)
+        .render_area(area)
+        .clear_values(&clear);
+    // SAFETY: `cb` is recording; framebuffer and render pass match.
+    unsafe { dev.cmd_begin_render_pass(cb, &begin, vk::SubpassContents::INLINE) };
+    // SAFETY: inside the render pass the pipeline was created for.
+    unsafe { dev.cmd_bind_pipeline(cb, vk::PipelineBindPoint::GRAPHICS, pipeline.raw) };
+    let viewport = vk::Viewport {
+        x: inputs.viewport_offset[0],
+        y: inputs.viewport_offset[1],
+        width: inputs.width as f32,
+        height: inputs.height as f32,
+        min_depth: 0.0,
+        max_depth: 1.0,
+    };
+    // SAFETY: the pipeline declares viewport and scissor dynamic, count 1.
+    unsafe { dev.cmd_set_viewport(cb, 0, &[viewport]) };
+    // SAFETY: as above.
+    unsafe { dev.cmd_set_scissor(cb, 0, &[area]) };
+    if let Some(vb) = &buffers.vertices {
+        // SAFETY: binding 0 is the pipeline's only vertex binding.
+        unsafe { dev.cmd_bind_vertex_buffers(cb, 0, &[vb.raw], &[0]) };
+    }
+    if let Some(d) = descriptors {
+        // SAFETY: the set was allocated with the pipeline's set layout
+        // and every binding was written (`write_descriptors`).
         unsafe {
-            dev.cmd_copy_image_to_buffer(
+            dev.cmd_bind_descriptor_sets(
                 cb,
-                target.raw,
-                vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
-                readback.raw,
-                &[region],
-            )
-        };
-        let to_host = vk::BufferMemoryBarrier::default()
-            .src_access_mask(vk::AccessFlags::TRANSFER_WRITE)
-            .dst_access_mask(vk::AccessFlags::HOST_READ)
-            .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
-            .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
-            .buffer(readback.raw)
-            .offset(0)
-            .size(vk::WHOLE_SIZE);
-        // SAFETY: outside a render pass; makes the copy visible to the host.
-        unsafe {
-            dev.cmd_pipeline_barrier(
-                cb,
-                vk::PipelineStageFlags::TRANSFER,
-                vk::PipelineStageFlags::HOST,
-                vk::DependencyFlags::empty(),
-                &[],
-                &[to_host],
+                vk::PipelineBindPoint::GRAPHICS,
+                pipeline.layout,
+                0,
+                &[d.set],
                 &[],
             )
         };
-    })?;
+    }
+    // SAFETY: vertex data covers `vertex_count` vertices (validated).
+    unsafe { dev.cmd_draw(cb, inputs.vertex_count, 1, 0, 0) };
+    // SAFETY: matches the begin above; leaves the target in TRANSFER_SRC.
+    unsafe { dev.cmd_end_render_pass(cb) };
+}
 
-    // 6: submit `frames` times.
+/// Step 5: copies the target to the readback buffer and makes the copy
+/// visible to the host.
+fn record_readback(dev: &ash::Device, cb: vk::CommandBuffer, target: &Target) {
+    let region = whole_image(target.image.extent);
+    // SAFETY: the target is in TRANSFER_SRC_OPTIMAL (render pass final
+    // layout, ordered by its external dependency); the buffer holds
+    // exactly width * height * bytes-per-pixel bytes.
+    unsafe {
+        dev.cmd_copy_image_to_buffer(
+            cb,
+            target.image.raw,
+            vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
+            target.readback.raw,
+            &[region],
+        )
+    };
+    let to_host = vk::BufferMemoryBarrier::default()
+        .src_access_mask(vk::AccessFlags::TRANSFER_WRITE)
+        .dst_access_mask(vk::AccessFlags::HOST_READ)
+        .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+        .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+        .buffer(target.readback.raw)
+        .offset(0)
+        .size(vk::WHOLE_SIZE);
+    // SAFETY: outside a render pass; makes the copy visible to the host.
+    unsafe {
+        dev.cmd_pipeline_barrier(
+            cb,
+            vk::PipelineStageFlags::TRANSFER,
+            vk::PipelineStageFlags::HOST,
+            vk::DependencyFlags::empty(),
+            &[],
+            &[to_host],
+            &[],
+        )
+    };
+}
+
+/// Step 6: submits the recorded frame `frames` times, waiting for each;
+/// the time of each.
+fn submit_frames(
+    shared: &Arc<DeviceShared>,
+    pool: &CommandPool,
+    cb: vk::CommandBuffer,
+    frames: u32,
+) -> Result<Vec<f64>> {
     let fence = Fence::new(shared)?;
-    let mut frame_ms = Vec::with_capacity(inputs.frames as usize);
-    for i in 0..inputs.frames {
+    let mut frame_ms = Vec::with_capacity(frames as usize);
+    for i in 0..frames {
         if i > 0 {
             fence.reset()?;
         }
         frame_ms.push(pool.submit_recorded(cb, &fence)?);
     }
-    let mut raw = vec![0u8; readback_bytes];
-    readback.read_into(&mut raw)?;
-    let rgba8 = pipeline.target_format.expand(&raw);
-    Ok(RenderOutput {
-        width,
-        height,
-        rgba8,
-        frame_ms,
-        upload_ms,
-    })
+    Ok(frame_ms)
 }
 
 /// A copy of the whole target (level 0, layer 0) to or from a tightly packed buffer.
