@@ -38,7 +38,6 @@ impl InstanceShared {
     /// `with_debug`: enable `VK_EXT_debug_utils` and create the messenger
     /// (when available). `enumerate_devices` passes `false`.
     pub(crate) fn new(validation: ValidationMode, with_debug: bool) -> Result<Self> {
-        crate::software_sampling::request_exact_sampling();
         // SAFETY: loading the system Vulkan loader runs its library
         // initialisers; it is the documented way to use the `loaded` feature.
         let entry = unsafe { ash::Entry::load() }.map_err(|e| VkError::Loader(e.to_string()))?;

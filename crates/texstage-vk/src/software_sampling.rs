@@ -11,12 +11,13 @@
 //! accuracy-and-render-checks.md) sends every sample down the float path;
 //! with it, every scene matches the reference within 0.51/255.
 //!
-//! The variable is read when the driver initialises, so it is set before
-//! the loader is first opened ([`request_exact_sampling`]), unless the
-//! user already set `GALLIVM_PERF` or asked for the shortcut with
-//! [`KEEP_FAST_ENV`] (to measure it).
-
-use std::sync::Once;
+//! The variable is read when the driver initialises, so it must be in the
+//! environment before the loader is first opened. A library cannot change
+//! the process environment soundly (another thread may be reading it), so
+//! this one only says what to set ([`exact_sampling_env`]): the `texstage`
+//! binary sets it first thing in `main`, and the GPU test harnesses before
+//! their first context, unless the user already set `GALLIVM_PERF` or asked
+//! for the shortcut with [`KEEP_FAST_ENV`] (to measure it).
 
 /// The Mesa variable.
 pub const GALLIVM_PERF: &str = "GALLIVM_PERF";
@@ -55,17 +56,12 @@ pub fn software_sampling() -> SoftwareSampling {
     }
 }
 
-static REQUEST: Once = Once::new();
-
-/// Sets `GALLIVM_PERF=no_aos_sampling` once per process, before the first
-/// Vulkan loader is opened, unless `GALLIVM_PERF` or [`KEEP_FAST_ENV`] is
-/// already set. Every context creation goes through here, and `Once`
-/// makes concurrent first creations wait, so no texstage thread reads the
-/// environment while it changes.
-pub(crate) fn request_exact_sampling() {
-    REQUEST.call_once(|| {
-        if std::env::var_os(GALLIVM_PERF).is_none() && std::env::var_os(KEEP_FAST_ENV).is_none() {
-            std::env::set_var(GALLIVM_PERF, NO_AOS_SAMPLING);
-        }
-    });
+/// The variable and value to put in the environment, before the Vulkan
+/// loader is first opened, for llvmpipe to filter on its float path:
+/// `GALLIVM_PERF=no_aos_sampling`, or `None` when `GALLIVM_PERF` or
+/// [`KEEP_FAST_ENV`] is already set (the user's choice stands). Set it
+/// while no other thread can read the environment (the start of `main`).
+pub fn exact_sampling_env() -> Option<(&'static str, &'static str)> {
+    let chosen = std::env::var_os(GALLIVM_PERF).is_some() || std::env::var_os(KEEP_FAST_ENV).is_some();
+    (!chosen).then_some((GALLIVM_PERF, NO_AOS_SAMPLING))
 }

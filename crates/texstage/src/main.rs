@@ -214,6 +214,11 @@ fn is_broken_pipe(e: &anyhow::Error) -> bool {
 }
 
 fn main() -> ExitCode {
+    // llvmpipe's float sampling path, asked for before any thread or Vulkan
+    // loader exists (texstage_vk::software_sampling says why and when not).
+    if let Some((name, value)) = texstage_vk::software_sampling::exact_sampling_env() {
+        std::env::set_var(name, value);
+    }
     match run(Cli::parse()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) if is_broken_pipe(&e) => ExitCode::SUCCESS,

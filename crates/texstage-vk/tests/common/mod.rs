@@ -39,8 +39,23 @@ pub fn fs(src: &str) -> Vec<u32> {
     compile(src, ShaderStage::Fragment)
 }
 
+/// Puts llvmpipe's float-sampling request
+/// (`texstage_vk::software_sampling::exact_sampling_env`) in the
+/// environment, once per test process, before any Vulkan loader opens:
+/// every context and device enumeration in these tests calls this first,
+/// as the `texstage` binary does at the start of `main`.
+pub fn exact_sampling() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        if let Some((name, value)) = texstage_vk::software_sampling::exact_sampling_env() {
+            std::env::set_var(name, value);
+        }
+    });
+}
+
 /// A context on the default device with validation required.
 pub fn context() -> Context {
+    exact_sampling();
     let ctx = Context::new(&ContextDesc {
         device_index: None,
         validation: ValidationMode::Required,

@@ -2,10 +2,11 @@
 
 use texstage_vk::{enumerate_devices, Context, ContextDesc, ValidationMode, VkError};
 
-use crate::common::{assert_no_validation_messages, with_context};
+use crate::common::{assert_no_validation_messages, exact_sampling, with_context};
 
 #[test]
 fn gpu_enumerate_devices_lists_lavapipe() {
+    exact_sampling();
     let devices = enumerate_devices().expect("enumerate_devices");
     for d in &devices {
         eprintln!("{d:#?}");
@@ -31,6 +32,7 @@ fn gpu_default_device_is_reported() {
     with_context(|ctx| {
         let info = ctx.device_info();
         assert!(!info.name.is_empty());
+        exact_sampling();
         let listed = enumerate_devices().unwrap();
         assert_eq!(listed[info.index].name, info.name);
     });
@@ -38,6 +40,7 @@ fn gpu_default_device_is_reported() {
 
 #[test]
 fn gpu_device_index_out_of_range_lists_devices() {
+    exact_sampling();
     let err = Context::new(&ContextDesc {
         device_index: Some(99),
         validation: ValidationMode::Required,
@@ -62,6 +65,7 @@ fn gpu_device_index_out_of_range_lists_devices() {
 
 #[test]
 fn gpu_explicit_device_index_opens_that_device() {
+    exact_sampling();
     let devices = enumerate_devices().unwrap();
     let idx = devices.iter().position(|d| d.name.contains("llvmpipe")).unwrap();
     let ctx = Context::new(&ContextDesc {

@@ -4,7 +4,7 @@
 
 use texstage_vk::{Context, ContextDesc, DrawInputs, PipelineCacheStatus, ValidationMode};
 
-use crate::common::{assert_no_validation_messages, fs, quad, quad_desc, vs, PASSTHROUGH_VS};
+use crate::common::{assert_no_validation_messages, exact_sampling, fs, quad, quad_desc, vs, PASSTHROUGH_VS};
 
 const COLOR_FS: &str = "#version 450
 layout(location = 0) in vec4 v_color;
@@ -14,6 +14,7 @@ void main() { o_color = v_color; }
 ";
 
 fn context_with(data: Option<Vec<u8>>) -> Context {
+    exact_sampling();
     let ctx = Context::new(&ContextDesc {
         validation: ValidationMode::Required,
         pipeline_cache: data,

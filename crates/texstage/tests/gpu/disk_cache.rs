@@ -20,6 +20,7 @@ fn second_renderer_hits_the_disk_cache() {
     )))
     .unwrap();
     let open = || {
+        crate::harness::request_exact_sampling();
         Renderer::with_disk_cache(&desc, Default::default(), Some(DiskCache::open(&dir).unwrap())).unwrap()
     };
     let mut first = open();

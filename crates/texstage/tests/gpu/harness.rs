@@ -13,11 +13,26 @@ use texstage_vk::{ContextDesc, ValidationMode};
 
 static GPU: Mutex<()> = Mutex::new(());
 
+/// Puts llvmpipe's float-sampling request
+/// (`texstage_vk::software_sampling::exact_sampling_env`) in the
+/// environment before the first Vulkan loader of this test process opens,
+/// as the `texstage` binary does at the start of `main`. Called with the
+/// [`GPU`] lock held, so no test thread is in Vulkan meanwhile.
+pub fn request_exact_sampling() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        if let Some((name, value)) = texstage_vk::software_sampling::exact_sampling_env() {
+            std::env::set_var(name, value);
+        }
+    });
+}
+
 /// Runs `f` with a fresh renderer (validation required), then asserts the
 /// validation layer reported nothing.
 pub fn with_renderer<T>(f: impl FnOnce(&mut Renderer) -> T) -> T {
     let _guard = GPU.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
     let _ = texstage_vk::take_validation_messages();
+    request_exact_sampling();
     let desc = ContextDesc {
         device_index: None,
         validation: ValidationMode::Required,
@@ -26,7 +41,7 @@ pub fn with_renderer<T>(f: impl FnOnce(&mut Renderer) -> T) -> T {
     let mut renderer =
         Renderer::new(&desc, Default::default()).expect("open the Vulkan device with validation");
     // The tolerances assume llvmpipe's float sampling path (see
-    // texstage_vk::software_sampling); Renderer::new asks for it.
+    // texstage_vk::software_sampling), requested above.
     if renderer.device_info().driver_name == "llvmpipe" {
         use texstage_vk::software_sampling::{software_sampling, SoftwareSampling};
         let mode = software_sampling();
