@@ -5,15 +5,15 @@
 //! reference can evaluate exactly the pixels the GPU shaded — every covered
 //! pixel, triangle edges included, with the device's derivatives.
 
-use texstage_model::MAX_STAGES;
+use texstage_model::{RenderState, MAX_STAGES};
 use texstage_reference::{Derivatives, PixelInputs};
 use texstage_shadergen::capture::{self, CaptureLayout, CaptureScalar, COVERED};
-use texstage_shadergen::spirv::{compile_glsl, Stage};
-use texstage_shadergen::{interface::UNIFORM_BINDING, VERTEX_VEC4S};
+use texstage_shadergen::ShaderSource;
 use texstage_vk as vk;
 
+use crate::pipeline_state::PipelineState;
 use crate::raster::Sample;
-use crate::render::{DrawOptions, RenderError, Renderer};
+use crate::render::{DrawOptions, PipelineKey, RenderError, Renderer};
 
 /// Per-pixel GPU interpolants of one draw, rows top first.
 #[derive(Debug, Clone)]
@@ -56,34 +56,25 @@ impl Renderer {
         flat: bool,
     ) -> Result<CapturedInterpolants, RenderError> {
         let layout = CaptureLayout::new(sets).with_flat_colors(flat);
-        let glsl = capture::generate(&layout);
-        let shader_error = |error| RenderError::Shader {
+        // Through the shader and pipeline caches: compiled once per layout.
+        let key = PipelineKey {
+            source: ShaderSource::Capture(layout.clone()),
+            state: PipelineState::new(&RenderState::default()),
+            topology: options.topology(),
+            format: vk::TargetFormat::Rgba8Unorm,
+        };
+        self.ensure_pipeline(&key, |error| RenderError::Shader {
             file: "interpolant capture shader".into(),
             error,
-        };
-        let vertex_spirv = compile_glsl(Stage::Vertex, &glsl.vertex).map_err(shader_error)?;
-        let fragment_spirv = compile_glsl(Stage::Fragment, &glsl.fragment).map_err(shader_error)?;
-        let attributes = crate::render::vertex_attributes(&glsl.interface.vertex_inputs);
-        let ctx = self.context();
-        let pipeline = ctx.create_pipeline(&vk::PipelineDesc {
-            name: "texstage interpolant capture",
-            vertex_spirv: &vertex_spirv,
-            fragment_spirv: &fragment_spirv,
-            vertex_stride: (VERTEX_VEC4S * 16) as u32,
-            attributes: &attributes,
-            topology: options.topology(),
-            uniform_binding: Some(UNIFORM_BINDING),
-            sampler_bindings: &[],
-            blend: None,
-            target_format: vk::TargetFormat::Rgba8Unorm,
         })?;
+        let (ctx, pipeline, _) = self.built(&key);
         let scalars = layout.scalars();
         let pixels = (size[0] * size[1]) as usize;
         let mut planes: Vec<Vec<f32>> = Vec::with_capacity(scalars.len());
         for index in 0..scalars.len() {
             let select = capture::select_bytes(index);
             let out = ctx.draw(
-                &pipeline,
+                pipeline,
                 &vk::DrawInputs {
                     width: size[0],
                     height: size[1],

@@ -4,7 +4,9 @@
 //! This crate is the glue the `texstage` binary and the GPU tests share:
 //! [`geometry`] builds a scene's generated quads, [`vertices`] its explicit
 //! vertices and the setup's vertex format, [`textures`] loads its PNGs,
-//! [`render`] runs key → shader → pipeline → draw with in-memory caches,
+//! [`prepare`](mod@prepare) loads a scene's passes and binds their textures once,
+//! [`render`] runs key → shader ([`shader_cache`]) → pipeline → draw,
+//! [`target`] and [`host_data`] are what a draw hands the device,
 //! [`pipeline_state`] maps blending and the colour write mask to Vulkan,
 //! [`samplers`] maps each stage binding to Vulkan texture data.
 #![forbid(unsafe_code)]
@@ -12,13 +14,18 @@
 pub mod accuracy;
 pub mod cache;
 pub mod capture;
+pub mod error;
 pub mod geometry;
+pub mod host_data;
 pub mod pipeline_state;
+pub mod prepare;
 pub mod raster;
 pub mod render;
 pub mod samplers;
+pub mod shader_cache;
+pub mod target;
 pub mod texgen;
 pub mod textures;
 pub mod vertices;
 
-pub use render::{prepare, PreparedSetup, RenderError, Rendered, Renderer};
+pub use render::{prepare, DrawDesc, PreparedSetup, RenderError, Rendered, Renderer};

@@ -1,300 +1,97 @@
-//! Ties the layers together: scene + setup → key → shader (cached) →
-//! pipeline (cached) → draw on the Vulkan device → RGBA8 pixels.
+//! Ties the layers together. The data flow of one draw:
+//!
+//! 1. scene → [`prepare_passes`] ([`crate::prepare`]): each pass's setup
+//!    loaded, its textures loaded and bound once
+//!    (`texstage_model::binding::Bindings`);
+//! 2. → key: [`texstage_shadergen::key_of`] (validate + `ShaderKey::new`
+//!    over the bindings' kinds), in [`Renderer::draw`];
+//! 3. → shader: [`ShaderCache::get`] (memory, disk, glslang);
+//! 4. → pipeline: [`Renderer`]'s pipeline cache (`Renderer::ensure_pipeline`),
+//!    keyed by the shader source, [`PipelineState`], topology and target format;
+//! 5. → draw: the bindings mapped to Vulkan textures
+//!    ([`crate::samplers::texture_data`]), the uniforms
+//!    ([`crate::host_data::uniform_bytes`]) and `texstage_vk`'s draw →
+//!    RGBA8 pixels.
+//!
+//! The interpolant capture ([`crate::capture`]) goes through the same
+//! shader and pipeline caches.
 
 use std::collections::HashMap;
 use std::path::Path;
+use std::sync::Arc;
 
-use texstage_model::binding::{Bindings, StageBinding, TextureKind};
+use texstage_model::binding::StageBinding;
 use texstage_model::scene::Scene;
-use texstage_model::texture::TextureImage;
-use texstage_model::tss::{load_tss, TssError};
-use texstage_model::{color, StageSetup, MAX_STAGES};
-use texstage_shadergen::{
-    CompiledShader, GenError, Options, ShaderKey, UniformSlot, VertexInput, VERTEX_VEC4S,
-};
+use texstage_shadergen::{GenError, Options, ShaderKey, ShaderSource, VERTEX_VEC4S};
 use texstage_vk as vk;
 
 use crate::cache::{CacheEvent, DiskCache};
-use crate::geometry;
 use crate::pipeline_state::PipelineState;
-use crate::textures::{load_texture, TextureError};
+use crate::shader_cache::{CachedShader, ShaderCache};
 
-/// Why a render failed.
-#[derive(Debug, thiserror::Error)]
-pub enum RenderError {
-    /// The scene file.
-    #[error(transparent)]
-    Scene(#[from] texstage_model::scene::SceneError),
-    /// The stage-setup file.
-    #[error(transparent)]
-    Setup(#[from] TssError),
-    /// A texture.
-    #[error(transparent)]
-    Texture(#[from] TextureError),
-    /// Shader generation; `file` is `path:line:col` where the setup wrote the state.
-    #[error("{file}: error: {error}")]
-    Shader {
-        /// The setup file, with the location of the offending state when known.
-        file: String,
-        /// The generator's error.
-        error: GenError,
-    },
-    /// A stage's sampler state the device cannot honour; `file` is
-    /// `path:line:col` where the setup wrote the state, when it did.
-    #[error("{file}: error: {error}\n  help: {}", error.help)]
-    Sampler {
-        /// The setup file, with the location of the offending state when known.
-        file: String,
-        /// What the device lacks.
-        error: crate::samplers::SamplerError,
-    },
-    /// The scene's vertices and the setup's `SetFVF` disagree; `file` is
-    /// `path:line:col` of the `SetFVF` call when the setup made one.
-    #[error("{file}: error: {error}\n  help: {}", error.help)]
-    Geometry {
-        /// The setup (or scene) file, located where it can be.
-        file: String,
-        /// What disagrees.
-        error: crate::vertices::FormatMismatch,
-    },
-    /// The Vulkan layer.
-    #[error(transparent)]
-    Vulkan(#[from] vk::VkError),
-    /// The CPU reference could not evaluate a pixel.
-    #[error(transparent)]
-    Reference(#[from] texstage_reference::ReferenceError),
+pub use crate::error::RenderError;
+pub use crate::host_data::{uniform_bytes, vertex_attributes};
+pub use crate::prepare::{prepare, prepare_passes, scene_geometry, skip_texture_matrices, PreparedSetup};
+pub use crate::target::{target_clear, target_render_state, vk_target_format, DrawOptions};
+
+/// One draw of a prepared setup.
+#[derive(Debug, Clone, Copy)]
+pub struct DrawDesc<'a> {
+    /// The setup and its bindings.
+    pub prepared: &'a PreparedSetup,
+    /// The setup's file, for errors that cannot be located in it.
+    pub setup_name: &'a str,
+    /// Vertices in the host layout.
+    pub vertices: &'a [f32],
+    /// How many vertices to draw.
+    pub vertex_count: u32,
+    /// The target's width and height.
+    pub size: [u32; 2],
+    /// The clear colour, unit RGBA (as the target format stores it,
+    /// [`target_clear`]).
+    pub clear: [f32; 4],
+    /// How many times to draw the frame (at least once).
+    pub frames: u32,
+    /// Primitive, pixel centres, earlier contents and target format.
+    pub options: DrawOptions<'a>,
 }
 
-/// How a draw assembles and samples its vertices, and what the target
-/// holds before it.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct DrawOptions<'a> {
-    /// Triangle list or strip.
-    pub primitive: texstage_model::vertices::Primitive,
-    /// Pixel-centre convention: the default, Vulkan's half-integer
-    /// centres, is what the fullscreen-quad tests sample texel centres
-    /// with; scenes use their `api`'s (Direct3D 9: integer centres).
-    pub centre: texstage_model::scene::PixelCentre,
-    /// The target's RGBA8 contents before the draw (a later pass); `None`
-    /// clears to the clear colour.
-    pub initial_rgba8: Option<&'a [u8]>,
-    /// The render target's format.
-    pub format: texstage_model::scene::TargetFormat,
-}
-
-/// The Vulkan attachment format of a Direct3D target format: the X
-/// formats share their A format's attachment, with alpha never written.
-pub fn vk_target_format(format: texstage_model::scene::TargetFormat) -> vk::TargetFormat {
-    use texstage_model::scene::TargetFormat as F;
-    match format {
-        F::A8R8G8B8 | F::X8R8G8B8 => vk::TargetFormat::Rgba8Unorm,
-        F::R5G6B5 => vk::TargetFormat::R5G6B5Unorm,
-        F::A1R5G5B5 | F::X1R5G5B5 => vk::TargetFormat::A1R5G5B5Unorm,
-    }
-}
-
-/// `render` as a target of `format` applies it: a format without alpha
-/// (X8R8G8B8, X1R5G5B5, R5G6B5) drops written alpha, so its write mask
-/// loses ALPHA; with the clear alpha of 1 ([`target_clear`]) the
-/// destination alpha blending reads is 1, as Direct3D reads an X channel.
-pub fn target_render_state(
-    render: &texstage_model::RenderState,
-    format: texstage_model::scene::TargetFormat,
-) -> texstage_model::RenderState {
-    let mut r = *render;
-    if format.lacks_alpha() {
-        r.color_write_enable &= 0x7;
-    }
-    r
-}
-
-/// The clear colour a target of `format` stores: alpha 1 without alpha bits.
-pub fn target_clear(clear: [f32; 4], format: texstage_model::scene::TargetFormat) -> [f32; 4] {
-    if format.lacks_alpha() {
-        [clear[0], clear[1], clear[2], 1.0]
-    } else {
-        clear
-    }
-}
-
-impl DrawOptions<'_> {
-    /// The viewport shift that gives `centre` on Vulkan: half a pixel
-    /// towards +x, +y for Direct3D 9's integer centres, as DXVK corrects
-    /// its D3D9 viewports (doitsujin/dxvk#1864, `d3d9_device.cpp`
-    /// viewport "cf" offset; SPIRV-Cross#2291 recommends the same fix-up).
-    pub fn viewport_offset(&self) -> [f32; 2] {
-        match self.centre {
-            texstage_model::scene::PixelCentre::HalfIntegers => [0.0, 0.0],
-            texstage_model::scene::PixelCentre::Integers => [0.5, 0.5],
-        }
-    }
-
-    /// The Vulkan topology of `primitive`.
-    pub fn topology(&self) -> vk::Topology {
-        match self.primitive {
-            texstage_model::vertices::Primitive::TriangleList => vk::Topology::TriangleList,
-            texstage_model::vertices::Primitive::TriangleStrip => vk::Topology::TriangleStrip,
+impl<'a> DrawDesc<'a> {
+    /// `vertex_count` of `vertices` drawn once with `prepared` into a
+    /// `size` target cleared to transparent black: a triangle list with
+    /// Vulkan pixel centres ([`DrawOptions::default`]).
+    pub fn new(
+        prepared: &'a PreparedSetup,
+        setup_name: &'a str,
+        vertices: &'a [f32],
+        vertex_count: u32,
+        size: [u32; 2],
+    ) -> Self {
+        Self {
+            prepared,
+            setup_name,
+            vertices,
+            vertex_count,
+            size,
+            clear: [0.0; 4],
+            frames: 1,
+            options: DrawOptions::default(),
         }
     }
 }
 
-/// Makes every stage's texture matrix the identity, as Direct3D treats
-/// them for pre-transformed vertices (see [`prepare`]).
-pub fn skip_texture_matrices(setup: &mut StageSetup) {
-    for stage in &mut setup.stages {
-        stage.transform.matrix = texstage_model::stage::IDENTITY;
-    }
-}
-
-/// What `scene` draws under `setup`'s vertex format, located on error.
-pub fn scene_geometry(
-    scene: &Scene,
-    setup: &StageSetup,
-) -> Result<crate::vertices::DrawGeometry, RenderError> {
-    crate::vertices::build(scene, setup.vertex_format.as_ref()).map_err(|error| {
-        let at = setup.origin(texstage_model::setup::StateRef::render("FVF"));
-        let file = at.map_or_else(|| scene.file.display().to_string(), |loc| loc.to_string());
-        RenderError::Geometry { file, error }
-    })
-}
-
-/// A stage setup with its textures bound: everything a draw needs besides geometry.
-#[derive(Debug, Clone)]
-pub struct PreparedSetup {
-    /// The setup.
-    pub setup: StageSetup,
-    /// What each stage samples (levels, kind, sampler state), built once
-    /// from the loaded textures: what the key, the reference and the GPU
-    /// upload all read.
-    pub bindings: Bindings,
-}
-
-impl PreparedSetup {
-    /// `setup` with `textures` (each with its kind; a cube's six faces
-    /// stacked, `texstage_model::cube::CubeTexture::stacked`) bound.
-    pub fn new(setup: StageSetup, textures: [Option<(TextureImage, TextureKind)>; MAX_STAGES]) -> Self {
-        let bindings = Bindings::new(&setup, textures);
-        Self { setup, bindings }
-    }
-
-    /// A setup with 2D textures only.
-    pub fn flat(setup: StageSetup, textures: [Option<TextureImage>; MAX_STAGES]) -> Self {
-        let bindings = Bindings::flat(&setup, textures);
-        Self { setup, bindings }
-    }
-}
-
-/// Loads the scene's setup file and textures, and applies the scene's
-/// overrides (texture bindings, light in TEXTUREFACTOR). For
-/// pre-transformed vertices the texture matrices become the identity:
-/// Direct3D does not apply them to XYZRHW vertices (the TEXTURETRANSFORMFLAGS
-/// count and projection still apply; peers-fixed-function.md d.14, DXVK PR #4015).
-pub fn prepare(scene: &Scene) -> Result<PreparedSetup, RenderError> {
-    prepare_setup(scene, &scene.setup_path(), &[], &scene.texture_sources)
-}
-
-/// Every pass of `scene` prepared, the scene's own setup first, then its
-/// `[[passes]]` in order (each with the scene's overrides of light and
-/// pre-transformed texture matrices, and its own texture overrides).
-pub fn prepare_passes(scene: &Scene) -> Result<Vec<PreparedSetup>, RenderError> {
-    let mut out = vec![prepare(scene)?];
-    for pass in &scene.passes {
-        let pass = pass.get_ref();
-        let path = scene.base_dir.join(&pass.setup);
-        out.push(prepare_setup(
-            scene,
-            &path,
-            &scene.pass_texture_overrides(pass),
-            &[],
-        )?);
-    }
-    Ok(out)
-}
-
-fn prepare_setup(
-    scene: &Scene,
-    setup_path: &Path,
-    overrides: &[(usize, std::path::PathBuf)],
-    sources: &[(usize, texstage_model::scene_texture::TextureSource)],
-) -> Result<PreparedSetup, RenderError> {
-    let setup_path = setup_path.to_path_buf();
-    let mut setup = load_tss(&setup_path)?;
-    if scene.light.tfactor {
-        setup.render.texture_factor = geometry::light_tfactor(scene);
-    }
-    if scene_geometry(scene, &setup)?.pretransformed {
-        skip_texture_matrices(&mut setup);
-    }
-    let mut textures: [Option<(TextureImage, TextureKind)>; MAX_STAGES] = Default::default();
-    let setup_name = setup_path.display().to_string();
-    let scene_name = scene.file.display().to_string();
-    for (stage, binding) in setup.textures.iter().enumerate() {
-        if let Some(b) = binding {
-            textures[stage] = Some((load_texture(&b.path, stage, &setup_name)?, TextureKind::Flat));
-        }
-    }
-    for (stage, path) in overrides {
-        textures[*stage] = Some((load_texture(path, *stage, &scene_name)?, TextureKind::Flat));
-    }
-    for (stage, source) in sources {
-        // A cube's faces are stacked in the image (`load_cube`).
-        let image = crate::textures::load_scene_texture(scene, *stage, source)?;
-        let image = texstage_model::binding::bump_view(&setup, *stage, source, image);
-        textures[*stage] = Some((image, TextureKind::of_source(source)));
-    }
-    Ok(PreparedSetup::new(setup, textures))
-}
-
-/// The Vulkan attributes of `inputs`: one `vec4` each, at its slot of the host vertex.
-pub fn vertex_attributes(inputs: &[VertexInput]) -> Vec<vk::VertexAttribute> {
-    inputs
-        .iter()
-        .map(|v| vk::VertexAttribute {
-            location: v.location(),
-            offset: 16 * v.location(),
-            components: 4,
-        })
-        .collect()
-}
-
-/// The uniform block contents for `slots`, one `vec4` each.
-pub fn uniform_bytes(setup: &StageSetup, slots: &[UniformSlot]) -> Vec<u8> {
-    let mut out = Vec::with_capacity(slots.len() * 16);
-    for slot in slots {
-        let v: [f32; 4] = match *slot {
-            UniformSlot::TFactor => color::d3dcolor_to_unit(setup.render.texture_factor),
-            UniformSlot::Constant(n) => color::d3dcolor_to_unit(setup.stages[n as usize].constant),
-            UniformSlot::BumpEnvMat(n) => setup.stages[n as usize].bump_env_mat,
-            UniformSlot::BumpEnvLuminance(n) => {
-                let s = &setup.stages[n as usize];
-                [s.bump_env_lscale, s.bump_env_loffset, 0.0, 0.0]
-            }
-            UniformSlot::TexMatrix(n, r) => {
-                let m = &setup.stages[n as usize].transform.matrix;
-                let r = usize::from(r) * 4;
-                [m[r], m[r + 1], m[r + 2], m[r + 3]]
-            }
-            UniformSlot::AlphaRef => [setup.render.alpha_ref8() as f32, 0.0, 0.0, 0.0],
-            UniformSlot::FogColor => color::d3dcolor_to_unit(setup.render.fog_color),
-            UniformSlot::FogParams => {
-                let r = &setup.render;
-                [
-                    r.fog_start,
-                    r.fog_end,
-                    1.0 / (r.fog_end - r.fog_start),
-                    r.fog_density,
-                ]
-            }
-        };
-        for f in v {
-            out.extend_from_slice(&f.to_le_bytes());
-        }
-    }
-    out
+/// What a pipeline is built from: its shader, blending and write mask,
+/// topology and target format.
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub(crate) struct PipelineKey {
+    pub source: ShaderSource,
+    pub state: PipelineState,
+    pub topology: vk::Topology,
+    pub format: vk::TargetFormat,
 }
 
 struct CachedPipeline {
-    shader: CompiledShader,
+    shader: Arc<CachedShader>,
     pipeline: vk::Pipeline,
 }
 
@@ -317,19 +114,20 @@ pub struct Rendered {
     pub frame_ms: Vec<f64>,
 }
 
-/// A Vulkan context plus in-memory shader and pipeline caches: pipelines
-/// keyed by ([`ShaderKey`], [`PipelineState`]), so setups that differ only
-/// in blending or the colour write mask share one shader.
+/// A Vulkan context plus the shader cache ([`ShaderCache`]) and an
+/// in-memory pipeline cache: pipelines keyed by (shader, [`PipelineState`],
+/// topology, target format), so setups that differ only in blending or the
+/// colour write mask share one shader.
 ///
 /// With a [`DiskCache`], SPIR-V is looked up on disk before glslang runs and
 /// stored after, and the Vulkan pipeline cache is loaded at creation and
 /// saved on drop (or by [`Renderer::save_pipeline_cache`]).
 pub struct Renderer {
     ctx: vk::Context,
-    /// Keyed by the shader, the blend / write-mask state and the topology.
-    pipelines: HashMap<(ShaderKey, PipelineState, vk::Topology, vk::TargetFormat), CachedPipeline>,
+    pipelines: HashMap<PipelineKey, CachedPipeline>,
     options: Options,
-    disk: Option<DiskCache>,
+    shaders: ShaderCache,
+    /// The pipeline cache's load event (the shader cache keeps its own).
     cache_events: Vec<CacheEvent>,
     cache_warnings: Vec<String>,
 }
@@ -363,70 +161,38 @@ impl Renderer {
             ctx,
             pipelines: HashMap::new(),
             options,
-            disk,
+            shaders: ShaderCache::new(disk),
             cache_events,
             cache_warnings,
         })
     }
 
-    /// Disk-cache hits, misses, stores and rejections since the last call.
+    /// Disk-cache hits, misses, stores and rejections since the last call
+    /// (the pipeline cache's first, then the shaders').
     pub fn take_cache_events(&mut self) -> Vec<CacheEvent> {
-        std::mem::take(&mut self.cache_events)
+        let mut events = std::mem::take(&mut self.cache_events);
+        events.extend(self.shaders.take_events());
+        events
     }
 
     /// Disk-cache problems that did not fail a render (unwritable
     /// directory, a pipeline cache from another driver) since the last call.
     pub fn take_cache_warnings(&mut self) -> Vec<String> {
-        std::mem::take(&mut self.cache_warnings)
+        let mut warnings = std::mem::take(&mut self.cache_warnings);
+        warnings.extend(self.shaders.take_warnings());
+        warnings
     }
 
     /// Writes the Vulkan pipeline cache to the disk cache now (also done,
     /// best effort, on drop). Does nothing without a disk cache.
     pub fn save_pipeline_cache(&self) -> Result<(), String> {
-        let Some(disk) = &self.disk else { return Ok(()) };
+        let Some(disk) = self.shaders.disk() else {
+            return Ok(());
+        };
         let data = self.ctx.pipeline_cache_data().map_err(|e| e.to_string())?;
         disk.store_pipeline_cache(&data)
             .map(drop)
             .map_err(|e| e.to_string())
-    }
-
-    /// The shader for `key`: from the disk cache when it holds a valid
-    /// entry, else compiled (and stored).
-    fn shader(&mut self, key: &ShaderKey) -> Result<CompiledShader, GenError> {
-        let Some(disk) = &self.disk else {
-            return texstage_shadergen::compile_key(key.clone());
-        };
-        let source = texstage_shadergen::ShaderSource::Stages(key.clone());
-        // Cheap (no glslang), and the interface is needed on a hit too.
-        let glsl = texstage_shadergen::glsl::generate(key)?;
-        let (hit, event) = disk.load_shader(&source, &glsl);
-        self.cache_events.push(event);
-        if let Some(spirv) = hit {
-            return Ok(CompiledShader {
-                key: key.clone(),
-                glsl,
-                vertex_spirv: spirv.vertex,
-                fragment_spirv: spirv.fragment,
-                compile_ms: 0.0,
-            });
-        }
-        let shader = texstage_shadergen::compile_key(key.clone())?;
-        match disk.store_shader(
-            &source,
-            &shader.glsl,
-            &shader.vertex_spirv,
-            &shader.fragment_spirv,
-        ) {
-            Ok(event) => self.cache_events.push(event),
-            Err(e) => self.cache_warnings.push(e.to_string()),
-        }
-        Ok(shader)
-    }
-
-    /// The Vulkan context (for draws outside the stage pipeline, such as
-    /// [`crate::capture`]).
-    pub(crate) fn context(&self) -> &vk::Context {
-        &self.ctx
     }
 
     /// The device in use.
@@ -434,9 +200,56 @@ impl Renderer {
         self.ctx.device_info()
     }
 
-    /// The number of distinct pipelines built so far.
+    /// The number of distinct pipelines built so far (stage shaders and
+    /// interpolant captures).
     pub fn pipeline_count(&self) -> usize {
         self.pipelines.len()
+    }
+
+    /// Builds the pipeline for `key`, its shader from the shader cache,
+    /// unless already cached; the glslang and pipeline-creation
+    /// milliseconds this call cost. `located` turns a shader error into
+    /// the caller's located error.
+    pub(crate) fn ensure_pipeline(
+        &mut self,
+        key: &PipelineKey,
+        located: impl Fn(GenError) -> RenderError,
+    ) -> Result<[f64; 2], RenderError> {
+        if self.pipelines.contains_key(key) {
+            return Ok([0.0; 2]);
+        }
+        let fetched = self.shaders.get(&key.source).map_err(located)?;
+        let compile_ms = fetched.compile_ms();
+        let shader = fetched.shader;
+        let interface = &shader.glsl.interface;
+        let attributes = vertex_attributes(&interface.vertex_inputs);
+        let samplers: Vec<u32> = interface.samplers.iter().map(|s| s.binding).collect();
+        let name = format!("texstage {}", key.source);
+        let pipeline = self.ctx.create_pipeline(&vk::PipelineDesc {
+            name: &name,
+            vertex_spirv: &shader.vertex_spirv,
+            fragment_spirv: &shader.fragment_spirv,
+            vertex_stride: (VERTEX_VEC4S * 16) as u32,
+            attributes: &attributes,
+            topology: key.topology,
+            uniform_binding: key.source.uniform_binding(&shader.glsl),
+            sampler_bindings: &samplers,
+            blend: key.state.to_vk(),
+            target_format: key.format,
+        })?;
+        let pipeline_ms = pipeline.create_ms();
+        self.pipelines
+            .insert(key.clone(), CachedPipeline { shader, pipeline });
+        Ok([compile_ms, pipeline_ms])
+    }
+
+    /// The context, and the pipeline and shader [`Renderer::ensure_pipeline`]
+    /// built for `key`.
+    pub(crate) fn built(&self, key: &PipelineKey) -> (&vk::Context, &vk::Pipeline, &CachedShader) {
+        let Some(cached) = self.pipelines.get(key) else {
+            unreachable!("ensure_pipeline runs first")
+        };
+        (&self.ctx, &cached.pipeline, &cached.shader)
     }
 
     /// Renders a scene file: its own setup into the cleared target, then
@@ -449,7 +262,8 @@ impl Renderer {
     }
 
     /// [`Renderer::render_scene`] with the passes already prepared
-    /// ([`prepare_passes`]), for callers that also hand them to the reference.
+    /// ([`prepare_passes`]), for callers that also hand them to the
+    /// reference or report their warnings.
     pub fn render_passes(
         &mut self,
         scene: &Scene,
@@ -466,22 +280,17 @@ impl Renderer {
         for (prepared, setup_path) in passes.iter().zip(names) {
             let drawn = scene_geometry(scene, &prepared.setup)?;
             let setup_name = setup_path.display().to_string();
-            let options = DrawOptions {
-                primitive: drawn.primitive,
-                centre: scene.api.pixel_centre(),
-                initial_rgba8: last.as_ref().map(|r| &r.rgba8[..]),
-                format: scene.format,
-            };
-            let mut out = self.draw_with(
-                prepared,
-                &setup_name,
-                &drawn.data,
-                drawn.count,
-                scene.size,
-                scene.clear.to_unit(),
+            let mut out = self.draw(&DrawDesc {
+                clear: scene.clear.to_unit(),
                 frames,
-                options,
-            )?;
+                options: DrawOptions {
+                    primitive: drawn.primitive,
+                    centre: scene.api.pixel_centre(),
+                    initial_rgba8: last.as_ref().map(|r| &r.rgba8[..]),
+                    format: scene.format,
+                },
+                ..DrawDesc::new(prepared, &setup_name, &drawn.data, drawn.count, scene.size)
+            })?;
             if let Some(prev) = &last {
                 out.compile_ms += prev.compile_ms;
                 out.pipeline_ms += prev.pipeline_ms;
@@ -494,91 +303,26 @@ impl Renderer {
         Ok(out)
     }
 
-    /// Draws a prepared setup over the given triangle list, Vulkan pixel
-    /// centres ([`DrawOptions::default`]).
-    #[allow(clippy::too_many_arguments)]
-    pub fn draw(
-        &mut self,
-        prepared: &PreparedSetup,
-        setup_name: &str,
-        vertices: &[f32],
-        vertex_count: u32,
-        size: [u32; 2],
-        clear: [f32; 4],
-        frames: u32,
-    ) -> Result<Rendered, RenderError> {
-        let options = DrawOptions::default();
-        self.draw_with(
-            prepared,
-            setup_name,
-            vertices,
-            vertex_count,
-            size,
-            clear,
-            frames,
-            options,
-        )
-    }
-
-    /// Draws a prepared setup over the given vertices, assembled and
-    /// sampled as `options` says.
-    #[allow(clippy::too_many_arguments)]
-    pub fn draw_with(
-        &mut self,
-        prepared: &PreparedSetup,
-        setup_name: &str,
-        vertices: &[f32],
-        vertex_count: u32,
-        size: [u32; 2],
-        clear: [f32; 4],
-        frames: u32,
-        options: DrawOptions<'_>,
-    ) -> Result<Rendered, RenderError> {
+    /// Draws a prepared setup as `desc` says.
+    pub fn draw(&mut self, desc: &DrawDesc<'_>) -> Result<Rendered, RenderError> {
+        let prepared = desc.prepared;
         let located = |error: GenError| {
             let at = error.state().and_then(|state| prepared.setup.origin(state));
-            let file = at.map_or_else(|| setup_name.to_string(), |loc| loc.to_string());
+            let file = at.map_or_else(|| desc.setup_name.to_string(), |loc| loc.to_string());
             RenderError::Shader { file, error }
         };
-        texstage_shadergen::validate(&prepared.setup).map_err(located)?;
-        let key = ShaderKey::new(&prepared.setup, &prepared.bindings.kinds(), self.options.tier);
-        let state = PipelineState::new(&target_render_state(&prepared.setup.render, options.format));
-        let topology = options.topology();
-        let target_format = vk_target_format(options.format);
-        let pipeline_key = (key.clone(), state, topology, target_format);
-        let (mut compile_ms, mut pipeline_ms) = (0.0, 0.0);
-        if !self.pipelines.contains_key(&pipeline_key) {
-            // Another blend state may already have compiled this shader.
-            let built = self.pipelines.iter().find(|((k, ..), _)| *k == key);
-            let shader = match built.map(|(_, c)| c.shader.clone()) {
-                Some(shader) => shader,
-                None => {
-                    let shader = self.shader(&key).map_err(located)?;
-                    compile_ms = shader.compile_ms;
-                    shader
-                }
-            };
-            let attributes = vertex_attributes(&shader.glsl.interface.vertex_inputs);
-            let samplers: Vec<u32> = shader.glsl.interface.samplers.iter().map(|s| s.binding).collect();
-            let name = format!("texstage {key}");
-            let pipeline = self.ctx.create_pipeline(&vk::PipelineDesc {
-                name: &name,
-                vertex_spirv: &shader.vertex_spirv,
-                fragment_spirv: &shader.fragment_spirv,
-                vertex_stride: (VERTEX_VEC4S * 16) as u32,
-                attributes: &attributes,
-                topology,
-                uniform_binding: (!shader.glsl.interface.uniforms.is_empty())
-                    .then_some(texstage_shadergen::interface::UNIFORM_BINDING),
-                sampler_bindings: &samplers,
-                blend: state.to_vk(),
-                target_format,
-            })?;
-            pipeline_ms = pipeline.create_ms();
-            self.pipelines
-                .insert(pipeline_key.clone(), CachedPipeline { shader, pipeline });
-        }
-        let cached = &self.pipelines[&pipeline_key];
-        let interface = &cached.shader.glsl.interface;
+        let key = texstage_shadergen::key_of(&prepared.setup, &prepared.bindings.kinds(), &self.options)
+            .map_err(located)?;
+        let pipeline_key = PipelineKey {
+            source: key.clone().into(),
+            state: PipelineState::new(&target_render_state(&prepared.setup.render, desc.options.format)),
+            topology: desc.options.topology(),
+            format: vk_target_format(desc.options.format),
+        };
+        let [compile_ms, pipeline_ms] = self.ensure_pipeline(&pipeline_key, located)?;
+        let (ctx, pipeline, shader) = self.built(&pipeline_key);
+        let caps = crate::samplers::DeviceCaps::of(ctx);
+        let interface = &shader.glsl.interface;
         let uniforms = uniform_bytes(&prepared.setup, &interface.uniforms);
         // Each sampled stage's binding, at its descriptor slot.
         let bound: Vec<(u32, usize, &StageBinding)> = interface
@@ -596,31 +340,30 @@ impl Renderer {
             .iter()
             .map(|(_, _, b)| crate::samplers::mip_bytes(b))
             .collect();
-        let caps = crate::samplers::DeviceCaps::of(&self.ctx);
         let mut textures = Vec::with_capacity(bound.len());
         for (&(slot, stage, binding), mips) in bound.iter().zip(&mips) {
             let sampler_error = |error: crate::samplers::SamplerError| {
                 let at = prepared.setup.origin(error.state);
-                let file = at.map_or_else(|| setup_name.to_string(), |loc| loc.to_string());
+                let file = at.map_or_else(|| desc.setup_name.to_string(), |loc| loc.to_string());
                 RenderError::Sampler { file, error }
             };
             textures.push(
                 crate::samplers::texture_data(stage, binding, slot, mips, caps).map_err(sampler_error)?,
             );
         }
-        let out = self.ctx.draw(
-            &cached.pipeline,
+        let out = ctx.draw(
+            pipeline,
             &vk::DrawInputs {
-                width: size[0],
-                height: size[1],
-                vertex_data: vertices,
-                vertex_count,
+                width: desc.size[0],
+                height: desc.size[1],
+                vertex_data: desc.vertices,
+                vertex_count: desc.vertex_count,
                 uniform_data: (!uniforms.is_empty()).then_some(&uniforms[..]),
                 textures: &textures,
-                clear_color: target_clear(clear, options.format),
-                frames: frames.max(1),
-                viewport_offset: options.viewport_offset(),
-                initial_rgba8: options.initial_rgba8,
+                clear_color: target_clear(desc.clear, desc.options.format),
+                frames: desc.frames.max(1),
+                viewport_offset: desc.options.viewport_offset(),
+                initial_rgba8: desc.options.initial_rgba8,
             },
         )?;
         Ok(Rendered {

@@ -20,16 +20,20 @@ pub(crate) fn explain(file: &Path, spirv: bool) -> Result<()> {
     for w in &setup.warnings {
         eprintln!("{w}");
     }
-    let shader = texstage_shadergen::compile(&setup, &kinds, &Default::default())
-        .with_context(|| format!("{}: cannot generate a shader", file.display()))?;
+    let cannot = || format!("{}: cannot generate a shader", file.display());
+    let key = texstage_shadergen::key_of(&setup, &kinds, &Default::default()).with_context(cannot)?;
+    let fetched = texstage::shader_cache::ShaderCache::new(None)
+        .get(&key.clone().into())
+        .with_context(cannot)?;
+    let shader = &fetched.shader;
     let i = &shader.glsl.interface;
-    say!("key: {}", shader.key);
+    say!("key: {key}");
     say!(
         "\nmodelled ({} of {} written stages active):",
-        shader.key.stages.len(),
+        key.stages.len(),
         setup.active_stage_count()
     );
-    for line in texstage_shadergen::modelled_stages(&shader.key) {
+    for line in texstage_shadergen::modelled_stages(&key) {
         say!("  {line}");
     }
     say!("  vertex inputs: {:?}", i.vertex_inputs);
@@ -42,7 +46,7 @@ pub(crate) fn explain(file: &Path, spirv: bool) -> Result<()> {
             .collect::<Vec<_>>()
             .join(", ")
     );
-    let dropped = texstage_shadergen::dropped_state(&setup, &shader.key);
+    let dropped = texstage_shadergen::dropped_state(&setup, &key);
     say!("\ndropped ({}):", dropped.len());
     for d in &dropped {
         say!("  {d}");
@@ -55,7 +59,7 @@ pub(crate) fn explain(file: &Path, spirv: bool) -> Result<()> {
         count(&shader.vertex_spirv),
         shader.fragment_spirv.len(),
         count(&shader.fragment_spirv),
-        shader.compile_ms
+        fetched.compile_ms()
     );
     say!("\n--- fragment shader ---\n{}", shader.glsl.fragment);
     say!("--- vertex shader ---\n{}", shader.glsl.vertex);

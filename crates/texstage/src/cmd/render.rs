@@ -32,7 +32,9 @@ pub(crate) fn render(
         scene.size = size;
     }
     let mut renderer = device.renderer()?;
-    let out = renderer.render_scene(&scene, frames)?;
+    // One prepare for the draw and the warnings of every pass.
+    let passes = texstage::render::prepare_passes(&scene)?;
+    let out = renderer.render_passes(&scene, &passes, frames)?;
     for w in renderer.take_cache_warnings() {
         eprintln!("warning: {w}");
     }
@@ -41,8 +43,12 @@ pub(crate) fn render(
             eprintln!("warning: {e}");
         }
     }
-    for w in texstage::prepare(&scene)?.setup.warnings {
-        eprintln!("{w}");
+    // A setup file two passes share warns once.
+    let mut warned = std::collections::HashSet::new();
+    for w in passes.iter().flat_map(|p| &p.setup.warnings) {
+        if warned.insert(w.to_string()) {
+            eprintln!("{w}");
+        }
     }
     if let Some(dir) = output.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir)

@@ -8,7 +8,7 @@
 //! Each direction is drawn as its own one-pixel quad with constant
 //! coordinates, so a target of n pixels tests n directions exactly.
 
-use texstage::{PreparedSetup, Renderer};
+use texstage::{DrawDesc, PreparedSetup, Renderer};
 use texstage_model::cube::CubeTexture;
 use texstage_model::sampler::{SamplerState, TextureFilter};
 use texstage_model::stage::{Arg, ArgSource, Combiner};
@@ -90,7 +90,7 @@ fn labelled_cube(size: u32) -> TextureImage {
 
 fn draw(r: &mut Renderer, p: &PreparedSetup, dirs: &[[f32; 3]]) -> Vec<u8> {
     let (v, n, size) = direction_quads(dirs);
-    r.draw(p, "cube test", &v, n, size, [0.0; 4], 1)
+    r.draw(&DrawDesc::new(p, "cube test", &v, n, size))
         .unwrap_or_else(|e| panic!("render failed: {e}"))
         .rgba8
 }
@@ -261,7 +261,7 @@ fn light_vector_lengths(r: &mut Renderer, scene: &str, arg: ArgSource, decode: f
     s[1].color.op = TextureOp::Disable;
     let (v, n) = texstage::geometry::build(&scene);
     let out = r
-        .draw(&p, "light vector", &v, n, scene.size, [0.0; 4], 1)
+        .draw(&DrawDesc::new(&p, "light vector", &v, n, scene.size))
         .expect("renders");
     let mut range = (f32::MAX, 0.0f32);
     for px in out.rgba8.chunks_exact(4).filter(|px| px[3] == 255) {

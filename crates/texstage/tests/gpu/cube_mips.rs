@@ -12,7 +12,7 @@
 //! boundaries. The reference is fed the GPU's captured interpolants and
 //! derivatives (`texstage::capture`).
 
-use texstage::{PreparedSetup, Renderer};
+use texstage::{DrawDesc, PreparedSetup, Renderer};
 use texstage_model::cube::CubeTexture;
 use texstage_model::sampler::{MipFilter, TextureFilter};
 use texstage_model::TextureImage;
@@ -79,7 +79,7 @@ fn direction_gradient(corners: [[f32; 3]; 4]) -> (Vec<f32>, u32) {
 fn pixel_errors(r: &mut Renderer, p: &PreparedSetup, corners: [[f32; 3]; 4], size: [u32; 2]) -> Vec<f32> {
     let (v, n) = direction_gradient(corners);
     let out = r
-        .draw(p, "cube mip test", &v, n, size, [0.0; 4], 1)
+        .draw(&DrawDesc::new(p, "cube mip test", &v, n, size))
         .unwrap_or_else(|e| panic!("render failed: {e}"));
     let samples = r
         .capture_interpolants(&v, n, size, [0], texstage::render::DrawOptions::default(), false)
@@ -177,7 +177,7 @@ fn differing_pixels(r: &mut Renderer, a: &PreparedSetup, b: &PreparedSetup) -> u
         for size in SIZES {
             let (v, count) = direction_gradient(corners);
             let draw = |r: &mut Renderer, p: &PreparedSetup| {
-                r.draw(p, "cube mip test", &v, count, size, [0.0; 4], 1)
+                r.draw(&DrawDesc::new(p, "cube mip test", &v, count, size))
                     .unwrap_or_else(|e| panic!("render failed: {e}"))
                     .rgba8
             };
@@ -271,7 +271,7 @@ fn a_minified_normalisation_cube_matches_the_reference() {
 fn normal_lengths(r: &mut Renderer, p: &PreparedSetup, corners: [[f32; 3]; 4], size: [u32; 2]) -> Vec<f32> {
     let (v, n) = direction_gradient(corners);
     let out = r
-        .draw(p, "normalisation cube", &v, n, size, [0.0; 4], 1)
+        .draw(&DrawDesc::new(p, "normalisation cube", &v, n, size))
         .unwrap_or_else(|e| panic!("render failed: {e}"));
     out.rgba8
         .chunks_exact(4)
@@ -393,7 +393,7 @@ fn lavapipe_cube_lambda_is_a_piecewise_linear_log2_for_linear_mips() {
             for size in SIZES {
                 let (v, n) = direction_gradient(corners);
                 let out = r
-                    .draw(&p, "cube lambda probe", &v, n, size, [0.0; 4], 1)
+                    .draw(&DrawDesc::new(&p, "cube lambda probe", &v, n, size))
                     .unwrap_or_else(|e| panic!("render failed: {e}"))
                     .rgba8;
                 let samples = r

@@ -4,7 +4,7 @@
 use std::sync::Mutex;
 
 use texstage::render::PreparedSetup;
-use texstage::Renderer;
+use texstage::{DrawDesc, Renderer};
 use texstage_model::texture::TextureImage;
 use texstage_model::{StageSetup, MAX_STAGES};
 use texstage_reference::{evaluate_pixel, Derivatives, FloatArith, PixelInputs};
@@ -146,15 +146,7 @@ pub fn render_and_compare_uv(
 ) -> Comparison {
     let (vertices, count) = fullscreen_quad_uv(diffuse, specular, uv);
     let out = renderer
-        .draw(
-            prepared,
-            "test setup",
-            &vertices,
-            count,
-            size,
-            [0.0, 0.0, 0.0, 0.0],
-            1,
-        )
+        .draw(&DrawDesc::new(prepared, "test setup", &vertices, count, size))
         .unwrap_or_else(|e| panic!("render failed: {e}"));
     let (du, dv) = (uv.1[0] - uv.0[0], uv.1[1] - uv.0[1]);
     let derivatives = [Derivatives {
@@ -251,7 +243,10 @@ pub fn render_and_compare_framebuffer(
     clear: [f32; 4],
 ) -> FramebufferComparison {
     let out = renderer
-        .draw(prepared, "test setup", vertices, vertex_count, size, clear, 1)
+        .draw(&DrawDesc {
+            clear,
+            ..DrawDesc::new(prepared, "test setup", vertices, vertex_count, size)
+        })
         .unwrap_or_else(|e| panic!("render failed: {e}"));
     let dst = quantised(clear);
     let mut fb = FramebufferComparison {

@@ -9,7 +9,7 @@
 
 use texstage::pipeline_state::PipelineState;
 use texstage::render::PreparedSetup;
-use texstage::Renderer;
+use texstage::{DrawDesc, Renderer};
 use texstage_model::post_cascade::{Blend, BlendOp, CompareFunc, FogMode};
 use texstage_model::stage::{Arg, ArgSource, TextureOp};
 use texstage_model::{RenderState, StageSetup};
@@ -232,7 +232,10 @@ fn gpu_blend_pairs_match_the_reference() {
             let what = format!("blend {}({}, {})", op.d3d_name(), src.d3d_name(), dst.d3d_name());
             // Blending is pipeline state: one shader, one pipeline per blend.
             let out = r
-                .draw(&p, "blend", &gradient().0, 6, SIZE, CLEAR, 1)
+                .draw(&DrawDesc {
+                    clear: CLEAR,
+                    ..DrawDesc::new(&p, "blend", &gradient().0, 6, SIZE)
+                })
                 .expect("draws");
             assert_eq!(
                 *key.get_or_insert(out.key.clone()),

@@ -29,7 +29,7 @@
 
 use std::path::Path;
 
-use texstage::{PreparedSetup, Rendered, Renderer};
+use texstage::{DrawDesc, PreparedSetup, Rendered, Renderer};
 use texstage_model::color::d3dcolor_to_unit;
 use texstage_model::sampler::TextureFilter;
 use texstage_model::stage::Combiner;
@@ -133,7 +133,7 @@ fn draw(r: &mut Renderer, p: &PreparedSetup, what: &str, tc: Coords) -> Rendered
         let c = tc((v[0] + 1.0) / 2.0, (1.0 - v[1]) / 2.0);
         v[12..44].chunks_mut(4).for_each(|set| set.copy_from_slice(&c));
     }
-    let out = r.draw(p, what, &vertices, count, SIZE, [0.0; 4], 1);
+    let out = r.draw(&DrawDesc::new(p, what, &vertices, count, SIZE));
     out.unwrap_or_else(|e| panic!("{what}: render failed: {e}"))
 }
 

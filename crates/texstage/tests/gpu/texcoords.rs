@@ -9,7 +9,7 @@
 //! interpolation (and the per-pixel divide) is exact; pixels must be within
 //! 1/255 of both the reference and the hand value.
 
-use texstage::{PreparedSetup, Rendered, Renderer};
+use texstage::{DrawDesc, PreparedSetup, Rendered, Renderer};
 use texstage_model::sampler::TextureFilter;
 use texstage_model::stage::{Arg, ArgSource, Combiner, TextureTransform, IDENTITY};
 use texstage_model::{StageSetup, TextureImage, TextureOp, MAX_STAGES};
@@ -74,7 +74,7 @@ fn check(
         let c = tc((v[0] + 1.0) / 2.0, (1.0 - v[1]) / 2.0);
         v[12..44].chunks_mut(4).for_each(|set| set.copy_from_slice(&c));
     }
-    let out = r.draw(p, what, &vertices, count, SIZE, [0.0; 4], 1);
+    let out = r.draw(&DrawDesc::new(p, what, &vertices, count, SIZE));
     let out = out.unwrap_or_else(|e| panic!("{what}: render failed: {e}"));
     let mut worst = 0.0f32;
     for (n, got) in out.rgba8.chunks(4).enumerate() {

@@ -20,7 +20,7 @@
 //! for the reflection, the per-vertex interpolation (checked against the
 //! per-pixel formula only loosely).
 
-use texstage::{PreparedSetup, Renderer};
+use texstage::{DrawDesc, PreparedSetup, Renderer};
 use texstage_model::cube::CubeTexture;
 use texstage_model::sampler::TextureFilter;
 use texstage_model::stage::TextureTransform;
@@ -63,7 +63,7 @@ fn check(
         fb.cmp.max_error,
         want.map(|c| c * 255.0)
     );
-    let out = r.draw(p, what, &v, n, SIZE, [0.0; 4], 1).expect("renders");
+    let out = r.draw(&DrawDesc::new(p, what, &v, n, SIZE)).expect("renders");
     for py in 0..SIZE[1] {
         for px in 0..SIZE[0] {
             let cx = 2.0 * (px as f32 + 0.5) / SIZE[0] as f32 - 1.0;

@@ -8,7 +8,7 @@ use std::path::Path;
 
 use texstage::raster::{rasterize_with, RasterOptions};
 use texstage::render::DrawOptions;
-use texstage::{PreparedSetup, Rendered, Renderer};
+use texstage::{DrawDesc, PreparedSetup, Rendered, Renderer};
 use texstage_model::sampler::TextureFilter;
 use texstage_model::scene::{PixelCentre, Scene};
 use texstage_model::tss::parse_tss;
@@ -62,16 +62,11 @@ pub fn draw(r: &mut Renderer, p: &PreparedSetup, scene: &Scene, centre: PixelCen
         format: scene.format,
     };
     let clear = scene.clear.to_unit();
-    r.draw_with(
-        p,
-        "vertices.tss",
-        &drawn.data,
-        drawn.count,
-        scene.size,
+    r.draw(&DrawDesc {
         clear,
-        1,
         options,
-    )
+        ..DrawDesc::new(p, "vertices.tss", &drawn.data, drawn.count, scene.size)
+    })
     .unwrap_or_else(|e| panic!("draw fails: {e}"))
 }
 

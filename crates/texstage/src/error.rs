@@ -1,0 +1,54 @@
+//! Why a render failed: one error for every step from the scene file to
+//! the pixels, each located in the file that caused it where it can be.
+
+use texstage_model::tss::TssError;
+use texstage_shadergen::GenError;
+use texstage_vk as vk;
+
+use crate::textures::TextureError;
+
+/// Why a render failed.
+#[derive(Debug, thiserror::Error)]
+pub enum RenderError {
+    /// The scene file.
+    #[error(transparent)]
+    Scene(#[from] texstage_model::scene::SceneError),
+    /// The stage-setup file.
+    #[error(transparent)]
+    Setup(#[from] TssError),
+    /// A texture.
+    #[error(transparent)]
+    Texture(#[from] TextureError),
+    /// Shader generation; `file` is `path:line:col` where the setup wrote the state.
+    #[error("{file}: error: {error}")]
+    Shader {
+        /// The setup file, with the location of the offending state when known.
+        file: String,
+        /// The generator's error.
+        error: GenError,
+    },
+    /// A stage's sampler state the device cannot honour; `file` is
+    /// `path:line:col` where the setup wrote the state, when it did.
+    #[error("{file}: error: {error}\n  help: {}", error.help)]
+    Sampler {
+        /// The setup file, with the location of the offending state when known.
+        file: String,
+        /// What the device lacks.
+        error: crate::samplers::SamplerError,
+    },
+    /// The scene's vertices and the setup's `SetFVF` disagree; `file` is
+    /// `path:line:col` of the `SetFVF` call when the setup made one.
+    #[error("{file}: error: {error}\n  help: {}", error.help)]
+    Geometry {
+        /// The setup (or scene) file, located where it can be.
+        file: String,
+        /// What disagrees.
+        error: crate::vertices::FormatMismatch,
+    },
+    /// The Vulkan layer.
+    #[error(transparent)]
+    Vulkan(#[from] vk::VkError),
+    /// The CPU reference could not evaluate a pixel.
+    #[error(transparent)]
+    Reference(#[from] texstage_reference::ReferenceError),
+}

@@ -1,0 +1,78 @@
+//! How a draw meets its render target: the primitive and pixel-centre
+//! convention it is drawn with ([`DrawOptions`]), and the Direct3D target
+//! format's Vulkan attachment, render state and clear value.
+
+use texstage_vk as vk;
+
+/// How a draw assembles and samples its vertices, and what the target
+/// holds before it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct DrawOptions<'a> {
+    /// Triangle list or strip.
+    pub primitive: texstage_model::vertices::Primitive,
+    /// Pixel-centre convention: the default, Vulkan's half-integer
+    /// centres, is what the fullscreen-quad tests sample texel centres
+    /// with; scenes use their `api`'s (Direct3D 9: integer centres).
+    pub centre: texstage_model::scene::PixelCentre,
+    /// The target's RGBA8 contents before the draw (a later pass); `None`
+    /// clears to the clear colour.
+    pub initial_rgba8: Option<&'a [u8]>,
+    /// The render target's format.
+    pub format: texstage_model::scene::TargetFormat,
+}
+
+/// The Vulkan attachment format of a Direct3D target format: the X
+/// formats share their A format's attachment, with alpha never written.
+pub fn vk_target_format(format: texstage_model::scene::TargetFormat) -> vk::TargetFormat {
+    use texstage_model::scene::TargetFormat as F;
+    match format {
+        F::A8R8G8B8 | F::X8R8G8B8 => vk::TargetFormat::Rgba8Unorm,
+        F::R5G6B5 => vk::TargetFormat::R5G6B5Unorm,
+        F::A1R5G5B5 | F::X1R5G5B5 => vk::TargetFormat::A1R5G5B5Unorm,
+    }
+}
+
+/// `render` as a target of `format` applies it: a format without alpha
+/// (X8R8G8B8, X1R5G5B5, R5G6B5) drops written alpha, so its write mask
+/// loses ALPHA; with the clear alpha of 1 ([`target_clear`]) the
+/// destination alpha blending reads is 1, as Direct3D reads an X channel.
+pub fn target_render_state(
+    render: &texstage_model::RenderState,
+    format: texstage_model::scene::TargetFormat,
+) -> texstage_model::RenderState {
+    let mut r = *render;
+    if format.lacks_alpha() {
+        r.color_write_enable &= 0x7;
+    }
+    r
+}
+
+/// The clear colour a target of `format` stores: alpha 1 without alpha bits.
+pub fn target_clear(clear: [f32; 4], format: texstage_model::scene::TargetFormat) -> [f32; 4] {
+    if format.lacks_alpha() {
+        [clear[0], clear[1], clear[2], 1.0]
+    } else {
+        clear
+    }
+}
+
+impl DrawOptions<'_> {
+    /// The viewport shift that gives `centre` on Vulkan: half a pixel
+    /// towards +x, +y for Direct3D 9's integer centres, as DXVK corrects
+    /// its D3D9 viewports (doitsujin/dxvk#1864, `d3d9_device.cpp`
+    /// viewport "cf" offset; SPIRV-Cross#2291 recommends the same fix-up).
+    pub fn viewport_offset(&self) -> [f32; 2] {
+        match self.centre {
+            texstage_model::scene::PixelCentre::HalfIntegers => [0.0, 0.0],
+            texstage_model::scene::PixelCentre::Integers => [0.5, 0.5],
+        }
+    }
+
+    /// The Vulkan topology of `primitive`.
+    pub fn topology(&self) -> vk::Topology {
+        match self.primitive {
+            texstage_model::vertices::Primitive::TriangleList => vk::Topology::TriangleList,
+            texstage_model::vertices::Primitive::TriangleStrip => vk::Topology::TriangleStrip,
+        }
+    }
+}
