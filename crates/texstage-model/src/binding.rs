@@ -135,8 +135,8 @@ impl StageBinding {
                 };
                 std::iter::once(base).chain(below).collect()
             }
-            // A cube stage is never a bump stage's texture in any scene
-            // texstage reads; its faces are sampled as stored.
+            // Cube faces are sampled as stored: bump decoding is for 2D
+            // textures only.
             TextureKind::Cube => {
                 let below = if sampler.uses_mips() {
                     crate::cube::cube_mip_levels(&image)
