@@ -18,6 +18,7 @@ mod samplers;
 mod scene_reference;
 mod scenes;
 mod semantics;
+mod shader_cache;
 mod texcoords;
 mod texgen;
 mod textured;
