@@ -1,6 +1,6 @@
 //! Ties the layers together. The data flow of one draw:
 //!
-//! 1. scene → [`prepare_passes`] ([`crate::prepare`]): each pass's setup
+//! 1. scene → [`prepare_passes`] ([`crate::prepare`](mod@crate::prepare)): each pass's setup
 //!    loaded, its textures loaded and bound once
 //!    (`texstage_model::binding::Bindings`);
 //! 2. → key: [`texstage_shadergen::key_of`] (validate + `ShaderKey::new`
