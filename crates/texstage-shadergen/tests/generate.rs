@@ -5,11 +5,11 @@ use std::io::Write as _;
 use std::process::{Command, Stdio};
 
 use texstage_model::stage::{Arg, ArgSource, ResultTarget, TextureOp};
-use texstage_model::{StageSetup, MAX_STAGES};
+use texstage_model::{StageKinds, StageSetup, TextureKind, MAX_STAGES};
 use texstage_shadergen::key::StageTexture;
 use texstage_shadergen::{compile, Options, ShaderKey, Tier, UniformSlot, VertexInput};
 
-const ALL_BOUND: [bool; MAX_STAGES] = [true; MAX_STAGES];
+const ALL_BOUND: StageKinds = [Some(TextureKind::Flat); MAX_STAGES];
 
 fn arg(s: ArgSource) -> Arg {
     Arg::plain(s)
@@ -167,7 +167,7 @@ fn temp_is_modelled_only_when_read() {
 #[test]
 fn an_op_reading_an_unbound_texture_selects_current_and_binds_nothing() {
     let mut bound = ALL_BOUND;
-    bound[0] = false;
+    bound[0] = None;
     let shader = compile(&dot3_setup(), &bound, &Options::default()).unwrap();
     assert_eq!(shader.glsl.interface.samplers.len(), 1);
     let st = &shader.key.stages[0];
@@ -191,7 +191,7 @@ fn implicit_sampling_of_an_unbound_texture_reads_a_constant() {
         arg(ArgSource::TFactor),
         arg(ArgSource::Diffuse),
     );
-    let shader = compile(&s, &[false; MAX_STAGES], &Options::default()).unwrap();
+    let shader = compile(&s, &[None; MAX_STAGES], &Options::default()).unwrap();
     assert!(shader.glsl.interface.samplers.is_empty());
     assert_eq!(shader.key.stages[0].texture, StageTexture::Unbound);
     assert_eq!(shader.key.stages[0].color.op, TextureOp::BlendTextureAlpha);

@@ -8,10 +8,8 @@
 //! scene and counts the differences.
 
 use texstage_model::scene::Scene;
-use texstage_model::texture::TextureImage;
-use texstage_model::MAX_STAGES;
 use texstage_reference::frame::{Frame, PassInput, ReferenceDraw, Sample};
-use texstage_reference::{ReferenceError, SamplerState};
+use texstage_reference::ReferenceError;
 
 use crate::render::PreparedSetup;
 use crate::vertices::FormatMismatch;
@@ -53,15 +51,13 @@ pub enum AccuracyError {
 }
 
 /// One pass of a prepared scene as the reference draws it: the drawn
-/// vertices with texgen done on the CPU, and each stage's levels and
-/// sampler state as the GPU samples them.
+/// vertices with texgen done on the CPU, and the pass's stage bindings
+/// (built once by `prepare`, the same the GPU draw uploads).
 #[derive(Debug, Clone)]
 pub struct PassReference<'p> {
     prepared: &'p PreparedSetup,
     /// The vertices and setup the reference evaluates.
     pub draw: ReferenceDraw,
-    chains: [Option<Vec<TextureImage>>; MAX_STAGES],
-    samplers: [SamplerState; MAX_STAGES],
 }
 
 impl<'p> PassReference<'p> {
@@ -71,8 +67,6 @@ impl<'p> PassReference<'p> {
         Ok(Self {
             prepared,
             draw: ReferenceDraw::new(&prepared.setup, &geometry.data, geometry.primitive),
-            chains: std::array::from_fn(|i| prepared.chain(i)),
-            samplers: crate::samplers::reference_samplers(&prepared.setup),
         })
     }
 
@@ -97,14 +91,7 @@ impl<'p> PassReference<'p> {
         };
         let flat = draw.setup.render.shade_mode.is_flat();
         let captured = renderer
-            .capture_interpolants(
-                &draw.vertices,
-                draw.vertices.len() as u32,
-                scene.size,
-                draw.sets_read(),
-                options,
-                flat,
-            )
+            .capture_interpolants(&draw.vertices, scene.size, draw.sets_read(), options, flat)
             .map_err(Box::new)?;
         Ok(captured.samples)
     }
@@ -113,9 +100,7 @@ impl<'p> PassReference<'p> {
     pub fn input<'a>(&'a self, samples: &'a [Option<Sample>]) -> PassInput<'a> {
         PassInput {
             setup: &self.draw.setup,
-            textures: std::array::from_fn(|i| self.chains[i].as_deref()),
-            cubes: self.prepared.cubes,
-            samplers: self.samplers,
+            bindings: &self.prepared.bindings,
             samples,
         }
     }

@@ -5,15 +5,14 @@
 //! reference can evaluate exactly the pixels the GPU shaded — every covered
 //! pixel, triangle edges included, with the device's derivatives.
 
-use texstage_model::HostVertex;
-use texstage_model::MAX_STAGES;
+use texstage_model::{HostVertex, RenderState, MAX_STAGES};
 use texstage_reference::{Derivatives, PixelInputs};
 use texstage_shadergen::capture::{self, CaptureLayout, CaptureScalar, COVERED};
-use texstage_shadergen::interface::UNIFORM_BINDING;
-use texstage_shadergen::spirv::{compile_glsl, Stage};
+use texstage_shadergen::ShaderSource;
 use texstage_vk as vk;
 
-use crate::render::{DrawOptions, RenderError, Renderer};
+use crate::pipeline_state::PipelineState;
+use crate::render::{DrawOptions, PipelineKey, RenderError, Renderer};
 use texstage_reference::frame::Sample;
 
 /// Per-pixel GPU interpolants of one draw, rows top first.
@@ -42,7 +41,7 @@ impl CapturedInterpolants {
 }
 
 impl Renderer {
-    /// Draws `vertices` (assembled as `options.primitive`,
+    /// Draws all of `vertices` (assembled as `options.primitive`,
     /// pixel centres `options.centre`) with the capture shaders and reads
     /// back diffuse, specular (`flat`: the provoking vertex's, as
     /// SHADEMODE FLAT draws them), depth, and the coordinates and coarse
@@ -50,34 +49,24 @@ impl Renderer {
     pub fn capture_interpolants(
         &mut self,
         vertices: &[HostVertex],
-        vertex_count: u32,
         size: [u32; 2],
         sets: impl IntoIterator<Item = u8>,
         options: DrawOptions<'_>,
         flat: bool,
     ) -> Result<CapturedInterpolants, RenderError> {
         let layout = CaptureLayout::new(sets).with_flat_colors(flat);
-        let glsl = capture::generate(&layout);
-        let shader_error = |error| RenderError::Shader {
+        // Through the shader and pipeline caches: compiled once per layout.
+        let key = PipelineKey {
+            source: ShaderSource::Capture(layout.clone()),
+            state: PipelineState::new(&RenderState::default()),
+            topology: options.topology(),
+            format: vk::TargetFormat::Rgba8Unorm,
+        };
+        self.ensure_pipeline(&key, |error| RenderError::Shader {
             file: "interpolant capture shader".into(),
             error,
-        };
-        let vertex_spirv = compile_glsl(Stage::Vertex, &glsl.vertex).map_err(shader_error)?;
-        let fragment_spirv = compile_glsl(Stage::Fragment, &glsl.fragment).map_err(shader_error)?;
-        let attributes = crate::render::vertex_attributes(&glsl.interface.vertex_inputs);
-        let ctx = self.context();
-        let pipeline = ctx.create_pipeline(&vk::PipelineDesc {
-            name: "texstage interpolant capture",
-            vertex_spirv: &vertex_spirv,
-            fragment_spirv: &fragment_spirv,
-            vertex_stride: HostVertex::STRIDE,
-            attributes: &attributes,
-            topology: options.topology(),
-            uniform_binding: Some(UNIFORM_BINDING),
-            sampler_bindings: &[],
-            blend: None,
-            target_format: vk::TargetFormat::Rgba8Unorm,
         })?;
+        let (ctx, pipeline, _) = self.built(&key);
         let vertex_data = HostVertex::to_floats(vertices);
         let scalars = layout.scalars();
         let pixels = (size[0] * size[1]) as usize;
@@ -85,12 +74,12 @@ impl Renderer {
         for index in 0..scalars.len() {
             let select = capture::select_bytes(index);
             let out = ctx.draw(
-                &pipeline,
+                pipeline,
                 &vk::DrawInputs {
                     width: size[0],
                     height: size[1],
                     vertex_data: &vertex_data,
-                    vertex_count,
+                    vertex_count: vertices.len() as u32,
                     uniform_data: Some(&select),
                     textures: &[],
                     clear_color: [0.0; 4],

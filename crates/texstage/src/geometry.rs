@@ -96,17 +96,15 @@ pub fn view_projection(scene: &Scene) -> Mat4 {
     }
 }
 
-/// Builds the vertices (triangle list) and returns them with their
-/// count; explicit vertices (a strip expanded) without a vertex format.
-pub fn build(scene: &Scene) -> (Vec<HostVertex>, u32) {
+/// Builds the vertices (triangle list); explicit vertices (a strip
+/// expanded) without a vertex format.
+pub fn build(scene: &Scene) -> Vec<HostVertex> {
     let g = &scene.geometry;
     if let Some(primitive) = g.shape.primitive() {
         let Ok(drawn) = crate::vertices::build(scene, None) else {
             unreachable!("without a vertex format nothing can mismatch")
         };
-        let list = texstage_model::assembly::as_triangle_list(&drawn.data, primitive);
-        let count = list.len() as u32;
-        return (list, count);
+        return texstage_model::assembly::as_triangle_list(&drawn.data, primitive);
     }
     let (grid, to_world): (u32, Box<dyn Fn(f32, f32) -> Vec3>) = match g.shape {
         // Clip space directly: x, y in −1..1; the camera does not apply.
@@ -183,8 +181,7 @@ pub fn build(scene: &Scene) -> (Vec<HostVertex>, u32) {
             }
         }
     }
-    let count = data.len() as u32;
-    (data, count)
+    data
 }
 
 /// The D3DCOLOR encoding of the tangent-space light at the quad's centre
@@ -207,8 +204,8 @@ mod tests {
     #[test]
     fn fullscreen_quad_covers_clip_space_with_uv_top_left() {
         let s = scene("setup = \"a.tss\"\n");
-        let (data, n) = build(&s);
-        assert_eq!(n, 6);
+        let data = build(&s);
+        assert_eq!(data.len(), 6);
         // Vertex 0: top-left, uv (0, 0).
         assert_eq!(&data[0].position, &[-1.0, 1.0, 0.5, 1.0]);
         assert_eq!(&data[0].texcoords[0][0..2], &[0.0, 0.0]);
@@ -229,7 +226,7 @@ mod tests {
     #[test]
     fn light_along_plus_u_shifts_emboss_coordinates_along_u() {
         let s = scene("setup = \"a.tss\"\n[light]\ndirection = [1.0, 0.0, 0.0]\n[geometry]\nemboss = { set = 1, scale = 0.01 }\n");
-        let (data, _) = build(&s);
+        let data = build(&s);
         let tc0 = &data[0].texcoords[0][0..2];
         let tc1 = &data[0].texcoords[1][0..2];
         assert!((tc1[0] - tc0[0] - 0.01).abs() < 1e-6 && (tc1[1] - tc0[1]).abs() < 1e-6);
@@ -237,7 +234,7 @@ mod tests {
     #[test]
     fn short_sets_get_direct3d_missing_components() {
         let s = scene("setup = \"a.tss\"\n[geometry]\ntexcoord_sizes = [2, 1, 3]\n");
-        let (data, _) = build(&s);
+        let data = build(&s);
         // Vertex 0 (uv 0, 0): set 0 (u, v, 1, 0), set 1 (u, 1, 0, 0), set 2 (u, v, 0, 1), set 3 as is.
         assert_eq!(
             data[0].texcoords[..4].concat(),

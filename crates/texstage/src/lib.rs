@@ -4,9 +4,11 @@
 //! This crate is the glue the `texstage` binary and the GPU tests share:
 //! [`geometry`] builds a scene's generated quads, [`vertices`] its explicit
 //! vertices and the setup's vertex format, [`textures`] loads its PNGs,
-//! [`render`] runs key → shader → pipeline → draw with in-memory caches,
+//! [`prepare`](mod@prepare) loads a scene's passes and binds their textures once,
+//! [`render`] runs key → shader ([`shader_cache`]) → pipeline → draw,
+//! [`target`] and [`host_data`] are what a draw hands the device,
 //! [`pipeline_state`] maps blending and the colour write mask to Vulkan,
-//! [`samplers`] maps each stage's sampler state (and its mip chain),
+//! [`samplers`] maps each stage binding to Vulkan texture data,
 //! [`capture`] reads back the GPU's own interpolants, and [`accuracy`]
 //! measures an image against the CPU reference's frame
 //! (`texstage_reference::frame`).
@@ -15,11 +17,16 @@
 pub mod accuracy;
 pub mod cache;
 pub mod capture;
+pub mod error;
 pub mod geometry;
+pub mod host_data;
 pub mod pipeline_state;
+pub mod prepare;
 pub mod render;
 pub mod samplers;
+pub mod shader_cache;
+pub mod target;
 pub mod textures;
 pub mod vertices;
 
-pub use render::{prepare, PreparedSetup, RenderError, Rendered, Renderer};
+pub use render::{prepare, DrawDesc, PreparedSetup, RenderError, Rendered, Renderer};

@@ -36,8 +36,6 @@ pub const MISSING_SET: Vec4 = Vec4::ZERO;
 pub struct DrawGeometry {
     /// The vertices as the host uploads them.
     pub data: Vec<HostVertex>,
-    /// Number of vertices.
-    pub count: u32,
     /// List or strip.
     pub primitive: Primitive,
     /// True when the vertices were pre-transformed (`xyzrhw`, or
@@ -74,7 +72,7 @@ pub fn build(scene: &Scene, fvf: Option<&VertexFormat>) -> Result<DrawGeometry, 
             )
         }
         None => {
-            let (data, _) = crate::geometry::build(scene);
+            let data = crate::geometry::build(scene);
             // A generated quad without a camera lies in clip space with w = 1:
             // the same as screen pixels with rhw = 1, so XYZRHW may draw it.
             let flat_in_clip_space = g.shape == Shape::FullscreenQuad || scene.camera.is_none();
@@ -112,7 +110,6 @@ pub fn build(scene: &Scene, fvf: Option<&VertexFormat>) -> Result<DrawGeometry, 
         }
     }
     Ok(DrawGeometry {
-        count: vertices.len() as u32,
         data: vertices,
         primitive,
         pretransformed,
@@ -201,7 +198,7 @@ mod tests {
         ));
         let g = build(&s, None).unwrap();
         assert!(g.pretransformed);
-        assert_eq!(g.count, 3);
+        assert_eq!(g.data.len(), 3);
         // (0, 0) with rhw 0.5: w = 2, clip = (-1, 1, 0.25)·2.
         assert_eq!(&g.data[0].position, &[-2.0, 2.0, 0.5, 2.0]);
         // Diffuse defaults to white, specular to 0; set 0 (u, v, 1, 0); set 1 missing.

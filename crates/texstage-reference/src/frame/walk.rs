@@ -10,23 +10,19 @@
 
 use texstage_model::render_target::{target_clear, target_render_state};
 use texstage_model::scene::TargetFormat;
-use texstage_model::texture::TextureImage;
-use texstage_model::{RenderState, StageSetup, MAX_STAGES};
+use texstage_model::{Bindings, RenderState, StageSetup};
 
 use super::raster::Sample;
-use crate::{evaluate_pixel_kinds, FloatArith, PixelResult, ReferenceError, SamplerState};
+use crate::{evaluate_pixel, FloatArith, PixelResult, ReferenceError};
 
 /// What the reference needs to draw one pass.
 #[derive(Debug, Clone, Copy)]
 pub struct PassInput<'a> {
     /// The setup the reference evaluates ([`super::ReferenceDraw::setup`]).
     pub setup: &'a StageSetup,
-    /// Each stage's levels (level 0 first) as the GPU samples them.
-    pub textures: [Option<&'a [TextureImage]>; MAX_STAGES],
-    /// Which stages' textures are cube maps (six stacked faces).
-    pub cubes: [bool; MAX_STAGES],
-    /// Each stage's sampler state.
-    pub samplers: [SamplerState; MAX_STAGES],
+    /// What each stage samples (kind, levels, sampler state): the pass's
+    /// bindings as prepared once, the same the GPU draw uploads.
+    pub bindings: &'a Bindings,
     /// The pass's interpolants at every pixel (row-major; `None` where it
     /// covers nothing).
     pub samples: &'a [Option<Sample>],
@@ -35,11 +31,9 @@ pub struct PassInput<'a> {
 impl PassInput<'_> {
     /// The cascade and post-cascade of this pass at `sample`.
     pub fn evaluate(&self, sample: &Sample) -> Result<PixelResult, ReferenceError> {
-        evaluate_pixel_kinds::<FloatArith>(
+        evaluate_pixel::<FloatArith>(
             self.setup,
-            &self.textures,
-            &self.cubes,
-            &self.samplers,
+            self.bindings,
             &sample.inputs,
             Some(&sample.texcoord_derivatives),
         )
@@ -139,6 +133,7 @@ mod tests {
     use crate::{Derivatives, PixelInputs};
     use texstage_model::post_cascade::Blend;
     use texstage_model::stage::{Arg, ArgSource, TextureOp};
+    use texstage_model::MAX_STAGES;
 
     /// Colour and alpha SELECTARG1(DIFFUSE) under `render`.
     fn diffuse_setup(render: RenderState) -> StageSetup {
@@ -166,11 +161,10 @@ mod tests {
     }
 
     fn input<'a>(setup: &'a StageSetup, samples: &'a [Option<Sample>]) -> PassInput<'a> {
+        const UNBOUND: &Bindings = &Bindings([const { None }; MAX_STAGES]);
         PassInput {
             setup,
-            textures: [None; MAX_STAGES],
-            cubes: [false; MAX_STAGES],
-            samplers: [SamplerState::default(); MAX_STAGES],
+            bindings: UNBOUND,
             samples,
         }
     }

@@ -6,34 +6,34 @@ use anyhow::{bail, Context as _, Result};
 use texstage_model::scene::Scene;
 
 pub(crate) fn explain(file: &Path, spirv: bool) -> Result<()> {
-    let (setup, bound, cubes) = if file.extension().is_some_and(|e| e == "toml") {
+    let (setup, kinds) = if file.extension().is_some_and(|e| e == "toml") {
         let scene = Scene::load(file)?;
         let prepared = texstage::prepare(&scene)?;
-        let bound = prepared.bound();
-        (prepared.setup, bound, prepared.cubes)
+        let kinds = prepared.bindings.kinds();
+        (prepared.setup, kinds)
     } else {
         let setup = texstage_model::tss::load_tss(file)?;
-        let bound = std::array::from_fn(|i| setup.textures[i].is_some());
         // A setup file alone binds 2D textures (cubes come from a scene).
-        (setup, bound, [false; texstage_model::MAX_STAGES])
+        let kinds = texstage_model::binding::declared_kinds(&setup, &[]);
+        (setup, kinds)
     };
     for w in &setup.warnings {
         eprintln!("{w}");
     }
-    let shader = texstage_shadergen::validate(&setup)
-        .and_then(|()| {
-            let key = texstage_shadergen::ShaderKey::with_cubes(&setup, &bound, &cubes, Default::default());
-            texstage_shadergen::compile_key(key)
-        })
-        .with_context(|| format!("{}: cannot generate a shader", file.display()))?;
+    let cannot = || format!("{}: cannot generate a shader", file.display());
+    let key = texstage_shadergen::key_of(&setup, &kinds, &Default::default()).with_context(cannot)?;
+    let fetched = texstage::shader_cache::ShaderCache::new(None)
+        .get(&key.clone().into())
+        .with_context(cannot)?;
+    let shader = &fetched.shader;
     let i = &shader.glsl.interface;
-    say!("key: {}", shader.key);
+    say!("key: {key}");
     say!(
         "\nmodelled ({} of {} written stages active):",
-        shader.key.stages.len(),
+        key.stages.len(),
         setup.active_stage_count()
     );
-    for line in texstage_shadergen::modelled_stages(&shader.key) {
+    for line in texstage_shadergen::modelled_stages(&key) {
         say!("  {line}");
     }
     say!("  vertex inputs: {:?}", i.vertex_inputs);
@@ -46,7 +46,7 @@ pub(crate) fn explain(file: &Path, spirv: bool) -> Result<()> {
             .collect::<Vec<_>>()
             .join(", ")
     );
-    let dropped = texstage_shadergen::dropped_state(&setup, &shader.key);
+    let dropped = texstage_shadergen::dropped_state(&setup, &key);
     say!("\ndropped ({}):", dropped.len());
     for d in &dropped {
         say!("  {d}");
@@ -59,7 +59,7 @@ pub(crate) fn explain(file: &Path, spirv: bool) -> Result<()> {
         count(&shader.vertex_spirv),
         shader.fragment_spirv.len(),
         count(&shader.fragment_spirv),
-        shader.compile_ms
+        fetched.compile_ms()
     );
     say!("\n--- fragment shader ---\n{}", shader.glsl.fragment);
     say!("--- vertex shader ---\n{}", shader.glsl.vertex);

@@ -8,16 +8,26 @@
 //! Each direction is drawn as its own one-pixel quad with constant
 //! coordinates, so a target of n pixels tests n directions exactly.
 
-use texstage::{PreparedSetup, Renderer};
+use texstage::{DrawDesc, PreparedSetup, Renderer};
 use texstage_model::cube::CubeTexture;
-use texstage_model::sampler::TextureFilter;
+use texstage_model::sampler::{SamplerState, TextureFilter};
 use texstage_model::stage::{Arg, ArgSource, Combiner};
-use texstage_model::{HostVertex, StageSetup, TextureImage, TextureOp, MAX_STAGES};
+use texstage_model::{HostVertex, StageSetup, TextureImage, TextureKind, TextureOp, MAX_STAGES};
 
 use crate::harness::{quad_triangles, quad_vertex, render_and_compare_framebuffer, with_renderer};
 
 /// Stage 0 selects its cube texture (colour and alpha) with `filter`.
 pub fn cube_setup(cube: TextureImage, filter: TextureFilter) -> PreparedSetup {
+    cube_setup_with(cube, filter, |_| {})
+}
+
+/// [`cube_setup`] with stage 0's sampler state changed by `sampler` before
+/// the cube is bound (the binding's levels follow the sampler state).
+pub fn cube_setup_with(
+    cube: TextureImage,
+    filter: TextureFilter,
+    sampler: impl FnOnce(&mut SamplerState),
+) -> PreparedSetup {
     let mut s = StageSetup::default();
     let sel = Combiner {
         op: TextureOp::SelectArg1,
@@ -27,16 +37,15 @@ pub fn cube_setup(cube: TextureImage, filter: TextureFilter) -> PreparedSetup {
     for sampler in &mut s.samplers {
         (sampler.mag_filter, sampler.min_filter) = (filter, filter);
     }
-    let mut textures: [Option<TextureImage>; MAX_STAGES] = Default::default();
-    textures[0] = Some(cube);
-    let mut p = PreparedSetup::flat(s, textures);
-    p.cubes[0] = true;
-    p
+    sampler(&mut s.samplers[0]);
+    let mut textures: [Option<(TextureImage, TextureKind)>; MAX_STAGES] = Default::default();
+    textures[0] = Some((cube, TextureKind::Cube));
+    PreparedSetup::new(s, textures)
 }
 
 /// One one-pixel quad per direction, left to right on a `dirs.len()`×1
 /// target; every set holds (x, y, z, 1).
-pub fn direction_quads(dirs: &[[f32; 3]]) -> (Vec<HostVertex>, u32, [u32; 2]) {
+pub fn direction_quads(dirs: &[[f32; 3]]) -> (Vec<HostVertex>, [u32; 2]) {
     let n = dirs.len() as f32;
     let mut data = Vec::new();
     for (i, d) in dirs.iter().enumerate() {
@@ -50,8 +59,7 @@ pub fn direction_quads(dirs: &[[f32; 3]]) -> (Vec<HostVertex>, u32, [u32; 2]) {
         ];
         data.extend(quad_triangles(c));
     }
-    let count = data.len() as u32;
-    (data, count, [dirs.len() as u32, 1])
+    (data, [dirs.len() as u32, 1])
 }
 
 /// A cube of `size`² faces whose texel (x, y) of face f is
@@ -69,8 +77,8 @@ fn labelled_cube(size: u32) -> TextureImage {
 }
 
 fn draw(r: &mut Renderer, p: &PreparedSetup, dirs: &[[f32; 3]]) -> Vec<u8> {
-    let (v, n, size) = direction_quads(dirs);
-    r.draw(p, "cube test", &v, n, size, [0.0; 4], 1)
+    let (v, size) = direction_quads(dirs);
+    r.draw(&DrawDesc::new(p, "cube test", &v, size))
         .unwrap_or_else(|e| panic!("render failed: {e}"))
         .rgba8
 }
@@ -117,8 +125,8 @@ fn point_sampling_selects_each_face_and_its_corner_texels() {
             let want = [40 * face + 7, (85 * x) as u8, (85 * y) as u8, 255];
             assert_eq!(&got[4 * i..4 * i + 4], &want, "direction {d:?}");
         }
-        let (v, n, size) = direction_quads(&dirs);
-        let fb = render_and_compare_framebuffer(r, &p, &v, n, size, [0.0; 4]);
+        let (v, size) = direction_quads(&dirs);
+        let fb = render_and_compare_framebuffer(r, &p, &v, size, [0.0; 4]);
         assert!(
             fb.cmp.max_error <= 1.0,
             "reference differs by {}",
@@ -152,8 +160,8 @@ fn bilinear_inside_faces_matches_the_reference() {
     }
     let p = cube_setup(labelled_cube(8), TextureFilter::Linear);
     with_renderer(|r| {
-        let (v, n, size) = direction_quads(&dirs);
-        let fb = render_and_compare_framebuffer(r, &p, &v, n, size, [0.0; 4]);
+        let (v, size) = direction_quads(&dirs);
+        let fb = render_and_compare_framebuffer(r, &p, &v, size, [0.0; 4]);
         let (x, _, got, want) = fb.cmp.worst;
         assert!(
             fb.cmp.max_error <= 1.0,
@@ -184,8 +192,8 @@ fn normalisation_cube_returns_the_encoded_axis_and_matches_the_reference() {
         for (i, (d, rgb)) in axes.iter().enumerate() {
             assert_eq!(&got[4 * i..4 * i + 3], rgb, "direction {d:?}");
         }
-        let (v, n, size) = direction_quads(&dirs);
-        let fb = render_and_compare_framebuffer(r, &p, &v, n, size, [0.0; 4]);
+        let (v, size) = direction_quads(&dirs);
+        let fb = render_and_compare_framebuffer(r, &p, &v, size, [0.0; 4]);
         assert!(
             fb.cmp.max_error <= 1.0,
             "reference differs by {}",
@@ -211,8 +219,8 @@ fn bilinear_across_face_edges_and_corners_is_seamless_like_the_reference() {
     }
     let p = cube_setup(labelled_cube(8), TextureFilter::Linear);
     with_renderer(|r| {
-        let (v, n, size) = direction_quads(&dirs);
-        let fb = render_and_compare_framebuffer(r, &p, &v, n, size, [0.0; 4]);
+        let (v, size) = direction_quads(&dirs);
+        let fb = render_and_compare_framebuffer(r, &p, &v, size, [0.0; 4]);
         let (x, _, got, want) = fb.cmp.worst;
         assert!(
             fb.cmp.max_error <= 1.0,
@@ -239,9 +247,9 @@ fn light_vector_lengths(r: &mut Renderer, scene: &str, arg: ArgSource, decode: f
         args: [ArgSource::Current, arg, ArgSource::Current].map(Arg::plain),
     };
     s[1].color.op = TextureOp::Disable;
-    let (v, n) = texstage::geometry::build(&scene);
+    let v = texstage::geometry::build(&scene);
     let out = r
-        .draw(&p, "light vector", &v, n, scene.size, [0.0; 4], 1)
+        .draw(&DrawDesc::new(&p, "light vector", &v, scene.size))
         .expect("renders");
     let mut range = (f32::MAX, 0.0f32);
     for px in out.rgba8.chunks_exact(4).filter(|px| px[3] == 255) {

@@ -12,14 +12,14 @@
 //! boundaries. The reference is fed the GPU's captured interpolants and
 //! derivatives (`texstage::capture`).
 
-use texstage::{PreparedSetup, Renderer};
+use texstage::{DrawDesc, PreparedSetup, Renderer};
 use texstage_model::cube::CubeTexture;
 use texstage_model::sampler::{MipFilter, TextureFilter};
 use texstage_model::{HostVertex, TextureImage};
-use texstage_reference::{evaluate_pixel_kinds, FloatArith};
+use texstage_reference::{evaluate_pixel, FloatArith};
 
-use crate::cube::cube_setup;
-use crate::harness::{chain_refs, quad_triangles, quad_vertex, reference_chains, with_renderer};
+use crate::cube::cube_setup_with;
+use crate::harness::{quad_triangles, quad_vertex, with_renderer};
 
 /// A cube of `size`² faces (a power of two ≥ 16) whose channel c is a
 /// checkerboard of 2^c-texel squares (0 / 255), inverted on odd faces.
@@ -45,7 +45,7 @@ fn checker_cube(size: u32) -> TextureImage {
 
 /// A full-screen quad whose set 0 holds `corners` (top-left, top-right,
 /// bottom-left, bottom-right directions), interpolated across.
-fn direction_gradient(corners: [[f32; 3]; 4]) -> (Vec<HostVertex>, u32) {
+fn direction_gradient(corners: [[f32; 3]; 4]) -> Vec<HostVertex> {
     let at =
         |x: f32, y: f32, d: [f32; 3]| quad_vertex(x, y, 0.5, [1.0; 4], [0.0; 4], [d[0], d[1], d[2], 1.0]);
     let c = [
@@ -54,9 +54,7 @@ fn direction_gradient(corners: [[f32; 3]; 4]) -> (Vec<HostVertex>, u32) {
         at(-1.0, 1.0, corners[2]),
         at(1.0, 1.0, corners[3]),
     ];
-    let data = quad_triangles(c).to_vec();
-    let count = data.len() as u32;
-    (data, count)
+    quad_triangles(c).to_vec()
 }
 
 /// Per-pixel largest channel error (in 1/255) of the GPU against the
@@ -66,30 +64,21 @@ fn direction_gradient(corners: [[f32; 3]; 4]) -> (Vec<HostVertex>, u32) {
 /// rule picks the other triangle (whose plane differs by the corners'
 /// jitter) than the device's.
 fn pixel_errors(r: &mut Renderer, p: &PreparedSetup, corners: [[f32; 3]; 4], size: [u32; 2]) -> Vec<f32> {
-    let (v, n) = direction_gradient(corners);
+    let v = direction_gradient(corners);
     let out = r
-        .draw(p, "cube mip test", &v, n, size, [0.0; 4], 1)
+        .draw(&DrawDesc::new(p, "cube mip test", &v, size))
         .unwrap_or_else(|e| panic!("render failed: {e}"));
-    let chains = reference_chains(p);
-    let textures = chain_refs(&chains);
-    let samplers = texstage::samplers::reference_samplers(&p.setup);
     let samples = r
-        .capture_interpolants(&v, n, size, [0], texstage::render::DrawOptions::default(), false)
+        .capture_interpolants(&v, size, [0], texstage::render::DrawOptions::default(), false)
         .unwrap_or_else(|e| panic!("capture failed: {e}"))
         .samples;
     let mut errors = Vec::new();
     for (i, s) in samples.iter().enumerate() {
         let s = s.as_ref().expect("the quad covers the target");
-        let want = evaluate_pixel_kinds::<FloatArith>(
-            &p.setup,
-            &textures,
-            &p.cubes,
-            &samplers,
-            &s.inputs,
-            Some(&s.texcoord_derivatives),
-        )
-        .expect("reference evaluates")
-        .color;
+        let want =
+            evaluate_pixel::<FloatArith>(&p.setup, &p.bindings, &s.inputs, Some(&s.texcoord_derivatives))
+                .expect("reference evaluates")
+                .color;
         let got = &out.rgba8[4 * i..4 * i + 4];
         let err = (0..4)
             .map(|c| (f32::from(got[c]) - want[c].clamp(0.0, 1.0) * 255.0).abs())
@@ -117,9 +106,7 @@ fn pixel_errors(r: &mut Renderer, p: &PreparedSetup, corners: [[f32; 3]; 4], siz
 }
 
 fn mip_setup(cube: TextureImage, mip: MipFilter, filter: TextureFilter) -> PreparedSetup {
-    let mut p = cube_setup(cube, filter);
-    p.setup.samplers[0].mip_filter = mip;
-    p
+    cube_setup_with(cube, filter, |s| s.mip_filter = mip)
 }
 
 /// Footprints from magnified to the last level: near the +Z centre, across
@@ -175,9 +162,9 @@ fn differing_pixels(r: &mut Renderer, a: &PreparedSetup, b: &PreparedSetup) -> u
     let mut n = 0;
     for corners in GRADIENTS {
         for size in SIZES {
-            let (v, count) = direction_gradient(corners);
+            let v = direction_gradient(corners);
             let draw = |r: &mut Renderer, p: &PreparedSetup| {
-                r.draw(p, "cube mip test", &v, count, size, [0.0; 4], 1)
+                r.draw(&DrawDesc::new(p, "cube mip test", &v, size))
                     .unwrap_or_else(|e| panic!("render failed: {e}"))
                     .rgba8
             };
@@ -209,9 +196,11 @@ fn point_mips_on_a_cube_read_the_level_the_reference_reads() {
             assert!(changed > 50, "only {changed} pixels read below level 0");
         }
         // MAXMIPLEVEL 1 (no level above 1) and MIPMAPLODBIAS +1.
-        let mut p = mip_setup(checker_cube(16), MipFilter::Point, TextureFilter::Linear);
-        p.setup.samplers[0].max_mip_level = 1;
-        p.setup.samplers[0].mip_lod_bias = 1.0;
+        let p = cube_setup_with(checker_cube(16), TextureFilter::Linear, |s| {
+            s.mip_filter = MipFilter::Point;
+            s.max_mip_level = 1;
+            s.mip_lod_bias = 1.0;
+        });
         let (max, over) = worst(r, &p);
         eprintln!("cube, MAXMIPLEVEL 1, MIPMAPLODBIAS 1: max {max:.2}/255, {over} pixels over 1/255");
         assert!(max <= 1.0, "{max}/255 ({over} pixels over 1/255)");
@@ -267,9 +256,9 @@ fn a_minified_normalisation_cube_matches_the_reference() {
 /// The vector lengths a normalisation cube (decoded as (c − 128)/127)
 /// gives over `corners` on a `size` target.
 fn normal_lengths(r: &mut Renderer, p: &PreparedSetup, corners: [[f32; 3]; 4], size: [u32; 2]) -> Vec<f32> {
-    let (v, n) = direction_gradient(corners);
+    let v = direction_gradient(corners);
     let out = r
-        .draw(p, "normalisation cube", &v, n, size, [0.0; 4], 1)
+        .draw(&DrawDesc::new(p, "normalisation cube", &v, size))
         .unwrap_or_else(|e| panic!("render failed: {e}"));
     out.rgba8
         .chunks_exact(4)
@@ -347,9 +336,9 @@ fn captured_derivatives_of_all_four_components_match_the_cpu_rasteriser() {
     // those pixels are left out and counted.
     with_renderer(|r| {
         let size = [16, 16];
-        let (v, n) = direction_gradient(GRADIENTS[0]);
+        let v = direction_gradient(GRADIENTS[0]);
         let captured = r
-            .capture_interpolants(&v, n, size, [0], texstage::render::DrawOptions::default(), false)
+            .capture_interpolants(&v, size, [0], texstage::render::DrawOptions::default(), false)
             .unwrap_or_else(|e| panic!("capture failed: {e}"));
         let cpu = texstage_reference::frame::rasterize(&v, size);
         let (mut worst, mut on_edge, mut dw) = (0.0f32, 0, 0.0f32);
@@ -386,19 +375,16 @@ fn lavapipe_cube_lambda_is_a_piecewise_linear_log2_for_linear_mips() {
     // pixel away from integer λ (where the checker cannot tell).
     with_renderer(|r| {
         let p = mip_setup(checker_cube(16), MipFilter::Linear, TextureFilter::Point);
-        let chains = reference_chains(&p);
-        let textures = chain_refs(&chains);
-        let samplers = texstage::samplers::reference_samplers(&p.setup);
         let (mut probed, mut worst_fast, mut worst_exact) = (0, 0.0f64, 0.0f64);
         for corners in GRADIENTS {
             for size in SIZES {
-                let (v, n) = direction_gradient(corners);
+                let v = direction_gradient(corners);
                 let out = r
-                    .draw(&p, "cube lambda probe", &v, n, size, [0.0; 4], 1)
+                    .draw(&DrawDesc::new(&p, "cube lambda probe", &v, size))
                     .unwrap_or_else(|e| panic!("render failed: {e}"))
                     .rgba8;
                 let samples = r
-                    .capture_interpolants(&v, n, size, [0], texstage::render::DrawOptions::default(), false)
+                    .capture_interpolants(&v, size, [0], texstage::render::DrawOptions::default(), false)
                     .unwrap_or_else(|e| panic!("capture failed: {e}"))
                     .samples;
                 for (i, s) in samples.iter().enumerate() {
@@ -422,11 +408,9 @@ fn lavapipe_cube_lambda_is_a_piecewise_linear_log2_for_linear_mips() {
                         continue;
                     }
                     let k = exact.floor() as usize;
-                    let want = evaluate_pixel_kinds::<FloatArith>(
+                    let want = evaluate_pixel::<FloatArith>(
                         &p.setup,
-                        &textures,
-                        &p.cubes,
-                        &samplers,
+                        &p.bindings,
                         &s.inputs,
                         Some(&s.texcoord_derivatives),
                     )

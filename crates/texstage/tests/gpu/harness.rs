@@ -4,20 +4,35 @@
 use std::sync::Mutex;
 
 use texstage::render::PreparedSetup;
-use texstage::Renderer;
+use texstage::{DrawDesc, Renderer};
 use texstage_model::scene::TargetFormat;
 use texstage_model::texture::TextureImage;
 use texstage_model::{HostVertex, StageSetup, MAX_STAGES};
-use texstage_reference::{evaluate_pixel_lod, Derivatives, FloatArith, PixelInputs};
+use texstage_reference::{evaluate_pixel, Derivatives, FloatArith, PixelInputs};
 use texstage_vk::{ContextDesc, ValidationMode};
 
 static GPU: Mutex<()> = Mutex::new(());
+
+/// Puts llvmpipe's float-sampling request
+/// (`texstage_vk::software_sampling::exact_sampling_env`) in the
+/// environment before the first Vulkan loader of this test process opens,
+/// as the `texstage` binary does at the start of `main`. Called with the
+/// [`GPU`] lock held, so no test thread is in Vulkan meanwhile.
+pub fn request_exact_sampling() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        if let Some((name, value)) = texstage_vk::software_sampling::exact_sampling_env() {
+            std::env::set_var(name, value);
+        }
+    });
+}
 
 /// Runs `f` with a fresh renderer (validation required), then asserts the
 /// validation layer reported nothing.
 pub fn with_renderer<T>(f: impl FnOnce(&mut Renderer) -> T) -> T {
     let _guard = GPU.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
     let _ = texstage_vk::take_validation_messages();
+    request_exact_sampling();
     let desc = ContextDesc {
         device_index: None,
         validation: ValidationMode::Required,
@@ -26,7 +41,7 @@ pub fn with_renderer<T>(f: impl FnOnce(&mut Renderer) -> T) -> T {
     let mut renderer =
         Renderer::new(&desc, Default::default()).expect("open the Vulkan device with validation");
     // The tolerances assume llvmpipe's float sampling path (see
-    // texstage_vk::software_sampling); Renderer::new asks for it.
+    // texstage_vk::software_sampling), requested above.
     if renderer.device_info().driver_name == "llvmpipe" {
         use texstage_vk::software_sampling::{software_sampling, SoftwareSampling};
         let mode = software_sampling();
@@ -49,7 +64,7 @@ pub fn with_renderer<T>(f: impl FnOnce(&mut Renderer) -> T) -> T {
 
 /// A full-screen quad (two triangles), constant diffuse and specular,
 /// texture coordinates (0,0) top left to (1,1) bottom right in every set.
-pub fn fullscreen_quad(diffuse: [f32; 4], specular: [f32; 4]) -> (Vec<HostVertex>, u32) {
+pub fn fullscreen_quad(diffuse: [f32; 4], specular: [f32; 4]) -> Vec<HostVertex> {
     fullscreen_quad_uv(diffuse, specular, UNIT_UV)
 }
 
@@ -89,7 +104,7 @@ pub const UNIT_UV: UvRange = ([0.0, 0.0], [1.0, 1.0]);
 
 /// [`fullscreen_quad`] with texture coordinates `uv.0` at the top-left
 /// corner to `uv.1` at the bottom-right one (affine: no perspective).
-pub fn fullscreen_quad_uv(diffuse: [f32; 4], specular: [f32; 4], uv: UvRange) -> (Vec<HostVertex>, u32) {
+pub fn fullscreen_quad_uv(diffuse: [f32; 4], specular: [f32; 4], uv: UvRange) -> Vec<HostVertex> {
     let corner = |x: f32, y: f32| -> HostVertex {
         let (tu, tv) = (
             uv.0[0] + x * (uv.1[0] - uv.0[0]),
@@ -110,7 +125,7 @@ pub fn fullscreen_quad_uv(diffuse: [f32; 4], specular: [f32; 4], uv: UvRange) ->
         corner(0.0, 1.0),
         corner(1.0, 1.0),
     ];
-    (quad_triangles(corners).to_vec(), 6)
+    quad_triangles(corners).to_vec()
 }
 
 /// The largest per-channel difference, in 1/255 steps, between the GPU
@@ -133,17 +148,6 @@ pub fn render_and_compare(
     render_and_compare_uv(renderer, prepared, diffuse, specular, size, UNIT_UV)
 }
 
-/// Each stage's mip chain (level 0 first) as `prepared`'s sampler state
-/// makes the GPU sample it; index with [`chain_refs`].
-pub fn reference_chains(prepared: &PreparedSetup) -> [Option<Vec<TextureImage>>; MAX_STAGES] {
-    std::array::from_fn(|i| prepared.chain(i))
-}
-
-/// The chains of [`reference_chains`] as `evaluate_pixel_lod` takes them.
-pub fn chain_refs(chains: &[Option<Vec<TextureImage>>; MAX_STAGES]) -> [Option<&[TextureImage]>; MAX_STAGES] {
-    std::array::from_fn(|i| chains[i].as_deref())
-}
-
 /// [`render_and_compare`] over a quad with texture coordinates `uv`
 /// ([`fullscreen_quad_uv`]); the reference gets the stages' sampler state,
 /// mip chains and the quad's constant derivatives.
@@ -155,21 +159,10 @@ pub fn render_and_compare_uv(
     size: [u32; 2],
     uv: UvRange,
 ) -> Comparison {
-    let (vertices, count) = fullscreen_quad_uv(diffuse, specular, uv);
+    let vertices = fullscreen_quad_uv(diffuse, specular, uv);
     let out = renderer
-        .draw(
-            prepared,
-            "test setup",
-            &vertices,
-            count,
-            size,
-            [0.0, 0.0, 0.0, 0.0],
-            1,
-        )
+        .draw(&DrawDesc::new(prepared, "test setup", &vertices, size))
         .unwrap_or_else(|e| panic!("render failed: {e}"));
-    let chains = reference_chains(prepared);
-    let textures = chain_refs(&chains);
-    let samplers = texstage::samplers::reference_samplers(&prepared.setup);
     let (du, dv) = (uv.1[0] - uv.0[0], uv.1[1] - uv.0[1]);
     let derivatives = [Derivatives {
         dx: [du / size[0] as f32, 0.0, 0.0, 0.0],
@@ -193,10 +186,9 @@ pub fn render_and_compare_uv(
                 texcoords: [tc; MAX_STAGES],
                 depth: 0.5, // the quad's z / w
             };
-            let want = evaluate_pixel_lod::<FloatArith>(
+            let want = evaluate_pixel::<FloatArith>(
                 &prepared.setup,
-                &textures,
-                &samplers,
+                &prepared.bindings,
                 &inputs,
                 Some(&derivatives),
             )
@@ -256,14 +248,15 @@ pub fn render_and_compare_framebuffer(
     renderer: &mut Renderer,
     prepared: &PreparedSetup,
     vertices: &[HostVertex],
-    vertex_count: u32,
     size: [u32; 2],
     clear: [f32; 4],
 ) -> FramebufferComparison {
     let out = renderer
-        .draw(prepared, "test setup", vertices, vertex_count, size, clear, 1)
+        .draw(&DrawDesc {
+            clear,
+            ..DrawDesc::new(prepared, "test setup", vertices, size)
+        })
         .unwrap_or_else(|e| panic!("render failed: {e}"));
-    let chains = reference_chains(prepared);
     let mut fb = FramebufferComparison {
         cmp: Comparison {
             max_error: 0.0,
@@ -279,9 +272,7 @@ pub fn render_and_compare_framebuffer(
     // into the stored clear colour.
     let pass = texstage_reference::frame::PassInput {
         setup: &setup,
-        textures: chain_refs(&chains),
-        cubes: prepared.cubes,
-        samplers: texstage::samplers::reference_samplers(&prepared.setup),
+        bindings: &prepared.bindings,
         samples: &samples,
     };
     let passes = [pass];

@@ -9,7 +9,7 @@
 
 use texstage::pipeline_state::PipelineState;
 use texstage::render::PreparedSetup;
-use texstage::Renderer;
+use texstage::{DrawDesc, Renderer};
 use texstage_model::post_cascade::{Blend, BlendOp, CompareFunc, FogMode};
 use texstage_model::stage::{Arg, ArgSource, TextureOp};
 use texstage_model::{HostVertex, RenderState, StageSetup};
@@ -42,11 +42,11 @@ fn quad_between(x0: f32, x1: f32, left: Edge, right: Edge, out: &mut Vec<HostVer
 }
 
 /// A full-screen quad.
-fn quad(left: Edge, right: Edge) -> (Vec<HostVertex>, u32) {
+fn quad(left: Edge, right: Edge) -> Vec<HostVertex> {
     let mut v = Vec::new();
     quad_between(-1.0, 1.0, left, right, &mut v);
     assert_eq!(v.len(), 6);
-    (v, 6)
+    v
 }
 
 /// Stage 0: colour and alpha SELECTARG1(DIFFUSE).
@@ -61,14 +61,8 @@ fn diffuse_setup(render: RenderState) -> PreparedSetup {
     with_solid_textures(s, &[])
 }
 
-fn check(
-    r: &mut Renderer,
-    p: &PreparedSetup,
-    (v, n): &(Vec<HostVertex>, u32),
-    what: &str,
-    tol: f32,
-) -> (f32, usize) {
-    let fb = render_and_compare_framebuffer(r, p, v, *n, SIZE, CLEAR);
+fn check(r: &mut Renderer, p: &PreparedSetup, v: &[HostVertex], what: &str, tol: f32) -> (f32, usize) {
+    let fb = render_and_compare_framebuffer(r, p, v, SIZE, CLEAR);
     assert_eq!(
         fb.covered,
         (SIZE[0] * SIZE[1]) as usize,
@@ -83,7 +77,7 @@ const DIFFUSE_R: [f32; 4] = [0.3, 0.8, 0.05, 0.9];
 const SPEC_L: [f32; 4] = [0.5, 0.0, 0.3, 0.0];
 const SPEC_R: [f32; 4] = [0.05, 0.6, 0.2, 1.0];
 
-fn gradient() -> (Vec<HostVertex>, u32) {
+fn gradient() -> Vec<HostVertex> {
     quad((0.0, DIFFUSE_L, SPEC_L), (1.0, DIFFUSE_R, SPEC_R))
 }
 
@@ -144,7 +138,8 @@ fn gpu_alpha_test_every_func_at_the_boundary() {
             );
             column += width;
         }
-        let geometry = (v, 30);
+        assert_eq!(v.len(), 30, "five bands of two triangles");
+        let geometry = v;
         let mut worst: f32 = 0.0;
         for &func in CompareFunc::ALL {
             let p = diffuse_setup(RenderState {
@@ -223,7 +218,10 @@ fn gpu_blend_pairs_match_the_reference() {
             let what = format!("blend {}({}, {})", op.d3d_name(), src.d3d_name(), dst.d3d_name());
             // Blending is pipeline state: one shader, one pipeline per blend.
             let out = r
-                .draw(&p, "blend", &gradient().0, 6, SIZE, CLEAR, 1)
+                .draw(&DrawDesc {
+                    clear: CLEAR,
+                    ..DrawDesc::new(&p, "blend", &gradient(), SIZE)
+                })
                 .expect("draws");
             assert_eq!(
                 *key.get_or_insert(out.key.clone()),

@@ -29,13 +29,13 @@
 
 use std::path::Path;
 
-use texstage::{PreparedSetup, Rendered, Renderer};
+use texstage::{DrawDesc, PreparedSetup, Rendered, Renderer};
 use texstage_model::color::d3dcolor_to_unit;
 use texstage_model::sampler::TextureFilter;
 use texstage_model::stage::Combiner;
 use texstage_model::tss::parse_tss;
 use texstage_model::{Arg, ArgSource, ResultTarget, StageSetup, TextureImage, TextureOp, MAX_STAGES};
-use texstage_reference::{evaluate_pixel, FloatArith, PixelInputs, SamplerState, UNBOUND_TEXTURE};
+use texstage_reference::{evaluate_pixel, FloatArith, PixelInputs, UNBOUND_TEXTURE};
 use texstage_shadergen::key::{StageTexture, UNBOUND_TEXTURE_RGBA};
 
 use crate::harness::{assert_within, fullscreen_quad, render_and_compare, with_renderer};
@@ -127,12 +127,12 @@ fn assert_pixels(out: &Rendered, what: &str, who: &str, want: Want) {
 /// Draws `p` on a full-screen quad whose every coordinate set is `tc(u, v)`
 /// (affine in u and v, so interpolation is exact).
 fn draw(r: &mut Renderer, p: &PreparedSetup, what: &str, tc: Coords) -> Rendered {
-    let (mut vertices, count) = fullscreen_quad(DIFFUSE, SPECULAR);
+    let mut vertices = fullscreen_quad(DIFFUSE, SPECULAR);
     for v in &mut vertices {
         let c = tc((v.position[0] + 1.0) / 2.0, (1.0 - v.position[1]) / 2.0);
         v.texcoords = [c; 8];
     }
-    let out = r.draw(p, what, &vertices, count, SIZE, [0.0; 4], 1);
+    let out = r.draw(&DrawDesc::new(p, what, &vertices, SIZE));
     out.unwrap_or_else(|e| panic!("{what}: render failed: {e}"))
 }
 
@@ -148,7 +148,6 @@ fn check(r: &mut Renderer, p: &PreparedSetup, what: &str, want: Want) -> Rendere
 /// [`check`] with coordinates `tc(u, v)`, the reference evaluated here.
 fn check_tc(r: &mut Renderer, p: &PreparedSetup, what: &str, tc: Coords, want: Want) -> Rendered {
     let out = draw(r, p, what, tc);
-    let textures: [Option<&TextureImage>; MAX_STAGES] = std::array::from_fn(|i| p.textures[i].as_ref());
     let reference = |x: i32, y: i32| {
         let at = |i: i32, n: u32| (i as f32 + 0.5) / n as f32;
         let texcoords = [tc(at(x, SIZE[0]), at(y, SIZE[1])); MAX_STAGES];
@@ -158,8 +157,7 @@ fn check_tc(r: &mut Renderer, p: &PreparedSetup, what: &str, tc: Coords, want: W
             texcoords,
             ..PixelInputs::default()
         };
-        let samplers = [SamplerState::default(); MAX_STAGES];
-        let px = evaluate_pixel::<FloatArith>(&p.setup, &textures, &samplers, &inputs);
+        let px = evaluate_pixel::<FloatArith>(&p.setup, &p.bindings, &inputs, None);
         px.expect("reference evaluates").color
     };
     assert_pixels(&out, what, "the reference", &reference);

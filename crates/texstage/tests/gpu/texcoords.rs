@@ -9,11 +9,11 @@
 //! interpolation (and the per-pixel divide) is exact; pixels must be within
 //! 1/255 of both the reference and the hand value.
 
-use texstage::{PreparedSetup, Rendered, Renderer};
+use texstage::{DrawDesc, PreparedSetup, Rendered, Renderer};
 use texstage_model::sampler::TextureFilter;
 use texstage_model::stage::{Arg, ArgSource, Combiner, TextureTransform, IDENTITY};
 use texstage_model::{StageSetup, TextureImage, TextureOp, MAX_STAGES};
-use texstage_reference::{evaluate_pixel, FloatArith, PixelInputs, SamplerState};
+use texstage_reference::{evaluate_pixel, FloatArith, PixelInputs};
 
 use crate::harness::{fullscreen_quad, with_renderer};
 
@@ -68,14 +68,13 @@ fn check(
     tc: &dyn Fn(f32, f32) -> [f32; 4],
     want: &dyn Fn(i32, i32) -> [f32; 4],
 ) -> Rendered {
-    let (mut vertices, count) = fullscreen_quad([1.0; 4], [0.0; 4]);
+    let mut vertices = fullscreen_quad([1.0; 4], [0.0; 4]);
     for v in &mut vertices {
         let c = tc((v.position[0] + 1.0) / 2.0, (1.0 - v.position[1]) / 2.0);
         v.texcoords = [c; 8];
     }
-    let out = r.draw(p, what, &vertices, count, SIZE, [0.0; 4], 1);
+    let out = r.draw(&DrawDesc::new(p, what, &vertices, SIZE));
     let out = out.unwrap_or_else(|e| panic!("{what}: render failed: {e}"));
-    let textures: [Option<&TextureImage>; MAX_STAGES] = std::array::from_fn(|i| p.textures[i].as_ref());
     let mut worst = 0.0f32;
     for (n, got) in out.rgba8.chunks(4).enumerate() {
         let (x, y) = ((n as u32 % out.width) as i32, (n as u32 / out.width) as i32);
@@ -85,8 +84,7 @@ fn check(
             texcoords: [tc(at(x, SIZE[0]), at(y, SIZE[1])); MAX_STAGES],
             ..PixelInputs::default()
         };
-        let samplers = [SamplerState::default(); MAX_STAGES];
-        let px = evaluate_pixel::<FloatArith>(&p.setup, &textures, &samplers, &inputs);
+        let px = evaluate_pixel::<FloatArith>(&p.setup, &p.bindings, &inputs, None);
         let reference = px.expect("reference evaluates").color;
         for (who, w) in [("the reference", reference), ("Direct3D", want(x, y))] {
             for c in 0..4 {

@@ -20,7 +20,7 @@
 //! for the reflection, the per-vertex interpolation (checked against the
 //! per-pixel formula only loosely).
 
-use texstage::{PreparedSetup, Renderer};
+use texstage::{DrawDesc, PreparedSetup, Renderer};
 use texstage_model::cube::CubeTexture;
 use texstage_model::sampler::TextureFilter;
 use texstage_model::stage::TextureTransform;
@@ -54,8 +54,8 @@ fn check(
     hand: &dyn Fn(f32, f32) -> [f32; 3],
     tolerance: f32,
 ) {
-    let (v, n) = fullscreen_quad([1.0; 4], [0.0; 4]);
-    let fb = render_and_compare_framebuffer(r, p, &v, n, SIZE, [0.0; 4]);
+    let v = fullscreen_quad([1.0; 4], [0.0; 4]);
+    let fb = render_and_compare_framebuffer(r, p, &v, SIZE, [0.0; 4]);
     let (x, y, got, want) = fb.cmp.worst;
     assert!(
         fb.cmp.max_error <= 1.0,
@@ -63,7 +63,7 @@ fn check(
         fb.cmp.max_error,
         want.map(|c| c * 255.0)
     );
-    let out = r.draw(p, what, &v, n, SIZE, [0.0; 4], 1).expect("renders");
+    let out = r.draw(&DrawDesc::new(p, what, &v, SIZE)).expect("renders");
     for py in 0..SIZE[1] {
         for px in 0..SIZE[0] {
             let cx = 2.0 * (px as f32 + 0.5) / SIZE[0] as f32 - 1.0;
@@ -136,7 +136,7 @@ fn texgen_feeds_a_2d_stage_through_a_count2_matrix() {
     let m = [
         0.5, 0.0, 0.0, 0.0, 0.0, -0.5, 0.0, 0.0, 0.5, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
     ];
-    let mut p = texgen_setup(
+    let p = texgen_setup(
         TexGen::CameraSpacePosition,
         TextureTransform { flags: 2, matrix: m },
     );
@@ -144,8 +144,9 @@ fn texgen_feeds_a_2d_stage_through_a_count2_matrix() {
     tex.rgba8 = (0..16u8)
         .flat_map(|i| [i * 16, 255 - i * 16, 7 * i, 255])
         .collect();
-    p.textures[0] = Some(tex);
-    p.cubes[0] = false;
+    let mut textures: [Option<texstage_model::TextureImage>; texstage_model::MAX_STAGES] = Default::default();
+    textures[0] = Some(tex);
+    let p = PreparedSetup::flat(p.setup, textures);
     let texel = |x: f32, y: f32| {
         let (px, py) = (((x + 1.0) * 8.0) as u32, ((1.0 - y) * 8.0) as u32);
         let i = (py / 4 * 4 + px / 4) as f32;
