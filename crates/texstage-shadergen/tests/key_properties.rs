@@ -221,6 +221,10 @@ proptest! {
         let (mut after_setup, mut after_bound) = (setup.clone(), bound);
         for m in &mutations {
             if apply_dead(&mut after_setup, &mut after_bound, m) {
+                // Unbinding a stage whose op takes TEXTURE in a slot the op
+                // never reads (PREMODULATE's ARG2) is not dead: the op then
+                // runs as SELECTARG1(CURRENT) (`as_run`), as in the live test.
+                prop_assume!(as_run(&after_setup, &after_bound) == after_setup);
                 let after = key(&after_setup, &after_bound);
                 prop_assert_eq!(&before, &after, "{:?} changed the key\n{}\n{}", m, before, after);
             }
