@@ -23,6 +23,8 @@
 pub mod color;
 pub mod cube;
 pub mod diag;
+#[cfg(test)]
+mod doc_blocks;
 pub mod dxt;
 pub mod format;
 pub mod fvf;

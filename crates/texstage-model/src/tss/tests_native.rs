@@ -8,25 +8,11 @@ use super::{detect_syntax, Syntax};
 use crate::setup::StateRef;
 use crate::stage::{Arg, ArgSource, ResultTarget, TextureOp};
 
-/// The `n`th ```` ```text ```` block of the module documentation.
+/// The `n`th code block of `docs/tss-format.md`, the module documentation
+/// (0: the Direct3D example, 1: the native one, 6: native render state).
 pub(super) fn doc_block(n: usize) -> String {
-    let mut blocks = Vec::new();
-    let mut current: Option<Vec<&str>> = None;
-    for line in include_str!("mod.rs").lines() {
-        let Some(doc) = line.strip_prefix("//!") else {
-            continue;
-        };
-        let doc = doc.strip_prefix(' ').unwrap_or(doc);
-        if doc.starts_with("```") {
-            match current.take() {
-                Some(b) => blocks.push(b.join("\n")),
-                None => current = Some(Vec::new()),
-            }
-        } else if let Some(b) = current.as_mut() {
-            b.push(doc);
-        }
-    }
-    blocks.get(n).cloned().unwrap_or_default()
+    let blocks = crate::doc_blocks::fenced_blocks(include_str!("../../../../docs/tss-format.md"));
+    blocks.get(n).map(|(.., body)| body.clone()).unwrap_or_default()
 }
 
 #[test]

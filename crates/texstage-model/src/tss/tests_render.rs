@@ -298,7 +298,7 @@ stage 0 { color = diffuse }
 
 #[test]
 fn the_documented_render_state_example_parses() {
-    let doc = super::tests_native::doc_block(2);
+    let doc = super::tests_native::doc_block(6);
     assert!(doc.contains("alphatest"), "{doc}");
     let s = parse_ok(&doc);
     assert!(s.warnings.is_empty(), "{:?}", s.warnings);

@@ -1,0 +1,377 @@
+//! Turns the raw scene ([`super::raw`]) into the checked [`Scene`]: ranges,
+//! finite floats, keys that do not apply to the shape, texture entries,
+//! the pass count. Every error is located at the span of the value it is
+//! about (or at the key that value is written under, for a key that must
+//! not be there), with a help line; nothing is located by searching the
+//! text.
+
+use std::ops::Range;
+use std::path::Path;
+
+use toml::Spanned;
+
+use super::geometry::{EmbossOffset, Geometry, MAX_DIVISIONS};
+use super::raw::{RawCamera, RawGeometry, RawLight, RawPass, RawScene, RawTextures};
+use super::value::{ColorValue, HexColor};
+use super::view::{Camera, Light};
+use super::{line_col, Pass, Scene, SceneError, MAX_PASSES};
+use crate::diag::{Diagnostic, Severity, SourceLocation};
+use crate::scene_texture::TextureSource;
+use crate::texture::MAX_TEXTURE_DIMENSION;
+
+/// The scene text being checked and the file it names in errors.
+pub(super) struct Checker<'a> {
+    text: &'a str,
+    file: &'a Path,
+}
+
+/// Where the key of a `key = value` pair starts, given where its value
+/// starts; the value's own start when no `key =` precedes it (a table
+/// header, an array element).
+fn key_start(text: &str, value_start: usize) -> usize {
+    let before = text[..value_start].trim_end_matches([' ', '\t']);
+    let Some(lhs) = before.strip_suffix('=') else {
+        return value_start;
+    };
+    let lhs = lhs.trim_end_matches([' ', '\t']);
+    let key_len: usize = lhs
+        .chars()
+        .rev()
+        .take_while(|c| !c.is_whitespace() && !matches!(c, '{' | ','))
+        .map(char::len_utf8)
+        .sum();
+    lhs.len() - key_len
+}
+
+impl<'a> Checker<'a> {
+    pub(super) fn new(text: &'a str, file: &'a Path) -> Self {
+        Self { text, file }
+    }
+
+    /// An error at byte `offset` of the text.
+    pub(super) fn error_at(&self, offset: usize, message: String, help: impl Into<String>) -> SceneError {
+        let (line, col) = line_col(self.text, offset);
+        SceneError::Invalid(Diagnostic {
+            severity: Severity::Error,
+            location: SourceLocation::new(self.file, line, col),
+            message,
+            help: Some(help.into()),
+        })
+    }
+
+    /// An error about the value written at `span`.
+    fn at_value(&self, span: Range<usize>, message: String, help: impl Into<String>) -> SceneError {
+        self.error_at(span.start, message, help)
+    }
+
+    /// An error about the key the value at `span` is written under.
+    fn at_key(&self, span: Range<usize>, message: String, help: impl Into<String>) -> SceneError {
+        self.error_at(key_start(self.text, span.start), message, help)
+    }
+
+    /// Fails at `span` when one of `values` is NaN or infinite.
+    fn finite(&self, key: &str, span: Range<usize>, values: &[f32]) -> Result<(), SceneError> {
+        match values.iter().find(|v| !v.is_finite()) {
+            Some(v) => Err(self.at_value(
+                span,
+                format!("{key} holds a non-finite value ({v})"),
+                "write a finite number",
+            )),
+            None => Ok(()),
+        }
+    }
+
+    /// An optional array of floats, checked finite, or `default`.
+    fn floats<const N: usize>(
+        &self,
+        key: &str,
+        value: &Option<Spanned<[f32; N]>>,
+        default: [f32; N],
+    ) -> Result<[f32; N], SceneError> {
+        let Some(v) = value else { return Ok(default) };
+        self.finite(key, v.span(), v.get_ref())?;
+        Ok(*v.get_ref())
+    }
+
+    /// An optional float, checked finite, or `default`.
+    fn float(&self, key: &str, value: &Option<Spanned<f32>>, default: f32) -> Result<f32, SceneError> {
+        let Some(v) = value else { return Ok(default) };
+        self.finite(key, v.span(), &[*v.get_ref()])?;
+        Ok(*v.get_ref())
+    }
+
+    /// An optional colour, its floats checked finite, or `default`.
+    fn colour(
+        &self,
+        key: &str,
+        value: &Option<Spanned<ColorValue>>,
+        default: ColorValue,
+    ) -> Result<ColorValue, SceneError> {
+        let Some(v) = value else { return Ok(default) };
+        self.finite(key, v.span(), &v.get_ref().to_unit())?;
+        Ok(*v.get_ref())
+    }
+
+    /// The whole scene; `base_dir` and `file` are filled by the caller.
+    pub(super) fn scene(&self, raw: RawScene) -> Result<Scene, SceneError> {
+        let size = match &raw.size {
+            None => [256, 256],
+            Some(s) => {
+                let [w, h] = *s.get_ref();
+                if w == 0 || h == 0 || w > MAX_TEXTURE_DIMENSION || h > MAX_TEXTURE_DIMENSION {
+                    return Err(self.at_value(
+                        s.span(),
+                        format!("render-target size {w}x{h} is out of range"),
+                        format!("use 1..={MAX_TEXTURE_DIMENSION} for width and height"),
+                    ));
+                }
+                [w, h]
+            }
+        };
+        let clear = self.colour("clear", &raw.clear, ColorValue::Hex(HexColor(0xff00_0000)))?;
+        let geometry = self.geometry(raw.geometry.as_ref())?;
+        let camera = raw.camera.as_ref().map(|c| self.camera(c)).transpose()?;
+        let light = raw
+            .light
+            .as_ref()
+            .map_or(Ok(Light::default()), |l| self.light(l))?;
+        let texture_sources = self.textures(&raw.textures)?;
+        if let Some(extra) = raw.passes.get(MAX_PASSES) {
+            return Err(self.at_value(
+                extra.span(),
+                format!("{} passes; texstage draws at most {MAX_PASSES}", raw.passes.len()),
+                "merge passes, or split the scene",
+            ));
+        }
+        let further_passes = raw
+            .passes
+            .iter()
+            .map(|p| self.pass(p.get_ref()))
+            .collect::<Result<_, _>>()?;
+        Ok(Scene {
+            setup: raw.setup,
+            size,
+            clear,
+            api: raw.api,
+            format: raw.format,
+            geometry,
+            camera,
+            light,
+            texture_sources,
+            further_passes,
+            base_dir: Default::default(),
+            file: Default::default(),
+        })
+    }
+
+    fn pass(&self, raw: &RawPass) -> Result<Pass, SceneError> {
+        Ok(Pass {
+            setup: raw.setup.clone(),
+            geometry: raw
+                .geometry
+                .as_ref()
+                .map(|g| self.geometry(Some(g)))
+                .transpose()?,
+            texture_sources: self.textures(&raw.textures)?,
+        })
+    }
+
+    /// A `[geometry]` table (absent: the defaults).
+    fn geometry(&self, raw: Option<&Spanned<RawGeometry>>) -> Result<Geometry, SceneError> {
+        let d = Geometry::default();
+        let Some(raw) = raw else { return Ok(d) };
+        let g = raw.get_ref();
+        let divisions = match &g.divisions {
+            None => d.divisions,
+            Some(v) => {
+                let n = *v.get_ref();
+                if n == 0 || n > MAX_DIVISIONS {
+                    return Err(self.at_value(
+                        v.span(),
+                        format!("divisions = {n} is out of range"),
+                        format!("use 1..={MAX_DIVISIONS}"),
+                    ));
+                }
+                n
+            }
+        };
+        let emboss = match &g.emboss {
+            None => None,
+            Some(e) => {
+                let e = e.get_ref();
+                let set = *e.set.get_ref();
+                if set == 0 || usize::from(set) >= crate::MAX_STAGES {
+                    return Err(self.at_value(
+                        e.set.span(),
+                        format!("emboss set {set} is out of range"),
+                        "use a texture-coordinate set 1..=7",
+                    ));
+                }
+                let scale = self.float("scale", &Some(e.scale.clone()), 0.0)?;
+                Some(EmbossOffset { set, scale })
+            }
+        };
+        let light_in_texcoord = match &g.light_in_texcoord {
+            Some(s) if *s.get_ref() > 7 => {
+                return Err(self.at_value(
+                    s.span(),
+                    format!("light_in_texcoord = {} is not a coordinate set", s.get_ref()),
+                    "use a set from 0 to 7",
+                ))
+            }
+            s => s.as_ref().map(|s| *s.get_ref()),
+        };
+        let geometry = Geometry {
+            shape: g.shape.as_ref().map_or(d.shape, |s| *s.get_ref()),
+            divisions,
+            extent: self.float("extent", &g.extent, d.extent)?,
+            diffuse: self.colour("diffuse", &g.diffuse, d.diffuse)?,
+            specular: self.colour("specular", &g.specular, d.specular)?,
+            uv_scale: self.floats("uv_scale", &g.uv_scale, d.uv_scale)?,
+            light_in_diffuse: g.light_in_diffuse.as_ref().is_some_and(|v| *v.get_ref()),
+            emboss,
+            rotate_deg: self.floats("rotate_deg", &g.rotate_deg, d.rotate_deg)?,
+            texcoord_sizes: g
+                .texcoord_sizes
+                .as_ref()
+                .map_or(d.texcoord_sizes, |v| *v.get_ref()),
+            vertices: g.vertices.iter().map(|v| v.get_ref().clone()).collect(),
+            light_in_texcoord,
+        };
+        self.vertices(raw, &geometry)?;
+        Ok(geometry)
+    }
+
+    /// The explicit vertices against the shape, located at the vertex (or
+    /// the key) the problem is about.
+    fn vertices(&self, raw: &Spanned<RawGeometry>, geometry: &Geometry) -> Result<(), SceneError> {
+        let g = raw.get_ref();
+        let Some(primitive) = geometry.shape.primitive() else {
+            if let Some(v) = g.vertices.first() {
+                return Err(self.at_value(
+                    v.span(),
+                    format!("vertices are given but shape is {:?}", geometry.shape),
+                    "set shape = \"triangles\" or \"strip\" to draw them",
+                ));
+            }
+            return Ok(());
+        };
+        // Only a written shape has a primitive, so its span is there.
+        let shape_span = g.shape.as_ref().map_or(raw.span(), Spanned::span);
+        let generated_only = [
+            (
+                "light_in_diffuse",
+                g.light_in_diffuse
+                    .as_ref()
+                    .filter(|v| *v.get_ref())
+                    .map(Spanned::span),
+            ),
+            ("emboss", g.emboss.as_ref().map(Spanned::span)),
+            (
+                "texcoord_sizes",
+                g.texcoord_sizes
+                    .as_ref()
+                    .filter(|v| *v.get_ref() != Default::default())
+                    .map(Spanned::span),
+            ),
+            (
+                "rotate_deg",
+                g.rotate_deg
+                    .as_ref()
+                    .filter(|v| *v.get_ref() != [0.0; 3])
+                    .map(Spanned::span),
+            ),
+        ];
+        if let Some((key, Some(span))) = generated_only.into_iter().find(|(_, s)| s.is_some()) {
+            return Err(self.at_key(
+                span,
+                format!("{key} applies to generated quads, not to explicit vertices"),
+                "give each vertex its own colours and coordinates (tex = [[u, v], ...])",
+            ));
+        }
+        if geometry.vertices.is_empty() {
+            return Err(self.at_key(
+                shape_span,
+                format!("shape {:?} needs [[geometry.vertices]]", geometry.shape),
+                "add vertices: [[geometry.vertices]] with xyzrhw = [x, y, z, rhw] or position = [x, y, z]",
+            ));
+        }
+        crate::vertices::check_vertices(&geometry.vertices, primitive).map_err(|p| match p.vertex {
+            Some(i) => self.at_value(g.vertices[i].span(), p.message, p.help),
+            None => self.at_key(shape_span.clone(), p.message, p.help),
+        })
+    }
+
+    fn camera(&self, raw: &Spanned<RawCamera>) -> Result<Camera, SceneError> {
+        let c = raw.get_ref();
+        self.finite("camera", c.eye.span(), c.eye.get_ref())?;
+        let fov_y_deg = self.float("fov_y_deg", &c.fov_y_deg, 45.0)?;
+        if let Some(f) = c
+            .fov_y_deg
+            .as_ref()
+            .filter(|_| !(1.0..=179.0).contains(&fov_y_deg))
+        {
+            return Err(self.at_value(
+                f.span(),
+                format!("fov_y_deg = {fov_y_deg} is out of range"),
+                "use 1..=179 degrees",
+            ));
+        }
+        Ok(Camera {
+            eye: *c.eye.get_ref(),
+            target: self.floats("camera", &c.target, [0.0; 3])?,
+            up: self.floats("camera", &c.up, [0.0, 1.0, 0.0])?,
+            fov_y_deg,
+        })
+    }
+
+    fn light(&self, raw: &Spanned<RawLight>) -> Result<Light, SceneError> {
+        let l = raw.get_ref();
+        let position = l
+            .position
+            .as_ref()
+            .map(|_| self.floats("light", &l.position, [0.0; 3]));
+        let direction = l
+            .direction
+            .as_ref()
+            .map(|_| self.floats("light", &l.direction, [0.0; 3]));
+        if position.is_some() && direction.is_some() {
+            return Err(self.at_value(
+                raw.span(),
+                "the light has both a position and a direction".into(),
+                "keep one of them",
+            ));
+        }
+        Ok(Light {
+            position: position.transpose()?,
+            direction: direction.transpose()?,
+            tfactor: l.tfactor,
+            space: l.space,
+        })
+    }
+
+    /// A `[textures]` table (the scene's or a pass's), checked and decoded,
+    /// by stage.
+    fn textures(&self, raw: &RawTextures) -> Result<Vec<(usize, TextureSource)>, SceneError> {
+        let mut out = Vec::with_capacity(raw.len());
+        for (key, entry) in raw {
+            let stage = match key.parse::<usize>() {
+                Ok(n) if n < crate::MAX_STAGES => n,
+                // Point at the entry itself (its value's span).
+                _ => {
+                    return Err(self.at_value(
+                        entry.span(),
+                        format!("texture key {key:?} is not a stage index"),
+                        "use \"0\" to \"7\"",
+                    ))
+                }
+            };
+            let source = entry.get_ref().resolve().map_err(|e| {
+                let span = e.span.unwrap_or(entry.span());
+                self.at_value(span, e.message, e.help)
+            })?;
+            out.push((stage, source));
+        }
+        Ok(out)
+    }
+}

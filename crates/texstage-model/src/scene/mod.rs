@@ -1,0 +1,222 @@
+#![doc = include_str!("../../../../docs/scene-format.md")]
+//!
+//! # In the code
+//!
+//! [`Scene::parse`] reads the text into a private serde form (`raw`,
+//! every value that can be wrong kept with its span), which `check` turns
+//! into the checked [`Scene`]; every error is located at its own value.
+//! The parts: [`geometry`] ([`Geometry`], [`Shape`]), [`view`] ([`Camera`],
+//! [`Light`]), [`target`] ([`TargetFormat`], [`Api`]), [`value`]
+//! ([`ColorValue`]); texture entries are [`crate::scene_texture`].
+//! [`Scene::passes`] lists what each pass draws with.
+
+mod check;
+pub mod geometry;
+mod raw;
+pub mod target;
+pub mod value;
+pub mod view;
+
+#[cfg(test)]
+mod tests;
+
+use std::path::{Path, PathBuf};
+
+use crate::diag::{Diagnostic, Severity, SourceLocation};
+use crate::scene_texture::TextureSource;
+
+pub use geometry::{EmbossOffset, Geometry, Shape, MAX_DIVISIONS};
+pub use target::{Api, PixelCentre, TargetFormat};
+pub use value::{ColorValue, HexColor};
+pub use view::{Camera, Light, LightSpace};
+
+/// A further pass (`[[passes]]`), checked: drawn after the scene's own
+/// setup into the same framebuffer, blended by its own render state, with
+/// its own geometry (or the scene's) and its own texture overrides.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub struct Pass {
+    /// The pass's stage-setup file, relative to the scene file.
+    pub setup: PathBuf,
+    /// `[passes.geometry]`; `None` draws the scene's `[geometry]`.
+    pub geometry: Option<Geometry>,
+    /// The pass's `textures`, by stage, in every form the scene's own
+    /// `[textures]` accepts, overriding the pass setup's `SetTexture`.
+    pub texture_sources: Vec<(usize, TextureSource)>,
+}
+
+/// What one pass draws with: its setup, its geometry and its texture
+/// overrides (see [`Scene::passes`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PassSpec<'a> {
+    /// 0 for the scene's own setup, n for the n-th `[[passes]]` entry.
+    pub index: usize,
+    /// The stage-setup file, resolved against the scene's directory.
+    pub setup_path: PathBuf,
+    /// The geometry the pass draws: its own, or the scene's.
+    pub geometry: &'a Geometry,
+    /// Texture overrides by stage (paths relative to the scene file).
+    pub texture_sources: &'a [(usize, TextureSource)],
+}
+
+/// A parsed and checked scene file. Only [`Scene::parse`] (and
+/// [`Scene::load`]) make one; every float in it is finite, every range
+/// checked, every texture entry decoded.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub struct Scene {
+    /// The stage-setup file, relative to the scene file.
+    pub setup: PathBuf,
+    /// Render-target size `[width, height]`.
+    pub size: [u32; 2],
+    /// Clear colour.
+    pub clear: ColorValue,
+    /// The API whose pixel-centre convention the scene follows (default `"d3d9"`).
+    pub api: Api,
+    /// The render target's format (default `"A8R8G8B8"`).
+    pub format: TargetFormat,
+    /// Geometry.
+    pub geometry: Geometry,
+    /// Camera; `None` draws the geometry in clip space.
+    pub camera: Option<Camera>,
+    /// The light.
+    pub light: Light,
+    /// The scene's `[textures]` by stage, overriding the setup's
+    /// `SetTexture` ([`crate::scene_texture`]).
+    pub texture_sources: Vec<(usize, TextureSource)>,
+    /// The `[[passes]]` after the scene's own setup (the first pass,
+    /// which clears the target); each loads what the earlier ones drew.
+    pub further_passes: Vec<Pass>,
+    /// The directory of the scene file.
+    pub base_dir: PathBuf,
+    /// The scene file.
+    pub file: PathBuf,
+}
+
+/// The most `[[passes]]` a scene may list.
+pub const MAX_PASSES: usize = 8;
+
+/// A scene file could not be loaded.
+#[derive(Debug, thiserror::Error)]
+pub enum SceneError {
+    /// The file could not be read.
+    #[error("{path}: cannot read scene: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The error.
+        source: std::io::Error,
+    },
+    /// The file is malformed or holds an invalid value.
+    #[error("{0}")]
+    Invalid(Diagnostic),
+}
+
+/// Converts a byte offset in `text` to a 1-based line and column.
+pub fn line_col(text: &str, offset: usize) -> (u32, u32) {
+    let mut line = 1u32;
+    let mut col = 1u32;
+    for (i, ch) in text.char_indices() {
+        if i >= offset {
+            break;
+        }
+        if ch == '\n' {
+            line += 1;
+            col = 1;
+        } else {
+            col += 1;
+        }
+    }
+    (line, col)
+}
+
+impl Scene {
+    /// Reads and checks a scene file.
+    pub fn load(path: &Path) -> Result<Scene, SceneError> {
+        let text = std::fs::read_to_string(path).map_err(|source| SceneError::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        Self::parse(&text, path)
+    }
+
+    /// Parses scene text; `path` names it in errors and is the base for relative paths.
+    pub fn parse(text: &str, path: &Path) -> Result<Scene, SceneError> {
+        let raw: raw::RawScene = toml::from_str(text).map_err(|e| {
+            let (line, col) = e.span().map_or((1, 1), |s| line_col(text, s.start));
+            SceneError::Invalid(Diagnostic {
+                severity: Severity::Error,
+                location: SourceLocation::new(path, line, col),
+                message: e.message().to_string(),
+                help: Some("see docs/scene-format.md for the keys a scene file accepts".into()),
+            })
+        })?;
+        let mut scene = check::Checker::new(text, path).scene(raw)?;
+        scene.base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+        scene.file = path.to_path_buf();
+        Ok(scene)
+    }
+
+    /// Every pass in drawing order: the scene's own setup (with its
+    /// geometry and `[textures]`) first, then each `[[passes]]` entry with
+    /// its own geometry, or the scene's when it has none.
+    pub fn passes(&self) -> impl Iterator<Item = PassSpec<'_>> {
+        let rest = self.further_passes.iter().enumerate().map(|(i, p)| PassSpec {
+            index: i + 1,
+            setup_path: self.base_dir.join(&p.setup),
+            geometry: p.geometry.as_ref().unwrap_or(&self.geometry),
+            texture_sources: &p.texture_sources,
+        });
+        std::iter::once(self.first_pass()).chain(rest)
+    }
+
+    /// The first pass: the scene's own setup, geometry and `[textures]`.
+    pub fn first_pass(&self) -> PassSpec<'_> {
+        PassSpec {
+            index: 0,
+            setup_path: self.setup_path(),
+            geometry: &self.geometry,
+            texture_sources: &self.texture_sources,
+        }
+    }
+
+    /// The geometry pass `index` draws (0: the scene's own setup; a
+    /// `[[passes]]` entry without `[passes.geometry]`, or an index past
+    /// the last pass, draws the scene's `[geometry]`).
+    pub fn pass_geometry(&self, index: usize) -> &Geometry {
+        index
+            .checked_sub(1)
+            .and_then(|i| self.further_passes.get(i))
+            .and_then(|p| p.geometry.as_ref())
+            .unwrap_or(&self.geometry)
+    }
+
+    /// The scene's cube textures (`kind = "cube"` entries), by stage.
+    pub fn cube_sources(&self) -> Vec<(usize, crate::scene_cube::CubeSource)> {
+        self.texture_sources
+            .iter()
+            .filter_map(|(n, s)| match s {
+                TextureSource::Cube(c) => Some((*n, c.clone())),
+                _ => None,
+            })
+            .collect()
+    }
+
+    /// The scene's PNG texture overrides (path and table `file` forms), by
+    /// stage, resolved against the scene's directory; see
+    /// [`Scene::texture_sources`] for every entry.
+    pub fn texture_overrides(&self) -> Vec<(usize, PathBuf)> {
+        self.texture_sources
+            .iter()
+            .filter_map(|(n, s)| match s {
+                TextureSource::File { path, .. } => Some((*n, self.base_dir.join(path))),
+                _ => None,
+            })
+            .collect()
+    }
+
+    /// The setup file, resolved against the scene's directory.
+    pub fn setup_path(&self) -> PathBuf {
+        self.base_dir.join(&self.setup)
+    }
+}
