@@ -63,9 +63,15 @@ pub struct ReferenceDraw {
 }
 
 impl ReferenceDraw {
-    /// The reference's view of `prepared` drawn over `scene`.
-    pub fn new(scene: &Scene, prepared: &PreparedSetup) -> Result<Self, FormatMismatch> {
-        let mut geometry = crate::vertices::build(scene, prepared.setup.vertex_format.as_ref())?;
+    /// The reference's view of `prepared` drawn over `geometry` (the
+    /// pass's own or the scene's: [`Scene::pass_geometry`]) in `scene`.
+    pub fn new(
+        scene: &Scene,
+        geometry: &texstage_model::scene::Geometry,
+        prepared: &PreparedSetup,
+    ) -> Result<Self, FormatMismatch> {
+        let mut geometry =
+            crate::vertices::build_for(scene, geometry, prepared.setup.vertex_format.as_ref())?;
         let (data, setup) = crate::texgen::reference_vertices(&prepared.setup, &geometry.data);
         geometry.data = data;
         Ok(Self { geometry, setup })
@@ -204,8 +210,10 @@ fn pass_references<'p>(
 ) -> Result<Vec<PassReference<'p>>, AccuracyError> {
     passes
         .iter()
-        .map(|p| {
-            let draw = ReferenceDraw::new(scene, p)?;
+        .enumerate()
+        .map(|(n, p)| {
+            // Pass n draws its own geometry, as on the GPU.
+            let draw = ReferenceDraw::new(scene, scene.pass_geometry(n), p)?;
             let samples = samples_of(&draw)?;
             Ok(PassReference::new(p, draw.setup, samples))
         })

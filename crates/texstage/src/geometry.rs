@@ -16,7 +16,7 @@
 //! unperturbed normal-map texel reads (0, 0, 1).
 
 use glam::{Mat4, Vec3, Vec4};
-use texstage_model::scene::{LightSpace, Scene, Shape};
+use texstage_model::scene::{Geometry, LightSpace, Scene, Shape};
 use texstage_shadergen::VERTEX_VEC4S;
 
 /// One host vertex.
@@ -58,14 +58,15 @@ pub const BITANGENT: Vec3 = Vec3::NEG_Y;
 /// The quad's normal.
 pub const NORMAL: Vec3 = Vec3::Z;
 
-/// The unit vector from `world` towards the scene's light, in tangent space.
+/// The unit vector from `world` towards the scene's light, in the tangent
+/// space of `g` (the geometry drawn: the scene's, or a pass's own).
 ///
 /// A light exactly at the point (zero-length vector) gives (0, 0, 1): the
 /// light straight overhead, which is also what the limit gives for emboss
 /// (du = dv = 0, the lecture's "under the light" shortcoming).
-pub fn tangent_light(scene: &Scene, world: Vec3) -> Vec3 {
+pub fn tangent_light(scene: &Scene, g: &Geometry, world: Vec3) -> Vec3 {
     // The tangent frame is a rotation, so normalising after it is the same.
-    let l = tangent_light_unnormalized(scene, world).normalize_or_zero();
+    let l = tangent_light_unnormalized(scene, g, world).normalize_or_zero();
     if l == Vec3::ZERO {
         return Vec3::Z;
     }
@@ -75,8 +76,8 @@ pub fn tangent_light(scene: &Scene, world: Vec3) -> Vec3 {
 /// The vector from `world` to the scene's light in tangent space, not
 /// normalised (L − V for a point light, the direction for a directional
 /// one): what a normalisation cube map is addressed with.
-pub fn tangent_light_unnormalized(scene: &Scene, world: Vec3) -> Vec3 {
-    let frame = model_rotation(scene);
+pub fn tangent_light_unnormalized(scene: &Scene, g: &Geometry, world: Vec3) -> Vec3 {
+    let frame = model_rotation(g);
     let l = match (scene.light.position, scene.light.direction) {
         (Some(p), _) => Vec3::from(p) - world,
         (None, Some(d)) => Vec3::from(d),
@@ -92,10 +93,10 @@ pub fn tangent_light_unnormalized(scene: &Scene, world: Vec3) -> Vec3 {
     }
 }
 
-/// World to Direct3D camera space (see the module notes).
-pub fn camera_view(scene: &Scene) -> Mat4 {
+/// World to Direct3D camera space (see the module notes) for geometry of `shape`.
+pub fn camera_view(scene: &Scene, shape: Shape) -> Mat4 {
     let flip = Mat4::from_scale(Vec3::new(1.0, 1.0, -1.0));
-    let view = match (scene.camera, scene.geometry.shape) {
+    let view = match (scene.camera, shape) {
         (Some(c), Shape::TessellatedQuad | Shape::Triangles | Shape::Strip) => {
             glam::camera::rh::view::look_at_mat4(c.eye.into(), c.target.into(), c.up.into())
         }
@@ -105,8 +106,8 @@ pub fn camera_view(scene: &Scene) -> Mat4 {
 }
 
 /// The tessellated quad's rotation (x, then y, then z).
-pub fn model_rotation(scene: &Scene) -> glam::Mat3 {
-    let [x, y, z] = scene.geometry.rotate_deg.map(f32::to_radians);
+pub fn model_rotation(g: &Geometry) -> glam::Mat3 {
+    let [x, y, z] = g.rotate_deg.map(f32::to_radians);
     glam::Mat3::from_rotation_z(z) * glam::Mat3::from_rotation_y(y) * glam::Mat3::from_rotation_x(x)
 }
 
@@ -130,12 +131,17 @@ pub fn view_projection(scene: &Scene) -> Mat4 {
     }
 }
 
-/// Builds the vertex data (triangle list) and returns it with its vertex
-/// count; explicit vertices (a strip expanded) without a vertex format.
+/// Builds the scene's vertex data (triangle list) and returns it with its
+/// vertex count; explicit vertices (a strip expanded) without a vertex format.
 pub fn build(scene: &Scene) -> (Vec<f32>, u32) {
-    let g = &scene.geometry;
+    build_for(scene, &scene.geometry)
+}
+
+/// [`build`] for the geometry `g` (the scene's, or a pass's own) under the
+/// scene's camera, light and target.
+pub fn build_for(scene: &Scene, g: &Geometry) -> (Vec<f32>, u32) {
     if let Some(primitive) = g.shape.primitive() {
-        let Ok(drawn) = crate::vertices::build(scene, None) else {
+        let Ok(drawn) = crate::vertices::build_for(scene, g, None) else {
             unreachable!("without a vertex format nothing can mismatch")
         };
         let list = crate::vertices::as_triangle_list(&drawn.data, primitive);
@@ -147,7 +153,7 @@ pub fn build(scene: &Scene) -> (Vec<f32>, u32) {
         Shape::FullscreenQuad => (1, Box::new(|s, t| Vec3::new(2.0 * s - 1.0, 1.0 - 2.0 * t, 0.0))),
         Shape::TessellatedQuad => {
             let e = g.extent;
-            let r = model_rotation(scene);
+            let r = model_rotation(g);
             (
                 g.divisions,
                 Box::new(move |s, t| r * Vec3::new((s - 0.5) * e, (0.5 - t) * e, 0.0)),
@@ -161,10 +167,10 @@ pub fn build(scene: &Scene) -> (Vec<f32>, u32) {
     };
     let diffuse = Vec4::from(g.diffuse.to_unit());
     let specular = Vec4::from(g.specular.to_unit());
-    let camera = camera_view(scene);
+    let camera = camera_view(scene, g.shape);
     let normal_world = match g.shape {
         Shape::FullscreenQuad => NORMAL,
-        Shape::TessellatedQuad => model_rotation(scene) * NORMAL,
+        Shape::TessellatedQuad => model_rotation(g) * NORMAL,
         Shape::Triangles | Shape::Strip => unreachable!("explicit vertices returned above"),
     };
     let camera_normal = camera.transform_vector3(normal_world).extend(0.0);
@@ -177,13 +183,13 @@ pub fn build(scene: &Scene) -> (Vec<f32>, u32) {
             position.z = 0.5;
         }
         let uv = Vec4::new(s * g.uv_scale[0], t * g.uv_scale[1], 0.0, 1.0);
-        let light = tangent_light(scene, world);
+        let light = tangent_light(scene, g, world);
         let mut texcoords = [uv; 8];
         if let Some(e) = g.emboss {
             texcoords[e.set as usize] = uv + Vec4::new(light.x * e.scale, light.y * e.scale, 0.0, 0.0);
         }
         if let Some(set) = g.light_in_texcoord {
-            let l = tangent_light_unnormalized(scene, world);
+            let l = tangent_light_unnormalized(scene, g, world);
             texcoords[usize::from(set & 7)] = l.extend(1.0);
         }
         for (tc, &size) in texcoords.iter_mut().zip(&g.texcoord_sizes.0) {
@@ -221,10 +227,10 @@ pub fn build(scene: &Scene) -> (Vec<f32>, u32) {
     (data, count)
 }
 
-/// The D3DCOLOR encoding of the tangent-space light at the quad's centre
-/// (for scenes that put the light vector in TEXTUREFACTOR).
-pub fn light_tfactor(scene: &Scene) -> u32 {
-    let l = tangent_light(scene, Vec3::ZERO);
+/// The D3DCOLOR encoding of the tangent-space light at the centre of the
+/// quad `g` (for scenes that put the light vector in TEXTUREFACTOR).
+pub fn light_tfactor(scene: &Scene, g: &Geometry) -> u32 {
+    let l = tangent_light(scene, g, Vec3::ZERO);
     let enc = |v: f32| texstage_model::color::encode_signed_unit(v);
     texstage_model::color::pack_d3dcolor([enc(l.x), enc(l.y), enc(l.z), 255])
 }
@@ -251,13 +257,13 @@ mod tests {
     #[test]
     fn overhead_light_encodes_straight_up() {
         let s = scene("setup = \"a.tss\"\n[light]\ndirection = [0.0, 0.0, 1.0]\n");
-        assert_eq!(light_tfactor(&s), 0xff80_80ff);
+        assert_eq!(light_tfactor(&s, &s.geometry), 0xff80_80ff);
     }
 
     #[test]
     fn light_at_the_point_is_not_nan() {
         let s = scene("setup = \"a.tss\"\n[light]\nposition = [0.0, 0.0, 0.0]\n");
-        assert_eq!(tangent_light(&s, Vec3::ZERO), Vec3::Z);
+        assert_eq!(tangent_light(&s, &s.geometry, Vec3::ZERO), Vec3::Z);
     }
 
     #[test]

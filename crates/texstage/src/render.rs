@@ -150,7 +150,18 @@ pub fn scene_geometry(
     scene: &Scene,
     setup: &StageSetup,
 ) -> Result<crate::vertices::DrawGeometry, RenderError> {
-    crate::vertices::build(scene, setup.vertex_format.as_ref()).map_err(|error| {
+    pass_geometry(scene, &scene.geometry, setup)
+}
+
+/// What a pass of `scene` drawing `geometry` (its own or the scene's,
+/// [`texstage_model::scene::PassSpec::geometry`]) draws under `setup`'s
+/// vertex format, located on error.
+pub fn pass_geometry(
+    scene: &Scene,
+    geometry: &texstage_model::scene::Geometry,
+    setup: &StageSetup,
+) -> Result<crate::vertices::DrawGeometry, RenderError> {
+    crate::vertices::build_for(scene, geometry, setup.vertex_format.as_ref()).map_err(|error| {
         let at = setup.origin(texstage_model::setup::StateRef::render("FVF"));
         let file = at.map_or_else(|| scene.file.display().to_string(), |loc| loc.to_string());
         RenderError::Geometry { file, error }
@@ -203,51 +214,37 @@ impl PreparedSetup {
 /// Direct3D does not apply them to XYZRHW vertices (the TEXTURETRANSFORMFLAGS
 /// count and projection still apply; peers-fixed-function.md d.14, DXVK PR #4015).
 pub fn prepare(scene: &Scene) -> Result<PreparedSetup, RenderError> {
-    prepare_setup(scene, &scene.setup_path(), &[], &scene.texture_sources)
+    prepare_pass(scene, &scene.first_pass())
 }
 
-/// Every pass of `scene` prepared, the scene's own setup first, then its
-/// `[[passes]]` in order (each with the scene's overrides of light and
-/// pre-transformed texture matrices, and its own texture overrides).
+/// Every pass of `scene` prepared ([`Scene::passes`]), the scene's own
+/// setup first, then its `[[passes]]` in order: each with the scene's
+/// light override, the texture matrices of its own geometry when that is
+/// pre-transformed, and its own texture overrides, loaded as the scene's
+/// own are.
 pub fn prepare_passes(scene: &Scene) -> Result<Vec<PreparedSetup>, RenderError> {
-    let mut out = vec![prepare(scene)?];
-    for pass in &scene.passes {
-        let pass = pass.get_ref();
-        let path = scene.base_dir.join(&pass.setup);
-        out.push(prepare_setup(
-            scene,
-            &path,
-            &scene.pass_texture_overrides(pass),
-            &[],
-        )?);
-    }
-    Ok(out)
+    scene.passes().map(|pass| prepare_pass(scene, &pass)).collect()
 }
 
-fn prepare_setup(
+fn prepare_pass(
     scene: &Scene,
-    setup_path: &Path,
-    overrides: &[(usize, std::path::PathBuf)],
-    sources: &[(usize, texstage_model::scene_texture::TextureSource)],
+    pass: &texstage_model::scene::PassSpec<'_>,
 ) -> Result<PreparedSetup, RenderError> {
-    let setup_path = setup_path.to_path_buf();
+    let setup_path = pass.setup_path.clone();
+    let sources = pass.texture_sources;
     let mut setup = load_tss(&setup_path)?;
     if scene.light.tfactor {
-        setup.render.texture_factor = geometry::light_tfactor(scene);
+        setup.render.texture_factor = geometry::light_tfactor(scene, pass.geometry);
     }
-    if scene_geometry(scene, &setup)?.pretransformed {
+    if pass_geometry(scene, pass.geometry, &setup)?.pretransformed {
         skip_texture_matrices(&mut setup);
     }
     let mut textures: [Option<TextureImage>; MAX_STAGES] = Default::default();
     let setup_name = setup_path.display().to_string();
-    let scene_name = scene.file.display().to_string();
     for (stage, binding) in setup.textures.iter().enumerate() {
         if let Some(b) = binding {
             textures[stage] = Some(load_texture(&b.path, stage, &setup_name)?);
         }
-    }
-    for (stage, path) in overrides {
-        textures[*stage] = Some(load_texture(path, *stage, &scene_name)?);
     }
     let mut cubes = [false; MAX_STAGES];
     for (stage, source) in sources {
@@ -468,16 +465,16 @@ impl Renderer {
         passes: &[PreparedSetup],
         frames: u32,
     ) -> Result<Rendered, RenderError> {
-        let names = std::iter::once(scene.setup_path()).chain(
-            scene
-                .passes
-                .iter()
-                .map(|p| scene.base_dir.join(&p.get_ref().setup)),
-        );
         let mut last: Option<Rendered> = None;
-        for (prepared, setup_path) in passes.iter().zip(names) {
-            let drawn = scene_geometry(scene, &prepared.setup)?;
-            let setup_name = setup_path.display().to_string();
+        for (n, prepared) in passes.iter().enumerate() {
+            // Each pass draws its own geometry (or the scene's).
+            let drawn = pass_geometry(scene, scene.pass_geometry(n), &prepared.setup)?;
+            let setup_name = scene
+                .passes()
+                .nth(n)
+                .map_or_else(|| scene.setup_path(), |p| p.setup_path)
+                .display()
+                .to_string();
             let options = DrawOptions {
                 primitive: drawn.primitive,
                 centre: scene.api.pixel_centre(),

@@ -15,7 +15,7 @@
 
 use glam::Vec4;
 use texstage_model::fvf::{FvfPosition, VertexFormat};
-use texstage_model::scene::{Scene, Shape};
+use texstage_model::scene::{Geometry, Scene, Shape};
 use texstage_model::texcoord::complete;
 use texstage_model::vertices::{Primitive, SceneVertex};
 use texstage_shadergen::VERTEX_VEC4S;
@@ -60,23 +60,36 @@ pub struct FormatMismatch {
 
 /// Builds what `scene` draws under the setup's vertex format `fvf`.
 pub fn build(scene: &Scene, fvf: Option<&VertexFormat>) -> Result<DrawGeometry, FormatMismatch> {
-    let g = &scene.geometry;
+    build_for(scene, &scene.geometry, fvf)
+}
+
+/// [`build`] for the geometry `g` (the scene's, or a pass's own:
+/// [`texstage_model::scene::PassSpec::geometry`]) under the scene's
+/// camera, light and target size.
+pub fn build_for(
+    scene: &Scene,
+    g: &Geometry,
+    fvf: Option<&VertexFormat>,
+) -> Result<DrawGeometry, FormatMismatch> {
     let mismatch = |message: String, help: &str| FormatMismatch {
         message,
         help: help.into(),
     };
     let (mut vertices, primitive, pretransformed) = match g.shape.primitive() {
         Some(primitive) => {
-            let given: Vec<&SceneVertex> = g.vertices.iter().map(|v| v.get_ref()).collect();
+            let given: Vec<&SceneVertex> = g.vertices.iter().collect();
             let pre = given.first().is_some_and(|v| v.is_pretransformed());
             (
-                given.iter().map(|v| host_vertex(scene, v)).collect::<Vec<_>>(),
+                given
+                    .iter()
+                    .map(|v| host_vertex(scene, g.shape, v))
+                    .collect::<Vec<_>>(),
                 primitive,
                 pre,
             )
         }
         None => {
-            let (data, _) = crate::geometry::build(scene);
+            let (data, _) = crate::geometry::build_for(scene, g);
             // A generated quad without a camera lies in clip space with w = 1:
             // the same as screen pixels with rhw = 1, so XYZRHW may draw it.
             let flat_in_clip_space = g.shape == Shape::FullscreenQuad || scene.camera.is_none();
@@ -155,7 +168,7 @@ fn read_vertex(v: &[f32]) -> Vertex {
 }
 
 /// One scene vertex in the host layout (positions in Direct3D clip space).
-fn host_vertex(scene: &Scene, v: &SceneVertex) -> Vertex {
+fn host_vertex(scene: &Scene, shape: Shape, v: &SceneVertex) -> Vertex {
     let [width, height] = scene.size.map(|s| s as f32);
     // Camera space for texgen: a `position` vertex through the scene's view
     // (a pre-transformed one has none: Direct3D does no vertex processing
@@ -173,7 +186,7 @@ fn host_vertex(scene: &Scene, v: &SceneVertex) -> Vertex {
         }
         (None, Some(p)) => {
             let p = Vec4::new(p[0], p[1], p[2], p.get(3).copied().unwrap_or(1.0));
-            camera_position = crate::geometry::camera_view(scene) * p;
+            camera_position = crate::geometry::camera_view(scene, shape) * p;
             view_projection(scene) * p
         }
         (None, None) => unreachable!("the scene checks every vertex has a position"),

@@ -40,7 +40,7 @@ pub(crate) fn trace(
         }
         // Texgen per vertex on the CPU; the traced setup reads stage n's
         // coordinate from set n when a stage generates (texstage::texgen).
-        let draw = texstage::accuracy::ReferenceDraw::new(&scene, prepared)?;
+        let draw = texstage::accuracy::ReferenceDraw::new(&scene, scene.pass_geometry(n), prepared)?;
         let cpu = draw.cpu_samples(&scene)[pixel];
         // The GPU's own interpolants for this pixel (texstage::capture).
         let sets = draw.sets_read();
