@@ -1,6 +1,6 @@
 //! The checked geometry of a scene or a pass (`[geometry]`,
 //! `[passes.geometry]`): the shape drawn, generated-quad options and
-//! explicit vertices. Built by [`super::check`] from the raw table.
+//! explicit vertices. Built by `check` from the raw table.
 
 use serde::Deserialize;
 

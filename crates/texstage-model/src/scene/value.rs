@@ -1,7 +1,7 @@
 //! Colour values as a scene writes them: a `D3DCOLOR` string
 //! (`"0xAARRGGBB"`) or `[r, g, b, a]` in 0..1. They deserialise directly
 //! (an unparsable colour is a TOML error at its value); whether the floats
-//! are finite is checked with the rest of the scene ([`super::check`]).
+//! are finite is checked with the rest of the scene (`check`).
 
 use serde::Deserialize;
 
