@@ -1,16 +1,6 @@
 //! Cube textures in a scene: a `[textures.N]` table with `kind = "cube"`
-//! ([`crate::scene_texture`]), from six PNG files or generated.
-//!
-//! ```toml
-//! [textures.0]
-//! kind = "cube"
-//! generate = "normalization_cube"   # Kilgard's normalisation cube (crate::cube)
-//! size = 16                         # face edge in texels (default 16)
-//!
-//! [textures.1]
-//! kind = "cube"
-//! faces = ["px.png", "nx.png", "py.png", "ny.png", "pz.png", "nz.png"]  # +X −X +Y −Y +Z −Z
-//! ```
+//! ([`crate::scene_texture`]), from six PNG files or generated; the keys
+//! are documented in `docs/scene-format.md`, "Cube textures".
 
 use std::path::PathBuf;
 

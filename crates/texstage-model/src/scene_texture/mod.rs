@@ -1,32 +1,14 @@
-//! One `[textures]` entry of a scene: a PNG path (`0 = "file.png"`) or a
-//! table naming a file and/or a format with inline texels or DXT blocks.
+//! One `[textures]` entry of a scene (or of a pass): a PNG path
+//! (`0 = "file.png"`) or a table naming a file and/or a format with inline
+//! texels or DXT blocks, or a cube. The format is documented once, in
+//! `docs/scene-format.md` ("Textures", "Cube textures"), which is the
+//! [`crate::scene`] module's documentation.
 //!
-//! ```toml
-//! [textures.0]
-//! format = "R5G6B5"
-//! texels = [[0xF800, 0x07E0], [0x001F, 0xFFFF]]   # rows, top first, packed values
-//! [textures.1]
-//! file = "textures/bricks.png"
-//! format = "A4R4G4B4"          # optional: the PNG as the card would store it
-//! [textures.2]
-//! format = "P8"
-//! palette = ["0xFF0000FF", "0x80FF0000"]   # D3DCOLOR, alpha = peFlags
-//! texels = [[0, 1], [1, 0]]
-//! [textures.3]
-//! format = "DXT1"
-//! blocks = [["00F8E007AAAAAAAA"]]   # rows of 4×4 blocks, bytes in memory order
-//! [textures.4]
-//! kind = "cube"                     # a cube map (crate::scene_cube)
-//! generate = "normalization_cube"   # or faces = [six PNG files, +X −X +Y −Y +Z −Z]
-//! size = 16
-//! ```
-//!
-//! The raw entry keeps each value's byte span so [`SceneTexture::resolve`]
-//! can name `file:line:col` in its errors; the resolved form is a
-//! [`TextureSource`]. This file holds the entry, its dispatch and PNG
-//! files; `inline` checks and decodes texels and DXT blocks, `cube` the
-//! cube entries. The same entries serve a scene's `[textures]` and each
-//! pass's `textures` (`crate::scene`).
+//! The raw entry (crate-private, like the rest of a scene's serde form)
+//! keeps each value's byte span so its check can name `file:line:col` in
+//! its errors; the resolved form is a [`TextureSource`]. This file holds
+//! the entry, its dispatch and PNG files; `inline` checks and decodes
+//! texels and DXT blocks, `cube` the cube entries.
 
 use std::ops::Range;
 use std::path::PathBuf;
@@ -43,7 +25,7 @@ pub const MAX_PALETTE_ENTRIES: usize = 256;
 
 /// A `[textures]` entry as written.
 #[derive(Debug, Clone, PartialEq)]
-pub enum SceneTexture {
+pub(crate) enum SceneTexture {
     /// `0 = "file.png"`.
     Path(PathBuf),
     /// `[textures.0]` with keys (boxed: it is much larger than a path).
@@ -51,12 +33,12 @@ pub enum SceneTexture {
 }
 
 /// Rows of values, each with its span: `[[a, b], [c, d]]`.
-pub type SpannedRows<T> = Spanned<Vec<Spanned<Vec<Spanned<T>>>>>;
+pub(crate) type SpannedRows<T> = Spanned<Vec<Spanned<Vec<Spanned<T>>>>>;
 
 /// The table form of a texture entry; see the module notes.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct TextureTable {
+pub(crate) struct TextureTable {
     /// A PNG file, relative to the scene file.
     #[serde(default)]
     pub file: Option<Spanned<PathBuf>>,
@@ -136,7 +118,7 @@ pub enum TextureSource {
 
 /// A texture entry that does not make sense, with the span it is about.
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub struct EntryError {
+pub(crate) struct EntryError {
     /// Byte range in the scene text (`None`: the entry as a whole).
     pub span: Option<Range<usize>>,
     /// What is wrong.
@@ -154,14 +136,6 @@ fn err<T>(span: Range<usize>, message: String, help: impl Into<String>) -> Resul
 }
 
 impl SceneTexture {
-    /// The PNG path when the entry names one (string form or `file = …`).
-    pub fn file(&self) -> Option<&PathBuf> {
-        match self {
-            SceneTexture::Path(p) => Some(p),
-            SceneTexture::Table(t) => t.file.as_ref().map(Spanned::get_ref),
-        }
-    }
-
     /// Checks the entry and decodes inline texels.
     pub fn resolve(&self) -> Result<TextureSource, EntryError> {
         match self {
