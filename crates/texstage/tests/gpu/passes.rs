@@ -151,9 +151,25 @@ fn gpu_a_pass_with_its_own_geometry_draws_it_and_matches_the_reference() {
         let e = texstage::accuracy::compare_passes_with_reference(&scene, &passes, &out.rgba8)
             .expect("reference evaluates");
         println!("own geometry: {} pixels, max {:.2}/255", e.compared, e.max);
-        // Constant colours: the GPU stores exactly what the reference computes.
+        // Constant colours: measured 0.00/255; under half a step means every
+        // byte is the reference's value rounded, the bound for exact stores.
         assert!(
             e.compared >= 40 && e.max <= 0.5,
+            "max {}/255 over {} px",
+            e.max,
+            e.compared
+        );
+        // On the GPU's own interpolants every pixel is compared, the shared
+        // edge included: each is covered by exactly one pass's triangles
+        // (measured 0.00/255; the same half-step bound).
+        let e = texstage::accuracy::compare_passes_with_reference_captured(r, &scene, &passes, &out.rgba8)
+            .expect("capture and reference evaluate");
+        println!(
+            "own geometry (captured): {} pixels, max {:.2}/255",
+            e.compared, e.max
+        );
+        assert!(
+            e.compared == 16 * 8 && e.max <= 0.5,
             "max {}/255 over {} px",
             e.max,
             e.compared
@@ -211,6 +227,84 @@ fn gpu_a_pass_with_an_inline_and_a_cube_texture_samples_them_and_matches_the_ref
         // 8-bit store of the reference's value, rounded; 0.1/255 margin.
         assert!(
             e.compared >= 150 && e.max <= 0.6,
+            "max {}/255 over {} px",
+            e.max,
+            e.compared
+        );
+        // Every pixel, on the GPU's own interpolants: measured 0.50/255 too.
+        let e = texstage::accuracy::compare_passes_with_reference_captured(r, &scene, &passes, &out.rgba8)
+            .expect("capture and reference evaluate");
+        println!(
+            "inline + cube pass (captured): {} pixels, max {:.2}/255",
+            e.compared, e.max
+        );
+        assert!(
+            e.compared == 16 * 16 && e.max <= 0.6,
+            "max {}/255 over {} px",
+            e.max,
+            e.compared
+        );
+    });
+}
+
+/// A pass's textures are loaded as the scene's own are, bump decoding
+/// included: EMBM (`scenes/embm.tss`, BUMPENVMAP on stage 0) over a PNG
+/// stored as `A8R8G8B8` (an unsigned format, so the bump stage reads du,
+/// dv in 0..1, `samplers::bump_view`) drawn as pass 2 without blending
+/// over a pass 1 of the same geometry gives exactly the image of the same
+/// setup and texture as the scene's only pass.
+#[test]
+fn gpu_a_pass_texture_is_bump_decoded_as_a_scene_texture_is() {
+    let scenes = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes");
+    let embm = scenes.join("embm.tss");
+    let bump = scenes.join("textures/bump.png");
+    let view = "size = [64, 64]\nclear = \"0xff101020\"\n\
+        [geometry]\nshape = \"tessellated_quad\"\ndivisions = 8\nextent = 2.0\n\
+        [camera]\neye = [0.0, -1.6, 1.9]\ntarget = [0.0, 0.0, 0.0]\nfov_y_deg = 50.0\n";
+    let texture = |table: &str| {
+        format!(
+            "[{table}.0]\nfile = '{}'\nformat = \"A8R8G8B8\"\n",
+            bump.display()
+        )
+    };
+    let single = format!("setup = '{}'\n{view}{}", embm.display(), texture("textures"));
+    let two = format!(
+        "setup = \"p1.tss\"\n{view}[[passes]]\nsetup = '{}'\n{}",
+        embm.display(),
+        texture("passes.textures")
+    );
+    // The same PNG without a format is read X8L8V8U8-like (signed du, dv):
+    // another image, so the equality below depends on the decoding.
+    let signed = single.replace("format = \"A8R8G8B8\"\n", "");
+    let single = scene_in_dir("bump-single", &[("scene.toml", &single)]);
+    let signed = scene_in_dir("bump-signed", &[("scene.toml", &signed)]);
+    let two = scene_in_dir("bump-pass", &[("scene.toml", &two), ("p1.tss", DIFFUSE_PASS)]);
+    with_renderer(|r| {
+        let want = r
+            .render_scene(&single, 1)
+            .unwrap_or_else(|e| panic!("renders: {e}"));
+        let other = r
+            .render_scene(&signed, 1)
+            .unwrap_or_else(|e| panic!("renders: {e}"));
+        assert!(
+            other.rgba8 != want.rgba8,
+            "the format changes how the bump stage reads the PNG"
+        );
+        let passes = texstage::render::prepare_passes(&two).expect("prepares");
+        let got = r
+            .render_passes(&two, &passes, 1)
+            .unwrap_or_else(|e| panic!("renders: {e}"));
+        assert!(
+            got.rgba8 == want.rgba8,
+            "pass 2 differs from the same setup as the scene's pass"
+        );
+        let e = texstage::accuracy::compare_passes_with_reference(&two, &passes, &got.rgba8)
+            .expect("reference evaluates");
+        println!("bump pass: {} pixels, max {:.2}/255", e.compared, e.max);
+        // Measured 0.49/255 over 657 pixels (lavapipe, Mesa 22.3.6): the
+        // 8-bit store of the reference's value; 0.1/255 margin.
+        assert!(
+            e.compared >= 600 && e.max <= 0.6,
             "max {}/255 over {} px",
             e.max,
             e.compared
