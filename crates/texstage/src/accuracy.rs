@@ -7,7 +7,7 @@
 //! This module only builds each pass's reference inputs from the prepared
 //! scene and counts the differences.
 
-use texstage_model::scene::Scene;
+use texstage_model::scene::{Geometry, Scene};
 use texstage_reference::frame::{Frame, PassInput, ReferenceDraw, Sample};
 use texstage_reference::ReferenceError;
 
@@ -61,9 +61,15 @@ pub struct PassReference<'p> {
 }
 
 impl<'p> PassReference<'p> {
-    /// The reference's view of `prepared` drawn over `scene`.
-    pub fn new(scene: &Scene, prepared: &'p PreparedSetup) -> Result<Self, FormatMismatch> {
-        let geometry = crate::vertices::build(scene, prepared.setup.vertex_format.as_ref())?;
+    /// The reference's view of `prepared` drawn over `geometry` (the
+    /// pass's own or the scene's: [`texstage_model::scene::PassSpec::geometry`])
+    /// in `scene`.
+    pub fn new(
+        scene: &Scene,
+        geometry: &Geometry,
+        prepared: &'p PreparedSetup,
+    ) -> Result<Self, FormatMismatch> {
+        let geometry = crate::vertices::build_for(scene, geometry, prepared.setup.vertex_format.as_ref())?;
         Ok(Self {
             prepared,
             draw: ReferenceDraw::new(&prepared.setup, &geometry.data, geometry.primitive),
@@ -151,7 +157,13 @@ pub fn pass_references<'p>(
     scene: &Scene,
     passes: &'p [PreparedSetup],
 ) -> Result<Vec<PassReference<'p>>, FormatMismatch> {
-    passes.iter().map(|p| PassReference::new(scene, p)).collect()
+    // Each pass draws its own geometry (or the scene's), as on the GPU
+    // (`Renderer::render_passes`).
+    passes
+        .iter()
+        .zip(scene.passes())
+        .map(|(p, pass)| PassReference::new(scene, pass.geometry, p))
+        .collect()
 }
 
 /// The comparison itself: the reference's frame walk at every pixel some

@@ -3,10 +3,8 @@
 //! ([`texstage_model::binding::Bindings`], built once here and read by the
 //! shader key, the reference and the GPU upload alike).
 
-use std::path::Path;
-
 use texstage_model::binding::{Bindings, TextureKind};
-use texstage_model::scene::Scene;
+use texstage_model::scene::{Geometry, PassSpec, Scene};
 use texstage_model::texture::TextureImage;
 use texstage_model::tss::load_tss;
 use texstage_model::{StageSetup, MAX_STAGES};
@@ -28,7 +26,18 @@ pub fn scene_geometry(
     scene: &Scene,
     setup: &StageSetup,
 ) -> Result<crate::vertices::DrawGeometry, RenderError> {
-    crate::vertices::build(scene, setup.vertex_format.as_ref()).map_err(|error| {
+    pass_geometry(scene, &scene.geometry, setup)
+}
+
+/// What a pass of `scene` drawing `geometry` (its own or the scene's,
+/// [`texstage_model::scene::PassSpec::geometry`]) draws under `setup`'s
+/// vertex format, located on error.
+pub fn pass_geometry(
+    scene: &Scene,
+    geometry: &Geometry,
+    setup: &StageSetup,
+) -> Result<crate::vertices::DrawGeometry, RenderError> {
+    crate::vertices::build_for(scene, geometry, setup.vertex_format.as_ref()).map_err(|error| {
         let at = setup.origin(texstage_model::setup::StateRef::render("FVF"));
         let file = at.map_or_else(|| scene.file.display().to_string(), |loc| loc.to_string());
         RenderError::Geometry { file, error }
@@ -67,53 +76,35 @@ impl PreparedSetup {
 /// Direct3D does not apply them to XYZRHW vertices (the TEXTURETRANSFORMFLAGS
 /// count and projection still apply; peers-fixed-function.md d.14, DXVK PR #4015).
 pub fn prepare(scene: &Scene) -> Result<PreparedSetup, RenderError> {
-    prepare_setup(scene, &scene.setup_path(), &[], &scene.texture_sources)
+    prepare_pass(scene, &scene.first_pass())
 }
 
-/// Every pass of `scene` prepared, the scene's own setup first, then its
-/// `[[passes]]` in order (each with the scene's overrides of light and
-/// pre-transformed texture matrices, and its own texture overrides).
+/// Every pass of `scene` prepared ([`Scene::passes`]), the scene's own
+/// setup first, then its `[[passes]]` in order: each with the scene's
+/// light override, the texture matrices of its own geometry when that is
+/// pre-transformed, and its own texture overrides, loaded and bound as the
+/// scene's own are.
 pub fn prepare_passes(scene: &Scene) -> Result<Vec<PreparedSetup>, RenderError> {
-    let mut out = vec![prepare(scene)?];
-    for pass in &scene.passes {
-        let pass = pass.get_ref();
-        let path = scene.base_dir.join(&pass.setup);
-        out.push(prepare_setup(
-            scene,
-            &path,
-            &scene.pass_texture_overrides(pass),
-            &[],
-        )?);
-    }
-    Ok(out)
+    scene.passes().map(|pass| prepare_pass(scene, &pass)).collect()
 }
 
-fn prepare_setup(
-    scene: &Scene,
-    setup_path: &Path,
-    overrides: &[(usize, std::path::PathBuf)],
-    sources: &[(usize, texstage_model::scene_texture::TextureSource)],
-) -> Result<PreparedSetup, RenderError> {
-    let setup_path = setup_path.to_path_buf();
-    let mut setup = load_tss(&setup_path)?;
+fn prepare_pass(scene: &Scene, pass: &PassSpec<'_>) -> Result<PreparedSetup, RenderError> {
+    let setup_path = &pass.setup_path;
+    let mut setup = load_tss(setup_path)?;
     if scene.light.tfactor {
-        setup.render.texture_factor = geometry::light_tfactor(scene);
+        setup.render.texture_factor = geometry::light_tfactor(scene, pass.geometry);
     }
-    if scene_geometry(scene, &setup)?.pretransformed {
+    if pass_geometry(scene, pass.geometry, &setup)?.pretransformed {
         skip_texture_matrices(&mut setup);
     }
     let mut textures: [Option<(TextureImage, TextureKind)>; MAX_STAGES] = Default::default();
     let setup_name = setup_path.display().to_string();
-    let scene_name = scene.file.display().to_string();
     for (stage, binding) in setup.textures.iter().enumerate() {
         if let Some(b) = binding {
             textures[stage] = Some((load_texture(&b.path, stage, &setup_name)?, TextureKind::Flat));
         }
     }
-    for (stage, path) in overrides {
-        textures[*stage] = Some((load_texture(path, *stage, &scene_name)?, TextureKind::Flat));
-    }
-    for (stage, source) in sources {
+    for (stage, source) in pass.texture_sources {
         // A cube's faces are stacked in the image (`load_cube`).
         let image = crate::textures::load_scene_texture(scene, *stage, source)?;
         let image = texstage_model::binding::bump_view(&setup, *stage, source, image);

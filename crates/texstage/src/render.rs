@@ -35,7 +35,9 @@ use crate::shader_cache::{CachedShader, ShaderCache};
 
 pub use crate::error::RenderError;
 pub use crate::host_data::{uniform_bytes, vertex_attributes};
-pub use crate::prepare::{prepare, prepare_passes, scene_geometry, skip_texture_matrices, PreparedSetup};
+pub use crate::prepare::{
+    pass_geometry, prepare, prepare_passes, scene_geometry, skip_texture_matrices, PreparedSetup,
+};
 pub use crate::target::{vk_target_format, DrawOptions};
 
 /// One draw of a prepared setup.
@@ -270,16 +272,11 @@ impl Renderer {
         passes: &[PreparedSetup],
         frames: u32,
     ) -> Result<Rendered, RenderError> {
-        let names = std::iter::once(scene.setup_path()).chain(
-            scene
-                .passes
-                .iter()
-                .map(|p| scene.base_dir.join(&p.get_ref().setup)),
-        );
         let mut last: Option<Rendered> = None;
-        for (prepared, setup_path) in passes.iter().zip(names) {
-            let drawn = scene_geometry(scene, &prepared.setup)?;
-            let setup_name = setup_path.display().to_string();
+        for (prepared, pass) in passes.iter().zip(scene.passes()) {
+            // Each pass draws its own geometry (or the scene's).
+            let drawn = pass_geometry(scene, pass.geometry, &prepared.setup)?;
+            let setup_name = pass.setup_path.display().to_string();
             let mut out = self.draw(&DrawDesc {
                 clear: scene.clear.to_unit(),
                 frames,
