@@ -4,28 +4,14 @@
 use std::fs;
 use std::path::{Path, PathBuf};
 
+use tempfile::TempDir;
 use texstage::cache::{CacheError, CacheEvent, CachedSpirv, DiskCache};
 use texstage_model::{StageSetup, MAX_STAGES};
 use texstage_shadergen::{glsl::generate, GeneratedGlsl, ShaderKey, Tier};
 
 /// A fresh directory under the system temp dir, removed on drop.
-struct TempDir(PathBuf);
-
-impl TempDir {
-    fn new(name: &str) -> Self {
-        let nanos = std::time::SystemTime::now()
-            .duration_since(std::time::UNIX_EPOCH)
-            .map_or(0, |d| d.as_nanos());
-        let dir = std::env::temp_dir().join(format!("texstage-cache-{name}-{}-{nanos}", std::process::id()));
-        fs::create_dir_all(&dir).unwrap();
-        TempDir(dir)
-    }
-}
-
-impl Drop for TempDir {
-    fn drop(&mut self) {
-        let _ = fs::remove_dir_all(&self.0);
-    }
+fn temp_dir() -> TempDir {
+    tempfile::tempdir().expect("a temporary directory")
 }
 
 fn key(bound0: bool) -> (ShaderKey, GeneratedGlsl) {
@@ -66,17 +52,17 @@ fn rejected(event: &CacheEvent) -> &str {
 
 /// One valid entry in a fresh cache; returns its bytes and path.
 fn one_entry(tmp: &TempDir) -> (DiskCache, ShaderKey, GeneratedGlsl, Vec<u8>, PathBuf) {
-    let cache = DiskCache::open(&tmp.0).unwrap();
+    let cache = DiskCache::open(tmp.path()).unwrap();
     let (k, g) = key(false);
     cache.store_shader(&k, &g, &spirv(1, 40), &spirv(2, 60)).unwrap();
-    let path = entry_file(&tmp.0);
+    let path = entry_file(tmp.path());
     (cache, k, g, fs::read(&path).unwrap(), path)
 }
 
 #[test]
 fn miss_then_store_then_hit() {
-    let tmp = TempDir::new("hit");
-    let cache = DiskCache::open(&tmp.0.join("nested/dir")).expect("creates the directory");
+    let tmp = temp_dir();
+    let cache = DiskCache::open(&tmp.path().join("nested/dir")).expect("creates the directory");
     let (k, g) = key(true);
     let text = k.to_string();
     assert_eq!(
@@ -111,7 +97,7 @@ fn miss_then_store_then_hit() {
 
 #[test]
 fn flipped_payload_byte_is_rejected_then_rebuilt() {
-    let tmp = TempDir::new("flip");
+    let tmp = temp_dir();
     let (cache, k, g, mut bytes, path) = one_entry(&tmp);
     let last = bytes.len() - 7;
     bytes[last] ^= 0x10;
@@ -129,7 +115,7 @@ fn flipped_payload_byte_is_rejected_then_rebuilt() {
 
 #[test]
 fn every_single_byte_flip_and_every_truncation_is_rejected() {
-    let tmp = TempDir::new("every");
+    let tmp = temp_dir();
     let (cache, k, g, bytes, path) = one_entry(&tmp);
     for i in 0..bytes.len() {
         let mut bad = bytes.clone();
@@ -157,12 +143,12 @@ fn every_single_byte_flip_and_every_truncation_is_rejected() {
 
 #[test]
 fn other_versions_miss_and_are_stale_under_a_shared_name() {
-    let tmp = TempDir::new("stale");
+    let tmp = temp_dir();
     let (k, g) = key(false);
     let (v, f) = (spirv(1, 10), spirv(2, 10));
-    let old = DiskCache::with_versions(&tmp.0, "texstage-shadergen 0.0.9", "glslang-rs 0.9.1").unwrap();
+    let old = DiskCache::with_versions(tmp.path(), "texstage-shadergen 0.0.9", "glslang-rs 0.9.1").unwrap();
     old.store_shader(&k, &g, &v, &f).unwrap();
-    let old_path = entry_file(&tmp.0);
+    let old_path = entry_file(tmp.path());
     let old_bytes = fs::read(&old_path).unwrap();
     for (generator, glslang, expected) in [
         (
@@ -172,12 +158,12 @@ fn other_versions_miss_and_are_stale_under_a_shared_name() {
         ),
         ("texstage-shadergen 0.0.9", "glslang-rs 0.9.2", "glslang version"),
     ] {
-        let new = DiskCache::with_versions(&tmp.0, generator, glslang).unwrap();
+        let new = DiskCache::with_versions(tmp.path(), generator, glslang).unwrap();
         assert!(matches!(new.load_shader(&k, &g), (None, CacheEvent::Miss { .. })));
         // Force the old entry under the new name (a hash collision).
         fs::remove_file(&old_path).unwrap();
         new.store_shader(&k, &g, &v, &f).unwrap();
-        let new_path = entry_file(&tmp.0);
+        let new_path = entry_file(tmp.path());
         assert_ne!(new_path, old_path);
         fs::write(&new_path, &old_bytes).unwrap();
         let reason = rejected(&new.load_shader(&k, &g).1).to_owned();
@@ -190,27 +176,27 @@ fn other_versions_miss_and_are_stale_under_a_shared_name() {
     assert!(matches!(old.load_shader(&k, &changed).1, CacheEvent::Miss { .. }));
     fs::remove_file(&old_path).unwrap();
     old.store_shader(&k, &changed, &v, &f).unwrap();
-    fs::write(entry_file(&tmp.0), &old_bytes).unwrap();
+    fs::write(entry_file(tmp.path()), &old_bytes).unwrap();
     let reason = rejected(&old.load_shader(&k, &changed).1).to_owned();
     assert!(reason.contains("GLSL"), "{reason}");
 }
 
 #[test]
 fn another_keys_entry_under_this_name_is_rejected() {
-    let tmp = TempDir::new("collide");
+    let tmp = temp_dir();
     let (cache, _, _, a_bytes, a_path) = one_entry(&tmp);
     let (kb, gb) = key(true);
     fs::remove_file(&a_path).unwrap();
     cache.store_shader(&kb, &gb, &spirv(3, 5), &spirv(4, 5)).unwrap();
-    fs::write(entry_file(&tmp.0), &a_bytes).unwrap();
+    fs::write(entry_file(tmp.path()), &a_bytes).unwrap();
     let event = cache.load_shader(&kb, &gb).1;
     assert!(rejected(&event).contains("key text differs"), "{event:?}");
 }
 
 #[test]
 fn bad_spirv_magic_or_length_is_rejected() {
-    let tmp = TempDir::new("magic");
-    let cache = DiskCache::open(&tmp.0).unwrap();
+    let tmp = temp_dir();
+    let cache = DiskCache::open(tmp.path()).unwrap();
     let (k, g) = key(false);
     let mut bad = spirv(1, 8);
     bad[0] = 0x0302_2307;
@@ -228,7 +214,7 @@ fn bad_spirv_magic_or_length_is_rejected() {
 
 #[test]
 fn random_file_contents_never_panic_and_never_hit() {
-    let tmp = TempDir::new("fuzz");
+    let tmp = temp_dir();
     let (cache, k, g, valid, path) = one_entry(&tmp);
     let mut x = 0x2545_f491_4f6c_dd1du64;
     let mut next = move || {
@@ -254,8 +240,8 @@ fn random_file_contents_never_panic_and_never_hit() {
 
 #[test]
 fn pipeline_cache_round_trip_and_damage() {
-    let tmp = TempDir::new("pipeline");
-    let cache = DiskCache::open(&tmp.0).unwrap();
+    let tmp = temp_dir();
+    let cache = DiskCache::open(tmp.path()).unwrap();
     assert!(matches!(
         cache.load_pipeline_cache(),
         (None, CacheEvent::Miss { .. })
@@ -266,7 +252,7 @@ fn pipeline_cache_round_trip_and_damage() {
         Ok(CacheEvent::Stored { .. })
     ));
     assert_eq!(cache.load_pipeline_cache().0.as_deref(), Some(&data[..]));
-    let path = tmp.0.join("pipeline-cache.bin");
+    let path = tmp.path().join("pipeline-cache.bin");
     let good = fs::read(&path).unwrap();
     for i in 0..good.len() {
         let mut bad = good.clone();
@@ -290,8 +276,8 @@ fn pipeline_cache_round_trip_and_damage() {
 
 #[test]
 fn concurrent_writers_and_readers_never_see_half_entries() {
-    let tmp = TempDir::new("threads");
-    let cache = DiskCache::open(&tmp.0).unwrap();
+    let tmp = temp_dir();
+    let cache = DiskCache::open(tmp.path()).unwrap();
     let (k, g) = key(false);
     std::thread::scope(|s| {
         for t in 0..4 {
@@ -314,7 +300,7 @@ fn concurrent_writers_and_readers_never_see_half_entries() {
         (Some(_), CacheEvent::Hit { .. })
     ));
     assert_eq!(
-        fs::read_dir(&tmp.0).unwrap().count(),
+        fs::read_dir(tmp.path()).unwrap().count(),
         1,
         "no temporary files left"
     );
@@ -322,8 +308,8 @@ fn concurrent_writers_and_readers_never_see_half_entries() {
 
 #[test]
 fn opening_a_file_as_the_cache_dir_is_an_error() {
-    let tmp = TempDir::new("notdir");
-    let file = tmp.0.join("plain-file");
+    let tmp = temp_dir();
+    let file = tmp.path().join("plain-file");
     fs::write(&file, b"x").unwrap();
     let err = DiskCache::open(&file).expect_err("a file is not a directory");
     assert!(matches!(err, CacheError::Io { .. }));

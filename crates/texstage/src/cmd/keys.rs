@@ -61,9 +61,9 @@ pub(crate) fn keys(scenes: &[PathBuf]) -> Result<()> {
         }
     }
     say!("first glslang compile in the process (start-up included): {init_ms:.1} ms");
-    let dir = std::env::temp_dir().join(format!("texstage-keys-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    let disk = texstage::cache::DiskCache::open(&dir)?;
+    // A fresh directory, removed when `dir` drops.
+    let dir = tempfile::tempdir()?;
+    let disk = texstage::cache::DiskCache::open(dir.path())?;
     let (mut cold_ms, mut warm_ms) = (0.0, 0.0);
     for key in &order {
         let start = std::time::Instant::now();
@@ -82,7 +82,6 @@ pub(crate) fn keys(scenes: &[PathBuf]) -> Result<()> {
         }
         warm_ms += start.elapsed().as_secs_f64() * 1e3;
     }
-    let _ = std::fs::remove_dir_all(&dir);
     say!("disk cache, {} shaders: cold (generate + glslang + store) {cold_ms:.1} ms, warm (generate + load) {warm_ms:.2} ms", order.len());
     say!(
         "glslang, keyed: {keyed_ms:.1} ms for {} shaders; one shader per setup as written: {as_written_ms:.1} ms for {}",

@@ -9,7 +9,7 @@ use texstage_model::sampler::{TextureAddress, TextureFilter};
 use texstage_model::stage::Combiner;
 use texstage_model::{Arg, ArgSource, StageSetup, TextureImage, TextureOp, MAX_STAGES};
 
-use crate::harness::{assert_within, render_and_compare, with_renderer};
+use crate::harness::{assert_within, render_and_compare, with_renderer, ROUNDING};
 
 fn select(a1: ArgSource) -> Combiner {
     let args = [ArgSource::Current, a1, ArgSource::Current].map(Arg::plain);
@@ -50,6 +50,7 @@ fn linear_bump_filter_crosses_the_sign_change() {
     with_renderer(|r| {
         let cmp = render_and_compare(r, &prepared, [0.5; 4], [0.0; 4], [32, 8]);
         eprintln!("linear bump sign change: max error {:.3}/255", cmp.max_error);
-        assert_within(&cmp, 1.0, "linear bump sign change");
+        // Measured 0.50/255.
+        assert_within(&cmp, ROUNDING, "linear bump sign change");
     });
 }

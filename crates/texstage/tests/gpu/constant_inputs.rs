@@ -1,11 +1,11 @@
 //! Constant-input renders: every op in colour and alpha, with and without
 //! COMPLEMENT and ALPHAREPLICATE, checked pixel by pixel against the CPU
-//! reference within 1/255.
+//! reference within [`ROUNDING`] (measured: 0.50/255 at most, on every op).
 
 use texstage_model::stage::{Arg, ArgSource, TextureOp};
 use texstage_model::StageSetup;
 
-use crate::harness::{assert_within, render_and_compare, with_renderer, with_solid_textures};
+use crate::harness::{assert_within, render_and_compare, with_renderer, with_solid_textures, ROUNDING};
 
 /// Every combining op.
 fn ops() -> impl Iterator<Item = TextureOp> {
@@ -58,7 +58,7 @@ fn gpu_every_op_matches_the_reference_with_constant_inputs() {
                     "{} complement={complement} alphareplicate={alpha_replicate}",
                     op.d3d_name()
                 );
-                assert_within(&cmp, 1.0, &what);
+                assert_within(&cmp, ROUNDING, &what);
             }
         }
     });
@@ -106,7 +106,7 @@ fn gpu_four_stage_cascade_with_temp_matches_the_reference() {
         s.stages[1].result = texstage_model::ResultTarget::Temp;
         let prepared = with_solid_textures(s, &[[30, 220, 180, 255], [250, 128, 10, 200]]);
         let cmp = render_and_compare(r, &prepared, DIFFUSE, [0.0; 4], [8, 8]);
-        assert_within(&cmp, 1.0, "four-stage cascade");
+        assert_within(&cmp, ROUNDING, "four-stage cascade");
     });
 }
 
@@ -117,7 +117,7 @@ fn gpu_stage_zero_disable_outputs_diffuse() {
         s.stages[0].color.op = TextureOp::Disable;
         let prepared = with_solid_textures(s, &[]);
         let cmp = render_and_compare(r, &prepared, DIFFUSE, [0.0; 4], [4, 4]);
-        assert_within(&cmp, 1.0, "stage 0 DISABLE");
+        assert_within(&cmp, ROUNDING, "stage 0 DISABLE");
     });
 }
 
@@ -127,7 +127,7 @@ fn gpu_unbound_texture_reads_the_documented_constant() {
         // Stage 0 MODULATE(texture, diffuse) with nothing bound.
         let prepared = with_solid_textures(StageSetup::default(), &[]);
         let cmp = render_and_compare(r, &prepared, DIFFUSE, [0.0; 4], [4, 4]);
-        assert_within(&cmp, 1.0, "unbound texture");
+        assert_within(&cmp, ROUNDING, "unbound texture");
     });
 }
 
@@ -139,7 +139,7 @@ fn gpu_bump_op_as_alpha_op_keeps_alpha_like_the_reference() {
             s.stages[0].alpha.op = op;
             let prepared = with_solid_textures(s, &[TEXEL]);
             let cmp = render_and_compare(r, &prepared, DIFFUSE, [0.0; 4], [4, 4]);
-            assert_within(&cmp, 1.0, &format!("ALPHAOP {}", op.d3d_name()));
+            assert_within(&cmp, ROUNDING, &format!("ALPHAOP {}", op.d3d_name()));
         }
     });
 }
@@ -169,7 +169,7 @@ fn gpu_bump_stage_alpha_op_is_skipped_on_gpu_and_reference() {
             let cmp = render_and_compare(r, &prepared, DIFFUSE, [0.0; 4], [4, 4]);
             assert_within(
                 &cmp,
-                1.0,
+                ROUNDING,
                 &format!("bump stage ALPHAOP with RESULTARG {result:?}"),
             );
             // The hand value: CURRENT = diffuse and TEMP = 0 after the bump stage,
@@ -217,6 +217,6 @@ fn gpu_premodulate_chain_matches_the_reference() {
         s.stages[2].alpha.args[1] = Arg::plain(ArgSource::Current);
         let prepared = with_solid_textures(s, &[TEXEL, [128, 255, 64, 200], [10, 20, 30, 40]]);
         let cmp = render_and_compare(r, &prepared, DIFFUSE, [0.0; 4], [4, 4]);
-        assert_within(&cmp, 1.0, "PREMODULATE chain");
+        assert_within(&cmp, ROUNDING, "PREMODULATE chain");
     });
 }

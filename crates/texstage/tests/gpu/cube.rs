@@ -15,7 +15,9 @@ use texstage_model::stage::{Arg, ArgSource, Combiner};
 use texstage_model::{StageSetup, TextureImage, TextureOp, MAX_STAGES};
 use texstage_shadergen::VERTEX_VEC4S;
 
-use crate::harness::{fullscreen_camera_space, render_and_compare_framebuffer, with_renderer};
+use crate::harness::{
+    fullscreen_camera_space, render_and_compare_framebuffer, with_renderer, EXACT, ROUNDING,
+};
 
 /// Stage 0 selects its cube texture (colour and alpha) with `filter`.
 pub fn cube_setup(cube: TextureImage, filter: TextureFilter) -> PreparedSetup {
@@ -131,7 +133,7 @@ fn point_sampling_selects_each_face_and_its_corner_texels() {
         let (v, n, size) = direction_quads(&dirs);
         let fb = render_and_compare_framebuffer(r, &p, &v, n, size, [0.0; 4]);
         assert!(
-            fb.cmp.max_error <= 1.0,
+            fb.cmp.max_error <= EXACT,
             "reference differs by {}",
             fb.cmp.max_error
         );
@@ -167,7 +169,7 @@ fn bilinear_inside_faces_matches_the_reference() {
         let fb = render_and_compare_framebuffer(r, &p, &v, n, size, [0.0; 4]);
         let (x, _, got, want) = fb.cmp.worst;
         assert!(
-            fb.cmp.max_error <= 1.0,
+            fb.cmp.max_error <= ROUNDING,
             "bilinear cube differs by {}/255 at {:?}: GPU {got:?}, reference {:?}",
             fb.cmp.max_error,
             dirs[x as usize],
@@ -198,7 +200,7 @@ fn normalisation_cube_returns_the_encoded_axis_and_matches_the_reference() {
         let (v, n, size) = direction_quads(&dirs);
         let fb = render_and_compare_framebuffer(r, &p, &v, n, size, [0.0; 4]);
         assert!(
-            fb.cmp.max_error <= 1.0,
+            fb.cmp.max_error <= EXACT,
             "reference differs by {}",
             fb.cmp.max_error
         );
@@ -226,7 +228,7 @@ fn bilinear_across_face_edges_and_corners_is_seamless_like_the_reference() {
         let fb = render_and_compare_framebuffer(r, &p, &v, n, size, [0.0; 4]);
         let (x, _, got, want) = fb.cmp.worst;
         assert!(
-            fb.cmp.max_error <= 1.0,
+            fb.cmp.max_error <= ROUNDING,
             "seamless cube differs by {}/255 at {:?}: GPU {got:?}, reference {:?}",
             fb.cmp.max_error,
             dirs[x as usize],

@@ -20,7 +20,7 @@ use texstage_reference::{evaluate_pixel_kinds, FloatArith};
 use texstage_shadergen::VERTEX_VEC4S;
 
 use crate::cube::cube_setup;
-use crate::harness::{chain_refs, fullscreen_camera_space, reference_chains, with_renderer};
+use crate::harness::{chain_refs, fullscreen_camera_space, reference_chains, with_renderer, ROUNDING};
 
 /// A cube of `size`² faces (a power of two ≥ 16) whose channel c is a
 /// checkerboard of 2^c-texel squares (0 / 255), inverted on odd faces.
@@ -206,13 +206,17 @@ fn differing_pixels(r: &mut Renderer, a: &PreparedSetup, b: &PreparedSetup) -> u
 #[test]
 fn point_mips_on_a_cube_read_the_level_the_reference_reads() {
     // A wrong level flips whole channels of the checker cube (0 vs 128 or
-    // 255), so "within 1/255 everywhere" means the same level everywhere.
+    // 255), so "within the rounding everywhere" means the same level
+    // everywhere (measured 0.00/255 POINT, 0.50/255 LINEAR).
     with_renderer(|r| {
         for filter in [TextureFilter::Point, TextureFilter::Linear] {
             let p = mip_setup(checker_cube(16), MipFilter::Point, filter);
             let (max, over) = worst(r, &p);
             eprintln!("cube, MIPFILTER POINT, {filter:?}: max {max:.2}/255, {over} pixels over 1/255");
-            assert!(max <= 1.0, "{filter:?}: {max}/255 ({over} pixels over 1/255)");
+            assert!(
+                max <= ROUNDING,
+                "{filter:?}: {max}/255 ({over} pixels over 1/255)"
+            );
             // The draws do minify: without mips they look different.
             let flat = mip_setup(checker_cube(16), MipFilter::None, filter);
             let changed = differing_pixels(r, &p, &flat);
@@ -225,7 +229,7 @@ fn point_mips_on_a_cube_read_the_level_the_reference_reads() {
         p.setup.samplers[0].mip_lod_bias = 1.0;
         let (max, over) = worst(r, &p);
         eprintln!("cube, MAXMIPLEVEL 1, MIPMAPLODBIAS 1: max {max:.2}/255, {over} pixels over 1/255");
-        assert!(max <= 1.0, "{max}/255 ({over} pixels over 1/255)");
+        assert!(max <= ROUNDING, "{max}/255 ({over} pixels over 1/255)");
     });
 }
 
@@ -240,13 +244,15 @@ fn linear_mips_on_a_cube_blend_levels_like_the_reference() {
     // 0.043 between levels that differ by up to 128 in a channel (the
     // checker against its flattened next level) is 5.5/255; measured 5.31/255
     // over the views that cross face edges, 0.54/255 on the one-face view
-    // (mostly magnified, λ ≤ 0). The bound is 6/255,
-    // far below a wrong level's 64/255 or more.
+    // (mostly magnified, λ ≤ 0: the rounding plus 0.04 of λ's error at its
+    // few minified pixels, held to ROUNDING, which leaves room for that
+    // 0.04 twice). The bound across edges is 6/255, far below a wrong
+    // level's 64/255 or more.
     with_renderer(|r| {
         let p = mip_setup(checker_cube(16), MipFilter::Linear, TextureFilter::Linear);
         let (max, over) = worst_of(r, &p, &GRADIENTS[..1]);
         eprintln!("cube, MIPFILTER LINEAR, one face: max {max:.2}/255, {over} pixels over 1/255");
-        assert!(max <= 1.0, "trilinear cube on one face differs by {max}/255");
+        assert!(max <= ROUNDING, "trilinear cube on one face differs by {max}/255");
         let (max, over) = worst_of(r, &p, &GRADIENTS[1..]);
         eprintln!("cube, MIPFILTER LINEAR, across face edges: max {max:.2}/255, {over} pixels over 1/255");
         assert!(max <= 6.0, "trilinear cube differs by {max}/255");
@@ -270,7 +276,12 @@ fn a_minified_normalisation_cube_matches_the_reference() {
             );
             let (max, over) = worst(r, &p);
             eprintln!("normalisation cube, MIPFILTER {mip:?}: max {max:.2}/255, {over} pixels over 1/255");
-            assert!(max <= 1.0, "{mip:?}: {max}/255 ({over} pixels over 1/255)");
+            // POINT: measured 0.50/255. LINEAR blends two levels with
+            // lavapipe's approximate λ (see the test above): measured
+            // 0.84/255, held to 1/255 (the weight error may grow by half
+            // of what it adds over the rounding).
+            let bound = if mip == MipFilter::Point { ROUNDING } else { 1.0 };
+            assert!(max <= bound, "{mip:?}: {max}/255 ({over} pixels over 1/255)");
         }
     });
 }
@@ -337,7 +348,7 @@ fn a_texture_matrix_changes_the_cube_footprint_like_the_reference() {
         p.setup.stages[0].transform = texstage_model::stage::TextureTransform { flags: 3, matrix };
         let (max, over) = worst_of(r, &p, &GRADIENTS[..2]);
         eprintln!("cube, COUNT3 matrix, MIPFILTER POINT: max {max:.2}/255, {over} pixels over 1/255");
-        assert!(max <= 1.0, "{max}/255 ({over} pixels over 1/255)");
+        assert!(max <= ROUNDING, "{max}/255 ({over} pixels over 1/255)");
         let plain = mip_setup(checker_cube(16), MipFilter::Point, TextureFilter::Linear);
         let changed = differing_pixels(r, &p, &plain);
         assert!(

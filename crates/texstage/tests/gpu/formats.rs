@@ -1,7 +1,7 @@
 //! Inline scene textures in every named format, through the scene parser
 //! and `load_scene_texture` / `bump_view` as `prepare` uses them, rendered
 //! on the real device and compared pixel by pixel with the reference
-//! (≤ 1/255): plain sampling of each format, and signed formats (plus one
+//! (within [`ROUNDING`]; measured 0.50/255 at most): plain sampling of each format, and signed formats (plus one
 //! unsigned one) driving BUMPENVMAP / BUMPENVMAPLUMINANCE.
 
 use std::path::Path;
@@ -15,7 +15,7 @@ use texstage_model::scene::Scene;
 use texstage_model::stage::Combiner;
 use texstage_model::{Arg, ArgSource, StageSetup, TextureImage, TextureOp, MAX_STAGES};
 
-use crate::harness::{assert_within, render_and_compare, with_renderer};
+use crate::harness::{assert_within, render_and_compare, with_renderer, ROUNDING};
 
 /// Deterministic well-mixed 32-bit values (a multiplicative hash of `i`).
 fn mixed(i: u32, salt: u32) -> u32 {
@@ -116,7 +116,7 @@ fn gpu_every_format_samples_like_the_reference() {
             let prepared = PreparedSetup::flat(setup.clone(), textures);
             let cmp = render_and_compare(r, &prepared, [1.0; 4], [0.0; 4], [16, 16]);
             eprintln!("{format}: max error {:.3}/255", cmp.max_error);
-            assert_within(&cmp, 1.0, format.name());
+            assert_within(&cmp, ROUNDING, format.name());
         }
     });
 }
@@ -140,7 +140,7 @@ fn gpu_bilinear_formats_match_the_reference() {
             );
             let cmp = render_and_compare(r, &prepared, [1.0; 4], [0.0; 4], [16, 16]);
             eprintln!("{format} bilinear: max error {:.3}/255", cmp.max_error);
-            assert_within(&cmp, 1.0, &format!("{format} bilinear"));
+            assert_within(&cmp, ROUNDING, &format!("{format} bilinear"));
         }
     });
 }
@@ -168,7 +168,7 @@ fn gpu_format_mip_chains_match_the_reference() {
             );
             let cmp = render_and_compare(r, &prepared, [1.0; 4], [0.0; 4], [4, 4]);
             eprintln!("{format} mip level 2: max error {:.3}/255", cmp.max_error);
-            assert_within(&cmp, 1.0, &format!("{format} mip level 2"));
+            assert_within(&cmp, ROUNDING, &format!("{format} mip level 2"));
         }
     });
 }
@@ -225,7 +225,7 @@ fn gpu_signed_bump_formats_match_the_reference() {
             let cmp = render_and_compare(r, &prepared, [0.5; 4], [0.0; 4], [16, 16]);
             let what = format!("{} {format}", op.d3d_name());
             eprintln!("{what}: max error {:.3}/255", cmp.max_error);
-            assert_within(&cmp, 1.0, &what);
+            assert_within(&cmp, ROUNDING, &what);
         }
     });
 }

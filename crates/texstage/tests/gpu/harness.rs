@@ -3,8 +3,10 @@
 
 use std::sync::Mutex;
 
+use texstage::cache::DiskCache;
 use texstage::render::PreparedSetup;
 use texstage::Renderer;
+use texstage_model::scene::Scene;
 use texstage_model::texture::TextureImage;
 use texstage_model::{StageSetup, MAX_STAGES};
 use texstage_reference::{evaluate_pixel_kinds, evaluate_pixel_lod, Derivatives, FloatArith, PixelInputs};
@@ -13,31 +15,63 @@ use texstage_vk::{ContextDesc, ValidationMode};
 
 static GPU: Mutex<()> = Mutex::new(());
 
-/// Runs `f` with a fresh renderer (validation required), then asserts the
-/// validation layer reported nothing.
-pub fn with_renderer<T>(f: impl FnOnce(&mut Renderer) -> T) -> T {
+/// The general bound between a GPU image and the reference, in 1/255
+/// steps, for a draw that does not blend: the GPU stores its float result
+/// rounded to 8 bits (at most 0.5/255 off) from a value within float error
+/// of the reference's. Measured on Mesa 22.3.6 lavapipe (float sampling
+/// path) over every such comparison in this suite: at most 0.5003/255
+/// (DOT3 × bricks magnified; 0.50 on every scene). The 0.1 margin is for
+/// the shader's float evaluation order (fused multiply-adds, the filter's
+/// weights) landing a little differently with another LLVM: ten times
+/// the 0.0003 measured beyond the rounding, still far below one step.
+pub const ROUNDING: f32 = 0.6;
+
+/// Where the GPU writes a texel or a colour unchanged (POINT sampling
+/// away from texel edges, SELECTARG1): measured 0.00/255. The margin is
+/// the reference's f32 byte/255·255, within 1e-4 steps of the byte.
+pub const EXACT: f32 = 0.001;
+
+/// The GPU as a test holds it inside [`with_gpu`]: opens renderers with
+/// the validation layer required.
+pub struct Gpu {
+    desc: ContextDesc,
+}
+
+impl Gpu {
+    /// A fresh renderer, with `disk` as its disk cache when given.
+    pub fn renderer(&self, disk: Option<DiskCache>) -> Renderer {
+        let renderer = Renderer::with_disk_cache(&self.desc, Default::default(), disk)
+            .expect("open the Vulkan device with validation");
+        // The tolerances assume llvmpipe's float sampling path (see
+        // texstage_vk::software_sampling); Renderer::new asks for it.
+        if renderer.device_info().driver_name == "llvmpipe" {
+            use texstage_vk::software_sampling::{software_sampling, SoftwareSampling};
+            let mode = software_sampling();
+            assert_eq!(
+                mode,
+                SoftwareSampling::Exact,
+                "GPU tests need llvmpipe's float sampling; unset GALLIVM_PERF / TEXSTAGE_LAVAPIPE_FAST_SAMPLING"
+            );
+        }
+        renderer
+    }
+}
+
+/// Runs `f` holding the GPU (one test at a time), then asserts the
+/// validation layer reported nothing for any renderer `f` opened. For
+/// tests that open their own renderers (a disk cache, several in turn);
+/// the others use [`with_renderer`].
+pub fn with_gpu<T>(f: impl FnOnce(&Gpu) -> T) -> T {
     let _guard = GPU.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
     let _ = texstage_vk::take_validation_messages();
-    let desc = ContextDesc {
-        device_index: None,
-        validation: ValidationMode::Required,
-        ..ContextDesc::default()
+    let gpu = Gpu {
+        desc: ContextDesc {
+            device_index: None,
+            validation: ValidationMode::Required,
+            ..ContextDesc::default()
+        },
     };
-    let mut renderer =
-        Renderer::new(&desc, Default::default()).expect("open the Vulkan device with validation");
-    // The tolerances assume llvmpipe's float sampling path (see
-    // texstage_vk::software_sampling); Renderer::new asks for it.
-    if renderer.device_info().driver_name == "llvmpipe" {
-        use texstage_vk::software_sampling::{software_sampling, SoftwareSampling};
-        let mode = software_sampling();
-        assert_eq!(
-            mode,
-            SoftwareSampling::Exact,
-            "GPU tests need llvmpipe's float sampling; unset GALLIVM_PERF / TEXSTAGE_LAVAPIPE_FAST_SAMPLING"
-        );
-    }
-    let out = f(&mut renderer);
-    drop(renderer);
+    let out = f(&gpu);
     let messages = texstage_vk::take_validation_messages();
     assert!(
         messages.is_empty(),
@@ -45,6 +79,30 @@ pub fn with_renderer<T>(f: impl FnOnce(&mut Renderer) -> T) -> T {
         messages.join("\n")
     );
     out
+}
+
+/// Runs `f` with a fresh renderer (validation required), then asserts the
+/// validation layer reported nothing.
+pub fn with_renderer<T>(f: impl FnOnce(&mut Renderer) -> T) -> T {
+    with_gpu(|gpu| {
+        let mut renderer = gpu.renderer(None);
+        let out = f(&mut renderer);
+        // Dropped before the canary is read: destruction is validated too.
+        drop(renderer);
+        out
+    })
+}
+
+/// A scene written as `files` (name, contents) into a fresh temporary
+/// directory and loaded from its `scene.toml`. The directory lives as long
+/// as the returned guard: rendering reads the setup files and textures.
+pub fn scene_in_dir(files: &[(&str, &[u8])]) -> (tempfile::TempDir, Scene) {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    for (name, contents) in files {
+        std::fs::write(dir.path().join(name), contents).expect("write file");
+    }
+    let scene = Scene::load(&dir.path().join("scene.toml")).unwrap_or_else(|e| panic!("scene loads: {e}"));
+    (dir, scene)
 }
 
 /// A full-screen quad (two triangles) in the host layout, constant diffuse

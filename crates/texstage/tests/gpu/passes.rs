@@ -3,21 +3,7 @@
 //! Oracles: hand-computed blends of constant colours, and the reference's
 //! own blend ([`texstage::accuracy::compare_passes_with_reference`]).
 
-use std::path::PathBuf;
-
-use texstage_model::scene::Scene;
-
-use crate::harness::with_renderer;
-
-/// Writes `files` (name, text) into a fresh directory and loads `scene.toml` there.
-fn scene_in_dir(tag: &str, files: &[(&str, &str)]) -> Scene {
-    let dir: PathBuf = std::env::temp_dir().join(format!("texstage-passes-{tag}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    for (name, text) in files {
-        std::fs::write(dir.join(name), text).expect("write file");
-    }
-    Scene::load(&dir.join("scene.toml")).unwrap_or_else(|e| panic!("scene loads: {e}"))
-}
+use crate::harness::{scene_in_dir, with_renderer};
 
 const TFACTOR_PASS: &str = "SetRenderState(D3DRS_TEXTUREFACTOR, 0xff80c040);
 SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
@@ -43,15 +29,12 @@ fn gpu_passes_blend_in_order_into_one_framebuffer() {
 SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_DIFFUSE);";
     let p2 = format!("{TFACTOR_PASS}\nSetRenderState(D3DRS_SRCBLEND, D3DBLEND_DESTCOLOR);\nSetRenderState(D3DRS_DESTBLEND, D3DBLEND_ZERO);");
     let p3 = format!("{TFACTOR_PASS}\nSetRenderState(D3DRS_SRCBLEND, D3DBLEND_ONE);\nSetRenderState(D3DRS_DESTBLEND, D3DBLEND_ONE);");
-    let scene = scene_in_dir(
-        "blend",
-        &[
-            ("scene.toml", scene_text),
-            ("p1.tss", p1),
-            ("p2.tss", &p2),
-            ("p3.tss", &p3),
-        ],
-    );
+    let (_dir, scene) = scene_in_dir(&[
+        ("scene.toml", scene_text.as_bytes()),
+        ("p1.tss", p1.as_bytes()),
+        ("p2.tss", p2.as_bytes()),
+        ("p3.tss", p3.as_bytes()),
+    ]);
     assert_eq!(scene.passes.len(), 2);
     // By hand: 8-bit stores between passes, round to nearest.
     let store = |v: f64| (v.clamp(0.0, 1.0) * 255.0).round();

@@ -15,7 +15,9 @@ use texstage_model::stage::{Arg, ArgSource, TextureOp};
 use texstage_model::{RenderState, StageSetup};
 use texstage_shadergen::VERTEX_VEC4S;
 
-use crate::harness::{assert_within, render_and_compare_framebuffer, with_renderer, with_solid_textures};
+use crate::harness::{
+    assert_within, render_and_compare_framebuffer, with_renderer, with_solid_textures, ROUNDING,
+};
 
 const SIZE: [u32; 2] = [16, 8];
 const CLEAR: [f32; 4] = [0.2, 0.4, 0.6, 0.5];
@@ -105,7 +107,7 @@ fn gpu_specular_add_on_and_off() {
                 specular_enable: on,
                 ..RenderState::default()
             });
-            worst = worst.max(check(r, &p, &gradient(), &format!("SPECULARENABLE {on}"), 1.0).0);
+            worst = worst.max(check(r, &p, &gradient(), &format!("SPECULARENABLE {on}"), ROUNDING).0);
         }
         // With SPECULARENABLE off the SPECULAR argument still reads vertex colour 1.
         let mut p = diffuse_setup(RenderState::default());
@@ -118,7 +120,7 @@ fn gpu_specular_add_on_and_off() {
                 &p,
                 &gradient(),
                 "ADD(diffuse, specular), SPECULARENABLE off",
-                1.0,
+                ROUNDING,
             )
             .0,
         );
@@ -163,7 +165,7 @@ fn gpu_alpha_test_every_func_at_the_boundary() {
                 ..RenderState::default()
             });
             let what = format!("ALPHAFUNC {}", func.d3d_name());
-            let (err, discarded) = check(r, &p, &geometry, &what, 1.0);
+            let (err, discarded) = check(r, &p, &geometry, &what, ROUNDING);
             worst = worst.max(err);
             // Which bands pass, by the D3DCMPFUNC definitions.
             let passes = |a: u32| match func {
@@ -190,9 +192,15 @@ fn gpu_alpha_test_every_func_at_the_boundary() {
 
 /// Blending on an RGBA8 target may run at the target's precision (Vulkan
 /// allows it; llvmpipe blends in 8-bit fixed point, rounding the source
-/// and the factors), while the reference blends in float: up to about one
-/// step more than the shader's own 1/255.
-const BLEND_TOLERANCE: f32 = 2.0;
+/// and the factors), while the reference blends in float. For a pair like
+/// SRCALPHA / INVSRCALPHA, rounding the source (½ step, weighted by its factor), the factor (½ step, weighted
+/// by |source − destination|) and the result (½ step) bounds the error at
+/// 1.5/255; measured 1.037/255 at most on these quads (SRCALPHA /
+/// INVSRCALPHA, alone and under every colour write mask; 0.89 with fog
+/// and the alpha test). The margin, a fifth of a step, is for a blend
+/// unit that rounds one of those terms the other way; a blend that lost a
+/// whole factor step would still fail.
+const BLEND_TOLERANCE: f32 = 1.25;
 
 /// The blend pairs of period games, and the remaining factors and ops.
 const BLENDS: &[(Blend, Blend, BlendOp)] = &[
@@ -267,7 +275,8 @@ fn gpu_color_write_masks() {
                     ..RenderState::default()
                 });
                 let what = format!("COLORWRITEENABLE {mask:#x} blend {blend}");
-                worst = worst.max(check(r, &p, &gradient(), &what, BLEND_TOLERANCE).0);
+                let tol = if blend { BLEND_TOLERANCE } else { ROUNDING };
+                worst = worst.max(check(r, &p, &gradient(), &what, tol).0);
             }
         }
         eprintln!("colour write masks: max error {worst:.3}/255");
@@ -321,7 +330,7 @@ fn gpu_fog_table_and_vertex() {
             let tol = if render.alpha_blend_enable {
                 BLEND_TOLERANCE
             } else {
-                1.0
+                ROUNDING
             };
             let p = diffuse_setup(render);
             worst = worst.max(check(r, &p, &gradient(), what, tol).0);
@@ -331,7 +340,7 @@ fn gpu_fog_table_and_vertex() {
             fog_enable: false,
             ..fogged(FogMode::Exp, FogMode::Linear)
         };
-        worst = worst.max(check(r, &diffuse_setup(off), &gradient(), "fog off", 1.0).0);
+        worst = worst.max(check(r, &diffuse_setup(off), &gradient(), "fog off", ROUNDING).0);
         eprintln!("fog: max error {worst:.3}/255");
     });
 }

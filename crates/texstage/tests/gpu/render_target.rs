@@ -3,20 +3,7 @@
 //! nearest, expanded by round(v · 255 / (2ⁿ − 1))) and the reference; and
 //! an X format's destination alpha reading 1 in blending.
 
-use std::path::PathBuf;
-
-use texstage_model::scene::Scene;
-
-use crate::harness::with_renderer;
-
-fn scene_in_dir(tag: &str, files: &[(&str, &str)]) -> Scene {
-    let dir: PathBuf = std::env::temp_dir().join(format!("texstage-target-{tag}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    for (name, text) in files {
-        std::fs::write(dir.join(name), text).expect("write file");
-    }
-    Scene::load(&dir.join("scene.toml")).unwrap_or_else(|e| panic!("scene loads: {e}"))
-}
+use crate::harness::{scene_in_dir, with_renderer, ROUNDING};
 
 const SELECT_DIFFUSE: &str = "SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
 SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_DIFFUSE);
@@ -73,10 +60,10 @@ fn gpu_each_target_format_stores_its_bits() {
     with_renderer(|r| {
         for (name, bits) in formats {
             let text = quad_scene(name, "0x60307010", "0x908040c0", "0x908040c0");
-            let scene = scene_in_dir(
-                &format!("fmt-{name}"),
-                &[("scene.toml", &text), ("s.tss", SELECT_DIFFUSE)],
-            );
+            let (_dir, scene) = scene_in_dir(&[
+                ("scene.toml", text.as_bytes()),
+                ("s.tss", SELECT_DIFFUSE.as_bytes()),
+            ]);
             let out = r
                 .render_scene(&scene, 1)
                 .unwrap_or_else(|e| panic!("{name}: {e}"));
@@ -98,10 +85,10 @@ fn gpu_each_target_format_stores_its_bits() {
             }
             // A ramp across the quad against the reference (quantised to the same bits).
             let ramp = quad_scene(name, "0x60307010", "0x00000000", "0xffffffff");
-            let scene = scene_in_dir(
-                &format!("ramp-{name}"),
-                &[("scene.toml", &ramp), ("s.tss", SELECT_DIFFUSE)],
-            );
+            let (_dir, scene) = scene_in_dir(&[
+                ("scene.toml", ramp.as_bytes()),
+                ("s.tss", SELECT_DIFFUSE.as_bytes()),
+            ]);
             let out = r
                 .render_scene(&scene, 1)
                 .unwrap_or_else(|e| panic!("{name}: {e}"));
@@ -117,7 +104,7 @@ fn gpu_each_target_format_stores_its_bits() {
             // Interpolated colours are stored rounded to nearest, as the
             // reference stores them (measured 0.48/255 on every format).
             assert!(e.compared > 150, "{name}: {} px", e.compared);
-            assert!(e.max <= 1.0 && e.share_over_one() == 0.0, "{name}: {e:?}");
+            assert!(e.max <= ROUNDING && e.share_over_one() == 0.0, "{name}: {e:?}");
         }
     });
 }
@@ -146,7 +133,7 @@ fn gpu_x_formats_read_destination_alpha_as_one() {
             ),
         ] {
             let text = quad_scene(name, "0x00202020", "0x908040c0", "0x908040c0");
-            let scene = scene_in_dir(&format!("x-{name}"), &[("scene.toml", &text), ("s.tss", &setup)]);
+            let (_dir, scene) = scene_in_dir(&[("scene.toml", text.as_bytes()), ("s.tss", setup.as_bytes())]);
             let out = r
                 .render_scene(&scene, 1)
                 .unwrap_or_else(|e| panic!("{name}: {e}"));

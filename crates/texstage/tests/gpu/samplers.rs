@@ -7,32 +7,36 @@
 //! Every render is a full-screen quad whose one stage modulates its texture
 //! by a white diffuse (MODULATE, SELECTARG1 alpha: the texel itself).
 //! Coordinates are chosen so no point sample lands on a texel edge; point
-//! sampling is then exact (1/255 for the float → UNORM rounding). Linear
-//! filtering is held to 1/255 (trilinear at an odd λ: 2/255): with llvmpipe's float sampling path
-//! (texstage_vk::software_sampling) the device filters as the Vulkan spec's
-//! formula, which the f64 reference implements.
+//! sampling is then exact ([`EXACT`]). Linear filtering is held to the
+//! 8-bit rounding ([`ROUNDING`]; trilinear at an odd λ: 2/255): with
+//! llvmpipe's float sampling path (texstage_vk::software_sampling) the
+//! device filters as the Vulkan spec's formula, which the f64 reference
+//! implements.
 
 use texstage::PreparedSetup;
 use texstage_model::sampler::{MipFilter, SamplerState, TextureAddress, TextureFilter};
 use texstage_model::texture::TextureImage;
 use texstage_model::{StageSetup, MAX_STAGES};
 
-use crate::harness::{assert_within, render_and_compare_uv, with_renderer, UvRange, UNIT_UV};
+use crate::harness::{
+    assert_within, render_and_compare_uv, with_renderer, UvRange, EXACT, ROUNDING, UNIT_UV,
+};
 
 const WHITE: [f32; 4] = [1.0; 4];
 /// -1..2 on both axes: three periods.
 const WIDE_UV: UvRange = ([-1.0, -1.0], [2.0, 2.0]);
 
-/// Exact sampling: the float → UNORM rounding only (measured 0.00/255
-/// for every point-sampled case, mipmapped ones included).
-const EXACT: f32 = 1.0;
 /// Bilinear filtering (magnified 16×, minified 2.5×, a mip level at
-/// half-texel offsets, trilinear at λ = 2.5), float sampling path.
-const LINEAR_MAG: f32 = 1.0;
+/// half-texel offsets, trilinear at λ = 2.5 (a weight of ½), every
+/// address mode and border colour), float
+/// sampling path: measured 0.50/255 at most. Point-sampled cases, mipmapped
+/// ones included, measured 0.00/255 and are held to [`EXACT`].
+const LINEAR_MAG: f32 = ROUNDING;
 /// Trilinear at a fraction no 8-bit weight holds (λ = 1.415): llvmpipe
 /// still computes the level of detail with an approximate log2, so the mip
 /// weight differs slightly. Measured 1.82/255 on the float path (2.29/255
-/// with the 8-bit AoS shortcut).
+/// with the 8-bit AoS shortcut); held to 2/255, a tenth more, for the
+/// approximate log2 of another Mesa or LLVM build.
 const TRILINEAR: f32 = 2.0;
 
 /// A `size`×`size` texture of distinct, high-contrast texels (alpha too).
@@ -297,7 +301,7 @@ fn gpu_mip_filters_bias_and_max_mip_level() {
             mip_lod_bias: 0.5,
             ..mip(MipFilter::Linear, Linear)
         };
-        check(r, &tex, half, 16, UNIT_UV, TRILINEAR, "trilinear, λ 2.5");
+        check(r, &tex, half, 16, UNIT_UV, LINEAR_MAG, "trilinear, λ 2.5");
         // 64×64 on 24×24: λ = 1.415, a fraction no weight table holds exactly.
         check(
             r,

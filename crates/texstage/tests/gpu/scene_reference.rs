@@ -7,17 +7,23 @@
 use texstage::accuracy::{compare_passes_with_reference, ErrorStats};
 use texstage_model::scene::Scene;
 
-use crate::harness::with_renderer;
+use crate::harness::{with_renderer, ROUNDING};
 use crate::scenes::scene_files;
 
 /// Bounds with llvmpipe's float sampling path (texstage_vk::software_sampling,
 /// requested by every Renderer): the GPU's 8-bit result is the reference's
-/// value rounded, so no pixel may be off by more than 1/255 (measured on
-/// Mesa 22.3.6 at 192×192: max 0.51/255 on every scene). With
-/// `GALLIVM_PERF` unset, llvmpipe's 8-bit fixed-point filter gave up to
-/// 2.38/255 and 10 % of emboss pixels over 1/255.
-const MAX_ERROR: f32 = 1.0;
+/// value rounded ([`ROUNDING`]; measured on Mesa 22.3.6 at 192×192 and on
+/// captured interpolants at 96×96: max 0.50/255 on every one-pass scene).
+/// With `GALLIVM_PERF` unset, llvmpipe's 8-bit fixed-point filter gave up
+/// to 2.38/255 and 10 % of emboss pixels over 1/255.
+const MAX_ERROR: f32 = ROUNDING;
 const MAX_SHARE_OVER_ONE: f64 = 0.0;
+/// A scene of several passes on the GPU's captured interpolants: the later
+/// passes blend, which llvmpipe does in 8-bit fixed point (see
+/// `post_cascade::BLEND_TOLERANCE`). Measured 0.89/255 on dot3_two_pass
+/// (DESTCOLOR × ZERO); held to 1/255, the blend's worst rounding of the
+/// source for this factor pair (½ step) over the 0.5 of the store.
+const MAX_ERROR_CAPTURED_MULTIPASS: f32 = 1.0;
 /// A scene of several passes fed by the CPU rasteriser: its interpolants
 /// differ from the GPU's in the last float bits, which can flip the 8-bit
 /// rounding of an intermediate pass (one step), which a DESTCOLOR blend
@@ -94,12 +100,17 @@ fn gpu_every_scene_pixel_including_edges_matches_the_reference_on_captured_inter
                 texstage::accuracy::compare_passes_with_reference_captured(r, &scene, &passes, &out.rgba8)
                     .expect("capture and reference evaluate");
             let covered = out.rgba8.len() / 4;
+            let max_error = if passes.len() > 1 {
+                MAX_ERROR_CAPTURED_MULTIPASS
+            } else {
+                MAX_ERROR
+            };
             check(
                 &file,
                 " (captured)",
                 &e,
                 covered / 4,
-                (MAX_ERROR, MAX_SHARE_OVER_ONE),
+                (max_error, MAX_SHARE_OVER_ONE),
             );
         }
     });

@@ -1,6 +1,7 @@
 //! One GPU test per point of "Fifteen points a new implementation usually
 //! gets wrong" (`/work/shared/reference/peers-fixed-function.md` (d)). Each
-//! renders through the real GPU path and checks every pixel within 1/255
+//! renders through the real GPU path and checks every pixel within [`ROUNDING`]
+//! (measured: 0.50/255 at most against either)
 //! against the CPU reference and against the Direct3D value worked out by hand.
 //!
 //! | Point | Test |
@@ -39,7 +40,9 @@ use texstage_reference::{evaluate_pixel, FloatArith, PixelInputs, SamplerState, 
 use texstage_shadergen::key::{StageTexture, UNBOUND_TEXTURE_RGBA};
 use texstage_shadergen::VERTEX_VEC4S;
 
-use crate::harness::{assert_within, fullscreen_quad, render_and_compare, with_renderer};
+use crate::harness::{
+    assert_within, fullscreen_quad, render_and_compare, scene_in_dir, with_renderer, ROUNDING,
+};
 
 use ArgSource::{Current, Diffuse, Specular, TFactor, Temp, Texture};
 use TextureOp as Op;
@@ -81,6 +84,16 @@ fn prepared(setup: StageSetup, textures: Vec<(usize, TextureImage)>) -> Prepared
     PreparedSetup::flat(setup, t)
 }
 
+/// `t` (RGBA8) as a PNG file's bytes.
+fn png(t: &TextureImage) -> Vec<u8> {
+    let image = image::RgbaImage::from_raw(t.width, t.height, t.rgba8.clone()).expect("RGBA8 texels");
+    let mut bytes = std::io::Cursor::new(Vec::new());
+    image
+        .write_to(&mut bytes, image::ImageFormat::Png)
+        .expect("the PNG encodes");
+    bytes.into_inner()
+}
+
 fn solid(c: [u8; 4]) -> TextureImage {
     TextureImage::solid(1, 1, c)
 }
@@ -114,12 +127,12 @@ fn env_at(x: i32, y: i32) -> [f32; 4] {
 type Want<'a> = &'a dyn Fn(i32, i32) -> [f32; 4];
 type Coords<'a> = &'a dyn Fn(f32, f32) -> [f32; 4];
 
-/// Asserts every pixel of `out` is within 1/255 of `want(x, y)`, the value `who` gives.
+/// Asserts every pixel of `out` is within [`ROUNDING`] of `want(x, y)`, the value `who` gives.
 fn assert_pixels(out: &Rendered, what: &str, who: &str, want: Want) {
     for (n, got) in out.rgba8.chunks(4).enumerate() {
         let (x, y) = ((n as u32 % out.width) as i32, (n as u32 / out.width) as i32);
         let w = want(x, y);
-        let ok = (0..4).all(|c| (f32::from(got[c]) - sat(w[c]) * 255.0).abs() <= 1.0);
+        let ok = (0..4).all(|c| (f32::from(got[c]) - sat(w[c]) * 255.0).abs() <= ROUNDING);
         let w = w.map(|v| v * 255.0);
         assert!(ok, "{what}: ({x}, {y}) is {got:?}, {who} says {w:?}");
     }
@@ -140,7 +153,7 @@ fn draw(r: &mut Renderer, p: &PreparedSetup, what: &str, tc: Coords) -> Rendered
 /// Renders `p` (coordinates (u, v, 0, 1)), checks every pixel against the
 /// reference with [`render_and_compare`] and against the hand value.
 fn check(r: &mut Renderer, p: &PreparedSetup, what: &str, want: Want) -> Rendered {
-    assert_within(&render_and_compare(r, p, DIFFUSE, SPECULAR, SIZE), 1.0, what);
+    assert_within(&render_and_compare(r, p, DIFFUSE, SPECULAR, SIZE), ROUNDING, what);
     let out = draw(r, p, what, &|u, v| [u, v, 0.0, 1.0]);
     assert_pixels(&out, what, "Direct3D", want);
     out
@@ -544,6 +557,8 @@ fn semantics_14_count3_projected_divides_by_z() {
 /// uv 0..1 shows the 8×8 texture texel for texel. Were the matrix applied,
 /// pixels would read texel (2x mod 8, 2y mod 8); were the missing
 /// components Vulkan's (u, v, 0, 1), the projection would divide by 0.
+/// The scene goes through `texstage::render::prepare` as a user's does
+/// (its files in a temporary directory, the texture a PNG).
 #[test]
 fn semantics_14_missing_components_and_texture_matrices() {
     let more = "D3DXMATRIX m(2,0,0,0, 0,2,0,0, 0,0,1,0, 0,0,0,1);\nSetTransform(D3DTS_TEXTURE0, &m);\nSetFVF(D3DFVF_XYZRHW | D3DFVF_TEX1);";
@@ -553,19 +568,25 @@ fn semantics_14_missing_components_and_texture_matrices() {
     let s = parse_tss(&text, Path::new("semantics.tss")).expect("parses");
     assert_eq!(s.stages[0].transform.matrix[0], 2.0);
     let tex = crate::vertices::texels_8x8();
-    let scene = crate::vertices::scene(
-        "setup = \"semantics.tss\"\nsize = [8, 8]\n[geometry]\nshape = \"strip\"\n\
+    let scene_text = "setup = \"semantics.tss\"\nsize = [8, 8]\n[textures]\n\"0\" = \"texels.png\"\n\
+         [geometry]\nshape = \"strip\"\n\
          [[geometry.vertices]]\nxyzrhw = [-0.5, -0.5, 0.5, 1.0]\ntex = [[0.0, 0.0]]\n\
          [[geometry.vertices]]\nxyzrhw = [7.5, -0.5, 0.5, 1.0]\ntex = [[1.0, 0.0]]\n\
          [[geometry.vertices]]\nxyzrhw = [-0.5, 7.5, 0.5, 1.0]\ntex = [[0.0, 1.0]]\n\
-         [[geometry.vertices]]\nxyzrhw = [7.5, 7.5, 0.5, 1.0]\ntex = [[1.0, 1.0]]\n",
-    );
+         [[geometry.vertices]]\nxyzrhw = [7.5, 7.5, 0.5, 1.0]\ntex = [[1.0, 1.0]]\n";
+    let (_dir, scene) = scene_in_dir(&[
+        ("scene.toml", scene_text.as_bytes()),
+        ("semantics.tss", text.as_bytes()),
+        ("texels.png", &png(&tex)),
+    ]);
     let drawn = texstage::render::scene_geometry(&scene, &s).expect("geometry builds");
     assert!(drawn.pretransformed);
-    // What `texstage::prepare` does for pre-transformed vertices.
-    let mut setup = s.clone();
-    texstage::render::skip_texture_matrices(&mut setup);
-    let p = prepared(setup, vec![(0, tex.clone())]);
+    // `prepare` makes the matrix the identity for pre-transformed vertices;
+    // the count and the projection stay.
+    let p = texstage::render::prepare(&scene).expect("the scene prepares");
+    let transform = p.setup.stages[0].transform;
+    assert_eq!(transform.matrix, texstage_model::stage::IDENTITY);
+    assert_eq!(transform.flags, s.stages[0].transform.flags);
     with_renderer(|r| {
         let out = crate::vertices::draw(r, &p, &scene, scene.api.pixel_centre());
         for y in 0..8u32 {

@@ -6,8 +6,9 @@
 //!
 //! Every test samples a 4×4 texture with POINT filtering at texel centres
 //! on a 4×4 target, with coordinates affine in the screen position, so
-//! interpolation (and the per-pixel divide) is exact; pixels must be within
-//! 1/255 of both the reference and the hand value.
+//! interpolation (and the per-pixel divide) is exact; pixels must be the
+//! texel both the reference and the hand value name ([`EXACT`]; measured
+//! 0.00/255 on every test).
 
 use texstage::{PreparedSetup, Rendered, Renderer};
 use texstage_model::sampler::TextureFilter;
@@ -16,7 +17,7 @@ use texstage_model::{StageSetup, TextureImage, TextureOp, MAX_STAGES};
 use texstage_reference::{evaluate_pixel, FloatArith, PixelInputs, SamplerState};
 use texstage_shadergen::VERTEX_VEC4S;
 
-use crate::harness::{fullscreen_quad, with_renderer};
+use crate::harness::{fullscreen_quad, with_renderer, EXACT};
 
 const SIZE: [u32; 2] = [4, 4];
 const COUNT1: u32 = 1;
@@ -94,7 +95,7 @@ fn check(
                 let e = (f32::from(got[c]) - w[c].clamp(0.0, 1.0) * 255.0).abs();
                 worst = worst.max(e);
                 assert!(
-                    e <= 1.0,
+                    e <= EXACT,
                     "{what}: ({x}, {y}) is {got:?}, {who} says {:?}",
                     w.map(|v| v * 255.0)
                 );

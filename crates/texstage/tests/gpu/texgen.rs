@@ -16,9 +16,10 @@
 //! Position and reflection vary across the quad: interpolated per vertex
 //! (the GPU) the position is exact, the reflection is the interpolation of
 //! the vertices' reflections, which the reference reproduces; the hand
-//! values allow the cube's direction quantisation (2/255 on 65² faces) and,
-//! for the reflection, the per-vertex interpolation (checked against the
-//! per-pixel formula only loosely).
+//! values allow the cube's direction quantisation (2/255 on 65² faces;
+//! measured 1.18/255). On this quad every corner is √3 from the eye, so
+//! the interpolated reflection is (x, y, −1)/√3, the per-pixel direction
+//! scaled: the same bound holds for it (measured 1.18/255 as well).
 
 use texstage::{PreparedSetup, Renderer};
 use texstage_model::cube::CubeTexture;
@@ -27,7 +28,7 @@ use texstage_model::stage::TextureTransform;
 use texstage_model::texgen::TexGen;
 
 use crate::cube::cube_setup;
-use crate::harness::{fullscreen_quad, render_and_compare_framebuffer, with_renderer};
+use crate::harness::{fullscreen_quad, render_and_compare_framebuffer, with_renderer, EXACT};
 
 const SIZE: [u32; 2] = [16, 16];
 
@@ -45,7 +46,8 @@ fn encode(v: [f32; 3]) -> [f32; 3] {
     v.map(|c| 128.0 + 127.0 * c / l)
 }
 
-/// Renders, compares with the reference (≤ 1/255) and with `hand(x, y)`
+/// Renders, compares with the reference ([`EXACT`]: point sampling, measured
+/// 0.00/255 on every test) and with `hand(x, y)`
 /// at each pixel centre (clip x, y) within `tolerance`.
 fn check(
     r: &mut Renderer,
@@ -58,7 +60,7 @@ fn check(
     let fb = render_and_compare_framebuffer(r, p, &v, n, SIZE, [0.0; 4]);
     let (x, y, got, want) = fb.cmp.worst;
     assert!(
-        fb.cmp.max_error <= 1.0,
+        fb.cmp.max_error <= EXACT,
         "{what}: GPU and reference differ by {}/255 at ({x}, {y}): GPU {got:?}, reference {:?}",
         fb.cmp.max_error,
         want.map(|c| c * 255.0)
@@ -97,15 +99,15 @@ fn camera_space_position_is_the_view_ray() {
 #[test]
 fn camera_space_reflection_mirrors_the_view_ray() {
     let p = texgen_setup(TexGen::CameraSpaceReflectionVector, TextureTransform::default());
-    // Per-vertex reflections interpolated differ from the per-pixel formula
-    // by up to ~4/255 inside this quad; the reference comparison is exact.
+    // Per-vertex reflections interpolated point the per-pixel way here (the
+    // module docs): the cube's quantisation bound, as for the position.
     with_renderer(|r| {
         check(
             r,
             &p,
             "CAMERASPACEREFLECTIONVECTOR",
             &|x, y| encode([x, y, -1.0]),
-            6.0,
+            2.0,
         )
     });
 }

@@ -9,7 +9,7 @@ use texstage_model::stage::{Arg, ArgSource, TextureOp};
 use texstage_model::texture::TextureImage;
 use texstage_model::StageSetup;
 
-use crate::harness::{assert_within, render_and_compare, with_renderer};
+use crate::harness::{assert_within, render_and_compare, with_renderer, ROUNDING};
 
 fn scene_texture(name: &str) -> TextureImage {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -41,7 +41,8 @@ fn gpu_dot3_textured_at_texel_centres_matches_the_reference() {
     // centre, so filtering weights are exact on both sides.
     with_renderer(|r| {
         let cmp = render_and_compare(r, &dot3_modulate(), [1.0; 4], [0.0; 4], [256, 256]);
-        assert_within(&cmp, 1.0, "DOT3 x bricks at texel centres");
+        // Measured 0.4999/255.
+        assert_within(&cmp, ROUNDING, "DOT3 x bricks at texel centres");
     });
 }
 
@@ -49,9 +50,10 @@ fn gpu_dot3_textured_at_texel_centres_matches_the_reference() {
 fn gpu_dot3_textured_magnified_matches_the_reference() {
     // 384×384 over 256×256: bilinear between texels, DOT3 multiplying any
     // filtering error by up to 4. llvmpipe's 8-bit AoS shortcut was 2.21/255
-    // off here; its float path (texstage_vk::software_sampling) is within 1/255.
+    // off here; its float path (texstage_vk::software_sampling) is within
+    // the rounding (measured 0.5003/255, the largest of the suite).
     with_renderer(|r| {
         let cmp = render_and_compare(r, &dot3_modulate(), [1.0; 4], [0.0; 4], [384, 384]);
-        assert_within(&cmp, 1.0, "DOT3 x bricks magnified");
+        assert_within(&cmp, ROUNDING, "DOT3 x bricks magnified");
     });
 }

@@ -15,7 +15,7 @@ use texstage_model::tss::parse_tss;
 use texstage_model::{StageSetup, TextureImage, MAX_STAGES};
 use texstage_reference::{evaluate_pixel_lod, FloatArith};
 
-use crate::harness::{chain_refs, reference_chains, with_renderer};
+use crate::harness::{chain_refs, reference_chains, with_renderer, EXACT, ROUNDING};
 
 /// A scene from TOML text (its setup file is not read: tests prepare their own).
 pub fn scene(text: &str) -> Scene {
@@ -235,7 +235,10 @@ fn gpu_pixel_centre_convention_shifts_the_image_half_a_pixel() {
             println!("{api}: own convention max {own_err:.2}/255 over {n} px, other {other_err:.2}/255");
             // The quad's outer edges and its diagonal are skipped.
             assert!(n >= 40, "{api}: only {n} pixels compared");
-            assert!(own_err <= 1.0, "{api}: {own_err}/255 against its own convention");
+            assert!(
+                own_err <= ROUNDING,
+                "{api}: {own_err}/255 against its own convention"
+            );
             assert!(
                 other_err >= 15.0,
                 "{api}: only {other_err}/255 from the other convention"
@@ -283,9 +286,9 @@ fn gpu_strips_and_lists_of_coloured_vertices_match_the_reference() {
         };
         let (err, n) = compare(&p, &strip, &a, opts, 1.0);
         println!("strip: max {err:.2}/255 over {n} px");
-        assert!(n > 300 && err <= 1.0, "strip: {err}/255 over {n} px");
+        assert!(n > 300 && err <= ROUNDING, "strip: {err}/255 over {n} px");
         let (err, n) = compare(&p, &list, &b, opts, 1.0);
-        assert!(n > 300 && err <= 1.0, "list: {err}/255 over {n} px");
+        assert!(n > 300 && err <= ROUNDING, "list: {err}/255 over {n} px");
         assert_eq!(a.rgba8, b.rgba8, "the strip and its triangles as a list");
     });
 }
@@ -318,10 +321,11 @@ fn gpu_perspective_xyzrhw_and_clip_space_vertices_match_the_reference() {
                 flat: false,
             };
             // POINT sampling: a pixel whose coordinate lands within float
-            // error of a texel edge may pick either texel; those are skipped.
+            // error of a texel edge may pick either texel; those are skipped,
+            // and the rest are the texels themselves (measured 0.00/255).
             let (err, n) = compare_off_texel_edges(&p, s, &out, opts, 1.0, Some(8.0));
             println!("{name}: max {err:.2}/255 over {n} px");
-            assert!(n > 400 && err <= 1.0, "{name}: {err}/255 over {n} px");
+            assert!(n > 400 && err <= EXACT, "{name}: {err}/255 over {n} px");
         }
     });
 }
@@ -410,7 +414,7 @@ fn gpu_flat_shading_takes_each_triangles_first_vertex() {
             let out = draw(r, &p, &strip, PixelCentre::Integers);
             assert!(!out.key.flat_colours, "key {}", out.key);
             let (err, n) = compare(&p, &strip, &out, opts(false), 1.0);
-            assert!(n > 200 && err <= 1.0, "{mode}: {err}/255 over {n} px");
+            assert!(n > 200 && err <= ROUNDING, "{mode}: {err}/255 over {n} px");
         }
     });
 }
