@@ -285,7 +285,8 @@ pub fn evaluate_pixel_kinds<A: CombinerArith>(
 
         let (color_v, color) = match stage.color.op {
             TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance => {
-                bump = Some(bump_carry(stage, image, sampler, (u, v), derivs));
+                let scale = carry.and_then(|c| c.luminance).map_or(1.0, luminance_factor);
+                bump = Some(bump_carry(stage, image, sampler, (u, v), derivs, scale));
                 passed_through::<A>(stage.color.op, dest, CombinerOutcome::BumpPassThrough)
             }
             _ => combine::<A>(&stage.color, &regs, &ctx),
@@ -421,19 +422,34 @@ fn passed_through<A: CombinerArith>(
     )
 }
 
+/// sat(L·LSCALE + LOFFSET): what BUMPENVMAPLUMINANCE multiplies the next
+/// stage's texel by.
+fn luminance_factor((l, lscale, loffset): (f32, f32, f32)) -> f32 {
+    (l * lscale + loffset).clamp(0.0, 1.0)
+}
+
 /// The bump data stage `stage` (with a bump colour op) hands to the next
 /// stage (peers (b) BUMPENVMAP): its texel read as signed (du, dv) and
 /// unsigned L, u′ = u + M00·du + M10·dv, v′ = v + M01·du + M11·dv.
+///
+/// `scale` is the luminance factor a preceding BUMPENVMAPLUMINANCE stage
+/// applies to this stage's texel (1 without one): the texel is scaled
+/// before it is read as (du, dv, L), as Wine's fixed-function shader scales
+/// `tex<n>` in place before the next stage's `bumpenv_mat<n> * tex<n>.xy`
+/// (wined3d `glsl_shader.c`, `shader_glsl_generate_ffp_fragment_shader`).
 fn bump_carry(
     stage: &texstage_model::Stage,
     image: Option<&[TextureImage]>,
     sampler: &SamplerState,
     (u, v): (f32, f32),
     derivs: Option<&Derivatives>,
+    scale: f32,
 ) -> BumpCarry {
-    let [du, dv, l, _] = image.map_or(UNBOUND_TEXTURE, |img| {
-        sample_levels(img, sampler, u, v, derivs, decode_unorm)
-    });
+    let [du, dv, l, _] = image
+        .map_or(UNBOUND_TEXTURE, |img| {
+            sample_levels(img, sampler, u, v, derivs, decode_unorm)
+        })
+        .map(|c| c * scale);
     let [m00, m01, m10, m11] = stage.bump_env_mat;
     BumpCarry {
         offset: [m00 * du + m10 * dv, m01 * du + m11 * dv],

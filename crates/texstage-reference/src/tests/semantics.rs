@@ -291,6 +291,26 @@ fn bump_luminance_scales_all_four_channels_of_the_next_sample() {
     assert_close(f.run().color, T, "clamped factor");
 }
 
+/// A bump stage right after a BUMPENVMAPLUMINANCE stage reads its texel
+/// scaled by that stage's luminance factor, offset included (Wine scales
+/// the texel in place, `shader_glsl_generate_ffp_fragment_shader`).
+#[test]
+fn bump_after_luminance_reads_its_scaled_texel() {
+    let mut f = Fixture::new();
+    f.textures[0] = Some(TextureImage::solid(1, 1, BUMP).bump_decoded());
+    f.textures[1] = Some(TextureImage::solid(1, 1, BUMP).bump_decoded());
+    f.stage(0, op12(Op::BumpEnvMapLuminance, a(TEX), a(CUR)), select(CUR));
+    f.stage(1, op12(Op::BumpEnvMap, a(TEX), a(CUR)), select(CUR));
+    f.setup.stages[1].bump_env_mat = [0.25, 0.0, 0.0, 0.25];
+    f.stage(2, select(TEX), select(TEX));
+    // LSCALE 0, LOFFSET 0.5: stage 1's (du, dv) = (1, −1) become (0.5, −0.5).
+    f.setup.stages[0].bump_env_loffset = 0.5;
+    assert_eq!(f.run().trace.stages[2].bump_offset, Some([0.125, -0.125]));
+    // Factor 0: no offset at all.
+    f.setup.stages[0].bump_env_loffset = 0.0;
+    assert_eq!(f.run().trace.stages[2].bump_offset, Some([0.0, 0.0]));
+}
+
 #[test]
 fn premodulate_multiplies_the_next_stage_current_reads() {
     let mut f = Fixture::new();
