@@ -128,15 +128,25 @@ pub const UNIT_UV: UvRange = ([0.0, 0.0], [1.0, 1.0]);
 /// [`fullscreen_quad`] with texture coordinates `uv.0` at the top-left
 /// corner to `uv.1` at the bottom-right one (affine: no perspective).
 pub fn fullscreen_quad_uv(diffuse: [f32; 4], specular: [f32; 4], uv: UvRange) -> (Vec<f32>, u32) {
+    fullscreen_quad_sets(diffuse, specular, &[uv; MAX_STAGES])
+}
+
+/// [`fullscreen_quad_uv`] with each coordinate set's own range: set `k`
+/// runs from `sets[k].0` to `sets[k].1`.
+pub fn fullscreen_quad_sets(
+    diffuse: [f32; 4],
+    specular: [f32; 4],
+    sets: &[UvRange; MAX_STAGES],
+) -> (Vec<f32>, u32) {
     let corner = |x: f32, y: f32| -> Vec<f32> {
         let mut v = vec![2.0 * x - 1.0, 1.0 - 2.0 * y, 0.5, 1.0];
         v.extend_from_slice(&diffuse);
         v.extend_from_slice(&specular);
-        let (tu, tv) = (
-            uv.0[0] + x * (uv.1[0] - uv.0[0]),
-            uv.0[1] + y * (uv.1[1] - uv.0[1]),
-        );
-        for _ in 0..8 {
+        for uv in sets {
+            let (tu, tv) = (
+                uv.0[0] + x * (uv.1[0] - uv.0[0]),
+                uv.0[1] + y * (uv.1[1] - uv.0[1]),
+            );
             v.extend_from_slice(&[tu, tv, 0.0, 1.0]);
         }
         v.extend_from_slice(&fullscreen_camera_space(2.0 * x - 1.0, 1.0 - 2.0 * y));
@@ -198,7 +208,20 @@ pub fn render_and_compare_uv(
     size: [u32; 2],
     uv: UvRange,
 ) -> Comparison {
-    let (vertices, count) = fullscreen_quad_uv(diffuse, specular, uv);
+    render_and_compare_sets(renderer, prepared, diffuse, specular, size, &[uv; MAX_STAGES])
+}
+
+/// [`render_and_compare_uv`] with each coordinate set's own range
+/// ([`fullscreen_quad_sets`]), each with its own derivatives.
+pub fn render_and_compare_sets(
+    renderer: &mut Renderer,
+    prepared: &PreparedSetup,
+    diffuse: [f32; 4],
+    specular: [f32; 4],
+    size: [u32; 2],
+    sets: &[UvRange; MAX_STAGES],
+) -> Comparison {
+    let (vertices, count) = fullscreen_quad_sets(diffuse, specular, sets);
     let out = renderer
         .draw(
             prepared,
@@ -213,27 +236,33 @@ pub fn render_and_compare_uv(
     let chains = reference_chains(prepared);
     let textures = chain_refs(&chains);
     let samplers = texstage::samplers::reference_samplers(&prepared.setup);
-    let (du, dv) = (uv.1[0] - uv.0[0], uv.1[1] - uv.0[1]);
-    let derivatives = [Derivatives {
-        dx: [du / size[0] as f32, 0.0, 0.0, 0.0],
-        dy: [0.0, dv / size[1] as f32, 0.0, 0.0],
-    }; MAX_STAGES];
+    let extent = |uv: &UvRange| (uv.1[0] - uv.0[0], uv.1[1] - uv.0[1]);
+    let derivatives = sets.map(|uv| {
+        let (du, dv) = extent(&uv);
+        Derivatives {
+            dx: [du / size[0] as f32, 0.0, 0.0, 0.0],
+            dy: [0.0, dv / size[1] as f32, 0.0, 0.0],
+        }
+    });
     let mut cmp = Comparison {
         max_error: 0.0,
         worst: (0, 0, [0; 4], [0.0; 4]),
     };
     for y in 0..size[1] {
         for x in 0..size[0] {
-            let tc = [
-                uv.0[0] + du * (x as f32 + 0.5) / size[0] as f32,
-                uv.0[1] + dv * (y as f32 + 0.5) / size[1] as f32,
-                0.0,
-                1.0,
-            ];
+            let tc = |uv: &UvRange| {
+                let (du, dv) = extent(uv);
+                [
+                    uv.0[0] + du * (x as f32 + 0.5) / size[0] as f32,
+                    uv.0[1] + dv * (y as f32 + 0.5) / size[1] as f32,
+                    0.0,
+                    1.0,
+                ]
+            };
             let inputs = PixelInputs {
                 diffuse,
                 specular,
-                texcoords: [tc; MAX_STAGES],
+                texcoords: sets.each_ref().map(tc),
                 depth: 0.5, // the quad's z / w
             };
             let want = evaluate_pixel_lod::<FloatArith>(
