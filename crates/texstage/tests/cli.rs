@@ -17,12 +17,13 @@ fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
-/// A fresh scratch directory under the target directory.
-fn scratch(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).expect("create scratch dir");
-    dir
+/// A fresh scratch directory under the target directory, named after the
+/// test and removed when the guard drops.
+fn scratch(name: &str) -> tempfile::TempDir {
+    tempfile::Builder::new()
+        .prefix(name)
+        .tempdir_in(env!("CARGO_TARGET_TMPDIR"))
+        .expect("create scratch dir")
 }
 
 fn scenes_dir() -> PathBuf {
@@ -59,7 +60,8 @@ fn write_scene(dir: &Path, setup: &str, extra: &str) -> PathBuf {
 
 #[test]
 fn malformed_setup_line_reports_file_line_col_and_fails() {
-    let dir = scratch("malformed");
+    let tmp = scratch("malformed");
+    let dir = tmp.path().to_path_buf();
     let scene = write_scene(
         &dir,
         "SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_MODULATE);\nSetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_MODULAT);\n",
@@ -75,7 +77,8 @@ fn malformed_setup_line_reports_file_line_col_and_fails() {
 
 #[test]
 fn malformed_scene_reports_file_line_col_and_fails() {
-    let dir = scratch("bad-scene");
+    let tmp = scratch("bad-scene");
+    let dir = tmp.path().to_path_buf();
     let scene = write_scene(&dir, "", "[geometry]\nshape = \"sphere\"\n");
     let o = render_to_scratch(&scene, &dir);
     assert_clean_failure(&o);
@@ -84,7 +87,8 @@ fn malformed_scene_reports_file_line_col_and_fails() {
 
 #[test]
 fn gpu_pasted_set_texture_stage_state_block_renders() {
-    let dir = scratch("pasted");
+    let tmp = scratch("pasted");
+    let dir = tmp.path().to_path_buf();
     std::fs::copy(scenes_dir().join("textures/bricks.png"), dir.join("bricks.png")).unwrap();
     let pasted = r#"
         // straight from a DX8 sample
@@ -118,7 +122,8 @@ fn gpu_pasted_set_texture_stage_state_block_renders() {
 
 #[test]
 fn existing_output_is_not_overwritten_without_force() {
-    let dir = scratch("no-overwrite");
+    let tmp = scratch("no-overwrite");
+    let dir = tmp.path().to_path_buf();
     let scene = write_scene(&dir, "", "");
     let out = dir.join("mine.png");
     std::fs::write(&out, b"user data").unwrap();
@@ -130,7 +135,8 @@ fn existing_output_is_not_overwritten_without_force() {
 
 #[test]
 fn missing_texture_names_the_file_and_the_setup() {
-    let dir = scratch("missing-texture");
+    let tmp = scratch("missing-texture");
+    let dir = tmp.path().to_path_buf();
     let scene = write_scene(&dir, "SetTexture(0, \"nowhere.png\");\n", "");
     let o = render_to_scratch(&scene, &dir);
     assert_clean_failure(&o);
@@ -176,7 +182,8 @@ fn huge_png_header() -> Vec<u8> {
 
 #[test]
 fn huge_texture_is_refused_before_decoding() {
-    let dir = scratch("huge-texture");
+    let tmp = scratch("huge-texture");
+    let dir = tmp.path().to_path_buf();
     std::fs::write(dir.join("huge.png"), huge_png_header()).unwrap();
     let scene = write_scene(&dir, "SetTexture(0, \"huge.png\");\n", "");
     let o = render_to_scratch(&scene, &dir);
@@ -186,7 +193,8 @@ fn huge_texture_is_refused_before_decoding() {
 
 #[test]
 fn huge_render_size_is_refused() {
-    let dir = scratch("huge-size");
+    let tmp = scratch("huge-size");
+    let dir = tmp.path().to_path_buf();
     let scene = write_scene(&dir, "", "");
     let o = texstage(&[
         "render",
@@ -231,7 +239,8 @@ fn explain_prints_the_key_and_glsl_of_each_scene() {
 fn state_no_shader_can_express_is_a_located_error() {
     // A coordinate set past the eighth: the parser keeps it, the generator
     // refuses it, and the error points at the value in the file.
-    let dir = scratch("texcoord-range");
+    let tmp = scratch("texcoord-range");
+    let dir = tmp.path().to_path_buf();
     let scene = write_scene(&dir, "\nSetTextureStageState(0, D3DTSS_TEXCOORDINDEX, 9);\n", "");
     let o = render_to_scratch(&scene, &dir);
     assert_clean_failure(&o);
@@ -283,7 +292,8 @@ fn gpu_trace_prints_each_stage_next_to_the_gpu_pixel() {
 
 #[test]
 fn gpu_corrupt_disk_cache_entry_is_reported_and_rebuilt() {
-    let dir = scratch("disk-cache");
+    let tmp = scratch("disk-cache");
+    let dir = tmp.path().to_path_buf();
     let cache = dir.join("cache");
     let scene = scenes_dir().join("emboss.toml");
     let render = |out: &str| {
