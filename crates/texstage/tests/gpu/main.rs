@@ -1,7 +1,8 @@
 //! GPU tests on the real device (lavapipe in CI) with the Vulkan validation
-//! layer required. Every test goes through [`harness::with_renderer`], which
-//! serialises GPU work and fails the test on any validation message
-//! (wgpu's validation canary).
+//! layer required. Every test goes through [`harness::with_renderer`] (or,
+//! to open its own renderers, [`harness::with_gpu`]), which serialises GPU
+//! work and fails the test on any validation message (wgpu's validation
+//! canary).
 
 mod bump_filter;
 mod constant_inputs;
