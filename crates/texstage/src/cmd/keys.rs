@@ -65,6 +65,7 @@ pub(crate) fn keys(scenes: &[PathBuf]) -> Result<()> {
         }
     }
     say!("first glslang compile in the process (start-up included): {init_ms:.1} ms");
+    // A fresh directory, removed when `dir` drops.
     let dir = tempfile::tempdir()?;
     let disk = DiskCache::open(dir.path())?;
     let (mut cold_ms, mut warm_ms) = (0.0, 0.0);

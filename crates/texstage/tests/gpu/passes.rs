@@ -3,21 +3,7 @@
 //! Oracles: hand-computed blends of constant colours, and the reference's
 //! own blend ([`texstage::accuracy::compare_passes_with_reference`]).
 
-use std::path::PathBuf;
-
-use texstage_model::scene::Scene;
-
-use crate::harness::with_renderer;
-
-/// Writes `files` (name, text) into a fresh directory and loads `scene.toml` there.
-fn scene_in_dir(tag: &str, files: &[(&str, &str)]) -> Scene {
-    let dir: PathBuf = std::env::temp_dir().join(format!("texstage-passes-{tag}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    for (name, text) in files {
-        std::fs::write(dir.join(name), text).expect("write file");
-    }
-    Scene::load(&dir.join("scene.toml")).unwrap_or_else(|e| panic!("scene loads: {e}"))
-}
+use crate::harness::{scene_in_dir, with_renderer};
 
 const TFACTOR_PASS: &str = "SetRenderState(D3DRS_TEXTUREFACTOR, 0xff80c040);
 SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
@@ -43,15 +29,12 @@ fn gpu_passes_blend_in_order_into_one_framebuffer() {
 SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_DIFFUSE);";
     let p2 = format!("{TFACTOR_PASS}\nSetRenderState(D3DRS_SRCBLEND, D3DBLEND_DESTCOLOR);\nSetRenderState(D3DRS_DESTBLEND, D3DBLEND_ZERO);");
     let p3 = format!("{TFACTOR_PASS}\nSetRenderState(D3DRS_SRCBLEND, D3DBLEND_ONE);\nSetRenderState(D3DRS_DESTBLEND, D3DBLEND_ONE);");
-    let scene = scene_in_dir(
-        "blend",
-        &[
-            ("scene.toml", scene_text),
-            ("p1.tss", p1),
-            ("p2.tss", &p2),
-            ("p3.tss", &p3),
-        ],
-    );
+    let (_dir, scene) = scene_in_dir(&[
+        ("scene.toml", scene_text.as_bytes()),
+        ("p1.tss", p1.as_bytes()),
+        ("p2.tss", p2.as_bytes()),
+        ("p3.tss", p3.as_bytes()),
+    ]);
     assert_eq!(scene.further_passes.len(), 2);
     // By hand: 8-bit stores between passes, round to nearest.
     let store = |v: f64| (v.clamp(0.0, 1.0) * 255.0).round();
@@ -124,14 +107,11 @@ fn gpu_a_pass_with_its_own_geometry_draws_it_and_matches_the_reference() {
     ] {
         text += &xyzrhw(w, x, y, right);
     }
-    let scene = scene_in_dir(
-        "own-geometry",
-        &[
-            ("scene.toml", &text),
-            ("p1.tss", DIFFUSE_PASS),
-            ("p2.tss", DIFFUSE_PASS),
-        ],
-    );
+    let (_dir, scene) = scene_in_dir(&[
+        ("scene.toml", text.as_bytes()),
+        ("p1.tss", DIFFUSE_PASS.as_bytes()),
+        ("p2.tss", DIFFUSE_PASS.as_bytes()),
+    ]);
     with_renderer(|r| {
         let passes = texstage::render::prepare_passes(&scene).expect("prepares");
         let out = r
@@ -195,10 +175,11 @@ fn gpu_a_pass_with_an_inline_and_a_cube_texture_samples_them_and_matches_the_ref
     let p2 = "stage 0 {\n  color = texture\n  alpha = texture\n  filter = linear\n}\n\
         stage 1 {\n  texcoord = 1\n  color = modulate(texture, current)\n  filter = linear\n}\n\
         blend = add(destcolor, zero)\n";
-    let scene = scene_in_dir(
-        "own-textures",
-        &[("scene.toml", text), ("p1.tss", DIFFUSE_PASS), ("p2.tss", p2)],
-    );
+    let (_dir, scene) = scene_in_dir(&[
+        ("scene.toml", text.as_bytes()),
+        ("p1.tss", DIFFUSE_PASS.as_bytes()),
+        ("p2.tss", p2.as_bytes()),
+    ]);
     with_renderer(|r| {
         let passes = texstage::render::prepare_passes(&scene).expect("prepares");
         let out = r
@@ -276,9 +257,12 @@ fn gpu_a_pass_texture_is_bump_decoded_as_a_scene_texture_is() {
     // The same PNG without a format is read X8L8V8U8-like (signed du, dv):
     // another image, so the equality below depends on the decoding.
     let signed = single.replace("format = \"A8R8G8B8\"\n", "");
-    let single = scene_in_dir("bump-single", &[("scene.toml", &single)]);
-    let signed = scene_in_dir("bump-signed", &[("scene.toml", &signed)]);
-    let two = scene_in_dir("bump-pass", &[("scene.toml", &two), ("p1.tss", DIFFUSE_PASS)]);
+    let (_single_dir, single) = scene_in_dir(&[("scene.toml", single.as_bytes())]);
+    let (_signed_dir, signed) = scene_in_dir(&[("scene.toml", signed.as_bytes())]);
+    let (_two_dir, two) = scene_in_dir(&[
+        ("scene.toml", two.as_bytes()),
+        ("p1.tss", DIFFUSE_PASS.as_bytes()),
+    ]);
     with_renderer(|r| {
         let want = r
             .render_scene(&single, 1)
