@@ -2,8 +2,8 @@
 //
 // The generator includes this file and calls one function per Direct3D
 // texture op. Formulas are those documented for Direct3D 9 and restated in
-// shared/reference/peers-fixed-function.md section (b); clamping happens
-// inside each op, never on arguments (section d, point 6).
+// docs/sources.md section b; clamping happens
+// inside each op, never on arguments (docs/sources.md d.6).
 //
 // Every function works on four lanes; the colour combiner keeps .rgb of the
 // result and the alpha combiner keeps .a, which is the per-lane formula in
@@ -52,12 +52,12 @@ float ts_bump_luminance(vec4 bump_texel, vec4 lum) {
     return clamp(bump_texel.b * lum.x + lum.y, 0.0, 1.0);
 }
 
-// ---- After the cascade (peers section d, last points): specular add, fog,
+// ---- After the cascade (docs/sources.md d.15): specular add, fog,
 // alpha test, in that order. Blending and the colour write mask are
 // pipeline state, not shader code.
 
 // NaN-safe saturate: NaN -> 0, like the NaN-safe nmin/nmax DXVK uses for
-// the fog factor (peers section b, "Where clamping happens").
+// the fog factor (docs/sources.md b.10, "Where clamping happens").
 float ts_nsat(float x) {
     float y = x > 0.0 ? x : 0.0;
     return y < 1.0 ? y : 1.0;

@@ -74,8 +74,8 @@ impl CubeTexture {
     }
 
     /// The normalisation cube map of Kilgard's "A Practical and Robust
-    /// Bump-mapping Technique" (hardware-profiles.md, "Normalisation cube map
-    /// encoding"): the texel centred at face coordinates (s, t) holds the
+    /// Bump-mapping Technique" (appendix code; docs/sources.md h.1, "The normalisation
+    /// cube map"): the texel centred at face coordinates (s, t) holds the
     /// unit vector of the direction that hits it, encoded 128 + 127·v per
     /// component (alpha 255), so DOTPRODUCT3 reads it back as a signed unit
     /// vector. The direction is the inverse of the face table in the module

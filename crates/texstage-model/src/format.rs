@@ -18,7 +18,7 @@
 //! - **Signed n-bit channels → float:** `max(x/(2ⁿ⁻¹−1), −1)`, so −128
 //!   and −127 both read −1.0 and 127 reads 1.0 (Vulkan SNORM conversion;
 //!   DXVK's `snormalize` in `src/d3d9/shaders/d3d9_convert_common.h`;
-//!   peers-fixed-function.md d.13). Signed formats are float-stored
+//!   docs/sources.md d.13). Signed formats are float-stored
 //!   (f16, [`TextureImage::from_f32`]) as DXVK converts them to
 //!   `R16G16B16A16_SFLOAT`; channels a format lacks read 1 (V8U8 and
 //!   V16U16 (U, V, 1, 1): DXVK swizzles ONE into B and A).

@@ -1,8 +1,8 @@
 //! IEEE 754 binary16 (`f16`) conversion for float-stored textures.
 //!
 //! Signed texture formats (the bump formats `V8U8`, `X8L8V8U8`, …) are
-//! stored as `R16G16B16A16_SFLOAT`, the way DXVK converts them (peers
-//! d.11–13). Their values are rounded to f16 once, at decode time, so the
+//! stored as `R16G16B16A16_SFLOAT`, the way DXVK's `d3d9_format.cpp` converts them
+//! (docs/sources.md d.13). Their values are rounded to f16 once, at decode time, so the
 //! GPU (which samples the uploaded f16 texels) and the CPU reference (which
 //! samples [`to_f32`] of the same bits) filter identical values.
 

@@ -15,11 +15,11 @@
 use std::path::PathBuf;
 
 /// The default face size of a generated cube (Doom 3 used 32, the lecture's
-/// shortcoming shows at 16 and below; hardware-profiles.md §9).
+/// shortcoming shows at 16 and below; docs/sources.md h.2).
 pub const DEFAULT_CUBE_SIZE: u32 = 16;
 
 /// The largest generated face (2048: a GeForce 2 GTS's largest texture,
-/// hardware-profiles.md).
+/// docs/sources.md h.3).
 pub const MAX_GENERATED_CUBE_SIZE: u32 = 2048;
 
 /// What a cube entry describes.

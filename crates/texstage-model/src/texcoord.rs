@@ -7,7 +7,7 @@
 //! components (u, v, w, 1). That is why 2D texture translations sit in
 //! `_31`/`_32`. Vulkan (and OpenGL) instead fill a short attribute with
 //! (·, 0, 0, 1); Wine's `compute_texture_matrix` swaps matrix rows to
-//! emulate Direct3D, DXVK moves the component (peers-fixed-function.md
+//! emulate Direct3D, DXVK moves the component (docs/sources.md
 //! d.14). texstage's host vertex always carries four floats per set, so
 //! the host writes Direct3D's values itself ([`complete`]) and no shader
 //! change is needed.

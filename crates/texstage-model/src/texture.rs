@@ -3,7 +3,7 @@
 //!
 //! Unsigned texels are kept as integers (as the card stored them) so both
 //! float and integer tiers read the same texels. Signed texels are stored
-//! as `R16G16B16A16_SFLOAT` values (DXVK's conversion, peers d.11–13),
+//! as `R16G16B16A16_SFLOAT` values (DXVK's conversion, docs/sources.md d.13),
 //! already rounded to f16 so GPU and reference filter identical signed
 //! values (Vulkan SNORM/float semantics: filter after decoding). [`mip_levels`] builds the box-filtered mip
 //! chain that the GPU uploads and the reference samples, so both read the

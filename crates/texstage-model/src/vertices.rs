@@ -11,7 +11,7 @@
 //! `D3D9FFShaderKeyVSData::HasColor0/HasColor1`; MSDN "D3DDECLUSAGE"),
 //! and `tex = [[u, v], [u, v, w], ...]` gives up to 8 sets of 1–4
 //! components; the components a set lacks get Direct3D's values
-//! ([`crate::texcoord::complete`], peers-fixed-function.md d.14).
+//! ([`crate::texcoord::complete`], docs/sources.md d.14).
 //!
 //! Every vertex of a scene has the same format: all pre-transformed or all
 //! not, the same number of sets with the same sizes.

@@ -9,8 +9,8 @@
 //! depends only on the alpha lanes of the arguments, so "an alpha op works on
 //! the arguments' alpha" holds by construction.
 //!
-//! Formulas of [`FloatArith`]: `/work/shared/reference/peers-fixed-function.md`
-//! section (b), checked against the Direct3D 9 documentation of
+//! Formulas of [`FloatArith`]: `docs/sources.md`
+//! section b (DXVK and Wine, file by file), checked against the Direct3D 9 documentation of
 //! `D3DTEXTUREOP`. Notation: a0, a1, a2 = ARG0..2 after modifiers, sat =
 //! clamp to [0, 1].
 
@@ -69,7 +69,7 @@ pub trait CombinerArith {
 }
 
 /// The float ("fast") tier: `f32` math, the semantics of DXVK's v3
-/// ubershader (peers (b), "D3"), which also saturates MODULATE.
+/// ubershader (docs/sources.md b.2, DXVK v3), which also saturates MODULATE.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct FloatArith;
 
@@ -88,7 +88,7 @@ fn lanes(f: impl Fn(usize) -> f32) -> F4 {
     std::array::from_fn(f)
 }
 
-/// `x·α + y·(1 − α)` on every lane, unclamped (peers (b), "Blends").
+/// `x·α + y·(1 − α)` on every lane, unclamped (docs/sources.md b.4, "Blends").
 fn blend(x: F4, y: F4, alpha: f32) -> F4 {
     lanes(|i| x[i] * alpha + y[i] * (1.0 - alpha))
 }
@@ -126,7 +126,7 @@ impl CombinerArith for FloatArith {
     }
 
     fn luminance(t: F4, l: f32, lscale: f32, loffset: f32) -> F4 {
-        // peers (b) BUMPENVMAPLUMINANCE: T(n+1) ×= sat(L·LSCALE + LOFFSET),
+        // docs/sources.md b.9 BUMPENVMAPLUMINANCE: T(n+1) ×= sat(L·LSCALE + LOFFSET),
         // all four channels.
         let k = sat(l * lscale + loffset);
         t.map(|x| x * k)
@@ -156,7 +156,7 @@ impl CombinerArith for FloatArith {
             O::BlendFactorAlpha => blend(a1, a2, ctx.tfactor[3]),
             O::BlendCurrentAlpha => blend(a1, a2, ctx.current[3]),
             O::BlendTextureAlphaPm => each(&|i| a1[i] + a2[i] * (1.0 - ctx.texture[3])),
-            // Approximate (DXVK v3 only, peers (b)): outputs ARG1; the C·T
+            // Approximate (DXVK v3 only, docs/sources.md b.6): outputs ARG1; the C·T
             // product is applied by the evaluator at the next stage.
             O::PreModulate => a1,
             // The modulate-and-add family uses ARG1's alpha on all four lanes.
@@ -165,13 +165,13 @@ impl CombinerArith for FloatArith {
             O::ModulateInvAlphaAddColor => each(&|i| a1[i] + (1.0 - a1[3]) * a2[i]),
             O::ModulateInvColorAddAlpha => each(&|i| (1.0 - a1[i]) * a2[i] + a1[3]),
             // Both inputs expanded as signed (x − 0.5), ×4, clamped,
-            // broadcast to rgba (peers (d) point 5).
+            // broadcast to rgba (docs/sources.md d.5).
             O::DotProduct3 => {
                 let d: f32 = (0..3).map(|i| (a1[i] - 0.5) * (a2[i] - 0.5)).sum();
                 [sat(4.0 * d); 4]
             }
             O::MultiplyAdd => each(&|i| a1[i] * a2[i] + a0[i]),
-            // The interpolant is ARG0 (peers (d) point 8), unclamped.
+            // The interpolant is ARG0 (docs/sources.md d.8), unclamped.
             O::Lerp => lanes(|i| a0[i] * a1[i] + (1.0 - a0[i]) * a2[i]),
         }
     }

@@ -7,8 +7,8 @@
 //! t = (tc/|ma| + 1)/2). Direct3D 9's faces (`D3DCUBEMAP_FACES`, +X −X +Y
 //! −Y +Z −Z) are Vulkan's layers 0–5 in the same order and with the same
 //! orientation when each face is stored top row first: Kilgard's
-//! normalisation-cube code (hardware-profiles.md, "Normalisation cube map
-//! encoding") gives "+X: (1, −t, −s)", which is this table's +X row.
+//! normalisation-cube code (appendix of his paper; docs/sources.md h.1,
+//! "The normalisation cube map") gives "+X: (1, −t, −s)", which is this table's +X row.
 //!
 //! A cube image here is the six faces stacked top to bottom in that order
 //! (`width` = face size, `height` = 6 × face size), as

@@ -1,23 +1,23 @@
 //! The cascade: evaluates the eight texture stages for one pixel.
 //!
-//! Semantics (each cited from `/work/shared/reference/peers-fixed-function.md`,
-//! "peers", sections (b) and (d), and has a test in `tests::semantics`):
-//! - COLOROP=DISABLE at stage n ends the cascade (peers (d) 1).
+//! Semantics (each cited by its point of `docs/sources.md`, sections b
+//! and d, and has a test in `tests::semantics`):
+//! - COLOROP=DISABLE at stage n ends the cascade (docs/sources.md d.1).
 //! - CURRENT starts as diffuse, TEMP as (0,0,0,0); RESULTARG picks the
-//!   register written (peers (d) 9). No DXVK fix-ups: the last stage is
+//!   register written (docs/sources.md d.9). No DXVK fix-ups: the last stage is
 //!   *not* forced to CURRENT, stage 0 alpha is *not* patched (Wine does
 //!   neither; the Direct3D docs describe neither).
 //! - Both combiners of a stage read the registers as they were before the
 //!   stage; the colour result gives rgb, the alpha result gives alpha.
-//! - DOTPRODUCT3 as colour op writes alpha too and ignores ALPHAOP (peers (d) 4).
-//! - ALPHAOP=DISABLE keeps the destination's previous alpha (peers (d) 10).
-//! - Arguments: COMPLEMENT, then ALPHAREPLICATE, never clamped (peers (b)).
+//! - DOTPRODUCT3 as colour op writes alpha too and ignores ALPHAOP (docs/sources.md d.4).
+//! - ALPHAOP=DISABLE keeps the destination's previous alpha (docs/sources.md d.10).
+//! - Arguments: COMPLEMENT, then ALPHAREPLICATE, never clamped (docs/sources.md b.1).
 //! - An op reading TEXTURE with no texture bound runs as SELECTARG1(CURRENT)
 //!   ([`unbound_op`], Wine's `is_invalid_op`); where an unbound texture is
 //!   still sampled implicitly (BLENDTEXTUREALPHA's α) it reads as
 //!   [`UNBOUND_TEXTURE`] (DXVK v2).
 //! - Bump ops pass the destination through and perturb stage n+1's
-//!   coordinates (peers (b), (d) 11–13).
+//!   coordinates (docs/sources.md b.8, b.9, d.11–13).
 
 use texstage_model::stage::Combiner;
 use texstage_model::{
@@ -35,7 +35,7 @@ use crate::trace::{ArgTrace, CombinerOutcome, CombinerTrace, StageTrace, Trace};
 /// product): an op that reads TEXTURE through an argument never gets here,
 /// since it runs as SELECTARG1(CURRENT) ([`unbound_op`]).
 ///
-/// The peers disagree on this value: DXVK v2 returns (0,0,0,1) (commit
+/// DXVK and Mesa disagree on this value (docs/sources.md d.3): DXVK v2 returns (0,0,0,1) (commit
 /// 35a9934c, d9vk #306), DXVK v3 returns 0 for alpha-only or implicit
 /// sampling (commit 0b49a398), Mesa returns 0. The reference takes DXVK
 /// v2's opaque black, the value d9vk #306 matched to native.
@@ -47,7 +47,7 @@ pub struct PixelInputs {
     /// Vertex colour 0 (DIFFUSE).
     pub diffuse: [f32; 4],
     /// Vertex colour 1 (SPECULAR); read by the SPECULAR argument whatever
-    /// SPECULARENABLE says (peers (d) 15).
+    /// SPECULARENABLE says (DXVK commit 95d591a8; docs/sources.md d.15).
     pub specular: [f32; 4],
     /// The eight texture-coordinate sets; stages use x and y.
     pub texcoords: [[f32; 4]; MAX_STAGES],
@@ -262,7 +262,7 @@ pub(crate) fn evaluate_stages<A: CombinerArith>(
             texture = A::luminance(texture, l, lscale, loffset);
         }
 
-        // peers (b) PREMODULATE (DXVK v3): CURRENT reads become C·T(next).
+        // docs/sources.md b.6 PREMODULATE (DXVK v3): CURRENT reads become C·T(next).
         let product = A::modulate(current, texture);
         let current_in = match premodulate {
             (false, false) => current,
@@ -306,7 +306,7 @@ pub(crate) fn evaluate_stages<A: CombinerArith>(
             _ => combine::<A>(&run_color, &regs, &ctx),
         };
         let (alpha_v, alpha) = if run_color.op == TextureOp::DotProduct3 {
-            // peers (d) 4: DOTPRODUCT3 writes all four lanes.
+            // docs/sources.md d.4: DOTPRODUCT3 writes all four lanes.
             let outcome = CombinerOutcome::OverriddenByDotProduct3;
             (
                 color_v,
@@ -320,7 +320,7 @@ pub(crate) fn evaluate_stages<A: CombinerArith>(
         } else {
             match run_alpha.op {
                 TextureOp::Disable => passed_through::<A>(run_alpha.op, dest, CombinerOutcome::KeptPrevious),
-                // A bump stage's alpha op is skipped, as Wine does (peers (b):
+                // A bump stage's alpha op is skipped, as Wine does (docs/sources.md b.8:
                 // DXVK evaluates it; choice 6); bump ops as an alpha op change nothing.
                 _ if run_color.op.is_bump() => {
                     passed_through::<A>(run_alpha.op, dest, CombinerOutcome::BumpPassThrough)
@@ -356,7 +356,7 @@ pub(crate) fn evaluate_stages<A: CombinerArith>(
         });
     }
 
-    // After the cascade: specular add, fog, alpha test (peers (d) 15).
+    // After the cascade: specular add, fog, alpha test (docs/sources.md d.15).
     let cascade_output = A::to_unit(current);
     let (color, discarded, post) = crate::post::apply(cascade_output, &setup.render, inputs);
     Ok(PixelResult {
@@ -437,8 +437,8 @@ fn combine<A: CombinerArith>(
 }
 
 /// An argument's register value and its value after the modifiers:
-/// COMPLEMENT (1 − x) first, then ALPHAREPLICATE (peers (b) notation; the
-/// two commute). No clamping (peers (b) "Where clamping happens").
+/// COMPLEMENT (1 − x) first, then ALPHAREPLICATE (docs/sources.md b.1; the
+/// two commute). No clamping (docs/sources.md b.10, "Where clamping happens").
 fn read_arg<A: CombinerArith>(arg: Arg, regs: &Registers<A::V>) -> (A::V, A::V) {
     let source = regs.get(arg.source);
     let mut v = source;
@@ -468,7 +468,7 @@ fn passed_through<A: CombinerArith>(
 }
 
 /// The bump data stage `stage` (with a bump colour op) hands to the next
-/// stage (peers (b) BUMPENVMAP): its texel read as signed (du, dv) and
+/// stage (docs/sources.md b.8, BUMPENVMAP): its texel read as signed (du, dv) and
 /// unsigned L, u′ = u + M00·du + M10·dv, v′ = v + M01·du + M11·dv.
 fn bump_carry(
     stage: &texstage_model::Stage,

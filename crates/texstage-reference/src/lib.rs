@@ -6,8 +6,8 @@
 //! (`texstage-shadergen`): the two share the data model
 //! ([`texstage_model`]) and nothing else — in particular not the op
 //! formulas, which are restated here from the sources:
-//! `/work/shared/reference/peers-fixed-function.md` ("peers"; its section
-//! (b) gives the per-op formulas read from DXVK and Wine, section (d) the
+//! `docs/sources.md` (its section b gives the per-op formulas read from
+//! DXVK and Wine, with their files and functions, section d the fifteen
 //! semantics points) and the Direct3D 9 documentation of `D3DTEXTUREOP`,
 //! `D3DTA_*` and `D3DTEXTURESTAGESTATETYPE`.
 //!
@@ -37,11 +37,11 @@
 //!    Not taken: DXVK v3's "end the cascade" rule. Where an unbound texture
 //!    is still sampled implicitly (BLENDTEXTUREALPHA) it reads as
 //!    (0,0,0,1) ([`UNBOUND_TEXTURE`]; DXVK v2, d9vk #306).
-//! 3. **No DXVK fix-ups** (peers (d) 9): a last stage writing TEMP is not
+//! 3. **No DXVK fix-ups** (docs/sources.md d.9): a last stage writing TEMP is not
 //!    forced to CURRENT; stage 0 with TEMP and ALPHAOP=DISABLE keeps TEMP's
 //!    alpha 0 rather than getting diffuse alpha (Wine does neither).
 //! 4. **ALPHAOP=DISABLE with colour enabled keeps the destination's previous
-//!    alpha** (peers (d) 10; DXVK and Wine agree, Direct3D leaves it undefined).
+//!    alpha** (docs/sources.md d.10; DXVK and Wine agree, Direct3D leaves it undefined).
 //! 5. **DOTPRODUCT3 as ALPHAOP alone** (colour op something else) dots the
 //!    rgb of its arguments and writes the result to alpha, as Wine's GLSL
 //!    generator does and as the Direct3D doc formula `S_rgba = Σ Arg1·Arg2`
@@ -49,13 +49,13 @@
 //!    alpha lanes only.
 //! 6. **Bump stages**: the colour op passes the destination through and the
 //!    alpha op is skipped, so the stage writes nothing (Wine; DXVK still
-//!    evaluates the alpha op, peers (b)) — the generator's key treats a bump
+//!    evaluates the alpha op, docs/sources.md b.8) — the generator's key treats a bump
 //!    stage's ALPHAOP and RESULTARG as dead accordingly. BUMPENVMAP as an
 //!    ALPHAOP does nothing. The bump texture is sampled as stored: the
 //!    caller hands it float-stored, decoded before filtering (an RGBA8
 //!    texture of no declared format by `TextureImage::bump_decoded`: R = du,
 //!    G = dv signed 8-bit, `V8U8` = SNORM, byte as `i8` / 127 clamped to −1,
-//!    peers (d) 13; B = L and A unsigned). R, G, B of the sample are du, dv,
+//!    docs/sources.md d.13; B = L and A unsigned). R, G, B of the sample are du, dv,
 //!    L; the same stage's TEXTURE *argument* reads the same texel. An
 //!    unbound bump texture gives du = dv = L = 0.
 //! 7. **PREMODULATE** (approximate: DXVK v3 only, "native behaviour
@@ -63,11 +63,11 @@
 //!    CURRENT (arguments and BLENDCURRENTALPHA's α) see C·T(next), rgb if
 //!    the colour op was PREMODULATE and alpha if the alpha op was.
 //! 8. **Both combiners of a stage read the registers as they were before
-//!    the stage** (what hardware combiners and the peers' generated code do
+//!    the stage** (what hardware combiners and DXVK's and Wine's generated code do
 //!    in all but order-dependent corner cases).
 //! 9. **BLEND*ALPHA's α** is the raw register's alpha, without argument
 //!    modifiers; BLENDTEXTUREALPHA uses this stage's sample even when no
-//!    argument reads TEXTURE (peers (b)).
+//!    argument reads TEXTURE (docs/sources.md b.4).
 //! 10. **Texture coordinates** are `texcoords[TEXCOORDINDEX].xy`; an index
 //!     above 7 on an active stage is an error. Non-finite coordinates
 //!     sample as 0. Texgen is per vertex ([`texgen`]); the host rasterises

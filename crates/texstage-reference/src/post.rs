@@ -1,19 +1,19 @@
 //! After the cascade: the specular add, fog and the alpha test (in that
-//! order, peers (d) last points), then blending against the render target
+//! order, docs/sources.md d.15), then blending against the render target
 //! and the colour write mask ([`blend`], [`framebuffer`]).
 //!
 //! Written from the Direct3D 9 documentation of `D3DRENDERSTATETYPE`,
 //! `D3DFOGMODE` ("Fog Formulas"), `D3DBLEND`, `D3DBLENDOP` and
-//! `D3DCMPFUNC`, and peers (b) "Where clamping happens"; not from the
+//! `D3DCMPFUNC`, and docs/sources.md b.10 "Where clamping happens"; not from the
 //! shader generator. Unit floats throughout, whatever the combiner tier:
 //!
 //! - **Specular add**: rgb += specular.rgb, alpha untouched, *not* clamped
-//!   (the UNORM target clamps; peers (b)). Fog then reads the unclamped
+//!   (the UNORM target clamps; docs/sources.md b.10). Fog then reads the unclamped
 //!   colour, as DXVK's generated code does.
 //! - **Fog**: f = (end − z)/(end − start) (LINEAR), e^(−density·z) (EXP),
 //!   e^(−(density·z)²) (EXP2) on the pixel's depth z, or the interpolated
 //!   specular alpha for vertex fog with FOGVERTEXMODE NONE; f is clamped to
-//!   [0, 1] with NaN → 0 (DXVK's NaN-safe nmin/nmax, peers (b)); rgb =
+//!   [0, 1] with NaN → 0 (DXVK's NaN-safe nmin/nmax, docs/sources.md b.10); rgb =
 //!   f·rgb + (1 − f)·FOGCOLOR.rgb, alpha untouched. Which formula applies
 //!   is [`RenderState::fog`] (table fog wins over vertex fog; a computed
 //!   vertex mode is approximated per pixel, see `docs/render-state.md`).

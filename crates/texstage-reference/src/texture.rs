@@ -151,14 +151,14 @@ pub fn decode_unorm(texel: [u8; 4]) -> [f32; 4] {
 
 /// Decodes a byte as a signed 8-bit two's-complement value / 127, clamped
 /// to [−1, 1]: Vulkan's SNORM rule, which is how D3D's `V8U8` bump format
-/// reads (peers (d) point 13: "V8U8 maps to SNORM").
+/// reads (docs/sources.md d.13: V8U8 maps to SNORM).
 pub fn decode_snorm8(byte: u8) -> f32 {
     (f32::from(byte as i8) / 127.0).max(-1.0)
 }
 
 /// Decodes a texel of a bump-map stage: R = du and G = dv signed
 /// ([`decode_snorm8`]), B = luminance and A unsigned. This is `V8U8` plus
-/// the unsigned L of `X8L8V8U8` (peers (d) point 13) stored in RGBA8.
+/// the unsigned L of `X8L8V8U8` (docs/sources.md d.13) stored in RGBA8.
 /// The sampler itself no longer uses it (bump textures are decoded at
 /// load, `TextureImage::bump_decoded`); kept as the per-texel rule.
 pub fn decode_bump(texel: [u8; 4]) -> [f32; 4] {

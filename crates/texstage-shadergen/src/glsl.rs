@@ -77,7 +77,7 @@ impl<'k> Writer<'k> {
             ArgSource::Specular => self.varying(VertexInput::Specular),
             ArgSource::Current => {
                 self.read_current();
-                // After a PREMODULATE stage, this stage reads C·T (peers §b).
+                // After a PREMODULATE stage, this stage reads C·T (docs/sources.md b.6).
                 if stage.premodulated != (false, false) {
                     format!("cur_pm{}", stage.index)
                 } else {
@@ -157,7 +157,7 @@ impl<'k> Writer<'k> {
                 let coord = match bump {
                     // A cube stage keeps its (u, v, w): the 2D offset does not apply.
                     Some((prev, _)) if !st.cube => {
-                        // The offset is added after the projective divide (peers §b).
+                        // The offset is added after the projective divide (docs/sources.md b.8).
                         let m = self.uniform(UniformSlot::BumpEnvMat(prev));
                         format!("{uv} + ts_bump_offset(t{prev}, {m})")
                     }
@@ -257,7 +257,7 @@ impl<'k> Writer<'k> {
             st.color.op,
             TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance
         ) {
-            // The bump stage's own result is CURRENT unchanged (peers §b).
+            // The bump stage's own result is CURRENT unchanged (docs/sources.md b.8).
             return Ok(());
         }
         let writes_current = st.result == ResultTarget::Current;
@@ -274,7 +274,7 @@ impl<'k> Writer<'k> {
                 let _ = writeln!(self.body, "    {dst} = {color};");
             }
             Some(a) if a.op == TextureOp::Disable => {
-                // ALPHAOP=DISABLE keeps the destination's previous alpha (peers §d.10).
+                // ALPHAOP=DISABLE keeps the destination's previous alpha (docs/sources.md d.10).
                 if writes_current {
                     self.read_current();
                 }
@@ -294,7 +294,7 @@ impl<'k> Writer<'k> {
 }
 
 impl Writer<'_> {
-    /// After the cascade, in Direct3D's order (peers §d, last points):
+    /// After the cascade, in Direct3D's order (docs/sources.md d.15):
     /// specular add on rgb (unclamped), fog on rgb, then the alpha test.
     /// Table fog reads the pixel's depth `gl_FragCoord.z` (Direct3D's z in
     /// 0..1); see `crate::post` and `docs/render-state.md`.
@@ -360,7 +360,7 @@ pub fn generate(key: &ShaderKey) -> Result<GeneratedGlsl, GenError> {
     w.post_cascade();
     let _ = writeln!(w.body, "    o_color = cur;");
     if w.needs.initial_current {
-        // CURRENT starts as the diffuse colour (peers §d.9).
+        // CURRENT starts as the diffuse colour (docs/sources.md d.9).
         w.needs.varyings.insert(VertexInput::Diffuse);
     }
     Ok(assemble(key, w.needs, w.body))
@@ -494,7 +494,7 @@ fn assemble(key: &ShaderKey, needs: Needs, body: String) -> GeneratedGlsl {
         let _ = writeln!(fs, "    vec4 cur;");
     }
     if needs.temp {
-        // TEMP starts at (0,0,0,0) (peers §d.9).
+        // TEMP starts at (0,0,0,0) (docs/sources.md d.9).
         let _ = writeln!(fs, "    vec4 tmp = vec4(0.0);");
     }
     fs.push_str(&body);

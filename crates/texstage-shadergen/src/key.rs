@@ -1,7 +1,7 @@
 //! The canonical shader key: the part of a stage setup a shader depends on.
 //!
 //! Built from the setup the way DXVK and Wine normalise their fixed-function
-//! keys (peers-fixed-function.md §c): stages from the first COLOROP=DISABLE
+//! keys (docs/sources.md section c): stages from the first COLOROP=DISABLE
 //! on are dropped, arguments an op does not read are cleared, the alpha op of
 //! a DOTPRODUCT3 stage is ignored (it writes alpha), and a texture is only
 //! recorded where the stage really samples it. Two setups that differ only in
@@ -171,7 +171,7 @@ pub struct KeyStage {
     /// are perturbed; `true` for luminance.
     pub bumped_by_previous: Option<bool>,
     /// The previous stage's (colour, alpha) op was PREMODULATE and this
-    /// stage reads CURRENT: those reads see C·T (DXVK v3; peers §b).
+    /// stage reads CURRENT: those reads see C·T (DXVK v3; docs/sources.md b.6).
     pub premodulated: (bool, bool),
     /// The stage's coordinate transform, when it changes the (u, v) sampled;
     /// only recorded for a stage that samples a bound texture.
@@ -201,7 +201,7 @@ impl KeyTransform {
     /// The canonical transform of a cube stage: `None` when (u, v, w) are the
     /// coordinate's own (DISABLE, or COUNT3+ with the identity). PROJECTED is
     /// dropped: cube coordinates are not projected (Wine never projects cube
-    /// maps, peers-fixed-function.md d.14).
+    /// maps, docs/sources.md d.14).
     pub fn new_cube(t: &texstage_model::stage::TextureTransform) -> Option<Self> {
         let count = t.count() as u8;
         let matrix = t.matrix != texstage_model::stage::IDENTITY;

@@ -3,8 +3,8 @@
 //! cannot change the pixel is left out), and why written render state is
 //! dropped (for `texstage explain`).
 //!
-//! Order (peers-fixed-function.md §d, last points): the specular add (rgb
-//! only, unclamped: the UNORM target clamps, peers §b "Where clamping
+//! Order (docs/sources.md d.15): the specular add (rgb
+//! only, unclamped: the UNORM target clamps, docs/sources.md b.10 "Where clamping
 //! happens"), then fog on rgb, then the alpha test. Blending and the colour
 //! write mask are fixed-function pipeline state, not shader code: they are
 //! in the renderer's pipeline key, never here.

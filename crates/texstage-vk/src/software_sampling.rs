@@ -7,8 +7,8 @@
 //! `& 0xff`). That is not what the Vulkan spec's filtering formula gives,
 //! nor what the CPU reference computes, and DOT3's ×4 turns it into
 //! errors of up to 2.4/255. `GALLIVM_PERF=no_aos_sampling` (Mesa
-//! `gallivm/lp_bld_init.c`, listed in ../shared/reference/
-//! accuracy-and-render-checks.md) sends every sample down the float path;
+//! `gallivm/lp_bld_init.c`, which parses the `GALLIVM_PERF` flags;
+//! docs/sources.md l.1) sends every sample down the float path;
 //! with it, every scene matches the reference within 0.51/255.
 //!
 //! The variable is read when the driver initialises, so it must be in the

@@ -65,7 +65,7 @@ impl PreparedSetup {
 /// overrides (texture bindings, light in TEXTUREFACTOR). For
 /// pre-transformed vertices the texture matrices become the identity:
 /// Direct3D does not apply them to XYZRHW vertices (the TEXTURETRANSFORMFLAGS
-/// count and projection still apply; peers-fixed-function.md d.14, DXVK PR #4015).
+/// count and projection still apply; docs/sources.md d.14, DXVK PR #4015).
 pub fn prepare(scene: &Scene) -> Result<PreparedSetup, RenderError> {
     prepare_setup(scene, &scene.setup_path(), &[], &scene.texture_sources)
 }

@@ -40,7 +40,7 @@ pub struct DrawGeometry {
     pub primitive: Primitive,
     /// True when the vertices were pre-transformed (`xyzrhw`, or
     /// `SetFVF(D3DFVF_XYZRHW)`): texture matrices do not apply to them
-    /// (peers-fixed-function.md d.14, DXVK PR #4015).
+    /// (docs/sources.md d.14, DXVK PR #4015).
     pub pretransformed: bool,
 }
 

@@ -2,7 +2,7 @@
 //! and property tests. Shared fixture here.
 //!
 //! The fixture's registers are chosen as multiples of 0.1 / 0.2 so every
-//! expected value can be computed by hand from peers (b):
+//! expected value can be computed by hand from docs/sources.md section b:
 //! - DIFFUSE  D = (0.2, 0.4, 0.6, 0.8) (also CURRENT at stage 0)
 //! - SPECULAR S = (0.1, 0.3, 0.5, 0.7)
 //! - TEXTURE  T = bytes (204, 51, 255, 102) = (0.8, 0.2, 1.0, 0.4) on every stage

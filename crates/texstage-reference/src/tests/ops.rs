@@ -1,5 +1,5 @@
 //! Every op, as colour op and as alpha op, against values computed by hand
-//! from the formulas of peers (b). Registers: see the parent module
+//! from the formulas of docs/sources.md section b. Registers: see the parent module
 //! (D, S, T, F, K). Colour cases run with ALPHAOP = SELECTARG1(DIFFUSE),
 //! alpha cases with COLOROP = SELECTARG1(DIFFUSE).
 

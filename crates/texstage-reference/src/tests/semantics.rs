@@ -1,4 +1,4 @@
-//! The semantics points of peers (d), one test each, named after the point.
+//! The semantics points of docs/sources.md section d, one test each, named after the point.
 
 use texstage_model::{Arg, ArgSource as Src, ResultTarget, TextureImage, TextureOp as Op};
 
@@ -345,7 +345,7 @@ fn bump_luminance_scales_all_four_channels_of_the_next_sample() {
     // sat(L·0.5 + 0.1) ≈ 0.4, times T; L = 0.6 stored as f16 (0.60009766).
     let k = texstage_model::half::round(0.6) * 0.5 + 0.1;
     assert_close(f.run().color, T.map(|t| t * k), "scaled sample");
-    // LSCALE and LOFFSET default to 0: black (peers (d) 12).
+    // LSCALE and LOFFSET default to 0: black (docs/sources.md d.12).
     f.setup.stages[0].bump_env_lscale = 0.0;
     f.setup.stages[0].bump_env_loffset = 0.0;
     assert_close(f.run().color, [0.0; 4], "default luminance");

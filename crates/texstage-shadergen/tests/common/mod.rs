@@ -160,7 +160,7 @@ pub fn stage_samples(st: &Stage) -> bool {
 
 /// Whether stage `s` of `stages` samples its texture: what it reads itself,
 /// or, right after a PREMODULATE stage, any read of CURRENT (which then sees
-/// C·T, peers §b).
+/// C·T, docs/sources.md b.6).
 pub fn samples_at(stages: &[Stage], s: usize) -> bool {
     let st = &stages[s];
     let after_premodulate = s.checked_sub(1).is_some_and(|p| {

@@ -146,7 +146,7 @@ fn gpu_bump_op_as_alpha_op_keeps_alpha_like_the_reference() {
 }
 
 /// A BUMPENVMAP stage whose ALPHAOP would change alpha: texstage skips it,
-/// as Wine does (DXVK evaluates it; peers-fixed-function.md §b), on both the
+/// as Wine does (DXVK evaluates it; docs/sources.md b.8), on both the
 /// GPU and the reference, and with RESULTARG = TEMP the stage writes nothing.
 #[test]
 fn gpu_bump_stage_alpha_op_is_skipped_on_gpu_and_reference() {
@@ -196,7 +196,7 @@ fn gpu_bump_stage_alpha_op_is_skipped_on_gpu_and_reference() {
     });
 }
 
-/// PREMODULATE (DXVK v3's reading, peers §b): the stage outputs ARG1 and the
+/// PREMODULATE (DXVK v3's reading, docs/sources.md b.6): the stage outputs ARG1 and the
 /// next stage's CURRENT reads see C·T; two in a row chain the products.
 #[test]
 fn gpu_premodulate_chain_matches_the_reference() {

@@ -1,5 +1,5 @@
 //! One GPU test per point of "Fifteen points a new implementation usually
-//! gets wrong" (`/work/shared/reference/peers-fixed-function.md` (d)). Each
+//! gets wrong" (`docs/sources.md`, section d). Each
 //! renders through the real GPU path and checks every pixel within 1/255
 //! against the CPU reference and against the Direct3D value worked out by hand.
 //!

@@ -218,7 +218,7 @@ fn count1_and_count2_projected_zero_the_missing_v() {
     });
 }
 
-/// Missing components (peers d.14): a 2-component set reaches the matrix
+/// Missing components (docs/sources.md d.14): a 2-component set reaches the matrix
 /// as (u, v, 1, 0) in Direct3D, so a 2D translation in `_31`/`_32` moves
 /// it (Vulkan's own default (u, v, 0, 1) would not); the host fills the
 /// vertex with [`texstage_model::texcoord::complete`], as scenes with
