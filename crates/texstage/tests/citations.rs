@@ -144,7 +144,10 @@ fn scan_text(name: &str, text: &str, known: &BTreeSet<String>) -> Vec<String> {
         let lower = line.to_lowercase();
         for bad in FORBIDDEN {
             if lower.contains(bad) {
-                problems.push(format!("{name}:{}: cites `{bad}`, a path outside the repository", i + 1));
+                problems.push(format!(
+                    "{name}:{}: cites `{bad}`, a path outside the repository",
+                    i + 1
+                ));
             }
         }
         if has_word(line, FORBIDDEN_WORD) {
@@ -167,25 +170,40 @@ fn repository_cites_only_sources_inside_it_or_public() {
     let root = repo_root();
     let sources_md = std::fs::read_to_string(root.join("docs/sources.md")).expect("docs/sources.md");
     let known = anchors(&sources_md);
-    assert!(known.contains("d15") && known.contains("b10"), "docs/sources.md lost its anchors");
+    assert!(
+        known.contains("d15") && known.contains("b10"),
+        "docs/sources.md lost its anchors"
+    );
 
     let mut files = Vec::new();
     for entry in SCANNED {
         collect(&root.join(entry), &mut files);
     }
-    assert!(files.len() > 100, "found only {} files under {}", files.len(), root.display());
+    assert!(
+        files.len() > 100,
+        "found only {} files under {}",
+        files.len(),
+        root.display()
+    );
 
     let mut problems = Vec::new();
     let mut scanned = 0;
     for file in &files {
         // Binary files (PNGs) are not text and hold no citations.
-        let Ok(text) = std::fs::read_to_string(file) else { continue };
+        let Ok(text) = std::fs::read_to_string(file) else {
+            continue;
+        };
         scanned += 1;
         let name = file.strip_prefix(&root).unwrap_or(file).display().to_string();
         problems.extend(scan_text(&name, &text, &known));
     }
     assert!(scanned > 100, "scanned only {scanned} text files");
-    assert!(problems.is_empty(), "{} citation problems:\n{}", problems.len(), problems.join("\n"));
+    assert!(
+        problems.is_empty(),
+        "{} citation problems:\n{}",
+        problems.len(),
+        problems.join("\n")
+    );
 }
 
 /// The scanner itself finds each kind of problem, on the right line.
@@ -197,12 +215,27 @@ fn scanner_reports_each_problem_with_its_line() {
         concat!("// see ..", "/shared", "/reference/notes.md"),
         concat!("/// from /wo", "rk/main/notes"),
         concat!("// the ", "Pe", "ers", " (b) formula"),
-        concat!("docs/sources", ".md b.10, d.99 and [x](sources", ".md#nope), sources", ".md section c"),
+        concat!(
+            "docs/sources",
+            ".md b.10, d.99 and [x](sources",
+            ".md#nope), sources",
+            ".md section c"
+        ),
         concat!("peer", "ing and ", "pe", "erset", " are other words"),
     ]
     .join("\n");
     let problems = scan_text("x.rs", &text, &known);
-    let lines: Vec<&str> = problems.iter().map(|p| p.split(": ").next().unwrap_or("")).collect();
-    assert_eq!(lines, ["x.rs:2", "x.rs:2", "x.rs:3", "x.rs:4", "x.rs:5", "x.rs:5"], "{problems:#?}");
-    assert!(problems[4].contains("`d99`") && problems[5].contains("`nope`"), "{problems:#?}");
+    let lines: Vec<&str> = problems
+        .iter()
+        .map(|p| p.split(": ").next().unwrap_or(""))
+        .collect();
+    assert_eq!(
+        lines,
+        ["x.rs:2", "x.rs:2", "x.rs:3", "x.rs:4", "x.rs:5", "x.rs:5"],
+        "{problems:#?}"
+    );
+    assert!(
+        problems[4].contains("`d99`") && problems[5].contains("`nope`"),
+        "{problems:#?}"
+    );
 }
