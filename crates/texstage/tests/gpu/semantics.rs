@@ -1,5 +1,5 @@
 //! One GPU test per point of "Fifteen points a new implementation usually
-//! gets wrong" (`/work/shared/reference/peers-fixed-function.md` (d)). Each
+//! gets wrong" (`docs/sources.md`, section d). Each
 //! renders through the real GPU path and checks every pixel within [`ROUNDING`]
 //! (measured: 0.50/255 at most against either)
 //! against the CPU reference and against the Direct3D value worked out by hand.
