@@ -3,9 +3,10 @@
 
 use std::sync::Mutex;
 
+use texstage::cache::DiskCache;
 use texstage::render::PreparedSetup;
 use texstage::{DrawDesc, Renderer};
-use texstage_model::scene::TargetFormat;
+use texstage_model::scene::{Scene, TargetFormat};
 use texstage_model::texture::TextureImage;
 use texstage_model::{HostVertex, StageSetup, MAX_STAGES};
 use texstage_reference::{evaluate_pixel, Derivatives, FloatArith, PixelInputs};
@@ -13,12 +14,29 @@ use texstage_vk::{ContextDesc, ValidationMode};
 
 static GPU: Mutex<()> = Mutex::new(());
 
+/// The general bound between a GPU image and the reference, in 1/255
+/// steps, for a draw that does not blend: the GPU stores its float result
+/// rounded to 8 bits (at most 0.5/255 off) from a value within float error
+/// of the reference's. Measured on Mesa 22.3.6 lavapipe (float sampling
+/// path) over every such comparison in this suite: at most 0.5003/255
+/// (DOT3 × bricks magnified; 0.50 on every scene). The 0.1 margin is for
+/// the shader's float evaluation order (fused multiply-adds, the filter's
+/// weights) landing a little differently with another LLVM: ten times
+/// the 0.0003 measured beyond the rounding, still far below one step.
+pub const ROUNDING: f32 = 0.6;
+
+/// Where the GPU writes a texel or a colour unchanged (POINT sampling
+/// away from texel edges, SELECTARG1): measured 0.00/255. The margin is
+/// the reference's f32 byte/255·255, within 1e-4 steps of the byte.
+pub const EXACT: f32 = 0.001;
+
 /// Puts llvmpipe's float-sampling request
 /// (`texstage_vk::software_sampling::exact_sampling_env`) in the
 /// environment before the first Vulkan loader of this test process opens,
-/// as the `texstage` binary does at the start of `main`. Called with the
-/// [`GPU`] lock held, so no test thread is in Vulkan meanwhile.
-pub fn request_exact_sampling() {
+/// as the `texstage` binary does at the start of `main`. Called by
+/// [`with_gpu`] with the [`GPU`] lock held, so no test thread is in Vulkan
+/// meanwhile: every renderer a test opens goes through it.
+fn request_exact_sampling() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
         if let Some((name, value)) = texstage_vk::software_sampling::exact_sampling_env() {
@@ -27,32 +45,48 @@ pub fn request_exact_sampling() {
     });
 }
 
-/// Runs `f` with a fresh renderer (validation required), then asserts the
-/// validation layer reported nothing.
-pub fn with_renderer<T>(f: impl FnOnce(&mut Renderer) -> T) -> T {
+/// The GPU as a test holds it inside [`with_gpu`]: opens renderers with
+/// the validation layer required.
+pub struct Gpu {
+    desc: ContextDesc,
+}
+
+impl Gpu {
+    /// A fresh renderer, with `disk` as its disk cache when given.
+    pub fn renderer(&self, disk: Option<DiskCache>) -> Renderer {
+        let renderer = Renderer::with_disk_cache(&self.desc, Default::default(), disk)
+            .expect("open the Vulkan device with validation");
+        // The tolerances assume llvmpipe's float sampling path (see
+        // texstage_vk::software_sampling), which with_gpu requests.
+        if renderer.device_info().driver_name == "llvmpipe" {
+            use texstage_vk::software_sampling::{software_sampling, SoftwareSampling};
+            let mode = software_sampling();
+            assert_eq!(
+                mode,
+                SoftwareSampling::Exact,
+                "GPU tests need llvmpipe's float sampling; unset GALLIVM_PERF / TEXSTAGE_LAVAPIPE_FAST_SAMPLING"
+            );
+        }
+        renderer
+    }
+}
+
+/// Runs `f` holding the GPU (one test at a time), then asserts the
+/// validation layer reported nothing for any renderer `f` opened. For
+/// tests that open their own renderers (a disk cache, several in turn);
+/// the others use [`with_renderer`].
+pub fn with_gpu<T>(f: impl FnOnce(&Gpu) -> T) -> T {
     let _guard = GPU.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
     let _ = texstage_vk::take_validation_messages();
     request_exact_sampling();
-    let desc = ContextDesc {
-        device_index: None,
-        validation: ValidationMode::Required,
-        ..ContextDesc::default()
+    let gpu = Gpu {
+        desc: ContextDesc {
+            device_index: None,
+            validation: ValidationMode::Required,
+            ..ContextDesc::default()
+        },
     };
-    let mut renderer =
-        Renderer::new(&desc, Default::default()).expect("open the Vulkan device with validation");
-    // The tolerances assume llvmpipe's float sampling path (see
-    // texstage_vk::software_sampling), requested above.
-    if renderer.device_info().driver_name == "llvmpipe" {
-        use texstage_vk::software_sampling::{software_sampling, SoftwareSampling};
-        let mode = software_sampling();
-        assert_eq!(
-            mode,
-            SoftwareSampling::Exact,
-            "GPU tests need llvmpipe's float sampling; unset GALLIVM_PERF / TEXSTAGE_LAVAPIPE_FAST_SAMPLING"
-        );
-    }
-    let out = f(&mut renderer);
-    drop(renderer);
+    let out = f(&gpu);
     let messages = texstage_vk::take_validation_messages();
     assert!(
         messages.is_empty(),
@@ -62,8 +96,33 @@ pub fn with_renderer<T>(f: impl FnOnce(&mut Renderer) -> T) -> T {
     out
 }
 
-/// A full-screen quad (two triangles), constant diffuse and specular,
-/// texture coordinates (0,0) top left to (1,1) bottom right in every set.
+/// Runs `f` with a fresh renderer (validation required), then asserts the
+/// validation layer reported nothing.
+pub fn with_renderer<T>(f: impl FnOnce(&mut Renderer) -> T) -> T {
+    with_gpu(|gpu| {
+        let mut renderer = gpu.renderer(None);
+        let out = f(&mut renderer);
+        // Dropped before the canary is read: destruction is validated too.
+        drop(renderer);
+        out
+    })
+}
+
+/// A scene written as `files` (name, contents) into a fresh temporary
+/// directory and loaded from its `scene.toml`. The directory lives as long
+/// as the returned guard: rendering reads the setup files and textures.
+pub fn scene_in_dir(files: &[(&str, &[u8])]) -> (tempfile::TempDir, Scene) {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    for (name, contents) in files {
+        std::fs::write(dir.path().join(name), contents).expect("write file");
+    }
+    let scene = Scene::load(&dir.path().join("scene.toml")).unwrap_or_else(|e| panic!("scene loads: {e}"));
+    (dir, scene)
+}
+
+/// A full-screen quad (two triangles) in the host layout, constant diffuse
+/// and specular, texture coordinates (0,0) top left to (1,1) bottom right
+/// in every set.
 pub fn fullscreen_quad(diffuse: [f32; 4], specular: [f32; 4]) -> Vec<HostVertex> {
     fullscreen_quad_uv(diffuse, specular, UNIT_UV)
 }
@@ -105,19 +164,27 @@ pub const UNIT_UV: UvRange = ([0.0, 0.0], [1.0, 1.0]);
 /// [`fullscreen_quad`] with texture coordinates `uv.0` at the top-left
 /// corner to `uv.1` at the bottom-right one (affine: no perspective).
 pub fn fullscreen_quad_uv(diffuse: [f32; 4], specular: [f32; 4], uv: UvRange) -> Vec<HostVertex> {
+    fullscreen_quad_sets(diffuse, specular, &[uv; MAX_STAGES])
+}
+
+/// [`fullscreen_quad_uv`] with each coordinate set's own range: set `k`
+/// runs from `sets[k].0` to `sets[k].1`.
+pub fn fullscreen_quad_sets(
+    diffuse: [f32; 4],
+    specular: [f32; 4],
+    sets: &[UvRange; MAX_STAGES],
+) -> Vec<HostVertex> {
     let corner = |x: f32, y: f32| -> HostVertex {
-        let (tu, tv) = (
-            uv.0[0] + x * (uv.1[0] - uv.0[0]),
-            uv.0[1] + y * (uv.1[1] - uv.0[1]),
-        );
-        quad_vertex(
-            2.0 * x - 1.0,
-            1.0 - 2.0 * y,
-            0.5,
-            diffuse,
-            specular,
-            [tu, tv, 0.0, 1.0],
-        )
+        let mut vertex = quad_vertex(2.0 * x - 1.0, 1.0 - 2.0 * y, 0.5, diffuse, specular, [0.0; 4]);
+        for (texcoord, uv) in vertex.texcoords.iter_mut().zip(sets) {
+            *texcoord = [
+                uv.0[0] + x * (uv.1[0] - uv.0[0]),
+                uv.0[1] + y * (uv.1[1] - uv.0[1]),
+                0.0,
+                1.0,
+            ];
+        }
+        vertex
     };
     let corners = [
         corner(0.0, 0.0),
@@ -159,31 +226,50 @@ pub fn render_and_compare_uv(
     size: [u32; 2],
     uv: UvRange,
 ) -> Comparison {
-    let vertices = fullscreen_quad_uv(diffuse, specular, uv);
+    render_and_compare_sets(renderer, prepared, diffuse, specular, size, &[uv; MAX_STAGES])
+}
+
+/// [`render_and_compare_uv`] with each coordinate set's own range
+/// ([`fullscreen_quad_sets`]), each with its own derivatives.
+pub fn render_and_compare_sets(
+    renderer: &mut Renderer,
+    prepared: &PreparedSetup,
+    diffuse: [f32; 4],
+    specular: [f32; 4],
+    size: [u32; 2],
+    sets: &[UvRange; MAX_STAGES],
+) -> Comparison {
+    let vertices = fullscreen_quad_sets(diffuse, specular, sets);
     let out = renderer
         .draw(&DrawDesc::new(prepared, "test setup", &vertices, size))
         .unwrap_or_else(|e| panic!("render failed: {e}"));
-    let (du, dv) = (uv.1[0] - uv.0[0], uv.1[1] - uv.0[1]);
-    let derivatives = [Derivatives {
-        dx: [du / size[0] as f32, 0.0, 0.0, 0.0],
-        dy: [0.0, dv / size[1] as f32, 0.0, 0.0],
-    }; MAX_STAGES];
+    let extent = |uv: &UvRange| (uv.1[0] - uv.0[0], uv.1[1] - uv.0[1]);
+    let derivatives = sets.map(|uv| {
+        let (du, dv) = extent(&uv);
+        Derivatives {
+            dx: [du / size[0] as f32, 0.0, 0.0, 0.0],
+            dy: [0.0, dv / size[1] as f32, 0.0, 0.0],
+        }
+    });
     let mut cmp = Comparison {
         max_error: 0.0,
         worst: (0, 0, [0; 4], [0.0; 4]),
     };
     for y in 0..size[1] {
         for x in 0..size[0] {
-            let tc = [
-                uv.0[0] + du * (x as f32 + 0.5) / size[0] as f32,
-                uv.0[1] + dv * (y as f32 + 0.5) / size[1] as f32,
-                0.0,
-                1.0,
-            ];
+            let tc = |uv: &UvRange| {
+                let (du, dv) = extent(uv);
+                [
+                    uv.0[0] + du * (x as f32 + 0.5) / size[0] as f32,
+                    uv.0[1] + dv * (y as f32 + 0.5) / size[1] as f32,
+                    0.0,
+                    1.0,
+                ]
+            };
             let inputs = PixelInputs {
                 diffuse,
                 specular,
-                texcoords: [tc; MAX_STAGES],
+                texcoords: sets.each_ref().map(tc),
                 depth: 0.5, // the quad's z / w
             };
             let want = evaluate_pixel::<FloatArith>(
