@@ -11,7 +11,7 @@
 //!   built once when a scene is prepared.
 //! - [`scene`]: TOML scene files (geometry, camera, light, textures);
 //!   [`scene_texture`] is one texture entry (PNG path or inline texels).
-//! - [`format`]: Direct3D texture formats and their decoding ([`dxt`]).
+//! - [`format`](mod@format): Direct3D texture formats and their decoding ([`dxt`]).
 //! - [`post_cascade`]: the render state applied after the cascade
 //!   (specular add, fog, alpha test, blending, colour write mask).
 //! - [`vertices`]: a scene's explicit vertices (XYZRHW or clip/world space).
