@@ -17,6 +17,7 @@
 //! the price is one draw per scalar (a debugging and test path, not a
 //! rendering one).
 
+use crate::interface::ShaderInput as _;
 use std::fmt::Write as _;
 
 use crate::glsl::GeneratedGlsl;

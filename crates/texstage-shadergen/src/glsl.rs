@@ -3,6 +3,7 @@
 //! inputs the body used (collected while the body is written, then emitted
 //! first, naga-style sections).
 
+use crate::interface::ShaderInput as _;
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write as _;
 

@@ -1,51 +1,28 @@
 //! What a generated shader pair expects from the host: vertex inputs,
 //! uniform slots and sampler bindings. Only what the shader reads is listed.
 
-use texstage_model::host_vertex::VertexSlot;
+/// A vertex attribute the shader reads: one slot of the host vertex
+/// ([`HostVertex`](texstage_model::HostVertex)), the same type, so the
+/// attribute list and the host layout cannot disagree. `Position` is clip
+/// space with Direct3D's y-up convention (the vertex shader flips y for
+/// Vulkan); `TexCoord(n)` is coordinate set n; `CameraPosition` and
+/// `CameraNormal` are the vertex in Direct3D's camera space (x right, y up,
+/// z away from the eye), read only by texgen.
+pub use texstage_model::host_vertex::VertexSlot as VertexInput;
 
-/// An attribute of the fixed host vertex ([`HostVertex`](texstage_model::HostVertex)): one `vec4` each.
-///
-/// `Position` is clip space with Direct3D's y-up convention (the vertex
-/// shader flips y for Vulkan); `TexCoord(n)` is coordinate set n;
-/// `CameraPosition` and `CameraNormal` are the vertex in Direct3D's camera
-/// space (x right, y up, z away from the eye), read only by texgen.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum VertexInput {
-    /// Clip-space position.
-    Position,
-    /// Vertex colour 0.
-    Diffuse,
-    /// Vertex colour 1.
-    Specular,
-    /// Texture-coordinate set 0..=7.
-    TexCoord(u8),
-    /// Camera-space position (x, y, z, 1), for texgen.
-    CameraPosition,
-    /// Camera-space normal (x, y, z, 0), for texgen.
-    CameraNormal,
-}
-
-impl VertexInput {
-    /// The slot of the host vertex ([`HostVertex`](texstage_model::HostVertex)) the attribute reads.
-    pub fn slot(self) -> VertexSlot {
-        match self {
-            VertexInput::Position => VertexSlot::Position,
-            VertexInput::Diffuse => VertexSlot::Diffuse,
-            VertexInput::Specular => VertexSlot::Specular,
-            VertexInput::TexCoord(n) => VertexSlot::TexCoord(n),
-            VertexInput::CameraPosition => VertexSlot::CameraPosition,
-            VertexInput::CameraNormal => VertexSlot::CameraNormal,
-        }
-    }
+/// What the shader side says of a [`VertexInput`].
+pub trait ShaderInput: Copy {
+    /// The slot of the host vertex the attribute reads.
+    fn slot(self) -> VertexInput;
 
     /// The attribute location: the index of its slot in the host vertex.
-    pub fn location(self) -> u32 {
+    fn location(self) -> u32 {
         self.slot().index() as u32
     }
 
     /// The GLSL name of the varying carrying it.
-    pub fn varying(self) -> String {
-        match self {
+    fn varying(self) -> String {
+        match self.slot() {
             VertexInput::Position => "gl_Position".into(),
             VertexInput::Diffuse => "v_diffuse".into(),
             VertexInput::Specular => "v_specular".into(),
@@ -53,6 +30,12 @@ impl VertexInput {
             VertexInput::CameraPosition => "v_cpos".into(),
             VertexInput::CameraNormal => "v_cnorm".into(),
         }
+    }
+}
+
+impl ShaderInput for VertexInput {
+    fn slot(self) -> VertexInput {
+        self
     }
 }
 

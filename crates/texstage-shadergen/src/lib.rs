@@ -22,7 +22,7 @@ pub mod spirv;
 use std::time::Instant;
 
 pub use glsl::GeneratedGlsl;
-pub use interface::{SamplerSlot, ShaderInterface, UniformSlot, VertexInput};
+pub use interface::{SamplerSlot, ShaderInput, ShaderInterface, UniformSlot, VertexInput};
 pub use key::{ShaderKey, Tier};
 pub use post::PostKey;
 pub use report::{dropped_state, modelled_stages, spirv_instruction_count, Dropped};

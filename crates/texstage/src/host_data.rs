@@ -2,6 +2,7 @@
 //! a shader's inputs in the host vertex, and its uniform block's bytes.
 
 use texstage_model::{color, HostVertex, StageSetup};
+use texstage_shadergen::ShaderInput as _;
 use texstage_shadergen::{UniformSlot, VertexInput};
 use texstage_vk as vk;
 
