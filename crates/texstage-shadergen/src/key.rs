@@ -259,10 +259,10 @@ impl ShaderKey {
         let mut stages = Vec::with_capacity(active);
         // An op reading TEXTURE with nothing bound passes CURRENT through:
         // every later rule sees the stages as they run.
-        let runs: Vec<(Stage, UnboundRewrite)> = (0..active)
-            .map(|n| as_run(&setup.stages[n], kinds[n].is_some()))
+        let runs: Vec<Stage> = (0..active)
+            .map(|n| as_run(&setup.stages[n], kinds[n].is_some()).0)
             .collect();
-        for (n, (s, _)) in runs.iter().enumerate() {
+        for (n, s) in runs.iter().enumerate() {
             let color = KeyCombiner::from_combiner(&s.color);
             let alpha = if s.color.op == TextureOp::DotProduct3 || s.color.op.is_bump() {
                 None
@@ -277,7 +277,7 @@ impl ShaderKey {
                 Some(KeyCombiner::from_combiner(&s.alpha))
             };
             let premodulated = n.checked_sub(1).map_or((false, false), |p| {
-                let prev = &runs[p].0;
+                let prev = &runs[p];
                 let reads_current = color.reads(ArgSource::Current)
                     || color.op == TextureOp::BlendCurrentAlpha
                     || alpha
@@ -330,7 +330,7 @@ impl ShaderKey {
             };
             let bumped_by_previous = n
                 .checked_sub(1)
-                .map(|p| runs[p].0.color.op)
+                .map(|p| runs[p].color.op)
                 .filter(|op| op.is_bump())
                 .map(|op| op == TextureOp::BumpEnvMapLuminance);
             stages.push(KeyStage {

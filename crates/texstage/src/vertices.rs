@@ -73,16 +73,13 @@ pub fn build_for(
     };
     let (mut vertices, primitive, pretransformed) = match g.shape.primitive() {
         Some(primitive) => {
-            let given: Vec<&SceneVertex> = g.vertices.iter().collect();
-            let pre = given.first().is_some_and(|v| v.is_pretransformed());
-            (
-                given
-                    .iter()
-                    .map(|v| host_vertex(scene, g.shape, v))
-                    .collect::<Vec<_>>(),
-                primitive,
-                pre,
-            )
+            let pre = g.vertices.first().is_some_and(SceneVertex::is_pretransformed);
+            let vertices = g
+                .vertices
+                .iter()
+                .map(|v| host_vertex(scene, g.shape, v))
+                .collect();
+            (vertices, primitive, pre)
         }
         None => {
             let data = crate::geometry::build_for(scene, g);
@@ -95,9 +92,8 @@ pub fn build_for(
                     "remove the scene's [camera], or declare D3DFVF_XYZ",
                 ));
             }
-            let vertices = data;
             let pre = fvf.is_some_and(VertexFormat::is_pretransformed);
-            (vertices, Primitive::TriangleList, pre)
+            (data, Primitive::TriangleList, pre)
         }
     };
     if let (Some(f), Some(_)) = (fvf, g.shape.primitive()) {
