@@ -20,6 +20,8 @@
 //! - [`render_target`]: what the target format does to the clear value and
 //!   the render state.
 //! - [`color`]: `D3DCOLOR` packing helpers.
+//! - [`profile`]: hardware profiles, one data file per period card, every
+//!   field sourced or marked assumed.
 //!
 //! Nothing here assumes float arithmetic for the combiner: colours are kept
 //! as Direct3D kept them (`D3DCOLOR` words, 8-bit texels), so an integer
@@ -39,6 +41,7 @@ pub mod fvf;
 pub mod half;
 pub mod host_vertex;
 pub mod post_cascade;
+pub mod profile;
 pub mod render_target;
 pub mod sampler;
 pub mod scene;

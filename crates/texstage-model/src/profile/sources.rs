@@ -1,0 +1,28 @@
+//! The source registry: every key a profile field may cite, with the
+//! public document, driver or game source it stands for and its class of
+//! evidence (`crates/texstage-model/profiles/sources.toml`).
+
+use std::collections::BTreeMap;
+
+use serde::Deserialize;
+
+/// One source.
+#[derive(Debug, Clone, PartialEq, Eq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SourceEntry {
+    /// The citation: a public URL, or a repository and file (and function).
+    pub cite: String,
+    /// The class of evidence: "driver source", "game source", "developer
+    /// document", "press", "forum", "specification".
+    pub class: String,
+}
+
+const REGISTRY: &str = include_str!("../../profiles/sources.toml");
+
+/// Every source key with its entry.
+///
+/// # Panics
+/// Never for the shipped registry, which the tests parse.
+pub fn registry() -> BTreeMap<String, SourceEntry> {
+    toml::from_str(REGISTRY).unwrap_or_else(|e| panic!("profiles/sources.toml: {e}"))
+}
