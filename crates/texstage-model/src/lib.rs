@@ -20,6 +20,7 @@
 //! - [`render_target`]: what the target format does to the clear value and
 //!   the render state.
 //! - [`color`]: `D3DCOLOR` packing helpers.
+//! - [`validate_device`]: ValidateDevice against a profile.
 //! - [`profile`]: hardware profiles, one data file per period card, every
 //!   field sourced or marked assumed.
 //!
@@ -53,6 +54,7 @@ pub mod texcoord;
 pub mod texgen;
 pub mod texture;
 pub mod tss;
+pub mod validate_device;
 pub mod vertices;
 
 pub use binding::{Bindings, StageBinding, StageKinds, TextureKind};
