@@ -11,7 +11,8 @@
 //! [`samplers`] maps each stage binding to Vulkan texture data,
 //! [`capture`] reads back the GPU's own interpolants, and [`accuracy`]
 //! measures an image against the CPU reference's frame
-//! (`texstage_reference::frame`).
+//! (`texstage_reference::frame`); [`sheet`] lays several cards' renders of
+//! one scene out side by side with heat maps of their differences.
 #![forbid(unsafe_code)]
 
 pub mod accuracy;
@@ -25,6 +26,7 @@ pub mod prepare;
 pub mod render;
 pub mod samplers;
 pub mod shader_cache;
+pub mod sheet;
 pub mod target;
 pub mod textures;
 pub mod vertices;
