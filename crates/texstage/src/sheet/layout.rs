@@ -179,7 +179,7 @@ pub fn contact_sheet(panels: &[Panel]) -> Result<SheetImage, SheetError> {
         .enumerate()
         .map(|(i, panel)| match (i, &reference.rgba8, &panel.rgba8) {
             (0, ..) => Ok(Compared::Reference),
-            (_, _, None) => Ok(Compared::Nothing("refused: nothing to compare")),
+            (_, _, None) => Ok(Compared::Nothing("no image to compare")),
             (_, None, Some(_)) => Ok(Compared::Nothing("no reference image")),
             (_, Some(_), Some(_)) => difference(reference, panel).map(Compared::Measured),
         })
@@ -412,6 +412,22 @@ mod tests {
             "placeholder background"
         );
         assert_eq!(sheet.pixel(rx, ry), [62, 64, 72, 255], "placeholder stripe");
+    }
+
+    #[test]
+    fn a_refused_reference_leaves_every_heat_map_empty() {
+        let panels = [
+            Panel::refused("ref", vec![], 16, 16),
+            solid("a", 16, 16, [255; 3]),
+        ];
+        let sheet = contact_sheet(&panels).unwrap();
+        let layout = Layout::new(2, (16, 16), 2, 1, 1);
+        let (hx, hy) = layout.heat_origin(1);
+        assert_eq!(
+            sheet.pixel(hx + 4, hy),
+            [50, 52, 58, 255],
+            "placeholder, not a heat map"
+        );
     }
 
     #[test]
