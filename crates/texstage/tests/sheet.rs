@@ -4,7 +4,10 @@
 
 use std::path::{Path, PathBuf};
 
-use texstage::sheet::{contact_sheet, difference, Layout, Panel, SheetImage};
+use texstage::sheet::{
+    contact_sheet, difference, html_report, CardReport, DifferenceSummary, HtmlReport, Layout, Panel,
+    SheetImage,
+};
 use texstage::textures::{write_png, PngChannels};
 
 const W: u32 = 256;
@@ -135,4 +138,69 @@ fn fourteen_cards_wrap_into_three_rows_of_five() {
         png.get_pixel(rx + 100, ry + 50).0,
         &checker(W, H)[(50 * W as usize + 100) * 4..][..3]
     );
+}
+
+#[test]
+fn report_page_links_the_sheet_beside_it() {
+    let panels = three_panels();
+    let sheet = contact_sheet(&panels).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    round_trip(&sheet, dir.path(), "three.png");
+    let d = difference(&panels[0], &panels[1]).unwrap();
+    let card = |name: &str, technique: &str, passes, validate: &str, difference| CardReport {
+        name: name.into(),
+        technique: technique.into(),
+        passes,
+        validate: validate.into(),
+        difference,
+    };
+    let report = HtmlReport {
+        scene: "scenes/bump.toml".into(),
+        sheet_image: "three.png".into(),
+        cards: vec![
+            card("GeForce 3 (reference)", "dot3", Some(1), "D3D_OK", None),
+            card(
+                "Voodoo3",
+                "emboss (fallback)",
+                Some(2),
+                "D3D_OK",
+                Some(DifferenceSummary::from(&d)),
+            ),
+            card(
+                "Rage 128",
+                "refused",
+                None,
+                "D3DERR_UNSUPPORTEDCOLOROPERATION",
+                None,
+            ),
+        ],
+        differing_caps: vec![
+            (
+                "MaxTextureBlendStages".into(),
+                vec!["8".into(), "2".into(), "3".into()],
+            ),
+            (
+                "TextureOpCaps & D3DTEXOPCAPS_DOTPRODUCT3".into(),
+                vec!["yes".into(), "no".into(), "no".into()],
+            ),
+        ],
+    };
+    let page = html_report(&report).unwrap();
+    let path = dir.path().join("three.html");
+    std::fs::write(&path, &page).unwrap();
+    if let Some(keep) = std::env::var_os("TEXSTAGE_SHEET_EXAMPLE") {
+        std::fs::copy(&path, PathBuf::from(keep).join("three.html")).unwrap();
+    }
+    // The page names the sheet relative to itself, and that file is there.
+    let src = page
+        .split("<img src=\"")
+        .nth(1)
+        .and_then(|rest| rest.split('"').next())
+        .unwrap();
+    assert!(dir.path().join(src).is_file(), "{src}");
+    assert!(
+        page.contains("<td class=\"num\">0.58</td><td class=\"num\">17</td>"),
+        "{page}"
+    );
+    assert!(page.contains("TextureOpCaps &amp; D3DTEXOPCAPS_DOTPRODUCT3"));
 }
