@@ -198,8 +198,22 @@ fn report_page_links_the_sheet_beside_it() {
         .and_then(|rest| rest.split('"').next())
         .unwrap();
     assert!(dir.path().join(src).is_file(), "{src}");
+    // The disc's added red, summed from its definition, over every pixel.
+    let added: u32 = (0..W * H)
+        .map(|i| {
+            let (x, y) = (f64::from(i % W), f64::from(i / W));
+            let r = ((x - 160.0).powi(2) + (y - 96.0).powi(2)).sqrt();
+            if r < 40.0 {
+                (17.0 * (1.0 - r / 40.0)).round() as u32
+            } else {
+                0
+            }
+        })
+        .sum();
+    assert_eq!(d.mean, f64::from(added) / f64::from(W * H));
+    let mean = format!("{:.2}", f64::from(added) / f64::from(W * H));
     assert!(
-        page.contains("<td class=\"num\">0.58</td><td class=\"num\">17</td>"),
+        page.contains(&format!("<td class=\"num\">{mean}</td><td class=\"num\">17</td>")),
         "{page}"
     );
     assert!(page.contains("TextureOpCaps &amp; D3DTEXOPCAPS_DOTPRODUCT3"));
