@@ -142,7 +142,7 @@ impl Layout {
         )
     }
 
-    /// Width text may take: a column's, or the sheet's inside the margins.
+    /// Width the legend's text may take: the sheet's inside the margins.
     pub fn legend_text_width(&self) -> u32 {
         self.width - 2 * MARGIN
     }
@@ -271,7 +271,13 @@ fn placeholder(sheet: &mut SheetImage, (x, y): (u32, u32), (w, h): (u32, u32), w
     if let Some(scale) = [TEXT_SCALE, 1].into_iter().find(|&s| fits(s)) {
         let (text_w, text_h) = (font::text_width(word, scale), font::GLYPH_HEIGHT * scale);
         let (tx, ty) = (x + (w - text_w) / 2, y + (h - text_h) / 2);
-        sheet.fill_rect(tx - scale, ty, text_w + 2 * scale, text_h, PLACEHOLDER);
+        sheet.fill_rect(
+            tx.saturating_sub(scale),
+            ty,
+            text_w + 2 * scale,
+            text_h,
+            PLACEHOLDER,
+        );
         draw_text(sheet, tx, ty, scale, PLACEHOLDER_TEXT, word);
     }
 }

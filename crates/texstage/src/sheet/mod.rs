@@ -274,7 +274,8 @@ mod tests {
 
     #[test]
     fn progress_is_hidden_off_a_terminal() {
-        // cargo test captures stderr through a pipe, not a terminal.
+        // Under CI (and any redirected run) stderr is a pipe or a file; on a
+        // person's terminal the bar is shown and there is nothing to check.
         if !std::io::stderr().is_terminal() {
             assert!(progress(3).is_hidden());
         }
