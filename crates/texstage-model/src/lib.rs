@@ -20,7 +20,8 @@
 //! - [`render_target`]: what the target format does to the clear value and
 //!   the render state.
 //! - [`color`]: `D3DCOLOR` packing helpers.
-//! - [`validate_device`]: ValidateDevice against a profile.
+//! - [`validate_device`]: ValidateDevice against a profile; [`multipass`]
+//!   splits what a card cannot run in one pass, where blending allows.
 //! - [`profile`]: hardware profiles, one data file per period card, every
 //!   field sourced or marked assumed.
 //!
@@ -41,6 +42,7 @@ pub mod format;
 pub mod fvf;
 pub mod half;
 pub mod host_vertex;
+pub mod multipass;
 pub mod post_cascade;
 pub mod profile;
 pub mod render_target;

@@ -182,3 +182,70 @@ fn hresults_are_make_d3dhresult_codes() {
     assert_eq!(D3dError::TooManyOperations.hresult(), 0x8876_081D);
     assert_eq!(D3dError::WrongTextureFormat.hresult(), 0x8876_0818);
 }
+
+#[test]
+fn three_texture_emboss_splits_into_two_passes_on_two_texture_cards() {
+    use texstage_model::multipass::plan_passes;
+    use texstage_model::post_cascade::Blend;
+    let setup = load_tss(&scene_file("emboss.tss")).unwrap();
+    for card in ["geforce256", "riva_tnt2", "g400", "permedia3"] {
+        let plan = plan_passes(&setup, &textures_of(&setup), &profile::find(card).unwrap()).unwrap();
+        assert_eq!(plan.passes.len(), 2, "{card}");
+        assert_eq!(
+            plan.single_pass_refusal.as_ref().map(|r| r.error),
+            Some(D3dError::TooManyOperations)
+        );
+        let [first, second] = &plan.passes[..] else {
+            unreachable!()
+        };
+        assert_eq!(first.stage_of, vec![0, 1]);
+        assert_eq!(first.setup.active_stage_count(), 2);
+        assert_eq!(second.stage_of, vec![2]);
+        let r = &second.setup.render;
+        assert!(r.alpha_blend_enable);
+        assert_eq!(
+            (r.src_blend, r.dest_blend),
+            (Blend::DestColor, Blend::SrcColor),
+            "MODULATE2X"
+        );
+        assert_eq!(r.color_write_enable, 0x7);
+        assert_eq!(second.setup.textures[0], setup.textures[2]);
+    }
+    // One pass where three textures fit.
+    let plan = plan_passes(
+        &setup,
+        &textures_of(&setup),
+        &profile::find("radeon7500").unwrap(),
+    )
+    .unwrap();
+    assert!(!plan.is_split());
+}
+
+#[test]
+fn a_split_is_refused_naming_why_where_blending_cannot_give_the_same_result() {
+    use texstage_model::multipass::plan_passes;
+    let three = "SetTexture(0, \"a.png\");\nSetTexture(1, \"b.png\");\nSetTexture(2, \"c.png\");\n\
+        SetTextureStageState(1, D3DTSS_COLOROP, D3DTOP_MODULATE);\n\
+        SetTextureStageState(2, D3DTSS_COLOROP, D3DTOP_ADDSIGNED);\n";
+    let setup = parse(three);
+    let r = plan_passes(
+        &setup,
+        &textures_of(&setup),
+        &profile::find("geforce256").unwrap(),
+    )
+    .unwrap_err();
+    assert_eq!(r.error, D3dError::TooManyOperations);
+    assert!(
+        r.instead.contains("cannot split") && r.instead.contains("ADDSIGNED"),
+        "{r}"
+    );
+    let blended = format!("{three}SetRenderState(D3DRS_ALPHABLENDENABLE, TRUE);\n");
+    let setup = parse(&blended.replace("D3DTOP_ADDSIGNED", "D3DTOP_MODULATE"));
+    let r = plan_passes(
+        &setup,
+        &textures_of(&setup),
+        &profile::find("geforce256").unwrap(),
+    )
+    .unwrap_err();
+    assert!(r.instead.contains("ALPHABLENDENABLE"), "{r}");
+}
