@@ -11,10 +11,10 @@ use std::path::Path;
 use toml::Spanned;
 
 use super::geometry::{EmbossOffset, Geometry, MAX_DIVISIONS};
-use super::raw::{RawCamera, RawGeometry, RawLight, RawPass, RawScene, RawTextures};
+use super::raw::{RawCamera, RawFallback, RawGeometry, RawLight, RawPass, RawScene, RawTextures};
 use super::value::{ColorValue, HexColor};
 use super::view::{Camera, Light};
-use super::{line_col, Pass, Scene, SceneError, MAX_PASSES};
+use super::{line_col, Fallback, Pass, Scene, SceneError, MAX_FALLBACKS, MAX_PASSES};
 use crate::diag::{Diagnostic, Severity, SourceLocation};
 use crate::scene_texture::TextureSource;
 use crate::texture::MAX_TEXTURE_DIMENSION;
@@ -136,19 +136,37 @@ impl<'a> Checker<'a> {
             .as_ref()
             .map_or(Ok(Light::default()), |l| self.light(l))?;
         let texture_sources = self.textures(&raw.textures)?;
-        if let Some(extra) = raw.passes.get(MAX_PASSES) {
+        let further_passes = self.passes(&raw.passes)?;
+        if let Some(extra) = raw.fallback.get(MAX_FALLBACKS) {
             return Err(self.at_value(
                 extra.span(),
-                format!("{} passes; texstage draws at most {MAX_PASSES}", raw.passes.len()),
-                "merge passes, or split the scene",
+                format!(
+                    "{} fallbacks; a scene lists at most {MAX_FALLBACKS}",
+                    raw.fallback.len()
+                ),
+                "keep the techniques a card of the period would pick between",
             ));
         }
-        let further_passes = raw
-            .passes
-            .iter()
-            .map(|p| self.pass(p.get_ref()))
-            .collect::<Result<_, _>>()?;
+        let mut fallbacks: Vec<Fallback> = Vec::new();
+        for f in &raw.fallback {
+            let fallback = self.fallback(f.get_ref())?;
+            if fallbacks.iter().any(|g| g.name == fallback.name) {
+                return Err(self.at_value(
+                    f.get_ref().name.span(),
+                    format!("a second fallback named {:?}", fallback.name),
+                    "give each fallback its own name",
+                ));
+            }
+            fallbacks.push(fallback);
+        }
+        let technique = raw.technique.clone().unwrap_or_else(|| {
+            raw.setup
+                .file_stem()
+                .map_or_else(|| "as written".to_string(), |s| s.to_string_lossy().into_owned())
+        });
         Ok(Scene {
+            technique,
+            fallbacks,
             setup: raw.setup,
             size,
             clear,
@@ -161,6 +179,40 @@ impl<'a> Checker<'a> {
             further_passes,
             base_dir: Default::default(),
             file: Default::default(),
+        })
+    }
+
+    fn passes(&self, raw: &[Spanned<RawPass>]) -> Result<Vec<Pass>, SceneError> {
+        if let Some(extra) = raw.get(MAX_PASSES) {
+            return Err(self.at_value(
+                extra.span(),
+                format!("{} passes; texstage draws at most {MAX_PASSES}", raw.len()),
+                "merge passes, or split the scene",
+            ));
+        }
+        raw.iter().map(|p| self.pass(p.get_ref())).collect()
+    }
+
+    fn fallback(&self, raw: &RawFallback) -> Result<Fallback, SceneError> {
+        let name = raw.name.get_ref().trim().to_string();
+        if name.is_empty() {
+            return Err(self.at_value(
+                raw.name.span(),
+                "a fallback with an empty name".to_string(),
+                "name the technique, e.g. \"emboss\"",
+            ));
+        }
+        Ok(Fallback {
+            name,
+            setup: raw.setup.clone(),
+            geometry: raw
+                .geometry
+                .as_ref()
+                .map(|g| self.geometry(Some(g)))
+                .transpose()?,
+            light: raw.light.as_ref().map(|l| self.light(l)).transpose()?,
+            texture_sources: self.textures(&raw.textures)?,
+            passes: self.passes(&raw.passes)?,
         })
     }
 

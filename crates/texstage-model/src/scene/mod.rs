@@ -45,6 +45,27 @@ pub struct Pass {
     pub texture_sources: Vec<(usize, TextureSource)>,
 }
 
+/// Another technique for the scene (`[[fallback]]`), checked: what a card
+/// the scene's own setup does not validate on draws instead (as games fell
+/// back from DOT3 to emboss to a plain texture). Each part it leaves out
+/// is the scene's.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub struct Fallback {
+    /// Its name ("emboss").
+    pub name: String,
+    /// Its stage-setup file, relative to the scene file.
+    pub setup: PathBuf,
+    /// Its geometry; `None` draws the scene's.
+    pub geometry: Option<Geometry>,
+    /// Its light; `None` keeps the scene's.
+    pub light: Option<Light>,
+    /// Its `textures`, replacing the scene's `[textures]`.
+    pub texture_sources: Vec<(usize, TextureSource)>,
+    /// Its `[[fallback.passes]]`, replacing the scene's `[[passes]]`.
+    pub passes: Vec<Pass>,
+}
+
 /// What one pass draws with: its setup, its geometry and its texture
 /// overrides (see [`Scene::passes`]).
 #[derive(Debug, Clone, PartialEq)]
@@ -87,6 +108,11 @@ pub struct Scene {
     /// The `[[passes]]` after the scene's own setup (the first pass,
     /// which clears the target); each loads what the earlier ones drew.
     pub further_passes: Vec<Pass>,
+    /// The name of the scene's own technique (`technique`, default the
+    /// setup file's stem).
+    pub technique: String,
+    /// `[[fallback]]`: other techniques in the order a card tries them.
+    pub fallbacks: Vec<Fallback>,
     /// The directory of the scene file.
     pub base_dir: PathBuf,
     /// The scene file.
@@ -95,6 +121,9 @@ pub struct Scene {
 
 /// The most `[[passes]]` a scene may list.
 pub const MAX_PASSES: usize = 8;
+
+/// The most `[[fallback]]` techniques a scene may list.
+pub const MAX_FALLBACKS: usize = 8;
 
 /// A scene file could not be loaded.
 #[derive(Debug, thiserror::Error)]
@@ -213,6 +242,27 @@ impl Scene {
                 _ => None,
             })
             .collect()
+    }
+
+    /// The scene's own technique, then each `[[fallback]]` as a scene of
+    /// its own (its setup, geometry, light, textures and passes; the rest
+    /// the scene's), in the order a card tries them.
+    pub fn techniques(&self) -> Vec<Scene> {
+        let own = Scene {
+            fallbacks: Vec::new(),
+            ..self.clone()
+        };
+        let rest = self.fallbacks.iter().map(|f| Scene {
+            setup: f.setup.clone(),
+            technique: f.name.clone(),
+            geometry: f.geometry.clone().unwrap_or_else(|| self.geometry.clone()),
+            light: f.light.unwrap_or(self.light),
+            texture_sources: f.texture_sources.clone(),
+            further_passes: f.passes.clone(),
+            fallbacks: Vec::new(),
+            ..self.clone()
+        });
+        std::iter::once(own).chain(rest).collect()
     }
 
     /// The setup file, resolved against the scene's directory.

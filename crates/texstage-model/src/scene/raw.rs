@@ -45,6 +45,27 @@ pub(super) struct RawScene {
     pub textures: RawTextures,
     #[serde(default)]
     pub passes: Vec<Spanned<RawPass>>,
+    #[serde(default)]
+    pub technique: Option<String>,
+    #[serde(default)]
+    pub fallback: Vec<Spanned<RawFallback>>,
+}
+
+/// One `[[fallback]]` entry: another technique for cards the scene's own
+/// setup does not validate on.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawFallback {
+    pub name: Spanned<String>,
+    pub setup: PathBuf,
+    #[serde(default)]
+    pub geometry: Option<Spanned<RawGeometry>>,
+    #[serde(default)]
+    pub light: Option<Spanned<RawLight>>,
+    #[serde(default)]
+    pub textures: RawTextures,
+    #[serde(default)]
+    pub passes: Vec<Spanned<RawPass>>,
 }
 
 /// `[geometry]`, or a pass's `[passes.geometry]`.

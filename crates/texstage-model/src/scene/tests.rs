@@ -384,3 +384,36 @@ fn every_example_in_scene_format_md_parses() {
         }
     }
 }
+
+#[test]
+fn fallbacks_are_techniques_in_order_with_the_scenes_parts_where_they_say_nothing() {
+    let s = parse(
+        "setup = \"dot3.tss\"\ntechnique = \"DOT3\"\n[geometry]\nshape = \"tessellated_quad\"\n\
+         [[fallback]]\nname = \"emboss\"\nsetup = \"emboss.tss\"\n[fallback.geometry]\nshape = \"tessellated_quad\"\nemboss = { set = 1, scale = 0.01 }\n\
+         [[fallback]]\nname = \"plain\"\nsetup = \"plain.tss\"\n",
+    )
+    .unwrap();
+    let t = s.techniques();
+    let names: Vec<&str> = t.iter().map(|s| s.technique.as_str()).collect();
+    assert_eq!(names, ["DOT3", "emboss", "plain"]);
+    assert!(t[1].geometry.emboss.is_some() && t[0].geometry.emboss.is_none());
+    assert_eq!(t[2].geometry, s.geometry);
+    assert!(t.iter().all(|s| s.fallbacks.is_empty()));
+    assert_eq!(parse("setup = \"x/dot3.tss\"\n").unwrap().technique, "dot3");
+}
+
+#[test]
+fn fallback_errors_are_located() {
+    let e = parse("setup = \"a.tss\"\n[[fallback]]\nname = \"x\"\nsetup = \"b.tss\"\n[[fallback]]\nname = \"x\"\nsetup = \"c.tss\"\n")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains(":6:") && e.contains("second fallback named"), "{e}");
+    let e = parse("setup = \"a.tss\"\n[[fallback]]\nsetup = \"b.tss\"\n")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("name"), "{e}");
+}
+
+fn parse(text: &str) -> Result<Scene, SceneError> {
+    Scene::parse(text, Path::new("s.toml"))
+}
