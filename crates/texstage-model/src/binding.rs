@@ -153,6 +153,23 @@ impl StageBinding {
         }
     }
 
+    /// The same binding (kind, sampler) with `base` as its level 0, the
+    /// chain rebuilt from it when the stage mipmaps: a texture converted or
+    /// shrunk for a card ([`crate::adapt`]). `base` is taken as the stage
+    /// samples it (not bump-decoded again).
+    pub fn rebuilt(&self, base: TextureImage) -> Self {
+        let below = match (self.sampler.uses_mips(), self.kind) {
+            (false, _) => Vec::new(),
+            (true, TextureKind::Flat) => texture::mip_levels(&base),
+            (true, TextureKind::Cube) => crate::cube::cube_mip_levels(&base),
+        };
+        Self {
+            kind: self.kind,
+            levels: std::iter::once(base).chain(below).collect(),
+            sampler: self.sampler,
+        }
+    }
+
     /// 2D or cube.
     pub fn kind(&self) -> TextureKind {
         self.kind

@@ -21,7 +21,8 @@
 //!   the render state.
 //! - [`color`]: `D3DCOLOR` packing helpers.
 //! - [`validate_device`]: ValidateDevice against a profile; [`multipass`]
-//!   splits what a card cannot run in one pass, where blending allows.
+//!   splits what a card cannot run in one pass, where blending allows;
+//!   [`adapt`] converts what it cannot store (formats, sizes, framebuffer).
 //! - [`profile`]: hardware profiles, one data file per period card, every
 //!   field sourced or marked assumed.
 //!
@@ -30,6 +31,7 @@
 //! tier can consume the same model. This crate has no GPU dependency.
 #![forbid(unsafe_code)]
 
+pub mod adapt;
 pub mod assembly;
 pub mod binding;
 pub mod color;

@@ -1,0 +1,142 @@
+//! What a card does to what it cannot store: a texture format it lacks is
+//! converted to one it has, a texture past its size limit is shrunk to the
+//! largest mip level that fits (as games of the period skipped top levels),
+//! and a framebuffer format it lacks becomes one it has. Validation
+//! ([`crate::validate_device`]) has already refused what cannot be adapted
+//! (a signed format, a cube map on a card without them).
+
+use crate::format::TextureFormat;
+use crate::profile::Profile;
+use crate::scene::TargetFormat;
+
+/// Whether a format stores alpha (beyond a constant 1).
+pub fn has_alpha(format: TextureFormat) -> bool {
+    use TextureFormat as F;
+    matches!(
+        format,
+        F::A8R8G8B8
+            | F::A1R5G5B5
+            | F::A4R4G4B4
+            | F::A8
+            | F::A8L8
+            | F::A4L4
+            | F::P8
+            | F::Dxt1
+            | F::Dxt2
+            | F::Dxt3
+            | F::Dxt4
+            | F::Dxt5
+    )
+}
+
+/// The format an unsigned texture in `format` is stored in on `profile`:
+/// `format` itself when the card has it; otherwise the first the card has
+/// of a preference list that keeps what the texture holds (alpha, then
+/// colour depth; luminance stays luminance where it can). `None` for a
+/// signed format, or a card with none of the candidates.
+pub fn texture_format(profile: &Profile, format: TextureFormat) -> Option<TextureFormat> {
+    use TextureFormat as F;
+    if format.is_signed() {
+        return profile.has_texture_format(format).then_some(format);
+    }
+    if profile.has_texture_format(format) {
+        return Some(format);
+    }
+    let preference: &[TextureFormat] = match format {
+        F::L8 => &[
+            F::A8L8,
+            F::X8R8G8B8,
+            F::A8R8G8B8,
+            F::R5G6B5,
+            F::X1R5G5B5,
+            F::A4R4G4B4,
+        ],
+        F::A8L8 | F::A4L4 => &[F::A8L8, F::A8R8G8B8, F::A4R4G4B4, F::A1R5G5B5],
+        F::A8 => &[F::A8L8, F::A8R8G8B8, F::A4R4G4B4],
+        f if has_alpha(f) => &[F::A8R8G8B8, F::A4R4G4B4, F::A1R5G5B5],
+        _ => &[
+            F::X8R8G8B8,
+            F::A8R8G8B8,
+            F::R5G6B5,
+            F::X1R5G5B5,
+            F::A1R5G5B5,
+            F::A4R4G4B4,
+        ],
+    };
+    preference
+        .iter()
+        .copied()
+        .find(|&f| profile.has_texture_format(f))
+}
+
+/// The framebuffer `wanted` becomes on `profile`: itself, or the card's
+/// format with the same alpha need and the most colour bits.
+pub fn framebuffer_format(profile: &Profile, wanted: TargetFormat) -> TargetFormat {
+    if profile.has_framebuffer(wanted) {
+        return wanted;
+    }
+    let formats = &profile.framebuffer_formats.value;
+    let needs_alpha = !wanted.lacks_alpha();
+    let score = |f: &TargetFormat| {
+        let bits = f.bits();
+        let alpha_ok = !needs_alpha || bits[3] > 0;
+        (alpha_ok, bits[0] + bits[1] + bits[2], bits[3])
+    };
+    formats.iter().copied().max_by_key(score).unwrap_or(wanted)
+}
+
+/// How many times a texture of `size` (a cube: one face) must be halved to
+/// fit `limit` on its longer side.
+pub fn halvings_to_fit(size: [u32; 2], limit: u32) -> u32 {
+    let mut n = 0;
+    let mut longest = size[0].max(size[1]);
+    while longest > limit.max(1) {
+        longest /= 2;
+        n += 1;
+    }
+    n
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::profile::find;
+
+    #[test]
+    fn voodoo3_stores_32_bit_textures_in_16_bits_and_draws_into_565() {
+        let v3 = find("voodoo3").unwrap();
+        assert_eq!(
+            texture_format(&v3, TextureFormat::A8R8G8B8),
+            Some(TextureFormat::A4R4G4B4)
+        );
+        assert_eq!(
+            texture_format(&v3, TextureFormat::X8R8G8B8),
+            Some(TextureFormat::R5G6B5)
+        );
+        assert_eq!(
+            texture_format(&v3, TextureFormat::R5G6B5),
+            Some(TextureFormat::R5G6B5)
+        );
+        assert_eq!(texture_format(&v3, TextureFormat::V8U8), None);
+        assert_eq!(
+            framebuffer_format(&v3, TargetFormat::A8R8G8B8),
+            TargetFormat::R5G6B5
+        );
+        let gf = find("geforce256").unwrap();
+        assert_eq!(
+            framebuffer_format(&gf, TargetFormat::A8R8G8B8),
+            TargetFormat::A8R8G8B8
+        );
+        assert_eq!(
+            texture_format(&gf, TextureFormat::P8),
+            Some(TextureFormat::A8R8G8B8)
+        );
+    }
+
+    #[test]
+    fn shrinking_halves_until_the_longer_side_fits() {
+        assert_eq!(halvings_to_fit([512, 512], 256), 1);
+        assert_eq!(halvings_to_fit([2048, 64], 256), 3);
+        assert_eq!(halvings_to_fit([256, 256], 256), 0);
+    }
+}
