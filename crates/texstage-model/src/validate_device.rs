@@ -104,8 +104,9 @@ pub struct Refusal {
     pub stage: Option<usize>,
     /// The state that fails (`COLOROP`, `ALPHAARG2`, `MINFILTER`, `TEXTURE`).
     pub state: Option<StateRef>,
-    /// Where the file wrote that state, when it did.
-    pub at: Option<SourceLocation>,
+    /// Where the file wrote that state, when it did (boxed: a refusal is
+    /// returned through every check and should stay small).
+    pub at: Option<Box<SourceLocation>>,
     /// The cap that is missing, e.g. `D3DTEXOPCAPS_DOTPRODUCT3`.
     pub missing: String,
     /// What would work instead.
@@ -172,7 +173,7 @@ impl Validator<'_> {
         missing: String,
         instead: String,
     ) -> Refusal {
-        let at = state.and_then(|s| self.setup.origin(s).cloned());
+        let at = state.and_then(|s| self.setup.origin(s).cloned()).map(Box::new);
         Refusal {
             error,
             stage,
@@ -201,10 +202,10 @@ impl Validator<'_> {
         let card_ops = self.ops_list(alpha);
         let hint = match op {
             TextureOp::DotProduct3 => {
-                "emboss (ADDSIGNED of a height map and its shifted complement) or a plain texture; list them as [[techniques]] in the scene and render picks the first that validates. "
+                "emboss (ADDSIGNED of a height map and its shifted complement) or a plain texture; list them as [[fallback]] techniques in the scene and render picks the first that validates. "
             }
             TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance => {
-                "a static environment map (SELECTARG1 TEXTURE) without the bump stage, as a [[techniques]] fallback. "
+                "a static environment map (SELECTARG1 TEXTURE) without the bump stage, as a [[fallback]] technique. "
             }
             TextureOp::Modulate2x | TextureOp::Modulate4x => "MODULATE, which is darker. ",
             TextureOp::AddSigned | TextureOp::AddSigned2x => "ADD with a darker texture, or a second pass. ",

@@ -159,10 +159,10 @@ pub fn pass_references<'p>(
 ) -> Result<Vec<PassReference<'p>>, FormatMismatch> {
     // Each pass draws its own geometry (or the scene's), as on the GPU
     // (`Renderer::render_passes`).
+    // A pass split on a card draws the geometry of the pass it came from.
     passes
         .iter()
-        .zip(scene.passes())
-        .map(|(p, pass)| PassReference::new(scene, pass.geometry, p))
+        .map(|p| PassReference::new(scene, scene.pass_geometry(p.pass), p))
         .collect()
 }
 

@@ -9,7 +9,8 @@
 //! [`target`] and [`host_data`] are what a draw hands the device,
 //! [`pipeline_state`] maps blending and the colour write mask to Vulkan,
 //! [`samplers`] maps each stage binding to Vulkan texture data,
-//! [`capture`] reads back the GPU's own interpolants, and [`accuracy`]
+//! [`card`] draws a scene as a hardware profile would (technique, passes,
+//! adapted textures), [`capture`] reads back the GPU's own interpolants, and [`accuracy`]
 //! measures an image against the CPU reference's frame
 //! (`texstage_reference::frame`); [`sheet`] lays several cards' renders of
 //! one scene out side by side with heat maps of their differences.
@@ -18,6 +19,7 @@
 pub mod accuracy;
 pub mod cache;
 pub mod capture;
+pub mod card;
 pub mod error;
 pub mod geometry;
 pub mod host_data;

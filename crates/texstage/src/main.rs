@@ -66,8 +66,101 @@ impl DeviceArgs {
     }
 }
 
+#[derive(clap::Args)]
+struct ProfileArgs {
+    /// Draw as this hardware profile would (`texstage profiles` lists them):
+    /// its ValidateDevice answer, fallback techniques, passes, texture
+    /// formats and limits, framebuffer.
+    #[arg(long, value_name = "NAME")]
+    profile: Option<String>,
+    /// A hardware profile file of your own (the format of
+    /// `crates/texstage-model/profiles/*.toml`, docs/profiles.md).
+    #[arg(long, value_name = "PATH", conflicts_with = "profile")]
+    profile_file: Option<PathBuf>,
+}
+
+impl ProfileArgs {
+    fn load(&self) -> Result<Option<texstage_model::profile::Profile>> {
+        Ok(match (&self.profile, &self.profile_file) {
+            (Some(name), _) => Some(texstage_model::profile::find(name)?),
+            (None, Some(path)) => Some(texstage_model::profile::Profile::load(path)?),
+            (None, None) => None,
+        })
+    }
+}
+
+/// `--profiles A,B,C` or `all`.
+fn parse_profile_list(s: &str) -> Result<Vec<texstage_model::profile::Profile>> {
+    if s.trim().eq_ignore_ascii_case("all") {
+        return Ok(texstage_model::profile::builtin());
+    }
+    s.split(',')
+        .map(|n| Ok(texstage_model::profile::find(n.trim())?))
+        .collect()
+}
+
+#[derive(Subcommand)]
+enum ProfilesCommand {
+    /// Print one profile, every field with its source or why it is assumed.
+    Show {
+        /// The profile's name.
+        name: String,
+    },
+    /// Print the fields where two profiles differ.
+    Diff {
+        /// The first profile.
+        a: String,
+        /// The second profile.
+        b: String,
+    },
+}
+
 #[derive(Subcommand)]
 enum Command {
+    /// List the hardware profiles (virtual period cards) as a table.
+    Profiles {
+        #[command(subcommand)]
+        command: Option<ProfilesCommand>,
+    },
+    /// Answer as IDirect3DDevice7/9::ValidateDevice would for a scene's setup on a
+    /// profile: D3D_OK with the passes, or the Direct3D error naming stage, state,
+    /// missing cap and what would work. Exits 0 only when it validates.
+    Validate {
+        /// The scene file (.toml).
+        scene: PathBuf,
+        #[command(flatten)]
+        profile: ProfileArgs,
+        /// Every built-in profile, as a matrix (exits 0 only when all validate).
+        #[arg(long, conflicts_with_all = ["profile", "profile_file"])]
+        all_profiles: bool,
+        /// JSON for tools.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Render scenes on several profiles into a labelled contact sheet with
+    /// difference heat maps against the first profile.
+    Compare {
+        /// Scene files (.toml); with more than one, -o and --html are directories.
+        #[arg(required = true)]
+        scenes: Vec<PathBuf>,
+        /// Profiles, comma-separated, or `all` (the first is the one the others are compared with).
+        #[arg(long, default_value = "all")]
+        profiles: String,
+        /// The contact sheet PNG (a directory for several scenes).
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Also write an HTML report (a directory for several scenes).
+        #[arg(long, value_name = "PATH")]
+        html: Option<PathBuf>,
+        /// The size each card renders at, WxH (default 256x256).
+        #[arg(long, value_parser = parse_size)]
+        size: Option<[u32; 2]>,
+        /// Replace existing output files.
+        #[arg(long)]
+        force: bool,
+        #[command(flatten)]
+        device: DeviceArgs,
+    },
     /// Render a scene file to a PNG.
     Render {
         /// The scene file (.toml).
@@ -89,6 +182,8 @@ enum Command {
         /// frame, which includes lavapipe's shader JIT, is reported apart).
         #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=10000))]
         frames: u32,
+        #[command(flatten)]
+        profile: ProfileArgs,
         #[command(flatten)]
         device: DeviceArgs,
     },
@@ -185,6 +280,7 @@ fn run(cli: Cli) -> Result<()> {
             force,
             alpha,
             frames,
+            profile,
             device,
         } => {
             let channels = if alpha {
@@ -192,7 +288,56 @@ fn run(cli: Cli) -> Result<()> {
             } else {
                 texstage::textures::PngChannels::Rgb
             };
-            cmd::render::render(&scene, &output, size, force, frames, channels, &device)
+            let profile = profile.load()?;
+            let request = cmd::render::RenderRequest {
+                output: &output,
+                size,
+                force,
+                frames,
+                channels,
+                profile: profile.as_ref(),
+            };
+            cmd::render::render(&scene, &request, &device)
+        }
+        Command::Profiles { command } => match command {
+            None => cmd::profiles::list(),
+            Some(ProfilesCommand::Show { name }) => {
+                cmd::profiles::show(&texstage_model::profile::find(&name)?)
+            }
+            Some(ProfilesCommand::Diff { a, b }) => cmd::profiles::diff(
+                &texstage_model::profile::find(&a)?,
+                &texstage_model::profile::find(&b)?,
+            ),
+        },
+        Command::Validate {
+            scene,
+            profile,
+            all_profiles,
+            json,
+        } => {
+            let profiles = if all_profiles {
+                texstage_model::profile::builtin()
+            } else {
+                match profile.load()? {
+                    Some(p) => vec![p],
+                    None => {
+                        anyhow::bail!("validate needs --profile NAME, --profile-file PATH or --all-profiles")
+                    }
+                }
+            };
+            cmd::validate::validate(&scene, &profiles, json)
+        }
+        Command::Compare {
+            scenes,
+            profiles,
+            output,
+            html,
+            size,
+            force,
+            device,
+        } => {
+            let profiles = parse_profile_list(&profiles)?;
+            cmd::compare::compare(&scenes, &profiles, &output, html.as_deref(), size, force, &device)
         }
         Command::Info { device } => cmd::info::info(&device),
         Command::Keys { scenes } => cmd::keys::keys(&scenes),

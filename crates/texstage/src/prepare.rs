@@ -4,9 +4,12 @@
 //! shader key, the reference and the GPU upload alike).
 
 use texstage_model::binding::{Bindings, TextureKind};
+use texstage_model::format::TextureFormat;
 use texstage_model::scene::{Geometry, PassSpec, Scene};
+use texstage_model::scene_texture::TextureSource;
 use texstage_model::texture::TextureImage;
 use texstage_model::tss::load_tss;
+use texstage_model::validate_device::StageTexture;
 use texstage_model::{StageSetup, MAX_STAGES};
 
 use crate::error::RenderError;
@@ -53,6 +56,14 @@ pub struct PreparedSetup {
     /// from the loaded textures: what the key, the reference and the GPU
     /// upload all read.
     pub bindings: Bindings,
+    /// Each bound texture's `D3DFORMAT` as the scene or setup stored it (a
+    /// PNG is `A8R8G8B8`, a bump stage's PNG `V8U8`): what validation on a
+    /// hardware profile reads ([`PreparedSetup::stage_textures`]).
+    pub formats: [Option<TextureFormat>; MAX_STAGES],
+    /// The scene pass ([`Scene::passes`]) whose geometry this draws: its
+    /// own index, or the pass it was split from on a card
+    /// ([`crate::card`]).
+    pub pass: usize,
 }
 
 impl PreparedSetup {
@@ -60,13 +71,60 @@ impl PreparedSetup {
     /// stacked, `texstage_model::cube::CubeTexture::stacked`) bound.
     pub fn new(setup: StageSetup, textures: [Option<(TextureImage, TextureKind)>; MAX_STAGES]) -> Self {
         let bindings = Bindings::new(&setup, textures);
-        Self { setup, bindings }
+        let formats = default_formats(&setup, &bindings);
+        Self {
+            setup,
+            bindings,
+            formats,
+            pass: 0,
+        }
     }
 
     /// A setup with 2D textures only.
     pub fn flat(setup: StageSetup, textures: [Option<TextureImage>; MAX_STAGES]) -> Self {
         let bindings = Bindings::flat(&setup, textures);
-        Self { setup, bindings }
+        let formats = default_formats(&setup, &bindings);
+        Self {
+            setup,
+            bindings,
+            formats,
+            pass: 0,
+        }
+    }
+
+    /// The bound textures as ValidateDevice sees them.
+    pub fn stage_textures(&self) -> [Option<StageTexture>; MAX_STAGES] {
+        std::array::from_fn(|i| {
+            let b = self.bindings.get(i)?;
+            Some(StageTexture {
+                format: self.formats[i].unwrap_or(TextureFormat::A8R8G8B8),
+                kind: b.kind(),
+                size: b.extent(),
+            })
+        })
+    }
+}
+
+/// A loaded image's format when nothing names one: a float-stored
+/// (signed) image is `V8U8`, any other `A8R8G8B8`.
+fn default_formats(setup: &StageSetup, bindings: &Bindings) -> [Option<TextureFormat>; MAX_STAGES] {
+    std::array::from_fn(|i| {
+        bindings.get(i).map(|b| {
+            if b.base().is_float() || setup.stages[i].color.op.is_bump() {
+                TextureFormat::V8U8
+            } else {
+                TextureFormat::A8R8G8B8
+            }
+        })
+    })
+}
+
+/// The format a scene texture entry names, if any.
+fn source_format(source: &TextureSource) -> Option<TextureFormat> {
+    match source {
+        TextureSource::File { format, .. } => *format,
+        TextureSource::Inline { format, .. } => Some(*format),
+        TextureSource::Cube(_) => None,
     }
 }
 
@@ -98,6 +156,7 @@ fn prepare_pass(scene: &Scene, pass: &PassSpec<'_>) -> Result<PreparedSetup, Ren
         skip_texture_matrices(&mut setup);
     }
     let mut textures: [Option<(TextureImage, TextureKind)>; MAX_STAGES] = Default::default();
+    let mut named: [Option<TextureFormat>; MAX_STAGES] = Default::default();
     let setup_name = setup_path.display().to_string();
     for (stage, binding) in setup.textures.iter().enumerate() {
         if let Some(b) = binding {
@@ -109,6 +168,14 @@ fn prepare_pass(scene: &Scene, pass: &PassSpec<'_>) -> Result<PreparedSetup, Ren
         let image = crate::textures::load_scene_texture(scene, *stage, source)?;
         let image = texstage_model::binding::bump_view(&setup, *stage, source, image);
         textures[*stage] = Some((image, TextureKind::of_source(source)));
+        named[*stage] = source_format(source);
     }
-    Ok(PreparedSetup::new(setup, textures))
+    let mut prepared = PreparedSetup::new(setup, textures);
+    for (format, named) in prepared.formats.iter_mut().zip(named) {
+        if named.is_some() && format.is_some() {
+            *format = named;
+        }
+    }
+    prepared.pass = pass.index;
+    Ok(prepared)
 }

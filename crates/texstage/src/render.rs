@@ -273,7 +273,10 @@ impl Renderer {
         frames: u32,
     ) -> Result<Rendered, RenderError> {
         let mut last: Option<Rendered> = None;
-        for (prepared, pass) in passes.iter().zip(scene.passes()) {
+        let specs: Vec<_> = scene.passes().collect();
+        for prepared in passes {
+            // A pass split on a card draws the geometry of the pass it came from.
+            let pass = &specs[prepared.pass.min(specs.len() - 1)];
             // Each pass draws its own geometry (or the scene's).
             let drawn = pass_geometry(scene, pass.geometry, &prepared.setup)?;
             let setup_name = pass.setup_path.display().to_string();

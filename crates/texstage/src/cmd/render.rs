@@ -8,15 +8,25 @@ use texstage_model::scene::Scene;
 use crate::DeviceArgs;
 use texstage::textures::{write_png, PngChannels};
 
-pub(crate) fn render(
-    scene_path: &Path,
-    output: &Path,
-    size: Option<[u32; 2]>,
-    force: bool,
-    frames: u32,
-    channels: PngChannels,
-    device: &DeviceArgs,
-) -> Result<()> {
+/// What `render` was asked for besides the scene and the device.
+pub(crate) struct RenderRequest<'a> {
+    pub output: &'a Path,
+    pub size: Option<[u32; 2]>,
+    pub force: bool,
+    pub frames: u32,
+    pub channels: PngChannels,
+    pub profile: Option<&'a texstage_model::profile::Profile>,
+}
+
+pub(crate) fn render(scene_path: &Path, request: &RenderRequest<'_>, device: &DeviceArgs) -> Result<()> {
+    let RenderRequest {
+        output,
+        size,
+        force,
+        frames,
+        channels,
+        profile,
+    } = *request;
     if output.exists() && !force {
         bail!("{}: already exists; pass --force to replace it", output.display());
     }
@@ -33,8 +43,30 @@ pub(crate) fn render(
         scene.size = size;
     }
     let mut renderer = device.renderer()?;
-    // One prepare for the draw and the warnings of every pass.
-    let passes = texstage::render::prepare_passes(&scene)?;
+    // One prepare for the draw and the warnings of every pass; on a card,
+    // the technique it runs, its passes and its adapted textures.
+    let (scene, passes) = match profile {
+        None => {
+            let passes = texstage::render::prepare_passes(&scene)?;
+            (scene, passes)
+        }
+        Some(p) => {
+            let draw = texstage::card::plan_on_card(&scene, p)?;
+            say!(
+                "{} on {}: {}",
+                scene_path.display(),
+                p.card,
+                crate::cmd::validate::draws_text(&draw)
+            );
+            for (technique, r) in &draw.refused {
+                say!("  technique {technique:?} refused: {}", r.error.name());
+            }
+            for note in draw.pass_notes.iter().chain(&draw.adapted) {
+                say!("  {note}");
+            }
+            (draw.scene, draw.passes)
+        }
+    };
     let out = renderer.render_passes(&scene, &passes, frames)?;
     for w in renderer.take_cache_warnings() {
         eprintln!("warning: {w}");
