@@ -5,6 +5,7 @@
 //! canary).
 
 mod bump_filter;
+mod cards;
 mod constant_inputs;
 mod cube;
 mod cube_mips;
