@@ -256,6 +256,9 @@ fn prefix_pass(setup: &StageSetup, n: usize) -> PlannedPass {
         s.stages[i].alpha.op = TextureOp::Disable;
         s.textures[i] = None;
     }
+    // The later stages are other passes' now: their states are not this pass's.
+    s.origins
+        .retain(|state, _| state.stage.is_none_or(|st| usize::from(st) < n));
     PlannedPass {
         setup: s,
         stage_of: (0..n).collect(),

@@ -8,7 +8,7 @@
 //! naming each technique's refusal, never a silent approximation.
 
 use texstage_model::adapt;
-use texstage_model::binding::{Bindings, StageBinding, TextureKind};
+use texstage_model::binding::{Bindings, TextureKind};
 use texstage_model::multipass::plan_passes;
 use texstage_model::profile::Profile;
 use texstage_model::scene::Scene;
@@ -197,14 +197,10 @@ fn adapt_draw(draw: &mut CardDraw, profile: &Profile) {
                 changed = true;
             }
             if changed {
-                pass.bindings.0[stage] = Some(rebuilt(binding, base));
+                pass.bindings.0[stage] = Some(binding.rebuilt(base));
             }
         }
     }
-}
-
-fn rebuilt(binding: &StageBinding, base: TextureImage) -> StageBinding {
-    binding.rebuilt(base)
 }
 
 /// `image` halved `times` times: the box-filtered mip level the card

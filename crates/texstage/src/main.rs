@@ -204,6 +204,8 @@ enum Command {
         #[arg(long)]
         cpu_interpolants: bool,
         #[command(flatten)]
+        profile: ProfileArgs,
+        #[command(flatten)]
         device: DeviceArgs,
     },
     /// Measure the canonical key over a set of scenes: distinct pipelines against
@@ -232,6 +234,8 @@ enum Command {
         #[arg(long)]
         both_sampling_paths: bool,
         #[command(flatten)]
+        profile: ProfileArgs,
+        #[command(flatten)]
         device: DeviceArgs,
     },
     /// Print the canonical shader key and generated GLSL of a scene or setup.
@@ -244,6 +248,8 @@ enum Command {
         /// Also print the SPIR-V disassembly (needs `spirv-dis` from spirv-tools).
         #[arg(long)]
         spirv: bool,
+        #[command(flatten)]
+        profile: ProfileArgs,
     },
 }
 
@@ -346,9 +352,11 @@ fn run(cli: Cli) -> Result<()> {
             frames,
             yardstick,
             both_sampling_paths,
+            profile,
             device,
         } => {
-            cmd::bench::bench(&scenes, frames, yardstick.as_deref(), &device)?;
+            let profile = profile.load()?;
+            cmd::bench::bench(&scenes, frames, yardstick.as_deref(), profile.as_ref(), &device)?;
             if both_sampling_paths {
                 cmd::bench::bench_fast_sampling_child()?;
             }
@@ -358,9 +366,15 @@ fn run(cli: Cli) -> Result<()> {
             scene,
             pixel,
             cpu_interpolants,
+            profile,
             device,
-        } => cmd::trace::trace(&scene, pixel, cpu_interpolants, &device),
-        Command::Explain { file, tier: _, spirv } => cmd::explain::explain(&file, spirv),
+        } => cmd::trace::trace(&scene, pixel, cpu_interpolants, profile.load()?.as_ref(), &device),
+        Command::Explain {
+            file,
+            tier: _,
+            spirv,
+            profile,
+        } => cmd::explain::explain(&file, spirv, profile.load()?.as_ref()),
     }
 }
 

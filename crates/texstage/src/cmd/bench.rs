@@ -47,6 +47,7 @@ pub(crate) fn bench(
     scenes: &[PathBuf],
     frames: u32,
     yardstick: Option<&Path>,
+    profile: Option<&texstage_model::profile::Profile>,
     device: &DeviceArgs,
 ) -> Result<()> {
     let mut renderer = device.renderer()?;
@@ -64,8 +65,10 @@ pub(crate) fn bench(
     say!("| scene | size | tier | glslang ms | pipeline ms | first frame ms | ms/frame (median of {frames}) | Mpix/s | max err /255 | mean err /255 | > 1/255 | yardstick ms/frame | yardstick / texstage |");
     say!("|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for path in scenes {
-        let scene = Scene::load(path)?;
-        let passes = texstage::render::prepare_passes(&scene)?;
+        let (scene, passes, card_lines) = crate::cmd::prepare_on(Scene::load(path)?, profile)?;
+        for line in &card_lines {
+            eprintln!("{line}");
+        }
         let out = renderer.render_passes(&scene, &passes, frames + 1)?;
         let first = out.frame_ms.first().copied().unwrap_or(0.0);
         let ms = median(&mut out.frame_ms[1..].to_vec());

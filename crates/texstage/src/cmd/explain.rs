@@ -5,7 +5,28 @@ use std::path::Path;
 use anyhow::{bail, Context as _, Result};
 use texstage_model::scene::Scene;
 
-pub(crate) fn explain(file: &Path, spirv: bool) -> Result<()> {
+pub(crate) fn explain(
+    file: &Path,
+    spirv: bool,
+    profile: Option<&texstage_model::profile::Profile>,
+) -> Result<()> {
+    if let Some(p) = profile {
+        if !file.extension().is_some_and(|e| e == "toml") {
+            bail!(
+                "{}: --profile explains a scene (.toml): a setup file alone names no textures to validate",
+                file.display()
+            );
+        }
+        let (_, passes, card_lines) = crate::cmd::prepare_on(Scene::load(file)?, Some(p))?;
+        for line in &card_lines {
+            say!("{line}");
+        }
+        for (n, prepared) in passes.iter().enumerate() {
+            say!("\n=== pass {} of {} ===", n + 1, passes.len());
+            explain_setup(file, &prepared.setup, prepared.bindings.kinds(), spirv)?;
+        }
+        return Ok(());
+    }
     let (setup, kinds) = if file.extension().is_some_and(|e| e == "toml") {
         let scene = Scene::load(file)?;
         let prepared = texstage::prepare(&scene)?;
@@ -17,11 +38,20 @@ pub(crate) fn explain(file: &Path, spirv: bool) -> Result<()> {
         let kinds = texstage_model::binding::declared_kinds(&setup, &[]);
         (setup, kinds)
     };
+    explain_setup(file, &setup, kinds, spirv)
+}
+
+fn explain_setup(
+    file: &Path,
+    setup: &texstage_model::StageSetup,
+    kinds: texstage_model::StageKinds,
+    spirv: bool,
+) -> Result<()> {
     for w in &setup.warnings {
         eprintln!("{w}");
     }
     let cannot = || format!("{}: cannot generate a shader", file.display());
-    let key = texstage_shadergen::key_of(&setup, &kinds, &Default::default()).with_context(cannot)?;
+    let key = texstage_shadergen::key_of(setup, &kinds, &Default::default()).with_context(cannot)?;
     let fetched = texstage::shader_cache::ShaderCache::new(None)
         .get(&key.clone().into())
         .with_context(cannot)?;
@@ -46,7 +76,7 @@ pub(crate) fn explain(file: &Path, spirv: bool) -> Result<()> {
             .collect::<Vec<_>>()
             .join(", ")
     );
-    let dropped = texstage_shadergen::dropped_state(&setup, &key);
+    let dropped = texstage_shadergen::dropped_state(setup, &key);
     say!("\ndropped ({}):", dropped.len());
     for d in &dropped {
         say!("  {d}");

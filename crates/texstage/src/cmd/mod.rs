@@ -9,3 +9,35 @@ pub(crate) mod profiles;
 pub(crate) mod render;
 pub(crate) mod trace;
 pub(crate) mod validate;
+
+use anyhow::Result;
+use texstage::render::PreparedSetup;
+use texstage_model::profile::Profile;
+use texstage_model::scene::Scene;
+
+/// The scene's passes as drawn: as written without a profile; on a card,
+/// the technique it runs, its passes and adapted textures (with a line on
+/// stderr saying which), for `render`, `trace`, `bench` and `explain`.
+pub(crate) fn prepare_on(
+    scene: Scene,
+    profile: Option<&Profile>,
+) -> Result<(Scene, Vec<PreparedSetup>, Vec<String>)> {
+    let Some(p) = profile else {
+        let passes = texstage::render::prepare_passes(&scene)?;
+        return Ok((scene, passes, Vec::new()));
+    };
+    let draw = texstage::card::plan_on_card(&scene, p)?;
+    let mut lines = vec![format!(
+        "{} on {}: {}",
+        scene.file.display(),
+        p.card,
+        validate::draws_text(&draw)
+    )];
+    for (technique, r) in &draw.refused {
+        lines.push(format!("  technique {technique:?} refused: {}", r.error.name()));
+    }
+    for note in draw.pass_notes.iter().chain(&draw.adapted) {
+        lines.push(format!("  {note}"));
+    }
+    Ok((draw.scene, draw.passes, lines))
+}

@@ -45,28 +45,10 @@ pub(crate) fn render(scene_path: &Path, request: &RenderRequest<'_>, device: &De
     let mut renderer = device.renderer()?;
     // One prepare for the draw and the warnings of every pass; on a card,
     // the technique it runs, its passes and its adapted textures.
-    let (scene, passes) = match profile {
-        None => {
-            let passes = texstage::render::prepare_passes(&scene)?;
-            (scene, passes)
-        }
-        Some(p) => {
-            let draw = texstage::card::plan_on_card(&scene, p)?;
-            say!(
-                "{} on {}: {}",
-                scene_path.display(),
-                p.card,
-                crate::cmd::validate::draws_text(&draw)
-            );
-            for (technique, r) in &draw.refused {
-                say!("  technique {technique:?} refused: {}", r.error.name());
-            }
-            for note in draw.pass_notes.iter().chain(&draw.adapted) {
-                say!("  {note}");
-            }
-            (draw.scene, draw.passes)
-        }
-    };
+    let (scene, passes, card_lines) = crate::cmd::prepare_on(scene, profile)?;
+    for line in &card_lines {
+        say!("{line}");
+    }
     let out = renderer.render_passes(&scene, &passes, frames)?;
     for w in renderer.take_cache_warnings() {
         eprintln!("warning: {w}");

@@ -12,6 +12,7 @@ pub(crate) fn trace(
     scene_path: &Path,
     pixel: [u32; 2],
     cpu_interpolants: bool,
+    profile: Option<&texstage_model::profile::Profile>,
     device: &DeviceArgs,
 ) -> Result<()> {
     let scene = Scene::load(scene_path)?;
@@ -23,7 +24,10 @@ pub(crate) fn trace(
             scene.size[1]
         );
     }
-    let passes = texstage::render::prepare_passes(&scene)?;
+    let (scene, passes, card_lines) = crate::cmd::prepare_on(scene, profile)?;
+    for line in &card_lines {
+        say!("{line}");
+    }
     let mut renderer = device.renderer()?;
     let out = renderer.render_passes(&scene, &passes, 1)?;
     let i = ((y * out.width + x) * 4) as usize;
