@@ -11,7 +11,7 @@ pub(crate) fn explain(
     profile: Option<&texstage_model::profile::Profile>,
 ) -> Result<()> {
     if let Some(p) = profile {
-        if !file.extension().is_some_and(|e| e == "toml") {
+        if file.extension().is_none_or(|e| e != "toml") {
             bail!(
                 "{}: --profile explains a scene (.toml): a setup file alone names no textures to validate",
                 file.display()
