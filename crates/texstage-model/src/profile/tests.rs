@@ -177,3 +177,19 @@ fn toml_syntax_errors_and_unknown_keys_are_located() {
     let e = error_of(&edited("year", "year = 2001\nspeed = 3"));
     assert!(e.contains("speed"), "{e}");
 }
+
+#[test]
+fn the_profile_format_example_in_the_docs_parses() {
+    let doc = include_str!("../../../../docs/profiles.md");
+    let blocks: Vec<_> = crate::doc_blocks::fenced_blocks(doc)
+        .into_iter()
+        .filter(|(_, info, _)| info == "toml")
+        .collect();
+    assert!(!blocks.is_empty());
+    for (line, _, body) in blocks {
+        let p = Profile::parse(&body, Path::new("docs/profiles.md"))
+            .unwrap_or_else(|e| panic!("docs/profiles.md block at line {line}: {e}"));
+        assert_eq!(p.name, "mycard");
+        assert_eq!(p.op_placement.len(), 1);
+    }
+}
