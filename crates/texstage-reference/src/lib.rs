@@ -20,6 +20,7 @@
 //! - [`post`]: after the cascade (specular add, fog, alpha test), then
 //!   [`blend`] and [`framebuffer`] against the render target.
 //! - [`trace`]: [`Trace`], every value of every stage, for `texstage trace`.
+//! - [`dither`]: the card's ordered dither of writes into a 16-bit target.
 //! - [`frame`]: the whole CPU frame: per-vertex texgen, the rasteriser and
 //!   the per-pass framebuffer walk the accuracy comparison and `trace` share.
 //!
@@ -84,6 +85,7 @@
 
 pub mod arith;
 pub mod cube;
+pub mod dither;
 pub mod evaluate;
 pub mod frame;
 pub mod lod;

@@ -7,7 +7,16 @@
 //! nearest) for the next pass. A target without alpha drops alpha writes
 //! and reads destination alpha 1
 //! ([`texstage_model::render_target::target_render_state`]).
+//!
+//! With a card's dither pattern ([`Frame::with_dither`]), a pass whose
+//! setup enables `D3DRS_DITHERENABLE` over a target of fewer than 8 bits
+//! per colour channel has its colour dithered to the target's levels
+//! ([`crate::dither`]) *before* the blend, as the GPU's shader does ahead
+//! of Vulkan's fixed-function blend (docs/render-state.md, "Dither"); the
+//! blend result is then stored rounded to nearest. Without blending that
+//! is exactly the card's dither of the written value.
 
+use texstage_model::profile::DitherPattern;
 use texstage_model::render_target::{target_clear, target_render_state};
 use texstage_model::scene::TargetFormat;
 use texstage_model::{Bindings, RenderState, StageSetup};
@@ -47,6 +56,9 @@ pub struct PassStep {
     pub sample: Sample,
     /// What the cascade made of them (with its trace).
     pub result: PixelResult,
+    /// The colour after the dither, what the blend received, when the
+    /// pass dithers ([`Frame::with_dither`]).
+    pub dithered: Option<[f32; 4]>,
 }
 
 /// One pixel after every pass.
@@ -69,6 +81,9 @@ pub struct Frame<'a> {
     /// Each pass's render state as the target format applies it: the same
     /// for every pixel, so computed once.
     renders: Vec<RenderState>,
+    /// The card's dither pattern and the target's width (to find a
+    /// pixel's (x, y)), when one is given.
+    dither: Option<(&'a DitherPattern, u32)>,
 }
 
 impl<'a> Frame<'a> {
@@ -83,7 +98,30 @@ impl<'a> Frame<'a> {
                 .iter()
                 .map(|p| target_render_state(&p.setup.render, format))
                 .collect(),
+            dither: None,
         }
+    }
+
+    /// The same frame drawn by a card with the ordered-dither `pattern`
+    /// (`None`: no dither, as [`Frame::new`]) on a target `width` pixels
+    /// wide. Passes whose setup leaves `D3DRS_DITHERENABLE` FALSE, and
+    /// every pass into an 8-bit target, are unchanged
+    /// ([`crate::dither::dither_applies`]).
+    pub fn with_dither(mut self, pattern: Option<&'a DitherPattern>, width: u32) -> Self {
+        self.dither = pattern.map(|p| (p, width));
+        self
+    }
+
+    /// The colour pass `n` hands the blend at `pixel`: `color` dithered
+    /// when the pass dithers, else `None`.
+    fn dithered(&self, n: usize, pixel: usize, color: [f32; 4]) -> Option<[f32; 4]> {
+        let (pattern, width) = self.dither?;
+        if !crate::dither::dither_applies(self.passes[n].setup.render.dither_enable, Some(pattern), self.format)
+        {
+            return None;
+        }
+        let (x, y) = (pixel as u32 % width, pixel as u32 / width);
+        Some(crate::dither::dither_color(color, self.format, pattern, x, y))
     }
 
     /// What the target holds before the first pass.
@@ -114,14 +152,27 @@ impl<'a> Frame<'a> {
                 steps.push(None);
                 continue;
             };
-            let result = pass.evaluate(&sample)?;
+            let mut result = pass.evaluate(&sample)?;
+            let dithered = if result.discarded {
+                None
+            } else {
+                self.dithered(n, pixel, result.color)
+            };
+            // The blend sees the dithered colour; the step keeps the cascade's.
+            let shaded = result.color;
+            result.color = dithered.unwrap_or(shaded);
             let out = crate::framebuffer(&result, dst, &self.renders[n]);
+            result.color = shaded;
             dst = if n + 1 == self.passes.len() && eight_bit {
                 out
             } else {
                 self.format.store(out)
             };
-            steps.push(Some(PassStep { sample, result }));
+            steps.push(Some(PassStep {
+                sample,
+                result,
+                dithered,
+            }));
         }
         Ok(PixelWalk { value: dst, steps })
     }
@@ -205,5 +256,66 @@ mod tests {
         assert!(one.steps[1].is_none() && frame.near_edge(1));
         assert!(!frame.covered(2));
         assert_eq!(frame.walk_pixel(2).unwrap().value, frame.cleared());
+    }
+
+    /// MAME's Voodoo matrix (voodoo_render.cpp, dither_helper::s_dither_matrix_4x4).
+    fn bayer4() -> DitherPattern {
+        DitherPattern {
+            side: 4,
+            matrix: vec![0, 8, 2, 10, 12, 4, 14, 6, 3, 11, 1, 9, 15, 7, 13, 5],
+        }
+    }
+
+    #[test]
+    fn dithered_passes_store_the_threshold_level_at_their_pixel() {
+        let dithering = diffuse_setup(RenderState {
+            dither_enable: true,
+            ..RenderState::default()
+        });
+        // A 4x4 target, every pixel grey 0.5: c·31 = 15.5, c·63 = 31.5.
+        let grey = vec![sample([0.5, 0.5, 0.5, 1.0], 4.0); 16];
+        let passes = [input(&dithering, &grey)];
+        let p = bayer4();
+        let frame = Frame::new(&passes, [0.0; 4], TargetFormat::R5G6B5).with_dither(Some(&p), 4);
+        let red: Vec<f32> = (0..16).map(|i| frame.walk_pixel(i).unwrap().value[0] * 31.0).collect();
+        // Level 16 where m >= 8 (m + 1/2 >= 8), else 15.
+        let want: Vec<f32> = p.matrix.iter().map(|&m| if m >= 8 { 16.0 } else { 15.0 }).collect();
+        assert!(red.iter().zip(&want).all(|(a, b)| (a - b).abs() < 1e-4), "{red:?}");
+        let walk = frame.walk_pixel(1).unwrap();
+        let step = walk.steps[0].as_ref().unwrap();
+        assert_eq!(step.result.color, [0.5, 0.5, 0.5, 1.0], "the step keeps the shaded colour");
+        assert_eq!(step.dithered, Some([16.0 / 31.0, 32.0 / 63.0, 16.0 / 31.0, 1.0]));
+        // Without the pattern, without DITHERENABLE, or on 8 bits: round to nearest.
+        let plain = Frame::new(&passes, [0.0; 4], TargetFormat::R5G6B5);
+        assert!((0..16).all(|i| (plain.walk_pixel(i).unwrap().value[0] * 31.0 - 16.0).abs() < 1e-4));
+        let off = diffuse_setup(RenderState::default());
+        let off_passes = [input(&off, &grey)];
+        let off_frame = Frame::new(&off_passes, [0.0; 4], TargetFormat::R5G6B5).with_dither(Some(&p), 4);
+        assert_eq!(off_frame.walk_pixel(0).unwrap().steps[0].as_ref().unwrap().dithered, None);
+        let wide = Frame::new(&passes, [0.0; 4], TargetFormat::A8R8G8B8).with_dither(Some(&p), 4);
+        assert_eq!(wide.walk_pixel(0).unwrap().value, [0.5, 0.5, 0.5, 1.0]);
+    }
+
+    #[test]
+    fn a_blended_pass_dithers_its_colour_before_the_blend() {
+        // SRCALPHA/INVSRCALPHA at alpha 0.75 over black: 0.75 · dithered, rounded.
+        let blended = diffuse_setup(RenderState {
+            dither_enable: true,
+            alpha_blend_enable: true,
+            src_blend: Blend::SrcAlpha,
+            dest_blend: Blend::InvSrcAlpha,
+            ..RenderState::default()
+        });
+        let px = vec![sample([0.5, 0.5, 0.5, 0.75], 4.0); 2];
+        let passes = [input(&blended, &px)];
+        let p = bayer4();
+        let frame = Frame::new(&passes, [0.0; 4], TargetFormat::X1R5G5B5).with_dither(Some(&p), 2);
+        // Pixel 0 (m = 0): 15/31 · 0.75 = 11.25/31, stored 11; pixel 1
+        // (m = 8): 16/31 · 0.75 = 12/31. Undithered both would store
+        // round(0.375 · 31) = round(11.625) = 12.
+        for (i, level) in [(0, 11.0), (1, 12.0)] {
+            let v = frame.walk_pixel(i).unwrap().value[0] * 31.0;
+            assert!((v - level).abs() < 1e-4, "pixel {i}: {v}");
+        }
     }
 }
