@@ -90,3 +90,14 @@ bool ts_alpha_lessequal(float a, float r) { return a <= r; }
 bool ts_alpha_greater(float a, float r) { return a > r; }
 bool ts_alpha_notequal(float a, float r) { return a != r; }
 bool ts_alpha_greaterequal(float a, float r) { return a >= r; }
+
+// ---- The card's ordered dither (docs/render-state.md, "Dither"), last,
+// before Vulkan's fixed-function blend: each channel of c, clamped to
+// [0, 1], becomes the level floor(c * levels + (m + 0.5) / cells) of its
+// 2^n - 1 `levels`, where m is the pattern's entry at this pixel and
+// cells = side * side; returned as level / levels, which the target
+// stores exactly.
+vec3 ts_dither(vec3 c, vec3 levels, int m, int cells) {
+    float t = (float(m) + 0.5) / float(cells);
+    return clamp(floor(clamp(c, 0.0, 1.0) * levels + t), vec3(0.0), levels) / levels;
+}

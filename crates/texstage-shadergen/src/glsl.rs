@@ -359,6 +359,9 @@ pub fn generate(key: &ShaderKey) -> Result<GeneratedGlsl, GenError> {
     }
     w.read_current();
     w.post_cascade();
+    if let Some(d) = &key.dither {
+        w.body.push_str(&d.glsl());
+    }
     let _ = writeln!(w.body, "    o_color = cur;");
     if w.needs.initial_current {
         // CURRENT starts as the diffuse colour (docs/sources.md d.9).

@@ -8,7 +8,9 @@
 //! state the shader cannot observe give equal keys. The post-cascade part
 //! ([`crate::post::PostKey`]: specular add, fog formula, alpha-test
 //! function) is normalised the same way; blending and the colour write
-//! mask are pipeline state and never in this key.
+//! mask are pipeline state and never in this key. The card's ordered
+//! dither ([`crate::dither::KeyDither`]) is added by the draw, and only
+//! where it changes the pixel.
 
 use std::fmt;
 
@@ -248,6 +250,10 @@ pub struct ShaderKey {
     /// (MSDN "Flat Shading (Direct3D 9)"; strips agree, see texstage's
     /// `texstage_model::assembly::triangles`).
     pub flat_colours: bool,
+    /// The card's ordered dither, only where it changes the pixel
+    /// ([`crate::dither::KeyDither::new`]); [`ShaderKey::new`] leaves it
+    /// `None`, the draw sets it ([`ShaderKey::with_dither`]).
+    pub dither: Option<crate::dither::KeyDither>,
 }
 
 impl ShaderKey {
@@ -365,11 +371,18 @@ impl ShaderKey {
             tier,
             post: crate::post::PostKey::new(&setup.render),
             flat_colours: false,
+            dither: None,
         };
         if setup.render.shade_mode.is_flat() {
             key.flat_colours = crate::glsl::reads_vertex_colours(&key);
         }
         key
+    }
+
+    /// The key drawn with `dither` (from [`crate::dither::KeyDither::new`]:
+    /// `None` leaves the key as it is).
+    pub fn with_dither(self, dither: Option<crate::dither::KeyDither>) -> Self {
+        Self { dither, ..self }
     }
 
     /// True when any active stage reads `source` (in colour or alpha).
@@ -426,6 +439,9 @@ impl fmt::Display for ShaderKey {
         }
         if self.flat_colours {
             write!(f, " | shade=flat")?;
+        }
+        if let Some(d) = &self.dither {
+            write!(f, " | dither={d}")?;
         }
         Ok(())
     }

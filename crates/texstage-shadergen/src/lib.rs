@@ -12,6 +12,7 @@
 #![forbid(unsafe_code)]
 
 pub mod capture;
+pub mod dither;
 pub mod glsl;
 pub mod interface;
 pub mod key;
@@ -21,6 +22,7 @@ pub mod spirv;
 
 use std::time::Instant;
 
+pub use dither::KeyDither;
 pub use glsl::GeneratedGlsl;
 pub use interface::{SamplerSlot, ShaderInput, ShaderInterface, UniformSlot, VertexInput};
 pub use key::{ShaderKey, Tier};
