@@ -26,7 +26,7 @@ use texstage_model::binding::StageBinding;
 use texstage_model::render_target::{target_clear, target_render_state};
 use texstage_model::scene::Scene;
 use texstage_model::HostVertex;
-use texstage_shadergen::{GenError, Options, ShaderKey, ShaderSource};
+use texstage_shadergen::{GenError, KeyDither, Options, ShaderKey, ShaderSource};
 use texstage_vk as vk;
 
 use crate::cache::{CacheEvent, DiskCache};
@@ -285,6 +285,7 @@ impl Renderer {
                     centre: scene.api.pixel_centre(),
                     initial_rgba8: last.as_ref().map(|r| &r.rgba8[..]),
                     format: scene.format,
+                    dither: None,
                 },
                 ..DrawDesc::new(prepared, &setup_name, &drawn.data, scene.size)
             })?;
@@ -308,8 +309,14 @@ impl Renderer {
             let file = at.map_or_else(|| desc.setup_name.to_string(), |loc| loc.to_string());
             RenderError::Shader { file, error }
         };
+        let dither = KeyDither::new(
+            prepared.setup.render.dither_enable,
+            desc.options.dither,
+            desc.options.format,
+        );
         let key = texstage_shadergen::key_of(&prepared.setup, &prepared.bindings.kinds(), &self.options)
-            .map_err(located)?;
+            .map_err(located)?
+            .with_dither(dither);
         let pipeline_key = PipelineKey {
             source: key.clone().into(),
             state: PipelineState::new(&target_render_state(&prepared.setup.render, desc.options.format)),

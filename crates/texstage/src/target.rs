@@ -1,5 +1,5 @@
 //! How a draw meets its render target: the primitive and pixel-centre
-//! convention it is drawn with ([`DrawOptions`]), and the Direct3D target
+//! convention it is drawn with and the card's dither ([`DrawOptions`]), and the Direct3D target
 //! format's Vulkan attachment ([`vk_target_format`]). What the format does
 //! to the clear value and the render state is the model's
 //! (`texstage_model::render_target`), shared with the reference.
@@ -21,6 +21,11 @@ pub struct DrawOptions<'a> {
     pub initial_rgba8: Option<&'a [u8]>,
     /// The render target's format.
     pub format: texstage_model::scene::TargetFormat,
+    /// The card's ordered-dither pattern (its profile's `dither`); `None`,
+    /// the default, draws undithered. It applies only where the setup's
+    /// `D3DRS_DITHERENABLE` is TRUE and `format` has fewer than 8 bits in
+    /// a colour channel (`texstage_shadergen::KeyDither::new`).
+    pub dither: Option<&'a texstage_model::profile::DitherPattern>,
 }
 
 /// The Vulkan attachment format of a Direct3D target format: the X

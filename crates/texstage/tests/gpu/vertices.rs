@@ -60,6 +60,7 @@ pub fn draw(r: &mut Renderer, p: &PreparedSetup, scene: &Scene, centre: PixelCen
         centre,
         initial_rgba8: None,
         format: scene.format,
+        dither: None,
     };
     let clear = scene.clear.to_unit();
     r.draw(&DrawDesc {
@@ -406,8 +407,9 @@ fn gpu_flat_shading_takes_each_triangles_first_vertex() {
     });
 }
 
-/// D3DRS_DITHERENABLE is recorded but has no effect (docs/render-state.md):
-/// TRUE draws the same image with the same key as FALSE.
+/// D3DRS_DITHERENABLE without a card's pattern (no profile) has no effect
+/// (docs/render-state.md, "Dither"): TRUE draws the same image with the
+/// same key as FALSE.
 #[test]
 fn gpu_ditherenable_changes_nothing() {
     let quad = screen_quad("d3d9", -0.5, 7.5, "diffuse = \"0xff7f3f1f\"\n");
