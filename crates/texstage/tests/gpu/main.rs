@@ -9,6 +9,7 @@ mod constant_inputs;
 mod cube;
 mod cube_mips;
 mod disk_cache;
+mod dither;
 mod formats;
 mod harness;
 mod passes;
