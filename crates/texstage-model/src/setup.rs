@@ -55,8 +55,9 @@ pub struct RenderState {
     pub fog_density: f32,
     /// `D3DRS_SHADEMODE` (9), default `D3DSHADE_GOURAUD`.
     pub shade_mode: crate::post_cascade::ShadeMode,
-    /// `D3DRS_DITHERENABLE` (26), default FALSE. Recorded; it changes
-    /// nothing texstage draws (see docs/render-state.md).
+    /// `D3DRS_DITHERENABLE` (26), default FALSE. Dithers only with a
+    /// card's pattern (a profile's `dither`) into a target of fewer than 8
+    /// bits a colour channel (docs/render-state.md, "Dither").
     pub dither_enable: bool,
 }
 
