@@ -91,7 +91,13 @@ pub fn dither_applies(dither_enable: bool, pattern: Option<&DitherPattern>, form
 /// `format` replaced by its dithered level at pixel (`x`, `y`), as a unit
 /// value `level / (2ⁿ−1)` (which the target then stores exactly). Alpha
 /// and 8-bit channels are returned unchanged.
-pub fn dither_color(color: [f32; 4], format: TargetFormat, pattern: &DitherPattern, x: u32, y: u32) -> [f32; 4] {
+pub fn dither_color(
+    color: [f32; 4],
+    format: TargetFormat,
+    pattern: &DitherPattern,
+    x: u32,
+    y: u32,
+) -> [f32; 4] {
     let bits = format.bits();
     let t = Threshold::at(pattern, x, y);
     std::array::from_fn(|i| {
@@ -179,7 +185,12 @@ mod tests {
                 let t = Threshold::at(&p, i % 4, i / 4);
                 for v in 0..=255u8 {
                     let f = dithered_level(f32::from(v) / 255.0, bits, t);
-                    assert_eq!(f, dithered_level_of_byte(v, bits, t), "v {v} bits {bits} m {}", t.entry);
+                    assert_eq!(
+                        f,
+                        dithered_level_of_byte(v, bits, t),
+                        "v {v} bits {bits} m {}",
+                        t.entry
+                    );
                 }
             }
         }
@@ -201,6 +212,9 @@ mod tests {
         let g = dither_color([0.5, 0.5, 0.5, 1.0], TargetFormat::R5G6B5, &p, 0, 0);
         // m = 0: 15.5 + 1/32 and 31.5 + 1/32 floor to 15 and 31.
         assert_eq!(g, [15.0 / 31.0, 31.0 / 63.0, 15.0 / 31.0, 1.0]);
-        assert_eq!(TargetFormat::R5G6B5.store(g), [15.0 / 31.0, 31.0 / 63.0, 15.0 / 31.0, 1.0]);
+        assert_eq!(
+            TargetFormat::R5G6B5.store(g),
+            [15.0 / 31.0, 31.0 / 63.0, 15.0 / 31.0, 1.0]
+        );
     }
 }

@@ -103,7 +103,9 @@ mod tests {
         assert_eq!((d.side, d.bits), (2, [5, 6, 5]));
         assert_eq!(d.to_string(), "2x2[0.2.3.1]@565");
         assert_eq!(
-            KeyDither::new(true, Some(&p), TargetFormat::A1R5G5B5).unwrap().bits,
+            KeyDither::new(true, Some(&p), TargetFormat::A1R5G5B5)
+                .unwrap()
+                .bits,
             [5, 5, 5]
         );
         assert_eq!(KeyDither::new(false, Some(&p), TargetFormat::R5G6B5), None);

@@ -25,7 +25,11 @@ fn voodoo() -> DitherPattern {
 fn keyed(dither: bool, pattern: Option<&DitherPattern>, format: TargetFormat) -> ShaderKey {
     let s = setup(dither);
     let bound = [Some(TextureKind::Flat); MAX_STAGES];
-    ShaderKey::new(&s, &bound, Tier::Fast).with_dither(KeyDither::new(s.render.dither_enable, pattern, format))
+    ShaderKey::new(&s, &bound, Tier::Fast).with_dither(KeyDither::new(
+        s.render.dither_enable,
+        pattern,
+        format,
+    ))
 }
 
 #[test]

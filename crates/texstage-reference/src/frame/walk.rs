@@ -116,8 +116,11 @@ impl<'a> Frame<'a> {
     /// when the pass dithers, else `None`.
     fn dithered(&self, n: usize, pixel: usize, color: [f32; 4]) -> Option<[f32; 4]> {
         let (pattern, width) = self.dither?;
-        if !crate::dither::dither_applies(self.passes[n].setup.render.dither_enable, Some(pattern), self.format)
-        {
+        if !crate::dither::dither_applies(
+            self.passes[n].setup.render.dither_enable,
+            Some(pattern),
+            self.format,
+        ) {
             return None;
         }
         let (x, y) = (pixel as u32 % width, pixel as u32 / width);
@@ -277,13 +280,26 @@ mod tests {
         let passes = [input(&dithering, &grey)];
         let p = bayer4();
         let frame = Frame::new(&passes, [0.0; 4], TargetFormat::R5G6B5).with_dither(Some(&p), 4);
-        let red: Vec<f32> = (0..16).map(|i| frame.walk_pixel(i).unwrap().value[0] * 31.0).collect();
+        let red: Vec<f32> = (0..16)
+            .map(|i| frame.walk_pixel(i).unwrap().value[0] * 31.0)
+            .collect();
         // Level 16 where m >= 8 (m + 1/2 >= 8), else 15.
-        let want: Vec<f32> = p.matrix.iter().map(|&m| if m >= 8 { 16.0 } else { 15.0 }).collect();
-        assert!(red.iter().zip(&want).all(|(a, b)| (a - b).abs() < 1e-4), "{red:?}");
+        let want: Vec<f32> = p
+            .matrix
+            .iter()
+            .map(|&m| if m >= 8 { 16.0 } else { 15.0 })
+            .collect();
+        assert!(
+            red.iter().zip(&want).all(|(a, b)| (a - b).abs() < 1e-4),
+            "{red:?}"
+        );
         let walk = frame.walk_pixel(1).unwrap();
         let step = walk.steps[0].as_ref().unwrap();
-        assert_eq!(step.result.color, [0.5, 0.5, 0.5, 1.0], "the step keeps the shaded colour");
+        assert_eq!(
+            step.result.color,
+            [0.5, 0.5, 0.5, 1.0],
+            "the step keeps the shaded colour"
+        );
         assert_eq!(step.dithered, Some([16.0 / 31.0, 32.0 / 63.0, 16.0 / 31.0, 1.0]));
         // Without the pattern, without DITHERENABLE, or on 8 bits: round to nearest.
         let plain = Frame::new(&passes, [0.0; 4], TargetFormat::R5G6B5);
@@ -291,7 +307,13 @@ mod tests {
         let off = diffuse_setup(RenderState::default());
         let off_passes = [input(&off, &grey)];
         let off_frame = Frame::new(&off_passes, [0.0; 4], TargetFormat::R5G6B5).with_dither(Some(&p), 4);
-        assert_eq!(off_frame.walk_pixel(0).unwrap().steps[0].as_ref().unwrap().dithered, None);
+        assert_eq!(
+            off_frame.walk_pixel(0).unwrap().steps[0]
+                .as_ref()
+                .unwrap()
+                .dithered,
+            None
+        );
         let wide = Frame::new(&passes, [0.0; 4], TargetFormat::A8R8G8B8).with_dither(Some(&p), 4);
         assert_eq!(wide.walk_pixel(0).unwrap().value, [0.5, 0.5, 0.5, 1.0]);
     }

@@ -5,8 +5,8 @@
 //! integers on the texel bytes; then the banding it removes, measured as
 //! the 4x4-block means' distance from the 8-bit image.
 
-use texstage::render::PreparedSetup;
 use texstage::render::DrawOptions;
+use texstage::render::PreparedSetup;
 use texstage::{DrawDesc, Renderer};
 use texstage_model::profile::{self, DitherPattern};
 use texstage_model::scene::TargetFormat;
@@ -58,7 +58,12 @@ fn voodoo3() -> DitherPattern {
 
 /// `prepared` on the fullscreen quad (Vulkan pixel centres: texel centre
 /// at pixel centre) into a `format` target with `dither`.
-fn draw(r: &mut Renderer, prepared: &PreparedSetup, format: TargetFormat, dither: Option<&DitherPattern>) -> Vec<u8> {
+fn draw(
+    r: &mut Renderer,
+    prepared: &PreparedSetup,
+    format: TargetFormat,
+    dither: Option<&DitherPattern>,
+) -> Vec<u8> {
     let quad = fullscreen_quad_uv([1.0; 4], [0.0; 4], UNIT_UV);
     let out = r
         .draw(&DrawDesc {
@@ -161,21 +166,32 @@ fn gpu_ordered_dither_matches_the_reference_and_reduces_banding() {
                 assert_eq!(dithered[i], want[i], "pixel ({x}, {y})");
                 // The formula in integers on the texel bytes, by hand.
                 let t = Threshold::at(&pattern, x, y);
-                let hand: [u32; 3] = std::array::from_fn(|c| dithered_level_of_byte(texel(x, y)[c], bits[c], t));
+                let hand: [u32; 3] =
+                    std::array::from_fn(|c| dithered_level_of_byte(texel(x, y)[c], bits[c], t));
                 assert_eq!(dithered[i], hand, "pixel ({x}, {y})");
                 let nearest: [u32; 3] = std::array::from_fn(|c| level(texel(x, y)[c], bits[c]));
                 upper += usize::from(hand != nearest);
             }
         }
-        assert!(upper > 100, "the dither moves some pixels off the nearest level: {upper}");
+        assert!(
+            upper > 100,
+            "the dither moves some pixels off the nearest level: {upper}"
+        );
 
         // Undithered: DITHERENABLE FALSE, or no pattern, draw the same image.
         let plain_gpu = gpu_levels(&draw(r, &off, TargetFormat::R5G6B5, Some(&pattern)));
         assert_eq!(plain_gpu, gpu_levels(&draw(r, &on, TargetFormat::R5G6B5, None)));
         assert_ne!(plain_gpu, dithered);
         let plain_reference = reference_levels(&on, None);
-        let truncated = plain_gpu.iter().zip(&plain_reference).filter(|(a, b)| a != b).count();
-        println!("undithered: {truncated} of {} pixels differ from round to nearest", plain_gpu.len());
+        let truncated = plain_gpu
+            .iter()
+            .zip(&plain_reference)
+            .filter(|(a, b)| a != b)
+            .count();
+        println!(
+            "undithered: {truncated} of {} pixels differ from round to nearest",
+            plain_gpu.len()
+        );
 
         // Banding: the 4x4-block means of the dithered image are closer to the
         // 8-bit gradient than those of either undithered image.
@@ -192,7 +208,10 @@ fn gpu_ordered_dither_matches_the_reference_and_reduces_banding() {
         // 1/16 steps keep its dithered mean within 1/32 of a 5-bit level,
         // 255 / (31 · 32) = 0.257/255.
         assert!(e_dither <= 0.26, "{e_dither}");
-        assert!(e_dither < 0.5 * e_nearest && e_dither < 0.5 * e_gpu, "{e_dither} {e_nearest} {e_gpu}");
+        assert!(
+            e_dither < 0.5 * e_nearest && e_dither < 0.5 * e_gpu,
+            "{e_dither} {e_nearest} {e_gpu}"
+        );
 
         // An 8-bit target never dithers: same image with and without the pattern.
         let a = draw(r, &on, TargetFormat::A8R8G8B8, Some(&pattern));
