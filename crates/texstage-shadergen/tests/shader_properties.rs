@@ -157,7 +157,14 @@ fn helper_library_quantises_only_in_the_bump_texel_decode() {
         .filter(|(_, body)| !glsl_quantisation(body).is_empty())
         .map(|(n, _)| n.as_str())
         .collect();
-    assert_eq!(quantising, ["ts_alpha8"]);
+    // ts_alpha8 decides the alpha test only; ts_dither is the card's
+    // ordered dither to a 16-bit target's levels (docs/render-state.md,
+    // "Dither"), generated only for a draw that dithers.
+    assert_eq!(quantising, ["ts_alpha8", "ts_dither"]);
+    assert!(
+        !functions.iter().any(|(_, body)| body.contains("ts_dither(")),
+        "only generated dither code calls ts_dither"
+    );
     assert!(
         !functions.iter().any(|(_, body)| body.contains("ts_alpha8(")),
         "only generated alpha-test code calls ts_alpha8"

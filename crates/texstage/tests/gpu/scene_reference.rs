@@ -33,6 +33,21 @@ const MAX_ERROR_CAPTURED_MULTIPASS: f32 = 1.0;
 const MAX_ERROR_CPU_MULTIPASS: f32 = 1.5;
 const MAX_SHARE_OVER_ONE_CPU_MULTIPASS: f64 = 0.001;
 
+/// A one-pass scene into a target of fewer than 8 bits a channel
+/// (`scenes/dither_r5g6b5`, drawn here without a dithering profile):
+/// Vulkan lets the float-to-UNORM conversion return either of the two
+/// levels nearest the value ("should" round to nearest; Vulkan spec,
+/// "Conversion from Floating-Point to Normalized Fixed-Point"), and
+/// lavapipe truncates its 8-bit conversion (tests/gpu/render_target.rs),
+/// while the reference rounds to nearest. So the bound is one level of
+/// the narrowest channel read back in 8 bits, 255/31 = 8.23/255, plus the
+/// readback's 0.5 (measured 8.68/255); any share of pixels may be a level
+/// off.
+fn low_bit_bounds(scene: &Scene) -> Option<(f32, f64)> {
+    let narrowest = scene.format.bits()[..3].iter().copied().min()?;
+    (narrowest < 8).then(|| (255.0 / ((1u32 << narrowest) - 1) as f32 + 0.5, 1.0))
+}
+
 /// Prints a scene's error and holds it to the bounds; `min_compared` pixels at least.
 fn check(file: &std::path::Path, how: &str, e: &ErrorStats, min_compared: usize, bounds: (f32, f64)) {
     let (max_error, max_share) = bounds;
@@ -77,7 +92,7 @@ fn gpu_every_scene_matches_the_reference_pixel_by_pixel() {
             let bounds = if passes.len() > 1 {
                 (MAX_ERROR_CPU_MULTIPASS, MAX_SHARE_OVER_ONE_CPU_MULTIPASS)
             } else {
-                (MAX_ERROR, MAX_SHARE_OVER_ONE)
+                low_bit_bounds(&scene).unwrap_or((MAX_ERROR, MAX_SHARE_OVER_ONE))
             };
             check(&file, "", &e, 192 * 192 / 4, bounds);
         }
@@ -100,18 +115,12 @@ fn gpu_every_scene_pixel_including_edges_matches_the_reference_on_captured_inter
                 texstage::accuracy::compare_passes_with_reference_captured(r, &scene, &passes, &out.rgba8)
                     .expect("capture and reference evaluate");
             let covered = out.rgba8.len() / 4;
-            let max_error = if passes.len() > 1 {
-                MAX_ERROR_CAPTURED_MULTIPASS
+            let bounds = if passes.len() > 1 {
+                (MAX_ERROR_CAPTURED_MULTIPASS, MAX_SHARE_OVER_ONE)
             } else {
-                MAX_ERROR
+                low_bit_bounds(&scene).unwrap_or((MAX_ERROR, MAX_SHARE_OVER_ONE))
             };
-            check(
-                &file,
-                " (captured)",
-                &e,
-                covered / 4,
-                (max_error, MAX_SHARE_OVER_ONE),
-            );
+            check(&file, " (captured)", &e, covered / 4, bounds);
         }
     });
 }
