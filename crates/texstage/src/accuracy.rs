@@ -102,6 +102,11 @@ impl<'p> PassReference<'p> {
         Ok(captured.samples)
     }
 
+    /// The card's dither pattern this pass draws with, if any.
+    pub fn dither(&self) -> Option<&'p texstage_model::profile::DitherPattern> {
+        self.prepared.dither.as_ref()
+    }
+
     /// The reference's input for this pass with the interpolants `samples`.
     pub fn input<'a>(&'a self, samples: &'a [Option<Sample>]) -> PassInput<'a> {
         PassInput {
@@ -175,7 +180,8 @@ fn compare_passes_on(
     rgba8: &[u8],
 ) -> Result<ErrorStats, AccuracyError> {
     let inputs: Vec<PassInput<'_>> = refs.iter().zip(samples).map(|(r, s)| r.input(s)).collect();
-    let frame = Frame::new(&inputs, scene.clear.to_unit(), scene.format);
+    let frame = Frame::new(&inputs, scene.clear.to_unit(), scene.format)
+        .with_dither(refs.first().and_then(|r| r.dither()), scene.size[0]);
     let mut e = ErrorStats::default();
     let mut sum = 0.0f64;
     let pixels = scene.size[0] as usize * scene.size[1] as usize;

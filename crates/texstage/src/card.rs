@@ -131,6 +131,7 @@ fn plan_technique(
                 bindings,
                 formats,
                 pass: p.pass,
+                dither: profile.dither.value.clone(),
             });
         }
     }

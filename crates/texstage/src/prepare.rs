@@ -64,6 +64,10 @@ pub struct PreparedSetup {
     /// own index, or the pass it was split from on a card
     /// ([`crate::card`]).
     pub pass: usize,
+    /// The card's ordered-dither pattern, drawn with where the setup sets
+    /// DITHERENABLE and the target has fewer than 8 bits
+    /// (`texstage_reference::dither`); `None` without a profile.
+    pub dither: Option<texstage_model::profile::DitherPattern>,
 }
 
 impl PreparedSetup {
@@ -77,6 +81,7 @@ impl PreparedSetup {
             bindings,
             formats,
             pass: 0,
+            dither: None,
         }
     }
 
@@ -89,6 +94,7 @@ impl PreparedSetup {
             bindings,
             formats,
             pass: 0,
+            dither: None,
         }
     }
 

@@ -288,7 +288,7 @@ impl Renderer {
                     centre: scene.api.pixel_centre(),
                     initial_rgba8: last.as_ref().map(|r| &r.rgba8[..]),
                     format: scene.format,
-                    dither: None,
+                    dither: prepared.dither.as_ref(),
                 },
                 ..DrawDesc::new(prepared, &setup_name, &drawn.data, scene.size)
             })?;

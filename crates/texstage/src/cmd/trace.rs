@@ -48,7 +48,9 @@ pub(crate) fn trace(
     let inputs: Vec<_> = refs.iter().zip(chosen).map(|(r, s)| r.input(s)).collect();
     // The same walk the accuracy comparison makes: blended over what the
     // target holds, stored in its format's bits.
-    let walk = Frame::new(&inputs, scene.clear.to_unit(), scene.format).walk_pixel(pixel)?;
+    let walk = Frame::new(&inputs, scene.clear.to_unit(), scene.format)
+        .with_dither(refs.first().and_then(|r| r.dither()), scene.size[0])
+        .walk_pixel(pixel)?;
     let source = if cpu_interpolants {
         "CPU rasteriser"
     } else {
