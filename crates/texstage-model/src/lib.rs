@@ -20,6 +20,7 @@
 //! - [`render_target`]: what the target format does to the clear value and
 //!   the render state.
 //! - [`color`]: `D3DCOLOR` packing helpers.
+//! - [`legacy`]: the Direct3D 5/6 states (TEXTUREMAPBLEND, source colour keys).
 //!
 //! Nothing here assumes float arithmetic for the combiner: colours are kept
 //! as Direct3D kept them (`D3DCOLOR` words, 8-bit texels), so an integer
@@ -38,6 +39,7 @@ pub mod format;
 pub mod fvf;
 pub mod half;
 pub mod host_vertex;
+pub mod legacy;
 pub mod post_cascade;
 pub mod render_target;
 pub mod sampler;

@@ -58,6 +58,10 @@ pub struct RenderState {
     /// `D3DRS_DITHERENABLE` (26), default FALSE. Recorded; it changes
     /// nothing texstage draws (see docs/render-state.md).
     pub dither_enable: bool,
+    /// `D3DRENDERSTATE_COLORKEYENABLE` (41), default FALSE: texels of stage
+    /// 0's texture inside its source colour key are not drawn
+    /// ([`crate::legacy`]).
+    pub color_key_enable: bool,
 }
 
 impl Default for RenderState {
@@ -84,6 +88,7 @@ impl Default for RenderState {
             fog_density: 1.0,
             shade_mode: crate::post_cascade::ShadeMode::Gouraud,
             dither_enable: false,
+            color_key_enable: false,
         }
     }
 }
@@ -141,6 +146,16 @@ pub struct StageSetup {
     pub samplers: [SamplerState; MAX_STAGES],
     /// The vertex format `SetFVF` declared, if any ([`crate::fvf`]).
     pub vertex_format: Option<crate::fvf::VertexFormat>,
+    /// The last `D3DRENDERSTATE_TEXTUREMAPBLEND` written, if any; its stage-0
+    /// states are already in [`Self::stages`] ([`crate::legacy`]).
+    pub texture_map_blend: Option<crate::legacy::LegacyBlend>,
+    /// The source colour key (`DDCKEY_SRCBLT`) of the texture bound to each
+    /// stage, as written (`SetColorKey`, or the scene's `color_key`).
+    pub color_keys: [Option<crate::legacy::ColorKey>; MAX_STAGES],
+    /// The colour key the draw tests, in stage 0's texture's format: set
+    /// once the textures are known by [`crate::legacy::resolve_color_key`];
+    /// `None` when nothing is keyed.
+    pub color_key_test: Option<crate::legacy::ColorKeyRange>,
     /// Where each explicitly written value came from.
     pub origins: BTreeMap<StateRef, SourceLocation>,
     /// Warnings: lines and states the file contains that texstage does not model.
@@ -155,6 +170,9 @@ impl Default for StageSetup {
             textures: Default::default(),
             samplers: [SamplerState::default(); MAX_STAGES],
             vertex_format: None,
+            texture_map_blend: None,
+            color_keys: [None; MAX_STAGES],
+            color_key_test: None,
             origins: BTreeMap::new(),
             warnings: Vec::new(),
         }
@@ -184,5 +202,8 @@ impl StageSetup {
             && self.textures == other.textures
             && self.samplers == other.samplers
             && self.vertex_format == other.vertex_format
+            && self.texture_map_blend == other.texture_map_blend
+            && self.color_keys == other.color_keys
+            && self.color_key_test == other.color_key_test
     }
 }

@@ -7,6 +7,8 @@ use crate::diag::{Diagnostic, Severity, SourceLocation};
 use crate::setup::{StageSetup, StateRef, TextureBinding};
 use crate::stage::{Arg, ResultTarget, TextureOp, MAX_STAGES};
 
+use crate::legacy::{ColorKey, LegacyBlend, StageValue, TextureMapBlend};
+
 use super::states::{Channel, FloatSlot, StateDef, StateKind};
 
 /// A 1-based line and column (in characters).
@@ -72,7 +74,15 @@ pub(crate) struct Builder {
     /// The directory textures are resolved against.
     dir: PathBuf,
     warnings: Vec<Note>,
+    /// Where a stage-0 blend state (COLOROP, ALPHAOP, their ARG1/ARG2) was
+    /// first written explicitly, and whether TEXTUREMAPBLEND and such a
+    /// state have been mixed already (warned once).
+    stage0_blend_at: Option<Pos>,
+    mixing_warned: bool,
 }
+
+/// The stage-0 states `D3DRENDERSTATE_TEXTUREMAPBLEND` writes.
+const LEGACY_BLEND_STATES: &[&str] = &["COLOROP", "COLORARG1", "COLORARG2", "ALPHAOP", "ALPHAARG1", "ALPHAARG2"];
 
 impl Builder {
     pub fn new(file: &Path) -> Self {
@@ -81,6 +91,8 @@ impl Builder {
             file: file.to_path_buf(),
             dir: file.parent().map(Path::to_path_buf).unwrap_or_default(),
             warnings: Vec::new(),
+            stage0_blend_at: None,
+            mixing_warned: false,
         }
     }
 
@@ -90,6 +102,61 @@ impl Builder {
 
     /// Writes one stage state (`stage` already checked against [`MAX_STAGES`]).
     pub fn write(&mut self, stage: usize, def: &'static StateDef, value: Written, pos: Pos) {
+        if stage == 0 && LEGACY_BLEND_STATES.contains(&def.name) {
+            self.stage0_blend_at.get_or_insert(pos);
+            if let Some(legacy) = &mut self.setup.texture_map_blend {
+                if def.name == "ALPHAOP" {
+                    legacy.alpha_op_pending = false;
+                }
+                self.warn_mixing(pos);
+            }
+        }
+        self.write_state(stage, def, value, pos);
+    }
+
+    /// Writes `D3DRENDERSTATE_TEXTUREMAPBLEND`: the stage-0 states of `mode`
+    /// ([`TextureMapBlend::stage_writes`], MODULATE's alpha op as for a
+    /// texture with alpha until [`crate::legacy::resolve_texture_map_blend`]
+    /// sees the texture), each recorded at `pos`. Later lines win, as in
+    /// Wine, where the render state just sets stage states.
+    pub fn set_texture_map_blend(&mut self, mode: TextureMapBlend, pos: Pos) {
+        let writes = mode.stage_writes(true);
+        self.setup.texture_map_blend = Some(LegacyBlend {
+            mode,
+            alpha_op_pending: writes.is_some() && mode == TextureMapBlend::Modulate,
+        });
+        self.record(StateRef::render("TEXTUREMAPBLEND"), pos);
+        if self.stage0_blend_at.is_some() {
+            self.warn_mixing(pos);
+        }
+        for (name, value) in writes.unwrap_or_default() {
+            let Some(def) = super::states::state_by_name(name) else {
+                continue;
+            };
+            let written = match value {
+                StageValue::Op(op) => Written::Op(op),
+                StageValue::Arg(arg) => Written::Arg(arg),
+            };
+            self.write_state(0, def, written, pos);
+        }
+    }
+
+    fn warn_mixing(&mut self, pos: Pos) {
+        if std::mem::replace(&mut self.mixing_warned, true) {
+            return;
+        }
+        self.warn(
+            Note::new(
+                pos,
+                "D3DRENDERSTATE_TEXTUREMAPBLEND and stage-0 COLOROP/ALPHAOP/ARG states are mixed: \
+                 Direct3D 6 calls the result unpredictable; texstage applies them in file order \
+                 (TEXTUREMAPBLEND writes stage 0's states, as Wine's ddraw does), so the later line wins",
+            )
+            .help("use either TEXTUREMAPBLEND or SetTextureStageState for stage 0, not both"),
+        );
+    }
+
+    fn write_state(&mut self, stage: usize, def: &'static StateDef, value: Written, pos: Pos) {
         let Some(s) = self.setup.stages.get_mut(stage) else {
             return;
         };
@@ -132,6 +199,14 @@ impl Builder {
         if let Some(s) = self.setup.stages.get_mut(stage) {
             s.transform.matrix = m;
             self.record(StateRef::stage(stage, "TEXTURETRANSFORM"), pos);
+        }
+    }
+
+    /// Sets the source colour key of the texture at `stage` (`SetColorKey`).
+    pub fn set_color_key(&mut self, stage: usize, key: ColorKey, pos: Pos) {
+        if let Some(slot) = self.setup.color_keys.get_mut(stage) {
+            *slot = Some(key);
+            self.record(StateRef::stage(stage, "COLORKEY"), pos);
         }
     }
 

@@ -3,6 +3,7 @@
 //! `D3DBLENDOP_*`, `D3DFOG_*`, `D3DCOLORWRITEENABLE_*`), and the checks of
 //! a written value, shared by both syntaxes.
 
+use crate::legacy::TextureMapBlend;
 use crate::post_cascade::{Blend, BlendOp, CompareFunc, FogMode, ShadeMode, COLORWRITEENABLE_NAMES};
 use crate::setup::StateRef;
 
@@ -34,6 +35,9 @@ pub(crate) enum RenderField {
     FogDensity,
     ShadeMode,
     DitherEnable,
+    /// `D3DRENDERSTATE_TEXTUREMAPBLEND` (Direct3D 5/6): writes stage 0.
+    TextureMapBlend,
+    ColorKeyEnable,
 }
 
 /// What kind of value a render state takes.
@@ -49,6 +53,7 @@ pub(crate) enum RenderKind {
     Float,
     WriteMask,
     Shade,
+    TextureBlend,
 }
 
 /// One `D3DRS_*` state texstage models.
@@ -75,6 +80,9 @@ pub(crate) const RENDER_STATES: &[RenderDef] = &[
     def("ALPHAFUNC", 25, RenderField::AlphaFunc),
     def("ALPHABLENDENABLE", 27, RenderField::AlphaBlendEnable),
     def("DITHERENABLE", 26, RenderField::DitherEnable),
+    // Direct3D 5/6 (d3dtypes.h); Direct3D 7 still has COLORKEYENABLE.
+    def("TEXTUREMAPBLEND", 21, RenderField::TextureMapBlend),
+    def("COLORKEYENABLE", 41, RenderField::ColorKeyEnable),
     def("FOGENABLE", 28, RenderField::FogEnable),
     def("SPECULARENABLE", 29, RenderField::SpecularEnable),
     def("FOGCOLOR", 34, RenderField::FogColor),
@@ -105,9 +113,9 @@ impl RenderField {
         use RenderField::*;
         match self {
             TextureFactor | BlendFactor | FogColor => RenderKind::Color,
-            SpecularEnable | AlphaTestEnable | AlphaBlendEnable | FogEnable | DitherEnable => {
-                RenderKind::Bool
-            }
+            SpecularEnable | AlphaTestEnable | AlphaBlendEnable | FogEnable | DitherEnable
+            | ColorKeyEnable => RenderKind::Bool,
+            TextureMapBlend => RenderKind::TextureBlend,
             ShadeMode => RenderKind::Shade,
             AlphaRef => RenderKind::AlphaRef,
             AlphaFunc => RenderKind::Cmp,
@@ -175,6 +183,12 @@ fn family_names(family: Family) -> Vec<(String, u32)> {
             ShadeMode::d3d_name,
             ShadeMode::code,
         ),
+        Family::TextureBlend => named(
+            &TextureMapBlend::ALL,
+            TextureMapBlend::PREFIX,
+            TextureMapBlend::d3d_name,
+            TextureMapBlend::code,
+        ),
         Family::ColorWrite => COLORWRITEENABLE_NAMES
             .iter()
             .map(|(n, v)| (n.to_string(), *v))
@@ -192,6 +206,7 @@ fn family_of(name: &str) -> Option<Family> {
         (Blend::PREFIX, Family::Blend),
         (FogMode::PREFIX, Family::Fog),
         (ShadeMode::PREFIX, Family::Shade),
+        (TextureMapBlend::PREFIX, Family::TextureBlend),
         ("D3DCOLORWRITEENABLE_", Family::ColorWrite),
     ]
     .into_iter()
@@ -248,6 +263,7 @@ pub(crate) enum RenderValue {
     BlendOp(BlendOp),
     Fog(FogMode),
     Shade(ShadeMode),
+    TextureBlend(TextureMapBlend),
     Float(f32),
 }
 
@@ -335,6 +351,24 @@ pub(crate) fn check(
         }
         RenderKind::Fog => RenderValue::Fog(enum_value(v, Family::Fog, &state, FogMode::from_code)?),
         RenderKind::Shade => RenderValue::Shade(enum_value(v, Family::Shade, &state, ShadeMode::from_code)?),
+        RenderKind::TextureBlend => {
+            let state = "D3DRENDERSTATE_TEXTUREMAPBLEND";
+            let m = enum_value(v, Family::TextureBlend, state, TextureMapBlend::from_code)?;
+            if m.stage_writes(true).is_none() {
+                warn(
+                    Note::new(
+                        v.pos,
+                        format!(
+                            "D3DTBLEND_{} is not modelled: no texture stage states express it \
+                             (it tests the low bit of the texture's alpha); stage 0 is left as it was",
+                            m.d3d_name()
+                        ),
+                    )
+                    .help("Wine's ddraw leaves the stages alone for it too; write the stage-0 states you want"),
+                );
+            }
+            RenderValue::TextureBlend(m)
+        }
         RenderKind::WriteMask => {
             let help =
                 "COLORWRITEENABLE takes D3DCOLORWRITEENABLE_RED | _GREEN | _BLUE | _ALPHA (0x0 to 0xF)";
@@ -376,6 +410,11 @@ impl Builder {
             (RenderField::FogDensity, RenderValue::Float(f)) => r.fog_density = f,
             (RenderField::ShadeMode, RenderValue::Shade(m)) => r.shade_mode = m,
             (RenderField::DitherEnable, RenderValue::Bool(b)) => r.dither_enable = b,
+            (RenderField::ColorKeyEnable, RenderValue::Bool(b)) => r.color_key_enable = b,
+            (RenderField::TextureMapBlend, RenderValue::TextureBlend(m)) => {
+                self.set_texture_map_blend(m, pos);
+                return;
+            }
             _ => return,
         }
         self.record(StateRef::render(def.name), pos);

@@ -9,6 +9,7 @@
 //! honoured or dropped.
 
 mod calls;
+mod colorkey;
 mod fvf;
 mod macros;
 mod render;
@@ -46,6 +47,8 @@ enum Method {
     SamplerState,
     Transform,
     Fvf,
+    /// texstage's `SetColorKey(stage, flags, low, high)` (see `colorkey`).
+    ColorKey,
 }
 
 /// The device method a name calls, and whether it is the C macro form
@@ -63,6 +66,7 @@ fn method(name: &str) -> Option<(Method, bool)> {
         "SetTransform" => Method::Transform,
         // Direct3D 8 set the FVF through SetVertexShader(fvf code).
         "SetFVF" | "SetVertexShader" => Method::Fvf,
+        "SetColorKey" => Method::ColorKey,
         _ => return None,
     };
     Some((m, macro_form))
@@ -298,6 +302,7 @@ impl Parser<'_> {
             Method::Texture => "stage, texture",
             Method::Transform => "state, matrix",
             Method::Fvf => "fvf",
+            Method::ColorKey => "stage, flags, low, high",
         };
         let params = if macro_form {
             format!("device, {base}")
@@ -319,6 +324,7 @@ impl Parser<'_> {
             Method::SamplerState => self.sampler_state(&mut c, &call)?,
             Method::Transform => self.set_transform(&mut c, &call)?,
             Method::Fvf => self.set_fvf(&mut c, &call)?,
+            Method::ColorKey => self.set_color_key(&mut c, &call)?,
         }
         for _ in 0..opens {
             c.expect(")", "to close the parenthesis around the call")?;

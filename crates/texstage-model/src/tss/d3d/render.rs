@@ -13,7 +13,8 @@ use crate::tss::states::closest;
 
 const MODELLED: &str = "texstage models D3DRS_TEXTUREFACTOR, SPECULARENABLE, ALPHATESTENABLE, ALPHAREF, \
                         ALPHAFUNC, ALPHABLENDENABLE, SRCBLEND, DESTBLEND, BLENDOP, BLENDFACTOR, \
-                        COLORWRITEENABLE and the FOG* states";
+                        COLORWRITEENABLE, the FOG* states, and Direct3D 5/6's \
+                        D3DRENDERSTATE_TEXTUREMAPBLEND and COLORKEYENABLE";
 
 /// Direct3D 9 render states texstage does not model (`d3d9types.h`), so
 /// that one of them is reported as not modelled rather than as a
@@ -69,7 +70,6 @@ const UNMODELLED: &[&str] = &[
     "DESTBLENDALPHA",
     "BLENDOPALPHA",
     "ZBIAS",
-    "COLORKEYENABLE",
     "ALPHAREF2",
     "EDGEANTIALIAS",
     "ANTIALIAS",

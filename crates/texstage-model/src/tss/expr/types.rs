@@ -31,6 +31,8 @@ pub(crate) enum Family {
     Shade,
     /// `D3DCOLORWRITEENABLE_*`.
     ColorWrite,
+    /// `D3DTBLEND_*` (Direct3D 5/6).
+    TextureBlend,
     /// `D3DTADDRESS_*`, `D3DTEXF_*` and DX7's `D3DTFG_*`/`D3DTFN_*`/`D3DTFP_*`.
     Sampler,
 }
@@ -49,6 +51,7 @@ impl Family {
             Family::Fog => "a fog mode (D3DFOG_*)",
             Family::Shade => "a shade mode (D3DSHADE_*)",
             Family::ColorWrite => "a colour-write flag (D3DCOLORWRITEENABLE_*)",
+            Family::TextureBlend => "a texture blend mode (D3DTBLEND_*)",
             Family::Sampler => "a sampler value (D3DTADDRESS_*, D3DTEXF_*)",
         }
     }
