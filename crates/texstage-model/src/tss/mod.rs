@@ -30,6 +30,8 @@ mod tests_errors;
 #[cfg(test)]
 mod tests_fvf;
 #[cfg(test)]
+mod tests_legacy;
+#[cfg(test)]
 mod tests_native;
 #[cfg(test)]
 mod tests_prop;
