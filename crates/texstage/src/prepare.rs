@@ -4,6 +4,9 @@
 //! shader key, the reference and the GPU upload alike).
 
 use texstage_model::binding::{Bindings, TextureKind};
+use texstage_model::format::TextureFormat;
+use texstage_model::legacy;
+use texstage_model::scene_texture::TextureSource;
 use texstage_model::scene::{Geometry, PassSpec, Scene};
 use texstage_model::texture::TextureImage;
 use texstage_model::tss::load_tss;
@@ -98,10 +101,14 @@ fn prepare_pass(scene: &Scene, pass: &PassSpec<'_>) -> Result<PreparedSetup, Ren
         skip_texture_matrices(&mut setup);
     }
     let mut textures: [Option<(TextureImage, TextureKind)>; MAX_STAGES] = Default::default();
+    // Each stage's 2D texture's format, for the period states (`resolve_period_states`).
+    let mut formats: [Option<TextureFormat>; MAX_STAGES] = [None; MAX_STAGES];
     let setup_name = setup_path.display().to_string();
     for (stage, binding) in setup.textures.iter().enumerate() {
         if let Some(b) = binding {
             textures[stage] = Some((load_texture(&b.path, stage, &setup_name)?, TextureKind::Flat));
+            let alpha = crate::textures::png_has_alpha(&b.path, stage, &setup_name)?;
+            formats[stage] = Some(legacy::png_format(alpha));
         }
     }
     for (stage, source) in pass.texture_sources {
@@ -109,6 +116,37 @@ fn prepare_pass(scene: &Scene, pass: &PassSpec<'_>) -> Result<PreparedSetup, Ren
         let image = crate::textures::load_scene_texture(scene, *stage, source)?;
         let image = texstage_model::binding::bump_view(&setup, *stage, source, image);
         textures[*stage] = Some((image, TextureKind::of_source(source)));
+        formats[*stage] = match source {
+            TextureSource::File { format: Some(f), .. } | TextureSource::Inline { format: f, .. } => Some(*f),
+            TextureSource::File { path, format: None } => {
+                let named_in = scene.file.display().to_string();
+                let alpha = crate::textures::png_has_alpha(&scene.base_dir.join(path), *stage, &named_in)?;
+                Some(legacy::png_format(alpha))
+            }
+            TextureSource::Cube(_) => None,
+        };
     }
+    resolve_period_states(&mut setup, &formats)?;
     Ok(PreparedSetup::new(setup, textures))
+}
+
+/// Resolves what the Direct3D 5/6 states leave to the textures
+/// ([`texstage_model::legacy`]): MODULATE's alpha op from whether stage
+/// 0's texture has alpha, and the colour key the draw tests from stage 0's
+/// texture's format. `formats[n]` is stage n's 2D texture's format (`None`:
+/// nothing bound, or a cube). Called before the textures are bound, so the
+/// key, the reference and the GPU upload all see the resolved stages.
+pub fn resolve_period_states(
+    setup: &mut StageSetup,
+    formats: &[Option<TextureFormat>; MAX_STAGES],
+) -> Result<(), RenderError> {
+    legacy::resolve_texture_map_blend(setup, formats.map(|f| f.map_or(true, legacy::format_has_alpha)));
+    legacy::resolve_color_key(setup, formats).map_err(|(stage, error)| {
+        let at = setup.origin(texstage_model::setup::StateRef::stage(stage, "COLORKEY"));
+        RenderError::ColorKey {
+            file: at.map_or_else(|| "the stage setup".to_string(), ToString::to_string),
+            stage,
+            error,
+        }
+    })
 }

@@ -130,6 +130,27 @@ pub fn load_texture(path: &Path, stage: usize, named_in: &str) -> Result<Texture
     })
 }
 
+/// True when the PNG at `path` has an alpha channel (RGBA, grey with
+/// alpha, or a palette or colour with transparency, which the decoder
+/// expands to alpha): read from the header, nothing decoded.
+pub fn png_has_alpha(path: &Path, stage: usize, named_in: &str) -> Result<bool, TextureError> {
+    use image::ImageDecoder as _;
+    let decode_err = |e: image::ImageError| TextureError::Decode {
+        path: path.to_path_buf(),
+        stage,
+        message: e.to_string(),
+    };
+    let reader = image::ImageReader::open(path)
+        .and_then(image::ImageReader::with_guessed_format)
+        .map_err(|source| TextureError::Open {
+            path: path.to_path_buf(),
+            stage,
+            named_in: named_in.to_string(),
+            source,
+        })?;
+    Ok(reader.into_decoder().map_err(decode_err)?.color_type().has_alpha())
+}
+
 /// The image of one scene texture entry: an inline texture as decoded, or
 /// a PNG (relative to the scene file) quantised to the entry's format
 /// when it names one.
