@@ -18,7 +18,11 @@
 //!   [`UNBOUND_TEXTURE`] (DXVK v2).
 //! - Bump ops pass the destination through and perturb stage n+1's
 //!   coordinates (docs/sources.md b.8, b.9, d.11–13).
+//! - With a source colour key ([`StageSetup::color_key_test`]), a pixel
+//!   whose stage-0 sampled colour lies in the key is discarded
+//!   (docs/sources.md d.17).
 
+use texstage_model::legacy::ColorKeyRange;
 use texstage_model::stage::Combiner;
 use texstage_model::{
     Arg, ArgSource, Bindings, ResultTarget, StageBinding, StageSetup, TextureImage, TextureKind, TextureOp,
@@ -213,6 +217,7 @@ pub(crate) fn evaluate_stages<A: CombinerArith>(
     // PREMODULATE of the previous stage, for (colour, alpha).
     let mut premodulate = (false, false);
     let mut stages = Vec::new();
+    let mut color_keyed = false;
 
     for (n, stage) in setup.stages.iter().enumerate().take(setup.active_stage_count()) {
         let set = usize::try_from(stage.texcoord_index)
@@ -242,7 +247,7 @@ pub(crate) fn evaluate_stages<A: CombinerArith>(
             v += c.offset[1];
         }
         let sampler = &bound.map_or_else(SamplerState::default, |t| t.sampler);
-        let mut texture = A::from_unit(image.map_or(UNBOUND_TEXTURE, |img| {
+        let sampled = image.map_or(UNBOUND_TEXTURE, |img| {
             if bound.is_some_and(|t| t.cube) {
                 let dir = cube_direction(&stage.transform, inputs.texcoords[set]);
                 // The transform is linear: the direction's derivatives are
@@ -257,7 +262,14 @@ pub(crate) fn evaluate_stages<A: CombinerArith>(
             } else {
                 sample_levels(img, sampler, u, v, derivs, decode_unorm)
             }
-        }));
+        });
+        // The source colour key tests stage 0's sampled colour (docs/sources.md d.17).
+        if n == 0 && bound.is_some_and(|t| !t.cube) {
+            if let Some(range) = &setup.color_key_test {
+                color_keyed = in_color_key(range, sampled);
+            }
+        }
+        let mut texture = A::from_unit(sampled);
         if let Some((l, lscale, loffset)) = carry.and_then(|c| c.luminance) {
             texture = A::luminance(texture, l, lscale, loffset);
         }
@@ -362,14 +374,25 @@ pub(crate) fn evaluate_stages<A: CombinerArith>(
     let (color, discarded, post) = crate::post::apply(cascade_output, &setup.render, inputs);
     Ok(PixelResult {
         color,
-        discarded,
+        discarded: discarded || color_keyed,
         trace: Trace {
             tier: A::NAME,
             stages,
             cascade_output,
             post,
+            color_keyed,
         },
     })
+}
+
+/// True when the sampled colour `t` lies in the key's range in every
+/// channel: `low <= t < high` (DirectDraw `DDCOLORKEY`: texels in
+/// [dwColorSpaceLowValue, dwColorSpaceHighValue] are transparent; the
+/// bounds, in the texture's format, are [`ColorKeyRange`]'s). A keyed
+/// pixel is not drawn: the target keeps its value, as Wine's fragment
+/// shader discards it (`shader_glsl_generate_ffp_fragment_shader`).
+fn in_color_key(range: &ColorKeyRange, t: [f32; 4]) -> bool {
+    (0..4).all(|c| range.low[c] <= t[c] && t[c] < range.high[c])
 }
 
 /// The combiner a stage runs when no texture is bound to it: Wine's rule

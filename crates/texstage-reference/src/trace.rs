@@ -19,6 +19,9 @@ pub struct Trace {
     pub cascade_output: [f32; 4],
     /// The specular add, fog and alpha test after the cascade.
     pub post: crate::post::PostTrace,
+    /// Stage 0's sampled colour lay in its texture's source colour key: the
+    /// pixel is discarded.
+    pub color_keyed: bool,
 }
 
 /// One evaluated stage.
@@ -189,6 +192,9 @@ impl fmt::Display for Trace {
         }
         if p.specular_added.is_some() || p.fog.is_some() || p.alpha_test.is_some() {
             writeln!(f, "shader output {}", Rgba(p.output))?;
+        }
+        if self.color_keyed {
+            writeln!(f, "stage 0's texel is in its source colour key: discarded")?;
         }
         Ok(())
     }
