@@ -234,6 +234,14 @@ impl<'k> Writer<'k> {
             Some((prev.index, lum))
         });
         self.sample(st, bump);
+        if n == 0 && self.key.color_key {
+            let lo = self.uniform(UniformSlot::ColorKeyLow);
+            let hi = self.uniform(UniformSlot::ColorKeyHigh);
+            let _ = writeln!(
+                self.body,
+                "    if (all(greaterThanEqual(t0, {lo})) && all(lessThan(t0, {hi}))) discard; // source colour key"
+            );
+        }
         let (rgb, alpha) = st.premodulated;
         if rgb || alpha {
             {

@@ -59,6 +59,11 @@ pub enum UniformSlot {
     /// Row `.1` (0..=3) of stage `.0`'s texture matrix (`_r1 _r2 _r3 _r4`),
     /// read by the vertex shader.
     TexMatrix(u8, u8),
+    /// The source colour key's lower bounds (inclusive), unit RGBA
+    /// (`texstage_model::legacy::ColorKeyRange::low`).
+    ColorKeyLow,
+    /// The source colour key's upper bounds (exclusive), unit RGBA.
+    ColorKeyHigh,
 }
 
 impl UniformSlot {
@@ -73,6 +78,8 @@ impl UniformSlot {
             UniformSlot::FogColor => "fogcolor".into(),
             UniformSlot::FogParams => "fogparams".into(),
             UniformSlot::TexMatrix(n, r) => format!("texmatrix{n}_{r}"),
+            UniformSlot::ColorKeyLow => "colorkey_low".into(),
+            UniformSlot::ColorKeyHigh => "colorkey_high".into(),
         }
     }
 }

@@ -248,6 +248,13 @@ pub struct ShaderKey {
     /// (MSDN "Flat Shading (Direct3D 9)"; strips agree, see texstage's
     /// `texstage_model::assembly::triangles`).
     pub flat_colours: bool,
+    /// A source colour key applies (`D3DRENDERSTATE_COLORKEYENABLE` with a
+    /// keyed 2D texture on active stage 0, resolved into
+    /// [`StageSetup::color_key_test`]): stage 0 samples its texture even
+    /// if no op reads it, and a pixel whose sample lies in the key is
+    /// discarded before the cascade, as Wine's fixed-function shader does
+    /// (`color_key_enabled`). The key's bounds are uniforms.
+    pub color_key: bool,
 }
 
 impl ShaderKey {
@@ -262,6 +269,10 @@ impl ShaderKey {
         let runs: Vec<Stage> = (0..active)
             .map(|n| as_run(&setup.stages[n], kinds[n].is_some()).0)
             .collect();
+        let color_key = setup.color_key_test.is_some()
+            && active > 0
+            && kinds[0] == Some(TextureKind::Flat)
+            && !setup.stages[0].color.op.is_bump();
         for (n, s) in runs.iter().enumerate() {
             let color = KeyCombiner::from_combiner(&s.color);
             let alpha = if s.color.op == TextureOp::DotProduct3 || s.color.op.is_bump() {
@@ -292,6 +303,7 @@ impl ShaderKey {
                 }
             });
             let samples = premodulated != (false, false)
+                || (n == 0 && color_key)
                 || s.color.op.is_bump()
                 || matches!(
                     s.color.op,
@@ -358,13 +370,17 @@ impl ShaderKey {
             .iter()
             .any(|st| st.color.reads(ArgSource::Temp) || st.alpha.is_some_and(|a| a.reads(ArgSource::Temp)));
         if !temp_read {
-            stages.retain(|st| st.result == ResultTarget::Current || st.color.op.is_bump());
+            // Stage 0 stays while it carries the colour key's test.
+            stages.retain(|st| {
+                st.result == ResultTarget::Current || st.color.op.is_bump() || (color_key && st.index == 0)
+            });
         }
         let mut key = Self {
             stages,
             tier,
             post: crate::post::PostKey::new(&setup.render),
             flat_colours: false,
+            color_key,
         };
         if setup.render.shade_mode.is_flat() {
             key.flat_colours = crate::glsl::reads_vertex_colours(&key);
@@ -426,6 +442,9 @@ impl fmt::Display for ShaderKey {
         }
         if self.flat_colours {
             write!(f, " | shade=flat")?;
+        }
+        if self.color_key {
+            write!(f, " | colorkey")?;
         }
         Ok(())
     }

@@ -58,6 +58,12 @@ pub fn dropped_state(setup: &StageSetup, key: &ShaderKey) -> Vec<Dropped> {
         let Some(n) = state.stage.map(usize::from) else {
             if state.name == "TEXTUREFACTOR" && !reads_tfactor(key) {
                 drop(state, "no active stage reads TFACTOR".into());
+            } else if state.name == "COLORKEYENABLE" && setup.render.color_key_enable && !key.color_key {
+                drop(
+                    state,
+                    "no colour key applies: stage 0 has no 2D texture with a SetColorKey key (or is DISABLE or a bump stage)"
+                        .into(),
+                );
             } else if let Some(reason) = crate::post::dropped_render_state(state, &setup.render) {
                 drop(state, reason);
             }
@@ -106,6 +112,12 @@ pub fn dropped_state(setup: &StageSetup, key: &ShaderKey) -> Vec<Dropped> {
                         (!op.reads_args()[slot]).then(|| format!("{} does not read ARG{slot}", op.d3d_name()))
                     }
                     None => match name {
+                        "COLORKEY" if n != 0 => Some(
+                            "only stage 0's texture is colour keyed (Wine keys texture 0)".into(),
+                        ),
+                        "COLORKEY" if !key.color_key => Some(
+                            "COLORKEYENABLE is FALSE, or stage 0 has no 2D texture to key".into(),
+                        ),
                         "TEXTURE" if ks.texture == StageTexture::None => {
                             Some("no argument of the stage reads TEXTURE, so nothing is bound".into())
                         }
@@ -240,6 +252,14 @@ pub fn modelled_stages(key: &ShaderKey) -> Vec<String> {
             line
         })
         .collect();
+    if key.color_key {
+        lines.insert(
+            0,
+            "before the cascade: a pixel whose stage-0 texel lies in the texture's source colour key \
+             (COLORKEYENABLE) is discarded"
+                .to_string(),
+        );
+    }
     lines.extend(crate::post::modelled_post(&key.post));
     lines
 }
