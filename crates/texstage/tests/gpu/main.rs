@@ -12,6 +12,7 @@ mod disk_cache;
 mod formats;
 mod harness;
 mod passes;
+mod period;
 mod post_cascade;
 mod random_setups;
 mod readme_images;
