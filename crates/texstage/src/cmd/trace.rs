@@ -83,7 +83,12 @@ pub(crate) fn trace(
         }
         say!("{}", step.result.trace);
         if step.result.discarded {
-            say!("the alpha test discarded the pixel: the target keeps its value");
+            let by = if step.result.trace.color_keyed {
+                "the source colour key"
+            } else {
+                "the alpha test"
+            };
+            say!("{by} discarded the pixel: the target keeps its value");
         }
     }
     let want = walk.value.map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8);
