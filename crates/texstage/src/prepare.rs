@@ -130,6 +130,18 @@ fn prepare_pass(scene: &Scene, pass: &PassSpec<'_>) -> Result<PreparedSetup, Ren
     Ok(PreparedSetup::new(setup, textures))
 }
 
+/// [`resolve_period_states`] for a setup file read alone (`texstage
+/// explain x.tss`): the formats of the PNGs its `SetTexture` calls name,
+/// from their headers; a file that cannot be read counts as unbound.
+pub fn resolve_setup_alone(setup: &mut StageSetup) -> Result<(), RenderError> {
+    let formats = std::array::from_fn(|n| {
+        let binding = setup.textures[n].as_ref()?;
+        let alpha = crate::textures::png_has_alpha(&binding.path, n, "the setup").ok()?;
+        Some(legacy::png_format(alpha))
+    });
+    resolve_period_states(setup, &formats)
+}
+
 /// Resolves what the Direct3D 5/6 states leave to the textures
 /// ([`texstage_model::legacy`]): MODULATE's alpha op from whether stage
 /// 0's texture has alpha, and the colour key the draw tests from stage 0's

@@ -36,7 +36,8 @@ use crate::shader_cache::{CachedShader, ShaderCache};
 pub use crate::error::RenderError;
 pub use crate::host_data::{uniform_bytes, vertex_attributes};
 pub use crate::prepare::{
-    pass_geometry, prepare, prepare_passes, scene_geometry, skip_texture_matrices, PreparedSetup,
+    pass_geometry, prepare, prepare_passes, resolve_period_states, resolve_setup_alone, scene_geometry,
+    skip_texture_matrices, PreparedSetup,
 };
 pub use crate::target::{vk_target_format, DrawOptions};
 

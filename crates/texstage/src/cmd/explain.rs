@@ -12,7 +12,8 @@ pub(crate) fn explain(file: &Path, spirv: bool) -> Result<()> {
         let kinds = prepared.bindings.kinds();
         (prepared.setup, kinds)
     } else {
-        let setup = texstage_model::tss::load_tss(file)?;
+        let mut setup = texstage_model::tss::load_tss(file)?;
+        texstage::render::resolve_setup_alone(&mut setup)?;
         // A setup file alone binds 2D textures (cubes come from a scene).
         let kinds = texstage_model::binding::declared_kinds(&setup, &[]);
         (setup, kinds)
