@@ -2,7 +2,7 @@
 //! games drove the stages through: `D3DRENDERSTATE_TEXTUREMAPBLEND` and
 //! DirectDraw source colour keys with `D3DRENDERSTATE_COLORKEYENABLE`.
 //! The syntax and the choices are in `docs/tss-format.md` ("Direct3D 5/6
-//! states"); the sources are docs/sources.md d.16 and d.17.
+//! states"); the sources are docs/sources.md p.1 and p.2.
 //!
 //! - [`TextureMapBlend`]: a `D3DTBLEND_*` mode and the stage-0 states it
 //!   writes ([`TextureMapBlend::stage_writes`]), as Wine's ddraw writes
@@ -101,6 +101,13 @@ impl TextureMapBlend {
             Self::Copy => "COPY",
             Self::Add => "ADD",
         }
+    }
+
+    /// The mode named `name`, any case, with or without `D3DTBLEND_`.
+    pub fn from_name(name: &str) -> Option<Self> {
+        let upper = name.to_ascii_uppercase();
+        let bare = upper.strip_prefix(Self::PREFIX).unwrap_or(&upper);
+        Self::ALL.into_iter().find(|m| m.d3d_name() == bare)
     }
 
     /// The stage-0 states the mode writes, in Wine's order

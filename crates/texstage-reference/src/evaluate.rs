@@ -20,7 +20,7 @@
 //!   coordinates (docs/sources.md b.8, b.9, d.11–13).
 //! - With a source colour key ([`StageSetup::color_key_test`]), a pixel
 //!   whose stage-0 sampled colour lies in the key is discarded
-//!   (docs/sources.md d.17).
+//!   (docs/sources.md p.2).
 
 use texstage_model::legacy::ColorKeyRange;
 use texstage_model::stage::Combiner;
@@ -263,7 +263,7 @@ pub(crate) fn evaluate_stages<A: CombinerArith>(
                 sample_levels(img, sampler, u, v, derivs, decode_unorm)
             }
         });
-        // The source colour key tests stage 0's sampled colour (docs/sources.md d.17).
+        // The source colour key tests stage 0's sampled colour (docs/sources.md p.2).
         if n == 0 && bound.is_some_and(|t| !t.cube) {
             if let Some(range) = &setup.color_key_test {
                 color_keyed = in_color_key(range, sampled);

@@ -189,3 +189,18 @@ fn directdraws_own_set_color_key_warns() {
     assert_eq!(s.color_keys, [None; 8]);
     assert!(warned(&s, 1, "is not modelled"), "{:?}", s.warnings);
 }
+
+#[test]
+fn the_native_syntax_has_both_keys() {
+    let s = parse_ok("texturemapblend = decalalpha\ncolorkeyenable = on\n");
+    assert_eq!(s.stages[0].color.op, TextureOp::BlendTextureAlpha);
+    assert_eq!(s.stages[0].alpha.op, TextureOp::SelectArg2);
+    assert!(s.render.color_key_enable);
+    let at = s.origin(StateRef::render("TEXTUREMAPBLEND")).unwrap();
+    assert_eq!((at.line, at.col), (1, 19));
+    let e = parse_err("texturemapblend = modulte\n");
+    assert!(e.starts_with("setup.tss:1:19:"), "{e}");
+    assert!(e.contains("did you mean `modulate`"), "{e}");
+    let s = parse_ok("texturemapblend = modulatemask\n");
+    assert!(warned(&s, 1, "is not modelled"));
+}

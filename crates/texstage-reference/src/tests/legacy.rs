@@ -1,7 +1,7 @@
 //! The Direct3D 5/6 states against the formulas of the Direct3D 6
 //! `D3DTEXTUREBLEND` page (cPix, aPix from cTex, aTex and cSrc, aSrc, the
 //! colour without texturing: here DIFFUSE D), computed by hand from the
-//! fixture's T and D; and source colour keys (docs/sources.md d.16, d.17).
+//! fixture's T and D; and source colour keys (docs/sources.md p.1, p.2).
 //! The setups are parsed from pasted code and resolved as `prepare` does.
 
 use std::path::Path;

@@ -2,7 +2,7 @@
 //! pixel by pixel: `D3DRENDERSTATE_TEXTUREMAPBLEND` MODULATE over textures
 //! with and without alpha (the alpha op resolved from the format at
 //! prepare time), and a DirectDraw source colour key with COLORKEYENABLE
-//! (keyed pixels keep the clear colour; docs/sources.md d.16, d.17).
+//! (keyed pixels keep the clear colour; docs/sources.md p.1, p.2).
 
 use std::path::{Path, PathBuf};
 

@@ -2,6 +2,7 @@
 //! described in [`crate::tss`]): one key per Direct3D state, plus the
 //! compound `alphatest`, `blend`, `fog` and `colorwrite`.
 
+use crate::legacy::TextureMapBlend;
 use crate::post_cascade::{Blend, BlendOp, CompareFunc, FogMode, ShadeMode};
 
 use super::super::build::{Note, PResult, Pos};
@@ -38,6 +39,8 @@ pub(super) const KEYS: &[&str] = &[
     "fogstart",
     "fogend",
     "fogdensity",
+    "texturemapblend",
+    "colorkeyenable",
 ];
 
 /// True for a render-state key, any case.
@@ -63,6 +66,27 @@ impl Parser<'_, '_> {
             "alphablendenable" => self.bool_setting(F::AlphaBlendEnable),
             "fogenable" => self.bool_setting(F::FogEnable),
             "ditherenable" | "dither" => self.bool_setting(F::DitherEnable),
+            "colorkeyenable" => self.bool_setting(F::ColorKeyEnable),
+            "texturemapblend" => {
+                let (m, pos) = self.named(
+                    "a texture blend mode",
+                    TextureMapBlend::from_name,
+                    lower_names(&TextureMapBlend::ALL, TextureMapBlend::d3d_name),
+                )?;
+                if m.stage_writes(true).is_none() {
+                    self.b.warn(Note::new(
+                        pos,
+                        format!(
+                            "texturemapblend = {} is not modelled: no texture stage states express it; \
+                             stage 0 is left as it was",
+                            m.d3d_name().to_ascii_lowercase()
+                        ),
+                    ));
+                }
+                self.b
+                    .set_render_field(F::TextureMapBlend, RenderValue::TextureBlend(m), pos);
+                Ok(())
+            }
             "shademode" => {
                 let (m, pos) = self.named(
                     "a shade mode",
