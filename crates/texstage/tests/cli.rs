@@ -76,6 +76,27 @@ fn malformed_setup_line_reports_file_line_col_and_fails() {
 }
 
 #[test]
+fn a_colour_key_the_texture_format_cannot_hold_is_located() {
+    let tmp = scratch("colorkey");
+    let dir = tmp.path().to_path_buf();
+    // A1R5G5B5's red is 5 bits: 0x7c00..0x03ff keys red 31 down to 0.
+    let texture = "[textures.0]\nformat = \"A1R5G5B5\"\ntexels = [[0x7c00]]\n";
+    let scene = write_scene(
+        &dir,
+        "SetRenderState(D3DRENDERSTATE_COLORKEYENABLE, TRUE);\n\
+         SetColorKey(0, DDCKEY_SRCBLT | DDCKEY_COLORSPACE, 0x7c00, 0x7fff);\n\
+         SetColorKey(0, DDCKEY_SRCBLT | DDCKEY_COLORSPACE, 0x7c00, 0x83ff);\n",
+        texture,
+    );
+    let o = render_to_scratch(&scene, &dir);
+    assert_clean_failure(&o);
+    let err = stderr(&o);
+    assert!(err.contains("setup.tss:3:51"), "names the SetColorKey: {err}");
+    assert!(err.contains("red channel runs from 31 down to 0"), "{err}");
+    assert!(err.contains("help:"), "{err}");
+}
+
+#[test]
 fn malformed_scene_reports_file_line_col_and_fails() {
     let tmp = scratch("bad-scene");
     let dir = tmp.path().to_path_buf();
