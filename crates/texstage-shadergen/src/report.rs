@@ -112,12 +112,12 @@ pub fn dropped_state(setup: &StageSetup, key: &ShaderKey) -> Vec<Dropped> {
                         (!op.reads_args()[slot]).then(|| format!("{} does not read ARG{slot}", op.d3d_name()))
                     }
                     None => match name {
-                        "COLORKEY" if n != 0 => Some(
-                            "only stage 0's texture is colour keyed (Wine keys texture 0)".into(),
-                        ),
-                        "COLORKEY" if !key.color_key => Some(
-                            "COLORKEYENABLE is FALSE, or stage 0 has no 2D texture to key".into(),
-                        ),
+                        "COLORKEY" if n != 0 => {
+                            Some("only stage 0's texture is colour keyed (Wine keys texture 0)".into())
+                        }
+                        "COLORKEY" if !key.color_key => {
+                            Some("COLORKEYENABLE is FALSE, or stage 0 has no 2D texture to key".into())
+                        }
                         "TEXTURE" if ks.texture == StageTexture::None => {
                             Some("no argument of the stage reads TEXTURE, so nothing is bound".into())
                         }

@@ -36,7 +36,11 @@ fn keyed(mut s: StageSetup, enable: bool) -> StageSetup {
 
 #[test]
 fn no_key_no_code() {
-    for s in [StageSetup::default(), diffuse_only(), keyed(diffuse_only(), false)] {
+    for s in [
+        StageSetup::default(),
+        diffuse_only(),
+        keyed(diffuse_only(), false),
+    ] {
         let key = ShaderKey::new(&s, &flat_kinds(&BOUND), Tier::Fast);
         assert!(!key.color_key);
         assert!(!key.to_string().contains("colorkey"), "{key}");
@@ -59,7 +63,10 @@ fn a_key_samples_stage_zero_and_discards() {
     let key = ShaderKey::new(&s, &flat_kinds(&BOUND), Tier::Fast);
     assert!(key.color_key);
     assert!(key.to_string().ends_with("| colorkey"), "{key}");
-    assert!(matches!(key.stages[0].texture, StageTexture::Bound { texcoord: 0 }));
+    assert!(matches!(
+        key.stages[0].texture,
+        StageTexture::Bound { texcoord: 0 }
+    ));
     let g = glsl::generate(&key).unwrap();
     assert!(
         g.fragment.contains(
@@ -81,7 +88,10 @@ fn a_stage_zero_writing_unread_temp_keeps_the_test() {
     s.stages[0].result = texstage_model::ResultTarget::Temp;
     let key = ShaderKey::new(&s, &flat_kinds(&BOUND), Tier::Fast);
     assert!(key.color_key);
-    assert!(glsl::generate(&key).unwrap().fragment.contains("discard; // source colour key"));
+    assert!(glsl::generate(&key)
+        .unwrap()
+        .fragment
+        .contains("discard; // source colour key"));
 }
 
 #[test]

@@ -196,6 +196,9 @@ fn check_interface(setup: &StageSetup, bound: &[bool; MAX_STAGES], key: &ShaderK
                 let st = key.stages.iter().find(|k| k.index == s);
                 assert!(st.and_then(|k| k.transform).is_some_and(|t| t.matrix), "{key}")
             }
+            UniformSlot::ColorKeyLow | UniformSlot::ColorKeyHigh => {
+                assert!(key.color_key && setup.color_key_test.is_some(), "{key}")
+            }
         }
     }
     for sampler in &i.samplers {

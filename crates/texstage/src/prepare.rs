@@ -6,8 +6,8 @@
 use texstage_model::binding::{Bindings, TextureKind};
 use texstage_model::format::TextureFormat;
 use texstage_model::legacy;
-use texstage_model::scene_texture::TextureSource;
 use texstage_model::scene::{Geometry, PassSpec, Scene};
+use texstage_model::scene_texture::TextureSource;
 use texstage_model::texture::TextureImage;
 use texstage_model::tss::load_tss;
 use texstage_model::{StageSetup, MAX_STAGES};
@@ -152,7 +152,7 @@ pub fn resolve_period_states(
     setup: &mut StageSetup,
     formats: &[Option<TextureFormat>; MAX_STAGES],
 ) -> Result<(), RenderError> {
-    legacy::resolve_texture_map_blend(setup, formats.map(|f| f.map_or(true, legacy::format_has_alpha)));
+    legacy::resolve_texture_map_blend(setup, formats.map(|f| f.is_none_or(legacy::format_has_alpha)));
     legacy::resolve_color_key(setup, formats).map_err(|(stage, error)| {
         let at = setup.origin(texstage_model::setup::StateRef::stage(stage, "COLORKEY"));
         RenderError::ColorKey {

@@ -148,7 +148,11 @@ pub fn png_has_alpha(path: &Path, stage: usize, named_in: &str) -> Result<bool, 
             named_in: named_in.to_string(),
             source,
         })?;
-    Ok(reader.into_decoder().map_err(decode_err)?.color_type().has_alpha())
+    Ok(reader
+        .into_decoder()
+        .map_err(decode_err)?
+        .color_type()
+        .has_alpha())
 }
 
 /// The image of one scene texture entry: an inline texture as decoded, or

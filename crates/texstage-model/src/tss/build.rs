@@ -82,7 +82,14 @@ pub(crate) struct Builder {
 }
 
 /// The stage-0 states `D3DRENDERSTATE_TEXTUREMAPBLEND` writes.
-const LEGACY_BLEND_STATES: &[&str] = &["COLOROP", "COLORARG1", "COLORARG2", "ALPHAOP", "ALPHAARG1", "ALPHAARG2"];
+const LEGACY_BLEND_STATES: &[&str] = &[
+    "COLOROP",
+    "COLORARG1",
+    "COLORARG2",
+    "ALPHAOP",
+    "ALPHAARG1",
+    "ALPHAARG2",
+];
 
 impl Builder {
     pub fn new(file: &Path) -> Self {

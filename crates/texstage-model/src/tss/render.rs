@@ -364,7 +364,9 @@ pub(crate) fn check(
                             m.d3d_name()
                         ),
                     )
-                    .help("Wine's ddraw leaves the stages alone for it too; write the stage-0 states you want"),
+                    .help(
+                        "Wine's ddraw leaves the stages alone for it too; write the stage-0 states you want",
+                    ),
                 );
             }
             RenderValue::TextureBlend(m)

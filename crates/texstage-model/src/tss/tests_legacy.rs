@@ -107,7 +107,11 @@ fn the_mask_modes_are_read_but_not_modelled() {
             "SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SUBTRACT);\n\
              SetRenderState(D3DRENDERSTATE_TEXTUREMAPBLEND, {mode});"
         ));
-        assert_eq!(s.stages[0].color.op, TextureOp::Subtract, "{mode} leaves stage 0 alone");
+        assert_eq!(
+            s.stages[0].color.op,
+            TextureOp::Subtract,
+            "{mode} leaves stage 0 alone"
+        );
         assert!(warned(&s, 2, "is not modelled"), "{mode}: {:?}", s.warnings);
         assert_eq!(s.texture_map_blend.map(|b| b.alpha_op_pending), Some(false));
     }
@@ -117,7 +121,10 @@ fn the_mask_modes_are_read_but_not_modelled() {
 fn bad_blend_modes_are_located_errors() {
     let e = parse_err("SetRenderState(D3DRENDERSTATE_TEXTUREMAPBLEND, D3DTBLEND_MODULTE);");
     assert!(e.starts_with("setup.tss:1:48:"), "{e}");
-    assert!(e.contains("unknown texture blend mode `D3DTBLEND_MODULTE`"), "{e}");
+    assert!(
+        e.contains("unknown texture blend mode `D3DTBLEND_MODULTE`"),
+        "{e}"
+    );
     assert!(e.contains("D3DTBLEND_MODULATE"), "{e}");
     let e = parse_err("SetRenderState(D3DRENDERSTATE_TEXTUREMAPBLEND, 9);");
     assert!(e.contains("9 is not a texture blend mode"), "{e}");
@@ -132,7 +139,11 @@ fn colorkeyenable_is_a_modelled_bool() {
     assert!(s.render.color_key_enable);
     assert!(s.warnings.is_empty(), "{:?}", s.warnings);
     assert!(s.origin(StateRef::render("COLORKEYENABLE")).is_some());
-    assert!(parse_ok("SetRenderState((D3DRENDERSTATETYPE)41, 1);").render.color_key_enable);
+    assert!(
+        parse_ok("SetRenderState((D3DRENDERSTATETYPE)41, 1);")
+            .render
+            .color_key_enable
+    );
 }
 
 #[test]
@@ -157,7 +168,13 @@ fn set_color_key_keys_the_stages_texture() {
     assert_eq!((at.line, at.col), (2, 51));
     // Without COLORSPACE, DirectDraw keys the low value only.
     let s = parse_ok("SetColorKey(1, 8, 0x10, 0x20);");
-    assert_eq!(s.color_keys[1], Some(ColorKey { low: 0x10, high: 0x10 }));
+    assert_eq!(
+        s.color_keys[1],
+        Some(ColorKey {
+            low: 0x10,
+            high: 0x10
+        })
+    );
     assert!(warned(&s, 1, "is ignored"));
 }
 
@@ -169,12 +186,32 @@ fn bad_color_keys_are_located_errors() {
             "setup.tss:1:63:",
             "below its low value",
         ),
-        ("SetColorKey(8, DDCKEY_SRCBLT, 0);", "setup.tss:1:13:", "stage 8 is out of range"),
-        ("SetColorKey(0, DDCKEY_DESTBLT, 0);", "setup.tss:1:16:", "not a source blit key"),
-        ("SetColorKey(0, DDCKEY_SRCBLIT, 0);", "setup.tss:1:16:", "unknown colour key flag"),
+        (
+            "SetColorKey(8, DDCKEY_SRCBLT, 0);",
+            "setup.tss:1:13:",
+            "stage 8 is out of range",
+        ),
+        (
+            "SetColorKey(0, DDCKEY_DESTBLT, 0);",
+            "setup.tss:1:16:",
+            "not a source blit key",
+        ),
+        (
+            "SetColorKey(0, DDCKEY_SRCBLIT, 0);",
+            "setup.tss:1:16:",
+            "unknown colour key flag",
+        ),
         ("SetColorKey(0, DDCKEY_SRCBLT |, 0);", "setup.tss:1:", "after `|`"),
-        ("SetColorKey(0, DDCKEY_SRCBLT);", "setup.tss:1:", "after the flags"),
-        ("SetColorKey(0, DDCKEY_SRCBLT, 1, 2, 3);", "setup.tss:1:", "too many arguments"),
+        (
+            "SetColorKey(0, DDCKEY_SRCBLT);",
+            "setup.tss:1:",
+            "after the flags",
+        ),
+        (
+            "SetColorKey(0, DDCKEY_SRCBLT, 1, 2, 3);",
+            "setup.tss:1:",
+            "too many arguments",
+        ),
     ];
     for (src, at, needle) in cases {
         let e = parse_err(src);

@@ -107,7 +107,9 @@ impl Parser<'_> {
                         pos,
                         format!("the colour key's high value {h:#010x} is below its low value {low:#010x}"),
                     )
-                    .help("DDCOLORKEY runs from dwColorSpaceLowValue up to dwColorSpaceHighValue: swap them"));
+                    .help(
+                        "DDCOLORKEY runs from dwColorSpaceLowValue up to dwColorSpaceHighValue: swap them",
+                    ));
                 }
                 h
             }
@@ -125,14 +127,17 @@ fn ddckey_flags(toks: &[crate::tss::lexer::Token], at: Pos) -> PResult<u32> {
     }
     let mut flags = 0;
     for (i, t) in toks.iter().enumerate() {
-        let want_value = i % 2 == 0;
+        let want_value = i & 1 == 0;
         let v = match (&t.tok, want_value) {
             (Tok::Int(n), true) => *n,
             (Tok::Ident(name), true) => match DDCKEY.iter().find(|(n, _)| n == name) {
                 Some((_, v)) => *v,
                 None => {
-                    return Err(Note::new(t.pos, format!("unknown colour key flag `{}`", clip(name)))
-                        .help(format!("the flags are DDCKEY_SRCBLT and DDCKEY_COLORSPACE; {FORM}")))
+                    return Err(
+                        Note::new(t.pos, format!("unknown colour key flag `{}`", clip(name))).help(format!(
+                            "the flags are DDCKEY_SRCBLT and DDCKEY_COLORSPACE; {FORM}"
+                        )),
+                    )
                 }
             },
             (Tok::Punct("|"), false) => continue,
@@ -146,7 +151,7 @@ fn ddckey_flags(toks: &[crate::tss::lexer::Token], at: Pos) -> PResult<u32> {
         };
         flags |= v;
     }
-    if toks.len() % 2 == 0 {
+    if toks.last().is_some_and(|t| t.is("|")) {
         let last = &toks[toks.len() - 1];
         return Err(Note::new(last.end, "expected a DDCKEY_* flag after `|`").help(FORM));
     }
