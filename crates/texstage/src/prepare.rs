@@ -126,6 +126,14 @@ fn prepare_pass(scene: &Scene, pass: &PassSpec<'_>) -> Result<PreparedSetup, Ren
             TextureSource::Cube(_) => None,
         };
     }
+    // A scene entry's colour key overrides the setup's for its stage.
+    for k in pass.texture_color_keys {
+        if let Some(slot) = setup.color_keys.get_mut(k.stage) {
+            *slot = Some(k.key);
+            let state = texstage_model::setup::StateRef::stage(k.stage, "COLORKEY");
+            setup.origins.insert(state, k.location.clone());
+        }
+    }
     resolve_period_states(&mut setup, &formats)?;
     Ok(PreparedSetup::new(setup, textures))
 }

@@ -14,10 +14,13 @@ use super::geometry::{EmbossOffset, Geometry, MAX_DIVISIONS};
 use super::raw::{RawCamera, RawGeometry, RawLight, RawPass, RawScene, RawTextures};
 use super::value::{ColorValue, HexColor};
 use super::view::{Camera, Light};
-use super::{line_col, Pass, Scene, SceneError, MAX_PASSES};
+use super::{line_col, Pass, Scene, SceneError, TextureColorKey, MAX_PASSES};
 use crate::diag::{Diagnostic, Severity, SourceLocation};
 use crate::scene_texture::TextureSource;
 use crate::texture::MAX_TEXTURE_DIMENSION;
+
+/// A `[textures]` table checked: the entries by stage, and their colour keys.
+type Textures = (Vec<(usize, TextureSource)>, Vec<TextureColorKey>);
 
 /// The scene text being checked and the file it names in errors.
 pub(super) struct Checker<'a> {
@@ -135,7 +138,7 @@ impl<'a> Checker<'a> {
             .light
             .as_ref()
             .map_or(Ok(Light::default()), |l| self.light(l))?;
-        let texture_sources = self.textures(&raw.textures)?;
+        let (texture_sources, texture_color_keys) = self.textures(&raw.textures)?;
         if let Some(extra) = raw.passes.get(MAX_PASSES) {
             return Err(self.at_value(
                 extra.span(),
@@ -158,6 +161,7 @@ impl<'a> Checker<'a> {
             camera,
             light,
             texture_sources,
+            texture_color_keys,
             further_passes,
             base_dir: Default::default(),
             file: Default::default(),
@@ -165,6 +169,7 @@ impl<'a> Checker<'a> {
     }
 
     fn pass(&self, raw: &RawPass) -> Result<Pass, SceneError> {
+        let (texture_sources, texture_color_keys) = self.textures(&raw.textures)?;
         Ok(Pass {
             setup: raw.setup.clone(),
             geometry: raw
@@ -172,7 +177,8 @@ impl<'a> Checker<'a> {
                 .as_ref()
                 .map(|g| self.geometry(Some(g)))
                 .transpose()?,
-            texture_sources: self.textures(&raw.textures)?,
+            texture_sources,
+            texture_color_keys,
         })
     }
 
@@ -352,8 +358,10 @@ impl<'a> Checker<'a> {
 
     /// A `[textures]` table (the scene's or a pass's), checked and decoded,
     /// by stage.
-    fn textures(&self, raw: &RawTextures) -> Result<Vec<(usize, TextureSource)>, SceneError> {
+    /// The entries by stage, and their colour keys.
+    fn textures(&self, raw: &RawTextures) -> Result<Textures, SceneError> {
         let mut out = Vec::with_capacity(raw.len());
+        let mut keys = Vec::new();
         for (key, entry) in raw {
             let stage = match key.parse::<usize>() {
                 Ok(n) if n < crate::MAX_STAGES => n,
@@ -371,7 +379,19 @@ impl<'a> Checker<'a> {
                 self.at_value(span, e.message, e.help)
             })?;
             out.push((stage, source));
+            let key = entry.get_ref().color_key().map_err(|e| {
+                let span = e.span.unwrap_or(entry.span());
+                self.at_value(span, e.message, e.help)
+            })?;
+            if let Some((key, span)) = key {
+                let (line, col) = line_col(self.text, span.start);
+                keys.push(TextureColorKey {
+                    stage,
+                    key,
+                    location: SourceLocation::new(self.file, line, col),
+                });
+            }
         }
-        Ok(out)
+        Ok((out, keys))
     }
 }

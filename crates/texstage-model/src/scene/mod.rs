@@ -43,6 +43,20 @@ pub struct Pass {
     /// The pass's `textures`, by stage, in every form the scene's own
     /// `[textures]` accepts, overriding the pass setup's `SetTexture`.
     pub texture_sources: Vec<(usize, TextureSource)>,
+    /// The `color_key` of the pass's texture entries, by stage.
+    pub texture_color_keys: Vec<TextureColorKey>,
+}
+
+/// A texture entry's `color_key` (`[textures.N] color_key = [...]`): the
+/// stage, the key, and where the scene wrote it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TextureColorKey {
+    /// The stage whose texture it keys.
+    pub stage: usize,
+    /// The key as written.
+    pub key: crate::legacy::ColorKey,
+    /// Where the scene wrote it.
+    pub location: SourceLocation,
 }
 
 /// What one pass draws with: its setup, its geometry and its texture
@@ -57,6 +71,8 @@ pub struct PassSpec<'a> {
     pub geometry: &'a Geometry,
     /// Texture overrides by stage (paths relative to the scene file).
     pub texture_sources: &'a [(usize, TextureSource)],
+    /// The colour keys of those texture entries.
+    pub texture_color_keys: &'a [TextureColorKey],
 }
 
 /// A parsed and checked scene file. Only [`Scene::parse`] (and
@@ -84,6 +100,8 @@ pub struct Scene {
     /// The scene's `[textures]` by stage, overriding the setup's
     /// `SetTexture` ([`crate::scene_texture`]).
     pub texture_sources: Vec<(usize, TextureSource)>,
+    /// The `color_key` of the scene's `[textures]` entries, by stage.
+    pub texture_color_keys: Vec<TextureColorKey>,
     /// The `[[passes]]` after the scene's own setup (the first pass,
     /// which clears the target); each loads what the earlier ones drew.
     pub further_passes: Vec<Pass>,
@@ -166,6 +184,7 @@ impl Scene {
             setup_path: self.base_dir.join(&p.setup),
             geometry: p.geometry.as_ref().unwrap_or(&self.geometry),
             texture_sources: &p.texture_sources,
+            texture_color_keys: &p.texture_color_keys,
         });
         std::iter::once(self.first_pass()).chain(rest)
     }
@@ -177,6 +196,7 @@ impl Scene {
             setup_path: self.setup_path(),
             geometry: &self.geometry,
             texture_sources: &self.texture_sources,
+            texture_color_keys: &self.texture_color_keys,
         }
     }
 

@@ -72,6 +72,10 @@ pub(crate) struct TextureTable {
     /// A generated cube's face size in texels.
     #[serde(default)]
     pub size: Option<Spanned<u32>>,
+    /// The texture's source colour key (`DDCKEY_SRCBLT`): `["0xLOW"]` or
+    /// `["0xLOW", "0xHIGH"]`, texel values in the texture's format.
+    #[serde(default)]
+    pub color_key: Option<Spanned<Vec<Spanned<HexColor>>>>,
 }
 
 impl<'de> Deserialize<'de> for SceneTexture {
@@ -145,6 +149,53 @@ impl SceneTexture {
             }),
             SceneTexture::Table(t) => t.resolve(),
         }
+    }
+}
+
+impl SceneTexture {
+    /// The entry's `color_key`, with the span of the key, checked: one
+    /// value (the key is that colour) or two, low then high, low ≤ high;
+    /// only on 2D textures.
+    pub fn color_key(&self) -> Result<Option<(crate::legacy::ColorKey, Range<usize>)>, EntryError> {
+        let SceneTexture::Table(t) = self else {
+            return Ok(None);
+        };
+        let Some(key) = &t.color_key else {
+            return Ok(None);
+        };
+        let help =
+            "write color_key = [\"0x00ff00ff\"] for one colour, or [\"0xLOW\", \"0xHIGH\"] for a range, \
+                    as texel values of the texture's format";
+        if let Some(kind) = t.kind.as_ref().filter(|k| k.get_ref() == "cube") {
+            return err(
+                kind.span(),
+                "a cube texture has no colour key".into(),
+                "colour keys apply to 2D textures on stage 0: remove color_key",
+            );
+        }
+        let (low, high) = match key.get_ref().as_slice() {
+            [one] => (one.get_ref().0, one.get_ref().0),
+            [lo, hi] if hi.get_ref().0 < lo.get_ref().0 => {
+                return err(
+                    hi.span(),
+                    format!(
+                        "the colour key's high value {:#010x} is below its low value {:#010x}",
+                        hi.get_ref().0,
+                        lo.get_ref().0
+                    ),
+                    "swap them: DDCOLORKEY runs from dwColorSpaceLowValue up to dwColorSpaceHighValue",
+                )
+            }
+            [lo, hi] => (lo.get_ref().0, hi.get_ref().0),
+            other => {
+                return err(
+                    key.span(),
+                    format!("a colour key has one or two values, not {}", other.len()),
+                    help,
+                )
+            }
+        };
+        Ok(Some((crate::legacy::ColorKey { low, high }, key.span())))
     }
 }
 

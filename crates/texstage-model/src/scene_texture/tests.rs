@@ -229,3 +229,38 @@ fn mistakes_are_located() {
     }
     assert!(wrong.is_empty(), "{}", wrong.join("\n\n"));
 }
+
+#[test]
+fn a_color_key_is_read_with_its_location() {
+    let s = parse("[textures.0]\nfile = \"s.png\"\ncolor_key = [\"0x00ff00ff\"]\n").unwrap();
+    let k = &s.texture_color_keys[0];
+    assert_eq!((k.stage, k.key.low, k.key.high), (0, 0x00ff_00ff, 0x00ff_00ff));
+    assert_eq!((k.location.line, k.location.col), (4, 13));
+    let s = parse(
+        "[textures.1]\nformat = \"R5G6B5\"\ntexels = [[0xF81F]]\ncolor_key = [\"0xF000\", \"0xF81F\"]\n",
+    )
+    .unwrap();
+    let k = &s.texture_color_keys[0];
+    assert_eq!((k.stage, k.key.low, k.key.high), (1, 0xf000, 0xf81f));
+    assert!(parse("[textures]\n0 = \"n.png\"\n")
+        .unwrap()
+        .texture_color_keys
+        .is_empty());
+}
+
+#[test]
+fn bad_color_keys_are_located() {
+    let e =
+        parse("[textures.0]\nfile = \"s.png\"\ncolor_key = [\"0x00ff00ff\", \"0x000000ff\"]\n").unwrap_err();
+    assert!(e.contains("s.toml:4:28"), "{e}");
+    assert!(e.contains("below its low value"), "{e}");
+    let e = parse("[textures.0]\nfile = \"s.png\"\ncolor_key = []\n").unwrap_err();
+    assert!(
+        e.contains("s.toml:4:13") && e.contains("one or two values"),
+        "{e}"
+    );
+    let e =
+        parse("[textures.0]\nkind = \"cube\"\ngenerate = \"normalization_cube\"\ncolor_key = [\"0x0\"]\n")
+            .unwrap_err();
+    assert!(e.contains("s.toml:3:8") && e.contains("no colour key"), "{e}");
+}

@@ -75,3 +75,12 @@ fn gpu_color_key_leaves_keyed_texels_undrawn() {
         }
     }
 }
+
+#[test]
+fn gpu_a_scene_entrys_color_key_keys_as_set_color_key_does() {
+    let (key, _, from_setup) = render_checked("colorkey.toml");
+    let (table_key, _, from_table) = render_checked("colorkey_table.toml");
+    assert!(table_key.ends_with("| colorkey"), "{table_key}");
+    assert_eq!(table_key, key);
+    assert!(from_table == from_setup, "the two keys draw the same image");
+}
