@@ -25,6 +25,7 @@
 //!   [`adapt`] converts what it cannot store (formats, sizes, framebuffer).
 //! - [`profile`]: hardware profiles, one data file per period card, every
 //!   field sourced or marked assumed.
+//! - [`legacy`]: the Direct3D 5/6 states (TEXTUREMAPBLEND, source colour keys).
 //!
 //! Nothing here assumes float arithmetic for the combiner: colours are kept
 //! as Direct3D kept them (`D3DCOLOR` words, 8-bit texels), so an integer
@@ -44,6 +45,7 @@ pub mod format;
 pub mod fvf;
 pub mod half;
 pub mod host_vertex;
+pub mod legacy;
 pub mod multipass;
 pub mod post_cascade;
 pub mod profile;

@@ -187,6 +187,12 @@ fn split(
     if r.fog_enable && (r.fog_table_mode != FogMode::None || r.fog_vertex_mode != FogMode::None) {
         return Err("it fogs (FOGENABLE), which applies once after the whole cascade".to_string());
     }
+    if setup.color_key_test.is_some() {
+        return Err(
+            "it colour-keys stage 0's texture (COLORKEYENABLE), which would cut the first pass only"
+                .to_string(),
+        );
+    }
     if r.specular_enable {
         return Err("it adds specular (SPECULARENABLE) after the whole cascade".to_string());
     }
@@ -277,13 +283,9 @@ fn blended_pass(
     alpha: Option<Arg>,
 ) -> PlannedPass {
     let mut s = StageSetup {
-        stages: std::array::from_fn(Stage::default_for),
         render: setup.render,
-        textures: Default::default(),
-        samplers: Default::default(),
         vertex_format: setup.vertex_format,
-        origins: Default::default(),
-        warnings: Vec::new(),
+        ..StageSetup::default()
     };
     let mut moved = setup.stages[stage];
     moved.color.op = TextureOp::SelectArg1;

@@ -5,6 +5,7 @@
 
 use texstage_model::binding::{Bindings, TextureKind};
 use texstage_model::format::TextureFormat;
+use texstage_model::legacy;
 use texstage_model::scene::{Geometry, PassSpec, Scene};
 use texstage_model::scene_texture::TextureSource;
 use texstage_model::texture::TextureImage;
@@ -162,11 +163,16 @@ fn prepare_pass(scene: &Scene, pass: &PassSpec<'_>) -> Result<PreparedSetup, Ren
         skip_texture_matrices(&mut setup);
     }
     let mut textures: [Option<(TextureImage, TextureKind)>; MAX_STAGES] = Default::default();
+    // Each stage's 2D texture's format, for the period states (`resolve_period_states`).
+    let mut formats: [Option<TextureFormat>; MAX_STAGES] = [None; MAX_STAGES];
+    // The formats the scene names (for validation on a card, below).
     let mut named: [Option<TextureFormat>; MAX_STAGES] = Default::default();
     let setup_name = setup_path.display().to_string();
     for (stage, binding) in setup.textures.iter().enumerate() {
         if let Some(b) = binding {
             textures[stage] = Some((load_texture(&b.path, stage, &setup_name)?, TextureKind::Flat));
+            let alpha = crate::textures::png_has_alpha(&b.path, stage, &setup_name)?;
+            formats[stage] = Some(legacy::png_format(alpha));
         }
     }
     for (stage, source) in pass.texture_sources {
@@ -175,13 +181,69 @@ fn prepare_pass(scene: &Scene, pass: &PassSpec<'_>) -> Result<PreparedSetup, Ren
         let image = texstage_model::binding::bump_view(&setup, *stage, source, image);
         textures[*stage] = Some((image, TextureKind::of_source(source)));
         named[*stage] = source_format(source);
+        formats[*stage] = match source {
+            TextureSource::File { format: Some(f), .. } | TextureSource::Inline { format: f, .. } => Some(*f),
+            TextureSource::File { path, format: None } => {
+                let named_in = scene.file.display().to_string();
+                let alpha = crate::textures::png_has_alpha(&scene.base_dir.join(path), *stage, &named_in)?;
+                Some(legacy::png_format(alpha))
+            }
+            TextureSource::Cube(_) => None,
+        };
     }
+    // A scene entry's colour key overrides the setup's for its stage.
+    for k in pass.texture_color_keys {
+        if let Some(slot) = setup.color_keys.get_mut(k.stage) {
+            *slot = Some(k.key);
+            let state = texstage_model::setup::StateRef::stage(k.stage, "COLORKEY");
+            setup.origins.insert(state, k.location.clone());
+        }
+    }
+    resolve_period_states(&mut setup, &formats)?;
     let mut prepared = PreparedSetup::new(setup, textures);
-    for (format, named) in prepared.formats.iter_mut().zip(named) {
-        if named.is_some() && format.is_some() {
-            *format = named;
+    // What validation on a card reads: a named format as named; a bump
+    // stage's PNG keeps its signed reading (V8U8); any other PNG its
+    // header's format.
+    for stage in 0..MAX_STAGES {
+        let bump = prepared.setup.stages[stage].color.op.is_bump();
+        let chosen = named[stage].or(if bump { None } else { formats[stage] });
+        if let (Some(f), Some(slot)) = (chosen, prepared.formats[stage].as_mut()) {
+            *slot = f;
         }
     }
     prepared.pass = pass.index;
     Ok(prepared)
+}
+
+/// [`resolve_period_states`] for a setup file read alone (`texstage
+/// explain x.tss`): the formats of the PNGs its `SetTexture` calls name,
+/// from their headers; a file that cannot be read counts as unbound.
+pub fn resolve_setup_alone(setup: &mut StageSetup) -> Result<(), RenderError> {
+    let formats = std::array::from_fn(|n| {
+        let binding = setup.textures[n].as_ref()?;
+        let alpha = crate::textures::png_has_alpha(&binding.path, n, "the setup").ok()?;
+        Some(legacy::png_format(alpha))
+    });
+    resolve_period_states(setup, &formats)
+}
+
+/// Resolves what the Direct3D 5/6 states leave to the textures
+/// ([`texstage_model::legacy`]): MODULATE's alpha op from whether stage
+/// 0's texture has alpha, and the colour key the draw tests from stage 0's
+/// texture's format. `formats[n]` is stage n's 2D texture's format (`None`:
+/// nothing bound, or a cube). Called before the textures are bound, so the
+/// key, the reference and the GPU upload all see the resolved stages.
+pub fn resolve_period_states(
+    setup: &mut StageSetup,
+    formats: &[Option<TextureFormat>; MAX_STAGES],
+) -> Result<(), RenderError> {
+    legacy::resolve_texture_map_blend(setup, formats.map(|f| f.is_none_or(legacy::format_has_alpha)));
+    legacy::resolve_color_key(setup, formats).map_err(|(stage, error)| {
+        let at = setup.origin(texstage_model::setup::StateRef::stage(stage, "COLORKEY"));
+        RenderError::ColorKey {
+            file: at.map_or_else(|| "the stage setup".to_string(), ToString::to_string),
+            stage,
+            error,
+        }
+    })
 }

@@ -14,6 +14,7 @@ mod dither;
 mod formats;
 mod harness;
 mod passes;
+mod period;
 mod post_cascade;
 mod random_setups;
 mod readme_images;
