@@ -278,3 +278,51 @@ fn gpu_render_on_a_card_says_what_it_draws_and_adapts() {
     assert!(out.contains("framebuffer A8R8G8B8 -> R5G6B5"), "{out}");
     assert!(out.contains("texture A8R8G8B8 -> A4R4G4B4"), "{out}");
 }
+
+/// The README's contact sheets (`docs/sheets/NAME.png`) are `ci/demo`'s
+/// `compare` output for `scenes/NAME.toml` at 128x128 on every profile,
+/// so they cannot drift from what the code draws (`ci/demo --bless`
+/// refreshes them).
+#[test]
+fn gpu_readme_sheets_are_the_demo_output() {
+    let repo = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let readme = std::fs::read_to_string(repo.join("README.md")).unwrap();
+    let names: Vec<&str> = readme
+        .split("](docs/sheets/")
+        .skip(1)
+        .filter_map(|rest| rest.split_once(".png)").map(|(name, _)| name))
+        .collect();
+    assert!(!names.is_empty(), "the README shows a contact sheet");
+    let dir = scratch("readme_sheets");
+    for name in names {
+        let out = dir.path().join(format!("{name}.png"));
+        let o = texstage(&[
+            "compare",
+            &scene(&format!("{name}.toml")),
+            "--profiles",
+            "all",
+            "--size",
+            "128x128",
+            "-o",
+            out.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let want = image::open(repo.join(format!("docs/sheets/{name}.png")))
+            .unwrap()
+            .into_rgb8();
+        let got = image::open(&out).unwrap().into_rgb8();
+        assert_eq!(want.dimensions(), got.dimensions(), "{name}: size");
+        // One llvmpipe step, as the README pictures allow (readme_images.rs).
+        let max = want
+            .as_raw()
+            .iter()
+            .zip(got.as_raw())
+            .map(|(a, b)| a.abs_diff(*b))
+            .max()
+            .unwrap_or(0);
+        assert!(
+            max <= 1,
+            "{name}: docs/sheets differs by {max}/255: run ci/demo --bless"
+        );
+    }
+}
