@@ -268,7 +268,11 @@ fn prefix_pass(setup: &StageSetup, n: usize) -> PlannedPass {
     PlannedPass {
         setup: s,
         stage_of: (0..n).collect(),
-        how: format!("stages 0-{} drawn", n - 1),
+        how: if n == 1 {
+            "stage 0 drawn".to_string()
+        } else {
+            format!("stages 0-{} drawn", n - 1)
+        },
     }
 }
 

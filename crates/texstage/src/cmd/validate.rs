@@ -107,6 +107,15 @@ fn print_one(a: &Answer) -> Result<()> {
     match &a.draws {
         Ok(d) => {
             say!("  texstage draws: {}", draws_text(d));
+            for (technique, r) in &d.refused {
+                let why = r
+                    .instead
+                    .split_once("texstage cannot split it into passes: ")
+                    .map_or(String::new(), |(_, why)| {
+                        format!("; not split into passes: {why}")
+                    });
+                say!("    technique {technique:?} refused: {}{why}", r.error.name());
+            }
             for note in d.pass_notes.iter().chain(&d.adapted) {
                 say!("    {note}");
             }

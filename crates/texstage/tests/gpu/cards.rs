@@ -75,9 +75,35 @@ fn gpu_three_texture_emboss_in_two_passes_matches_the_one_pass_reference_render(
 }
 
 #[test]
+fn gpu_the_lectures_add_emboss_runs_in_three_passes_on_a_one_texture_card() {
+    let emboss = scene("emboss_add.toml");
+    with_renderer(|r| {
+        let one = plan_on_card(&emboss, &profile::find("reference").unwrap()).unwrap();
+        let one_pass = r.render_passes(&one.scene, &one.passes, 1).unwrap();
+        let neon = plan_on_card(&emboss, &profile::find("neon250").unwrap()).unwrap();
+        assert_eq!(neon.pass_count(), 3, "{:?}", neon.pass_notes);
+        assert!(
+            neon.pass_notes[1].contains("ONE / ONE") && neon.pass_notes[2].contains("DESTCOLOR / SRCCOLOR")
+        );
+        let three = r.render_passes(&neon.scene, &neon.passes, 1).unwrap();
+        let (max, mean) = rgb_difference(&one_pass.rgba8, &three.rgba8);
+        println!("neon250: three passes vs one: max {max}/255, mean {mean:.3}/255");
+        // Two framebuffer roundings before the doubling blend: at most two
+        // steps doubled, plus the blend's own; measured max 2/255.
+        assert!(max <= 5 && mean < 1.0, "max {max}/255, mean {mean}/255");
+    });
+}
+
+#[test]
 fn gpu_every_card_matches_the_cpu_reference_on_the_showcase_scenes() {
     with_renderer(|r| {
-        for name in ["dot3.toml", "emboss.toml", "embm.toml", "dot3_stage1.toml"] {
+        for name in [
+            "dot3.toml",
+            "emboss.toml",
+            "emboss_add.toml",
+            "embm.toml",
+            "dot3_stage1.toml",
+        ] {
             let s = scene(name);
             for p in profile::builtin() {
                 let draw = match plan_on_card(&s, &p) {
