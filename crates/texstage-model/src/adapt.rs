@@ -9,26 +9,6 @@ use crate::format::TextureFormat;
 use crate::profile::Profile;
 use crate::scene::TargetFormat;
 
-/// Whether a format stores alpha (beyond a constant 1).
-pub fn has_alpha(format: TextureFormat) -> bool {
-    use TextureFormat as F;
-    matches!(
-        format,
-        F::A8R8G8B8
-            | F::A1R5G5B5
-            | F::A4R4G4B4
-            | F::A8
-            | F::A8L8
-            | F::A4L4
-            | F::P8
-            | F::Dxt1
-            | F::Dxt2
-            | F::Dxt3
-            | F::Dxt4
-            | F::Dxt5
-    )
-}
-
 /// The format an unsigned texture in `format` is stored in on `profile`:
 /// `format` itself when the card has it; otherwise the first the card has
 /// of a preference list that keeps what the texture holds (alpha, then
@@ -53,7 +33,8 @@ pub fn texture_format(profile: &Profile, format: TextureFormat) -> Option<Textur
         ],
         F::A8L8 | F::A4L4 => &[F::A8L8, F::A8R8G8B8, F::A4R4G4B4, F::A1R5G5B5],
         F::A8 => &[F::A8L8, F::A8R8G8B8, F::A4R4G4B4],
-        f if has_alpha(f) => &[F::A8R8G8B8, F::A4R4G4B4, F::A1R5G5B5],
+        // P8's palette entries carry alpha (peFlags, Direct3D 9).
+        f if crate::legacy::format_has_alpha(f) || f == F::P8 => &[F::A8R8G8B8, F::A4R4G4B4, F::A1R5G5B5],
         _ => &[
             F::X8R8G8B8,
             F::A8R8G8B8,

@@ -76,19 +76,17 @@ impl PreparedSetup {
     /// stacked, `texstage_model::cube::CubeTexture::stacked`) bound.
     pub fn new(setup: StageSetup, textures: [Option<(TextureImage, TextureKind)>; MAX_STAGES]) -> Self {
         let bindings = Bindings::new(&setup, textures);
-        let formats = default_formats(&setup, &bindings);
-        Self {
-            setup,
-            bindings,
-            formats,
-            pass: 0,
-            dither: None,
-        }
+        Self::bound(setup, bindings)
     }
 
     /// A setup with 2D textures only.
     pub fn flat(setup: StageSetup, textures: [Option<TextureImage>; MAX_STAGES]) -> Self {
         let bindings = Bindings::flat(&setup, textures);
+        Self::bound(setup, bindings)
+    }
+
+    /// `setup` with `bindings`, drawing the scene's first pass undithered.
+    fn bound(setup: StageSetup, bindings: Bindings) -> Self {
         let formats = default_formats(&setup, &bindings);
         Self {
             setup,

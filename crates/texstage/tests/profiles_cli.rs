@@ -4,23 +4,9 @@
 //! located error. `gpu_` tests also render.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
-fn texstage(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_texstage"))
-        .args(args)
-        .env("RUST_BACKTRACE", "0")
-        .output()
-        .expect("run texstage")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
+mod common;
+use common::*;
 
 fn scene(name: &str) -> String {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -28,13 +14,6 @@ fn scene(name: &str) -> String {
         .join(name)
         .display()
         .to_string()
-}
-
-fn scratch(name: &str) -> tempfile::TempDir {
-    tempfile::Builder::new()
-        .prefix(name)
-        .tempdir_in(env!("CARGO_TARGET_TMPDIR"))
-        .expect("create scratch dir")
 }
 
 #[test]
