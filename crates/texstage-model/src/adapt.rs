@@ -8,6 +8,7 @@
 use crate::format::TextureFormat;
 use crate::profile::Profile;
 use crate::scene::TargetFormat;
+use crate::texture::TextureImage;
 
 /// The format an unsigned texture in `format` is stored in on `profile`:
 /// `format` itself when the card has it; otherwise the first the card has
@@ -78,6 +79,66 @@ pub fn halvings_to_fit(size: [u32; 2], limit: u32) -> u32 {
     n
 }
 
+/// How many times the longer side of `size` must be halved for the ratio
+/// of the sides to be at most `max_aspect`.
+pub fn halvings_to_aspect(size: [u32; 2], max_aspect: u32) -> u32 {
+    let (mut long, short) = (size[0].max(size[1]), size[0].min(size[1]).max(1));
+    let mut n = 0;
+    while long / short > max_aspect.max(1) {
+        long /= 2;
+        n += 1;
+    }
+    n
+}
+
+/// `image` with its width (`horizontal`) or height halved: each pair of
+/// texels along that axis averaged (RGBA8 rounded to nearest, float-stored
+/// images rounded to f16), an odd last texel left out, as
+/// [`crate::texture::mip_levels`] filters.
+pub fn halve_axis(image: &TextureImage, horizontal: bool) -> TextureImage {
+    let (w, h) = if horizontal {
+        ((image.width / 2).max(1), image.height)
+    } else {
+        (image.width, (image.height / 2).max(1))
+    };
+    let pair = |x: u32, y: u32| {
+        let (a, b) = if horizontal {
+            ((2 * x, y), ((2 * x + 1).min(image.width - 1), y))
+        } else {
+            ((x, 2 * y), (x, (2 * y + 1).min(image.height - 1)))
+        };
+        (a, b)
+    };
+    if image.is_float() {
+        let texels: Vec<[f32; 4]> = (0..h)
+            .flat_map(|y| (0..w).map(move |x| (x, y)))
+            .map(|(x, y)| {
+                let (a, b) = pair(x, y);
+                let (ta, tb) = (
+                    image.texel_f32(a.0, a.1).unwrap_or_default(),
+                    image.texel_f32(b.0, b.1).unwrap_or_default(),
+                );
+                std::array::from_fn(|c| (ta[c] + tb[c]) / 2.0)
+            })
+            .collect();
+        return TextureImage::from_f32(w, h, &texels);
+    }
+    let mut rgba8 = Vec::with_capacity(w as usize * h as usize * 4);
+    for y in 0..h {
+        for x in 0..w {
+            let (a, b) = pair(x, y);
+            let (ta, tb) = (image.texel(a.0, a.1), image.texel(b.0, b.1));
+            rgba8.extend((0..4).map(|c| ((u16::from(ta[c]) + u16::from(tb[c]) + 1) / 2) as u8));
+        }
+    }
+    TextureImage {
+        width: w,
+        height: h,
+        rgba8,
+        rgba16f: Vec::new(),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -112,6 +173,24 @@ mod tests {
             texture_format(&gf, TextureFormat::P8),
             Some(TextureFormat::A8R8G8B8)
         );
+    }
+
+    #[test]
+    fn a_texture_past_the_aspect_limit_loses_detail_along_its_longer_side() {
+        assert_eq!(halvings_to_aspect([256, 8], 8), 2);
+        assert_eq!(halvings_to_aspect([8, 64], 8), 0);
+        let strip = TextureImage {
+            width: 4,
+            height: 1,
+            rgba8: vec![0, 0, 0, 255, 255, 255, 255, 255, 10, 20, 30, 40, 20, 30, 40, 51],
+            rgba16f: Vec::new(),
+        };
+        let half = halve_axis(&strip, true);
+        assert_eq!((half.width, half.height), (2, 1));
+        assert_eq!(half.rgba8, vec![128, 128, 128, 255, 15, 25, 35, 46]);
+        let float = TextureImage::from_f32(1, 2, &[[-1.0, 0.5, 0.0, 1.0], [0.0, 0.5, 1.0, 1.0]]);
+        let f = halve_axis(&float, false);
+        assert_eq!(f.texel_f32(0, 0), Some([-0.5, 0.5, 0.5, 1.0]));
     }
 
     #[test]

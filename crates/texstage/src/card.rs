@@ -197,6 +197,24 @@ fn adapt_draw(draw: &mut CardDraw, profile: &Profile) {
                 ));
                 changed = true;
             }
+            if binding.kind() == TextureKind::Flat {
+                let before = [base.width, base.height];
+                for _ in 0..adapt::halvings_to_aspect(before, profile.max_texture_aspect.value) {
+                    base = adapt::halve_axis(&base, base.width > base.height);
+                }
+                if [base.width, base.height] != before {
+                    draw.adapted.push(format!(
+                        "pass {} stage {stage}: texture {}x{} -> {}x{} (max aspect {})",
+                        n + 1,
+                        before[0],
+                        before[1],
+                        base.width,
+                        base.height,
+                        profile.max_texture_aspect.value
+                    ));
+                    changed = true;
+                }
+            }
             if changed {
                 pass.bindings.0[stage] = Some(binding.rebuilt(base));
             }

@@ -138,3 +138,49 @@ fn gpu_every_card_matches_the_cpu_reference_on_the_showcase_scenes() {
         }
     });
 }
+
+#[test]
+fn gpu_a_card_shrinks_and_converts_what_it_cannot_store_and_the_reference_agrees() {
+    // A 512x16 RGBA gradient: past the Voodoo3's 256 texels and its aspect of 8.
+    let mut png = Vec::new();
+    let img = image::RgbaImage::from_fn(512, 16, |x, y| {
+        image::Rgba([(x / 2) as u8, (y * 16) as u8, 128, 200])
+    });
+    img.write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
+        .unwrap();
+    let setup = "SetTexture(0, \"wide.png\");\nSetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);\n\
+        SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_TEXTURE);\n\
+        SetSamplerState(0, D3DSAMP_MAGFILTER, D3DTEXF_LINEAR);\nSetSamplerState(0, D3DSAMP_MINFILTER, D3DTEXF_LINEAR);\n";
+    let (_dir, s) = crate::harness::scene_in_dir(&[
+        ("scene.toml", b"setup = \"s.tss\"\nsize = [64, 64]\n"),
+        ("s.tss", setup.as_bytes()),
+        ("wide.png", &png),
+    ]);
+    with_renderer(|r| {
+        let v3 = plan_on_card(&s, &profile::find("voodoo3").unwrap()).unwrap();
+        let notes = v3.adapted.join("\n");
+        assert!(notes.contains("texture A8R8G8B8 -> A4R4G4B4"), "{notes}");
+        assert!(
+            notes.contains("512x16 -> 256x8 (MaxTextureWidth/Height = 256)"),
+            "{notes}"
+        );
+        assert!(notes.contains("256x8 -> 64x8 (max aspect 8)"), "{notes}");
+        assert_eq!(v3.passes[0].bindings.get(0).unwrap().extent(), [64, 8]);
+        let out = r.render_passes(&v3.scene, &v3.passes, 1).unwrap();
+        let e = compare_passes_with_reference(&v3.scene, &v3.passes, &out.rgba8).unwrap();
+        println!(
+            "adapted texture on voodoo3: max {:.2}/255 over {} px",
+            e.max, e.compared
+        );
+        // R5G6B5 target: one 5-bit step plus the GPU's rounding, as above
+        // (measured 8.68/255); pixels by the quad's diagonal edge are skipped.
+        assert!(e.compared > 3000 && e.max <= 255.0 / 31.0 + ROUNDING, "{e:?}");
+        let full = plan_on_card(&s, &profile::find("geforce256").unwrap()).unwrap();
+        assert!(full.adapted.is_empty(), "{:?}", full.adapted);
+        let sharp = r.render_passes(&full.scene, &full.passes, 1).unwrap();
+        assert_ne!(
+            sharp.rgba8, out.rgba8,
+            "the Voodoo3's picture is the shrunk, 16-bit one"
+        );
+    });
+}
