@@ -128,7 +128,7 @@ pub fn halve_axis(image: &TextureImage, horizontal: bool) -> TextureImage {
         for x in 0..w {
             let (a, b) = pair(x, y);
             let (ta, tb) = (image.texel(a.0, a.1), image.texel(b.0, b.1));
-            rgba8.extend((0..4).map(|c| ((u16::from(ta[c]) + u16::from(tb[c]) + 1) / 2) as u8));
+            rgba8.extend((0..4).map(|c| (u16::from(ta[c]) + u16::from(tb[c])).div_ceil(2) as u8));
         }
     }
     TextureImage {
