@@ -1,6 +1,7 @@
 //! Combiner arithmetic, behind a trait so that tiers with other number
-//! formats (a bit-exact 8-bit integer tier, later) plug into the same
-//! evaluator.
+//! formats plug into the same evaluator: [`FloatArith`] here, the
+//! quantized tier's [`crate::quantized::QuantizedArith`], a bit-exact
+//! integer tier later.
 //!
 //! A register value [`CombinerArith::V`] always has four lanes (r, g, b, a).
 //! Ops are defined lane-wise on all four lanes; the evaluator keeps the rgb
@@ -19,6 +20,8 @@ use std::fmt::Debug;
 use texstage_model::color::d3dcolor_to_unit;
 use texstage_model::TextureOp;
 
+pub use crate::quantized::Precision;
+
 /// The registers an op may read besides its arguments.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct OpContext<V> {
@@ -33,6 +36,11 @@ pub struct OpContext<V> {
     /// The destination register's value before this stage (what DISABLE and
     /// the bump ops leave in place).
     pub dest: V,
+    /// The card's combiner precision, for the tiers that model it
+    /// ([`crate::quantized::QuantizedArith`] rounds and clamps each op's
+    /// result to it); [`FloatArith`] ignores it and saturates to [0, 1]
+    /// inside each op, as [`Precision::FLOAT`] (the reference card) says.
+    pub precision: Precision,
 }
 
 /// The arithmetic of one tier.
@@ -66,6 +74,14 @@ pub trait CombinerArith {
     /// ARG0). DISABLE, BUMPENVMAP and BUMPENVMAPLUMINANCE return
     /// `ctx.dest` (the evaluator handles their side effects).
     fn apply_op(op: TextureOp, args: [Self::V; 3], ctx: &OpContext<Self::V>) -> Self::V;
+
+    /// CURRENT after the last stage as the post-cascade (specular add,
+    /// fog, alpha test) reads it, unit floats: the float tier hands it on
+    /// as it is ([`CombinerArith::to_unit`]); a tier whose combiners hold
+    /// signed values clamps it to [0, 1] there.
+    fn cascade_output(v: Self::V) -> [f32; 4] {
+        Self::to_unit(v)
+    }
 }
 
 /// The float ("fast") tier: `f32` math, the semantics of DXVK's v3

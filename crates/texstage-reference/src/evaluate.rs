@@ -29,7 +29,7 @@ use texstage_model::{
     MAX_STAGES,
 };
 
-use crate::arith::{CombinerArith, OpContext};
+use crate::arith::{CombinerArith, OpContext, Precision};
 use crate::lod::{sample_levels, Derivatives};
 use crate::texture::{check_image, decode_unorm, SamplerState};
 use crate::trace::{ArgTrace, CombinerOutcome, CombinerTrace, StageTrace, Trace};
@@ -197,19 +197,40 @@ pub fn evaluate_pixel<A: CombinerArith>(
     inputs: &PixelInputs,
     derivatives: Option<&[Derivatives; MAX_STAGES]>,
 ) -> Result<PixelResult, ReferenceError> {
-    let textures = std::array::from_fn(|n| bindings.get(n).map(StageTexture::of));
-    evaluate_stages::<A>(setup, &textures, inputs, derivatives)
+    evaluate_pixel_at::<A>(setup, bindings, inputs, derivatives, &Precision::FLOAT)
 }
 
-/// [`evaluate_pixel`] over the evaluator's own view of each stage's texture.
+/// [`evaluate_pixel`] on a card of combiner precision `precision`
+/// ([`OpContext::precision`]: what the quantized tier rounds and clamps
+/// each op's result to; the float tier ignores it).
+pub fn evaluate_pixel_at<A: CombinerArith>(
+    setup: &StageSetup,
+    bindings: &Bindings,
+    inputs: &PixelInputs,
+    derivatives: Option<&[Derivatives; MAX_STAGES]>,
+    precision: &Precision,
+) -> Result<PixelResult, ReferenceError> {
+    let textures = std::array::from_fn(|n| bindings.get(n).map(StageTexture::of));
+    evaluate_stages::<A>(setup, &textures, inputs, derivatives, precision)
+}
+
+/// [`evaluate_pixel_at`] over the evaluator's own view of each stage's texture.
 pub(crate) fn evaluate_stages<A: CombinerArith>(
     setup: &StageSetup,
     textures: &[Option<StageTexture<'_>>; MAX_STAGES],
     inputs: &PixelInputs,
     derivatives: Option<&[Derivatives; MAX_STAGES]>,
+    precision: &Precision,
 ) -> Result<PixelResult, ReferenceError> {
     let diffuse = A::from_unit(inputs.diffuse);
     let specular = A::from_unit(inputs.specular);
+    // The colours as the tier holds them (the quantized tier's are 8-bit)
+    // are what the post-cascade reads too.
+    let inputs = &PixelInputs {
+        diffuse: A::to_unit(diffuse),
+        specular: A::to_unit(specular),
+        ..*inputs
+    };
     let tfactor = A::from_d3dcolor(setup.render.texture_factor);
     let mut current = diffuse;
     let mut temp = A::from_unit([0.0; 4]);
@@ -303,6 +324,7 @@ pub(crate) fn evaluate_stages<A: CombinerArith>(
             tfactor,
             current: current_in,
             dest,
+            precision: *precision,
         };
 
         // An op that reads TEXTURE with nothing bound runs as SELECTARG1(CURRENT).
@@ -370,7 +392,7 @@ pub(crate) fn evaluate_stages<A: CombinerArith>(
     }
 
     // After the cascade: specular add, fog, alpha test (docs/sources.md d.15).
-    let cascade_output = A::to_unit(current);
+    let cascade_output = A::cascade_output(current);
     let (color, discarded, post) = crate::post::apply(cascade_output, &setup.render, inputs);
     Ok(PixelResult {
         color,

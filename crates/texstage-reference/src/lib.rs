@@ -14,8 +14,9 @@
 //! - [`texture`]: sampling (point/bilinear, five address modes).
 //! - [`lod`]: level of detail: MAG/MIN choice and mip-level selection.
 //! - [`arith`]: the combiner arithmetic behind [`CombinerArith`], with the
-//!   float tier [`FloatArith`]; an integer tier can be added without
-//!   touching the evaluator.
+//!   float tier [`FloatArith`]; [`quantized`]: the quantized tier
+//!   [`QuantizedArith`] (a card's combiner precision, docs/tiers.md);
+//!   [`tier`]: [`ArithTier`], which of them a pass is evaluated with.
 //! - [`evaluate`]: [`evaluate_pixel`], the cascade itself.
 //! - [`post`]: after the cascade (specular add, fog, alpha test), then
 //!   [`blend`] and [`framebuffer`] against the render target.
@@ -90,16 +91,20 @@ pub mod evaluate;
 pub mod frame;
 pub mod lod;
 pub mod post;
+pub mod quantized;
 pub mod texgen;
 pub mod texture;
+pub mod tier;
 pub mod trace;
 
 #[cfg(test)]
 mod tests;
 
-pub use arith::{CombinerArith, FloatArith, OpContext};
-pub use evaluate::{evaluate_pixel, PixelInputs, PixelResult, ReferenceError, UNBOUND_TEXTURE};
+pub use arith::{CombinerArith, FloatArith, OpContext, Precision};
+pub use evaluate::{evaluate_pixel, evaluate_pixel_at, PixelInputs, PixelResult, ReferenceError, UNBOUND_TEXTURE};
 pub use lod::Derivatives;
+pub use quantized::QuantizedArith;
+pub use tier::ArithTier;
 pub use post::{blend, framebuffer, AlphaTestTrace, FogTrace, PostTrace};
 pub use texture::{Address, Filter, MipFilter, SamplerState};
 pub use trace::{ArgTrace, CombinerOutcome, CombinerTrace, StageTrace, Trace};

@@ -137,7 +137,7 @@ pub struct FilterCaps {
 }
 
 /// Where the combiner clamps its values.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum ClampPoint {
     /// After every stage, to the combiner's range.
     PerStage,
@@ -147,7 +147,7 @@ pub enum ClampPoint {
 
 /// The combiner's arithmetic: fixed point of `bits` bits (sign included
 /// where `range_min` < 0) spanning `[range_min, range_max]`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub struct CombinerPrecision {
     /// Bits per channel, the sign bit included.
     pub bits: u8,

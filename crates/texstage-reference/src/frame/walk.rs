@@ -22,7 +22,7 @@ use texstage_model::scene::TargetFormat;
 use texstage_model::{Bindings, RenderState, StageSetup};
 
 use super::raster::Sample;
-use crate::{evaluate_pixel, FloatArith, PixelResult, ReferenceError};
+use crate::{ArithTier, PixelResult, ReferenceError};
 
 /// What the reference needs to draw one pass.
 #[derive(Debug, Clone, Copy)]
@@ -35,12 +35,14 @@ pub struct PassInput<'a> {
     /// The pass's interpolants at every pixel (row-major; `None` where it
     /// covers nothing).
     pub samples: &'a [Option<Sample>],
+    /// The arithmetic the pass is evaluated with (the tier it is drawn at).
+    pub tier: ArithTier,
 }
 
 impl PassInput<'_> {
     /// The cascade and post-cascade of this pass at `sample`.
     pub fn evaluate(&self, sample: &Sample) -> Result<PixelResult, ReferenceError> {
-        evaluate_pixel::<FloatArith>(
+        self.tier.evaluate_pixel(
             self.setup,
             self.bindings,
             &sample.inputs,
@@ -220,6 +222,7 @@ mod tests {
             setup,
             bindings: UNBOUND,
             samples,
+            tier: ArithTier::Float,
         }
     }
 

@@ -12,6 +12,7 @@
 mod legacy;
 mod ops;
 mod props;
+mod quantized;
 mod semantics;
 
 use texstage_model::stage::Combiner;
@@ -130,7 +131,7 @@ pub(crate) fn evaluate_2d(
             sampler: samplers[n],
         })
     });
-    evaluate_stages::<FloatArith>(setup, &stages, inputs, None)
+    evaluate_stages::<FloatArith>(setup, &stages, inputs, None, &crate::Precision::FLOAT)
 }
 
 /// Asserts `got` is within 1e-5 of `want`, lane by lane.

@@ -1,0 +1,42 @@
+//! Which arithmetic the reference evaluates a pass with, chosen at run
+//! time (a pass drawn at a tier on a card): the float tier, or the
+//! quantized tier at the card's combiner precision (docs/tiers.md).
+
+use texstage_model::profile::CombinerPrecision;
+use texstage_model::{Bindings, StageSetup, MAX_STAGES};
+
+use crate::evaluate::evaluate_pixel_at;
+use crate::{Derivatives, FloatArith, PixelInputs, PixelResult, Precision, QuantizedArith, ReferenceError};
+
+/// A tier of the reference, with what it needs to know of the card.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum ArithTier {
+    /// [`FloatArith`]: f32, saturated inside each op.
+    #[default]
+    Float,
+    /// [`QuantizedArith`] at a card's precision.
+    Quantized(Precision),
+}
+
+impl ArithTier {
+    /// The quantized tier on a card whose combiners are `c`.
+    pub fn quantized(c: &CombinerPrecision) -> Self {
+        ArithTier::Quantized(Precision::of(c))
+    }
+
+    /// [`crate::evaluate_pixel`] with this tier's arithmetic.
+    pub fn evaluate_pixel(
+        &self,
+        setup: &StageSetup,
+        bindings: &Bindings,
+        inputs: &PixelInputs,
+        derivatives: Option<&[Derivatives; MAX_STAGES]>,
+    ) -> Result<PixelResult, ReferenceError> {
+        match self {
+            ArithTier::Float => {
+                evaluate_pixel_at::<FloatArith>(setup, bindings, inputs, derivatives, &Precision::FLOAT)
+            }
+            ArithTier::Quantized(p) => evaluate_pixel_at::<QuantizedArith>(setup, bindings, inputs, derivatives, p),
+        }
+    }
+}
