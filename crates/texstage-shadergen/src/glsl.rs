@@ -11,7 +11,7 @@ use texstage_model::stage::{Arg, ArgSource, ResultTarget, TextureOp};
 use texstage_model::texgen::TexGen;
 
 use crate::interface::{SamplerSlot, ShaderInterface, UniformSlot, VertexInput, UNIFORM_BINDING};
-use crate::key::{KeyCombiner, KeyStage, ShaderKey, StageTexture};
+use crate::key::{KeyCombiner, KeyStage, ShaderKey, StageTexture, Tier};
 use crate::GenError;
 
 /// Generated GLSL sources and their interface.
@@ -69,7 +69,23 @@ impl<'k> Writer<'k> {
 
     fn varying(&mut self, input: VertexInput) -> String {
         self.needs.varyings.insert(input);
-        input.varying()
+        match input {
+            // The quantized tier's colour interpolators are 8-bit.
+            VertexInput::Diffuse | VertexInput::Specular if self.quantized() => {
+                format!("tsq_in8({})", input.varying())
+            }
+            _ => input.varying(),
+        }
+    }
+
+    fn quantized(&self) -> bool {
+        matches!(self.key.tier, Tier::Quantized(_))
+    }
+
+    /// The name of the tier's function for `op` (`ts_add`, `tsq_add`).
+    fn op_fn(&self, op: &str) -> String {
+        let prefix = if self.quantized() { "tsq_" } else { "ts_" };
+        format!("{prefix}{op}")
     }
 
     fn source(&mut self, stage: &KeyStage, source: ArgSource) -> String {
@@ -120,7 +136,7 @@ impl<'k> Writer<'k> {
         let args = args.join(", ");
         let blend_alpha = |w: &mut Self, src: ArgSource| {
             let s = w.source(stage, src);
-            format!("ts_blend({args}, {s}.a)")
+            format!("{}({args}, {s}.a)", w.op_fn("blend"))
         };
         Ok(match c.op {
             TextureOp::BlendDiffuseAlpha => blend_alpha(self, ArgSource::Diffuse),
@@ -129,15 +145,15 @@ impl<'k> Writer<'k> {
             TextureOp::BlendCurrentAlpha => blend_alpha(self, ArgSource::Current),
             TextureOp::BlendTextureAlphaPm => {
                 let t = self.source(stage, ArgSource::Texture);
-                format!("ts_blendpm({args}, {t}.a)")
+                format!("{}({args}, {t}.a)", self.op_fn("blendpm"))
             }
             // PREMODULATE outputs ARG1; the next stage's CURRENT reads are
             // modulated by its texture (see `stage`).
-            TextureOp::PreModulate => format!("ts_selectarg1({args})"),
+            TextureOp::PreModulate => format!("{}({args})", self.op_fn("selectarg1")),
             TextureOp::Disable | TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance => {
                 unreachable!("handled by the stage writer")
             }
-            op => format!("ts_{}({args})", op.d3d_name().to_ascii_lowercase()),
+            op => format!("{}({args})", self.op_fn(&op.d3d_name().to_ascii_lowercase())),
         })
     }
 
@@ -165,6 +181,12 @@ impl<'k> Writer<'k> {
                     _ => uv,
                 };
                 let _ = writeln!(self.body, "    vec4 t{n} = texture(ts_tex{n}, {coord});");
+                // The quantized tier's texture unit hands 8 bits on, after
+                // the colour key's test of the sample as stored; a bump
+                // stage's texel only moves the next stage's coordinates.
+                if self.quantized() && !st.color.op.is_bump() && !(n == 0 && self.key.color_key) {
+                    let _ = writeln!(self.body, "    t{n} = tsq_in8(t{n});");
+                }
                 if let Some((prev, true)) = bump {
                     let l = self.uniform(UniformSlot::BumpEnvLuminance(prev));
                     let _ = writeln!(self.body, "    t{n} *= ts_bump_luminance(t{prev}, {l});");
@@ -241,15 +263,24 @@ impl<'k> Writer<'k> {
                 self.body,
                 "    if (all(greaterThanEqual(t0, {lo})) && all(lessThan(t0, {hi}))) discard; // source colour key"
             );
+            if self.quantized() && matches!(st.texture, StageTexture::Bound { .. }) {
+                let _ = writeln!(self.body, "    t0 = tsq_in8(t0);");
+            }
         }
         let (rgb, alpha) = st.premodulated;
         if rgb || alpha {
             {
                 self.read_current();
                 let t = format!("t{n}");
+                // The quantized tier's product is unrounded: the op reading it rounds.
+                let product = if self.quantized() {
+                    format!("(cur * {t})")
+                } else {
+                    format!("ts_modulate(cur, {t})")
+                };
                 let pick = |on: bool, lanes: &str| {
                     if on {
-                        format!("ts_modulate(cur, {t}).{lanes}")
+                        format!("{product}.{lanes}")
                     } else {
                         format!("cur.{lanes}")
                     }
@@ -366,6 +397,10 @@ pub fn generate(key: &ShaderKey) -> Result<GeneratedGlsl, GenError> {
         w.stage(i, st)?;
     }
     w.read_current();
+    if w.quantized() {
+        // The final combiner reads [0, 1] (docs/tiers.md).
+        let _ = writeln!(w.body, "    cur = tsq_output(cur);");
+    }
     w.post_cascade();
     if let Some(d) = &key.dither {
         w.body.push_str(&d.glsl());
@@ -385,6 +420,9 @@ fn assemble(key: &ShaderKey, needs: Needs, body: String) -> GeneratedGlsl {
         "#version 450\n#extension GL_GOOGLE_include_directive : require"
     );
     let _ = writeln!(fs, "// texstage generated fragment shader\n// key: {key}");
+    if let Tier::Quantized(p) = key.tier {
+        fs.push_str(&crate::quantized::defines(&p));
+    }
     let _ = writeln!(fs, "#include \"{}\"\n", key.tier.helper_library());
     let mut vs = String::new();
     let _ = writeln!(
@@ -500,7 +538,9 @@ fn assemble(key: &ShaderKey, needs: Needs, body: String) -> GeneratedGlsl {
         );
     }
     let _ = writeln!(fs, "layout(location = 0) out vec4 o_color;\n\nvoid main() {{");
-    if needs.initial_current {
+    if needs.initial_current && matches!(key.tier, Tier::Quantized(_)) {
+        let _ = writeln!(fs, "    vec4 cur = tsq_in8(v_diffuse);");
+    } else if needs.initial_current {
         let _ = writeln!(fs, "    vec4 cur = v_diffuse;");
     } else {
         let _ = writeln!(fs, "    vec4 cur;");

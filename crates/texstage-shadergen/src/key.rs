@@ -18,12 +18,53 @@ use texstage_model::stage::{Arg, ArgSource, Combiner, ResultTarget, TextureOp};
 use texstage_model::texgen::TexGen;
 use texstage_model::{Stage, StageKinds, StageSetup, TextureKind};
 
-/// The precision tier a shader is generated for.
+/// The precision tier a shader is generated for (docs/tiers.md).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum Tier {
     /// Float maths in the shader; the RGBA8 target quantises once at the end.
     #[default]
     Fast,
+    /// Every op's result rounded to the card's combiner precision and
+    /// clamped to its range, inputs rounded to 8 bits
+    /// ([`crate::quantized`]). The key carries the precision (two cards of
+    /// the same precision share a shader).
+    Quantized(texstage_model::profile::CombinerPrecision),
+}
+
+/// A tier as the command line names it, before a card gives its precision.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum TierKind {
+    /// [`Tier::Fast`].
+    #[default]
+    Fast,
+    /// [`Tier::Quantized`].
+    Quantized,
+}
+
+impl TierKind {
+    /// Every tier, in order of cost.
+    pub const ALL: [TierKind; 2] = [TierKind::Fast, TierKind::Quantized];
+
+    /// The tier's name on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            TierKind::Fast => "fast",
+            TierKind::Quantized => "quantized",
+        }
+    }
+
+    /// The tier named `name`, if any.
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|k| k.name() == name)
+    }
+
+    /// This tier on a card whose combiners are `precision`.
+    pub fn on(self, precision: &texstage_model::profile::CombinerPrecision) -> Tier {
+        match self {
+            TierKind::Fast => Tier::Fast,
+            TierKind::Quantized => Tier::Quantized(*precision),
+        }
+    }
 }
 
 impl Tier {
@@ -31,13 +72,40 @@ impl Tier {
     pub fn helper_library(self) -> &'static str {
         match self {
             Tier::Fast => "texstage_fast.glsl",
+            Tier::Quantized(_) => "texstage_quantized.glsl",
         }
     }
 
     /// The tier's name on the command line.
     pub fn name(self) -> &'static str {
+        self.kind().name()
+    }
+
+    /// The tier without its precision.
+    pub fn kind(self) -> TierKind {
         match self {
-            Tier::Fast => "fast",
+            Tier::Fast => TierKind::Fast,
+            Tier::Quantized(_) => TierKind::Quantized,
+        }
+    }
+}
+
+impl fmt::Display for Tier {
+    /// `fast`, or `quantized(9 bits [-1, 1] per_stage)`.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Tier::Fast => f.write_str("fast"),
+            Tier::Quantized(p) => {
+                let clamp = match p.clamp {
+                    texstage_model::profile::ClampPoint::PerStage => "per_stage",
+                    texstage_model::profile::ClampPoint::Final => "final",
+                };
+                write!(
+                    f,
+                    "quantized({} bits [{}, {}] {clamp})",
+                    p.bits, p.range_min, p.range_max
+                )
+            }
         }
     }
 }
@@ -411,7 +479,7 @@ impl ShaderKey {
 
 impl fmt::Display for ShaderKey {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "tier={}", self.tier.name())?;
+        write!(f, "tier={}", self.tier)?;
         for st in &self.stages {
             write!(f, " | s{}: {}", st.index, combiner_text(&st.color))?;
             match &st.alpha {

@@ -17,6 +17,7 @@ pub mod glsl;
 pub mod interface;
 pub mod key;
 pub mod post;
+pub mod quantized;
 pub mod report;
 pub mod spirv;
 
@@ -25,7 +26,7 @@ use std::time::Instant;
 pub use dither::KeyDither;
 pub use glsl::GeneratedGlsl;
 pub use interface::{SamplerSlot, ShaderInput, ShaderInterface, UniformSlot, VertexInput};
-pub use key::{ShaderKey, Tier};
+pub use key::{ShaderKey, Tier, TierKind};
 pub use post::PostKey;
 pub use report::{dropped_state, modelled_stages, spirv_instruction_count, Dropped};
 use texstage_model::{StageKinds, StageSetup, MAX_STAGES};

@@ -11,10 +11,16 @@ use glslang::{
 use crate::GenError;
 
 /// The helper libraries generated shaders may include, by file name.
-pub const HELPER_LIBRARIES: &[(&str, &str)] = &[(
-    "texstage_fast.glsl",
-    include_str!("../../../shaders/texstage_fast.glsl"),
-)];
+pub const HELPER_LIBRARIES: &[(&str, &str)] = &[
+    (
+        "texstage_fast.glsl",
+        include_str!("../../../shaders/texstage_fast.glsl"),
+    ),
+    (
+        "texstage_quantized.glsl",
+        include_str!("../../../shaders/texstage_quantized.glsl"),
+    ),
+];
 
 /// Which pipeline stage a source is for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
