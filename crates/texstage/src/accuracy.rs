@@ -113,6 +113,7 @@ impl<'p> PassReference<'p> {
             setup: &self.draw.setup,
             bindings: &self.prepared.bindings,
             samples,
+            tier: self.prepared.reference_tier(),
         }
     }
 }

@@ -16,6 +16,8 @@ use texstage_model::texture::{mip_levels, TextureImage};
 use texstage_model::validate_device::Refusal;
 use texstage_model::MAX_STAGES;
 
+use texstage_shadergen::{Tier, TierKind};
+
 use crate::error::RenderError;
 use crate::prepare::{prepare_passes, PreparedSetup};
 
@@ -74,8 +76,23 @@ fn refusal_list(refused: &[(String, Refusal)]) -> String {
         + "\n  help: add a [[fallback]] technique the card can run (docs/scene-format.md, \"Fallback techniques\")"
 }
 
-/// The first technique of `scene` that `profile` runs, adapted to it.
+/// The first technique of `scene` that `profile` runs, adapted to it, at the fast tier.
 pub fn plan_on_card(scene: &Scene, profile: &Profile) -> Result<CardDraw, CardError> {
+    plan_on_card_at(scene, profile, TierKind::Fast)
+}
+
+/// [`plan_on_card`] with every pass drawn at `tier` with the card's
+/// combiner precision ([`PreparedSetup::tier`]; docs/tiers.md).
+pub fn plan_on_card_at(scene: &Scene, profile: &Profile, tier: TierKind) -> Result<CardDraw, CardError> {
+    let mut draw = plan_fast(scene, profile)?;
+    draw.passes = std::mem::take(&mut draw.passes)
+        .into_iter()
+        .map(|p| p.at_tier(tier, &profile.combiner.value))
+        .collect();
+    Ok(draw)
+}
+
+fn plan_fast(scene: &Scene, profile: &Profile) -> Result<CardDraw, CardError> {
     let mut refused = Vec::new();
     for (n, technique) in scene.techniques().into_iter().enumerate() {
         let prepared = prepare_passes(&technique)?;
@@ -132,6 +149,7 @@ fn plan_technique(
                 formats,
                 pass: p.pass,
                 dither: profile.dither.value.clone(),
+                tier: Tier::Fast,
             });
         }
     }

@@ -89,6 +89,22 @@ impl ProfileArgs {
     }
 }
 
+#[derive(clap::Args)]
+struct TierArgs {
+    /// Precision tier (docs/tiers.md): `fast` (float), or `quantized` (every
+    /// stage rounded to the card's combiner precision and clamped to its
+    /// range; without --profile, the `reference` profile's float precision).
+    #[arg(long, default_value = "fast", value_parser = ["fast", "quantized"])]
+    tier: String,
+}
+
+impl TierArgs {
+    fn kind(&self) -> texstage_shadergen::TierKind {
+        texstage_shadergen::TierKind::from_name(&self.tier)
+            .unwrap_or_else(|| unreachable!("clap admits only tier names"))
+    }
+}
+
 /// `--profiles A,B,C` or `all`.
 fn parse_profile_list(s: &str) -> Result<Vec<texstage_model::profile::Profile>> {
     if s.trim().eq_ignore_ascii_case("all") {
@@ -183,6 +199,8 @@ enum Command {
         #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=10000))]
         frames: u32,
         #[command(flatten)]
+        tier: TierArgs,
+        #[command(flatten)]
         profile: ProfileArgs,
         #[command(flatten)]
         device: DeviceArgs,
@@ -203,6 +221,8 @@ enum Command {
         /// captured interpolants (the default).
         #[arg(long)]
         cpu_interpolants: bool,
+        #[command(flatten)]
+        tier: TierArgs,
         #[command(flatten)]
         profile: ProfileArgs,
         #[command(flatten)]
@@ -242,9 +262,8 @@ enum Command {
     Explain {
         /// A scene (.toml) or stage-setup (.tss) file.
         file: PathBuf,
-        /// Precision tier.
-        #[arg(long, default_value = "fast", value_parser = ["fast"])]
-        tier: String,
+        #[command(flatten)]
+        tier: TierArgs,
         /// Also print the SPIR-V disassembly (needs `spirv-dis` from spirv-tools).
         #[arg(long)]
         spirv: bool,
@@ -286,6 +305,7 @@ fn run(cli: Cli) -> Result<()> {
             force,
             alpha,
             frames,
+            tier,
             profile,
             device,
         } => {
@@ -302,6 +322,7 @@ fn run(cli: Cli) -> Result<()> {
                 frames,
                 channels,
                 profile: profile.as_ref(),
+                tier: tier.kind(),
             };
             cmd::render::render(&scene, &request, &device)
         }
@@ -366,15 +387,23 @@ fn run(cli: Cli) -> Result<()> {
             scene,
             pixel,
             cpu_interpolants,
+            tier,
             profile,
             device,
-        } => cmd::trace::trace(&scene, pixel, cpu_interpolants, profile.load()?.as_ref(), &device),
+        } => cmd::trace::trace(
+            &scene,
+            pixel,
+            cpu_interpolants,
+            profile.load()?.as_ref(),
+            tier.kind(),
+            &device,
+        ),
         Command::Explain {
             file,
-            tier: _,
+            tier,
             spirv,
             profile,
-        } => cmd::explain::explain(&file, spirv, profile.load()?.as_ref()),
+        } => cmd::explain::explain(&file, spirv, profile.load()?.as_ref(), tier.kind()),
     }
 }
 

@@ -5,6 +5,9 @@
 
 use texstage_model::binding::{Bindings, TextureKind};
 use texstage_model::format::TextureFormat;
+use texstage_model::profile::CombinerPrecision;
+use texstage_reference::ArithTier;
+use texstage_shadergen::{Tier, TierKind};
 use texstage_model::legacy;
 use texstage_model::scene::{Geometry, PassSpec, Scene};
 use texstage_model::scene_texture::TextureSource;
@@ -69,6 +72,12 @@ pub struct PreparedSetup {
     /// DITHERENABLE and the target has fewer than 8 bits
     /// (`texstage_reference::dither`); `None` without a profile.
     pub dither: Option<texstage_model::profile::DitherPattern>,
+    /// The precision tier the pass is drawn at, with the card's precision
+    /// where the tier needs it (docs/tiers.md): what the GPU's shader key
+    /// and the reference's arithmetic ([`PreparedSetup::reference_tier`])
+    /// both read. [`Tier::Fast`] unless [`crate::card::plan_on_card_at`]
+    /// or [`PreparedSetup::at_tier`] asks for another.
+    pub tier: Tier,
 }
 
 impl PreparedSetup {
@@ -94,6 +103,24 @@ impl PreparedSetup {
             formats,
             pass: 0,
             dither: None,
+            tier: Tier::Fast,
+        }
+    }
+
+    /// The pass drawn at `kind` with the combiner precision `precision`
+    /// (a card's, or the `reference` profile's without one).
+    pub fn at_tier(self, kind: TierKind, precision: &CombinerPrecision) -> Self {
+        Self {
+            tier: kind.on(precision),
+            ..self
+        }
+    }
+
+    /// The reference's arithmetic for this pass's tier.
+    pub fn reference_tier(&self) -> ArithTier {
+        match self.tier {
+            Tier::Fast => ArithTier::Float,
+            Tier::Quantized(p) => ArithTier::quantized(&p),
         }
     }
 

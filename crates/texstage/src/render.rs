@@ -128,6 +128,8 @@ pub struct Rendered {
 pub struct Renderer {
     ctx: vk::Context,
     pipelines: HashMap<PipelineKey, CachedPipeline>,
+    /// The generator's options; each draw's tier is its pass's own
+    /// ([`PreparedSetup::tier`]), whatever `options.tier` says.
     options: Options,
     shaders: ShaderCache,
     /// The pipeline cache's load event (the shader cache keeps its own).
@@ -318,7 +320,10 @@ impl Renderer {
             desc.options.dither,
             desc.options.format,
         );
-        let key = texstage_shadergen::key_of(&prepared.setup, &prepared.bindings.kinds(), &self.options)
+        // The pass's own tier (fast unless a card asked for another).
+        let mut options = self.options;
+        options.tier = prepared.tier;
+        let key = texstage_shadergen::key_of(&prepared.setup, &prepared.bindings.kinds(), &options)
             .map_err(located)?
             .with_dither(dither);
         let pipeline_key = PipelineKey {

@@ -9,6 +9,7 @@ pub(crate) fn explain(
     file: &Path,
     spirv: bool,
     profile: Option<&texstage_model::profile::Profile>,
+    tier: texstage_shadergen::TierKind,
 ) -> Result<()> {
     if let Some(p) = profile {
         if file.extension().is_none_or(|e| e != "toml") {
@@ -17,13 +18,13 @@ pub(crate) fn explain(
                 file.display()
             );
         }
-        let (_, passes, card_lines) = crate::cmd::prepare_on(Scene::load(file)?, Some(p))?;
+        let (_, passes, card_lines) = crate::cmd::prepare_at(Scene::load(file)?, Some(p), tier)?;
         for line in &card_lines {
             say!("{line}");
         }
         for (n, prepared) in passes.iter().enumerate() {
             say!("\n=== pass {} of {} ===", n + 1, passes.len());
-            explain_setup(file, &prepared.setup, prepared.bindings.kinds(), spirv)?;
+            explain_setup(file, &prepared.setup, prepared.bindings.kinds(), prepared.tier, spirv)?;
         }
         return Ok(());
     }
@@ -39,20 +40,24 @@ pub(crate) fn explain(
         let kinds = texstage_model::binding::declared_kinds(&setup, &[]);
         (setup, kinds)
     };
-    explain_setup(file, &setup, kinds, spirv)
+    // Without a card, the `reference` profile's precision (docs/tiers.md).
+    let precision = texstage_model::profile::find("reference")?.combiner.value;
+    explain_setup(file, &setup, kinds, tier.on(&precision), spirv)
 }
 
 fn explain_setup(
     file: &Path,
     setup: &texstage_model::StageSetup,
     kinds: texstage_model::StageKinds,
+    tier: texstage_shadergen::Tier,
     spirv: bool,
 ) -> Result<()> {
     for w in &setup.warnings {
         eprintln!("{w}");
     }
     let cannot = || format!("{}: cannot generate a shader", file.display());
-    let key = texstage_shadergen::key_of(setup, &kinds, &Default::default()).with_context(cannot)?;
+    let options = texstage_shadergen::Options { tier };
+    let key = texstage_shadergen::key_of(setup, &kinds, &options).with_context(cannot)?;
     let fetched = texstage::shader_cache::ShaderCache::new(None)
         .get(&key.clone().into())
         .with_context(cannot)?;

@@ -14,6 +14,7 @@ use anyhow::Result;
 use texstage::render::PreparedSetup;
 use texstage_model::profile::Profile;
 use texstage_model::scene::Scene;
+use texstage_shadergen::TierKind;
 
 /// The scene's passes as drawn: as written without a profile; on a card,
 /// the technique it runs, its passes and adapted textures (with a line on
@@ -22,11 +23,26 @@ pub(crate) fn prepare_on(
     scene: Scene,
     profile: Option<&Profile>,
 ) -> Result<(Scene, Vec<PreparedSetup>, Vec<String>)> {
+    prepare_at(scene, profile, TierKind::Fast)
+}
+
+/// [`prepare_on`] with every pass drawn at `tier` (docs/tiers.md): at the
+/// card's combiner precision, or without a card at the `reference`
+/// profile's (float: the quantized tier then draws as the fast one).
+pub(crate) fn prepare_at(
+    scene: Scene,
+    profile: Option<&Profile>,
+    tier: TierKind,
+) -> Result<(Scene, Vec<PreparedSetup>, Vec<String>)> {
     let Some(p) = profile else {
-        let passes = texstage::render::prepare_passes(&scene)?;
+        let precision = texstage_model::profile::find("reference")?.combiner.value;
+        let passes = texstage::render::prepare_passes(&scene)?
+            .into_iter()
+            .map(|pass| pass.at_tier(tier, &precision))
+            .collect();
         return Ok((scene, passes, Vec::new()));
     };
-    let draw = texstage::card::plan_on_card(&scene, p)?;
+    let draw = texstage::card::plan_on_card_at(&scene, p, tier)?;
     let mut lines = vec![format!(
         "{} on {}: {}",
         scene.file.display(),

@@ -16,6 +16,7 @@ pub(crate) struct RenderRequest<'a> {
     pub frames: u32,
     pub channels: PngChannels,
     pub profile: Option<&'a texstage_model::profile::Profile>,
+    pub tier: texstage_shadergen::TierKind,
 }
 
 pub(crate) fn render(scene_path: &Path, request: &RenderRequest<'_>, device: &DeviceArgs) -> Result<()> {
@@ -26,6 +27,7 @@ pub(crate) fn render(scene_path: &Path, request: &RenderRequest<'_>, device: &De
         frames,
         channels,
         profile,
+        tier,
     } = *request;
     if output.exists() && !force {
         bail!("{}: already exists; pass --force to replace it", output.display());
@@ -45,7 +47,7 @@ pub(crate) fn render(scene_path: &Path, request: &RenderRequest<'_>, device: &De
     let mut renderer = device.renderer()?;
     // One prepare for the draw and the warnings of every pass; on a card,
     // the technique it runs, its passes and its adapted textures.
-    let (scene, passes, card_lines) = crate::cmd::prepare_on(scene, profile)?;
+    let (scene, passes, card_lines) = crate::cmd::prepare_at(scene, profile, tier)?;
     for line in &card_lines {
         say!("{line}");
     }
@@ -93,7 +95,7 @@ pub(crate) fn render(scene_path: &Path, request: &RenderRequest<'_>, device: &De
         output.display(),
         out.width,
         out.height,
-        out.key.tier.name(),
+        out.key.tier,
         renderer.device_info().name,
         out.compile_ms,
         out.pipeline_ms,

@@ -13,6 +13,7 @@ pub(crate) fn trace(
     pixel: [u32; 2],
     cpu_interpolants: bool,
     profile: Option<&texstage_model::profile::Profile>,
+    tier: texstage_shadergen::TierKind,
     device: &DeviceArgs,
 ) -> Result<()> {
     let scene = Scene::load(scene_path)?;
@@ -24,7 +25,7 @@ pub(crate) fn trace(
             scene.size[1]
         );
     }
-    let (scene, passes, card_lines) = crate::cmd::prepare_on(scene, profile)?;
+    let (scene, passes, card_lines) = crate::cmd::prepare_at(scene, profile, tier)?;
     for line in &card_lines {
         say!("{line}");
     }

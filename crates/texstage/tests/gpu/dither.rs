@@ -100,6 +100,7 @@ fn reference_levels(prepared: &PreparedSetup, dither: Option<&DitherPattern>) ->
         setup: &setup,
         bindings: &prepared.bindings,
         samples: &samples,
+        tier: prepared.reference_tier(),
     }];
     let bits = TargetFormat::R5G6B5.bits();
     let frame = Frame::new(&passes, [0.0; 4], TargetFormat::R5G6B5).with_dither(dither, SIZE[0]);

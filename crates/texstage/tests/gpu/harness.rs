@@ -360,6 +360,7 @@ pub fn render_and_compare_framebuffer(
         setup: &setup,
         bindings: &prepared.bindings,
         samples: &samples,
+        tier: prepared.reference_tier(),
     };
     let passes = [pass];
     let frame = texstage_reference::frame::Frame::new(&passes, clear, TargetFormat::A8R8G8B8);
