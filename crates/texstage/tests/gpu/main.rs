@@ -26,6 +26,7 @@ mod semantics;
 mod shader_cache;
 mod texcoords;
 mod texgen;
+mod tiers;
 mod textured;
 mod unbound;
 mod vertices;
