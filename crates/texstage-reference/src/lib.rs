@@ -101,10 +101,12 @@ pub mod trace;
 mod tests;
 
 pub use arith::{CombinerArith, FloatArith, OpContext, Precision};
-pub use evaluate::{evaluate_pixel, evaluate_pixel_at, PixelInputs, PixelResult, ReferenceError, UNBOUND_TEXTURE};
+pub use evaluate::{
+    evaluate_pixel, evaluate_pixel_at, PixelInputs, PixelResult, ReferenceError, UNBOUND_TEXTURE,
+};
 pub use lod::Derivatives;
-pub use quantized::QuantizedArith;
-pub use tier::ArithTier;
 pub use post::{blend, framebuffer, AlphaTestTrace, FogTrace, PostTrace};
+pub use quantized::QuantizedArith;
 pub use texture::{Address, Filter, MipFilter, SamplerState};
+pub use tier::ArithTier;
 pub use trace::{ArgTrace, CombinerOutcome, CombinerTrace, StageTrace, Trace};

@@ -80,7 +80,11 @@ impl Precision {
         if x.is_nan() {
             return 0.0;
         }
-        let x = if self.per_stage { x.clamp(self.lo, self.hi) } else { x };
+        let x = if self.per_stage {
+            x.clamp(self.lo, self.hi)
+        } else {
+            x
+        };
         match self.steps {
             Some(s) => round_to(x, s),
             None => x,

@@ -36,7 +36,9 @@ impl ArithTier {
             ArithTier::Float => {
                 evaluate_pixel_at::<FloatArith>(setup, bindings, inputs, derivatives, &Precision::FLOAT)
             }
-            ArithTier::Quantized(p) => evaluate_pixel_at::<QuantizedArith>(setup, bindings, inputs, derivatives, p),
+            ArithTier::Quantized(p) => {
+                evaluate_pixel_at::<QuantizedArith>(setup, bindings, inputs, derivatives, p)
+            }
         }
     }
 }

@@ -35,7 +35,11 @@ pub fn defines(p: &CombinerPrecision) -> String {
     let _ = writeln!(s, "#define TS_Q_ROUND {}", u8::from(steps.is_some()));
     let _ = writeln!(s, "#define TS_Q_STEPS {n:?}");
     let _ = writeln!(s, "#define TS_Q_STEP {:?}", 1.0 / n);
-    let _ = writeln!(s, "#define TS_Q_CLAMP {}", u8::from(p.clamp == ClampPoint::PerStage));
+    let _ = writeln!(
+        s,
+        "#define TS_Q_CLAMP {}",
+        u8::from(p.clamp == ClampPoint::PerStage)
+    );
     let _ = writeln!(s, "#define TS_Q_LO {:?}", f32::from(p.range_min));
     let _ = writeln!(s, "#define TS_Q_HI {:?}", f32::from(p.range_max));
     s

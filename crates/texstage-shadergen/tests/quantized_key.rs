@@ -31,7 +31,10 @@ fn the_fast_key_is_unchanged_and_the_quantized_key_carries_the_precision() {
     let s = signed_chain();
     let fast = ShaderKey::new(&s, &BOUND, Tier::Fast);
     assert_eq!(TierKind::Fast.on(&precision("geforce256")), Tier::Fast);
-    assert!(fast.to_string().starts_with("tier=fast | s0: ADDSIGNED"), "{fast}");
+    assert!(
+        fast.to_string().starts_with("tier=fast | s0: ADDSIGNED"),
+        "{fast}"
+    );
     let at = |card: &str| ShaderKey::new(&s, &BOUND, TierKind::Quantized.on(&precision(card)));
     let (gf, tnt, r8500) = (at("geforce256"), at("riva_tnt2"), at("radeon8500"));
     assert_ne!(gf, fast);
@@ -39,7 +42,11 @@ fn the_fast_key_is_unchanged_and_the_quantized_key_carries_the_precision() {
     assert_ne!(gf, r8500);
     // The stages are the fast key's: only the tier differs.
     assert_eq!(gf.stages, fast.stages);
-    assert!(gf.to_string().starts_with("tier=quantized(9 bits [-1, 1] per_stage) | s0:"), "{gf}");
+    assert!(
+        gf.to_string()
+            .starts_with("tier=quantized(9 bits [-1, 1] per_stage) | s0:"),
+        "{gf}"
+    );
     // The GeForce2 GTS has the GeForce 256's combiners: one shader.
     assert_eq!(at("geforce2_gts"), gf);
     assert_eq!(at("voodoo3"), tnt);
@@ -68,7 +75,11 @@ fn the_quantized_shader_rounds_every_stage_and_compiles() {
             _ => "#define TS_Q_LO 0.0",
         };
         assert!(fs.contains(want_lo), "{card}: {fs}");
-        let round = if card == "reference" { "#define TS_Q_ROUND 0" } else { "#define TS_Q_ROUND 1" };
+        let round = if card == "reference" {
+            "#define TS_Q_ROUND 0"
+        } else {
+            "#define TS_Q_ROUND 1"
+        };
         assert!(fs.contains(round), "{card}: {fs}");
         compile_key(key).unwrap_or_else(|e| panic!("{card}: {e}"));
     }

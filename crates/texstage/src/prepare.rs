@@ -5,16 +5,16 @@
 
 use texstage_model::binding::{Bindings, TextureKind};
 use texstage_model::format::TextureFormat;
-use texstage_model::profile::CombinerPrecision;
-use texstage_reference::ArithTier;
-use texstage_shadergen::{Tier, TierKind};
 use texstage_model::legacy;
+use texstage_model::profile::CombinerPrecision;
 use texstage_model::scene::{Geometry, PassSpec, Scene};
 use texstage_model::scene_texture::TextureSource;
 use texstage_model::texture::TextureImage;
 use texstage_model::tss::load_tss;
 use texstage_model::validate_device::StageTexture;
 use texstage_model::{StageSetup, MAX_STAGES};
+use texstage_reference::ArithTier;
+use texstage_shadergen::{Tier, TierKind};
 
 use crate::error::RenderError;
 use crate::geometry;

@@ -239,6 +239,32 @@ fn explain_prints_the_key_and_glsl_of_each_scene() {
 }
 
 #[test]
+fn explain_at_the_quantized_tier_prints_the_cards_precision_in_the_key() {
+    let scene = scenes_dir().join("signed_chain.toml");
+    let scene = scene.to_str().unwrap();
+    let o = texstage(&["explain", scene, "--tier", "quantized", "--profile", "geforce256"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        text.contains("key: tier=quantized(9 bits [-1, 1] per_stage)")
+            && text.contains("#define TS_Q_LO -1.0")
+            && text.contains("tsq_addsigned(t0, tsq_in8(v_diffuse))"),
+        "{text}"
+    );
+    // Without a card: the reference profile's float precision.
+    let o = texstage(&["explain", scene, "--tier", "quantized"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        text.contains("key: tier=quantized(32 bits [0, 1] per_stage)"),
+        "{text}"
+    );
+    let o = texstage(&["explain", scene, "--tier", "exact"]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("quantized"), "{}", stderr(&o));
+}
+
+#[test]
 fn state_no_shader_can_express_is_a_located_error() {
     // A coordinate set past the eighth: the parser keeps it, the generator
     // refuses it, and the error points at the value in the file.

@@ -49,8 +49,16 @@ fn signed_chain() -> Fixture {
     f.textures = std::array::from_fn(|_| None);
     f.inputs.diffuse = [q(64.0), q(64.0), q(64.0), 1.0];
     f.setup.render.texture_factor = 0xff20_2020;
-    f.stage(0, op12(Op::AddSigned, a(Src::Diffuse), a(Src::TFactor)), select(Src::Diffuse));
-    f.stage(1, op12(Op::Subtract, a(Src::Diffuse), a(Src::Current)), select(Src::Diffuse));
+    f.stage(
+        0,
+        op12(Op::AddSigned, a(Src::Diffuse), a(Src::TFactor)),
+        select(Src::Diffuse),
+    );
+    f.stage(
+        1,
+        op12(Op::Subtract, a(Src::Diffuse), a(Src::Current)),
+        select(Src::Diffuse),
+    );
     f
 }
 
@@ -101,8 +109,16 @@ fn every_stage_is_rounded_to_the_cards_grid() {
     f.textures = std::array::from_fn(|_| None);
     f.inputs.diffuse = [q(100.0), q(100.0), q(100.0), q(100.0)];
     f.setup.render.texture_factor = 0x6464_6464; // 100/255 in every channel
-    f.stage(0, op12(Op::Modulate, a(Src::Diffuse), a(Src::TFactor)), op12(Op::Modulate, a(Src::Diffuse), a(Src::TFactor)));
-    f.stage(1, op12(Op::Modulate4x, a(Src::Current), a(Src::TFactor)), select(Src::Current));
+    f.stage(
+        0,
+        op12(Op::Modulate, a(Src::Diffuse), a(Src::TFactor)),
+        op12(Op::Modulate, a(Src::Diffuse), a(Src::TFactor)),
+    );
+    f.stage(
+        1,
+        op12(Op::Modulate4x, a(Src::Current), a(Src::TFactor)),
+        select(Src::Current),
+    );
     let tnt = run::<QuantizedArith>(&f, &card("riva_tnt2"));
     // Stage 0: 100·100/255 = 39.216 → 39; alpha the same.
     assert_steps(tnt.trace.stages[0].current_after[0], 39.0, "stage 0 rgb");
@@ -122,12 +138,32 @@ fn the_radeon_8500_keeps_values_above_one_between_stages() {
     f.textures = std::array::from_fn(|_| None);
     f.inputs.diffuse = [q(200.0), q(200.0), q(200.0), 1.0];
     f.setup.render.texture_factor = 0xffc8_c8c8; // 200/255
-    f.stage(0, op12(Op::Add, a(Src::Diffuse), a(Src::TFactor)), select(Src::Diffuse));
-    f.stage(1, op12(Op::Subtract, a(Src::Current), a(Src::Diffuse)), select(Src::Diffuse));
+    f.stage(
+        0,
+        op12(Op::Add, a(Src::Diffuse), a(Src::TFactor)),
+        select(Src::Diffuse),
+    );
+    f.stage(
+        1,
+        op12(Op::Subtract, a(Src::Current), a(Src::Diffuse)),
+        select(Src::Diffuse),
+    );
     // 400/255 survives on [-8, 8]; a [0, 1] card (and a 9-bit [-1, 1] one) clamps it to 1.
-    assert_steps(run::<QuantizedArith>(&f, &card("radeon8500")).color[0], 200.0, "radeon8500");
-    assert_steps(run::<QuantizedArith>(&f, &card("geforce256")).color[0], 55.0, "geforce256");
-    assert_steps(run::<QuantizedArith>(&f, &card("riva_tnt2")).color[0], 55.0, "riva_tnt2");
+    assert_steps(
+        run::<QuantizedArith>(&f, &card("radeon8500")).color[0],
+        200.0,
+        "radeon8500",
+    );
+    assert_steps(
+        run::<QuantizedArith>(&f, &card("geforce256")).color[0],
+        55.0,
+        "geforce256",
+    );
+    assert_steps(
+        run::<QuantizedArith>(&f, &card("riva_tnt2")).color[0],
+        55.0,
+        "riva_tnt2",
+    );
 }
 
 #[test]

@@ -24,7 +24,13 @@ pub(crate) fn explain(
         }
         for (n, prepared) in passes.iter().enumerate() {
             say!("\n=== pass {} of {} ===", n + 1, passes.len());
-            explain_setup(file, &prepared.setup, prepared.bindings.kinds(), prepared.tier, spirv)?;
+            explain_setup(
+                file,
+                &prepared.setup,
+                prepared.bindings.kinds(),
+                prepared.tier,
+                spirv,
+            )?;
         }
         return Ok(());
     }

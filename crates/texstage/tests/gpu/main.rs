@@ -26,7 +26,7 @@ mod semantics;
 mod shader_cache;
 mod texcoords;
 mod texgen;
-mod tiers;
 mod textured;
+mod tiers;
 mod unbound;
 mod vertices;

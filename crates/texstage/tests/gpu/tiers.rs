@@ -16,7 +16,12 @@ use texstage_shadergen::TierKind;
 use crate::harness::with_renderer;
 
 fn scene(name: &str) -> Scene {
-    let mut s = Scene::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes").join(name)).unwrap();
+    let mut s = Scene::load(
+        &Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../scenes")
+            .join(name),
+    )
+    .unwrap();
     s.size = [128, 128];
     s
 }
@@ -37,7 +42,13 @@ fn rgb_difference(a: &[u8], b: &[u8], at_least: u8) -> (u8, f64) {
 #[test]
 fn gpu_the_quantized_tier_matches_the_cpu_quantized_reference_on_every_showcase_scene() {
     with_renderer(|r| {
-        for name in ["dot3.toml", "emboss.toml", "embm.toml", "dot3_stage1.toml", "signed_chain.toml"] {
+        for name in [
+            "dot3.toml",
+            "emboss.toml",
+            "embm.toml",
+            "dot3_stage1.toml",
+            "signed_chain.toml",
+        ] {
             let s = scene(name);
             for card in ["riva_tnt2", "geforce256", "radeon8500"] {
                 let p = profile::find(card).unwrap();
@@ -68,7 +79,10 @@ fn gpu_the_quantized_tier_matches_the_cpu_quantized_reference_on_every_showcase_
                 println!("  fast: max {:.2}/255, mean {:.4}/255", f.max, f.mean);
                 assert!(e.compared > 1000, "{name} on {card}: {e:?}");
                 assert!(e.max <= QUANTIZED_MAX, "{name} on {card}: {e:?}");
-                assert!(e.share_over_one() <= QUANTIZED_SHARE_OVER_ONE, "{name} on {card}: {e:?}");
+                assert!(
+                    e.share_over_one() <= QUANTIZED_SHARE_OVER_ONE,
+                    "{name} on {card}: {e:?}"
+                );
             }
         }
     });
@@ -105,7 +119,10 @@ fn gpu_a_signed_chain_keeps_its_negative_intermediate_on_a_geforce_and_not_on_a_
         // 96/255; the GeForce keeps t + 16/255 there: up to 80/255 apart
         // on the darkest texels of the bricks' green and blue.
         let (max, share) = rgb_difference(&gf, &tnt, 16);
-        println!("signed_chain geforce256 vs riva_tnt2 quantized: max {max}/255, {:.1}% of pixels >= 16/255", 100.0 * share);
+        println!(
+            "signed_chain geforce256 vs riva_tnt2 quantized: max {max}/255, {:.1}% of pixels >= 16/255",
+            100.0 * share
+        );
         assert!(max >= 32, "max {max}");
         assert!(share > 0.1, "share {share}");
         // The fast tier saturates inside each op whatever the card: both
