@@ -27,5 +27,6 @@ mod shader_cache;
 mod texcoords;
 mod texgen;
 mod textured;
+mod tiers;
 mod unbound;
 mod vertices;
