@@ -175,6 +175,8 @@ enum Command {
         #[arg(long)]
         force: bool,
         #[command(flatten)]
+        tier: TierArgs,
+        #[command(flatten)]
         device: DeviceArgs,
     },
     /// Render a scene file to a PNG.
@@ -361,10 +363,20 @@ fn run(cli: Cli) -> Result<()> {
             html,
             size,
             force,
+            tier,
             device,
         } => {
             let profiles = parse_profile_list(&profiles)?;
-            cmd::compare::compare(&scenes, &profiles, &output, html.as_deref(), size, force, &device)
+            cmd::compare::compare(
+                &scenes,
+                &profiles,
+                &output,
+                html.as_deref(),
+                size,
+                force,
+                tier.kind(),
+                &device,
+            )
         }
         Command::Info { device } => cmd::info::info(&device),
         Command::Keys { scenes } => cmd::keys::keys(&scenes),

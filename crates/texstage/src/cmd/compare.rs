@@ -13,7 +13,7 @@ use texstage::textures::{write_png, PngChannels};
 use texstage_model::profile::Profile;
 use texstage_model::scene::Scene;
 
-use crate::cmd::validate::{answer, draws_text};
+use crate::cmd::validate::{answer_at, draws_text};
 use crate::DeviceArgs;
 
 /// Where one scene's sheet and report go.
@@ -30,6 +30,7 @@ pub(crate) fn compare(
     html: Option<&Path>,
     size: Option<[u32; 2]>,
     force: bool,
+    tier: texstage_shadergen::TierKind,
     device: &DeviceArgs,
 ) -> Result<()> {
     let outputs: Vec<Outputs> = if scenes.len() == 1 {
@@ -66,7 +67,7 @@ pub(crate) fn compare(
         let mut cards = Vec::new();
         for profile in profiles {
             bar.set_message(format!("{} on {}", scene_path.display(), profile.name));
-            let a = answer(&scene, profile)?;
+            let a = answer_at(&scene, profile, tier)?;
             let validate = match &a.device {
                 Ok(n) => format!("D3D_OK, {n} pass{}", if *n == 1 { "" } else { "es" }),
                 Err(r) => format!(
@@ -135,10 +136,11 @@ pub(crate) fn compare(
         .with_context(|| format!("{}: cannot write PNG", out.sheet.display()))?;
         bar.suspend(|| {
             println!(
-                "{} -> {} ({} cards)",
+                "{} -> {} ({} cards, {} tier)",
                 scene_path.display(),
                 out.sheet.display(),
-                profiles.len()
+                profiles.len(),
+                tier.name()
             )
         });
         for (card, p) in cards.iter().zip(profiles) {

@@ -5,7 +5,7 @@
 use std::path::Path;
 
 use anyhow::{bail, Result};
-use texstage::card::{plan_on_card, CardDraw, CardError};
+use texstage::card::{plan_on_card_at, CardDraw, CardError};
 use texstage::render::prepare_passes;
 use texstage_model::profile::Profile;
 use texstage_model::scene::Scene;
@@ -20,8 +20,18 @@ pub(crate) struct Answer {
     pub draws: Result<CardDraw, String>,
 }
 
-/// ValidateDevice and texstage's plan for `scene` on `profile`.
+/// ValidateDevice and texstage's plan for `scene` on `profile` (drawn at
+/// the fast tier).
 pub(crate) fn answer(scene: &Scene, profile: &Profile) -> Result<Answer> {
+    answer_at(scene, profile, texstage_shadergen::TierKind::Fast)
+}
+
+/// [`answer`] with the plan drawn at `tier`.
+pub(crate) fn answer_at(
+    scene: &Scene,
+    profile: &Profile,
+    tier: texstage_shadergen::TierKind,
+) -> Result<Answer> {
     let passes = prepare_passes(scene)?;
     let mut device = Ok(passes.len() as u32);
     for p in &passes {
@@ -30,7 +40,7 @@ pub(crate) fn answer(scene: &Scene, profile: &Profile) -> Result<Answer> {
             break;
         }
     }
-    let draws = match plan_on_card(scene, profile) {
+    let draws = match plan_on_card_at(scene, profile, tier) {
         Ok(d) => Ok(d),
         Err(CardError::Refused { .. }) => Err("nothing: no technique validates".to_string()),
         Err(CardError::Render(e)) => return Err(e.into()),
