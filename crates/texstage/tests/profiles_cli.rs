@@ -305,3 +305,33 @@ fn gpu_readme_sheets_are_the_demo_output() {
         );
     }
 }
+
+#[test]
+fn gpu_compare_at_the_quantized_tier_shows_the_combiners_apart() {
+    let dir = scratch("compare_tier");
+    let out = dir.path().join("signed.png");
+    let o = texstage(&[
+        "compare",
+        &scene("signed_chain.toml"),
+        "--profiles",
+        "riva_tnt2,geforce256",
+        "--tier",
+        "quantized",
+        "--size",
+        "64x64",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    let mean = text
+        .lines()
+        .find(|l| l.trim_start().starts_with("geforce256"))
+        .and_then(|l| l.split("mean ").nth(1))
+        .and_then(|m| m.split_whitespace().next())
+        .and_then(|m| m.parse::<f64>().ok())
+        .unwrap_or_else(|| panic!("a mean difference for geforce256:\n{text}"));
+    // The signed 9-bit combiner keeps what the TNT2 clamps: measured 14.39/255 at 256².
+    assert!(mean > 5.0, "{text}");
+    assert!(text.contains("quantized tier"), "{text}");
+}
