@@ -12,7 +12,8 @@
 //! [`card`] draws a scene as a hardware profile would (technique, passes,
 //! adapted textures), [`capture`] reads back the GPU's own interpolants, and [`accuracy`]
 //! measures an image against the CPU reference's frame
-//! (`texstage_reference::frame`); [`sheet`] lays several cards' renders of
+//! (`texstage_reference::frame`), [`measure`] adds PSNR, the differing share
+//! and heat maps for `texstage bench`; [`sheet`] lays several cards' renders of
 //! one scene out side by side with heat maps of their differences.
 #![forbid(unsafe_code)]
 
@@ -23,6 +24,7 @@ pub mod card;
 pub mod error;
 pub mod geometry;
 pub mod host_data;
+pub mod measure;
 pub mod pipeline_state;
 pub mod prepare;
 pub mod render;

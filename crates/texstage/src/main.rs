@@ -43,11 +43,16 @@ struct DeviceArgs {
 
 impl DeviceArgs {
     fn renderer(&self) -> Result<Renderer> {
+        self.renderer_with(Default::default())
+    }
+
+    /// [`DeviceArgs::renderer`] generating shaders with `options` (a tier).
+    fn renderer_with(&self, options: texstage_shadergen::Options) -> Result<Renderer> {
         let disk = match &self.cache_dir {
             Some(dir) => Some(texstage::cache::DiskCache::open(dir)?),
             None => None,
         };
-        Ok(Renderer::with_disk_cache(&self.desc(), Default::default(), disk)?)
+        Ok(Renderer::with_disk_cache(&self.desc(), options, disk)?)
     }
 
     fn desc(&self) -> ContextDesc {
@@ -215,15 +220,35 @@ enum Command {
         #[arg(required = true)]
         scenes: Vec<PathBuf>,
     },
-    /// Measure cost (compile ms, ms/frame) against error (vs the CPU reference) per
-    /// scene, optionally beside a yardstick (`vkceil`) run in the same process tree.
+    /// Measure cost (a new setup's first frame, ms/frame, Mpix/s) against error (vs the
+    /// CPU reference at the same tier and vs the ideal) per scene × profile × tier, as a
+    /// table, JSON, a plot and heat maps, optionally beside a yardstick (`vkceil`).
     Bench {
         /// Scene files (.toml).
         #[arg(required = true)]
         scenes: Vec<PathBuf>,
-        /// Timed frames per scene (after the first, which includes the shader JIT).
+        /// Timed frames per row (after the first, which includes the shader JIT).
         #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u32).range(2..=100000))]
         frames: u32,
+        /// Profiles, comma-separated (`none`: the scene as written), or `all`;
+        /// default: the scene as written (or --profile).
+        #[arg(long, conflicts_with_all = ["profile", "profile_file"])]
+        profiles: Option<String>,
+        /// Precision tiers, comma-separated, or `all`.
+        #[arg(long, default_value = "fast")]
+        tiers: String,
+        /// Render-target size WxH, overriding each scene's.
+        #[arg(long, value_parser = parse_size)]
+        size: Option<[u32; 2]>,
+        /// Also write the rows as JSON (one object per row) to PATH.
+        #[arg(long, value_name = "PATH")]
+        json: Option<PathBuf>,
+        /// Also draw ms/frame against mean error vs the ideal as a PNG plot.
+        #[arg(long, value_name = "PATH")]
+        plot: Option<PathBuf>,
+        /// Also write two error heat maps per row (vs reference, vs ideal) into DIR.
+        #[arg(long, value_name = "DIR")]
+        heatmaps: Option<PathBuf>,
         /// A built `vkceil` yardstick binary: scenes named like one of its modes
         /// (const, tex1, dot3, emboss, emboss3) are run beside it at the same size.
         #[arg(long, value_name = "PATH")]
@@ -350,13 +375,33 @@ fn run(cli: Cli) -> Result<()> {
         Command::Bench {
             scenes,
             frames,
+            profiles,
+            tiers,
+            size,
+            json,
+            plot,
+            heatmaps,
             yardstick,
             both_sampling_paths,
             profile,
             device,
         } => {
-            let profile = profile.load()?;
-            cmd::bench::bench(&scenes, frames, yardstick.as_deref(), profile.as_ref(), &device)?;
+            let profiles = match profiles {
+                Some(list) => cmd::bench::parse_profiles(&list)?,
+                None => vec![profile.load()?],
+            };
+            let request = cmd::bench::BenchRequest {
+                scenes: &scenes,
+                profiles,
+                tiers: cmd::bench::parse_tiers(&tiers)?,
+                size,
+                frames,
+                yardstick: yardstick.as_deref(),
+                json: json.as_deref(),
+                plot: plot.as_deref(),
+                heatmaps: heatmaps.as_deref(),
+            };
+            cmd::bench::bench(&request, &device)?;
             if both_sampling_paths {
                 cmd::bench::bench_fast_sampling_child()?;
             }

@@ -257,8 +257,8 @@ impl Renderer {
 
     /// Renders a scene file: its own setup into the cleared target, then
     /// each `[[passes]]` entry loading what the earlier passes drew. The
-    /// result is the last pass's, with every pass's compile and pipeline
-    /// times added up.
+    /// result is the last pass's, with every pass's compile, pipeline and
+    /// frame times added up.
     pub fn render_scene(&mut self, scene: &Scene, frames: u32) -> Result<Rendered, RenderError> {
         let passes = prepare_passes(scene)?;
         self.render_passes(scene, &passes, frames)
@@ -296,6 +296,10 @@ impl Renderer {
             if let Some(prev) = &last {
                 out.compile_ms += prev.compile_ms;
                 out.pipeline_ms += prev.pipeline_ms;
+                // A frame is every pass: frame n's time is the sum of each pass's n-th draw.
+                for (ms, prev_ms) in out.frame_ms.iter_mut().zip(&prev.frame_ms) {
+                    *ms += prev_ms;
+                }
             }
             last = Some(out);
         }

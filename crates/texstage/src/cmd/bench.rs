@@ -1,10 +1,39 @@
-//! `texstage bench`: cost (compile ms, ms/frame) against error (vs the CPU reference), beside a yardstick.
+//! `texstage bench`: for each scene × profile × precision tier, the cost
+//! (a new setup's first frame, steady ms/frame, Mpix/s) against the error
+//! (against the CPU reference at the same tier and against the ideal),
+//! optionally beside a yardstick; a markdown table, JSON, a plot and heat
+//! maps ([`super::bench_report`]).
+//!
+//! Cost. "New setup to first frame" is the wall time of a row's first
+//! `Renderer::render_passes` call with one frame: key derivation, GLSL
+//! generation, glslang, pipeline creation (lavapipe's JIT), texture upload,
+//! the draw and its readback, every pass. It is measured in a warm process
+//! (glslang started and lavapipe's JIT run once on a throwaway renderer
+//! before the first row) with the row's own keys, fresh unless an earlier
+//! row drew the same keys (then the table says "cached key", and the time
+//! is what a cached key costs). Steady ms/frame is the median over
+//! `--frames` fenced frames of a second call, each frame every pass.
+//!
+//! Error. "vs reference" is the CPU reference of the same draw at the same
+//! tier (`texstage_reference`'s `FloatArith` for `fast`: the comparison of
+//! [`texstage::accuracy::compare_passes_with_reference`]); "vs ideal" is
+//! the CPU float reference of the scene as written, with no card (its own
+//! technique and textures) into an 8-bit target with no dither. There is no
+//! f64 reference: the float (f32) reference is the ideal today.
 
 use std::path::{Path, PathBuf};
+use std::time::Instant;
 
-use anyhow::{Context as _, Result};
-use texstage_model::scene::Scene;
+use anyhow::{bail, Context as _, Result};
+use texstage::measure::{ImageError, ReferenceImage};
+use texstage::render::PreparedSetup;
+use texstage::textures::{write_png, PngChannels};
+use texstage::{Rendered, Renderer};
+use texstage_model::profile::Profile;
+use texstage_model::scene::{Scene, TargetFormat};
+use texstage_shadergen::{Options, Tier};
 
+use super::bench_report::{self, BenchRow, ErrorSummary, Measured, RunInfo};
 use crate::DeviceArgs;
 
 pub(crate) fn median(values: &mut [f64]) -> f64 {
@@ -43,62 +72,325 @@ pub(crate) fn run_yardstick(binary: &Path, mode: &str, size: [u32; 2]) -> Result
         .with_context(|| format!("{}: RESULT line without ms_med: {line}", binary.display()))
 }
 
-pub(crate) fn bench(
-    scenes: &[PathBuf],
-    frames: u32,
-    yardstick: Option<&Path>,
-    profile: Option<&texstage_model::profile::Profile>,
-    device: &DeviceArgs,
-) -> Result<()> {
-    let mut renderer = device.renderer()?;
-    say!(
-        "device: {} ({})",
-        renderer.device_info().name,
-        renderer.device_info().driver_info
-    );
-    if renderer.device_info().driver_name == "llvmpipe" {
-        say!(
-            "texture sampling: {}",
-            texstage_vk::software_sampling::software_sampling()
-        );
+/// Every precision tier `bench` measures, in `--tiers all` order. A new
+/// [`Tier`] variant is added here and gets its arm in [`draw_at_tier`].
+pub(crate) const TIERS: &[Tier] = &[Tier::Fast];
+
+/// The tiers `--tiers` names, comma-separated, or `all`.
+pub(crate) fn parse_tiers(s: &str) -> Result<Vec<Tier>> {
+    if s.trim().eq_ignore_ascii_case("all") {
+        return Ok(TIERS.to_vec());
     }
-    say!("| scene | size | tier | glslang ms | pipeline ms | first frame ms | ms/frame (median of {frames}) | Mpix/s | max err /255 | mean err /255 | > 1/255 | yardstick ms/frame | yardstick / texstage |");
-    say!("|---|---|---|---|---|---|---|---|---|---|---|---|---|");
-    for path in scenes {
-        let (scene, passes, card_lines) = crate::cmd::prepare_on(Scene::load(path)?, profile)?;
-        for line in &card_lines {
-            eprintln!("{line}");
-        }
-        let out = renderer.render_passes(&scene, &passes, frames + 1)?;
-        let first = out.frame_ms.first().copied().unwrap_or(0.0);
-        let ms = median(&mut out.frame_ms[1..].to_vec());
-        let mpix = f64::from(scene.size[0]) * f64::from(scene.size[1]) / (ms * 1e3);
-        let e = texstage::accuracy::compare_passes_with_reference(&scene, &passes, &out.rgba8)?;
-        let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or_default();
-        let (yard, ratio) = match yardstick {
-            Some(bin) if ["const", "tex1", "dot3", "emboss", "emboss3"].contains(&stem) => {
-                let y = run_yardstick(bin, stem, scene.size)?;
-                (
-                    format!("{y:.2} (vkceil -m {stem})"),
-                    format!("{:.0} %", 100.0 * y / ms),
-                )
-            }
-            _ => ("-".to_string(), "-".to_string()),
+    let names: Vec<&str> = TIERS.iter().map(|t| t.name()).collect();
+    let mut tiers = Vec::new();
+    for name in s.split(',').map(str::trim) {
+        let Some(&tier) = TIERS.iter().find(|t| t.name().eq_ignore_ascii_case(name)) else {
+            bail!(
+                "unknown tier {name:?} in --tiers {s:?}\n  help: the tiers are {} (or all)",
+                names.join(", ")
+            );
         };
-        say!(
-            "| {} | {}x{} | {} | {:.1} | {:.2} | {first:.1} | {ms:.2} | {mpix:.0} | {:.2} | {:.3} | {:.2} % | {yard} | {ratio} |",
-            path.display(),
-            scene.size[0],
-            scene.size[1],
-            out.key.tier.name(),
-            out.compile_ms,
-            out.pipeline_ms,
-            e.max,
-            e.mean,
-            100.0 * e.share_over_one()
-        );
+        if !tiers.contains(&tier) {
+            tiers.push(tier);
+        }
+    }
+    Ok(tiers)
+}
+
+/// `--profiles A,B` (`none` is the scene as written) or `all`.
+pub(crate) fn parse_profiles(s: &str) -> Result<Vec<Option<Profile>>> {
+    if s.trim().eq_ignore_ascii_case("all") {
+        return Ok(texstage_model::profile::builtin().into_iter().map(Some).collect());
+    }
+    s.split(',')
+        .map(str::trim)
+        .map(|n| match n {
+            "none" | "as_written" => Ok(None),
+            n => Ok(Some(texstage_model::profile::find(n)?)),
+        })
+        .collect()
+}
+
+/// One Vulkan renderer per tier, made when first asked for: a renderer's
+/// shader options (the tier its keys carry) are fixed when it is made.
+pub(crate) struct TierRenderers<'d> {
+    device: &'d DeviceArgs,
+    made: Vec<(Tier, Renderer)>,
+}
+
+impl<'d> TierRenderers<'d> {
+    pub(crate) fn new(device: &'d DeviceArgs) -> Self {
+        Self {
+            device,
+            made: Vec::new(),
+        }
+    }
+
+    /// The renderer whose shaders are generated at `tier`.
+    pub(crate) fn get(&mut self, tier: Tier) -> Result<&mut Renderer> {
+        let i = match self.made.iter().position(|(t, _)| *t == tier) {
+            Some(i) => i,
+            None => {
+                let renderer = self.device.renderer_with(Options { tier })?;
+                self.made.push((tier, renderer));
+                self.made.len() - 1
+            }
+        };
+        Ok(&mut self.made[i].1)
+    }
+}
+
+/// What one tier drew: the timed first call, the steady frames, and the
+/// CPU reference at the same tier.
+pub(crate) struct TierDraw {
+    /// Wall time of the first call (one frame).
+    pub first_frame_ms: f64,
+    /// The first call's result (its glslang and pipeline times).
+    pub first: Rendered,
+    /// The steady frames' result; its image is the one measured.
+    pub steady: Rendered,
+    /// The CPU reference of the same passes at the same tier.
+    pub reference: ReferenceImage,
+}
+
+/// The one place a precision tier turns into a draw and its CPU reference:
+/// `passes` of `scene` on the renderer for `tier` (a first call of one
+/// frame, timed, then `frames` steady frames), and the reference's image at
+/// that tier. A new tier adds its arm to the `match` (the reference's
+/// arithmetic for it) and to [`TIERS`].
+pub(crate) fn draw_at_tier(
+    renderers: &mut TierRenderers<'_>,
+    tier: Tier,
+    scene: &Scene,
+    passes: &[PreparedSetup],
+    frames: u32,
+) -> Result<TierDraw> {
+    let reference = match tier {
+        Tier::Fast => ReferenceImage::float_reference(scene, passes)?,
+    };
+    let renderer = renderers.get(tier)?;
+    let start = Instant::now();
+    let first = renderer.render_passes(scene, passes, 1)?;
+    let first_frame_ms = start.elapsed().as_secs_f64() * 1e3;
+    let steady = renderer.render_passes(scene, passes, frames)?;
+    Ok(TierDraw {
+        first_frame_ms,
+        first,
+        steady,
+        reference,
+    })
+}
+
+/// The ideal image of `scene` (at its bench size): the float reference of
+/// the scene as written into an 8-bit target (X8R8G8B8 for a target
+/// without alpha), with no card dither.
+fn ideal_image(scene: &Scene) -> Result<ReferenceImage> {
+    let mut ideal = scene.clone();
+    if ideal.format.bits()[0] < 8 {
+        ideal.format = if ideal.format.bits()[3] == 0 {
+            TargetFormat::X8R8G8B8
+        } else {
+            TargetFormat::A8R8G8B8
+        };
+    }
+    let passes = texstage::render::prepare_passes(&ideal)?;
+    Ok(ReferenceImage::float_reference(&ideal, &passes)?)
+}
+
+/// What `texstage bench` was asked to do.
+pub(crate) struct BenchRequest<'a> {
+    pub scenes: &'a [PathBuf],
+    /// `None`: the scene as written.
+    pub profiles: Vec<Option<Profile>>,
+    pub tiers: Vec<Tier>,
+    pub size: Option<[u32; 2]>,
+    pub frames: u32,
+    pub yardstick: Option<&'a Path>,
+    pub json: Option<&'a Path>,
+    pub plot: Option<&'a Path>,
+    pub heatmaps: Option<&'a Path>,
+}
+
+fn write_image(path: &Path, image: &texstage::sheet::SheetImage) -> Result<()> {
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir)
+            .with_context(|| format!("{}: cannot create directory", dir.display()))?;
+    }
+    write_png(path, image.width, image.height, &image.rgba8, PngChannels::Rgb)
+        .with_context(|| format!("{}: cannot write PNG", path.display()))
+}
+
+/// glslang's one-time start-up and lavapipe's first JIT, on a throwaway
+/// renderer (its pipelines are not the rows'), so the first row's cost is
+/// a warm process's.
+fn warm_up(device: &DeviceArgs, first_scene: &Path, tier: Tier) -> Result<()> {
+    let mut scene = Scene::load(first_scene)?;
+    scene.size = [8, 8];
+    let passes = texstage::render::prepare_passes(&scene)?;
+    device
+        .renderer_with(Options { tier })?
+        .render_passes(&scene, &passes, 1)?;
+    Ok(())
+}
+
+pub(crate) fn bench(request: &BenchRequest<'_>, device: &DeviceArgs) -> Result<()> {
+    let first_tier = request.tiers.first().copied().unwrap_or_default();
+    let mut renderers = TierRenderers::new(device);
+    let info = renderers.get(first_tier)?.device_info().clone();
+    let sampling = (info.driver_name == "llvmpipe")
+        .then(|| texstage_vk::software_sampling::software_sampling().to_string());
+    say!("device: {} ({})", info.name, info.driver_info);
+    if let Some(s) = &sampling {
+        say!("texture sampling: {s}");
+    }
+    if let Some(first) = request.scenes.first() {
+        warm_up(device, first, first_tier)?;
+    }
+    let total = request.scenes.len() * request.profiles.len() * request.tiers.len();
+    let bar = texstage::sheet::progress(total as u64);
+    let mut rows = Vec::with_capacity(total);
+    for path in request.scenes {
+        let mut scene = Scene::load(path)?;
+        if let Some(size) = request.size {
+            scene.size = size;
+        }
+        let ideal = ideal_image(&scene)?;
+        let stem = path
+            .file_stem()
+            .and_then(|s| s.to_str())
+            .unwrap_or("scene")
+            .to_string();
+        let mut yardstick: Option<Option<(String, f64)>> = None;
+        for profile in &request.profiles {
+            let name = profile.as_ref().map(|p| p.name.clone());
+            let drawn = match profile {
+                None => texstage::render::prepare_passes(&scene)
+                    .map(|passes| ("as written".to_string(), scene.clone(), passes))
+                    .map_err(anyhow::Error::from),
+                Some(p) => match texstage::card::plan_on_card(&scene, p) {
+                    Ok(draw) => Ok((draw.technique.clone(), draw.scene, draw.passes)),
+                    Err(e @ texstage::card::CardError::Refused { .. }) => {
+                        for tier in &request.tiers {
+                            rows.push(BenchRow {
+                                scene: path.clone(),
+                                profile: name.clone(),
+                                tier: tier.name(),
+                                outcome: Err(e.to_string()),
+                            });
+                            bar.inc(1);
+                        }
+                        continue;
+                    }
+                    Err(e) => Err(e.into()),
+                },
+            };
+            let (technique, drawn_scene, passes) = drawn?;
+            for &tier in &request.tiers {
+                bar.set_message(format!(
+                    "{} on {}, {}",
+                    path.display(),
+                    name.as_deref().unwrap_or("as written"),
+                    tier.name()
+                ));
+                let d = draw_at_tier(&mut renderers, tier, &drawn_scene, &passes, request.frames)?;
+                let vs_reference = ImageError::of(&d.reference, &d.steady.rgba8);
+                let vs_ideal = ImageError::of(&ideal, &d.steady.rgba8);
+                let ms = median(&mut d.steady.frame_ms.clone());
+                let size = drawn_scene.size;
+                if yardstick.is_none() {
+                    yardstick = Some(match request.yardstick {
+                        Some(bin)
+                            if ["const", "tex1", "dot3", "emboss", "emboss3"].contains(&stem.as_str()) =>
+                        {
+                            Some((format!("vkceil -m {stem}"), run_yardstick(bin, &stem, size)?))
+                        }
+                        _ => None,
+                    });
+                }
+                let row_name = format!(
+                    "{stem}-{}-{}",
+                    name.as_deref().unwrap_or("as_written"),
+                    tier.name()
+                );
+                if let Some(dir) = request.heatmaps {
+                    write_image(
+                        &dir.join(format!("{row_name}-vs-reference.png")),
+                        &vs_reference.difference().heat_map(),
+                    )?;
+                    write_image(
+                        &dir.join(format!("{row_name}-vs-ideal.png")),
+                        &vs_ideal.difference().heat_map(),
+                    )?;
+                }
+                rows.push(BenchRow {
+                    scene: path.clone(),
+                    profile: name.clone(),
+                    tier: tier.name(),
+                    outcome: Ok(Measured {
+                        technique: technique.clone(),
+                        passes: passes.len(),
+                        size,
+                        first_frame_ms: d.first_frame_ms,
+                        fresh_key: d.first.compile_ms > 0.0 || d.first.pipeline_ms > 0.0,
+                        compile_ms: d.first.compile_ms,
+                        pipeline_ms: d.first.pipeline_ms,
+                        ms_per_frame: ms,
+                        mpix_per_s: f64::from(size[0]) * f64::from(size[1]) / (ms * 1e3),
+                        vs_reference: ErrorSummary::from(&vs_reference),
+                        vs_ideal: ErrorSummary::from(&vs_ideal),
+                        yardstick: yardstick.clone().flatten(),
+                    }),
+                });
+                bar.inc(1);
+            }
+        }
+    }
+    bar.finish_and_clear();
+    for line in bench_report::table(&rows, request.frames, request.yardstick.is_some()) {
+        say!("{line}");
+    }
+    say!("ideal: {}", bench_report::IDEAL_NOTE);
+    if let Some(path) = request.json {
+        let run = RunInfo {
+            device: &info.name,
+            driver: &info.driver_info,
+            sampling: sampling.as_deref(),
+            frames: request.frames,
+        };
+        std::fs::write(path, bench_report::json(&run, &rows))
+            .with_context(|| format!("{}: cannot write JSON", path.display()))?;
+    }
+    if let Some(path) = request.plot {
+        let title = format!("texstage bench: cost against error ({})", info.name);
+        let image = texstage::sheet::plot::draw(&bench_report::plot(&rows, request.frames, title));
+        write_image(path, &image)?;
     }
     Ok(())
+}
+
+/// The flags whose value names an output file: the child of
+/// [`bench_fast_sampling_child`] leaves them out, so it does not overwrite
+/// what the parent wrote.
+const OUTPUT_FLAGS: [&str; 3] = ["--json", "--plot", "--heatmaps"];
+
+/// `args` without `--both-sampling-paths` and the output flags with their values.
+fn child_args(args: impl IntoIterator<Item = String>) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut skip_value = false;
+    for a in args {
+        if std::mem::take(&mut skip_value) {
+            continue;
+        }
+        if a == "--both-sampling-paths" || OUTPUT_FLAGS.iter().any(|f| a.starts_with(&format!("{f}="))) {
+            continue;
+        }
+        if OUTPUT_FLAGS.contains(&a.as_str()) {
+            skip_value = true;
+            continue;
+        }
+        out.push(a);
+    }
+    out
 }
 
 /// Re-runs this `bench` command line in a child process with llvmpipe's
@@ -107,10 +399,7 @@ pub(crate) fn bench(
 pub(crate) fn bench_fast_sampling_child() -> Result<()> {
     use texstage_vk::software_sampling::{GALLIVM_PERF, KEEP_FAST_ENV};
     let exe = std::env::current_exe().context("cannot find the texstage binary to re-run")?;
-    let args: Vec<String> = std::env::args()
-        .skip(1)
-        .filter(|a| a != "--both-sampling-paths")
-        .collect();
+    let args = child_args(std::env::args().skip(1));
     say!("");
     let out = std::process::Command::new(exe)
         .args(&args)
@@ -126,4 +415,52 @@ pub(crate) fn bench_fast_sampling_child() -> Result<()> {
         );
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tiers_parse_by_name_and_unknown_ones_list_the_tiers() {
+        assert_eq!(parse_tiers("fast").unwrap(), vec![Tier::Fast]);
+        assert_eq!(parse_tiers("all").unwrap(), TIERS.to_vec());
+        assert_eq!(parse_tiers(" fast , fast").unwrap(), vec![Tier::Fast]);
+        let e = parse_tiers("fast,exact").unwrap_err().to_string();
+        assert!(
+            e.contains("unknown tier \"exact\"") && e.contains("the tiers are fast"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn the_child_drops_output_flags_and_their_values() {
+        let args = [
+            "a.toml",
+            "--json",
+            "j.json",
+            "--plot=p.png",
+            "--both-sampling-paths",
+            "--heatmaps",
+            "h",
+            "--frames",
+            "3",
+        ];
+        assert_eq!(
+            child_args(args.map(String::from)),
+            ["a.toml", "--frames", "3"].map(String::from).to_vec()
+        );
+    }
+
+    #[test]
+    fn profiles_parse_none_names_and_all() {
+        let p = parse_profiles("none,geforce256").unwrap();
+        assert!(p[0].is_none());
+        assert_eq!(p[1].as_ref().map(|p| p.name.as_str()), Some("geforce256"));
+        assert_eq!(
+            parse_profiles("all").unwrap().len(),
+            texstage_model::profile::builtin().len()
+        );
+        assert!(parse_profiles("nope").is_err());
+    }
 }

@@ -1,6 +1,7 @@
 //! One module per `texstage` subcommand.
 
 pub(crate) mod bench;
+pub(crate) mod bench_report;
 pub(crate) mod compare;
 pub(crate) mod explain;
 pub(crate) mod info;

@@ -6,13 +6,15 @@
 //! heat map ([`heatmap`]); [`contact_sheet`] lays every panel and its heat
 //! map out in a labelled grid ([`layout`]) with text in the module's own
 //! bitmap font ([`font`]); [`html_report`] writes the page that goes with
-//! the sheet; [`progress`] is the bar `compare` shows while it renders.
+//! the sheet; [`plot`] draws `bench`'s cost-against-error scatter plot;
+//! [`progress`] is the bar `compare` and `bench` show while they render.
 //! Everything here runs on the CPU.
 
 pub mod font;
 pub mod heatmap;
 pub mod html;
 pub mod layout;
+pub mod plot;
 
 use std::io::IsTerminal;
 
