@@ -35,7 +35,7 @@ impl Marker {
     fn covers(self, dx: i32, dy: i32, r: i32) -> bool {
         match self {
             Marker::Disc => dx * dx + dy * dy <= r * r,
-            Marker::Square => dx.abs() <= r - 1 && dy.abs() <= r - 1,
+            Marker::Square => dx.abs() < r && dy.abs() < r,
             Marker::Triangle => dy >= -r && dy <= r && 2 * dx.abs() <= dy + r,
             Marker::Diamond => dx.abs() + dy.abs() <= r + 1,
         }
