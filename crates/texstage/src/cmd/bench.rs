@@ -33,7 +33,7 @@ use texstage_model::profile::Profile;
 use texstage_model::scene::{Scene, TargetFormat};
 use texstage_shadergen::{Options, Tier};
 
-use super::bench_report::{self, BenchRow, ErrorSummary, Measured, RunInfo};
+use super::bench_report::{self, BenchRow, ErrorSummary, Measured, RefusedRow, RunInfo};
 use crate::DeviceArgs;
 
 pub(crate) fn median(values: &mut [f64]) -> f64 {
@@ -270,12 +270,23 @@ pub(crate) fn bench(request: &BenchRequest<'_>, device: &DeviceArgs) -> Result<(
                 Some(p) => match texstage::card::plan_on_card(&scene, p) {
                     Ok(draw) => Ok((draw.technique.clone(), draw.scene, draw.passes)),
                     Err(e @ texstage::card::CardError::Refused { .. }) => {
+                        let texstage::card::CardError::Refused { refused, .. } = &e else {
+                            unreachable!("matched Refused")
+                        };
+                        let short = refused
+                            .iter()
+                            .map(|(technique, r)| format!("{technique}: {} ({})", r.error.name(), r.missing))
+                            .collect::<Vec<_>>()
+                            .join("; ");
                         for tier in &request.tiers {
                             rows.push(BenchRow {
                                 scene: path.clone(),
                                 profile: name.clone(),
                                 tier: tier.name(),
-                                outcome: Err(e.to_string()),
+                                outcome: Err(RefusedRow {
+                                    short: short.clone(),
+                                    full: e.to_string(),
+                                }),
                             });
                             bar.inc(1);
                         }

@@ -52,6 +52,15 @@ pub(crate) struct Measured {
     pub yardstick: Option<(String, f64)>,
 }
 
+/// Why a card refused a scene.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct RefusedRow {
+    /// One line per technique tried: its Direct3D error and missing cap.
+    pub short: String,
+    /// The whole located error with its help.
+    pub full: String,
+}
+
 /// One scene × profile × tier.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct BenchRow {
@@ -60,7 +69,7 @@ pub(crate) struct BenchRow {
     pub profile: Option<String>,
     pub tier: &'static str,
     /// The measurement, or why the card refused the scene.
-    pub outcome: Result<Measured, String>,
+    pub outcome: Result<Measured, RefusedRow>,
 }
 
 impl BenchRow {
@@ -150,7 +159,7 @@ pub(crate) fn table(rows: &[BenchRow], frames: u32, with_yardstick: bool) -> Vec
                 let _ = write!(
                     line,
                     "refused: {} |{}",
-                    why.replace('|', "/"),
+                    why.short.replace('|', "/"),
                     " - |".repeat(columns - 4)
                 );
             }
@@ -244,7 +253,12 @@ fn json_row(row: &BenchRow) -> String {
             );
         }
         Err(why) => {
-            let _ = write!(out, ", \"refused\": {}}}", json_string(why));
+            let _ = write!(
+                out,
+                ", \"refused\": {}, \"refused_detail\": {}}}",
+                json_string(&why.short),
+                json_string(&why.full)
+            );
         }
     }
     out
@@ -367,7 +381,10 @@ mod tests {
                 scene: "scenes/b.toml".into(),
                 profile: Some("riva_tnt2".into()),
                 tier: "fast",
-                outcome: Err("D3DERR_UNSUPPORTEDCOLOROPERATION | x".into()),
+                outcome: Err(RefusedRow {
+                    short: "D3DERR_UNSUPPORTEDCOLOROPERATION | x".into(),
+                    full: "line one\nline \"two\"".into(),
+                }),
             },
         ]
     }
@@ -389,7 +406,9 @@ mod tests {
             "{text}"
         );
         assert!(
-            text.contains("\"refused\": \"D3DERR_UNSUPPORTEDCOLOROPERATION | x\"}"),
+            text.contains(
+                "\"refused\": \"D3DERR_UNSUPPORTEDCOLOROPERATION | x\", \"refused_detail\": \"line one\\nline \\\"two\\\"\"}"
+            ),
             "{text}"
         );
         assert_eq!(text.matches("{\"scene\"").count(), 2);
