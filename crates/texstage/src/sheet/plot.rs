@@ -87,12 +87,13 @@ const SCALE: u32 = 2;
 const LABEL_SCALE: u32 = 2;
 const LEFT: u32 = 120;
 const RIGHT: u32 = 330;
-const TOP: u32 = 80;
+const TOP: u32 = 100;
 const BOTTOM: u32 = 90;
 const INK: [u8; 3] = [20, 20, 20];
 const GRID: [u8; 3] = [222, 222, 222];
 const PAPER: [u8; 3] = [255, 255, 255];
 const RADIUS: i32 = 6;
+const LEADER: [u8; 3] = [150, 150, 150];
 
 /// Distinct colours for series, dark enough to read on white.
 const PALETTE: [[u8; 3]; 8] = [
@@ -204,6 +205,30 @@ fn tick_text(v: f64) -> String {
     }
 }
 
+/// A one-pixel line from `a` to `b` (Bresenham).
+fn draw_line(image: &mut SheetImage, a: (u32, u32), b: (u32, u32), colour: [u8; 3]) {
+    let (mut x, mut y) = (a.0 as i64, a.1 as i64);
+    let (x1, y1) = (b.0 as i64, b.1 as i64);
+    let (dx, dy) = ((x1 - x).abs(), -(y1 - y).abs());
+    let (sx, sy) = (if x < x1 { 1 } else { -1 }, if y < y1 { 1 } else { -1 });
+    let mut err = dx + dy;
+    loop {
+        image.set_pixel(x as u32, y as u32, colour);
+        if x == x1 && y == y1 {
+            break;
+        }
+        let e2 = 2 * err;
+        if e2 >= dy {
+            err += dy;
+            x += sx;
+        }
+        if e2 <= dx {
+            err += dx;
+            y += sy;
+        }
+    }
+}
+
 fn fill_marker(image: &mut SheetImage, marker: Marker, cx: i32, cy: i32, r: i32, colour: [u8; 3]) {
     for dy in -r - 1..=r + 1 {
         for dx in -r - 1..=r + 1 {
@@ -254,13 +279,13 @@ pub fn draw(plot: &ScatterPlot) -> SheetImage {
     let px = |v: f64| LEFT as f64 + x_axis.unit(v) * f64::from(pw);
     let py = |v: f64| f64::from(TOP + ph) - y_axis.unit(v) * f64::from(ph);
 
-    draw_text(&mut image, LEFT, 20, SCALE, INK, &plot.title);
+    draw_text(&mut image, LEFT, 16, SCALE, INK, &plot.title);
     let y_label = if plot.log_y && y_axis.log {
         format!("{} (log scale)", plot.y_label)
     } else {
         plot.y_label.clone()
     };
-    draw_text(&mut image, 16, TOP - 30, SCALE, INK, &y_label);
+    draw_text(&mut image, 16, TOP - 46, SCALE, INK, &y_label);
     let char_h = LINE_HEIGHT * SCALE;
     // Grid and ticks.
     for &t in &y_axis.ticks {
@@ -337,20 +362,33 @@ pub fn draw(plot: &ScatterPlot) -> SheetImage {
         let (x, y) = (px(p.x).round() as u32, py(p.y).round() as u32);
         let w = text_width(&p.label, LABEL_SCALE);
         let h = LINE_HEIGHT * LABEL_SCALE;
-        let mut lx = x + RADIUS as u32 + 4;
-        // Flipped to the left of its point rather than into the legend.
-        if lx + w > LEFT + pw + 30 {
-            lx = x.saturating_sub(RADIUS as u32 + 4 + w);
+        let gap = RADIUS as u32 + 4;
+        // Right of the point, left of it, then above or below on either
+        // side, then further down on the right: the first place free of
+        // markers, earlier labels and the legend. A label away from its
+        // point gets a leader line.
+        let right = x + gap;
+        let left = x.saturating_sub(gap + w);
+        let middle = y.saturating_sub(h / 2);
+        let mut candidates = vec![(right, middle), (left, middle)];
+        for k in 1..=12 {
+            let up = middle.saturating_sub(k * h);
+            let down = middle + k * h;
+            candidates.extend([(right, up), (right, down), (left, up), (left, down)]);
         }
-        let mut ly = y.saturating_sub(h / 2);
-        for _ in 0..20 {
-            let overlaps = placed
-                .iter()
-                .any(|&(ax, ay, aw, ah)| lx < ax + aw && ax < lx + w && ly < ay + ah && ay < ly + h);
-            if !overlaps {
-                break;
-            }
-            ly += h;
+        let free = |&(lx, ly): &(u32, u32)| {
+            lx >= LEFT
+                && lx + w <= LEFT + pw + 30
+                && ly >= TOP.saturating_sub(h)
+                && ly + h <= TOP + ph
+                && !placed
+                    .iter()
+                    .any(|&(ax, ay, aw, ah)| lx < ax + aw && ax < lx + w && ly < ay + ah && ay < ly + h)
+        };
+        let (lx, ly) = candidates.iter().copied().find(free).unwrap_or((right, middle));
+        if ly != middle {
+            let end_x = if lx >= x { lx } else { lx + w };
+            draw_line(&mut image, (x, y), (end_x, ly + h / 2), LEADER);
         }
         placed.push((lx, ly, w, h));
         draw_text(&mut image, lx, ly, LABEL_SCALE, series_colour(p.series), &p.label);
