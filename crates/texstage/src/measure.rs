@@ -144,13 +144,14 @@ impl ImageError {
         self.over_one as f64 / self.compared.max(1) as f64
     }
 
-    /// The error as a sheet [`Difference`] (each pixel's error rounded up
-    /// to whole steps), for its heat map: white is this image's own maximum.
+    /// The error as a sheet [`Difference`] (each pixel's error rounded to
+    /// whole steps, so the 8-bit store's own rounding, under half a step,
+    /// is black), for its heat map: white is this image's own maximum.
     pub fn difference(&self) -> Difference {
         let per_pixel: Vec<u8> = self
             .per_pixel
             .iter()
-            .map(|&e| e.ceil().clamp(0.0, 255.0) as u8)
+            .map(|&e| e.round().clamp(0.0, 255.0) as u8)
             .collect();
         Difference {
             width: self.width,
@@ -206,6 +207,6 @@ mod tests {
         let e = ImageError::of(&r, &[0, 0, 0, 0]);
         assert_eq!(e.differing, 0);
         assert!((e.max - 0.3).abs() < 1e-6);
-        assert_eq!(e.difference().per_pixel, vec![1], "heat maps round up");
+        assert_eq!(e.difference().per_pixel, vec![0], "within the store's rounding: black");
     }
 }
