@@ -207,6 +207,10 @@ mod tests {
         let e = ImageError::of(&r, &[0, 0, 0, 0]);
         assert_eq!(e.differing, 0);
         assert!((e.max - 0.3).abs() < 1e-6);
-        assert_eq!(e.difference().per_pixel, vec![0], "within the store's rounding: black");
+        assert_eq!(
+            e.difference().per_pixel,
+            vec![0],
+            "within the store's rounding: black"
+        );
     }
 }

@@ -3,11 +3,12 @@
 //! against error (y), one point per measured row.
 //!
 //! Drawn here rather than with the `plotters` crate: plotters 0.3.7
-//! without its `ttf` or `ab_glyph` feature uses a font stub whose `draw`
-//! panics ("The font implementation is unable to draw text",
-//! `src/style/font/mod.rs`), `ttf` loads system fonts through font-kit
-//! (fontconfig, FreeType), and `ab_glyph` needs a font file registered at
-//! run time; the CI image has no fonts and the repository ships none. The
+//! without its `ttf` or `ab_glyph` feature uses the stub font of
+//! `src/style/font/naive.rs`, whose `FontData::draw` is the default of
+//! `src/style/font/mod.rs` and panics ("The font implementation is unable
+//! to draw text"); `ttf` loads system fonts through font-kit (fontconfig,
+//! FreeType), and `ab_glyph` needs a font file registered at run time
+//! (`register_font`); the CI image has no fonts and the repository ships none. The
 //! sheet's font needs nothing.
 
 use super::font::{draw_text, text_width, LINE_HEIGHT};
