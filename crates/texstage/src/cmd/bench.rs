@@ -31,7 +31,8 @@ use texstage::textures::{write_png, PngChannels};
 use texstage::{Rendered, Renderer};
 use texstage_model::profile::Profile;
 use texstage_model::scene::{Scene, TargetFormat};
-use texstage_shadergen::{Options, Tier};
+use texstage_model::profile::CombinerPrecision;
+use texstage_shadergen::{Options, TierKind};
 
 use super::bench_report::{self, BenchRow, ErrorSummary, Measured, RefusedRow, RunInfo};
 use crate::DeviceArgs;
@@ -72,12 +73,13 @@ pub(crate) fn run_yardstick(binary: &Path, mode: &str, size: [u32; 2]) -> Result
         .with_context(|| format!("{}: RESULT line without ms_med: {line}", binary.display()))
 }
 
-/// Every precision tier `bench` measures, in `--tiers all` order. A new
-/// [`Tier`] variant is added here and gets its arm in [`draw_at_tier`].
-pub(crate) const TIERS: &[Tier] = &[Tier::Fast];
+/// Every precision tier `bench` measures, in `--tiers all` order (a new
+/// [`TierKind`] joins through [`TierKind::ALL`]; [`draw_at_tier`] puts the
+/// passes at it).
+pub(crate) const TIERS: &[TierKind] = &TierKind::ALL;
 
 /// The tiers `--tiers` names, comma-separated, or `all`.
-pub(crate) fn parse_tiers(s: &str) -> Result<Vec<Tier>> {
+pub(crate) fn parse_tiers(s: &str) -> Result<Vec<TierKind>> {
     if s.trim().eq_ignore_ascii_case("all") {
         return Ok(TIERS.to_vec());
     }
@@ -111,11 +113,12 @@ pub(crate) fn parse_profiles(s: &str) -> Result<Vec<Option<Profile>>> {
         .collect()
 }
 
-/// One Vulkan renderer per tier, made when first asked for: a renderer's
-/// shader options (the tier its keys carry) are fixed when it is made.
+/// One Vulkan renderer per tier, made when first asked for, so each tier's
+/// first frames start from empty shader and pipeline caches (the tier
+/// itself travels with each pass, `PreparedSetup::tier`).
 pub(crate) struct TierRenderers<'d> {
     device: &'d DeviceArgs,
-    made: Vec<(Tier, Renderer)>,
+    made: Vec<(TierKind, Renderer)>,
 }
 
 impl<'d> TierRenderers<'d> {
@@ -127,11 +130,11 @@ impl<'d> TierRenderers<'d> {
     }
 
     /// The renderer whose shaders are generated at `tier`.
-    pub(crate) fn get(&mut self, tier: Tier) -> Result<&mut Renderer> {
+    pub(crate) fn get(&mut self, tier: TierKind) -> Result<&mut Renderer> {
         let i = match self.made.iter().position(|(t, _)| *t == tier) {
             Some(i) => i,
             None => {
-                let renderer = self.device.renderer_with(Options { tier })?;
+                let renderer = self.device.renderer_with(Options::default())?;
                 self.made.push((tier, renderer));
                 self.made.len() - 1
             }
@@ -154,20 +157,21 @@ pub(crate) struct TierDraw {
 }
 
 /// The one place a precision tier turns into a draw and its CPU reference:
-/// `passes` of `scene` on the renderer for `tier` (a first call of one
-/// frame, timed, then `frames` steady frames), and the reference's image at
-/// that tier. A new tier adds its arm to the `match` (the reference's
-/// arithmetic for it) and to [`TIERS`].
+/// `passes` of `scene` put at `tier` on combiners of `precision`
+/// (`PreparedSetup::at_tier`), drawn on the renderer for `tier` (a first
+/// call of one frame, timed, then `frames` steady frames), and the
+/// reference's image of the same passes, which evaluates each at its tier.
 pub(crate) fn draw_at_tier(
     renderers: &mut TierRenderers<'_>,
-    tier: Tier,
+    tier: TierKind,
+    precision: &CombinerPrecision,
     scene: &Scene,
     passes: &[PreparedSetup],
     frames: u32,
 ) -> Result<TierDraw> {
-    let reference = match tier {
-        Tier::Fast => ReferenceImage::float_reference(scene, passes)?,
-    };
+    let passes: Vec<PreparedSetup> = passes.iter().cloned().map(|p| p.at_tier(tier, precision)).collect();
+    let passes = &passes[..];
+    let reference = ReferenceImage::float_reference(scene, passes)?;
     let renderer = renderers.get(tier)?;
     let start = Instant::now();
     let first = renderer.render_passes(scene, passes, 1)?;
@@ -202,7 +206,7 @@ pub(crate) struct BenchRequest<'a> {
     pub scenes: &'a [PathBuf],
     /// `None`: the scene as written.
     pub profiles: Vec<Option<Profile>>,
-    pub tiers: Vec<Tier>,
+    pub tiers: Vec<TierKind>,
     pub size: Option<[u32; 2]>,
     pub frames: u32,
     pub yardstick: Option<&'a Path>,
@@ -223,12 +227,12 @@ fn write_image(path: &Path, image: &texstage::sheet::SheetImage) -> Result<()> {
 /// glslang's one-time start-up and lavapipe's first JIT, on a throwaway
 /// renderer (its pipelines are not the rows'), so the first row's cost is
 /// a warm process's.
-fn warm_up(device: &DeviceArgs, first_scene: &Path, tier: Tier) -> Result<()> {
+fn warm_up(device: &DeviceArgs, first_scene: &Path) -> Result<()> {
     let mut scene = Scene::load(first_scene)?;
     scene.size = [8, 8];
     let passes = texstage::render::prepare_passes(&scene)?;
     device
-        .renderer_with(Options { tier })?
+        .renderer_with(Options::default())?
         .render_passes(&scene, &passes, 1)?;
     Ok(())
 }
@@ -244,8 +248,9 @@ pub(crate) fn bench(request: &BenchRequest<'_>, device: &DeviceArgs) -> Result<(
         say!("texture sampling: {s}");
     }
     if let Some(first) = request.scenes.first() {
-        warm_up(device, first, first_tier)?;
+        warm_up(device, first)?;
     }
+    let reference_precision = texstage_model::profile::find("reference")?.combiner.value;
     let total = request.scenes.len() * request.profiles.len() * request.tiers.len();
     let bar = texstage::sheet::progress(total as u64);
     let mut rows = Vec::with_capacity(total);
@@ -303,7 +308,11 @@ pub(crate) fn bench(request: &BenchRequest<'_>, device: &DeviceArgs) -> Result<(
                     name.as_deref().unwrap_or("as written"),
                     tier.name()
                 ));
-                let d = draw_at_tier(&mut renderers, tier, &drawn_scene, &passes, request.frames)?;
+                // The card's combiners; as written, the reference profile's (float).
+                let precision = profile
+                    .as_ref()
+                    .map_or(reference_precision, |p| p.combiner.value);
+                let d = draw_at_tier(&mut renderers, tier, &precision, &drawn_scene, &passes, request.frames)?;
                 let vs_reference = ImageError::of(&d.reference, &d.steady.rgba8);
                 let vs_ideal = ImageError::of(&ideal, &d.steady.rgba8);
                 let ms = median(&mut d.steady.frame_ms.clone());
@@ -434,9 +443,9 @@ mod tests {
 
     #[test]
     fn tiers_parse_by_name_and_unknown_ones_list_the_tiers() {
-        assert_eq!(parse_tiers("fast").unwrap(), vec![Tier::Fast]);
+        assert_eq!(parse_tiers("fast").unwrap(), vec![TierKind::Fast]);
         assert_eq!(parse_tiers("all").unwrap(), TIERS.to_vec());
-        assert_eq!(parse_tiers(" fast , fast").unwrap(), vec![Tier::Fast]);
+        assert_eq!(parse_tiers(" fast , fast").unwrap(), vec![TierKind::Fast]);
         let e = parse_tiers("fast,exact").unwrap_err().to_string();
         assert!(
             e.contains("unknown tier \"exact\"") && e.contains("the tiers are fast"),

@@ -17,19 +17,12 @@ use texstage_model::profile::Profile;
 use texstage_model::scene::Scene;
 use texstage_shadergen::TierKind;
 
-/// The scene's passes as drawn: as written without a profile; on a card,
-/// the technique it runs, its passes and adapted textures (with a line on
-/// stderr saying which), for `render`, `trace`, `bench` and `explain`.
-pub(crate) fn prepare_on(
-    scene: Scene,
-    profile: Option<&Profile>,
-) -> Result<(Scene, Vec<PreparedSetup>, Vec<String>)> {
-    prepare_at(scene, profile, TierKind::Fast)
-}
-
-/// [`prepare_on`] with every pass drawn at `tier` (docs/tiers.md): at the
-/// card's combiner precision, or without a card at the `reference`
-/// profile's (float: the quantized tier then draws as the fast one).
+/// The scene's passes as drawn, every pass at `tier` (docs/tiers.md): as
+/// written without a profile (at the `reference` profile's precision,
+/// float: the quantized tier then draws as the fast one, up to its 8-bit
+/// inputs); on a card, the technique it runs, its passes and adapted
+/// textures at the card's combiner precision, with lines saying which, for
+/// `render`, `trace` and `explain`.
 pub(crate) fn prepare_at(
     scene: Scene,
     profile: Option<&Profile>,
