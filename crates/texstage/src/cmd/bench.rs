@@ -29,9 +29,9 @@ use texstage::measure::{ImageError, ReferenceImage};
 use texstage::render::PreparedSetup;
 use texstage::textures::{write_png, PngChannels};
 use texstage::{Rendered, Renderer};
+use texstage_model::profile::CombinerPrecision;
 use texstage_model::profile::Profile;
 use texstage_model::scene::{Scene, TargetFormat};
-use texstage_model::profile::CombinerPrecision;
 use texstage_shadergen::{Options, TierKind};
 
 use super::bench_report::{self, BenchRow, ErrorSummary, Measured, RefusedRow, RunInfo};
@@ -169,7 +169,11 @@ pub(crate) fn draw_at_tier(
     passes: &[PreparedSetup],
     frames: u32,
 ) -> Result<TierDraw> {
-    let passes: Vec<PreparedSetup> = passes.iter().cloned().map(|p| p.at_tier(tier, precision)).collect();
+    let passes: Vec<PreparedSetup> = passes
+        .iter()
+        .cloned()
+        .map(|p| p.at_tier(tier, precision))
+        .collect();
     let passes = &passes[..];
     let reference = ReferenceImage::float_reference(scene, passes)?;
     let renderer = renderers.get(tier)?;
@@ -309,10 +313,15 @@ pub(crate) fn bench(request: &BenchRequest<'_>, device: &DeviceArgs) -> Result<(
                     tier.name()
                 ));
                 // The card's combiners; as written, the reference profile's (float).
-                let precision = profile
-                    .as_ref()
-                    .map_or(reference_precision, |p| p.combiner.value);
-                let d = draw_at_tier(&mut renderers, tier, &precision, &drawn_scene, &passes, request.frames)?;
+                let precision = profile.as_ref().map_or(reference_precision, |p| p.combiner.value);
+                let d = draw_at_tier(
+                    &mut renderers,
+                    tier,
+                    &precision,
+                    &drawn_scene,
+                    &passes,
+                    request.frames,
+                )?;
                 let vs_reference = ImageError::of(&d.reference, &d.steady.rgba8);
                 let vs_ideal = ImageError::of(&ideal, &d.steady.rgba8);
                 let ms = median(&mut d.steady.frame_ms.clone());
