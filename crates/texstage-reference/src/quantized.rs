@@ -11,11 +11,10 @@
 //! NV_register_combiners.txt) keeps a negative intermediate that a [0, 1]
 //! card (RIVA TNT2) saturates at 0. Values are `f32` on the card's grid.
 
-use texstage_model::color::d3dcolor_to_unit;
 use texstage_model::profile::{ClampPoint, CombinerPrecision};
 use texstage_model::TextureOp;
 
-use crate::arith::{CombinerArith, OpContext};
+use crate::arith::{CombinerArith, FloatArith, OpContext};
 
 /// Above this many fraction bits a combiner counts as float (the
 /// `reference` profile's 32 bits): its values are not rounded, since an
@@ -164,34 +163,34 @@ impl CombinerArith for QuantizedArith {
         rgba.map(input8)
     }
 
+    // Register plumbing is the fast tier's: only the inputs and the ops round.
     fn to_unit(v: F4) -> F4 {
-        v
+        FloatArith::to_unit(v)
     }
 
     fn from_d3dcolor(c: u32) -> F4 {
-        d3dcolor_to_unit(c)
+        FloatArith::from_d3dcolor(c)
     }
 
     fn complement(v: F4) -> F4 {
-        v.map(|x| 1.0 - x)
+        FloatArith::complement(v)
     }
 
     fn alpha_replicate(v: F4) -> F4 {
-        [v[3]; 4]
+        FloatArith::alpha_replicate(v)
     }
 
     fn merge(rgb: F4, alpha: F4) -> F4 {
-        [rgb[0], rgb[1], rgb[2], alpha[3]]
+        FloatArith::merge(rgb, alpha)
     }
 
     /// PREMODULATE's C·T, unrounded: the op of the stage that reads it rounds.
     fn modulate(a: F4, b: F4) -> F4 {
-        lanes(|i| a[i] * b[i])
+        FloatArith::modulate(a, b)
     }
 
     fn luminance(t: F4, l: f32, lscale: f32, loffset: f32) -> F4 {
-        let k = (l * lscale + loffset).clamp(0.0, 1.0);
-        t.map(|x| x * k)
+        FloatArith::luminance(t, l, lscale, loffset)
     }
 
     fn apply_op(op: TextureOp, args: [F4; 3], ctx: &OpContext<F4>) -> F4 {
