@@ -24,6 +24,7 @@ mod scene_reference;
 mod scenes;
 mod semantics;
 mod shader_cache;
+mod sweep;
 mod texcoords;
 mod texgen;
 mod textured;
