@@ -372,16 +372,22 @@ impl Profile {
                 note: s.note.clone(),
             }
         }
+        // The shorter of the list and "all but" the ops missing.
         let ops = |s: &OpSet| {
-            if *s == OpSet::all() {
-                "all".to_string()
-            } else {
-                s.ops()
+            let names = |keep: bool| {
+                TextureOp::ALL
                     .iter()
-                    .filter(|&&op| op != TextureOp::Disable)
+                    .filter(|&&op| op != TextureOp::Disable && s.contains(op) == keep)
                     .map(|op| op.d3d_name())
                     .collect::<Vec<_>>()
-                    .join(" ")
+            };
+            let (have, lack) = (names(true), names(false));
+            if lack.is_empty() {
+                "all".to_string()
+            } else if lack.len() < have.len() {
+                format!("all but {}", lack.join(" "))
+            } else {
+                have.join(" ")
             }
         };
         let formats = |f: &[TextureFormat]| {
