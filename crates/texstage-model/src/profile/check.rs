@@ -10,7 +10,7 @@ use std::path::Path;
 use toml::Spanned;
 
 use super::raw::{RawCube, RawDither, RawProfile, RawProvenance, RawValue};
-use super::sources::{registry, SourceEntry};
+use super::sources::{registry_parsed, SourceEntry};
 use super::{
     ArgRule, ClampPoint, CombinerPrecision, DitherPattern, FilterCaps, OpPlacement, OpSet, Profile,
     ProfileError, Provenance, Sourced,
@@ -25,7 +25,7 @@ use crate::texture::MAX_TEXTURE_DIMENSION;
 struct Checker<'a> {
     text: &'a str,
     file: &'a Path,
-    sources: BTreeMap<String, SourceEntry>,
+    sources: &'a BTreeMap<String, SourceEntry>,
 }
 
 type Checked<T> = Result<T, ProfileError>;
@@ -307,7 +307,7 @@ pub(super) fn parse(text: &str, file: &Path) -> Result<Profile, ProfileError> {
     let c = Checker {
         text,
         file,
-        sources: registry(),
+        sources: registry_parsed(),
     };
     let raw: RawProfile = toml::from_str(text).map_err(|e| {
         let offset = e.span().map_or(0, |s| s.start);

@@ -280,24 +280,35 @@ pub fn builtin_files() -> &'static [(&'static str, &'static str)] {
 /// # Panics
 /// Never for the shipped files: every one is parsed by the tests.
 pub fn builtin() -> Vec<Profile> {
-    BUILTIN
-        .iter()
-        .map(|(file, text)| {
-            Profile::parse(text, Path::new(&format!("<builtin>/{file}")))
-                .unwrap_or_else(|e| panic!("built-in profile {file}: {e}"))
-        })
-        .collect()
+    builtin_parsed().to_vec()
+}
+
+/// The built-in profiles, parsed once per process (each lookup by
+/// [`find`] and each list reads them).
+fn builtin_parsed() -> &'static [Profile] {
+    static PARSED: std::sync::OnceLock<Vec<Profile>> = std::sync::OnceLock::new();
+    PARSED.get_or_init(|| {
+        BUILTIN
+            .iter()
+            .map(|(file, text)| {
+                Profile::parse(text, Path::new(&format!("<builtin>/{file}")))
+                    .unwrap_or_else(|e| panic!("built-in profile {file}: {e}"))
+            })
+            .collect()
+    })
 }
 
 /// The built-in profile called `name` (its short name, any case).
 pub fn find(name: &str) -> Result<Profile, ProfileError> {
     let wanted = name.to_ascii_lowercase();
-    builtin()
-        .into_iter()
+    let profiles = builtin_parsed();
+    profiles
+        .iter()
         .find(|p| p.name == wanted)
+        .cloned()
         .ok_or_else(|| ProfileError::Unknown {
             name: name.to_string(),
-            known: builtin()
+            known: profiles
                 .iter()
                 .map(|p| p.name.as_str())
                 .collect::<Vec<_>>()

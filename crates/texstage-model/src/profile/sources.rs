@@ -24,5 +24,12 @@ const REGISTRY: &str = include_str!("../../profiles/sources.toml");
 /// # Panics
 /// Never for the shipped registry, which the tests parse.
 pub fn registry() -> BTreeMap<String, SourceEntry> {
-    toml::from_str(REGISTRY).unwrap_or_else(|e| panic!("profiles/sources.toml: {e}"))
+    registry_parsed().clone()
+}
+
+/// The registry, parsed once per process (every profile parse checks its
+/// keys against it).
+pub(super) fn registry_parsed() -> &'static BTreeMap<String, SourceEntry> {
+    static PARSED: std::sync::OnceLock<BTreeMap<String, SourceEntry>> = std::sync::OnceLock::new();
+    PARSED.get_or_init(|| toml::from_str(REGISTRY).unwrap_or_else(|e| panic!("profiles/sources.toml: {e}")))
 }
