@@ -84,40 +84,77 @@ pub fn plan_on_card(scene: &Scene, profile: &Profile) -> Result<CardDraw, CardEr
 /// [`plan_on_card`] with every pass drawn at `tier` with the card's
 /// combiner precision ([`PreparedSetup::tier`]; docs/tiers.md).
 pub fn plan_on_card_at(scene: &Scene, profile: &Profile, tier: TierKind) -> Result<CardDraw, CardError> {
-    let mut draw = plan_fast(scene, profile)?;
-    draw.passes = std::mem::take(&mut draw.passes)
-        .into_iter()
-        .map(|p| p.at_tier(tier, &profile.combiner.value))
-        .collect();
-    Ok(draw)
+    Techniques::new(scene).plan_at(profile, tier)
 }
 
-fn plan_fast(scene: &Scene, profile: &Profile) -> Result<CardDraw, CardError> {
-    let mut refused = Vec::new();
-    for (n, technique) in scene.techniques().into_iter().enumerate() {
-        let prepared = prepare_passes(&technique)?;
-        match plan_technique(&prepared, profile) {
-            Ok((passes, pass_notes)) => {
-                let mut draw = CardDraw {
-                    technique: technique.technique.clone(),
-                    fallback: n,
-                    scene: technique,
-                    passes,
-                    pass_notes,
-                    adapted: Vec::new(),
-                    refused,
-                };
-                adapt_draw(&mut draw, profile);
-                return Ok(draw);
-            }
-            Err(r) => refused.push((technique.technique.clone(), r)),
+/// A scene's techniques ([`Scene::techniques`]), each prepared (setups
+/// loaded, textures decoded and bound) the first time a card asks for it
+/// and kept: planning one scene on many cards (`validate --all-profiles`,
+/// `compare`, `bench`) prepares each technique once.
+#[derive(Debug)]
+pub struct Techniques {
+    scene_file: String,
+    techniques: Vec<(Scene, Option<Vec<PreparedSetup>>)>,
+}
+
+impl Techniques {
+    /// `scene`'s own technique and its fallbacks, none prepared yet.
+    pub fn new(scene: &Scene) -> Self {
+        Self {
+            scene_file: scene.file.display().to_string(),
+            techniques: scene.techniques().into_iter().map(|t| (t, None)).collect(),
         }
     }
-    Err(CardError::Refused {
-        card: profile.card.clone(),
-        scene: scene.file.display().to_string(),
-        refused,
-    })
+
+    /// Technique `n`'s passes as written, prepared on first use.
+    fn prepared(&mut self, n: usize) -> Result<&[PreparedSetup], RenderError> {
+        let (scene, slot) = &mut self.techniques[n];
+        if slot.is_none() {
+            *slot = Some(prepare_passes(scene)?);
+        }
+        Ok(slot.as_deref().unwrap_or_default())
+    }
+
+    /// The scene's own technique's passes as written (what ValidateDevice
+    /// is asked about).
+    pub fn own_passes(&mut self) -> Result<&[PreparedSetup], RenderError> {
+        self.prepared(0)
+    }
+
+    /// The first technique `profile` runs, adapted to it, every pass at
+    /// `tier` with the card's combiner precision.
+    pub fn plan_at(&mut self, profile: &Profile, tier: TierKind) -> Result<CardDraw, CardError> {
+        let mut refused = Vec::new();
+        for n in 0..self.techniques.len() {
+            let planned = plan_technique(self.prepared(n)?, profile);
+            let technique = &self.techniques[n].0;
+            match planned {
+                Ok((passes, pass_notes)) => {
+                    let mut draw = CardDraw {
+                        technique: technique.technique.clone(),
+                        fallback: n,
+                        scene: technique.clone(),
+                        passes,
+                        pass_notes,
+                        adapted: Vec::new(),
+                        refused,
+                    };
+                    adapt_draw(&mut draw, profile);
+                    draw.passes = std::mem::take(&mut draw.passes)
+                        .into_iter()
+                        .map(|p| p.at_tier(tier, &profile.combiner.value))
+                        .collect();
+                    return Ok(draw);
+                }
+                Err(r) => refused.push((technique.technique.clone(), r)),
+            }
+        }
+        Err(CardError::Refused {
+            card: profile.card.clone(),
+            scene: self.scene_file.clone(),
+            refused,
+        })
+    }
 }
 
 /// Every pass of a technique planned on the card, or the first refusal.

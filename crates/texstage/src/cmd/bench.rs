@@ -192,7 +192,7 @@ pub(crate) fn draw_at_tier(
 /// The ideal image of `scene` (at its bench size): the float reference of
 /// the scene as written into an 8-bit target (X8R8G8B8 for a target
 /// without alpha), with no card dither.
-fn ideal_image(scene: &Scene) -> Result<ReferenceImage> {
+fn ideal_image(scene: &Scene, passes: &[PreparedSetup]) -> Result<ReferenceImage> {
     let mut ideal = scene.clone();
     if ideal.format.bits()[0] < 8 {
         ideal.format = if ideal.format.bits()[3] == 0 {
@@ -201,8 +201,7 @@ fn ideal_image(scene: &Scene) -> Result<ReferenceImage> {
             TargetFormat::A8R8G8B8
         };
     }
-    let passes = texstage::render::prepare_passes(&ideal)?;
-    Ok(ReferenceImage::float_reference(&ideal, &passes)?)
+    Ok(ReferenceImage::float_reference(&ideal, passes)?)
 }
 
 /// What `texstage bench` was asked to do.
@@ -263,7 +262,9 @@ pub(crate) fn bench(request: &BenchRequest<'_>, device: &DeviceArgs) -> Result<(
         if let Some(size) = request.size {
             scene.size = size;
         }
-        let ideal = ideal_image(&scene)?;
+        // Each technique is prepared once for every profile and the ideal.
+        let mut techniques = texstage::card::Techniques::new(&scene);
+        let ideal = ideal_image(&scene, techniques.own_passes()?)?;
         let stem = path
             .file_stem()
             .and_then(|s| s.to_str())
@@ -273,15 +274,13 @@ pub(crate) fn bench(request: &BenchRequest<'_>, device: &DeviceArgs) -> Result<(
         for profile in &request.profiles {
             let name = profile.as_ref().map(|p| p.name.clone());
             let drawn = match profile {
-                None => texstage::render::prepare_passes(&scene)
-                    .map(|passes| ("as written".to_string(), scene.clone(), passes))
+                None => techniques
+                    .own_passes()
+                    .map(|passes| ("as written".to_string(), scene.clone(), passes.to_vec()))
                     .map_err(anyhow::Error::from),
-                Some(p) => match texstage::card::plan_on_card(&scene, p) {
+                Some(p) => match techniques.plan_at(p, TierKind::Fast) {
                     Ok(draw) => Ok((draw.technique.clone(), draw.scene, draw.passes)),
-                    Err(e @ texstage::card::CardError::Refused { .. }) => {
-                        let texstage::card::CardError::Refused { refused, .. } = &e else {
-                            unreachable!("matched Refused")
-                        };
+                    Err(ref e @ texstage::card::CardError::Refused { ref refused, .. }) => {
                         let short = refused
                             .iter()
                             .map(|(technique, r)| format!("{technique}: {} ({})", r.error.name(), r.missing))

@@ -65,9 +65,10 @@ pub(crate) fn compare(
         scene.size = size.unwrap_or([256, 256]);
         let mut panels = Vec::new();
         let mut cards = Vec::new();
+        let mut techniques = texstage::card::Techniques::new(&scene);
         for profile in profiles {
             bar.set_message(format!("{} on {}", scene_path.display(), profile.name));
-            let a = answer_at(&scene, profile, tier)?;
+            let a = answer_at(&mut techniques, profile, tier)?;
             let validate = match &a.device {
                 Ok(n) => format!("D3D_OK, {n} pass{}", if *n == 1 { "" } else { "es" }),
                 Err(r) => format!(

@@ -5,8 +5,7 @@
 use std::path::Path;
 
 use anyhow::{bail, Result};
-use texstage::card::{plan_on_card_at, CardDraw, CardError};
-use texstage::render::prepare_passes;
+use texstage::card::{CardDraw, CardError, Techniques};
 use texstage_model::profile::Profile;
 use texstage_model::scene::Scene;
 use texstage_model::validate_device::{validate_device, Refusal};
@@ -20,27 +19,22 @@ pub(crate) struct Answer {
     pub draws: Result<CardDraw, String>,
 }
 
-/// ValidateDevice and texstage's plan for `scene` on `profile` (drawn at
-/// the fast tier).
-pub(crate) fn answer(scene: &Scene, profile: &Profile) -> Result<Answer> {
-    answer_at(scene, profile, texstage_shadergen::TierKind::Fast)
-}
-
-/// [`answer`] with the plan drawn at `tier`.
+/// ValidateDevice and texstage's plan at `tier` for a scene (its
+/// `techniques`, prepared once however many cards are asked) on `profile`.
 pub(crate) fn answer_at(
-    scene: &Scene,
+    techniques: &mut Techniques,
     profile: &Profile,
     tier: texstage_shadergen::TierKind,
 ) -> Result<Answer> {
-    let passes = prepare_passes(scene)?;
+    let passes = techniques.own_passes()?;
     let mut device = Ok(passes.len() as u32);
-    for p in &passes {
+    for p in passes {
         if let Err(r) = validate_device(&p.setup, &p.stage_textures(), profile) {
             device = Err(r);
             break;
         }
     }
-    let draws = match plan_on_card_at(scene, profile, tier) {
+    let draws = match techniques.plan_at(profile, tier) {
         Ok(d) => Ok(d),
         Err(CardError::Refused { .. }) => Err("nothing: no technique validates".to_string()),
         Err(CardError::Render(e)) => return Err(e.into()),
@@ -65,9 +59,10 @@ pub(crate) fn draws_text(d: &CardDraw) -> String {
 
 pub(crate) fn validate(scene_path: &Path, profiles: &[Profile], json: bool) -> Result<()> {
     let scene = Scene::load(scene_path)?;
+    let mut techniques = Techniques::new(&scene);
     let answers = profiles
         .iter()
-        .map(|p| answer(&scene, p))
+        .map(|p| answer_at(&mut techniques, p, texstage_shadergen::TierKind::Fast))
         .collect::<Result<Vec<_>>>()?;
     if json {
         say!("{}", to_json(scene_path, &answers));
