@@ -16,7 +16,7 @@ use crate::tss::values::{
 impl Parser<'_> {
     /// The leading stage argument of `SetTextureStageState` and `SetTexture`,
     /// checked to be 0..=7, and the comma after it.
-    fn stage_argument(&self, c: &mut Cursor<'_>, call: &Call<'_>) -> PResult<usize> {
+    pub(super) fn stage_argument(&self, c: &mut Cursor<'_>, call: &Call<'_>) -> PResult<usize> {
         let env = Env {
             vars: &self.vars,
             native: false,

@@ -9,11 +9,11 @@
 use super::calls::{skip_casts, Call};
 use super::{snippet, Parser};
 use crate::legacy::ColorKey;
-use crate::tss::build::{stage_index, Note, PResult, Pos};
+use crate::tss::build::{Note, PResult, Pos};
 use crate::tss::cursor::Cursor;
 use crate::tss::expr::{value, Env, Want};
 use crate::tss::lexer::{clip, Tok};
-use crate::tss::values::{as_color, as_index};
+use crate::tss::values::as_color;
 
 /// `DDCKEY_*` flags (ddraw.h).
 const DDCKEY: &[(&str, u32)] = &[
@@ -53,13 +53,7 @@ impl Parser<'_> {
                 return call.close(c);
             }
         }
-        let env = Env {
-            vars: &self.vars,
-            native: false,
-        };
-        let sv = value(c, &env, Want::Index)?;
-        let stage = stage_index(as_index(&sv)?, sv.pos)?;
-        call.comma(c, "the stage")?;
+        let stage = self.stage_argument(c, call)?;
         let flags_at = c.pos();
         let flags = ddckey_flags(c.skip_arg(), flags_at)?;
         if flags & !(SRCBLT | COLORSPACE) != 0 || flags & SRCBLT == 0 {
