@@ -3,18 +3,8 @@
 //! PNG and the heat maps, and an unknown tier as an error listing the
 //! tiers. Durations are only checked to be present, never timed.
 
-use std::path::Path;
-
 mod common;
 use common::*;
-
-fn scene(name: &str) -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../scenes")
-        .join(name)
-        .display()
-        .to_string()
-}
 
 #[test]
 fn bench_refuses_an_unknown_tier_and_lists_the_tiers() {

@@ -8,14 +8,6 @@ use std::path::{Path, PathBuf};
 mod common;
 use common::*;
 
-fn scene(name: &str) -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../scenes")
-        .join(name)
-        .display()
-        .to_string()
-}
-
 #[test]
 fn profiles_lists_every_card_and_show_prints_sources_and_assumptions() {
     let o = texstage(&["profiles"]);

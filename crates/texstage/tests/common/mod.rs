@@ -14,6 +14,15 @@ pub fn texstage(args: &[&str]) -> Output {
         .expect("run texstage")
 }
 
+/// A shipped scene file (`scenes/NAME`) as a command-line argument.
+pub fn scene(name: &str) -> String {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../scenes")
+        .join(name)
+        .display()
+        .to_string()
+}
+
 /// The process's stdout as text.
 pub fn stdout(o: &Output) -> String {
     String::from_utf8_lossy(&o.stdout).into_owned()

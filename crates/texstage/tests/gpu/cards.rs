@@ -3,8 +3,6 @@
 //! on `reference`, and every card's render of the showcase scenes matches
 //! the CPU reference drawing the same passes, adapted textures and target.
 
-use std::path::Path;
-
 use texstage::accuracy::compare_passes_with_reference;
 use texstage::card::plan_on_card;
 use texstage_model::profile;
@@ -13,14 +11,7 @@ use texstage_model::scene::Scene;
 use crate::harness::{with_renderer, ROUNDING};
 
 fn scene(name: &str) -> Scene {
-    let mut s = Scene::load(
-        &Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("../../scenes")
-            .join(name),
-    )
-    .unwrap();
-    s.size = [128, 128];
-    s
+    crate::harness::shipped_scene(name, [128, 128])
 }
 
 /// The largest and mean per-channel RGB difference of two RGBA8 images, in 1/255 steps.

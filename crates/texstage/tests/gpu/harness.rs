@@ -108,6 +108,16 @@ pub fn with_renderer<T>(f: impl FnOnce(&mut Renderer) -> T) -> T {
     })
 }
 
+/// A shipped scene (`scenes/NAME`) loaded and set to draw at `size`.
+pub fn shipped_scene(name: &str, size: [u32; 2]) -> Scene {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../scenes")
+        .join(name);
+    let mut s = Scene::load(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    s.size = size;
+    s
+}
+
 /// A scene written as `files` (name, contents) into a fresh temporary
 /// directory and loaded from its `scene.toml`. The directory lives as long
 /// as the returned guard: rendering reads the setup files and textures.

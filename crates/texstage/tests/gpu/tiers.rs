@@ -5,8 +5,6 @@
 //! [-8, 8]), and a signed chain whose image differs between a signed and
 //! an unsigned card.
 
-use std::path::Path;
-
 use texstage::accuracy::compare_passes_with_reference;
 use texstage::card::plan_on_card_at;
 use texstage_model::profile;
@@ -16,14 +14,7 @@ use texstage_shadergen::TierKind;
 use crate::harness::with_renderer;
 
 fn scene(name: &str) -> Scene {
-    let mut s = Scene::load(
-        &Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("../../scenes")
-            .join(name),
-    )
-    .unwrap();
-    s.size = [128, 128];
-    s
+    crate::harness::shipped_scene(name, [128, 128])
 }
 
 /// The largest per-channel RGB difference of two RGBA8 images and the
