@@ -210,11 +210,7 @@ impl<'a> Checker<'a> {
         Ok(Fallback {
             name,
             setup: raw.setup.clone(),
-            geometry: raw
-                .geometry
-                .as_ref()
-                .map(|g| self.geometry(Some(g)))
-                .transpose()?,
+            geometry: self.own_geometry(raw.geometry.as_ref())?,
             light: raw.light.as_ref().map(|l| self.light(l)).transpose()?,
             texture_sources,
             texture_color_keys,
@@ -222,15 +218,16 @@ impl<'a> Checker<'a> {
         })
     }
 
+    /// A pass's or fallback's own `geometry` table, if it has one.
+    fn own_geometry(&self, raw: Option<&Spanned<RawGeometry>>) -> Result<Option<Geometry>, SceneError> {
+        raw.map(|g| self.geometry(Some(g))).transpose()
+    }
+
     fn pass(&self, raw: &RawPass) -> Result<Pass, SceneError> {
         let (texture_sources, texture_color_keys) = self.textures(&raw.textures)?;
         Ok(Pass {
             setup: raw.setup.clone(),
-            geometry: raw
-                .geometry
-                .as_ref()
-                .map(|g| self.geometry(Some(g)))
-                .transpose()?,
+            geometry: self.own_geometry(raw.geometry.as_ref())?,
             texture_sources,
             texture_color_keys,
         })
