@@ -172,6 +172,7 @@ pub fn generate(layout: &CaptureLayout) -> GeneratedGlsl {
             vertex_inputs: inputs,
             uniforms: Vec::new(),
             samplers: Vec::new(),
+            ..ShaderInterface::default()
         },
     }
 }

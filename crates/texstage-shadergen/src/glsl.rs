@@ -10,7 +10,9 @@ use std::fmt::Write as _;
 use texstage_model::stage::{Arg, ArgSource, ResultTarget, TextureOp};
 use texstage_model::texgen::TexGen;
 
-use crate::interface::{SamplerSlot, ShaderInterface, UniformSlot, VertexInput, UNIFORM_BINDING};
+use crate::interface::{
+    SamplerSlot, SamplerView, ShaderInterface, UniformSlot, VertexInput, UNIFORM_BINDING,
+};
 use crate::key::{KeyCombiner, KeyStage, ShaderKey, StageTexture, Tier};
 use crate::GenError;
 
@@ -387,6 +389,13 @@ pub fn reads_vertex_colours(key: &ShaderKey) -> bool {
 
 /// Generates the vertex and fragment shader for `key`.
 pub fn generate(key: &ShaderKey) -> Result<GeneratedGlsl, GenError> {
+    if let Tier::Exact(_) = key.tier {
+        return Err(GenError::Unsupported {
+            stage: 0,
+            state: "tier",
+            what: "the exact tier (being written)",
+        });
+    }
     let mut w = Writer {
         key,
         needs: Needs::default(),
@@ -525,6 +534,11 @@ fn assemble(key: &ShaderKey, needs: Needs, body: String) -> GeneratedGlsl {
         .map(|&stage| SamplerSlot {
             binding: binding_for_stage(stage),
             stage,
+            view: if key.stages.iter().any(|st| st.index == stage && st.cube) {
+                SamplerView::Cube
+            } else {
+                SamplerView::Flat
+            },
         })
         .collect();
     for s in &samplers {
@@ -562,6 +576,7 @@ fn assemble(key: &ShaderKey, needs: Needs, body: String) -> GeneratedGlsl {
             vertex_inputs,
             uniforms,
             samplers,
+            ..ShaderInterface::default()
         },
     }
 }

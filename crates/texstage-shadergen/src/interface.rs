@@ -64,6 +64,9 @@ pub enum UniformSlot {
     ColorKeyLow,
     /// The source colour key's upper bounds (exclusive), unit RGBA.
     ColorKeyHigh,
+    /// `D3DRS_BLENDFACTOR` as unit RGBA (the exact tier's BLENDFACTOR and
+    /// INVBLENDFACTOR blends, done in the shader).
+    BlendFactor,
 }
 
 impl UniformSlot {
@@ -80,12 +83,32 @@ impl UniformSlot {
             UniformSlot::TexMatrix(n, r) => format!("texmatrix{n}_{r}"),
             UniformSlot::ColorKeyLow => "colorkey_low".into(),
             UniformSlot::ColorKeyHigh => "colorkey_high".into(),
+            UniformSlot::BlendFactor => "blendfactor".into(),
         }
     }
 }
 
 /// The uniform block's binding.
 pub const UNIFORM_BINDING: u32 = 0;
+
+/// The binding of the previous pass's target (an `R8G8B8A8_UINT` image of
+/// the framebuffer's levels, read with `texelFetch` as a `usampler2D`) in
+/// an exact-tier shader that blends ([`ShaderInterface::reads_target`]).
+pub const PREVIOUS_TARGET_BINDING: u32 = 9;
+
+/// How the host must view a stage's texture for its sampler binding.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum SamplerView {
+    /// A 2D image (`sampler2D`).
+    #[default]
+    Flat,
+    /// A cube image through a cube view (`samplerCube`).
+    Cube,
+    /// A cube image through a 2D-array view of its six layers
+    /// (`sampler2DArray`, Direct3D's face order as layers 0..5), which
+    /// `texelFetch` can read: the exact tier filters cube faces by hand.
+    CubeLayers,
+}
 
 /// A combined image sampler the fragment shader reads.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -94,6 +117,21 @@ pub struct SamplerSlot {
     pub binding: u32,
     /// The texture stage whose texture it is.
     pub stage: u8,
+    /// How the texture is viewed.
+    pub view: SamplerView,
+}
+
+/// What the fragment shader writes to colour attachment 0.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum OutputKind {
+    /// A unit `vec4` colour into the target's (UNORM) format, blended by
+    /// the pipeline (the fast and quantized tiers).
+    #[default]
+    UnitColor,
+    /// The framebuffer's levels as a `uvec4` into an `R8G8B8A8_UINT`
+    /// attachment, pipeline blending off (the exact tier,
+    /// [`crate::exact::KeyFramebuffer`]).
+    Levels,
 }
 
 /// Everything the host must provide for one generated shader pair.
@@ -105,4 +143,9 @@ pub struct ShaderInterface {
     pub uniforms: Vec<UniformSlot>,
     /// Samplers, one per sampled stage with a bound texture.
     pub samplers: Vec<SamplerSlot>,
+    /// What the fragment shader writes.
+    pub output: OutputKind,
+    /// The shader reads the previous pass's levels at
+    /// [`PREVIOUS_TARGET_BINDING`] (an exact-tier pass that blends).
+    pub reads_target: bool,
 }

@@ -29,6 +29,9 @@ pub enum Tier {
     /// ([`crate::quantized`]). The key carries the precision (two cards of
     /// the same precision share a shader).
     Quantized(texstage_model::profile::CombinerPrecision),
+    /// Integer emulation of the card's arithmetic, texture filtering and
+    /// framebuffer (docs/tiers.md, "exact"; [`crate::exact`]).
+    Exact(crate::exact::ExactPrecision),
 }
 
 /// A tier as the command line names it, before a card gives its precision.
@@ -39,6 +42,8 @@ pub enum TierKind {
     Fast,
     /// [`Tier::Quantized`].
     Quantized,
+    /// [`Tier::Exact`].
+    Exact,
 }
 
 impl TierKind {
@@ -50,19 +55,23 @@ impl TierKind {
         match self {
             TierKind::Fast => "fast",
             TierKind::Quantized => "quantized",
+            TierKind::Exact => "exact",
         }
     }
 
     /// The tier named `name`, if any.
     pub fn from_name(name: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|k| k.name() == name)
+        [TierKind::Fast, TierKind::Quantized, TierKind::Exact]
+            .into_iter()
+            .find(|k| k.name() == name)
     }
 
-    /// This tier on a card whose combiners are `precision`.
-    pub fn on(self, precision: &texstage_model::profile::CombinerPrecision) -> Tier {
+    /// This tier on the card `profile`.
+    pub fn on(self, profile: &texstage_model::profile::Profile) -> Tier {
         match self {
             TierKind::Fast => Tier::Fast,
-            TierKind::Quantized => Tier::Quantized(*precision),
+            TierKind::Quantized => Tier::Quantized(profile.combiner.value),
+            TierKind::Exact => Tier::Exact(crate::exact::ExactPrecision::of(profile)),
         }
     }
 }
@@ -73,6 +82,7 @@ impl Tier {
         match self {
             Tier::Fast => "texstage_fast.glsl",
             Tier::Quantized(_) => "texstage_quantized.glsl",
+            Tier::Exact(_) => "texstage_exact.glsl",
         }
     }
 
@@ -86,6 +96,7 @@ impl Tier {
         match self {
             Tier::Fast => TierKind::Fast,
             Tier::Quantized(_) => TierKind::Quantized,
+            Tier::Exact(_) => TierKind::Exact,
         }
     }
 }
@@ -106,6 +117,7 @@ impl fmt::Display for Tier {
                     p.bits, p.range_min, p.range_max
                 )
             }
+            Tier::Exact(p) => write!(f, "exact({p})"),
         }
     }
 }
@@ -329,6 +341,11 @@ pub struct ShaderKey {
     /// discarded before the cascade, as Wine's fixed-function shader does
     /// (`color_key_enabled`). The key's bounds are uniforms.
     pub color_key: bool,
+    /// The exact tier's framebuffer (docs/tiers.md, "exact"): its shader
+    /// stores the target's levels itself, blending in integers against
+    /// the previous pass's levels. [`ShaderKey::new`] leaves it `None`;
+    /// an exact-tier draw sets it ([`ShaderKey::with_framebuffer`]).
+    pub framebuffer: Option<crate::exact::KeyFramebuffer>,
 }
 
 impl ShaderKey {
@@ -456,6 +473,7 @@ impl ShaderKey {
             flat_colours: false,
             dither: None,
             color_key,
+            framebuffer: None,
         };
         if setup.render.shade_mode.is_flat() {
             key.flat_colours = crate::glsl::reads_vertex_colours(&key);
@@ -467,6 +485,11 @@ impl ShaderKey {
     /// `None` leaves the key as it is).
     pub fn with_dither(self, dither: Option<crate::dither::KeyDither>) -> Self {
         Self { dither, ..self }
+    }
+
+    /// The key drawn by the exact tier into `framebuffer`.
+    pub fn with_framebuffer(self, framebuffer: Option<crate::exact::KeyFramebuffer>) -> Self {
+        Self { framebuffer, ..self }
     }
 
     /// True when any active stage reads `source` (in colour or alpha).
@@ -529,6 +552,9 @@ impl fmt::Display for ShaderKey {
         }
         if self.color_key {
             write!(f, " | colorkey")?;
+        }
+        if let Some(fb) = &self.framebuffer {
+            write!(f, " | {fb}")?;
         }
         Ok(())
     }

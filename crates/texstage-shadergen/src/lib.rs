@@ -13,6 +13,7 @@
 
 pub mod capture;
 pub mod dither;
+pub mod exact;
 pub mod glsl;
 pub mod interface;
 pub mod key;
@@ -25,7 +26,9 @@ use std::time::Instant;
 
 pub use dither::KeyDither;
 pub use glsl::GeneratedGlsl;
-pub use interface::{SamplerSlot, ShaderInput, ShaderInterface, UniformSlot, VertexInput};
+pub use interface::{
+    OutputKind, SamplerSlot, SamplerView, ShaderInput, ShaderInterface, UniformSlot, VertexInput,
+};
 pub use key::{ShaderKey, Tier, TierKind};
 pub use post::PostKey;
 pub use report::{dropped_state, modelled_stages, spirv_instruction_count, Dropped};

@@ -199,6 +199,10 @@ fn check_interface(setup: &StageSetup, bound: &[bool; MAX_STAGES], key: &ShaderK
             UniformSlot::ColorKeyLow | UniformSlot::ColorKeyHigh => {
                 assert!(key.color_key && setup.color_key_test.is_some(), "{key}")
             }
+            // Only the exact tier's shader blends (BLENDFACTOR) itself.
+            UniformSlot::BlendFactor => {
+                assert!(key.framebuffer.is_some_and(|f| f.blend.is_some()), "{key}")
+            }
         }
     }
     for sampler in &i.samplers {

@@ -4,7 +4,7 @@
 //! shaders and two cards of one precision share one; the quantized shader
 //! calls the quantized helpers only, and compiles.
 
-use texstage_model::profile::{self, CombinerPrecision};
+use texstage_model::profile;
 use texstage_model::{Arg, ArgSource, StageSetup, TextureKind, TextureOp, MAX_STAGES};
 use texstage_shadergen::{compile_key, glsl, ShaderKey, Tier, TierKind};
 
@@ -22,20 +22,20 @@ fn signed_chain() -> StageSetup {
     s
 }
 
-fn precision(card: &str) -> CombinerPrecision {
-    profile::find(card).expect("shipped profile").combiner.value
+fn profile(card: &str) -> profile::Profile {
+    profile::find(card).expect("shipped profile")
 }
 
 #[test]
 fn the_fast_key_is_unchanged_and_the_quantized_key_carries_the_precision() {
     let s = signed_chain();
     let fast = ShaderKey::new(&s, &BOUND, Tier::Fast);
-    assert_eq!(TierKind::Fast.on(&precision("geforce256")), Tier::Fast);
+    assert_eq!(TierKind::Fast.on(&profile("geforce256")), Tier::Fast);
     assert!(
         fast.to_string().starts_with("tier=fast | s0: ADDSIGNED"),
         "{fast}"
     );
-    let at = |card: &str| ShaderKey::new(&s, &BOUND, TierKind::Quantized.on(&precision(card)));
+    let at = |card: &str| ShaderKey::new(&s, &BOUND, TierKind::Quantized.on(&profile(card)));
     let (gf, tnt, r8500) = (at("geforce256"), at("riva_tnt2"), at("radeon8500"));
     assert_ne!(gf, fast);
     assert_ne!(gf, tnt);
@@ -58,7 +58,7 @@ fn the_quantized_shader_rounds_every_stage_and_compiles() {
     let fast = glsl::generate(&ShaderKey::new(&s, &BOUND, Tier::Fast)).unwrap();
     assert!(!fast.fragment.contains("tsq_") && !fast.fragment.contains("#define"));
     for card in ["geforce256", "riva_tnt2", "radeon8500", "reference"] {
-        let key = ShaderKey::new(&s, &BOUND, TierKind::Quantized.on(&precision(card)));
+        let key = ShaderKey::new(&s, &BOUND, TierKind::Quantized.on(&profile(card)));
         let g = glsl::generate(&key).unwrap();
         let fs = &g.fragment;
         assert!(fs.contains("#include \"texstage_quantized.glsl\""), "{fs}");

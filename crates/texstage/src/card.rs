@@ -142,7 +142,7 @@ impl Techniques {
                     adapt_draw(&mut draw, profile);
                     draw.passes = std::mem::take(&mut draw.passes)
                         .into_iter()
-                        .map(|p| p.at_tier(tier, &profile.combiner.value))
+                        .map(|p| p.at_tier(tier, profile))
                         .collect();
                     return Ok(draw);
                 }

@@ -37,6 +37,7 @@ pub fn uniform_bytes(setup: &StageSetup, slots: &[UniformSlot]) -> Vec<u8> {
             }
             UniformSlot::AlphaRef => [setup.render.alpha_ref8() as f32, 0.0, 0.0, 0.0],
             UniformSlot::FogColor => color::d3dcolor_to_unit(setup.render.fog_color),
+            UniformSlot::BlendFactor => color::d3dcolor_to_unit(setup.render.blend_factor),
             UniformSlot::ColorKeyLow => setup.color_key_test.map_or([0.0; 4], |k| k.low),
             UniformSlot::ColorKeyHigh => setup.color_key_test.map_or([0.0; 4], |k| k.high),
             UniformSlot::FogParams => {

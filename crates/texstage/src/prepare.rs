@@ -6,7 +6,6 @@
 use texstage_model::binding::{Bindings, TextureKind};
 use texstage_model::format::TextureFormat;
 use texstage_model::legacy;
-use texstage_model::profile::CombinerPrecision;
 use texstage_model::scene::{Geometry, PassSpec, Scene};
 use texstage_model::scene_texture::TextureSource;
 use texstage_model::texture::TextureImage;
@@ -107,11 +106,11 @@ impl PreparedSetup {
         }
     }
 
-    /// The pass drawn at `kind` with the combiner precision `precision`
-    /// (a card's, or the `reference` profile's without one).
-    pub fn at_tier(self, kind: TierKind, precision: &CombinerPrecision) -> Self {
+    /// The pass drawn at `kind` on the card `profile` (or the `reference`
+    /// profile without one).
+    pub fn at_tier(self, kind: TierKind, profile: &texstage_model::profile::Profile) -> Self {
         Self {
-            tier: kind.on(precision),
+            tier: kind.on(profile),
             ..self
         }
     }
@@ -121,6 +120,8 @@ impl PreparedSetup {
         match self.tier {
             Tier::Fast => ArithTier::Float,
             Tier::Quantized(p) => ArithTier::quantized(&p),
+            // The CPU exact model is being written (docs/tiers.md, "exact").
+            Tier::Exact(e) => ArithTier::quantized(&e.combiner),
         }
     }
 

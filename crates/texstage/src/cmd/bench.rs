@@ -29,7 +29,6 @@ use texstage::measure::{ImageError, ReferenceImage};
 use texstage::render::PreparedSetup;
 use texstage::textures::{write_png, PngChannels};
 use texstage::{Rendered, Renderer};
-use texstage_model::profile::CombinerPrecision;
 use texstage_model::profile::Profile;
 use texstage_model::scene::{Scene, TargetFormat};
 use texstage_shadergen::{Options, TierKind};
@@ -157,23 +156,19 @@ pub(crate) struct TierDraw {
 }
 
 /// The one place a precision tier turns into a draw and its CPU reference:
-/// `passes` of `scene` put at `tier` on combiners of `precision`
+/// `passes` of `scene` put at `tier` on the card `profile`
 /// (`PreparedSetup::at_tier`), drawn on the renderer for `tier` (a first
 /// call of one frame, timed, then `frames` steady frames), and the
 /// reference's image of the same passes, which evaluates each at its tier.
 pub(crate) fn draw_at_tier(
     renderers: &mut TierRenderers<'_>,
     tier: TierKind,
-    precision: &CombinerPrecision,
+    profile: &Profile,
     scene: &Scene,
     passes: &[PreparedSetup],
     frames: u32,
 ) -> Result<TierDraw> {
-    let passes: Vec<PreparedSetup> = passes
-        .iter()
-        .cloned()
-        .map(|p| p.at_tier(tier, precision))
-        .collect();
+    let passes: Vec<PreparedSetup> = passes.iter().cloned().map(|p| p.at_tier(tier, profile)).collect();
     let passes = &passes[..];
     let reference = ReferenceImage::float_reference(scene, passes)?;
     let renderer = renderers.get(tier)?;
@@ -253,7 +248,7 @@ pub(crate) fn bench(request: &BenchRequest<'_>, device: &DeviceArgs) -> Result<(
     if let Some(first) = request.scenes.first() {
         warm_up(device, first)?;
     }
-    let reference_precision = texstage_model::profile::find("reference")?.combiner.value;
+    let reference_profile = texstage_model::profile::find("reference")?;
     let total = request.scenes.len() * request.profiles.len() * request.tiers.len();
     let bar = texstage::sheet::progress(total as u64);
     let mut rows = Vec::with_capacity(total);
@@ -312,15 +307,8 @@ pub(crate) fn bench(request: &BenchRequest<'_>, device: &DeviceArgs) -> Result<(
                     tier.name()
                 ));
                 // The card's combiners; as written, the reference profile's (float).
-                let precision = profile.as_ref().map_or(reference_precision, |p| p.combiner.value);
-                let d = draw_at_tier(
-                    &mut renderers,
-                    tier,
-                    &precision,
-                    &drawn_scene,
-                    &passes,
-                    request.frames,
-                )?;
+                let card = profile.as_ref().unwrap_or(&reference_profile);
+                let d = draw_at_tier(&mut renderers, tier, card, &drawn_scene, &passes, request.frames)?;
                 let vs_reference = ImageError::of(&d.reference, &d.steady.rgba8);
                 let vs_ideal = ImageError::of(&ideal, &d.steady.rgba8);
                 let ms = median(&mut d.steady.frame_ms.clone());

@@ -47,8 +47,8 @@ pub(crate) fn explain(
         (setup, kinds)
     };
     // Without a card, the `reference` profile's precision (docs/tiers.md).
-    let precision = texstage_model::profile::find("reference")?.combiner.value;
-    explain_setup(file, &setup, kinds, tier.on(&precision), spirv)
+    let reference = texstage_model::profile::find("reference")?;
+    explain_setup(file, &setup, kinds, tier.on(&reference), spirv)
 }
 
 fn explain_setup(

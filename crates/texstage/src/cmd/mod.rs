@@ -29,10 +29,10 @@ pub(crate) fn prepare_at(
     tier: TierKind,
 ) -> Result<(Scene, Vec<PreparedSetup>, Vec<String>)> {
     let Some(p) = profile else {
-        let precision = texstage_model::profile::find("reference")?.combiner.value;
+        let reference = texstage_model::profile::find("reference")?;
         let passes = texstage::render::prepare_passes(&scene)?
             .into_iter()
-            .map(|pass| pass.at_tier(tier, &precision))
+            .map(|pass| pass.at_tier(tier, &reference))
             .collect();
         return Ok((scene, passes, Vec::new()));
     };
