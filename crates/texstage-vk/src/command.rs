@@ -128,6 +128,41 @@ impl CommandPool {
         Ok(start.elapsed().as_secs_f64() * 1e3)
     }
 
+    /// Submits an executable `cb` (recorded with SIMULTANEOUS_USE) `count`
+    /// times back to back, one `vkQueueSubmit` each, with `fence` on the
+    /// last only, and waits: a fenced batch of frames, as the yardsticks
+    /// time them. Returns the milliseconds from the first submit to the
+    /// fence. Submissions to one queue start in order, and every frame
+    /// rewrites the same target from its load op, so the batch ends with
+    /// the image one submit would leave. `fence` must be unsignalled.
+    pub(crate) fn submit_batch(&self, cb: vk::CommandBuffer, count: u32, fence: &Fence) -> Result<f64> {
+        let cbs = [cb];
+        let submit = [vk::SubmitInfo::default().command_buffers(&cbs)];
+        let start = Instant::now();
+        for i in 0..count.max(1) {
+            let last = i + 1 == count.max(1);
+            let queue = self.shared.queue();
+            let signal = if last { fence.raw } else { vk::Fence::null() };
+            // SAFETY: `cb` is executable and recorded with SIMULTANEOUS_USE,
+            // so it may be pending; the queue is locked; the fence is
+            // unsignalled and not pending, and given to one submit only.
+            let submitted = unsafe { self.shared.raw.queue_submit(*queue, &submit, signal) };
+            if let Err(e) = submitted {
+                // SAFETY: the queue lock is held (external synchronisation);
+                // earlier submits of this batch must finish before RAII frees.
+                let _ = unsafe { self.shared.raw.device_wait_idle() };
+                return Err(vk_err("vkQueueSubmit")(e));
+            }
+        }
+        if let Err(e) = fence.wait() {
+            let _queue = self.shared.queue();
+            // SAFETY: the queue lock is held (external synchronisation).
+            let _ = unsafe { self.shared.raw.device_wait_idle() };
+            return Err(e);
+        }
+        Ok(start.elapsed().as_secs_f64() * 1e3)
+    }
+
     /// One-shot: allocate, record `record`, submit, wait. Returns the
     /// milliseconds from submit to fence signalled.
     pub(crate) fn submit_and_wait(&self, name: &str, record: impl FnOnce(vk::CommandBuffer)) -> Result<f64> {

@@ -16,7 +16,7 @@
 //! 5. record: [`record_initial_load`] for a later pass, [`record_pass`]
 //!    (render pass: clear or load, draw; final layout TRANSFER_SRC),
 //!    [`record_readback`] (copy image -> buffer, TRANSFER_WRITE -> HOST_READ barrier);
-//! 6. [`submit_frames`]: submit/wait `frames` times; map and copy the readback.
+//! 6. [`submit_frames`]: submit `frames` times (fenced batches); map and copy the readback.
 
 use std::sync::Arc;
 use std::time::Instant;
@@ -80,7 +80,8 @@ pub(crate) fn draw(ctx: &Context, pipeline: &Pipeline, inputs: &DrawInputs<'_>) 
     // 5: record once.
     let dev = &shared.raw;
     let cb = pool.allocate(&format!("{} frame", pipeline.name()))?;
-    pool.record(cb, vk::CommandBufferUsageFlags::empty(), |cb| {
+    // SIMULTANEOUS_USE: a batch of frames submits it while still pending.
+    pool.record(cb, vk::CommandBufferUsageFlags::SIMULTANEOUS_USE, |cb| {
         if let Some(initial) = &target.initial {
             record_initial_load(dev, cb, &target.image, initial);
         }
@@ -384,8 +385,17 @@ fn record_readback(dev: &ash::Device, cb: vk::CommandBuffer, target: &Target) {
     };
 }
 
-/// Step 6: submits the recorded frame `frames` times, waiting for each;
-/// the time of each.
+/// Frames per fenced batch when more than one frame is drawn: the
+/// yardsticks (Mesa's GL pipeline, the hand-written Vulkan shader) wait
+/// once per batch of 40, texstage once per 10, so a frame's time is the
+/// GPU's, not a fence round trip's, and a batch still ends often enough
+/// for a median over a 50-frame run.
+pub const FRAMES_PER_BATCH: u32 = 10;
+
+/// Step 6: submits the recorded frame `frames` times: one frame alone,
+/// fenced (a single draw's time); more in fenced batches of
+/// [`FRAMES_PER_BATCH`] submits. Each frame's entry is its batch's time
+/// divided by the batch's frames.
 fn submit_frames(
     shared: &Arc<DeviceShared>,
     pool: &CommandPool,
@@ -394,11 +404,21 @@ fn submit_frames(
 ) -> Result<Vec<f64>> {
     let fence = Fence::new(shared)?;
     let mut frame_ms = Vec::with_capacity(frames as usize);
-    for i in 0..frames {
-        if i > 0 {
+    if frames <= 1 {
+        frame_ms.push(pool.submit_recorded(cb, &fence)?);
+        return Ok(frame_ms);
+    }
+    let mut left = frames;
+    let mut first = true;
+    while left > 0 {
+        let n = left.min(FRAMES_PER_BATCH);
+        if !first {
             fence.reset()?;
         }
-        frame_ms.push(pool.submit_recorded(cb, &fence)?);
+        first = false;
+        let ms = pool.submit_batch(cb, n, &fence)?;
+        frame_ms.extend(std::iter::repeat_n(ms / f64::from(n), n as usize));
+        left -= n;
     }
     Ok(frame_ms)
 }

@@ -4,6 +4,7 @@
 //! work and fails the test on any validation message (wgpu's validation
 //! canary).
 
+mod batches;
 mod bump_filter;
 mod cards;
 mod constant_inputs;
