@@ -21,6 +21,7 @@ pub mod accuracy;
 pub mod cache;
 pub mod capture;
 pub mod card;
+pub mod check;
 pub mod error;
 pub mod geometry;
 pub mod host_data;

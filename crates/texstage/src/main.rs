@@ -242,6 +242,37 @@ enum Command {
         #[arg(required = true)]
         scenes: Vec<PathBuf>,
     },
+    /// Render checks: every entry of a manifest (scene × profile × tier ×
+    /// shader kind × size) compared with its golden image by its tier's
+    /// metric (exact: bit-identical; quantized: a per-channel threshold;
+    /// fast: FLIP), in one process. Non-zero exit when any fails.
+    Check {
+        /// The manifest.
+        #[arg(default_value = "ci/checks.toml")]
+        manifest: PathBuf,
+        /// The golden folder (default: golden/ beside the manifest).
+        #[arg(long, value_name = "DIR")]
+        golden: Option<PathBuf>,
+        /// Where failure images (actual, golden, difference) and report.html go.
+        #[arg(short, long, default_value = "out/check")]
+        output: PathBuf,
+        /// Write or replace the goldens of the entries that differ (only those
+        /// whose name contains FILTER, when given), listing each with its
+        /// metric before and after.
+        #[arg(long, value_name = "FILTER", num_args = 0..=1, default_missing_value = "")]
+        bless: Option<String>,
+        /// Also write JUnit XML.
+        #[arg(long, value_name = "PATH")]
+        junit: Option<PathBuf>,
+        /// Also write the results as JSON.
+        #[arg(long, value_name = "PATH")]
+        json: Option<PathBuf>,
+        /// Run shard I of N (1-based), for a CI matrix.
+        #[arg(long, value_name = "I/N", value_parser = cmd::check::parse_shard)]
+        shard: Option<(usize, usize)>,
+        #[command(flatten)]
+        device: DeviceArgs,
+    },
     /// Measure cost (a new setup's first frame, ms/frame, Mpix/s) against error (vs the
     /// CPU reference at the same tier and vs the ideal) per scene × profile × tier, as a
     /// table, JSON, a plot and heat maps, optionally beside a yardstick (`vkceil`).
@@ -405,6 +436,27 @@ fn run(cli: Cli) -> Result<()> {
         }
         Command::Info { device } => cmd::info::info(&device),
         Command::Keys { scenes } => cmd::keys::keys(&scenes),
+        Command::Check {
+            manifest,
+            golden,
+            output,
+            bless,
+            junit,
+            json,
+            shard,
+            device,
+        } => cmd::check::check(
+            &cmd::check::CheckRequest {
+                manifest: &manifest,
+                golden: golden.as_deref(),
+                output: &output,
+                bless: bless.as_deref(),
+                junit: junit.as_deref(),
+                json: json.as_deref(),
+                shard,
+            },
+            &device,
+        ),
         Command::Bench {
             scenes,
             frames,
