@@ -26,6 +26,7 @@ pub mod error;
 pub mod geometry;
 pub mod host_data;
 pub mod measure;
+pub mod output;
 pub mod pipeline_state;
 pub mod prepare;
 pub mod render;

@@ -200,21 +200,6 @@ pub fn png_pixels(rgba8: &[u8], channels: PngChannels) -> Vec<u8> {
     }
 }
 
-/// Writes RGBA8 pixels to a PNG file with the channels `channels` keeps.
-pub fn write_png(
-    path: &Path,
-    width: u32,
-    height: u32,
-    rgba8: &[u8],
-    channels: PngChannels,
-) -> Result<(), image::ImageError> {
-    let color = match channels {
-        PngChannels::Rgb => image::ExtendedColorType::Rgb8,
-        PngChannels::Rgba => image::ExtendedColorType::Rgba8,
-    };
-    image::save_buffer(path, &png_pixels(rgba8, channels), width, height, color)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

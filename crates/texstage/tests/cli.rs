@@ -136,6 +136,56 @@ fn existing_output_is_not_overwritten_without_force() {
     assert_eq!(std::fs::read(&out).unwrap(), b"user data");
 }
 
+/// Issue 12's reproductions: `-o existing.jpg --force` used to fail after
+/// rendering and leave the old file at 0 bytes; `-o` a folder or a name
+/// without an extension got "The image format could not be determined".
+/// Now each is refused before any work, naming what to write, and the old
+/// file keeps its bytes.
+#[test]
+fn unwritable_outputs_are_refused_before_rendering_and_lose_nothing() {
+    let tmp = scratch("bad-outputs");
+    let dir = tmp.path().to_path_buf();
+    let scene = write_scene(&dir, "", "");
+    for name in ["old.jpg", "old.bmp", "old.tga", "old.gif", "old.webp", "old.tiff"] {
+        let out = dir.join(name);
+        std::fs::write(&out, b"user data").unwrap();
+        let o = texstage(&[
+            "render",
+            scene.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+            "--force",
+        ]);
+        assert_clean_failure(&o);
+        assert!(stderr(&o).contains("PNG images only"), "{name}: {}", stderr(&o));
+        assert_eq!(std::fs::read(&out).unwrap(), b"user data", "{name} was touched");
+    }
+    let o = texstage(&[
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        dir.to_str().unwrap(),
+        "--force",
+    ]);
+    assert_clean_failure(&o);
+    assert!(stderr(&o).contains("is a directory"), "{}", stderr(&o));
+    let o = texstage(&[
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        dir.join("noext").to_str().unwrap(),
+    ]);
+    assert_clean_failure(&o);
+    assert!(stderr(&o).contains("name the output *.png"), "{}", stderr(&o));
+    // No temporary file is left behind by any of them.
+    let parts: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(Result::ok)
+        .filter(|e| e.file_name().to_string_lossy().ends_with(".part"))
+        .collect();
+    assert!(parts.is_empty(), "{parts:?}");
+}
+
 #[test]
 fn missing_texture_names_the_file_and_the_setup() {
     let tmp = scratch("missing-texture");

@@ -1,14 +1,15 @@
 //! The contact sheet end to end on synthetic panels: built, written with
-//! `textures::write_png`, read back from the file. Set
+//! `output::write_png`, read back from the file. Set
 //! `TEXSTAGE_SHEET_EXAMPLE=<folder>` to keep the PNGs there and look at them.
 
 use std::path::{Path, PathBuf};
 
+use texstage::output::{write_png, Replace};
 use texstage::sheet::{
     contact_sheet, difference, html_report, CardReport, DifferenceSummary, HtmlReport, Layout, Panel,
     SheetImage,
 };
-use texstage::textures::{write_png, PngChannels};
+use texstage::textures::PngChannels;
 
 const W: u32 = 256;
 const H: u32 = 192;
@@ -73,7 +74,15 @@ fn three_panels() -> Vec<Panel> {
 /// Writes `sheet` to `dir/name` and reads it back.
 fn round_trip(sheet: &SheetImage, dir: &Path, name: &str) -> image::RgbImage {
     let path = dir.join(name);
-    write_png(&path, sheet.width, sheet.height, &sheet.rgba8, PngChannels::Rgb).unwrap();
+    write_png(
+        &path,
+        sheet.width,
+        sheet.height,
+        &sheet.rgba8,
+        PngChannels::Rgb,
+        Replace::Allowed,
+    )
+    .unwrap();
     if let Some(keep) = std::env::var_os("TEXSTAGE_SHEET_EXAMPLE") {
         let keep = PathBuf::from(keep);
         std::fs::create_dir_all(&keep).unwrap();

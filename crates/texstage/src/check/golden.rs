@@ -173,17 +173,24 @@ impl Golden {
         if let Some(parent) = png.parent() {
             std::fs::create_dir_all(parent).map_err(|e| fail(parent, e.to_string()))?;
         }
-        image::save_buffer(
+        // Through a flushed temporary file: a failed bless leaves the old golden whole.
+        crate::output::write_png(
             &png,
-            rgba8,
             tags.width,
             tags.height,
-            image::ExtendedColorType::Rgba8,
+            rgba8,
+            crate::textures::PngChannels::Rgba,
+            crate::output::Replace::Allowed,
         )
         .map_err(|e| fail(&png, e.to_string()))?;
         let text = toml::to_string(tags).map_err(|e| fail(&toml_path, e.to_string()))?;
         let header = "# Written by `texstage check --bless`: what made the golden image beside it.\n";
-        std::fs::write(&toml_path, format!("{header}{text}")).map_err(|e| fail(&toml_path, e.to_string()))
+        crate::output::write_atomic(
+            &toml_path,
+            format!("{header}{text}").as_bytes(),
+            crate::output::Replace::Allowed,
+        )
+        .map_err(|e| fail(&toml_path, e.to_string()))
     }
 }
 

@@ -26,8 +26,9 @@ use std::time::Instant;
 
 use anyhow::{bail, Context as _, Result};
 use texstage::measure::{ImageError, ReferenceImage};
+use texstage::output::{write_png, Replace};
 use texstage::render::PreparedSetup;
-use texstage::textures::{write_png, PngChannels};
+use texstage::textures::PngChannels;
 use texstage::{Rendered, Renderer};
 use texstage_model::profile::Profile;
 use texstage_model::scene::{Scene, TargetFormat};
@@ -214,12 +215,15 @@ pub(crate) struct BenchRequest<'a> {
 }
 
 fn write_image(path: &Path, image: &texstage::sheet::SheetImage) -> Result<()> {
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir)
-            .with_context(|| format!("{}: cannot create directory", dir.display()))?;
-    }
-    write_png(path, image.width, image.height, &image.rgba8, PngChannels::Rgb)
-        .with_context(|| format!("{}: cannot write PNG", path.display()))
+    // bench's outputs are its own results, rewritten on every run.
+    Ok(write_png(
+        path,
+        image.width,
+        image.height,
+        &image.rgba8,
+        PngChannels::Rgb,
+        Replace::Allowed,
+    )?)
 }
 
 /// glslang's one-time start-up and lavapipe's first JIT, on a throwaway

@@ -14,7 +14,8 @@ use texstage::check::golden::{image_hash, paths};
 use texstage::check::metric::{compare, difference_image};
 use texstage::check::report::{CheckRow, CheckRun, Status};
 use texstage::check::{CheckEntry, Golden, GoldenError, GoldenTags, Manifest};
-use texstage::textures::{write_png, PngChannels};
+use texstage::output::{write_png, Replace};
+use texstage::textures::PngChannels;
 use texstage_model::scene::Scene;
 use texstage_reference::frame::Frame;
 use texstage_shadergen::TierKind;
@@ -341,8 +342,7 @@ fn write_failure_images(
     ];
     for (suffix, px) in &images {
         let path: PathBuf = output.join(file(suffix));
-        write_png(&path, w, h, px, PngChannels::Rgba)
-            .with_context(|| format!("{}: cannot write", path.display()))?;
+        write_png(&path, w, h, px, PngChannels::Rgba, Replace::Allowed)?;
     }
     Ok([file("actual"), file("golden"), file("diff")])
 }

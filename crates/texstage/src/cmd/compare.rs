@@ -6,10 +6,11 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context as _, Result};
+use texstage::output::{write_png, Replace};
 use texstage::sheet::{
     self, contact_sheet, difference, html_report, CardReport, DifferenceSummary, HtmlReport, Panel,
 };
-use texstage::textures::{write_png, PngChannels};
+use texstage::textures::PngChannels;
 use texstage_model::profile::Profile;
 use texstage_model::scene::Scene;
 
@@ -52,6 +53,7 @@ pub(crate) fn compare(
             .collect()
     };
     for o in &outputs {
+        texstage::output::check_png_output(&o.sheet, Replace::from_force(force))?;
         for path in std::iter::once(&o.sheet).chain(&o.html) {
             if path.exists() && !force {
                 bail!("{}: already exists; pass --force to replace it", path.display());
@@ -123,18 +125,14 @@ pub(crate) fn compare(
             }
         }
         let image = contact_sheet(&panels)?;
-        if let Some(dir) = out.sheet.parent().filter(|d| !d.as_os_str().is_empty()) {
-            std::fs::create_dir_all(dir)
-                .with_context(|| format!("{}: cannot create directory", dir.display()))?;
-        }
         write_png(
             &out.sheet,
             image.width,
             image.height,
             &image.rgba8,
             PngChannels::Rgb,
-        )
-        .with_context(|| format!("{}: cannot write PNG", out.sheet.display()))?;
+            Replace::from_force(force),
+        )?;
         bar.suspend(|| {
             println!(
                 "{} -> {} ({} cards, {} tier)",

@@ -2,11 +2,12 @@
 
 use std::path::Path;
 
-use anyhow::{bail, Context as _, Result};
+use anyhow::{bail, Result};
 use texstage_model::scene::Scene;
 
 use crate::DeviceArgs;
-use texstage::textures::{write_png, PngChannels};
+use texstage::output::{check_png_output, write_png, Replace};
+use texstage::textures::PngChannels;
 
 /// What `render` was asked for besides the scene and the device.
 pub(crate) struct RenderRequest<'a> {
@@ -29,9 +30,9 @@ pub(crate) fn render(scene_path: &Path, request: &RenderRequest<'_>, device: &De
         profile,
         tier,
     } = *request;
-    if output.exists() && !force {
-        bail!("{}: already exists; pass --force to replace it", output.display());
-    }
+    // Before any work: a PNG name, not a folder, not an existing file
+    // without --force (checked again, atomically, when the file is written).
+    check_png_output(output, Replace::from_force(force))?;
     let mut scene = Scene::load(scene_path)?;
     if let Some(size) = size {
         let max = texstage_model::texture::MAX_TEXTURE_DIMENSION;
@@ -67,12 +68,14 @@ pub(crate) fn render(scene_path: &Path, request: &RenderRequest<'_>, device: &De
             eprintln!("{w}");
         }
     }
-    if let Some(dir) = output.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir)
-            .with_context(|| format!("{}: cannot create directory", dir.display()))?;
-    }
-    write_png(output, out.width, out.height, &out.rgba8, channels)
-        .with_context(|| format!("{}: cannot write PNG", output.display()))?;
+    write_png(
+        output,
+        out.width,
+        out.height,
+        &out.rgba8,
+        channels,
+        Replace::from_force(force),
+    )?;
     let messages = texstage_vk::take_validation_messages();
     for m in &messages {
         eprintln!("validation: {m}");
