@@ -58,6 +58,7 @@ pub mod setup;
 pub mod stage;
 pub mod texcoord;
 pub mod texgen;
+pub mod text_file;
 pub mod texture;
 pub mod tss;
 pub mod validate_device;

@@ -186,6 +186,35 @@ fn unwritable_outputs_are_refused_before_rendering_and_lose_nothing() {
     assert!(parts.is_empty(), "{parts:?}");
 }
 
+/// Issue 12's reproductions: `explain /dev/zero` read until memory ran
+/// out; a setup with invalid UTF-8 had no line:col. Now both are refused
+/// with the reason, before reading (the device) or at the byte (the text).
+#[test]
+fn devices_and_non_utf8_setups_are_refused_with_the_reason() {
+    #[cfg(unix)]
+    {
+        let o = texstage(&["explain", "/dev/zero"]);
+        assert_clean_failure(&o);
+        assert!(stderr(&o).contains("not a regular file"), "{}", stderr(&o));
+    }
+    let tmp = scratch("non-utf8");
+    let setup = tmp.path().join("bad.tss");
+    std::fs::write(
+        &setup,
+        b"stage 0 {\n    color = texture\n    texture = \"caf\xe9.png\"\n}\n",
+    )
+    .unwrap();
+    let o = texstage(&["explain", setup.to_str().unwrap()]);
+    assert_clean_failure(&o);
+    assert!(
+        stderr(&o).contains("byte 0xe9 at line 3, column 19"),
+        "{}",
+        stderr(&o)
+    );
+    // Said once: the cause is part of the message, not repeated under it.
+    assert_eq!(stderr(&o).matches("not UTF-8").count(), 1, "{}", stderr(&o));
+}
+
 #[test]
 fn missing_texture_names_the_file_and_the_setup() {
     let tmp = scratch("missing-texture");

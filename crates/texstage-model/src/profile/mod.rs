@@ -319,7 +319,7 @@ pub fn find(name: &str) -> Result<Profile, ProfileError> {
 impl Profile {
     /// Reads and checks a profile file.
     pub fn load(path: &Path) -> Result<Profile, ProfileError> {
-        let text = std::fs::read_to_string(path).map_err(|source| ProfileError::Io {
+        let text = crate::text_file::read(path).map_err(|source| ProfileError::Io {
             path: path.to_path_buf(),
             source,
         })?;

@@ -182,7 +182,7 @@ pub fn line_col(text: &str, offset: usize) -> (u32, u32) {
 impl Scene {
     /// Reads and checks a scene file.
     pub fn load(path: &Path) -> Result<Scene, SceneError> {
-        let text = std::fs::read_to_string(path).map_err(|source| SceneError::Io {
+        let text = crate::text_file::read(path).map_err(|source| SceneError::Io {
             path: path.to_path_buf(),
             source,
         })?;

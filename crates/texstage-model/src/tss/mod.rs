@@ -153,7 +153,7 @@ pub fn parse_tss(source: &str, file: &Path) -> Result<StageSetup, TssError> {
 
 /// Reads and parses a `.tss` file.
 pub fn load_tss(path: &Path) -> Result<StageSetup, TssError> {
-    let text = std::fs::read_to_string(path).map_err(|source| TssError::Io {
+    let text = crate::text_file::read(path).map_err(|source| TssError::Io {
         path: path.to_path_buf(),
         source,
     })?;

@@ -117,6 +117,50 @@ fn function_like_and_self_referential_macros_are_not_expanded() {
     assert!(e.contains("LOOP"), "{e}");
 }
 
+/// Issue 12's reproductions: forty lines of `#define Ai (Ai-1|Ai-1)` (under
+/// 1 KB) used to expand past 8 GiB, and a chain deeper than 32 stopped
+/// silently and then reported an unrelated "unknown texture op". Both are
+/// now errors at the use that went over, naming the limit; 32 levels work.
+#[test]
+fn macro_expansion_is_bounded_in_size_and_depth_with_a_located_error() {
+    let path = std::path::Path::new("setup.tss");
+    let doubling = |levels: usize| {
+        let mut s = String::from("#define A0 D3DTOP_ADD\n");
+        for i in 1..=levels {
+            s.push_str(&format!("#define A{i} (A{}|A{})\n", i - 1, i - 1));
+        }
+        s + &format!("SetTextureStageState(0, D3DTSS_COLOROP, A{levels});")
+    };
+    assert!(doubling(40).len() < 1024);
+    let start = std::time::Instant::now();
+    // 30 levels stay within the depth and go past the size bound ...
+    let e = parse_tss(&doubling(30), path).unwrap_err().to_string();
+    assert!(
+        e.contains("setup.tss:32:41") && e.contains("past 250000 tokens"),
+        "{e}"
+    );
+    // ... and the issue's forty go past the depth first.
+    let e = parse_tss(&doubling(40), path).unwrap_err().to_string();
+    assert!(
+        e.contains("setup.tss:42:41") && e.contains("more than 32 nested"),
+        "{e}"
+    );
+    // Bounded work: well under the 29 s that 22 levels used to take (a
+    // generous bound for a debug build on a loaded machine, not a timing test).
+    assert!(start.elapsed() < std::time::Duration::from_secs(20));
+    let chain = |levels: usize| {
+        let mut s = String::from("#define M0 D3DTOP_ADD\n");
+        for i in 1..=levels {
+            s.push_str(&format!("#define M{i} M{}\n", i - 1));
+        }
+        s + &format!("SetTextureStageState(0, D3DTSS_COLOROP, M{levels});")
+    };
+    let ok = parse_tss(&chain(31), path).unwrap();
+    assert_eq!(ok.stages[0].color.op, crate::stage::TextureOp::Add);
+    let e = parse_tss(&chain(40), path).unwrap_err().to_string();
+    assert!(e.contains("more than 32 nested #defines"), "{e}");
+}
+
 #[test]
 fn direct3d8_set_vertex_shader_with_an_fvf_code_sets_the_vertex_format() {
     let f = parse_ok("pDevice->SetVertexShader(D3DFVF_XYZ | D3DFVF_DIFFUSE | D3DFVF_TEX2);")

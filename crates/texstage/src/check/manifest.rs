@@ -129,7 +129,7 @@ pub struct Manifest {
 impl Manifest {
     /// Reads and expands the manifest at `path`.
     pub fn load(path: &Path) -> Result<Self, ManifestError> {
-        let text = std::fs::read_to_string(path).map_err(|source| ManifestError::Read {
+        let text = texstage_model::text_file::read(path).map_err(|source| ManifestError::Read {
             path: path.to_path_buf(),
             source,
         })?;

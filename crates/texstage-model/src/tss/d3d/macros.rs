@@ -8,21 +8,35 @@
 //! directive stay preprocessor lines, which the parser reports as
 //! unmodelled. An expanded token carries the position of the name it
 //! replaced, so errors point at the use. A macro that names itself,
-//! directly or through others, stops expanding there (as C does), and
-//! expansion stops at a nesting depth of 32.
+//! directly or through others, stops expanding there (as C does).
+//!
+//! Expansion is bounded, so a few lines cannot ask for gigabytes
+//! (`#define A1 (A0|A0)` ... `#define A40 (A39|A39)` doubles forty
+//! times): nesting deeper than [`MAX_DEPTH`] or a file growing past
+//! [`MAX_EXPANDED_TOKENS`] tokens is an error at the use that went over,
+//! naming the limit.
 
 use std::collections::{BTreeMap, BTreeSet};
 
+use crate::tss::build::Note;
 use crate::tss::lexer::{lex, Mode, Tok, Token};
 
-const MAX_DEPTH: usize = 32;
+/// The deepest chain of macros naming macros that is expanded (C
+/// compilers allow more; no SDK setup comes near it).
+pub const MAX_DEPTH: usize = 32;
+
+/// The most tokens a setup may hold after expansion: 250 000, 25 times
+/// the largest pasted setup seen (about 10 000 tokens), and about 25 MB.
+pub const MAX_EXPANDED_TOKENS: usize = 250_000;
 
 /// `toks` with every object-like macro defined in them expanded, and the
-/// `#define` / `#undef` lines that were understood removed.
-pub(super) fn expand(toks: Vec<Token>) -> Vec<Token> {
+/// `#define` / `#undef` lines that were understood removed; an error where
+/// expansion goes past [`MAX_DEPTH`] or [`MAX_EXPANDED_TOKENS`].
+pub(super) fn expand(toks: Vec<Token>) -> Result<Vec<Token>, Note> {
     let mut defined: BTreeMap<String, Vec<Token>> = BTreeMap::new();
     let mut out = Vec::with_capacity(toks.len());
     for t in toks {
+        let at = t.pos;
         match &t.tok {
             Tok::Directive(text) => match directive(text) {
                 Some(Directive::Define(name, body)) => {
@@ -35,12 +49,47 @@ pub(super) fn expand(toks: Vec<Token>) -> Vec<Token> {
             },
             Tok::Ident(name) if defined.contains_key(name) => {
                 let mut active = BTreeSet::new();
-                substitute(&t, &defined, &mut active, 0, &mut out);
+                substitute(&t, &defined, &mut active, 0, &mut out).map_err(|limit| limit.note(&t))?;
             }
             _ => out.push(t),
         }
+        if out.len() > MAX_EXPANDED_TOKENS {
+            return Err(Limit::Size.note_at(at, "this line"));
+        }
     }
-    out
+    Ok(out)
+}
+
+/// Which bound an expansion went past.
+enum Limit {
+    Depth,
+    Size,
+}
+
+impl Limit {
+    /// The error at the macro use `at`.
+    fn note(self, at: &Token) -> Note {
+        let name = match &at.tok {
+            Tok::Ident(n) => n.as_str(),
+            _ => "this line",
+        };
+        self.note_at(at.pos, name)
+    }
+
+    fn note_at(self, pos: crate::tss::build::Pos, name: &str) -> Note {
+        match self {
+            Limit::Depth => Note::new(
+                pos,
+                format!("`{name}` expands through more than {MAX_DEPTH} nested #defines"),
+            )
+            .help("texstage expands object-like macros at most 32 deep; define the value directly"),
+            Limit::Size => Note::new(
+                pos,
+                format!("the #defines expand this setup past {MAX_EXPANDED_TOKENS} tokens at `{name}`"),
+            )
+            .help("a macro defined in terms of others repeats them; texstage stops at 250 000 tokens. Write the value out"),
+        }
+    }
 }
 
 enum Directive {
@@ -91,16 +140,20 @@ fn substitute(
     active: &mut BTreeSet<String>,
     depth: usize,
     out: &mut Vec<Token>,
-) {
+) -> Result<(), Limit> {
+    if out.len() > MAX_EXPANDED_TOKENS {
+        return Err(Limit::Size);
+    }
     let Tok::Ident(name) = &at.tok else {
         out.push(at.clone());
-        return;
+        return Ok(());
     };
     let body = match defined.get(name) {
-        Some(body) if depth < MAX_DEPTH && !active.contains(name) => body,
+        Some(_) if depth >= MAX_DEPTH && !active.contains(name) => return Err(Limit::Depth),
+        Some(body) if !active.contains(name) => body,
         _ => {
             out.push(at.clone());
-            return;
+            return Ok(());
         }
     };
     active.insert(name.clone());
@@ -110,7 +163,8 @@ fn substitute(
             pos: at.pos,
             end: at.end,
         };
-        substitute(&placed, defined, active, depth + 1, out);
+        substitute(&placed, defined, active, depth + 1, out)?;
     }
     active.remove(name);
+    Ok(())
 }

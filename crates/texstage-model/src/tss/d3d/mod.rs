@@ -28,7 +28,7 @@ const READS: &str = "texstage reads SetTextureStageState, SetRenderState and Set
 
 /// Parses pasted Direct3D code into `b`.
 pub(crate) fn parse(src: &str, b: &mut Builder) -> PResult<()> {
-    let toks = macros::expand(lex(src, Mode::C)?);
+    let toks = macros::expand(lex(src, Mode::C)?)?;
     Parser {
         toks: &toks,
         i: 0,
