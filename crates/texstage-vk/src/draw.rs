@@ -11,11 +11,15 @@
 //! 3. [`upload_textures`]: one staging buffer holding every mip level, one
 //!    one-shot submit with UNDEFINED -> TRANSFER_DST -> SHADER_READ_ONLY_OPTIMAL
 //!    barriers over all levels and one copy per level;
-//! 4. [`create_target`] (target image + framebuffer + readback buffer) and
+//! 4. [`create_target`] (target image + framebuffer + readback buffer, and
+//!    the previous-target image for a pipeline that reads it) and
 //!    [`write_descriptors`];
-//! 5. record: [`record_initial_load`] for a later pass, [`record_pass`]
-//!    (render pass: clear or load, draw; final layout TRANSFER_SRC),
-//!    [`record_readback`] (copy image -> buffer, TRANSFER_WRITE -> HOST_READ barrier);
+//! 5. record: [`record_previous_target`] for a pipeline that reads the
+//!    target (clear or load it by transfer, then copy it into the sampled
+//!    previous-target image), else [`record_initial_load`] for a later pass;
+//!    [`record_pass`] (render pass: clear or load, draw; final layout
+//!    TRANSFER_SRC), [`record_readback`] (copy image -> buffer,
+//!    TRANSFER_WRITE -> HOST_READ barrier);
 //! 6. [`submit_frames`]: submit/wait `frames` times; map and copy the readback.
 
 use std::sync::Arc;
@@ -29,9 +33,9 @@ use crate::context::Context;
 use crate::descriptor::DescriptorPool;
 use crate::device::DeviceShared;
 use crate::error::{invalid, Result};
-use crate::image::{color_layers, color_range, Framebuffer, Image, Sampler, COLOR_LAYERS};
+use crate::image::{color_layers, color_range, Framebuffer, Image, Layers, Sampler, COLOR_LAYERS};
 use crate::pipeline::Pipeline;
-use crate::types::{DrawInputs, RenderOutput, TextureData};
+use crate::types::{ClearColor, DrawInputs, RenderOutput, TextureData};
 use crate::validate;
 
 /// A texture uploaded for one draw.
@@ -57,9 +61,20 @@ struct Target {
     render_pass: vk::RenderPass,
     /// The contents to load before the draw (a later pass).
     initial: Option<Buffer>,
+    /// The target as it was before the draw, sampled by the shader at the
+    /// pipeline's previous-target binding.
+    previous: Option<PreviousTarget>,
     readback: Buffer,
     /// The attachment's own bytes (2 a pixel for 16-bit targets).
     readback_bytes: usize,
+}
+
+/// The sampled copy of the target a pipeline with a previous-target
+/// binding reads (`R8G8B8A8_UINT`, like the target).
+struct PreviousTarget {
+    binding: u32,
+    image: Image,
+    sampler: Sampler,
 }
 
 pub(crate) fn draw(ctx: &Context, pipeline: &Pipeline, inputs: &DrawInputs<'_>) -> Result<RenderOutput> {
@@ -75,13 +90,15 @@ pub(crate) fn draw(ctx: &Context, pipeline: &Pipeline, inputs: &DrawInputs<'_>) 
 
     // 4: target, framebuffer, readback, descriptors.
     let target = create_target(shared, pipeline, inputs, target_bytes)?;
-    let descriptors = write_descriptors(shared, pipeline, &buffers, &textures)?;
+    let descriptors = write_descriptors(shared, pipeline, &buffers, &textures, target.previous.as_ref())?;
 
     // 5: record once.
     let dev = &shared.raw;
     let cb = pool.allocate(&format!("{} frame", pipeline.name()))?;
     pool.record(cb, vk::CommandBufferUsageFlags::empty(), |cb| {
-        if let Some(initial) = &target.initial {
+        if let Some(previous) = &target.previous {
+            record_previous_target(dev, cb, &target, previous, inputs.clear_color);
+        } else if let Some(initial) = &target.initial {
             record_initial_load(dev, cb, &target.image, initial);
         }
         record_pass(dev, cb, pipeline, inputs, &target, &buffers, descriptors.as_ref());
@@ -180,9 +197,25 @@ fn create_target(
             | vk::ImageUsageFlags::TRANSFER_DST,
         "render target",
     )?;
-    let render_pass = match inputs.initial_rgba8 {
-        Some(_) => pipeline.load_render_pass,
-        None => pipeline.render_pass,
+    let previous = match pipeline.iface.previous_target_binding {
+        Some(binding) => Some(PreviousTarget {
+            binding,
+            image: Image::new_2d(
+                shared,
+                (inputs.width, inputs.height, 1),
+                pipeline.target_format.vk(),
+                vk::ImageUsageFlags::TRANSFER_DST | vk::ImageUsageFlags::SAMPLED,
+                "previous target",
+            )?,
+            sampler: Sampler::nearest(shared, "previous target sampler")?,
+        }),
+        None => None,
+    };
+    // A target the shader reads is cleared or loaded by transfer before
+    // the render pass (`record_previous_target`), which then loads it.
+    let render_pass = match (inputs.initial_rgba8, &previous) {
+        (Some(_), _) | (None, Some(_)) => pipeline.load_render_pass,
+        (None, None) => pipeline.render_pass,
     };
     let framebuffer = Framebuffer::new(shared, render_pass, &image)?;
     let initial = match inputs.initial_rgba8.map(|b| pipeline.target_format.pack(b)) {
@@ -212,31 +245,34 @@ fn create_target(
         image,
         render_pass,
         initial,
+        previous,
         readback,
         readback_bytes,
     })
 }
 
-/// Step 4: the descriptor set for the uniform block and the textures, when
-/// the pipeline has either.
+/// Step 4: the descriptor set for the uniform block, the textures and the
+/// previous target, when the pipeline has any.
 fn write_descriptors(
     shared: &Arc<DeviceShared>,
     pipeline: &Pipeline,
     buffers: &HostBuffers,
     textures: &[Texture],
+    previous: Option<&PreviousTarget>,
 ) -> Result<Option<DescriptorPool>> {
-    if buffers.uniform.is_none() && textures.is_empty() {
+    if buffers.uniform.is_none() && textures.is_empty() && previous.is_none() {
         return Ok(None);
     }
     let pool = DescriptorPool::with_one_set(
         shared,
         pipeline.set_layout,
         buffers.uniform.is_some(),
-        textures.len() as u32,
+        (textures.len() + usize::from(previous.is_some())) as u32,
     )?;
     let images: Vec<_> = textures
         .iter()
         .map(|t| (t.binding, t.image.view, t.sampler.raw))
+        .chain(previous.map(|p| (p.binding, p.image.view, p.sampler.raw)))
         .collect();
     let uniform = buffers.uniform.as_ref().map(|(b, buf)| (*b, buf.raw, buf.size));
     pool.write(uniform, &images);
@@ -281,6 +317,170 @@ fn record_initial_load(dev: &ash::Device, cb: vk::CommandBuffer, target: &Image,
     };
 }
 
+/// An image barrier over level 0, layer 0 of `image`.
+fn layout_barrier(
+    image: &Image,
+    (from, src): (vk::ImageLayout, vk::AccessFlags),
+    (to, dst): (vk::ImageLayout, vk::AccessFlags),
+) -> vk::ImageMemoryBarrier<'static> {
+    vk::ImageMemoryBarrier::default()
+        .old_layout(from)
+        .new_layout(to)
+        .src_access_mask(src)
+        .dst_access_mask(dst)
+        .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+        .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+        .image(image.raw)
+        .subresource_range(color_range(1, 1))
+}
+
+/// Step 5, for a pipeline that reads the target: the target cleared to
+/// `clear` (`vkCmdClearColorImage`) or loaded with the initial contents,
+/// then copied (`vkCmdCopyImage`) into the previous-target image, which
+/// the fragment shader then samples; the target is left in
+/// TRANSFER_DST_OPTIMAL for the loading render pass.
+///
+/// Layouts: target UNDEFINED → TRANSFER_DST (clear or load) →
+/// TRANSFER_SRC (copy) → TRANSFER_DST; previous UNDEFINED → TRANSFER_DST
+/// (copy) → SHADER_READ_ONLY_OPTIMAL (Vulkan specification, "Image
+/// Layouts" and "Copying Data Between Images").
+fn record_previous_target(
+    dev: &ash::Device,
+    cb: vk::CommandBuffer,
+    target: &Target,
+    previous: &PreviousTarget,
+    clear: ClearColor,
+) {
+    use vk::AccessFlags as A;
+    use vk::ImageLayout as L;
+    use vk::PipelineStageFlags as S;
+    let to_dst = layout_barrier(
+        &target.image,
+        (L::UNDEFINED, A::empty()),
+        (L::TRANSFER_DST_OPTIMAL, A::TRANSFER_WRITE),
+    );
+    // SAFETY: outside a render pass; orders this frame's writes after the
+    // previous frame's readback copy of the same image.
+    unsafe {
+        dev.cmd_pipeline_barrier(
+            cb,
+            S::TRANSFER,
+            S::TRANSFER,
+            vk::DependencyFlags::empty(),
+            &[],
+            &[],
+            &[to_dst],
+        )
+    };
+    match &target.initial {
+        Some(initial) => {
+            let region = whole_image(target.image.extent);
+            // SAFETY: the target is in TRANSFER_DST_OPTIMAL (barrier
+            // above); the buffer holds width * height * 4 bytes (validated).
+            unsafe {
+                dev.cmd_copy_buffer_to_image(
+                    cb,
+                    initial.raw,
+                    target.image.raw,
+                    L::TRANSFER_DST_OPTIMAL,
+                    &[region],
+                )
+            };
+        }
+        None => {
+            let value = match clear {
+                ClearColor::Unit(float32) => vk::ClearColorValue { float32 },
+                ClearColor::Levels(uint32) => vk::ClearColorValue { uint32 },
+            };
+            // SAFETY: the target is in TRANSFER_DST_OPTIMAL with
+            // TRANSFER_DST usage; the clear value's type matches its format
+            // (validated: Levels for the integer target).
+            unsafe {
+                dev.cmd_clear_color_image(
+                    cb,
+                    target.image.raw,
+                    L::TRANSFER_DST_OPTIMAL,
+                    &value,
+                    &[color_range(1, 1)],
+                )
+            };
+        }
+    }
+    let before_copy = [
+        layout_barrier(
+            &target.image,
+            (L::TRANSFER_DST_OPTIMAL, A::TRANSFER_WRITE),
+            (L::TRANSFER_SRC_OPTIMAL, A::TRANSFER_READ),
+        ),
+        layout_barrier(
+            &previous.image,
+            (L::UNDEFINED, A::empty()),
+            (L::TRANSFER_DST_OPTIMAL, A::TRANSFER_WRITE),
+        ),
+    ];
+    // SAFETY: outside a render pass; the clear or load before the copy's
+    // read, the previous frame's shader reads of `previous` before the
+    // copy's write.
+    unsafe {
+        dev.cmd_pipeline_barrier(
+            cb,
+            S::TRANSFER | S::FRAGMENT_SHADER,
+            S::TRANSFER,
+            vk::DependencyFlags::empty(),
+            &[],
+            &[],
+            &before_copy,
+        )
+    };
+    let region = vk::ImageCopy {
+        src_subresource: COLOR_LAYERS,
+        src_offset: vk::Offset3D::default(),
+        dst_subresource: COLOR_LAYERS,
+        dst_offset: vk::Offset3D::default(),
+        extent: target.image.extent.into(),
+    };
+    // SAFETY: both images are width × height R8G8B8A8_UINT, in the layouts
+    // named (barrier above), with TRANSFER_SRC / TRANSFER_DST usage.
+    unsafe {
+        dev.cmd_copy_image(
+            cb,
+            target.image.raw,
+            L::TRANSFER_SRC_OPTIMAL,
+            previous.image.raw,
+            L::TRANSFER_DST_OPTIMAL,
+            &[region],
+        )
+    };
+    let after_copy = [
+        layout_barrier(
+            &previous.image,
+            (L::TRANSFER_DST_OPTIMAL, A::TRANSFER_WRITE),
+            (L::SHADER_READ_ONLY_OPTIMAL, A::SHADER_READ),
+        ),
+        layout_barrier(
+            &target.image,
+            (L::TRANSFER_SRC_OPTIMAL, A::empty()),
+            (
+                L::TRANSFER_DST_OPTIMAL,
+                A::COLOR_ATTACHMENT_READ | A::COLOR_ATTACHMENT_WRITE,
+            ),
+        ),
+    ];
+    // SAFETY: outside a render pass; the copy before the fragment shader's
+    // reads of `previous` and before the render pass's attachment access.
+    unsafe {
+        dev.cmd_pipeline_barrier(
+            cb,
+            S::TRANSFER,
+            S::FRAGMENT_SHADER | S::COLOR_ATTACHMENT_OUTPUT,
+            vk::DependencyFlags::empty(),
+            &[],
+            &[],
+            &after_copy,
+        )
+    };
+}
+
 /// Step 5: the render pass (clear or load, then the draw; final layout
 /// TRANSFER_SRC).
 fn record_pass(
@@ -292,11 +492,11 @@ fn record_pass(
     buffers: &HostBuffers,
     descriptors: Option<&DescriptorPool>,
 ) {
-    let clear = [vk::ClearValue {
-        color: vk::ClearColorValue {
-            float32: inputs.clear_color,
-        },
-    }];
+    let color = match inputs.clear_color {
+        ClearColor::Unit(float32) => vk::ClearColorValue { float32 },
+        ClearColor::Levels(uint32) => vk::ClearColorValue { uint32 },
+    };
+    let clear = [vk::ClearValue { color }];
     let area = vk::Rect2D {
         offset: vk::Offset2D { x: 0, y: 0 },
         extent: target.image.extent,
@@ -461,7 +661,7 @@ fn upload_textures(
         let image = Image::new(
             shared,
             (t.width, t.height, 1 + t.mip_levels.len() as u32),
-            t.cube,
+            Layers::of_texture(t.cube, t.cube_as_layers),
             crate::image::texel_format(t.format),
             vk::ImageUsageFlags::TRANSFER_DST | vk::ImageUsageFlags::SAMPLED,
             &name,

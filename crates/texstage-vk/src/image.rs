@@ -2,7 +2,8 @@
 //!
 //! All images are OPTIMAL tiling, exclusive to the single queue family; a
 //! 2D image has one layer, a cube six (`CUBE_COMPATIBLE`, viewed as
-//! `VK_IMAGE_VIEW_TYPE_CUBE`, layers +X −X +Y −Y +Z −Z); textures may have mip levels (uploaded by
+//! `VK_IMAGE_VIEW_TYPE_CUBE`, or as `VK_IMAGE_VIEW_TYPE_2D_ARRAY` for a
+//! shader that reads the faces with `texelFetch`; layers +X −X +Y −Y +Z −Z); textures may have mip levels (uploaded by
 //! the caller, never generated on the device). Layouts are managed by the
 //! caller (`draw.rs`): textures go UNDEFINED -> TRANSFER_DST ->
 //! SHADER_READ_ONLY_OPTIMAL, the render target is transitioned by the
@@ -51,6 +52,29 @@ pub(crate) const fn color_layers(level: u32, layers: u32) -> vk::ImageSubresourc
 
 pub(crate) const COLOR_LAYERS: vk::ImageSubresourceLayers = color_layers(0, 1);
 
+/// An image's layers and how its view shows them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Layers {
+    /// One layer, a 2D view.
+    Flat,
+    /// Six `CUBE_COMPATIBLE` layers, a cube view.
+    Cube,
+    /// Six `CUBE_COMPATIBLE` layers, a 2D-array view of them.
+    CubeAsArray,
+}
+
+impl Layers {
+    /// The layers of a texture: `cube` viewed as a cube, or with
+    /// `as_array` as a 2D array.
+    pub(crate) fn of_texture(cube: bool, as_array: bool) -> Self {
+        match (cube, as_array) {
+            (false, _) => Layers::Flat,
+            (true, false) => Layers::Cube,
+            (true, true) => Layers::CubeAsArray,
+        }
+    }
+}
+
 pub(crate) struct Image {
     shared: Arc<DeviceShared>,
     pub(crate) raw: vk::Image,
@@ -74,23 +98,25 @@ impl Image {
         usage: vk::ImageUsageFlags,
         name: &str,
     ) -> Result<Self> {
-        Self::new(shared, dims, false, format, usage, name)
+        Self::new(shared, dims, Layers::Flat, format, usage, name)
     }
 
-    /// [`Image::new_2d`], or with `cube` a six-layer `CUBE_COMPATIBLE` image
-    /// (square, pre-validated) with a `CUBE` view.
+    /// [`Image::new_2d`], or with [`Layers::Cube`] a six-layer
+    /// `CUBE_COMPATIBLE` image (square, pre-validated) with a `CUBE` view,
+    /// with [`Layers::CubeAsArray`] the same image with a `2D_ARRAY` view.
     ///
     /// <https://registry.khronos.org/vulkan/specs/1.3-extensions/man/html/VkImageViewType.html>
     pub(crate) fn new(
         shared: &Arc<DeviceShared>,
         (width, height, levels): (u32, u32, u32),
-        cube: bool,
+        kind: Layers,
         format: vk::Format,
         usage: vk::ImageUsageFlags,
         name: &str,
     ) -> Result<Self> {
         let dev = &shared.raw;
         let extent = vk::Extent2D { width, height };
+        let cube = kind != Layers::Flat;
         let layers = if cube { 6 } else { 1 };
         let flags = if cube {
             vk::ImageCreateFlags::CUBE_COMPATIBLE
@@ -141,14 +167,16 @@ impl Image {
 
         let view_info = vk::ImageViewCreateInfo::default()
             .image(raw)
-            .view_type(if cube {
-                vk::ImageViewType::CUBE
-            } else {
-                vk::ImageViewType::TYPE_2D
+            .view_type(match kind {
+                Layers::Flat => vk::ImageViewType::TYPE_2D,
+                Layers::Cube => vk::ImageViewType::CUBE,
+                Layers::CubeAsArray => vk::ImageViewType::TYPE_2D_ARRAY,
             })
             .format(format)
             .subresource_range(color_range(levels, layers));
-        // SAFETY: `raw` is bound to memory; format and range match it.
+        // SAFETY: `raw` is bound to memory; format and range match it; a
+        // 2D-array view of a CUBE_COMPATIBLE image's six layers is valid
+        // (VkImageViewCreateInfo: any 2D image may have a 2D_ARRAY view).
         image.view =
             unsafe { dev.create_image_view(&view_info, None) }.map_err(vk_err("vkCreateImageView"))?;
         shared.name(image.view, &format!("{name} view"));
@@ -203,6 +231,32 @@ impl Sampler {
         // SAFETY: valid create info; MIRROR_CLAMP_TO_EDGE and a custom
         // border colour only reach here when their feature or extension is
         // enabled, and the bias is within maxSamplerLodBias (validate.rs).
+        let raw = unsafe { shared.raw.create_sampler(&info, None) }.map_err(vk_err("vkCreateSampler"))?;
+        shared.name(raw, name);
+        Ok(Sampler {
+            shared: Arc::clone(shared),
+            raw,
+        })
+    }
+}
+
+impl Sampler {
+    /// A NEAREST, CLAMP_TO_EDGE sampler of level 0: what a shader that only
+    /// `texelFetch`es an integer image (the previous target) is bound with
+    /// (integer formats cannot be filtered linearly).
+    pub(crate) fn nearest(shared: &Arc<DeviceShared>, name: &str) -> Result<Self> {
+        let info = vk::SamplerCreateInfo::default()
+            .mag_filter(vk::Filter::NEAREST)
+            .min_filter(vk::Filter::NEAREST)
+            .mipmap_mode(vk::SamplerMipmapMode::NEAREST)
+            .address_mode_u(vk::SamplerAddressMode::CLAMP_TO_EDGE)
+            .address_mode_v(vk::SamplerAddressMode::CLAMP_TO_EDGE)
+            .address_mode_w(vk::SamplerAddressMode::CLAMP_TO_EDGE)
+            .min_lod(0.0)
+            .max_lod(0.0)
+            .border_color(vk::BorderColor::INT_TRANSPARENT_BLACK)
+            .unnormalized_coordinates(false);
+        // SAFETY: valid create info using core features only.
         let raw = unsafe { shared.raw.create_sampler(&info, None) }.map_err(vk_err("vkCreateSampler"))?;
         shared.name(raw, name);
         Ok(Sampler {

@@ -11,8 +11,10 @@
 //!   context's one `VkPipelineCache` (seeded from
 //!   [`ContextDesc::pipeline_cache`] when its header matches the device;
 //!   [`Context::pipeline_cache_data`] reads it back for the next run).
-//! - [`Context::draw`] validates [`DrawInputs`], uploads, renders into an
-//!   `R8G8B8A8_UNORM` target `frames` times and returns the last image as
+//! - [`Context::draw`] validates [`DrawInputs`], uploads, renders into a
+//!   target of the pipeline's [`TargetFormat`] (UNORM, or the
+//!   `R8G8B8A8_UINT` levels target whose shader may read the target as it
+//!   was before the draw) `frames` times and returns the last image as
 //!   [`RenderOutput`] (rows top to bottom, clip-space y = -1 at the top).
 //!
 //! ## Safety model
@@ -63,8 +65,8 @@ pub use error::{Result, VkError};
 pub use pipeline::Pipeline;
 pub use pipeline_cache::PipelineCacheStatus;
 pub use types::{
-    AddressMode, BlendFactor, BlendOp, BlendState, BorderColor, ContextDesc, DrawInputs, Filter, MipmapMode,
-    PipelineDesc, RenderOutput, TargetFormat, TexelFormat, TextureData, Topology, ValidationMode,
+    AddressMode, BlendFactor, BlendOp, BlendState, BorderColor, ClearColor, ContextDesc, DrawInputs, Filter,
+    MipmapMode, PipelineDesc, RenderOutput, TargetFormat, TexelFormat, TextureData, Topology, ValidationMode,
     VertexAttribute,
 };
 

@@ -1,7 +1,7 @@
 //! Graphics pipelines: shader modules, set layout, pipeline layout, render
 //! pass and the pipeline itself, owned together by [`Pipeline`].
 //!
-//! The render pass has one `R8G8B8A8_UNORM` attachment: loadOp CLEAR,
+//! The render pass has one attachment of the target format: loadOp CLEAR,
 //! initial layout UNDEFINED, final layout TRANSFER_SRC_OPTIMAL, so the
 //! draw's command buffer can copy it out right after `vkCmdEndRenderPass`.
 //! Its two external dependencies order (a) the previous frame's copy
@@ -77,8 +77,14 @@ impl Pipeline {
             create_ms: 0.0,
         };
 
-        p.set_layout =
-            crate::descriptor::create_set_layout(shared, desc.uniform_binding, desc.sampler_bindings)?;
+        // The previous target is one more combined image sampler.
+        let samplers: Vec<u32> = desc
+            .sampler_bindings
+            .iter()
+            .copied()
+            .chain(desc.previous_target_binding)
+            .collect();
+        p.set_layout = crate::descriptor::create_set_layout(shared, desc.uniform_binding, &samplers)?;
         shared.name(p.set_layout, &format!("{name} set layout"));
         let set_layouts = [p.set_layout];
         let layout_info = vk::PipelineLayoutCreateInfo::default().set_layouts(&set_layouts);

@@ -1,9 +1,11 @@
 //! Minimal SPIR-V reflection, so that a shader/layout mismatch is an
 //! `InvalidInput` instead of undefined behaviour in the driver.
 //!
-//! Only what `create_pipeline` checks is read: the entry points, the
-//! descriptor-bound variables (set, binding, kind), and the `Location` of
-//! `Input`/`Output` variables. Every resource *declared* must be in the
+//! Only what `create_pipeline` and `draw` check is read: the entry points,
+//! the descriptor-bound variables (set, binding, kind, and for a combined
+//! image sampler the image's dimensionality, arrayness and component
+//! type), and the `Location` of `Input`/`Output` variables (with an
+//! output's component type). Every resource *declared* must be in the
 //! layout (stricter than Vulkan, which only cares about static use; glslang
 //! keeps declared-but-unused resources). This is not a SPIR-V validator:
 //! a malformed module is caught by `VK_LAYER_KHRONOS_validation`'s built-in
@@ -14,6 +16,9 @@ use std::collections::HashMap;
 const MAGIC: u32 = 0x0723_0203;
 
 const OP_ENTRY_POINT: u16 = 15;
+const OP_TYPE_INT: u16 = 21;
+const OP_TYPE_FLOAT: u16 = 22;
+const OP_TYPE_VECTOR: u16 = 23;
 const OP_TYPE_IMAGE: u16 = 25;
 const OP_TYPE_SAMPLER: u16 = 26;
 const OP_TYPE_SAMPLED_IMAGE: u16 = 27;
@@ -36,6 +41,74 @@ const SC_OUTPUT: u32 = 3;
 const SC_PUSH_CONSTANT: u32 = 9;
 const SC_STORAGE_BUFFER: u32 = 12;
 
+/// `Dim` values used here (SPIR-V specification, "Dim").
+pub(crate) const DIM_2D: u32 = 1;
+pub(crate) const DIM_CUBE: u32 = 3;
+
+/// The component type of an image or an interface variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum ComponentType {
+    Float,
+    Int,
+    Uint,
+    Other,
+}
+
+/// The image type a combined image sampler reads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct ImageShape {
+    /// `Dim` ([`DIM_2D`], [`DIM_CUBE`], ...).
+    pub(crate) dim: u32,
+    /// `Arrayed` (a `sampler2DArray`).
+    pub(crate) arrayed: bool,
+    /// The sampled type (`sampler*` float, `isampler*` int, `usampler*` uint).
+    pub(crate) sampled: ComponentType,
+}
+
+impl ImageShape {
+    /// `sampler2D`.
+    pub(crate) const FLAT: ImageShape = ImageShape {
+        dim: DIM_2D,
+        arrayed: false,
+        sampled: ComponentType::Float,
+    };
+    /// `samplerCube`.
+    pub(crate) const CUBE: ImageShape = ImageShape {
+        dim: DIM_CUBE,
+        arrayed: false,
+        sampled: ComponentType::Float,
+    };
+    /// `sampler2DArray`.
+    pub(crate) const LAYERS: ImageShape = ImageShape {
+        dim: DIM_2D,
+        arrayed: true,
+        sampled: ComponentType::Float,
+    };
+    /// `usampler2D`.
+    pub(crate) const UINT_FLAT: ImageShape = ImageShape {
+        dim: DIM_2D,
+        arrayed: false,
+        sampled: ComponentType::Uint,
+    };
+
+    /// The GLSL type name, for errors.
+    pub(crate) fn glsl(&self) -> String {
+        let prefix = match self.sampled {
+            ComponentType::Float => "",
+            ComponentType::Int => "i",
+            ComponentType::Uint => "u",
+            ComponentType::Other => "?",
+        };
+        let dim = match self.dim {
+            DIM_2D => "2D",
+            DIM_CUBE => "Cube",
+            _ => "(other dim)",
+        };
+        let array = if self.arrayed { "Array" } else { "" };
+        format!("{prefix}sampler{dim}{array}")
+    }
+}
+
 /// `ExecutionModel` values used here.
 pub(crate) const EXEC_VERTEX: u32 = 0;
 pub(crate) const EXEC_FRAGMENT: u32 = 4;
@@ -54,6 +127,8 @@ pub(crate) struct Resource {
     pub(crate) set: u32,
     pub(crate) binding: u32,
     pub(crate) kind: ResourceKind,
+    /// For a combined image sampler, the image it reads.
+    pub(crate) image: Option<ImageShape>,
 }
 
 #[derive(Debug, Default, Clone, PartialEq, Eq)]
@@ -65,6 +140,8 @@ pub(crate) struct Reflection {
     pub(crate) has_push_constants: bool,
     pub(crate) input_locations: Vec<u32>,
     pub(crate) output_locations: Vec<u32>,
+    /// (location, component type) of each output variable.
+    pub(crate) output_types: Vec<(u32, ComponentType)>,
 }
 
 impl Reflection {
@@ -105,6 +182,12 @@ pub(crate) fn reflect(words: &[u32]) -> Result<Reflection, String> {
     let mut pointers: HashMap<u32, (u32, u32)> = HashMap::new();
     // id -> opcode of the type
     let mut types: HashMap<u32, u16> = HashMap::new();
+    // scalar or vector type id -> its component type
+    let mut components: HashMap<u32, ComponentType> = HashMap::new();
+    // image type id -> (sampled type id, dim, arrayed)
+    let mut images: HashMap<u32, (u32, u32, bool)> = HashMap::new();
+    // sampled image type id -> image type id
+    let mut sampled_images: HashMap<u32, u32> = HashMap::new();
     let mut buffer_blocks: Vec<u32> = Vec::new();
     // (result type, id, storage class)
     let mut variables: Vec<(u32, u32, u32)> = Vec::new();
@@ -122,6 +205,21 @@ pub(crate) fn reflect(words: &[u32]) -> Result<Reflection, String> {
             OP_ENTRY_POINT if ops.len() >= 3 => {
                 out.entry_points.push((ops[0], literal_string(&ops[2..])));
             }
+            OP_TYPE_FLOAT if !ops.is_empty() => {
+                components.insert(ops[0], ComponentType::Float);
+            }
+            OP_TYPE_INT if ops.len() >= 3 => {
+                let signed = if ops[2] == 0 {
+                    ComponentType::Uint
+                } else {
+                    ComponentType::Int
+                };
+                components.insert(ops[0], signed);
+            }
+            OP_TYPE_VECTOR if ops.len() >= 2 => {
+                let c = components.get(&ops[1]).copied().unwrap_or(ComponentType::Other);
+                components.insert(ops[0], c);
+            }
             OP_TYPE_IMAGE
             | OP_TYPE_SAMPLER
             | OP_TYPE_SAMPLED_IMAGE
@@ -131,6 +229,12 @@ pub(crate) fn reflect(words: &[u32]) -> Result<Reflection, String> {
                 if !ops.is_empty() =>
             {
                 types.insert(ops[0], opcode);
+                if opcode == OP_TYPE_IMAGE && ops.len() >= 5 {
+                    images.insert(ops[0], (ops[1], ops[2], ops[4] != 0));
+                }
+                if opcode == OP_TYPE_SAMPLED_IMAGE && ops.len() >= 2 {
+                    sampled_images.insert(ops[0], ops[1]);
+                }
             }
             OP_TYPE_POINTER if ops.len() >= 3 => {
                 pointers.insert(ops[0], (ops[1], ops[2]));
@@ -158,6 +262,10 @@ pub(crate) fn reflect(words: &[u32]) -> Result<Reflection, String> {
                         out.input_locations.push(loc);
                     } else {
                         out.output_locations.push(loc);
+                        let c = pointee
+                            .and_then(|t| components.get(&t).copied())
+                            .unwrap_or(ComponentType::Other);
+                        out.output_types.push((loc, c));
                     }
                 }
             }
@@ -178,6 +286,15 @@ pub(crate) fn reflect(words: &[u32]) -> Result<Reflection, String> {
                     }
                     _ => ResourceKind::Other("unknown resource"),
                 };
+                let image = (kind == ResourceKind::CombinedImageSampler)
+                    .then(|| pointee.and_then(|t| sampled_images.get(&t)))
+                    .flatten()
+                    .and_then(|image| images.get(image))
+                    .map(|&(sampled, dim, arrayed)| ImageShape {
+                        dim,
+                        arrayed,
+                        sampled: components.get(&sampled).copied().unwrap_or(ComponentType::Other),
+                    });
                 out.resources.push(Resource {
                     set: decorations
                         .get(&(id, DECORATION_DESCRIPTOR_SET))
@@ -185,6 +302,7 @@ pub(crate) fn reflect(words: &[u32]) -> Result<Reflection, String> {
                         .unwrap_or(0),
                     binding: decorations.get(&(id, DECORATION_BINDING)).copied().unwrap_or(0),
                     kind,
+                    image,
                 });
             }
             _ => {}
@@ -239,7 +357,32 @@ mod tests {
         assert_eq!(find(2).kind, ResourceKind::CombinedImageSampler);
         assert_eq!(find(5).set, 1);
         assert_eq!(find(5).kind, ResourceKind::Other("storage buffer"));
+        assert_eq!(find(2).image, Some(ImageShape::FLAT));
+        assert_eq!(find(0).image, None);
+        assert_eq!(r.output_types, vec![(0, ComponentType::Float)]);
         assert!(!r.has_push_constants);
+    }
+
+    #[test]
+    fn finds_image_shapes_and_integer_outputs() {
+        let words = compile(
+            "#version 450\n\
+             layout(set = 0, binding = 1) uniform samplerCube c;\n\
+             layout(set = 0, binding = 2) uniform sampler2DArray l;\n\
+             layout(set = 0, binding = 9) uniform usampler2D p;\n\
+             layout(location = 0) out uvec4 o;\n\
+             void main() {\n\
+                 o = texelFetch(p, ivec2(0), 0) + uvec4(texelFetch(l, ivec3(0), 0) + texture(c, vec3(1.0)));\n\
+             }\n",
+            ShaderStage::Fragment,
+        );
+        let r = reflect(&words).unwrap();
+        let find = |b| r.resources.iter().find(|x| x.binding == b).cloned().unwrap();
+        assert_eq!(find(1).image, Some(ImageShape::CUBE));
+        assert_eq!(find(2).image, Some(ImageShape::LAYERS));
+        assert_eq!(find(9).image, Some(ImageShape::UINT_FLAT));
+        assert_eq!(ImageShape::UINT_FLAT.glsl(), "usampler2D");
+        assert_eq!(r.output_types, vec![(0, ComponentType::Uint)]);
     }
 
     #[test]

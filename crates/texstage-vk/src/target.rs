@@ -7,6 +7,9 @@
 //! which is exact for every n-bit value; 8-bit values going in (a later
 //! pass's initial contents) are packed by round(c · (2ⁿ − 1) / 255). A
 //! channel the format lacks reads as 255 (alpha of R5G6B5).
+//!
+//! `R8G8B8A8_UINT` (a framebuffer's levels, written by a shader that
+//! quantises itself) goes in and out as its bytes, unconverted.
 
 use ash::vk;
 
@@ -18,13 +21,20 @@ impl TargetFormat {
             TargetFormat::Rgba8Unorm => vk::Format::R8G8B8A8_UNORM,
             TargetFormat::R5G6B5Unorm => vk::Format::R5G6B5_UNORM_PACK16,
             TargetFormat::A1R5G5B5Unorm => vk::Format::A1R5G5B5_UNORM_PACK16,
+            TargetFormat::Rgba8Uint => vk::Format::R8G8B8A8_UINT,
         }
+    }
+
+    /// True for the integer target (`R8G8B8A8_UINT`): no blending, a
+    /// uint clear value.
+    pub fn is_integer(self) -> bool {
+        self == TargetFormat::Rgba8Uint
     }
 
     /// Bytes per pixel in the attachment.
     pub fn bytes_per_pixel(self) -> usize {
         match self {
-            TargetFormat::Rgba8Unorm => 4,
+            TargetFormat::Rgba8Unorm | TargetFormat::Rgba8Uint => 4,
             TargetFormat::R5G6B5Unorm | TargetFormat::A1R5G5B5Unorm => 2,
         }
     }
@@ -32,7 +42,7 @@ impl TargetFormat {
     /// (bits, shift) of r, g, b, a in a 16-bit texel; `None` for RGBA8.
     fn fields(self) -> Option<[(u32, u32); 4]> {
         match self {
-            TargetFormat::Rgba8Unorm => None,
+            TargetFormat::Rgba8Unorm | TargetFormat::Rgba8Uint => None,
             TargetFormat::R5G6B5Unorm => Some([(5, 11), (6, 5), (5, 0), (0, 0)]),
             TargetFormat::A1R5G5B5Unorm => Some([(5, 10), (5, 5), (5, 0), (1, 15)]),
         }

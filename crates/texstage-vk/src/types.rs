@@ -165,7 +165,7 @@ impl BlendState {
 
 /// Everything [`crate::Context::create_pipeline`] needs.
 ///
-/// The render target is one `R8G8B8A8_UNORM` colour attachment; clip-space
+/// The render target is one colour attachment of [`PipelineDesc::target_format`]; clip-space
 /// y = -1 is the top row (Vulkan convention, no flip is applied here).
 #[derive(Debug, Clone, Copy)]
 pub struct PipelineDesc<'a> {
@@ -185,7 +185,15 @@ pub struct PipelineDesc<'a> {
     pub uniform_binding: Option<u32>,
     /// Combined image samplers at set 0, fragment stage.
     pub sampler_bindings: &'a [u32],
-    /// Colour blending; `None` writes the fragment colour unchanged.
+    /// A combined image sampler at set 0 (fragment stage, a `usampler2D`
+    /// read with `texelFetch`) holding the target as it was before the
+    /// draw: each draw copies the cleared or loaded target into it before
+    /// the render pass. Only with a [`TargetFormat::Rgba8Uint`] target (a
+    /// shader that blends itself).
+    pub previous_target_binding: Option<u32>,
+    /// Colour blending; `None` writes the fragment colour unchanged. An
+    /// integer target ([`TargetFormat::Rgba8Uint`]) takes no blending, only
+    /// a write mask ([`BlendState::REPLACE`] with a `write_mask`).
     pub blend: Option<BlendState>,
     /// The colour attachment's format.
     pub target_format: TargetFormat,
@@ -201,6 +209,28 @@ pub enum TargetFormat {
     R5G6B5Unorm,
     /// `A1R5G5B5_UNORM_PACK16` (Direct3D's A1R5G5B5 and X1R5G5B5).
     A1R5G5B5Unorm,
+    /// `R8G8B8A8_UINT`: a framebuffer's levels, one integer a channel,
+    /// written by a shader that quantises and blends itself (texstage's
+    /// exact tier). Cleared with [`ClearColor::Levels`]; blending off;
+    /// read back as the stored bytes.
+    Rgba8Uint,
+}
+
+/// What the target is cleared to before a draw that does not load it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ClearColor {
+    /// Unit RGBA, for a UNORM target.
+    Unit([f32; 4]),
+    /// Integer values, for a [`TargetFormat::Rgba8Uint`] target
+    /// (`VkClearColorValue::uint32`), each at most 255.
+    Levels([u32; 4]),
+}
+
+impl Default for ClearColor {
+    /// Transparent black.
+    fn default() -> Self {
+        ClearColor::Unit([0.0; 4])
+    }
 }
 
 /// Texture filtering within one mip level (`VkFilter`).
@@ -320,6 +350,11 @@ pub struct TextureData<'a> {
     /// Vulkan's layer order, which is `D3DCUBEMAP_FACES`); `rgba8` and every
     /// mip level hold the six faces of that level one after another.
     pub cube: bool,
+    /// With `cube`: bound through a `2D_ARRAY` view of the six faces
+    /// (layers 0..=5 in the order above, a `sampler2DArray` that
+    /// `texelFetch` can read) instead of a `CUBE` view. The image is
+    /// `CUBE_COMPATIBLE` either way.
+    pub cube_as_layers: bool,
 }
 
 /// Everything [`crate::Context::draw`] needs besides the pipeline.
@@ -337,8 +372,9 @@ pub struct DrawInputs<'a> {
     pub uniform_data: Option<&'a [u8]>,
     /// One entry per pipeline sampler binding.
     pub textures: &'a [TextureData<'a>],
-    /// Clear colour of the target, unit RGBA.
-    pub clear_color: [f32; 4],
+    /// What the target is cleared to: [`ClearColor::Unit`] for a UNORM
+    /// target, [`ClearColor::Levels`] for [`TargetFormat::Rgba8Uint`].
+    pub clear_color: ClearColor,
     /// How many times to submit the recorded frame (>= 1); the output is
     /// the last one.
     pub frames: u32,
@@ -349,9 +385,9 @@ pub struct DrawInputs<'a> {
     /// doitsujin/dxvk#1864).
     pub viewport_offset: [f32; 2],
     /// The target's contents before the draw (`width * height * 4` RGBA8
-    /// bytes, rows top first), loaded instead of clearing: a later pass of
-    /// a multipass scene blending over the earlier ones. `None` clears to
-    /// `clear_color`.
+    /// bytes, rows top first; for [`TargetFormat::Rgba8Uint`] the levels),
+    /// loaded instead of clearing: a later pass of a multipass scene
+    /// blending over the earlier ones. `None` clears to `clear_color`.
     pub initial_rgba8: Option<&'a [u8]>,
 }
 
@@ -362,7 +398,8 @@ pub struct RenderOutput {
     pub width: u32,
     /// Height in pixels.
     pub height: u32,
-    /// `width * height * 4` bytes, tightly packed rows, top row first.
+    /// `width * height * 4` bytes, tightly packed rows, top row first
+    /// (for [`TargetFormat::Rgba8Uint`], the stored levels).
     pub rgba8: Vec<u8>,
     /// Per submitted frame: submit to fence signalled, milliseconds.
     pub frame_ms: Vec<f64>,

@@ -8,8 +8,10 @@
 
 use crate::adapter::DeviceLimits;
 use crate::error::{invalid, Result};
-use crate::spirv::{Reflection, ResourceKind, EXEC_FRAGMENT, EXEC_VERTEX};
-use crate::types::{AddressMode, BorderColor, DrawInputs, MipmapMode, PipelineDesc, TextureData};
+use crate::spirv::{ComponentType, ImageShape, Reflection, ResourceKind, EXEC_FRAGMENT, EXEC_VERTEX};
+use crate::types::{
+    AddressMode, BorderColor, ClearColor, DrawInputs, MipmapMode, PipelineDesc, TargetFormat, TextureData,
+};
 
 /// Binding numbers above this are refused: drivers size layouts by the
 /// highest binding, and nothing here needs more.
@@ -23,6 +25,12 @@ pub(crate) struct Interface {
     pub(crate) vertex_stride: u32,
     pub(crate) uniform_binding: Option<u32>,
     pub(crate) sampler_bindings: Vec<u32>,
+    /// The image each sampler binding's shader variable reads, where the
+    /// fragment shader declares it.
+    pub(crate) sampler_shapes: Vec<(u32, ImageShape)>,
+    /// [`PipelineDesc::previous_target_binding`].
+    pub(crate) previous_target_binding: Option<u32>,
+    pub(crate) target_format: TargetFormat,
 }
 
 pub(crate) fn pipeline_desc(
@@ -106,12 +114,18 @@ pub(crate) fn pipeline_desc(
 
     // Layout bindings.
     let samplers = desc.sampler_bindings;
-    for (i, b) in samplers.iter().enumerate() {
-        if samplers[..i].contains(b) || desc.uniform_binding == Some(*b) {
+    let previous = desc.previous_target_binding;
+    for (i, b) in samplers.iter().chain(previous.iter()).enumerate() {
+        let earlier = samplers.iter().chain(previous.iter()).take(i);
+        if earlier.clone().any(|e| e == b) || desc.uniform_binding == Some(*b) {
             return invalid(format!("pipeline {name:?}: binding {b} is declared twice"));
         }
     }
-    for b in samplers.iter().chain(desc.uniform_binding.iter()) {
+    for b in samplers
+        .iter()
+        .chain(desc.uniform_binding.iter())
+        .chain(previous.iter())
+    {
         if *b > MAX_BINDING {
             return invalid(format!("pipeline {name:?}: binding {b} is above {MAX_BINDING}"));
         }
@@ -119,11 +133,41 @@ pub(crate) fn pipeline_desc(
     let max_samplers = limits
         .max_per_stage_descriptor_samplers
         .min(limits.max_per_stage_descriptor_sampled_images);
-    if samplers.len() as u64 > u64::from(max_samplers) {
+    let sampler_count = samplers.len() + usize::from(previous.is_some());
+    if sampler_count as u64 > u64::from(max_samplers) {
         return invalid(format!(
-            "pipeline {name:?}: {} samplers exceed the per-stage limit {max_samplers}",
-            samplers.len()
+            "pipeline {name:?}: {sampler_count} samplers exceed the per-stage limit {max_samplers}"
         ));
+    }
+
+    // An integer target: no blending, a uint output; only it reads the previous target.
+    let integer = desc.target_format.is_integer();
+    if integer && desc.blend.is_some_and(|b| !b.is_replace()) {
+        return invalid(format!(
+            "pipeline {name:?}: an {:?} target cannot blend (Vulkan blends only float formats); \
+             only a write mask (BlendState::REPLACE) applies",
+            desc.target_format
+        ));
+    }
+    if previous.is_some() && !integer {
+        return invalid(format!(
+            "pipeline {name:?}: previous_target_binding needs an Rgba8Uint target, not {:?}",
+            desc.target_format
+        ));
+    }
+    let wanted = if integer {
+        ComponentType::Uint
+    } else {
+        ComponentType::Float
+    };
+    for &(loc, ty) in &fs.output_types {
+        if loc == 0 && ty != wanted {
+            return invalid(format!(
+                "pipeline {name:?}: the fragment shader writes a {ty:?} colour at location 0, \
+                 but the {:?} target takes {wanted:?}",
+                desc.target_format
+            ));
+        }
     }
 
     // Shader resources against the layout.
@@ -138,7 +182,9 @@ pub(crate) fn pipeline_desc(
             let ok = res.set == 0
                 && match &res.kind {
                     ResourceKind::UniformBuffer => desc.uniform_binding == Some(b),
-                    ResourceKind::CombinedImageSampler => stage == "fragment" && samplers.contains(&b),
+                    ResourceKind::CombinedImageSampler => {
+                        stage == "fragment" && (samplers.contains(&b) || previous == Some(b))
+                    }
                     ResourceKind::Other(_) => false,
                 };
             if !ok {
@@ -149,10 +195,27 @@ pub(crate) fn pipeline_desc(
                 };
                 return invalid(format!(
                     "pipeline {name:?}: the {stage} shader declares a {what} at set {} binding {b}, \
-                     which the layout (uniform_binding {:?}, fragment sampler_bindings {:?}) does not provide",
+                     which the layout (uniform_binding {:?}, fragment sampler_bindings {:?}, \
+                     previous_target_binding {previous:?}) does not provide",
                     res.set, desc.uniform_binding, samplers
                 ));
             }
+        }
+    }
+    let shape_at = |b: u32| {
+        fs.resources
+            .iter()
+            .find(|r| r.set == 0 && r.binding == b)
+            .and_then(|r| r.image)
+    };
+    if let Some(shape) = previous.and_then(shape_at) {
+        if shape != ImageShape::UINT_FLAT {
+            return invalid(format!(
+                "pipeline {name:?}: the previous target at binding {} is an R8G8B8A8_UINT 2D image \
+                 (usampler2D), but the fragment shader declares a {}",
+                previous.unwrap_or_default(),
+                shape.glsl()
+            ));
         }
     }
 
@@ -161,6 +224,12 @@ pub(crate) fn pipeline_desc(
         vertex_stride: if attrs.is_empty() { 0 } else { desc.vertex_stride },
         uniform_binding: desc.uniform_binding,
         sampler_bindings: samplers.to_vec(),
+        sampler_shapes: samplers
+            .iter()
+            .filter_map(|&b| shape_at(b).map(|s| (b, s)))
+            .collect(),
+        previous_target_binding: previous,
+        target_format: desc.target_format,
     })
 }
 
@@ -190,6 +259,26 @@ pub(crate) fn draw_inputs(
         .ok_or_else(|| crate::VkError::InvalidInput("render target too large".into()))?;
     if inputs.frames == 0 {
         return invalid("frames must be at least 1");
+    }
+    match (iface.target_format.is_integer(), inputs.clear_color) {
+        (true, ClearColor::Levels(l)) if l.iter().any(|&v| v > 255) => {
+            return invalid(format!(
+                "clear_color {l:?}: an Rgba8Uint target holds 0..=255 a channel"
+            ))
+        }
+        (true, ClearColor::Unit(c)) => {
+            return invalid(format!(
+                "clear_color Unit({c:?}) for pipeline {:?}'s Rgba8Uint target; it takes ClearColor::Levels",
+                iface.name
+            ))
+        }
+        (false, ClearColor::Levels(l)) => {
+            return invalid(format!(
+                "clear_color Levels({l:?}) for pipeline {:?}'s {:?} target; it takes ClearColor::Unit",
+                iface.name, iface.target_format
+            ))
+        }
+        _ => {}
     }
     if let Some(initial) = inputs.initial_rgba8 {
         if initial.len() != target_bytes {
@@ -286,6 +375,27 @@ pub(crate) fn draw_inputs(
                 t.format,
                 t.rgba8.len()
             ));
+        }
+        let view = match (t.cube, t.cube_as_layers) {
+            (false, false) => ImageShape::FLAT,
+            (true, false) => ImageShape::CUBE,
+            (true, true) => ImageShape::LAYERS,
+            (false, true) => {
+                return invalid(format!(
+                    "texture for binding {}: cube_as_layers without cube",
+                    t.binding
+                ))
+            }
+        };
+        if let Some(&(_, shape)) = iface.sampler_shapes.iter().find(|(b, _)| *b == t.binding) {
+            if shape != view {
+                return invalid(format!(
+                    "texture for binding {} is viewed as a {}, but the fragment shader declares a {}",
+                    t.binding,
+                    view.glsl(),
+                    shape.glsl()
+                ));
+            }
         }
         let mirror_once = [t.address_u, t.address_v].contains(&AddressMode::MirrorClampToEdge);
         if mirror_once && !mirror_clamp_to_edge {

@@ -44,11 +44,13 @@ fn shaders() -> (Reflection, Reflection) {
                 set: 0,
                 binding: 0,
                 kind: ResourceKind::UniformBuffer,
+                image: None,
             },
             Resource {
                 set: 0,
                 binding: 1,
                 kind: ResourceKind::CombinedImageSampler,
+                image: None,
             },
         ],
         ..Default::default()
@@ -79,6 +81,7 @@ fn desc<'a>(attrs: &'a [VertexAttribute], samplers: &'a [u32]) -> PipelineDesc<'
         topology: Topology::TriangleList,
         uniform_binding: Some(0),
         sampler_bindings: samplers,
+        previous_target_binding: None,
         blend: None,
         target_format: Default::default(),
     }
@@ -174,6 +177,9 @@ fn iface() -> Interface {
         vertex_stride: 24,
         uniform_binding: Some(0),
         sampler_bindings: vec![1],
+        sampler_shapes: Vec::new(),
+        previous_target_binding: None,
+        target_format: TargetFormat::Rgba8Unorm,
     }
 }
 
@@ -187,7 +193,7 @@ fn inputs<'a>(verts: &'a [f32], textures: &'a [TextureData<'a>]) -> DrawInputs<'
         vertex_count: 3,
         uniform_data: Some(&[0; 16]),
         textures,
-        clear_color: [0.0; 4],
+        clear_color: ClearColor::Unit([0.0; 4]),
         frames: 1,
         viewport_offset: [0.0, 0.0],
         initial_rgba8: None,

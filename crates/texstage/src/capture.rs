@@ -82,7 +82,7 @@ impl Renderer {
                     vertex_count: vertices.len() as u32,
                     uniform_data: Some(&select),
                     textures: &[],
-                    clear_color: [0.0; 4],
+                    clear_color: vk::ClearColor::Unit([0.0; 4]),
                     frames: 1,
                     viewport_offset: options.viewport_offset(),
                     initial_rgba8: None,

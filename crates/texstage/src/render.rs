@@ -239,6 +239,7 @@ impl Renderer {
             topology: key.topology,
             uniform_binding: key.source.uniform_binding(&shader.glsl),
             sampler_bindings: &samplers,
+            previous_target_binding: None,
             blend: key.state.to_vk(),
             target_format: key.format,
         })?;
@@ -377,7 +378,7 @@ impl Renderer {
                 vertex_count: desc.vertices.len() as u32,
                 uniform_data: (!uniforms.is_empty()).then_some(&uniforms[..]),
                 textures: &textures,
-                clear_color: target_clear(desc.clear, desc.options.format),
+                clear_color: vk::ClearColor::Unit(target_clear(desc.clear, desc.options.format)),
                 frames: desc.frames.max(1),
                 viewport_offset: desc.options.viewport_offset(),
                 initial_rgba8: desc.options.initial_rgba8,

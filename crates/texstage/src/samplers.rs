@@ -166,6 +166,7 @@ pub fn texture_data<'a>(
         address_v: address(s.address_v, "ADDRESSV")?,
         border,
         cube: binding.kind() == TextureKind::Cube,
+        cube_as_layers: false,
     })
 }
 

@@ -177,6 +177,7 @@ pub fn quad_desc<'a>(
         topology: Topology::TriangleList,
         uniform_binding,
         sampler_bindings,
+        previous_target_binding: None,
         blend: None,
         target_format: Default::default(),
     }

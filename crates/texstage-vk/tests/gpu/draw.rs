@@ -1,6 +1,8 @@
 //! Draws whose every pixel is checked.
 
-use texstage_vk::{AddressMode, BlendState, DrawInputs, Filter, PipelineDesc, TextureData, Topology};
+use texstage_vk::{
+    AddressMode, BlendState, ClearColor, DrawInputs, Filter, PipelineDesc, TextureData, Topology,
+};
 
 use crate::common::{
     assert_close, fs, quad, quad_desc, unorm8, vs, with_context, ATTRIBUTES, PASSTHROUGH_VS, STRIDE,
@@ -39,7 +41,7 @@ fn gpu_ubo_color_fills_every_pixel() {
                     vertex_count: 6,
                     uniform_data: Some(&ubo),
                     textures: &[],
-                    clear_color: [1.0, 0.0, 1.0, 1.0],
+                    clear_color: ClearColor::Unit([1.0, 0.0, 1.0, 1.0]),
                     frames: 1,
                     viewport_offset: [0.0, 0.0],
                     initial_rgba8: None,
@@ -97,7 +99,7 @@ fn gpu_texture_nearest_texels_come_back_exactly_row0_on_top() {
                     vertex_count: 6,
                     uniform_data: None,
                     textures: &textures,
-                    clear_color: [0.0; 4],
+                    clear_color: ClearColor::Unit([0.0; 4]),
                     frames: 1,
                     viewport_offset: [0.0, 0.0],
                     initial_rgba8: None,
@@ -143,6 +145,7 @@ fn gpu_four_stages_two_textures_at_bindings_1_and_2() {
                 topology: Topology::TriangleList,
                 uniform_binding: Some(0),
                 sampler_bindings: &[1, 2],
+                previous_target_binding: None,
                 blend: None,
                 target_format: Default::default(),
             })
@@ -181,7 +184,7 @@ fn gpu_four_stages_two_textures_at_bindings_1_and_2() {
                     vertex_count: 6,
                     uniform_data: Some(&ubo),
                     textures: &textures,
-                    clear_color: [0.0; 4],
+                    clear_color: ClearColor::Unit([0.0; 4]),
                     frames: 1,
                     viewport_offset: [0.0, 0.0],
                     initial_rgba8: None,
@@ -225,6 +228,7 @@ fn gpu_alpha_blend_over_clear_color() {
                 topology: Topology::TriangleList,
                 uniform_binding: None,
                 sampler_bindings: &[],
+                previous_target_binding: None,
                 blend: Some(BlendState::ALPHA),
                 target_format: Default::default(),
             })
@@ -240,7 +244,7 @@ fn gpu_alpha_blend_over_clear_color() {
                     vertex_count: 6,
                     uniform_data: None,
                     textures: &[],
-                    clear_color: [0.0, 0.0, 1.0, 1.0],
+                    clear_color: ClearColor::Unit([0.0, 0.0, 1.0, 1.0]),
                     frames: 1,
                     viewport_offset: [0.0, 0.0],
                     initial_rgba8: None,
@@ -280,6 +284,7 @@ fn gpu_strip_without_attributes_and_256_timing() {
                 topology: Topology::TriangleStrip,
                 uniform_binding: None,
                 sampler_bindings: &[],
+                previous_target_binding: None,
                 blend: None,
                 target_format: Default::default(),
             })
@@ -294,7 +299,7 @@ fn gpu_strip_without_attributes_and_256_timing() {
                     vertex_count: 4,
                     uniform_data: None,
                     textures: &[],
-                    clear_color: [1.0, 0.0, 0.0, 1.0],
+                    clear_color: ClearColor::Unit([1.0, 0.0, 0.0, 1.0]),
                     frames: 5,
                     viewport_offset: [0.0, 0.0],
                     initial_rgba8: None,
@@ -332,7 +337,7 @@ fn gpu_pipeline_is_reusable_across_sizes_and_outlives_context() {
                     vertex_count: 6,
                     uniform_data: None,
                     textures: &[],
-                    clear_color: [0.0; 4],
+                    clear_color: ClearColor::Unit([0.0; 4]),
                     frames: 2,
                     viewport_offset: [0.0, 0.0],
                     initial_rgba8: None,
@@ -402,7 +407,7 @@ fn gpu_address_modes_including_mirror_once() {
                         vertex_count: 6,
                         uniform_data: None,
                         textures: &tex,
-                        clear_color: [0.0; 4],
+                        clear_color: ClearColor::Unit([0.0; 4]),
                         frames: 1,
                         viewport_offset: [0.0, 0.0],
                         initial_rgba8: None,

@@ -1,6 +1,6 @@
 //! Bad inputs are `VkError::InvalidInput`, never a panic or a driver call.
 
-use texstage_vk::{DrawInputs, PipelineDesc, TextureData, VkError};
+use texstage_vk::{ClearColor, DrawInputs, PipelineDesc, TextureData, VkError};
 
 use crate::common::{fs, quad, quad_desc, vs, with_context, ATTRIBUTES, PASSTHROUGH_VS};
 
@@ -41,7 +41,7 @@ fn gpu_invalid_draw_inputs_are_rejected() {
             vertex_count: 6,
             uniform_data: None,
             textures: &good_tex,
-            clear_color: [0.0; 4],
+            clear_color: ClearColor::Unit([0.0; 4]),
             frames: 1,
             viewport_offset: [0.0, 0.0],
             initial_rgba8: None,
@@ -215,7 +215,7 @@ fn gpu_pipeline_from_another_context_is_rejected() {
             vertex_count: 6,
             uniform_data: None,
             textures: &tex,
-            clear_color: [0.0; 4],
+            clear_color: ClearColor::Unit([0.0; 4]),
             frames: 1,
             viewport_offset: [0.0, 0.0],
             initial_rgba8: None,

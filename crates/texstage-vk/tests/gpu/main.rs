@@ -9,5 +9,6 @@ mod common;
 mod device;
 mod draw;
 mod invalid;
+mod levels;
 mod pipeline_cache;
 mod samplers;

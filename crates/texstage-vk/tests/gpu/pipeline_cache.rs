@@ -2,7 +2,7 @@
 //! corrupt initial data rejected with a reason while the context still
 //! works.
 
-use texstage_vk::{Context, ContextDesc, DrawInputs, PipelineCacheStatus, ValidationMode};
+use texstage_vk::{ClearColor, Context, ContextDesc, DrawInputs, PipelineCacheStatus, ValidationMode};
 
 use crate::common::{assert_no_validation_messages, exact_sampling, fs, quad, quad_desc, vs, PASSTHROUGH_VS};
 
@@ -42,7 +42,7 @@ fn draw_works(ctx: &Context) {
                 vertex_count: 6,
                 uniform_data: None,
                 textures: &[],
-                clear_color: [1.0, 0.0, 1.0, 1.0],
+                clear_color: ClearColor::Unit([1.0, 0.0, 1.0, 1.0]),
                 frames: 1,
                 viewport_offset: [0.0, 0.0],
                 initial_rgba8: None,

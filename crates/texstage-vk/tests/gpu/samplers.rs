@@ -2,7 +2,7 @@
 //! (explicit LOD, `min_lod`, `mip_lod_bias`), the MAG/MIN choice without
 //! mipmaps, and custom border colours.
 
-use texstage_vk::{AddressMode, BorderColor, DrawInputs, Filter, MipmapMode, TextureData};
+use texstage_vk::{AddressMode, BorderColor, ClearColor, DrawInputs, Filter, MipmapMode, TextureData};
 
 use crate::common::{assert_close, fs, quad, quad_desc, vs, with_context, PASSTHROUGH_VS};
 
@@ -41,7 +41,7 @@ fn sample_one(
             vertex_count: 6,
             uniform_data: Some(&ubo),
             textures: &[tex],
-            clear_color: [0.0; 4],
+            clear_color: ClearColor::Unit([0.0; 4]),
             frames: 1,
             viewport_offset: [0.0, 0.0],
             initial_rgba8: None,
