@@ -66,6 +66,10 @@ pub enum CardError {
     /// A technique could not be loaded.
     #[error(transparent)]
     Render(#[from] RenderError),
+    /// The technique the card runs uses a state the exact tier refuses
+    /// ([`crate::exact::check_passes`]).
+    #[error(transparent)]
+    Exact(#[from] Box<crate::exact::ExactRefusal>),
 }
 
 fn refusal_list(refused: &[(String, Refusal)]) -> String {
@@ -82,7 +86,9 @@ pub fn plan_on_card(scene: &Scene, profile: &Profile) -> Result<CardDraw, CardEr
 }
 
 /// [`plan_on_card`] with every pass drawn at `tier` with the card's
-/// combiner precision ([`PreparedSetup::tier`]; docs/tiers.md).
+/// combiner precision ([`PreparedSetup::tier`]; docs/tiers.md). At the
+/// exact tier, a drawn pass that uses a state the tier refuses is a
+/// [`CardError::Exact`].
 pub fn plan_on_card_at(scene: &Scene, profile: &Profile, tier: TierKind) -> Result<CardDraw, CardError> {
     Techniques::new(scene).plan_at(profile, tier)
 }
@@ -144,6 +150,9 @@ impl Techniques {
                         .into_iter()
                         .map(|p| p.at_tier(tier, profile))
                         .collect();
+                    if tier == TierKind::Exact {
+                        crate::exact::check_passes(&self.scene_file, &draw.passes)?;
+                    }
                     return Ok(draw);
                 }
                 Err(r) => refused.push((technique.technique.clone(), r)),

@@ -22,6 +22,7 @@ pub mod cache;
 pub mod capture;
 pub mod card;
 pub mod error;
+pub mod exact;
 pub mod geometry;
 pub mod host_data;
 pub mod measure;

@@ -96,10 +96,13 @@ impl ProfileArgs {
 
 #[derive(clap::Args)]
 struct TierArgs {
-    /// Precision tier (docs/tiers.md): `fast` (float), or `quantized` (every
+    /// Precision tier (docs/tiers.md): `fast` (float), `quantized` (every
     /// stage rounded to the card's combiner precision and clamped to its
-    /// range; without --profile, the `reference` profile's float precision).
-    #[arg(long, default_value = "fast", value_parser = ["fast", "quantized"])]
+    /// range; without --profile, the `reference` profile's float
+    /// precision), or `exact` (the card's integer arithmetic, texture
+    /// filtering and framebuffer blending, bit for bit the CPU reference's;
+    /// without --profile, an 8-bit [0, 1] card).
+    #[arg(long, default_value = "fast", value_parser = ["fast", "quantized", "exact"])]
     tier: String,
 }
 

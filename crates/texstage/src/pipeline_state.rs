@@ -43,6 +43,17 @@ impl PipelineState {
         }
     }
 
+    /// The pipeline state of an exact-tier draw under `render`: its shader
+    /// blends itself (docs/tiers.md, "The framebuffer"), so the pipeline
+    /// keeps only the colour write mask.
+    pub fn write_mask_only(render: &RenderState) -> Self {
+        Self {
+            blend: None,
+            blend_factor: 0,
+            write_mask: (render.color_write_mask() & 0xf) as u8,
+        }
+    }
+
     /// The Vulkan blend state; `None` (blending off, all channels written)
     /// for Direct3D's defaults.
     pub fn to_vk(&self) -> Option<vk::BlendState> {

@@ -18,6 +18,7 @@
 //! The interpolant capture ([`crate::capture`]) goes through the same
 //! shader and pipeline caches.
 
+use std::borrow::Cow;
 use std::collections::HashMap;
 use std::path::Path;
 use std::sync::Arc;
@@ -26,7 +27,10 @@ use texstage_model::binding::StageBinding;
 use texstage_model::render_target::{target_clear, target_render_state};
 use texstage_model::scene::Scene;
 use texstage_model::HostVertex;
-use texstage_shadergen::{GenError, KeyDither, Options, ShaderKey, ShaderSource};
+use texstage_reference::frame::ReferenceDraw;
+use texstage_shadergen::{
+    GenError, KeyDither, Options, SamplerSlot, SamplerView, ShaderKey, ShaderSource, Tier,
+};
 use texstage_vk as vk;
 
 use crate::cache::{CacheEvent, DiskCache};
@@ -107,6 +111,10 @@ pub struct Rendered {
     pub height: u32,
     /// RGBA8 rows, top first.
     pub rgba8: Vec<u8>,
+    /// An exact-tier draw's target levels (RGBA, a byte a channel, rows
+    /// top first), which `rgba8` shows as bytes
+    /// ([`crate::exact::levels_to_rgba8`]); `None` at the other tiers.
+    pub levels: Option<Vec<u8>>,
     /// The canonical key of the shader used.
     pub key: ShaderKey,
     /// glslang time for this shader (0 when it came from the cache).
@@ -229,6 +237,10 @@ impl Renderer {
         let interface = &shader.glsl.interface;
         let attributes = vertex_attributes(&interface.vertex_inputs);
         let samplers: Vec<u32> = interface.samplers.iter().map(|s| s.binding).collect();
+        // An exact-tier shader that blends reads the previous pass's levels.
+        let previous_target_binding = interface
+            .reads_target
+            .then_some(texstage_shadergen::interface::PREVIOUS_TARGET_BINDING);
         let name = format!("texstage {}", key.source);
         let pipeline = self.ctx.create_pipeline(&vk::PipelineDesc {
             name: &name,
@@ -239,7 +251,7 @@ impl Renderer {
             topology: key.topology,
             uniform_binding: key.source.uniform_binding(&shader.glsl),
             sampler_bindings: &samplers,
-            previous_target_binding: None,
+            previous_target_binding,
             blend: key.state.to_vk(),
             target_format: key.format,
         })?;
@@ -291,6 +303,7 @@ impl Renderer {
                     primitive: drawn.primitive,
                     centre: scene.api.pixel_centre(),
                     initial_rgba8: last.as_ref().map(|r| &r.rgba8[..]),
+                    initial_levels: last.as_ref().and_then(|r| r.levels.as_deref()),
                     format: scene.format,
                     dither: prepared.dither.as_ref(),
                 },
@@ -312,38 +325,55 @@ impl Renderer {
         Ok(out)
     }
 
-    /// Draws a prepared setup as `desc` says.
+    /// Draws a prepared setup as `desc` says. At the exact tier the GPU
+    /// draws what the reference evaluates ([`ReferenceDraw`]: texgen done
+    /// per vertex on the host, the setup reading the generated sets) into
+    /// the target's levels ([`crate::exact`]).
     pub fn draw(&mut self, desc: &DrawDesc<'_>) -> Result<Rendered, RenderError> {
         let prepared = desc.prepared;
+        let exact = matches!(prepared.tier, Tier::Exact(_));
+        let format = desc.options.format;
+        let reference_draw =
+            exact.then(|| ReferenceDraw::new(&prepared.setup, desc.vertices, desc.options.primitive));
+        let (setup, vertices) = match &reference_draw {
+            Some(d) => (&d.setup, &d.vertices[..]),
+            None => (&prepared.setup, desc.vertices),
+        };
         let located = |error: GenError| {
-            let at = error.state().and_then(|state| prepared.setup.origin(state));
+            let at = error.state().and_then(|state| setup.origin(state));
             let file = at.map_or_else(|| desc.setup_name.to_string(), |loc| loc.to_string());
             RenderError::Shader { file, error }
         };
-        let dither = KeyDither::new(
-            prepared.setup.render.dither_enable,
-            desc.options.dither,
-            desc.options.format,
-        );
+        let dither = KeyDither::new(setup.render.dither_enable, desc.options.dither, format);
         // The pass's own tier (fast unless a card asked for another).
         let mut options = self.options;
         options.tier = prepared.tier;
-        let key = texstage_shadergen::key_of(&prepared.setup, &prepared.bindings.kinds(), &options)
+        let mut key = texstage_shadergen::key_of(setup, &prepared.bindings.kinds(), &options)
             .map_err(located)?
             .with_dither(dither);
+        let render = target_render_state(&setup.render, format);
+        let (state, vk_format) = if exact {
+            key = key.with_framebuffer(Some(crate::exact::key_framebuffer(setup, format)));
+            (
+                PipelineState::write_mask_only(&render),
+                vk::TargetFormat::Rgba8Uint,
+            )
+        } else {
+            (PipelineState::new(&render), vk_target_format(format))
+        };
         let pipeline_key = PipelineKey {
             source: key.clone().into(),
-            state: PipelineState::new(&target_render_state(&prepared.setup.render, desc.options.format)),
+            state,
             topology: desc.options.topology(),
-            format: vk_target_format(desc.options.format),
+            format: vk_format,
         };
         let [compile_ms, pipeline_ms] = self.ensure_pipeline(&pipeline_key, located)?;
         let (ctx, pipeline, shader) = self.built(&pipeline_key);
         let caps = crate::samplers::DeviceCaps::of(ctx);
         let interface = &shader.glsl.interface;
-        let uniforms = uniform_bytes(&prepared.setup, &interface.uniforms);
+        let uniforms = uniform_bytes(setup, &interface.uniforms);
         // Each sampled stage's binding, at its descriptor slot.
-        let bound: Vec<(u32, usize, &StageBinding)> = interface
+        let bound: Vec<(&SamplerSlot, usize, &StageBinding)> = interface
             .samplers
             .iter()
             .map(|slot| {
@@ -351,7 +381,7 @@ impl Renderer {
                 let binding = prepared.bindings.get(stage);
                 let binding = binding
                     .unwrap_or_else(|| unreachable!("the key only binds samplers for stages with a texture"));
-                (slot.binding, stage, binding)
+                (slot, stage, binding)
             })
             .collect();
         let mips: Vec<Vec<&[u8]>> = bound
@@ -360,34 +390,67 @@ impl Renderer {
             .collect();
         let mut textures = Vec::with_capacity(bound.len());
         for (&(slot, stage, binding), mips) in bound.iter().zip(&mips) {
+            if exact {
+                let layers = slot.view == SamplerView::CubeLayers;
+                textures.push(crate::samplers::fetched_texture_data(
+                    binding,
+                    slot.binding,
+                    layers,
+                ));
+                continue;
+            }
             let sampler_error = |error: crate::samplers::SamplerError| {
-                let at = prepared.setup.origin(error.state);
+                let at = setup.origin(error.state);
                 let file = at.map_or_else(|| desc.setup_name.to_string(), |loc| loc.to_string());
                 RenderError::Sampler { file, error }
             };
             textures.push(
-                crate::samplers::texture_data(stage, binding, slot, mips, caps).map_err(sampler_error)?,
+                crate::samplers::texture_data(stage, binding, slot.binding, mips, caps)
+                    .map_err(sampler_error)?,
             );
         }
+        // What the target holds before the draw, in its own terms: levels
+        // for an exact-tier draw, RGBA8 otherwise.
+        let initial: Option<Cow<'_, [u8]>> =
+            match (exact, desc.options.initial_levels, desc.options.initial_rgba8) {
+                (true, Some(levels), _) => Some(Cow::Borrowed(levels)),
+                (true, None, Some(rgba8)) => Some(Cow::Owned(crate::exact::rgba8_to_levels(rgba8, format))),
+                (false, _, Some(rgba8)) => Some(Cow::Borrowed(rgba8)),
+                (false, Some(levels), None) => {
+                    Some(Cow::Owned(crate::exact::levels_to_rgba8(levels, format)))
+                }
+                (_, None, None) => None,
+            };
+        let clear_color = if exact {
+            vk::ClearColor::Levels(crate::exact::clear_levels(desc.clear, format))
+        } else {
+            vk::ClearColor::Unit(target_clear(desc.clear, format))
+        };
         let out = ctx.draw(
             pipeline,
             &vk::DrawInputs {
                 width: desc.size[0],
                 height: desc.size[1],
-                vertex_data: &HostVertex::to_floats(desc.vertices),
-                vertex_count: desc.vertices.len() as u32,
+                vertex_data: &HostVertex::to_floats(vertices),
+                vertex_count: vertices.len() as u32,
                 uniform_data: (!uniforms.is_empty()).then_some(&uniforms[..]),
                 textures: &textures,
-                clear_color: vk::ClearColor::Unit(target_clear(desc.clear, desc.options.format)),
+                clear_color,
                 frames: desc.frames.max(1),
                 viewport_offset: desc.options.viewport_offset(),
-                initial_rgba8: desc.options.initial_rgba8,
+                initial_rgba8: initial.as_deref(),
             },
         )?;
+        let (rgba8, levels) = if exact {
+            (crate::exact::levels_to_rgba8(&out.rgba8, format), Some(out.rgba8))
+        } else {
+            (out.rgba8, None)
+        };
         Ok(Rendered {
             width: out.width,
             height: out.height,
-            rgba8: out.rgba8,
+            rgba8,
+            levels,
             key,
             compile_ms,
             pipeline_ms,

@@ -170,6 +170,40 @@ pub fn texture_data<'a>(
     })
 }
 
+/// The Vulkan texture of `binding` at descriptor `slot` for a shader that
+/// reads its texels with `texelFetch` and filters and addresses them itself
+/// (the exact tier, docs/tiers.md): level 0 only, the sampler NEAREST and
+/// CLAMP (`texelFetch` ignores it), so no sampler state can be refused by
+/// the device. A cube is viewed as a 2D array of its faces with
+/// `cube_as_layers` (`texstage_shadergen::SamplerView::CubeLayers`).
+pub fn fetched_texture_data(binding: &StageBinding, slot: u32, cube_as_layers: bool) -> vk::TextureData<'_> {
+    let image = binding.base();
+    let [width, height] = binding.extent();
+    let cube = binding.kind() == TextureKind::Cube;
+    vk::TextureData {
+        binding: slot,
+        width,
+        height,
+        format: if image.is_float() {
+            vk::TexelFormat::Rgba16Float
+        } else {
+            vk::TexelFormat::Rgba8Unorm
+        },
+        rgba8: image.bytes(),
+        mip_levels: &[],
+        mag_filter: vk::Filter::Nearest,
+        min_filter: vk::Filter::Nearest,
+        mipmap_mode: vk::MipmapMode::None,
+        mip_lod_bias: 0.0,
+        min_lod: 0.0,
+        address_u: vk::AddressMode::ClampToEdge,
+        address_v: vk::AddressMode::ClampToEdge,
+        border: vk::BorderColor::TransparentBlack,
+        cube,
+        cube_as_layers: cube && cube_as_layers,
+    }
+}
+
 /// The bytes of `binding`'s levels below level 0, as [`texture_data`] takes them.
 pub fn mip_bytes(binding: &StageBinding) -> Vec<&[u8]> {
     binding.mips().iter().map(|l| l.bytes()).collect()

@@ -19,6 +19,11 @@ pub struct DrawOptions<'a> {
     /// The target's RGBA8 contents before the draw (a later pass); `None`
     /// clears to the clear colour.
     pub initial_rgba8: Option<&'a [u8]>,
+    /// The target's levels before the draw, as an earlier exact-tier pass
+    /// stored them ([`crate::Rendered::levels`]); an exact-tier draw reads
+    /// them in place of [`DrawOptions::initial_rgba8`], which another tier
+    /// reads in place of these.
+    pub initial_levels: Option<&'a [u8]>,
     /// The render target's format.
     pub format: texstage_model::scene::TargetFormat,
     /// The card's ordered-dither pattern (its profile's `dither`); `None`,

@@ -30,10 +30,13 @@ pub(crate) fn prepare_at(
 ) -> Result<(Scene, Vec<PreparedSetup>, Vec<String>)> {
     let Some(p) = profile else {
         let reference = texstage_model::profile::find("reference")?;
-        let passes = texstage::render::prepare_passes(&scene)?
+        let passes: Vec<PreparedSetup> = texstage::render::prepare_passes(&scene)?
             .into_iter()
             .map(|pass| pass.at_tier(tier, &reference))
             .collect();
+        if tier == TierKind::Exact {
+            texstage::exact::check_passes(&scene.file.display().to_string(), &passes)?;
+        }
         return Ok((scene, passes, Vec::new()));
     };
     let draw = texstage::card::plan_on_card_at(&scene, p, tier)?;

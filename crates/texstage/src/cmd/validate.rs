@@ -37,6 +37,7 @@ pub(crate) fn answer_at(
     let draws = match techniques.plan_at(profile, tier) {
         Ok(d) => Ok(d),
         Err(CardError::Refused { .. }) => Err("nothing: no technique validates".to_string()),
+        Err(CardError::Exact(r)) => Err(format!("nothing at the exact tier ({}: {})", r.state, r.what)),
         Err(CardError::Render(e)) => return Err(e.into()),
     };
     Ok(Answer {

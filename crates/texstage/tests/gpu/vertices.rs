@@ -59,6 +59,7 @@ pub fn draw(r: &mut Renderer, p: &PreparedSetup, scene: &Scene, centre: PixelCen
         primitive: drawn.primitive,
         centre,
         initial_rgba8: None,
+        initial_levels: None,
         format: scene.format,
         dither: None,
     };
