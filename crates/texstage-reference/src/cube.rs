@@ -55,6 +55,12 @@ pub fn face_coords(dir: [f32; 3]) -> (usize, f32, f32) {
     (face, 0.5 * (sc / ma + 1.0), 0.5 * (tc / ma + 1.0))
 }
 
+/// (face, s_c, t_c, |r_A|) of `dir` from the face table (x before y
+/// before z on ties): the exact tier's fixed-point face position reads them.
+pub(crate) fn face_axes(dir: [f32; 3]) -> (usize, f32, f32, f32) {
+    face_selection(dir).apply(dir)
+}
+
 /// One row of the Vulkan face table: the face, and which components of
 /// the direction (with which signs) are s_c, t_c and |r_A|.
 #[derive(Debug, Clone, Copy)]

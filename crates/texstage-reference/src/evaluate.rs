@@ -22,16 +22,15 @@
 //!   whose stage-0 sampled colour lies in the key is discarded
 //!   (docs/sources.md p.2).
 
-use texstage_model::legacy::ColorKeyRange;
 use texstage_model::stage::Combiner;
 use texstage_model::{
     Arg, ArgSource, Bindings, ResultTarget, StageBinding, StageSetup, TextureImage, TextureKind, TextureOp,
     MAX_STAGES,
 };
 
-use crate::arith::{CombinerArith, OpContext, Precision};
-use crate::lod::{sample_levels, Derivatives};
-use crate::texture::{check_image, decode_unorm, SamplerState};
+use crate::arith::{BumpCarry, BumpSource, CombinerArith, OpContext, Precision, Texel};
+use crate::lod::Derivatives;
+use crate::texture::{check_image, SamplerState};
 use crate::trace::{ArgTrace, CombinerOutcome, CombinerTrace, StageTrace, Trace};
 
 /// What a stage's TEXTURE register reads when no texture is bound and the
@@ -111,6 +110,20 @@ pub enum ReferenceError {
         /// Bytes present.
         bytes: usize,
     },
+    /// The exact tier refuses what it cannot compute in integers the same
+    /// way on every driver (docs/tiers.md, "exact": projected
+    /// coordinates, mipmaps, MIN ≠ MAG, fog from the depth, textures over
+    /// 2048 texels a side).
+    #[error(
+        "{}the exact tier does not model {what}; use --tier quantized",
+        stage.map_or(String::new(), |s| format!("stage {s}: "))
+    )]
+    NotModelledByExactTier {
+        /// The stage at fault, `None` for render state.
+        stage: Option<usize>,
+        /// What the tier does not model.
+        what: &'static str,
+    },
 }
 
 /// The registers a stage's arguments read.
@@ -138,20 +151,11 @@ impl<V: Copy> Registers<V> {
     }
 }
 
-/// What a bump stage hands to the next stage.
-#[derive(Debug, Clone, Copy)]
-struct BumpCarry {
-    /// The offset added to (u, v).
-    offset: [f32; 2],
-    /// For BUMPENVMAPLUMINANCE: (L, LSCALE, LOFFSET).
-    luminance: Option<(f32, f32, f32)>,
-}
-
 /// What one stage samples, as the evaluator reads it: the levels (level 0
 /// first), whether they are a cube's stacked faces, and the reference's
 /// reading of the stage's sampler state.
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct StageTexture<'a> {
+pub struct StageTexture<'a> {
     /// Level 0 first; an empty slice reads as unbound.
     pub levels: &'a [TextureImage],
     /// The levels are six stacked faces each.
@@ -161,7 +165,8 @@ pub(crate) struct StageTexture<'a> {
 }
 
 impl<'a> StageTexture<'a> {
-    fn of(binding: &'a StageBinding) -> Self {
+    /// What `binding` hands the evaluator.
+    pub fn of(binding: &'a StageBinding) -> Self {
         Self {
             levels: binding.levels(),
             cube: binding.kind() == TextureKind::Cube,
@@ -210,8 +215,21 @@ pub fn evaluate_pixel_at<A: CombinerArith>(
     derivatives: Option<&[Derivatives; MAX_STAGES]>,
     precision: &Precision,
 ) -> Result<PixelResult, ReferenceError> {
+    evaluate_pixel_with::<A>(setup, bindings, inputs, derivatives, &A::params_of(precision))
+}
+
+/// [`evaluate_pixel`] with the tier's own parameters `params`
+/// ([`CombinerArith::Params`]: the exact tier's
+/// [`crate::exact::ExactParams`]).
+pub fn evaluate_pixel_with<A: CombinerArith>(
+    setup: &StageSetup,
+    bindings: &Bindings,
+    inputs: &PixelInputs,
+    derivatives: Option<&[Derivatives; MAX_STAGES]>,
+    params: &A::Params,
+) -> Result<PixelResult, ReferenceError> {
     let textures = std::array::from_fn(|n| bindings.get(n).map(StageTexture::of));
-    evaluate_stages::<A>(setup, &textures, inputs, derivatives, precision)
+    evaluate_stages_with::<A>(setup, &textures, inputs, derivatives, params)
 }
 
 /// [`evaluate_pixel_at`] over the evaluator's own view of each stage's texture.
@@ -222,6 +240,18 @@ pub(crate) fn evaluate_stages<A: CombinerArith>(
     derivatives: Option<&[Derivatives; MAX_STAGES]>,
     precision: &Precision,
 ) -> Result<PixelResult, ReferenceError> {
+    evaluate_stages_with::<A>(setup, textures, inputs, derivatives, &A::params_of(precision))
+}
+
+/// [`evaluate_pixel_with`] over the evaluator's own view of each stage's texture.
+pub(crate) fn evaluate_stages_with<A: CombinerArith>(
+    setup: &StageSetup,
+    textures: &[Option<StageTexture<'_>>; MAX_STAGES],
+    inputs: &PixelInputs,
+    derivatives: Option<&[Derivatives; MAX_STAGES]>,
+    params: &A::Params,
+) -> Result<PixelResult, ReferenceError> {
+    A::check_setup(setup, textures)?;
     let diffuse = A::from_unit(inputs.diffuse);
     let specular = A::from_unit(inputs.specular);
     // The colours as the tier holds them (the quantized tier's are 8-bit)
@@ -234,7 +264,7 @@ pub(crate) fn evaluate_stages<A: CombinerArith>(
     let tfactor = A::from_d3dcolor(setup.render.texture_factor);
     let mut current = diffuse;
     let mut temp = A::from_unit([0.0; 4]);
-    let mut bump: Option<BumpCarry> = None;
+    let mut bump: Option<BumpCarry<A::V>> = None;
     // PREMODULATE of the previous stage, for (colour, alpha).
     let mut premodulate = (false, false);
     let mut stages = Vec::new();
@@ -262,14 +292,19 @@ pub(crate) fn evaluate_stages<A: CombinerArith>(
 
         // Coordinates: this stage's set, perturbed by a preceding bump stage.
         let carry = bump.take();
-        let [mut u, mut v] = transformed(&stage.transform, inputs.texcoords[set]);
-        if let Some(c) = carry {
+        let uv = transformed(&stage.transform, inputs.texcoords[set]);
+        let [mut u, mut v] = uv;
+        if let Some(c) = &carry {
             u += c.offset[0];
             v += c.offset[1];
         }
         let sampler = &bound.map_or_else(SamplerState::default, |t| t.sampler);
-        let sampled = image.map_or(UNBOUND_TEXTURE, |img| {
-            if bound.is_some_and(|t| t.cube) {
+        let texel = match image {
+            None => Texel {
+                value: A::from_unit(UNBOUND_TEXTURE),
+                unit: UNBOUND_TEXTURE,
+            },
+            Some(img) if bound.is_some_and(|t| t.cube) => {
                 let dir = cube_direction(&stage.transform, inputs.texcoords[set]);
                 // The transform is linear: the direction's derivatives are
                 // the transformed derivatives of the coordinate set.
@@ -279,20 +314,19 @@ pub(crate) fn evaluate_stages<A: CombinerArith>(
                         cube_direction(&stage.transform, d.dy),
                     )
                 });
-                crate::cube::sample_cube_levels(img, sampler, dir, d.as_ref())
-            } else {
-                sample_levels(img, sampler, u, v, derivs, decode_unorm)
+                A::sample_cube(img, sampler, dir, d.as_ref(), params)
             }
-        });
+            Some(img) => A::sample_2d(img, sampler, uv, carry.as_ref(), derivs, params),
+        };
         // The source colour key tests stage 0's sampled colour (docs/sources.md p.2).
         if n == 0 && bound.is_some_and(|t| !t.cube) {
             if let Some(range) = &setup.color_key_test {
-                color_keyed = in_color_key(range, sampled);
+                color_keyed = A::color_keyed(range, &texel);
             }
         }
-        let mut texture = A::from_unit(sampled);
-        if let Some((l, lscale, loffset)) = carry.and_then(|c| c.luminance) {
-            texture = A::luminance(texture, l, lscale, loffset);
+        let mut texture = texel.value;
+        if let Some(c) = carry.as_ref().filter(|c| c.luminance.is_some()) {
+            texture = A::luminance(texture, c, params);
         }
 
         // docs/sources.md b.6 PREMODULATE (DXVK v3): CURRENT reads become C·T(next).
@@ -324,7 +358,7 @@ pub(crate) fn evaluate_stages<A: CombinerArith>(
             tfactor,
             current: current_in,
             dest,
-            precision: *precision,
+            precision: *params,
         };
 
         // An op that reads TEXTURE with nothing bound runs as SELECTARG1(CURRENT).
@@ -334,8 +368,14 @@ pub(crate) fn evaluate_stages<A: CombinerArith>(
         };
         let (color_v, color) = match run_color.op {
             TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance => {
-                let scale = carry.and_then(|c| c.luminance).map_or(1.0, luminance_factor);
-                bump = Some(bump_carry(stage, image, sampler, (u, v), derivs, scale));
+                let source = BumpSource {
+                    levels: image,
+                    sampler,
+                    uv: [u, v],
+                    derivatives: derivs,
+                    texture,
+                };
+                bump = Some(A::bump_carry(stage, &source, carry.as_ref(), params));
                 passed_through::<A>(stage.color.op, dest, CombinerOutcome::BumpPassThrough)
             }
             _ => combine::<A>(&run_color, &regs, &ctx),
@@ -379,7 +419,7 @@ pub(crate) fn evaluate_stages<A: CombinerArith>(
         stages.push(StageTrace {
             stage: n,
             texcoord: [u, v],
-            bump_offset: carry.map(|c| c.offset),
+            bump_offset: carry.as_ref().map(|c| c.offset),
             texture_bound: image.is_some(),
             texture: A::to_unit(texture),
             current_in: A::to_unit(current_in),
@@ -392,29 +432,18 @@ pub(crate) fn evaluate_stages<A: CombinerArith>(
     }
 
     // After the cascade: specular add, fog, alpha test (docs/sources.md d.15).
-    let cascade_output = A::cascade_output(current);
-    let (color, discarded, post) = crate::post::apply(cascade_output, &setup.render, inputs);
+    let post = A::post_cascade(current, specular, &setup.render, inputs, params);
     Ok(PixelResult {
-        color,
-        discarded: discarded || color_keyed,
+        color: post.color,
+        discarded: post.discarded || color_keyed,
         trace: Trace {
             tier: A::NAME,
             stages,
-            cascade_output,
-            post,
+            cascade_output: post.cascade_output,
+            post: post.trace,
             color_keyed,
         },
     })
-}
-
-/// True when the sampled colour `t` lies in the key's range in every
-/// channel: `low <= t < high` (DirectDraw `DDCOLORKEY`: texels in
-/// [dwColorSpaceLowValue, dwColorSpaceHighValue] are transparent; the
-/// bounds, in the texture's format, are [`ColorKeyRange`]'s). A keyed
-/// pixel is not drawn: the target keeps its value, as Wine's fragment
-/// shader discards it (`shader_glsl_generate_ffp_fragment_shader`).
-fn in_color_key(range: &ColorKeyRange, t: [f32; 4]) -> bool {
-    (0..4).all(|c| range.low[c] <= t[c] && t[c] < range.high[c])
 }
 
 /// The combiner a stage runs when no texture is bound to it: Wine's rule
@@ -454,7 +483,7 @@ pub fn unbound_op(combiner: &Combiner) -> Combiner {
 fn combine<A: CombinerArith>(
     combiner: &Combiner,
     regs: &Registers<A::V>,
-    ctx: &OpContext<A::V>,
+    ctx: &OpContext<A::V, A::Params>,
 ) -> (A::V, CombinerTrace) {
     let reads = combiner.op.reads_args();
     let mut args = [A::from_unit([0.0; 4]); 3];
@@ -511,45 +540,6 @@ fn passed_through<A: CombinerArith>(
             result: A::to_unit(dest),
         },
     )
-}
-
-/// sat(L·LSCALE + LOFFSET): what BUMPENVMAPLUMINANCE multiplies the next
-/// stage's texel by.
-fn luminance_factor((l, lscale, loffset): (f32, f32, f32)) -> f32 {
-    (l * lscale + loffset).clamp(0.0, 1.0)
-}
-
-/// The bump data stage `stage` (with a bump colour op) hands to the next
-/// stage (docs/sources.md b.8, BUMPENVMAP): its texel read as signed (du, dv) and
-/// unsigned L, u′ = u + M00·du + M10·dv, v′ = v + M01·du + M11·dv.
-///
-/// `scale` is the luminance factor a preceding BUMPENVMAPLUMINANCE stage
-/// applies to this stage's texel (1 without one): the texel is scaled
-/// before it is read as (du, dv, L), as Wine's fixed-function shader scales
-/// `tex<n>` in place before the next stage's `bumpenv_mat<n> * tex<n>.xy`
-/// (wined3d `glsl_shader.c`, `shader_glsl_generate_ffp_fragment_shader`).
-fn bump_carry(
-    stage: &texstage_model::Stage,
-    image: Option<&[TextureImage]>,
-    sampler: &SamplerState,
-    (u, v): (f32, f32),
-    derivs: Option<&Derivatives>,
-    scale: f32,
-) -> BumpCarry {
-    let [du, dv, l, _] = image
-        .map_or(UNBOUND_TEXTURE, |img| {
-            sample_levels(img, sampler, u, v, derivs, decode_unorm)
-        })
-        .map(|c| c * scale);
-    let [m00, m01, m10, m11] = stage.bump_env_mat;
-    BumpCarry {
-        offset: [m00 * du + m10 * dv, m01 * du + m11 * dv],
-        luminance: (stage.color.op == TextureOp::BumpEnvMapLuminance).then_some((
-            l,
-            stage.bump_env_lscale,
-            stage.bump_env_loffset,
-        )),
-    }
 }
 
 /// The (u, v) a stage samples with after `D3DTSS_TEXTURETRANSFORMFLAGS`,

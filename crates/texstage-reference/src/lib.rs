@@ -16,6 +16,8 @@
 //! - [`arith`]: the combiner arithmetic behind [`CombinerArith`], with the
 //!   float tier [`FloatArith`]; [`quantized`]: the quantized tier
 //!   [`QuantizedArith`] (a card's combiner precision, docs/tiers.md);
+//!   [`exact`]: the exact tier [`ExactArith`] (integer combiners,
+//!   fixed-point filtering and blending, docs/tiers.md "exact");
 //!   [`tier`]: [`ArithTier`], which of them a pass is evaluated with.
 //! - [`evaluate`]: [`evaluate_pixel`], the cascade itself.
 //! - [`post`]: after the cascade (specular add, fog, alpha test), then
@@ -88,6 +90,7 @@ pub mod arith;
 pub mod cube;
 pub mod dither;
 pub mod evaluate;
+pub mod exact;
 pub mod frame;
 pub mod lod;
 pub mod post;
@@ -100,10 +103,12 @@ pub mod trace;
 #[cfg(test)]
 mod tests;
 
-pub use arith::{CombinerArith, FloatArith, OpContext, Precision};
+pub use arith::{BumpCarry, BumpSource, CombinerArith, FloatArith, OpContext, PostOutcome, Precision, Texel};
 pub use evaluate::{
-    evaluate_pixel, evaluate_pixel_at, PixelInputs, PixelResult, ReferenceError, UNBOUND_TEXTURE,
+    evaluate_pixel, evaluate_pixel_at, evaluate_pixel_with, PixelInputs, PixelResult, ReferenceError, StageTexture,
+    UNBOUND_TEXTURE,
 };
+pub use exact::{ExactArith, ExactParams};
 pub use lod::Derivatives;
 pub use post::{blend, framebuffer, AlphaTestTrace, FogTrace, PostTrace};
 pub use quantized::QuantizedArith;

@@ -14,7 +14,7 @@
 use texstage_model::profile::{ClampPoint, CombinerPrecision};
 use texstage_model::TextureOp;
 
-use crate::arith::{CombinerArith, FloatArith, OpContext};
+use crate::arith::{BumpCarry, CombinerArith, FloatArith, OpContext};
 
 /// Above this many fraction bits a combiner counts as float (the
 /// `reference` profile's 32 bits): its values are not rounded, since an
@@ -155,7 +155,12 @@ fn unclamped(op: TextureOp, [a0, a1, a2]: [F4; 3], ctx: &OpContext<F4>) -> F4 {
 
 impl CombinerArith for QuantizedArith {
     type V = F4;
+    type Params = Precision;
     const NAME: &'static str = "quantized";
+
+    fn params_of(precision: &Precision) -> Precision {
+        *precision
+    }
 
     /// Rounded to 8 bits: what the card's texture unit and colour
     /// interpolators hand the combiners.
@@ -189,8 +194,8 @@ impl CombinerArith for QuantizedArith {
         FloatArith::modulate(a, b)
     }
 
-    fn luminance(t: F4, l: f32, lscale: f32, loffset: f32) -> F4 {
-        FloatArith::luminance(t, l, lscale, loffset)
+    fn luminance(t: F4, carry: &BumpCarry<F4>, params: &Precision) -> F4 {
+        FloatArith::luminance(t, carry, params)
     }
 
     fn apply_op(op: TextureOp, args: [F4; 3], ctx: &OpContext<F4>) -> F4 {

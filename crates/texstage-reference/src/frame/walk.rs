@@ -15,6 +15,13 @@
 //! of Vulkan's fixed-function blend (docs/render-state.md, "Dither"); the
 //! blend result is then stored rounded to nearest. Without blending that
 //! is exactly the card's dither of the written value.
+//!
+//! A frame with a pass at the exact tier ([`ArithTier::Exact`]) holds the
+//! target as integer levels instead and blends in integers
+//! ([`crate::exact::framebuffer`], docs/tiers.md "The framebuffer"): the
+//! clear colour's levels first, each pass's pixel (0..255) blended over
+//! e(L), COLORWRITEENABLE and discards keeping levels, and the dither
+//! applied to the blended value as it is stored.
 
 use texstage_model::profile::DitherPattern;
 use texstage_model::render_target::{target_clear, target_render_state};
@@ -22,6 +29,8 @@ use texstage_model::scene::TargetFormat;
 use texstage_model::{Bindings, RenderState, StageSetup};
 
 use super::raster::Sample;
+use crate::dither::Threshold;
+use crate::exact::framebuffer;
 use crate::{ArithTier, PixelResult, ReferenceError};
 
 /// What the reference needs to draw one pass.
@@ -59,7 +68,9 @@ pub struct PassStep {
     /// What the cascade made of them (with its trace).
     pub result: PixelResult,
     /// The colour after the dither, what the blend received, when the
-    /// pass dithers ([`Frame::with_dither`]).
+    /// pass dithers ([`Frame::with_dither`]). In an exact frame, which
+    /// dithers after the blend: what the target reads after the pass's
+    /// dithered store, e(L)/255 per channel.
     pub dithered: Option<[f32; 4]>,
 }
 
@@ -69,6 +80,8 @@ pub struct PixelWalk {
     /// What the target holds after the last pass. Stored in the format's
     /// bits after every pass but the last one of an 8-bit target, which is
     /// left unrounded (the comparison with an RGBA8 readback rounds it).
+    /// In an exact frame e(L)/255 per channel (1.0 where the format lacks
+    /// the channel), so `(value·255).round()` are the image's bytes.
     pub value: [f32; 4],
     /// Each pass's step, `None` where the pass does not cover the pixel.
     pub steps: Vec<Option<PassStep>>,
@@ -86,6 +99,8 @@ pub struct Frame<'a> {
     /// The card's dither pattern and the target's width (to find a
     /// pixel's (x, y)), when one is given.
     dither: Option<(&'a DitherPattern, u32)>,
+    /// Some pass is at the exact tier: the target is held as levels.
+    integer: bool,
 }
 
 impl<'a> Frame<'a> {
@@ -101,6 +116,7 @@ impl<'a> Frame<'a> {
                 .map(|p| target_render_state(&p.setup.render, format))
                 .collect(),
             dither: None,
+            integer: passes.iter().any(|p| p.tier.is_exact()),
         }
     }
 
@@ -129,6 +145,25 @@ impl<'a> Frame<'a> {
         Some(crate::dither::dither_color(color, self.format, pattern, x, y))
     }
 
+    /// The card's dither threshold at `pixel` when pass `n` dithers its
+    /// writes ([`crate::dither::dither_applies`]).
+    fn threshold(&self, n: usize, pixel: usize) -> Option<Threshold> {
+        let (pattern, width) = self.dither?;
+        let applies = crate::dither::dither_applies(
+            self.passes[n].setup.render.dither_enable,
+            Some(pattern),
+            self.format,
+        );
+        let (x, y) = (pixel as u32 % width.max(1), pixel as u32 / width.max(1));
+        applies.then(|| Threshold::at(pattern, x, y))
+    }
+
+    /// True when the frame holds the target as integer levels (some pass
+    /// is at the exact tier).
+    pub fn is_integer(&self) -> bool {
+        self.integer
+    }
+
     /// What the target holds before the first pass.
     pub fn cleared(&self) -> [f32; 4] {
         self.cleared
@@ -149,6 +184,9 @@ impl<'a> Frame<'a> {
 
     /// `pixel` (row-major index) through every pass.
     pub fn walk_pixel(&self, pixel: usize) -> Result<PixelWalk, ReferenceError> {
+        if self.integer {
+            return self.walk_pixel_levels(pixel);
+        }
         let mut dst = self.cleared;
         let eight_bit = self.format.bits()[0] == 8;
         let mut steps = Vec::with_capacity(self.passes.len());
@@ -180,6 +218,43 @@ impl<'a> Frame<'a> {
             }));
         }
         Ok(PixelWalk { value: dst, steps })
+    }
+
+    /// [`Frame::walk_pixel`] of an exact frame: the target's levels in
+    /// integers (docs/tiers.md, "The framebuffer"). The first pass's
+    /// destination is the clear colour's levels. A pass's pixel is its
+    /// colour as bytes: an exact pass's colour is k/255, which this
+    /// recovers exactly; a float-tier pass in the same frame (no drawing
+    /// mixes tiers) is saturated and rounded to nearest.
+    fn walk_pixel_levels(&self, pixel: usize) -> Result<PixelWalk, ReferenceError> {
+        let byte = |c: f32| (c.clamp(0.0, 1.0) * 255.0).round() as i32;
+        let mut levels = framebuffer::clear_levels(self.cleared, self.format);
+        let mut steps = Vec::with_capacity(self.passes.len());
+        for (n, pass) in self.passes.iter().enumerate() {
+            let Some(sample) = pass.samples[pixel] else {
+                steps.push(None);
+                continue;
+            };
+            let result = pass.evaluate(&sample)?;
+            let shaded = (!result.discarded).then(|| result.color.map(byte));
+            let threshold = shaded.and(self.threshold(n, pixel));
+            levels = framebuffer::write(levels, shaded, &self.renders[n], self.format, threshold);
+            let dithered = threshold.map(|_| self.levels_value(levels));
+            steps.push(Some(PassStep {
+                sample,
+                result,
+                dithered,
+            }));
+        }
+        Ok(PixelWalk {
+            value: self.levels_value(levels),
+            steps,
+        })
+    }
+
+    /// The target's `levels` as unit floats: e(L)/255 per channel.
+    fn levels_value(&self, levels: [i32; 4]) -> [f32; 4] {
+        framebuffer::read(levels, self.format).map(|v| v as f32 / 255.0)
     }
 }
 
