@@ -215,7 +215,8 @@ pub fn evaluate_pixel_at<A: CombinerArith>(
     derivatives: Option<&[Derivatives; MAX_STAGES]>,
     precision: &Precision,
 ) -> Result<PixelResult, ReferenceError> {
-    evaluate_pixel_with::<A>(setup, bindings, inputs, derivatives, &A::params_of(precision))
+    let textures = std::array::from_fn(|n| bindings.get(n).map(StageTexture::of));
+    evaluate_stages::<A>(setup, &textures, inputs, derivatives, precision)
 }
 
 /// [`evaluate_pixel`] with the tier's own parameters `params`
