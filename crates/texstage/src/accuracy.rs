@@ -158,6 +158,81 @@ pub fn compare_passes_with_reference_captured(
     compare_passes_on(scene, &refs, &samples, rgba8)
 }
 
+/// One pixel where the GPU's bytes and the reference's differ.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PixelDifference {
+    /// The pixel.
+    pub at: (u32, u32),
+    /// The GPU's RGBA8 bytes.
+    pub gpu: [u8; 4],
+    /// The reference's.
+    pub reference: [u8; 4],
+}
+
+/// A byte-for-byte comparison of a GPU image with the reference: the
+/// exact tier's (docs/tiers.md, "exact"), which must agree on every byte.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct ByteDifference {
+    /// Pixels compared (every pixel of the target).
+    pub compared: usize,
+    /// Pixels some pass covers.
+    pub covered: usize,
+    /// Bytes that differ.
+    pub differing_bytes: usize,
+    /// Pixels with a differing byte.
+    pub differing_pixels: usize,
+    /// The first few differing pixels, in row order.
+    pub first: Vec<PixelDifference>,
+}
+
+/// How many differing pixels [`ByteDifference::first`] keeps.
+const FIRST_DIFFERENCES: usize = 8;
+
+/// `rgba8` (the GPU's image of `scene` drawn as `passes`) against the
+/// reference's frame walk on the GPU's captured interpolants, byte for
+/// byte at every pixel (covered or not: an uncovered pixel holds the clear
+/// colour as the target stores it). The reference's value is rounded to
+/// bytes as an RGBA8 readback is; an exact frame's value is e(L)/255, so
+/// that rounding recovers e(L).
+pub fn compare_bytes_with_reference_captured(
+    renderer: &mut crate::Renderer,
+    scene: &Scene,
+    passes: &[PreparedSetup],
+    rgba8: &[u8],
+) -> Result<ByteDifference, AccuracyError> {
+    let refs = pass_references(scene, passes)?;
+    let samples = refs
+        .iter()
+        .map(|r| r.captured_samples(renderer, scene))
+        .collect::<Result<Vec<_>, _>>()?;
+    let inputs: Vec<PassInput<'_>> = refs.iter().zip(&samples).map(|(r, s)| r.input(s)).collect();
+    let frame = Frame::new(&inputs, scene.clear.to_unit(), scene.format)
+        .with_dither(refs.first().and_then(|r| r.dither()), scene.size[0]);
+    let width = scene.size[0] as usize;
+    let pixels = width * scene.size[1] as usize;
+    let mut d = ByteDifference::default();
+    for i in 0..pixels {
+        let value = frame.walk_pixel(i)?.value;
+        let reference = value.map(|c| (c.clamp(0.0, 1.0) * 255.0).round() as u8);
+        let gpu: [u8; 4] = std::array::from_fn(|c| rgba8[i * 4 + c]);
+        d.compared += 1;
+        d.covered += usize::from(frame.covered(i));
+        let bytes = (0..4).filter(|&c| gpu[c] != reference[c]).count();
+        if bytes > 0 {
+            d.differing_bytes += bytes;
+            d.differing_pixels += 1;
+            if d.first.len() < FIRST_DIFFERENCES {
+                d.first.push(PixelDifference {
+                    at: ((i % width) as u32, (i / width) as u32),
+                    gpu,
+                    reference,
+                });
+            }
+        }
+    }
+    Ok(d)
+}
+
 /// Each pass's reference view.
 pub fn pass_references<'p>(
     scene: &Scene,

@@ -12,7 +12,7 @@ use texstage_model::texture::TextureImage;
 use texstage_model::tss::load_tss;
 use texstage_model::validate_device::StageTexture;
 use texstage_model::{StageSetup, MAX_STAGES};
-use texstage_reference::ArithTier;
+use texstage_reference::{ArithTier, ExactParams};
 use texstage_shadergen::{Tier, TierKind};
 
 use crate::error::RenderError;
@@ -120,8 +120,11 @@ impl PreparedSetup {
         match self.tier {
             Tier::Fast => ArithTier::Float,
             Tier::Quantized(p) => ArithTier::quantized(&p),
-            // The CPU exact model is being written (docs/tiers.md, "exact").
-            Tier::Exact(e) => ArithTier::quantized(&e.combiner),
+            Tier::Exact(e) => ArithTier::Exact(ExactParams::of(
+                &e.combiner,
+                e.bilinear_weight_bits,
+                e.bump_env_bits,
+            )),
         }
     }
 

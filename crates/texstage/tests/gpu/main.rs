@@ -11,6 +11,7 @@ mod cube;
 mod cube_mips;
 mod disk_cache;
 mod dither;
+mod exact;
 mod formats;
 mod harness;
 mod passes;
