@@ -92,8 +92,8 @@ fn check_setup(
             return Err((
                 StateRef::stage(n, "MIPFILTER"),
                 format!(
-                    "MIPFILTER {:?} mipmaps a {}x{} texture: choosing a level needs the level of detail",
-                    s.mip_filter,
+                    "MIPFILTER {} mipmaps a {}x{} texture: choosing a level needs the level of detail",
+                    filter_name(s.mip_filter.code()),
                     binding.extent()[0],
                     binding.extent()[1]
                 ),
@@ -104,8 +104,9 @@ fn check_setup(
             return Err((
                 StateRef::stage(n, "MINFILTER"),
                 format!(
-                    "MINFILTER {:?} differs from MAGFILTER {:?}: choosing between them needs the level of detail",
-                    s.min_filter, s.mag_filter
+                    "MINFILTER {} differs from MAGFILTER {}: choosing between them needs the level of detail",
+                    filter_name(s.min_filter.code()),
+                    filter_name(s.mag_filter.code())
                 ),
                 FILTER_HELP,
             ));
@@ -127,11 +128,27 @@ fn check_setup(
         };
         return Err((
             StateRef::render(state),
-            format!("{f:?} fog of the depth needs exp or a division"),
+            format!(
+                "{} fog of the depth needs exp or a division",
+                match f {
+                    FogFormula::Linear => "D3DFOG_LINEAR",
+                    FogFormula::Exp => "D3DFOG_EXP",
+                    _ => "D3DFOG_EXP2",
+                }
+            ),
             "fog through the specular alpha (FOGTABLEMODE = NONE, FOGVERTEXMODE = NONE)",
         ));
     }
     Ok(())
+}
+
+/// A `D3DTEXF_*` code's name.
+fn filter_name(code: u32) -> &'static str {
+    match code {
+        0 => "D3DTEXF_NONE",
+        1 => "D3DTEXF_POINT",
+        _ => "D3DTEXF_LINEAR",
+    }
 }
 
 /// The framebuffer an exact-tier shader for `setup` drawn into a `format`

@@ -332,7 +332,7 @@ fn gpu_the_states_the_exact_tier_refuses_are_clean_cli_errors() {
     )
     .unwrap();
     texstage::textures::write_png(
-        &dir.join("wide.png"),
+        &dir.join("wide_texture.png"),
         2049,
         1,
         &vec![100; 2049 * 4],
@@ -381,7 +381,7 @@ pDevice->SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_TEXTURE);
         assert_refused(
             dir,
             "wide",
-            "pDevice->SetTexture(0, \"wide.png\");
+            "pDevice->SetTexture(0, \"wide_texture.png\");
 pDevice->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
 pDevice->SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_TEXTURE);
 ",
