@@ -389,12 +389,9 @@ pub fn reads_vertex_colours(key: &ShaderKey) -> bool {
 
 /// Generates the vertex and fragment shader for `key`.
 pub fn generate(key: &ShaderKey) -> Result<GeneratedGlsl, GenError> {
-    if let Tier::Exact(_) = key.tier {
-        return Err(GenError::Unsupported {
-            stage: 0,
-            state: "tier",
-            what: "the exact tier (being written)",
-        });
+    if let Tier::Exact(precision) = key.tier {
+        // Integers throughout, sampled by hand: its own writer.
+        return crate::exact_gen::generate(key, &precision);
     }
     let mut w = Writer {
         key,

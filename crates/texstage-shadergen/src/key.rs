@@ -264,6 +264,11 @@ pub struct KeyStage {
     pub texgen: TexGen,
     /// The bound texture is a cube map, sampled with (u, v, w).
     pub cube: bool,
+    /// The exact tier's reading of the stage's sampler state: only in an
+    /// exact-tier key, and there only for a stage that samples a bound
+    /// texture (the other tiers' sampling is Vulkan sampler state, outside
+    /// the key).
+    pub exact_sampler: Option<crate::exact::ExactSampler>,
 }
 
 /// `D3DTSS_TEXTURETRANSFORMFLAGS` as the shader sees it: the matrix is
@@ -431,6 +436,12 @@ impl ShaderKey {
                 (StageTexture::Bound { .. }, true) => KeyTransform::new_cube(&s.transform),
                 _ => None,
             };
+            let exact_sampler = match (tier, texture) {
+                (Tier::Exact(_), StageTexture::Bound { .. }) => {
+                    Some(crate::exact::ExactSampler::new(&setup.samplers[n], cube))
+                }
+                _ => None,
+            };
             let bumped_by_previous = n
                 .checked_sub(1)
                 .map(|p| runs[p].color.op)
@@ -452,6 +463,7 @@ impl ShaderKey {
                 transform,
                 texgen,
                 cube,
+                exact_sampler,
             });
         }
         // TEMP is only modelled when something reads it. A stage that writes
@@ -522,6 +534,9 @@ impl fmt::Display for ShaderKey {
             }
             if st.cube {
                 write!(f, " cube")?;
+            }
+            if let Some(sampler) = &st.exact_sampler {
+                write!(f, " {sampler}")?;
             }
 
             if st.premodulated != (false, false) {

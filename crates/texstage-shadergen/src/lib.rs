@@ -14,6 +14,8 @@
 pub mod capture;
 pub mod dither;
 pub mod exact;
+mod exact_gen;
+mod exact_sample;
 pub mod glsl;
 pub mod interface;
 pub mod key;
@@ -58,6 +60,16 @@ pub enum GenError {
         /// The index written.
         index: u32,
     },
+    /// The exact tier refuses what the setup asks for (docs/tiers.md,
+    /// "exact": texgen in the shader, PROJECTED, mipmaps, MIN ≠ MAG,
+    /// table fog): it has no exact integer model of it.
+    #[error("{at}: the exact tier refuses {what}")]
+    ExactRefused {
+        /// The state that asks for it.
+        at: texstage_model::setup::StateRef,
+        /// What is refused, and why.
+        what: &'static str,
+    },
     /// glslang could not be initialised.
     #[error("the glslang compiler could not be initialised")]
     CompilerUnavailable,
@@ -78,6 +90,7 @@ impl GenError {
         match *self {
             GenError::Unsupported { stage, state, .. } => Some(StateRef::stage(stage.into(), state)),
             GenError::TexCoordIndex { stage, .. } => Some(StateRef::stage(stage.into(), "TEXCOORDINDEX")),
+            GenError::ExactRefused { at, .. } => Some(at),
             _ => None,
         }
     }

@@ -20,6 +20,10 @@ pub const HELPER_LIBRARIES: &[(&str, &str)] = &[
         "texstage_quantized.glsl",
         include_str!("../../../shaders/texstage_quantized.glsl"),
     ),
+    (
+        "texstage_exact.glsl",
+        include_str!("../../../shaders/texstage_exact.glsl"),
+    ),
 ];
 
 /// Which pipeline stage a source is for.

@@ -31,6 +31,8 @@ use texstage_model::tss::load_tss;
 use texstage_model::MAX_STAGES;
 use texstage_shadergen::{compile, CompiledShader, Options};
 
+mod exact_scenes;
+
 fn scenes_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes")
 }
@@ -163,6 +165,21 @@ fn every_snapshot_belongs_to_a_scene() {
         assert!(
             stems.iter().any(|s| s == stem),
             "tests/snapshots/{name} has no scenes/{stem}.toml: delete it"
+        );
+    }
+    let exact = dir.join("exact");
+    for entry in std::fs::read_dir(&exact).unwrap_or_else(|e| panic!("{}: {e}", exact.display())) {
+        let name = entry
+            .expect("directory entry")
+            .file_name()
+            .to_string_lossy()
+            .into_owned();
+        let Some(stem) = exact_scenes::exact_snapshot_stem(&name) else {
+            continue;
+        };
+        assert!(
+            stems.iter().any(|s| s == stem),
+            "tests/snapshots/exact/{name} has no scenes/{stem}.toml: delete it"
         );
     }
 }
