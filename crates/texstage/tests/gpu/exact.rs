@@ -47,6 +47,7 @@ fn gpu_the_exact_tier_equals_the_cpu_exact_reference_byte_for_byte_on_every_ship
     let mut drawn = 0;
     let mut refused = Vec::new();
     let mut differing: Vec<String> = Vec::new();
+    let mut fast_differs = 0;
     with_renderer(|r| {
         for path in shipped_scenes() {
             let mut scene = Scene::load(&path).unwrap();
@@ -90,6 +91,25 @@ fn gpu_the_exact_tier_equals_the_cpu_exact_reference_byte_for_byte_on_every_ship
                     ));
                 }
                 assert!(d.covered > 0, "{name}: nothing drawn");
+                if card == "geforce256" {
+                    // The control: the same draw at the fast tier (float
+                    // arithmetic, Vulkan's filtering and blending) is not
+                    // the exact reference's image.
+                    let fast: Vec<_> = draw
+                        .passes
+                        .iter()
+                        .cloned()
+                        .map(|pass| pass.at_tier(TierKind::Fast, &p))
+                        .collect();
+                    let fast_out = r.render_passes(&draw.scene, &fast, 1).unwrap();
+                    let f = compare_bytes_with_reference_captured(r, &draw.scene, &draw.passes, &fast_out.rgba8)
+                        .unwrap();
+                    println!(
+                        "  control: the fast tier's image against the exact reference: {} differing bytes in {} px",
+                        f.differing_bytes, f.differing_pixels
+                    );
+                    fast_differs += usize::from(f.differing_bytes > 0);
+                }
             }
         }
     });
@@ -98,7 +118,11 @@ fn gpu_the_exact_tier_equals_the_cpu_exact_reference_byte_for_byte_on_every_ship
         refused.len(),
         differing.len()
     );
-    assert!(drawn >= 100, "drawn {drawn}");
+    // Measured: 96 of the 24 scenes × 6 cards drawn, 48 refused by the
+    // card (cube maps, DOTPRODUCT3, the bump ops it lacks), none by the
+    // exact tier.
+    assert!(drawn >= 90, "drawn {drawn}");
+    assert!(fast_differs >= 10, "the fast tier matched the exact reference on all but {fast_differs} scenes");
     assert!(
         differing.is_empty(),
         "{} draws differ from the CPU exact reference:\n{}",
