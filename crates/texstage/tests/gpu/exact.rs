@@ -131,12 +131,16 @@ fn gpu_the_exact_tier_equals_the_cpu_exact_reference_byte_for_byte_on_every_ship
     );
 }
 
-/// `texstage ARGS` with `env` set (and backtraces off), validation required.
+/// `texstage ARGS` with `env` set (and backtraces off), validation
+/// required. `GALLIVM_PERF` is not passed on from this process (the
+/// harness sets it): the binary chooses llvmpipe's sampling path itself.
 fn texstage(args: &[&str], env: &[(&str, &str)]) -> Output {
     let mut c = Command::new(env!("CARGO_BIN_EXE_texstage"));
     c.args(args)
         .args(["--validation", "required"])
-        .env("RUST_BACKTRACE", "0");
+        .env("RUST_BACKTRACE", "0")
+        .env_remove(texstage_vk::software_sampling::GALLIVM_PERF)
+        .env_remove(texstage_vk::software_sampling::KEEP_FAST_ENV);
     for (k, v) in env {
         c.env(k, v);
     }
