@@ -48,7 +48,7 @@ pub enum TierKind {
 
 impl TierKind {
     /// Every tier, in order of cost.
-    pub const ALL: [TierKind; 2] = [TierKind::Fast, TierKind::Quantized];
+    pub const ALL: [TierKind; 3] = [TierKind::Fast, TierKind::Quantized, TierKind::Exact];
 
     /// The tier's name on the command line.
     pub fn name(self) -> &'static str {
@@ -61,9 +61,7 @@ impl TierKind {
 
     /// The tier named `name`, if any.
     pub fn from_name(name: &str) -> Option<Self> {
-        [TierKind::Fast, TierKind::Quantized, TierKind::Exact]
-            .into_iter()
-            .find(|k| k.name() == name)
+        Self::ALL.into_iter().find(|k| k.name() == name)
     }
 
     /// This tier on the card `profile`.

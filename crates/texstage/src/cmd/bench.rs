@@ -308,6 +308,22 @@ pub(crate) fn bench(request: &BenchRequest<'_>, device: &DeviceArgs) -> Result<(
                 ));
                 // The card's combiners; as written, the reference profile's (float).
                 let card = profile.as_ref().unwrap_or(&reference_profile);
+                // What the exact tier refuses is a refused row of its own.
+                if tier == TierKind::Exact {
+                    if let Err(r) = texstage::exact::check_passes(&path.display().to_string(), &passes) {
+                        rows.push(BenchRow {
+                            scene: path.clone(),
+                            profile: name.clone(),
+                            tier: tier.name(),
+                            outcome: Err(RefusedRow {
+                                short: format!("exact tier: {}", r.state),
+                                full: r.to_string(),
+                            }),
+                        });
+                        bar.inc(1);
+                        continue;
+                    }
+                }
                 let d = draw_at_tier(&mut renderers, tier, card, &drawn_scene, &passes, request.frames)?;
                 let vs_reference = ImageError::of(&d.reference, &d.steady.rgba8);
                 let vs_ideal = ImageError::of(&ideal, &d.steady.rgba8);

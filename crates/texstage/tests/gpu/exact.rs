@@ -102,8 +102,9 @@ fn gpu_the_exact_tier_equals_the_cpu_exact_reference_byte_for_byte_on_every_ship
                         .map(|pass| pass.at_tier(TierKind::Fast, &p))
                         .collect();
                     let fast_out = r.render_passes(&draw.scene, &fast, 1).unwrap();
-                    let f = compare_bytes_with_reference_captured(r, &draw.scene, &draw.passes, &fast_out.rgba8)
-                        .unwrap();
+                    let f =
+                        compare_bytes_with_reference_captured(r, &draw.scene, &draw.passes, &fast_out.rgba8)
+                            .unwrap();
                     println!(
                         "  control: the fast tier's image against the exact reference: {} differing bytes in {} px",
                         f.differing_bytes, f.differing_pixels
@@ -122,7 +123,10 @@ fn gpu_the_exact_tier_equals_the_cpu_exact_reference_byte_for_byte_on_every_ship
     // card (cube maps, DOTPRODUCT3, the bump ops it lacks), none by the
     // exact tier.
     assert!(drawn >= 90, "drawn {drawn}");
-    assert!(fast_differs >= 10, "the fast tier matched the exact reference on all but {fast_differs} scenes");
+    assert!(
+        fast_differs >= 10,
+        "the fast tier matched the exact reference on all but {fast_differs} scenes"
+    );
     assert!(
         differing.is_empty(),
         "{} draws differ from the CPU exact reference:\n{}",

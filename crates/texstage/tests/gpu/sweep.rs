@@ -1,11 +1,12 @@
 //! Every shipped scene on every profile at every tier: each card either
 //! refuses it with a Direct3D answer or draws it, and what it draws matches
 //! the CPU reference drawing the same technique, passes, adapted textures,
-//! framebuffer, dither and tier.
+//! framebuffer, dither and tier (the exact tier byte for byte, on the GPU's
+//! captured interpolants).
 
 use std::path::Path;
 
-use texstage::accuracy::compare_passes_with_reference;
+use texstage::accuracy::{compare_bytes_with_reference_captured, compare_passes_with_reference};
 use texstage::card::{plan_on_card_at, CardError};
 use texstage_model::profile;
 use texstage_model::scene::Scene;
@@ -49,11 +50,30 @@ fn gpu_every_shipped_scene_on_every_profile_at_every_tier_is_refused_or_matches_
                             refused += 1;
                             continue;
                         }
+                        // A state the exact tier has no integer model of.
+                        Err(CardError::Exact(_)) if tier == TierKind::Exact => {
+                            refused += 1;
+                            continue;
+                        }
                         Err(e) => panic!("{name}: {e}"),
                     };
                     let out = r
                         .render_passes(&draw.scene, &draw.passes, 1)
                         .unwrap_or_else(|e| panic!("{name}: {e}"));
+                    if tier == TierKind::Exact {
+                        // Bit for bit on the GPU's own interpolants (tests/gpu/exact.rs).
+                        let d =
+                            compare_bytes_with_reference_captured(r, &draw.scene, &draw.passes, &out.rgba8)
+                                .unwrap_or_else(|e| panic!("{name}: {e}"));
+                        drawn += 1;
+                        if d.differing_bytes > 0 {
+                            worst.push(format!(
+                                "{name}: {} differing bytes ({:?})",
+                                d.differing_bytes, d.first
+                            ));
+                        }
+                        continue;
+                    }
                     let e = compare_passes_with_reference(&draw.scene, &draw.passes, &out.rgba8)
                         .unwrap_or_else(|e| panic!("{name}: {e}"));
                     drawn += 1;
