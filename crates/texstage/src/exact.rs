@@ -151,6 +151,15 @@ fn filter_name(code: u32) -> &'static str {
     }
 }
 
+/// The setup an exact-tier pass's shader is generated for: texgen done on
+/// the host, each active stage reading its own coordinate set
+/// (`texstage_reference::frame::reference_vertices`, what
+/// `Renderer::draw` draws at the exact tier), for `explain` to show the
+/// shader the draw uses.
+pub fn shader_setup(setup: &StageSetup) -> StageSetup {
+    texstage_reference::frame::reference_vertices(setup, &[]).1
+}
+
 /// The framebuffer an exact-tier shader for `setup` drawn into a `format`
 /// target writes: the format's bits and the setup's blend.
 pub fn key_framebuffer(setup: &StageSetup, format: TargetFormat) -> KeyFramebuffer {

@@ -18,7 +18,7 @@ pub(crate) fn explain(
                 file.display()
             );
         }
-        let (_, passes, card_lines) = crate::cmd::prepare_at(Scene::load(file)?, Some(p), tier)?;
+        let (scene, passes, card_lines) = crate::cmd::prepare_at(Scene::load(file)?, Some(p), tier)?;
         for line in &card_lines {
             say!("{line}");
         }
@@ -29,26 +29,27 @@ pub(crate) fn explain(
                 &prepared.setup,
                 prepared.bindings.kinds(),
                 prepared.tier,
+                scene.format,
                 spirv,
             )?;
         }
         return Ok(());
     }
-    let (setup, kinds) = if file.extension().is_some_and(|e| e == "toml") {
+    let (setup, kinds, format) = if file.extension().is_some_and(|e| e == "toml") {
         let scene = Scene::load(file)?;
         let prepared = texstage::prepare(&scene)?;
         let kinds = prepared.bindings.kinds();
-        (prepared.setup, kinds)
+        (prepared.setup, kinds, scene.format)
     } else {
         let mut setup = texstage_model::tss::load_tss(file)?;
         texstage::render::resolve_setup_alone(&mut setup)?;
         // A setup file alone binds 2D textures (cubes come from a scene).
         let kinds = texstage_model::binding::declared_kinds(&setup, &[]);
-        (setup, kinds)
+        (setup, kinds, Default::default())
     };
     // Without a card, the `reference` profile's precision (docs/tiers.md).
     let reference = texstage_model::profile::find("reference")?;
-    explain_setup(file, &setup, kinds, tier.on(&reference), spirv)
+    explain_setup(file, &setup, kinds, tier.on(&reference), format, spirv)
 }
 
 fn explain_setup(
@@ -56,6 +57,7 @@ fn explain_setup(
     setup: &texstage_model::StageSetup,
     kinds: texstage_model::StageKinds,
     tier: texstage_shadergen::Tier,
+    format: texstage_model::scene::TargetFormat,
     spirv: bool,
 ) -> Result<()> {
     for w in &setup.warnings {
@@ -63,7 +65,20 @@ fn explain_setup(
     }
     let cannot = || format!("{}: cannot generate a shader", file.display());
     let options = texstage_shadergen::Options { tier };
-    let key = texstage_shadergen::key_of(setup, &kinds, &options).with_context(cannot)?;
+    // The exact tier draws with texgen done on the host into the target's
+    // levels (texstage::exact): explain the shader it draws with.
+    let exact = matches!(tier, texstage_shadergen::Tier::Exact(_));
+    let drawn;
+    let setup = if exact {
+        drawn = texstage::exact::shader_setup(setup);
+        &drawn
+    } else {
+        setup
+    };
+    let mut key = texstage_shadergen::key_of(setup, &kinds, &options).with_context(cannot)?;
+    if exact {
+        key = key.with_framebuffer(Some(texstage::exact::key_framebuffer(setup, format)));
+    }
     let fetched = texstage::shader_cache::ShaderCache::new(None)
         .get(&key.clone().into())
         .with_context(cannot)?;
