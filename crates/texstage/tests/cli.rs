@@ -259,9 +259,24 @@ fn explain_at_the_quantized_tier_prints_the_cards_precision_in_the_key() {
         text.contains("key: tier=quantized(32 bits [0, 1] per_stage)"),
         "{text}"
     );
-    let o = texstage(&["explain", scene, "--tier", "exact"]);
+    // The exact tier explains the shader it draws with: the card's integer
+    // precision and the scene's framebuffer in the key.
+    let o = texstage(&["explain", scene, "--tier", "exact", "--profile", "geforce256"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        text.contains("key: tier=exact(9 bits [-1, 1] per_stage")
+            && text.contains("| target r8g8b8a8 no blend"),
+        "{text}"
+    );
+    // An unknown tier is refused with the tiers there are.
+    let o = texstage(&["explain", scene, "--tier", "ideal"]);
     assert!(!o.status.success());
-    assert!(stderr(&o).contains("quantized"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("quantized") && stderr(&o).contains("exact"),
+        "{}",
+        stderr(&o)
+    );
 }
 
 #[test]

@@ -458,9 +458,13 @@ mod tests {
         assert_eq!(parse_tiers("fast").unwrap(), vec![TierKind::Fast]);
         assert_eq!(parse_tiers("all").unwrap(), TIERS.to_vec());
         assert_eq!(parse_tiers(" fast , fast").unwrap(), vec![TierKind::Fast]);
-        let e = parse_tiers("fast,exact").unwrap_err().to_string();
+        assert_eq!(
+            parse_tiers("fast,exact").unwrap(),
+            vec![TierKind::Fast, TierKind::Exact]
+        );
+        let e = parse_tiers("fast,ideal").unwrap_err().to_string();
         assert!(
-            e.contains("unknown tier \"exact\"") && e.contains("the tiers are fast"),
+            e.contains("unknown tier \"ideal\"") && e.contains("the tiers are fast, quantized, exact"),
             "{e}"
         );
     }
