@@ -105,8 +105,8 @@ mod tests;
 
 pub use arith::{BumpCarry, BumpSource, CombinerArith, FloatArith, OpContext, PostOutcome, Precision, Texel};
 pub use evaluate::{
-    evaluate_pixel, evaluate_pixel_at, evaluate_pixel_with, PixelInputs, PixelResult, ReferenceError, StageTexture,
-    UNBOUND_TEXTURE,
+    evaluate_pixel, evaluate_pixel_at, evaluate_pixel_with, PixelInputs, PixelResult, ReferenceError,
+    StageTexture, UNBOUND_TEXTURE,
 };
 pub use exact::{ExactArith, ExactParams};
 pub use lod::Derivatives;

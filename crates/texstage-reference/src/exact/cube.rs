@@ -59,7 +59,12 @@ pub fn face_position(dir: [f32; 3], size: u32) -> (usize, i32, i32) {
 /// A cube stage's texel: level 0 of `levels` (six faces stacked top to
 /// bottom) in direction `dir`, the selected face filtered with the MAG
 /// filter, CLAMP on both axes, at [`face_position`].
-pub fn sample_cube(levels: &[TextureImage], sampler: &SamplerState, dir: [f32; 3], params: &ExactParams) -> I4 {
+pub fn sample_cube(
+    levels: &[TextureImage],
+    sampler: &SamplerState,
+    dir: [f32; 3],
+    params: &ExactParams,
+) -> I4 {
     let Some(image) = levels.first() else {
         return OPAQUE_BLACK;
     };

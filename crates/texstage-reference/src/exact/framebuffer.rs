@@ -123,7 +123,13 @@ pub fn blend(s: I4, d: I4, render: &RenderState) -> I4 {
 /// it (`texstage_model::render_target::target_render_state`); `dither`
 /// the card's threshold at the pixel when the pass dithers (colour
 /// channels only: alpha is never dithered, as [`crate::dither`] says).
-pub fn write(levels: I4, pixel: Option<I4>, render: &RenderState, format: TargetFormat, dither: Option<Threshold>) -> I4 {
+pub fn write(
+    levels: I4,
+    pixel: Option<I4>,
+    render: &RenderState,
+    format: TargetFormat,
+    dither: Option<Threshold>,
+) -> I4 {
     let Some(s) = pixel else {
         return levels;
     };

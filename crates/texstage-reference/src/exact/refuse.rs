@@ -26,12 +26,11 @@ fn refused(stage: Option<usize>, what: &'static str) -> ReferenceError {
 /// effect on a 2D stage (the reference never projects cube coordinates),
 /// a stage that mipmaps (MIPFILTER not NONE on more than one level),
 /// MIN ≠ MAG filters, a texture over [`MAX_SIDE`] texels a side.
-pub fn check(setup: &StageSetup, textures: &[Option<StageTexture<'_>>; MAX_STAGES]) -> Result<(), ReferenceError> {
-    if setup
-        .render
-        .fog()
-        .is_some_and(|f| f != FogFormula::SpecularAlpha)
-    {
+pub fn check(
+    setup: &StageSetup,
+    textures: &[Option<StageTexture<'_>>; MAX_STAGES],
+) -> Result<(), ReferenceError> {
+    if setup.render.fog().is_some_and(|f| f != FogFormula::SpecularAlpha) {
         return Err(refused(
             None,
             "fog computed from the depth (table fog or a vertex fog mode: exp and division)",

@@ -150,7 +150,14 @@ pub fn linear(level: &Level<'_>, modes: (Address, Address), xs: i32, ys: i32, wb
 }
 
 /// `filter` at (Xs, Ys) in 1/256 texel with `wb` weight bits.
-pub fn filtered(level: &Level<'_>, modes: (Address, Address), filter: Filter, xs: i32, ys: i32, wb: u32) -> I4 {
+pub fn filtered(
+    level: &Level<'_>,
+    modes: (Address, Address),
+    filter: Filter,
+    xs: i32,
+    ys: i32,
+    wb: u32,
+) -> I4 {
     match filter {
         Filter::Point => point(level, modes, xs, ys),
         Filter::Linear => linear(level, modes, xs, ys, wb),
@@ -223,5 +230,12 @@ pub fn sample_2d(
         ys = ys.saturating_add(ov);
     }
     let modes = (sampler.address_u, sampler.address_v);
-    filtered(&Level::whole(image), modes, sampler.mag_filter, xs, ys, params.weight_bits)
+    filtered(
+        &Level::whole(image),
+        modes,
+        sampler.mag_filter,
+        xs,
+        ys,
+        params.weight_bits,
+    )
 }

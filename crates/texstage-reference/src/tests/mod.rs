@@ -9,6 +9,10 @@
 //! - TFACTOR  F = 0x99336600 = (0.2, 0.4, 0.0, 0.6)
 //! - CONSTANT K = 0x33CC9966 = (0.8, 0.6, 0.4, 0.2) on every stage
 
+mod exact_frame;
+mod exact_ops;
+mod exact_props;
+mod exact_sample;
 mod legacy;
 mod ops;
 mod props;

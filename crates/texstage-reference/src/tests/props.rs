@@ -62,7 +62,7 @@ fn stage_state(
         )
 }
 
-fn setup(
+pub(super) fn setup(
     texcoord: impl Strategy<Value = u32> + Clone,
     real: impl Strategy<Value = f32> + Clone,
 ) -> impl Strategy<Value = StageSetup> {
@@ -80,7 +80,7 @@ fn setup(
         })
 }
 
-fn image() -> impl Strategy<Value = Option<TextureImage>> {
+pub(super) fn image() -> impl Strategy<Value = Option<TextureImage>> {
     prop::option::weighted(
         0.8,
         (1u32..4, 1u32..4).prop_flat_map(|(w, h)| {
@@ -104,7 +104,7 @@ fn address() -> impl Strategy<Value = Address> {
     ]
 }
 
-fn sampler() -> impl Strategy<Value = SamplerState> {
+pub(super) fn sampler() -> impl Strategy<Value = SamplerState> {
     (
         prop_oneof![Just(Filter::Point), Just(Filter::Linear)],
         address(),
@@ -119,7 +119,7 @@ fn sampler() -> impl Strategy<Value = SamplerState> {
         })
 }
 
-fn inputs(
+pub(super) fn inputs(
     real: impl Strategy<Value = f32> + Clone,
     coord: impl Strategy<Value = f32> + Clone,
 ) -> impl Strategy<Value = PixelInputs> {
