@@ -27,9 +27,10 @@ pub fn expand(level: i32, bits: u32) -> i32 {
     rdiv(level * 255, max_level(bits))
 }
 
-/// The 8-bit value `v` (0..255) stored in `bits` bits: b = 8 keeps v; with
-/// a dither threshold `dithered_level_of_byte(v, b, t)` = `min(fdiv(v·(2^b−1)·2s²
-/// + 255·(2m+1), 255·2s²), 2^b − 1)`; without one `rdiv(v·(2^b − 1), 255)`.
+/// The 8-bit value `v` (0..255) stored in `bits` bits: b = 8 keeps v;
+/// with a dither threshold `dithered_level_of_byte(v, b, t)` =
+/// `min(fdiv(v·(2^b−1)·2s² + 255·(2m+1), 255·2s²), 2^b − 1)`; without
+/// one `rdiv(v·(2^b − 1), 255)`.
 pub fn store(v: i32, bits: u32, dither: Option<Threshold>) -> i32 {
     let v = v.clamp(0, 255);
     if bits >= 8 {

@@ -164,17 +164,18 @@ pub fn filtered(
     }
 }
 
-/// The bump matrix entry `m` with `eb` fraction bits: `clamp(floor(m·2^eb
-/// + 0.5), −2^(eb+1), 2^(eb+1))` (BUMPENVMAT held to [−2, 2]).
+/// The bump matrix entry `m` with `eb` fraction bits:
+/// `clamp(floor(m·2^eb + 0.5), −2^(eb+1), 2^(eb+1))` (BUMPENVMAT held to
+/// [−2, 2]).
 pub fn matrix_entry(m: f32, eb: u32) -> i32 {
     q(m, (1u32 << eb) as f32, -(1 << (eb + 1)), 1 << (eb + 1))
 }
 
 /// The bump offset of the next stage in 1/256 texel, from the bump
 /// stage's (du, dv) (the 255 scale, signed), its `matrix` (M00, M01, M10,
-/// M11) and the size `w`×`h` of the next stage's level 0: `ou = (M00q·du
-/// + M10q·dv)·W`, `ov = (M01q·du + M11q·dv)·H`, each `rdiv(o·2^(8−eb),
-/// 255)`.
+/// M11) and the size `w`×`h` of the next stage's level 0:
+/// `ou = (M00q·du + M10q·dv)·W`, `ov = (M01q·du + M11q·dv)·H`, each
+/// `rdiv(o·2^(8−eb), 255)`.
 pub fn bump_offset(du: i32, dv: i32, matrix: [f32; 4], w: u32, h: u32, eb: u32) -> [i32; 2] {
     // Within the tier's limits (|du|, |dv| ≤ 255, eb ≤ 8, W, H ≤ 2048) every
     // product stays below 2²¹·255 and the i32 formula is exact; the sums
@@ -194,8 +195,8 @@ pub fn bump_offset(du: i32, dv: i32, matrix: [f32; 4], w: u32, h: u32, eb: u32) 
 
 /// BUMPENVMAPLUMINANCE's factor k in 0..=255 from the bump stage's L (the
 /// 255 scale): `LSq = clamp(floor(LSCALE·2^eb + 0.5), −2^(eb+3),
-/// 2^(eb+3))`, `LOq = q(LOFFSET, 255, −2040, 2040)`, `k = clamp(fdiv(L·LSq
-/// + 2^(eb−1), 2^eb) + LOq, 0, 255)`.
+/// 2^(eb+3))`, `LOq = q(LOFFSET, 255, −2040, 2040)`,
+/// `k = clamp(fdiv(L·LSq + 2^(eb−1), 2^eb) + LOq, 0, 255)`.
 pub fn luminance_factor(l: i32, lscale: f32, loffset: f32, eb: u32) -> i32 {
     let lsq = q(lscale, (1u32 << eb) as f32, -(1 << (eb + 3)), 1 << (eb + 3));
     let loq = q(loffset, 255.0, -2040, 2040);
