@@ -64,7 +64,10 @@ ivec4 tsx_color_in(vec4 c) { return tsx_q(c, 255.0, 0, 255); }
 // A D3DCOLOR's bytes from the unit floats k/255 the host writes
 // (TFACTOR, CONSTANT, FOGCOLOR, BLENDFACTOR): k again (k/255·255 lies far
 // closer to k than half a step).
-ivec4 tsx_bytes(vec4 unit) { return ivec4(floor(unit * 255.0 + 0.5)); }
+ivec4 tsx_bytes(vec4 unit) {
+    precise vec4 r = unit * 255.0 + 0.5;
+    return ivec4(floor(r));
+}
 
 // A texel as fetched: an 8-bit texture's stored bytes (UNORM: k/255
 // rounds back to k), a float-stored one's q(f, 255, -255, 255) per lane
