@@ -23,6 +23,7 @@ pub mod capture;
 pub mod card;
 pub mod check;
 pub mod error;
+pub mod exact;
 pub mod geometry;
 pub mod host_data;
 pub mod measure;

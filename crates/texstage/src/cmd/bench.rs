@@ -312,6 +312,22 @@ pub(crate) fn bench(request: &BenchRequest<'_>, device: &DeviceArgs) -> Result<(
                 ));
                 // The card's combiners; as written, the reference profile's (float).
                 let card = profile.as_ref().unwrap_or(&reference_profile);
+                // What the exact tier refuses is a refused row of its own.
+                if tier == TierKind::Exact {
+                    if let Err(r) = texstage::exact::check_passes(&path.display().to_string(), &passes) {
+                        rows.push(BenchRow {
+                            scene: path.clone(),
+                            profile: name.clone(),
+                            tier: tier.name(),
+                            outcome: Err(RefusedRow {
+                                short: format!("exact tier: {}", r.state),
+                                full: r.to_string(),
+                            }),
+                        });
+                        bar.inc(1);
+                        continue;
+                    }
+                }
                 let d = draw_at_tier(&mut renderers, tier, card, &drawn_scene, &passes, request.frames)?;
                 let vs_reference = ImageError::of(&d.reference, &d.steady.rgba8);
                 let vs_ideal = ImageError::of(&ideal, &d.steady.rgba8);
@@ -446,9 +462,13 @@ mod tests {
         assert_eq!(parse_tiers("fast").unwrap(), vec![TierKind::Fast]);
         assert_eq!(parse_tiers("all").unwrap(), TIERS.to_vec());
         assert_eq!(parse_tiers(" fast , fast").unwrap(), vec![TierKind::Fast]);
-        let e = parse_tiers("fast,exact").unwrap_err().to_string();
+        assert_eq!(
+            parse_tiers("fast,exact").unwrap(),
+            vec![TierKind::Fast, TierKind::Exact]
+        );
+        let e = parse_tiers("fast,ideal").unwrap_err().to_string();
         assert!(
-            e.contains("unknown tier \"exact\"") && e.contains("the tiers are fast"),
+            e.contains("unknown tier \"ideal\"") && e.contains("the tiers are fast, quantized, exact"),
             "{e}"
         );
     }
