@@ -200,6 +200,10 @@ fn reads_tfactor(key: &ShaderKey) -> bool {
 /// What the key models, one line per active stage, in words, then one
 /// line per thing done after the cascade.
 pub fn modelled_stages(key: &ShaderKey) -> Vec<String> {
+    let exact = match key.tier {
+        crate::key::Tier::Exact(p) => Some(p),
+        _ => None,
+    };
     let mut lines: Vec<String> = key
         .stages
         .iter()
@@ -240,8 +244,13 @@ pub fn modelled_stages(key: &ShaderKey) -> Vec<String> {
                     ", coordinates bumped"
                 });
             }
+            if let Some(sampler) = &s.exact_sampler {
+                line.push_str(&format!(", filtered by hand ({sampler}, level 0)"));
+            }
             if let Some(t) = s.transform {
-                if t.matrix {
+                if t.matrix && exact.is_some() {
+                    line.push_str(", texture matrix (fragment shader, f32 per pixel)");
+                } else if t.matrix {
                     line.push_str(", texture matrix (vertex shader)");
                 }
                 line.push_str(&format!(", COUNT{}", t.count));
@@ -260,8 +269,52 @@ pub fn modelled_stages(key: &ShaderKey) -> Vec<String> {
                 .to_string(),
         );
     }
-    lines.extend(crate::post::modelled_post(&key.post));
+    match exact {
+        Some(p) => lines.extend(modelled_exact(key, &p)),
+        None => lines.extend(crate::post::modelled_post(&key.post)),
+    }
     lines
+}
+
+/// The exact tier's arithmetic, post-cascade and framebuffer in words
+/// (docs/tiers.md, "exact").
+fn modelled_exact(key: &ShaderKey, p: &crate::exact::ExactPrecision) -> Vec<String> {
+    use texstage_model::post_cascade::FogFormula;
+    let (lo, hi) = p.op_range();
+    let mut out = vec![format!(
+        "exact tier: integers on the 1/255 scale, every op's result clamped to [{lo}, {hi}], \
+         bilinear weights of {} bits, bump matrix of {} bits; CURRENT leaves clamped to [0, 255]",
+        p.weight_bits(),
+        p.bump_bits()
+    )];
+    if key.post.specular_add {
+        out.push("after the cascade: specular rgb added (SPECULARENABLE), clamped to [0, 255]".into());
+    }
+    if key.post.fog == Some(FogFormula::SpecularAlpha) {
+        out.push("then vertex fog: factor = the specular alpha, in integers".into());
+    }
+    if let Some(func) = key.post.alpha_test {
+        out.push(format!(
+            "then the alpha test: discard unless alpha {} ALPHAREF",
+            func.d3d_name()
+        ));
+    }
+    let fb = match &key.framebuffer {
+        Some(fb) => fb.to_string(),
+        None => format!(
+            "none given with the key, so {} (as for an unblended A8R8G8B8 target)",
+            crate::exact::KeyFramebuffer::DEFAULT
+        ),
+    };
+    out.push(format!(
+        "the framebuffer, in the shader: {fb}{}; the levels are written to an R8G8B8A8_UINT target",
+        if key.dither.is_some() {
+            ", dithered after the blend"
+        } else {
+            ""
+        }
+    ));
+    out
 }
 
 /// The number of instructions in a SPIR-V module (after the 5-word header);

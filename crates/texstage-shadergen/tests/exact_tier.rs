@@ -464,3 +464,30 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn explain_describes_the_exact_tier_in_its_own_terms() {
+    let (s, kinds) = everything();
+    let key = ShaderKey::new(&s, &kinds, geforce()).with_framebuffer(Some(framebuffer_of(&s, [5, 6, 5, 0])));
+    let lines = texstage_shadergen::modelled_stages(&key);
+    let text = lines.join("\n");
+    for want in [
+        "filtered by hand (point clamp,clamp, level 0)",
+        "texture matrix (fragment shader, f32 per pixel)",
+        "every op's result clamped to [-255, 255]",
+        "specular rgb added (SPECULARENABLE), clamped to [0, 255]",
+        "the framebuffer, in the shader: target r5g6b5a0 blend BLENDFACTOR INVSRCALPHA REVSUBTRACT",
+    ] {
+        assert!(text.contains(want), "{want}\n{text}");
+    }
+    assert!(
+        !text.contains("vertex shader") && !text.contains("unclamped"),
+        "{text}"
+    );
+    // The float tiers' description is theirs.
+    let fast = texstage_shadergen::modelled_stages(&ShaderKey::new(&s, &kinds, Tier::Fast)).join("\n");
+    assert!(
+        fast.contains("texture matrix (vertex shader)") && !fast.contains("by hand"),
+        "{fast}"
+    );
+}
