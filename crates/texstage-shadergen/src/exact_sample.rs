@@ -107,7 +107,12 @@ impl Writer<'_> {
 
     /// The coordinate set stage `st` reads, after its texture matrix when
     /// it has one (all four columns, in the reference's order; COUNT picks
-    /// the components the caller keeps).
+    /// the components the caller keeps). The key drops an identity matrix
+    /// (COUNT2+ on a 2D stage, COUNT3+ on a cube): the set is then read as
+    /// it is, which equals the doc's sum of products by 1 and 0 for finite
+    /// coordinates. They differ only where a component is infinite (the
+    /// doc's sum has inf·0 = NaN there, read as 0) and in the sign of a
+    /// zero, which no texel position sees.
     fn coordinate_set(&mut self, st: &KeyStage, set: u8) -> String {
         let n = st.index;
         let raw = self.varying(VertexInput::TexCoord(set));
