@@ -193,10 +193,15 @@ proptest! {
             Ok(r) => {
                 prop_assert!(on_grid(r.trace.cascade_output, 0, 255), "{:?}", r.trace.cascade_output);
                 prop_assert!(on_grid(r.color, 0, 255), "{:?}", r.color);
+                // PREMODULATE's m(CURRENT, T) is not clamped (docs/tiers.md) and a
+                // signed texel is signed on any card: CURRENT as read lies in
+                // ±max(|lo|, |hi|), whatever the card's range.
+                let reach = lo.abs().max(hi.abs());
                 for s in &r.trace.stages {
-                    for v in [s.current_in, s.color.result, s.alpha.result, s.temp_after, s.current_after] {
+                    for v in [s.color.result, s.alpha.result, s.temp_after, s.current_after] {
                         prop_assert!(on_grid(v, lo, hi), "stage {}: {:?}\n{}", s.stage, v, r.trace);
                     }
+                    prop_assert!(on_grid(s.current_in, -reach, reach), "stage {}: {:?}", s.stage, s.current_in);
                     prop_assert!(on_grid(s.texture, -255, 255), "stage {}: {:?}", s.stage, s.texture);
                 }
                 let _ = r.trace.to_string();
