@@ -355,20 +355,22 @@ fn assert_refused(dir: &Path, name: &str, setup: &str, extra: &str, state: &str)
 fn gpu_the_states_the_exact_tier_refuses_are_clean_cli_errors() {
     let tmp = scratch("exact-refusals");
     let dir = tmp.path();
-    texstage::textures::write_png(
+    texstage::output::write_png(
         &dir.join("t.png"),
         4,
         4,
         &[200; 64],
         texstage::textures::PngChannels::Rgba,
+        texstage::output::Replace::Allowed,
     )
     .unwrap();
-    texstage::textures::write_png(
+    texstage::output::write_png(
         &dir.join("wide_texture.png"),
         2049,
         1,
         &vec![100; 2049 * 4],
         texstage::textures::PngChannels::Rgba,
+        texstage::output::Replace::Allowed,
     )
     .unwrap();
     let textured = |extra: &str| {
