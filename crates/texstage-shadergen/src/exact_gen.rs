@@ -19,7 +19,7 @@ use crate::exact::{ExactPrecision, KeyFramebuffer};
 use crate::glsl::GeneratedGlsl;
 use crate::interface::{
     OutputKind, SamplerSlot, SamplerView, ShaderInput as _, ShaderInterface, UniformSlot, VertexInput,
-    PREVIOUS_TARGET_BINDING, UNIFORM_BINDING,
+    PREVIOUS_TARGET_BINDING,
 };
 use crate::key::{KeyCombiner, KeyStage, ShaderKey};
 use crate::GenError;
@@ -441,45 +441,14 @@ pub(crate) fn generate(key: &ShaderKey, precision: &ExactPrecision) -> Result<Ge
 }
 
 fn assemble(key: &ShaderKey, precision: &ExactPrecision, needs: Needs, body: &str) -> GeneratedGlsl {
-    let mut fs = String::new();
-    let _ = writeln!(
-        fs,
-        "#version 450\n#extension GL_GOOGLE_include_directive : require"
-    );
-    let _ = writeln!(fs, "// texstage generated fragment shader\n// key: {key}");
-    fs.push_str(&precision.defines());
-    let _ = writeln!(fs, "#include \"{}\"\n", key.tier.helper_library());
-    let mut vs = String::new();
-    let _ = writeln!(
-        vs,
-        "#version 450\n// texstage generated vertex shader\n// key: {key}"
-    );
-    let _ = writeln!(vs, "layout(location = 0) in vec4 a_position;");
-    let mut vs_body =
-        String::from("    gl_Position = vec4(a_position.x, -a_position.y, a_position.z, a_position.w);\n");
-    for (loc, v) in needs.varyings.iter().enumerate() {
-        let name = v.varying();
-        let attr = name.replacen("v_", "a_", 1);
-        // FLAT shading: colours from the provoking (first) vertex.
-        let flat = match v {
-            VertexInput::Diffuse | VertexInput::Specular if key.flat_colours => "flat ",
-            _ => "",
-        };
-        let _ = writeln!(fs, "layout(location = {loc}) {flat}in vec4 {name};");
-        let _ = writeln!(vs, "layout(location = {}) in vec4 {attr};", v.location());
-        let _ = writeln!(vs, "layout(location = {loc}) {flat}out vec4 {name};");
-        let _ = writeln!(vs_body, "    {name} = {attr};");
-    }
+    let crate::assembly::Sources {
+        mut fs,
+        mut vs,
+        vs_body,
+    } = crate::assembly::begin(key, &precision.defines(), &needs.varyings);
     let uniforms: Vec<UniformSlot> = needs.uniforms.iter().copied().collect();
     if !uniforms.is_empty() {
-        let _ = writeln!(
-            fs,
-            "layout(set = 0, binding = {UNIFORM_BINDING}, std140) uniform TsUniforms {{"
-        );
-        for u in &uniforms {
-            let _ = writeln!(fs, "    vec4 {};", u.member());
-        }
-        fs.push_str("} u;\n");
+        fs.push_str(&crate::assembly::uniform_block(&uniforms));
     }
     let samplers: Vec<SamplerSlot> = needs
         .samplers

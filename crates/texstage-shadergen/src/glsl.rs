@@ -10,9 +10,7 @@ use std::fmt::Write as _;
 use texstage_model::stage::{Arg, ArgSource, ResultTarget, TextureOp};
 use texstage_model::texgen::TexGen;
 
-use crate::interface::{
-    SamplerSlot, SamplerView, ShaderInterface, UniformSlot, VertexInput, UNIFORM_BINDING,
-};
+use crate::interface::{SamplerSlot, SamplerView, ShaderInterface, UniformSlot, VertexInput};
 use crate::key::{KeyCombiner, KeyStage, ShaderKey, StageTexture, Tier};
 use crate::GenError;
 
@@ -420,37 +418,15 @@ pub fn generate(key: &ShaderKey) -> Result<GeneratedGlsl, GenError> {
 }
 
 fn assemble(key: &ShaderKey, needs: Needs, body: String) -> GeneratedGlsl {
-    let mut fs = String::new();
-    let _ = writeln!(
-        fs,
-        "#version 450\n#extension GL_GOOGLE_include_directive : require"
-    );
-    let _ = writeln!(fs, "// texstage generated fragment shader\n// key: {key}");
-    if let Tier::Quantized(p) = key.tier {
-        fs.push_str(&crate::quantized::defines(&p));
-    }
-    let _ = writeln!(fs, "#include \"{}\"\n", key.tier.helper_library());
-    let mut vs = String::new();
-    let _ = writeln!(
-        vs,
-        "#version 450\n// texstage generated vertex shader\n// key: {key}"
-    );
-    let _ = writeln!(vs, "layout(location = 0) in vec4 a_position;");
-    let mut vs_body =
-        String::from("    gl_Position = vec4(a_position.x, -a_position.y, a_position.z, a_position.w);\n");
-    for (loc, v) in needs.varyings.iter().enumerate() {
-        let name = v.varying();
-        let attr = name.replacen("v_", "a_", 1);
-        // FLAT shading: colours from the provoking (first) vertex.
-        let flat = match v {
-            VertexInput::Diffuse | VertexInput::Specular if key.flat_colours => "flat ",
-            _ => "",
-        };
-        let _ = writeln!(fs, "layout(location = {loc}) {flat}in vec4 {name};");
-        let _ = writeln!(vs, "layout(location = {}) in vec4 {attr};", v.location());
-        let _ = writeln!(vs, "layout(location = {loc}) {flat}out vec4 {name};");
-        let _ = writeln!(vs_body, "    {name} = {attr};");
-    }
+    let defines = match key.tier {
+        Tier::Quantized(p) => crate::quantized::defines(&p),
+        _ => String::new(),
+    };
+    let crate::assembly::Sources {
+        mut fs,
+        mut vs,
+        mut vs_body,
+    } = crate::assembly::begin(key, &defines, &needs.varyings);
     let mut extra_inputs = Vec::new();
     let declare = |vs: &mut String, input: VertexInput, extra: &mut Vec<VertexInput>| {
         if !needs.varyings.contains(&input) && !extra.contains(&input) {
@@ -514,12 +490,7 @@ fn assemble(key: &ShaderKey, needs: Needs, body: String) -> GeneratedGlsl {
     }
     let uniforms: Vec<UniformSlot> = needs.uniforms.iter().copied().collect();
     if !uniforms.is_empty() {
-        let mut block =
-            format!("layout(set = 0, binding = {UNIFORM_BINDING}, std140) uniform TsUniforms {{\n");
-        for u in &uniforms {
-            let _ = writeln!(block, "    vec4 {};", u.member());
-        }
-        block.push_str("} u;\n");
+        let block = crate::assembly::uniform_block(&uniforms);
         fs.push_str(&block);
         if needs.stage_coords.values().any(|&(_, matrix)| matrix) {
             vs.push_str(&block);

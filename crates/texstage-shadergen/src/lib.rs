@@ -11,6 +11,7 @@
 //! an integer tier can supply integer versions of the same functions.
 #![forbid(unsafe_code)]
 
+mod assembly;
 pub mod capture;
 pub mod dither;
 pub mod exact;

@@ -258,26 +258,25 @@ impl CheckRun {
     }
 }
 
-/// Text escaped for an XML attribute or element.
+/// Text escaped for an XML attribute or element: the HTML escapes, which
+/// XML shares, with the control characters XML 1.0 forbids even escaped
+/// replaced by `?`.
 fn xml(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    for c in text.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&apos;"),
-            // XML 1.0 forbids most control characters, even escaped.
-            c if (c as u32) < 0x20 && !matches!(c, '\n' | '\r' | '\t') => out.push('?'),
-            c => out.push(c),
-        }
-    }
-    out
+    let allowed: String = text
+        .chars()
+        .map(|c| {
+            if (c as u32) < 0x20 && !matches!(c, '\n' | '\r' | '\t') {
+                '?'
+            } else {
+                c
+            }
+        })
+        .collect();
+    crate::sheet::html::escape(&allowed)
 }
 
 fn html(text: &str) -> String {
-    xml(text)
+    crate::sheet::html::escape(text)
 }
 
 #[cfg(test)]
