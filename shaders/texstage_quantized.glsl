@@ -7,7 +7,9 @@
 // The generator defines, ahead of this file (texstage-shadergen's
 // quantized.rs): TS_Q_ROUND (0 for a float combiner), TS_Q_STEPS (2^f - 1
 // grid steps per unit) and TS_Q_STEP (1 / TS_Q_STEPS), TS_Q_CLAMP (1 when
-// the card clamps per stage), TS_Q_LO and TS_Q_HI (its range).
+// the card clamps per stage), TS_Q_LO and TS_Q_HI (its range); the
+// ubershader defines TS_Q_RUNTIME and the same names as expressions on its
+// uniform block.
 //
 // The tier-independent helpers (bump offsets, post-cascade, dither) are
 // the fast tier's; its ts_<op> functions are not called by quantized
@@ -22,6 +24,16 @@ vec4 tsq_round(vec4 x, float steps, float step) {
 }
 
 // An op's result as the card's combiner holds it.
+#ifdef TS_Q_RUNTIME
+// The ubershader (texstage-shadergen's uber) reads the card's precision
+// from its uniform block: TS_Q_CLAMP and TS_Q_ROUND are booleans there,
+// the same tests made at run time.
+vec4 tsq_card(vec4 x) {
+    if (TS_Q_CLAMP) x = clamp(x, TS_Q_LO, TS_Q_HI);
+    if (TS_Q_ROUND) x = tsq_round(x, TS_Q_STEPS, TS_Q_STEP);
+    return x;
+}
+#else
 vec4 tsq_card(vec4 x) {
 #if TS_Q_CLAMP
     x = clamp(x, TS_Q_LO, TS_Q_HI);
@@ -31,6 +43,7 @@ vec4 tsq_card(vec4 x) {
 #endif
     return x;
 }
+#endif
 
 // A texture sample or interpolated colour rounded to 8 bits, unclamped.
 vec4 tsq_in8(vec4 x) { return tsq_round(x, 255.0, 0.003921569); }

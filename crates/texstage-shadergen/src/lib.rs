@@ -21,6 +21,7 @@ pub mod post;
 pub mod quantized;
 pub mod report;
 pub mod spirv;
+pub mod uber;
 
 use std::time::Instant;
 
@@ -32,6 +33,7 @@ pub use interface::{
 pub use key::{ShaderKey, Tier, TierKind};
 pub use post::PostKey;
 pub use report::{dropped_state, modelled_stages, spirv_instruction_count, Dropped};
+pub use uber::{ShaderKind, UberKey};
 use texstage_model::{StageKinds, StageSetup, MAX_STAGES};
 
 /// The generator's version, part of any persisted cache key.
@@ -61,6 +63,12 @@ pub enum GenError {
     /// glslang could not be initialised.
     #[error("the glslang compiler could not be initialised")]
     CompilerUnavailable,
+    /// The ubershader cannot draw the setup ([`uber::UberKey::of`]).
+    #[error("the ubershader cannot draw this setup: {what}")]
+    Uber {
+        /// What it cannot do.
+        what: String,
+    },
     /// glslang rejected generated code: a generator bug.
     #[error("glslang rejected the generated {stage:?} shader (a texstage bug, please report): {log}")]
     Glslang {
@@ -88,6 +96,8 @@ impl GenError {
 pub struct Options {
     /// The precision tier.
     pub tier: Tier,
+    /// Specialised shaders or the ubershader ([`uber`]).
+    pub kind: ShaderKind,
 }
 
 /// A compiled shader pair.
@@ -112,6 +122,8 @@ pub enum ShaderSource {
     Stages(ShaderKey),
     /// The interpolant-capture pair ([`capture::generate`]).
     Capture(capture::CaptureLayout),
+    /// A tier's ubershader ([`uber::generate`]).
+    Uber(UberKey),
 }
 
 impl From<ShaderKey> for ShaderSource {
@@ -126,6 +138,7 @@ impl std::fmt::Display for ShaderSource {
         match self {
             ShaderSource::Stages(key) => key.fmt(f),
             ShaderSource::Capture(layout) => layout.fmt(f),
+            ShaderSource::Uber(key) => key.fmt(f),
         }
     }
 }
@@ -136,17 +149,19 @@ impl ShaderSource {
         match self {
             ShaderSource::Stages(key) => glsl::generate(key),
             ShaderSource::Capture(layout) => Ok(capture::generate(layout)),
+            ShaderSource::Uber(key) => uber::generate(key),
         }
     }
 
     /// The binding of the uniform block the pair reads, if any: the stage
-    /// uniforms when the interface lists some, the capture selector always.
+    /// uniforms when the interface lists some, the capture selector and the
+    /// ubershader's block always.
     pub fn uniform_binding(&self, glsl: &GeneratedGlsl) -> Option<u32> {
         match self {
             ShaderSource::Stages(_) => {
                 (!glsl.interface.uniforms.is_empty()).then_some(interface::UNIFORM_BINDING)
             }
-            ShaderSource::Capture(_) => Some(interface::UNIFORM_BINDING),
+            ShaderSource::Capture(_) | ShaderSource::Uber(_) => Some(interface::UNIFORM_BINDING),
         }
     }
 }

@@ -62,7 +62,10 @@ fn explain_setup(
         eprintln!("{w}");
     }
     let cannot = || format!("{}: cannot generate a shader", file.display());
-    let options = texstage_shadergen::Options { tier };
+    let options = texstage_shadergen::Options {
+        tier,
+        ..Default::default()
+    };
     let key = texstage_shadergen::key_of(setup, &kinds, &options).with_context(cannot)?;
     let fetched = texstage::shader_cache::ShaderCache::new(None)
         .get(&key.clone().into())
