@@ -33,8 +33,8 @@ pub use interface::{
 pub use key::{ShaderKey, Tier, TierKind};
 pub use post::PostKey;
 pub use report::{dropped_state, modelled_stages, spirv_instruction_count, Dropped};
-pub use uber::{ShaderKind, UberKey};
 use texstage_model::{StageKinds, StageSetup, MAX_STAGES};
+pub use uber::{ShaderKind, UberKey};
 
 /// The generator's version, part of any persisted cache key.
 pub const GENERATOR_VERSION: &str = concat!("texstage-shadergen ", env!("CARGO_PKG_VERSION"));

@@ -76,10 +76,7 @@ fn the_quantized_ubershader_is_the_same_for_every_precision() {
     // The precision is data: the grid, the range and the clamp point.
     let words = |k: &ShaderKey| layout::state_words(k);
     assert_ne!(words(&a), words(&b));
-    assert_eq!(
-        words(&a)[0],
-        layout::Word::Float([255.0, 1.0 / 255.0, -1.0, 1.0])
-    );
+    assert_eq!(words(&a)[0], layout::Word::Float([255.0, 1.0 / 255.0, -1.0, 1.0]));
 }
 
 #[test]
@@ -106,6 +103,9 @@ fn the_exact_tier_is_an_error_not_a_panic() {
     let e = UberKey::of(&key).unwrap_err();
     assert!(matches!(e, GenError::Uber { .. }), "{e:?}");
     assert!(e.to_string().contains("exact tier"), "{e}");
-    let e = uber::generate(&UberKey { tier: TierKind::Exact }).unwrap_err();
+    let e = uber::generate(&UberKey {
+        tier: TierKind::Exact,
+    })
+    .unwrap_err();
     assert!(e.to_string().contains("ubershader"), "{e}");
 }

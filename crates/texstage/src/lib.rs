@@ -9,6 +9,7 @@
 //! [`target`] and [`host_data`] are what a draw hands the device,
 //! [`pipeline_state`] maps blending and the colour write mask to Vulkan,
 //! [`samplers`] maps each stage binding to Vulkan texture data,
+//! [`uber_state`] packs a key into the ubershader's block and binds its slots,
 //! [`card`] draws a scene as a hardware profile would (technique, passes,
 //! adapted textures), [`capture`] reads back the GPU's own interpolants, and [`accuracy`]
 //! measures an image against the CPU reference's frame
@@ -33,6 +34,7 @@ pub mod shader_cache;
 pub mod sheet;
 pub mod target;
 pub mod textures;
+pub mod uber_state;
 pub mod vertices;
 
 pub use render::{prepare, DrawDesc, PreparedSetup, RenderError, Rendered, Renderer};

@@ -211,6 +211,13 @@ impl Renderer {
         self.pipelines.len()
     }
 
+    /// The number of distinct shader pairs compiled or loaded so far (the
+    /// shader cache's size): one per key for the specialised kind, one per
+    /// tier for the ubershader.
+    pub fn shader_count(&self) -> usize {
+        self.shaders.len()
+    }
+
     /// Builds the pipeline for `key`, its shader from the shader cache,
     /// unless already cached; the glslang and pipeline-creation
     /// milliseconds this call cost. `located` turns a shader error into
@@ -330,8 +337,11 @@ impl Renderer {
         let key = texstage_shadergen::key_of(&prepared.setup, &prepared.bindings.kinds(), &options)
             .map_err(located)?
             .with_dither(dither);
+        // The key's own shader, or its tier's ubershader (crate::uber_state).
+        let source = crate::uber_state::shader_source(&key, self.options.kind).map_err(located)?;
+        let uber = matches!(source, ShaderSource::Uber(_));
         let pipeline_key = PipelineKey {
-            source: key.clone().into(),
+            source,
             state: PipelineState::new(&target_render_state(&prepared.setup.render, desc.options.format)),
             topology: desc.options.topology(),
             format: vk_target_format(desc.options.format),
@@ -340,19 +350,28 @@ impl Renderer {
         let (ctx, pipeline, shader) = self.built(&pipeline_key);
         let caps = crate::samplers::DeviceCaps::of(ctx);
         let interface = &shader.glsl.interface;
-        let uniforms = uniform_bytes(&prepared.setup, &interface.uniforms);
+        let uniforms = if uber {
+            crate::uber_state::state_bytes(&key, &prepared.setup)
+        } else {
+            uniform_bytes(&prepared.setup, &interface.uniforms)
+        };
         // Each sampled stage's binding, at its descriptor slot.
-        let bound: Vec<(u32, usize, &StageBinding)> = interface
-            .samplers
-            .iter()
-            .map(|slot| {
-                let stage = slot.stage as usize;
-                let binding = prepared.bindings.get(stage);
-                let binding = binding
-                    .unwrap_or_else(|| unreachable!("the key only binds samplers for stages with a texture"));
-                (slot.binding, stage, binding)
-            })
-            .collect();
+        let bound: Vec<(u32, usize, &StageBinding)> = if uber {
+            crate::uber_state::bound_bindings(&key, |stage| prepared.bindings.get(stage))
+        } else {
+            interface
+                .samplers
+                .iter()
+                .map(|slot| {
+                    let stage = slot.stage as usize;
+                    let binding = prepared.bindings.get(stage);
+                    let binding = binding.unwrap_or_else(|| {
+                        unreachable!("the key only binds samplers for stages with a texture")
+                    });
+                    (slot.binding, stage, binding)
+                })
+                .collect()
+        };
         let mips: Vec<Vec<&[u8]>> = bound
             .iter()
             .map(|(_, _, b)| crate::samplers::mip_bytes(b))
@@ -367,6 +386,10 @@ impl Renderer {
             textures.push(
                 crate::samplers::texture_data(stage, binding, slot, mips, caps).map_err(sampler_error)?,
             );
+        }
+        if uber {
+            let used: Vec<u32> = bound.iter().map(|b| b.0).collect();
+            textures.extend(crate::uber_state::dummy_textures(&interface.samplers, &used));
         }
         let out = ctx.draw(
             pipeline,

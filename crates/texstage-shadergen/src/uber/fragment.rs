@@ -182,7 +182,11 @@ void tsu_stage(int k, sampler2D tex2d, samplerCube texcube, vec4 stc) {{
         let _ = writeln!(fs, "        if (bound) ts_t = tsq_in8(ts_t);");
     }
     // The quantized tier's product is unrounded: the op reading it rounds.
-    let product = if q { "(cur * ts_t)" } else { "ts_modulate(cur, ts_t)" };
+    let product = if q {
+        "(cur * ts_t)"
+    } else {
+        "ts_modulate(cur, ts_t)"
+    };
     let _ = write!(
         fs,
         r#"    }}

@@ -335,7 +335,11 @@ pub fn state_words(key: &ShaderKey) -> Vec<Word> {
             for (slot, &v) in m.iter_mut().zip(&d.matrix) {
                 *slot = i32::from(v);
             }
-            ([levels[0], levels[1], levels[2], 0.0], [side, side * side, 0, 0], m)
+            (
+                [levels[0], levels[1], levels[2], 0.0],
+                [side, side * side, 0, 0],
+                m,
+            )
         }
         None => ([0.0; 4], [0; 4], [0; 64]),
     };

@@ -26,7 +26,10 @@ pub(super) const COLOUR_VARYINGS: [(&str, usize, bool); 4] = [
 pub(super) fn generate(key: &UberKey) -> String {
     use crate::interface::ShaderInput as _;
     let mut vs = String::new();
-    let _ = writeln!(vs, "#version 450\n// texstage ubershader, vertex stage\n// key: {key}");
+    let _ = writeln!(
+        vs,
+        "#version 450\n// texstage ubershader, vertex stage\n// key: {key}"
+    );
     vs.push_str(&layout::glsl_block());
     for input in super::vertex_inputs() {
         let attr = match input {

@@ -54,7 +54,12 @@ pub struct Gpu {
 impl Gpu {
     /// A fresh renderer, with `disk` as its disk cache when given.
     pub fn renderer(&self, disk: Option<DiskCache>) -> Renderer {
-        let renderer = Renderer::with_disk_cache(&self.desc, Default::default(), disk)
+        self.renderer_with(Default::default(), disk)
+    }
+
+    /// [`Gpu::renderer`] generating shaders with `options` (a shader kind).
+    pub fn renderer_with(&self, options: texstage_shadergen::Options, disk: Option<DiskCache>) -> Renderer {
+        let renderer = Renderer::with_disk_cache(&self.desc, options, disk)
             .expect("open the Vulkan device with validation");
         // The tolerances assume llvmpipe's float sampling path (see
         // texstage_vk::software_sampling), which with_gpu requests.

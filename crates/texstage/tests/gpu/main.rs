@@ -29,5 +29,6 @@ mod texcoords;
 mod texgen;
 mod textured;
 mod tiers;
+mod uber;
 mod unbound;
 mod vertices;
