@@ -110,6 +110,23 @@ impl TierArgs {
     }
 }
 
+#[derive(clap::Args)]
+struct ShaderArgs {
+    /// Shader kind (docs/shaders.md): `specialised` (one shader per
+    /// canonical key, compiled on first use) or `uber` (one ubershader per
+    /// tier reading the stage state from a uniform block: a new setup
+    /// compiles nothing, every stage's textures are bound).
+    #[arg(long, default_value = "specialised", value_parser = ["specialised", "uber"])]
+    shaders: String,
+}
+
+impl ShaderArgs {
+    fn kind(&self) -> texstage_shadergen::ShaderKind {
+        texstage_shadergen::ShaderKind::from_name(&self.shaders)
+            .unwrap_or_else(|| unreachable!("clap admits only shader kinds"))
+    }
+}
+
 /// `--profiles A,B,C` or `all`.
 fn parse_profile_list(s: &str) -> Result<Vec<texstage_model::profile::Profile>> {
     if s.trim().eq_ignore_ascii_case("all") {
@@ -207,6 +224,8 @@ enum Command {
         frames: u32,
         #[command(flatten)]
         tier: TierArgs,
+        #[command(flatten)]
+        shaders: ShaderArgs,
         #[command(flatten)]
         profile: ProfileArgs,
         #[command(flatten)]
@@ -333,6 +352,7 @@ fn run(cli: Cli) -> Result<()> {
             alpha,
             frames,
             tier,
+            shaders,
             profile,
             device,
         } => {
@@ -350,6 +370,7 @@ fn run(cli: Cli) -> Result<()> {
                 channels,
                 profile: profile.as_ref(),
                 tier: tier.kind(),
+                shaders: shaders.kind(),
             };
             cmd::render::render(&scene, &request, &device)
         }

@@ -17,6 +17,7 @@ pub(crate) struct RenderRequest<'a> {
     pub channels: PngChannels,
     pub profile: Option<&'a texstage_model::profile::Profile>,
     pub tier: texstage_shadergen::TierKind,
+    pub shaders: texstage_shadergen::ShaderKind,
 }
 
 pub(crate) fn render(scene_path: &Path, request: &RenderRequest<'_>, device: &DeviceArgs) -> Result<()> {
@@ -28,6 +29,7 @@ pub(crate) fn render(scene_path: &Path, request: &RenderRequest<'_>, device: &De
         channels,
         profile,
         tier,
+        shaders,
     } = *request;
     if output.exists() && !force {
         bail!("{}: already exists; pass --force to replace it", output.display());
@@ -44,7 +46,10 @@ pub(crate) fn render(scene_path: &Path, request: &RenderRequest<'_>, device: &De
         }
         scene.size = size;
     }
-    let mut renderer = device.renderer()?;
+    let mut renderer = device.renderer_with(texstage_shadergen::Options {
+        kind: shaders,
+        ..Default::default()
+    })?;
     // One prepare for the draw and the warnings of every pass; on a card,
     // the technique it runs, its passes and its adapted textures.
     let (scene, passes, card_lines) = crate::cmd::prepare_at(scene, profile, tier)?;
@@ -90,12 +95,13 @@ pub(crate) fn render(scene_path: &Path, request: &RenderRequest<'_>, device: &De
         format!("draw {first:.2} ms")
     };
     say!(
-        "{} -> {} ({}x{}, {} on {}, compile {:.1} ms, pipeline {:.1} ms, {timing})",
+        "{} -> {} ({}x{}, {} {} on {}, compile {:.1} ms, pipeline {:.1} ms, {timing})",
         scene_path.display(),
         output.display(),
         out.width,
         out.height,
         out.key.tier,
+        shaders.name(),
         renderer.device_info().name,
         out.compile_ms,
         out.pipeline_ms,
