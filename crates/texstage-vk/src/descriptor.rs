@@ -1,7 +1,8 @@
 //! Descriptor-set layouts (owned by `Pipeline`) and per-draw descriptor
 //! pools holding the draw's single set.
 //!
-//! Set 0 holds at most one uniform buffer (vertex + fragment) and any
+//! Set 0 holds at most one buffer (vertex + fragment: a uniform block, or
+//! a read-only storage buffer where the shaders declare one) and any
 //! number of combined image samplers (fragment), each with count 1.
 
 use std::sync::Arc;
@@ -12,9 +13,20 @@ use crate::device::DeviceShared;
 use crate::error::{vk_err, Result};
 
 /// <https://registry.khronos.org/vulkan/specs/1.3-extensions/man/html/vkCreateDescriptorSetLayout.html>
+/// The descriptor type of the pipeline's buffer: a uniform block, or a
+/// storage buffer (`storage`).
+pub(crate) fn buffer_type(storage: bool) -> vk::DescriptorType {
+    if storage {
+        vk::DescriptorType::STORAGE_BUFFER
+    } else {
+        vk::DescriptorType::UNIFORM_BUFFER
+    }
+}
+
 pub(crate) fn create_set_layout(
     shared: &DeviceShared,
     uniform_binding: Option<u32>,
+    uniform_type: vk::DescriptorType,
     sampler_bindings: &[u32],
 ) -> Result<vk::DescriptorSetLayout> {
     let mut bindings: Vec<vk::DescriptorSetLayoutBinding<'_>> = Vec::new();
@@ -22,7 +34,7 @@ pub(crate) fn create_set_layout(
         bindings.push(
             vk::DescriptorSetLayoutBinding::default()
                 .binding(b)
-                .descriptor_type(vk::DescriptorType::UNIFORM_BUFFER)
+                .descriptor_type(uniform_type)
                 .descriptor_count(1)
                 .stage_flags(vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT),
         );
@@ -48,21 +60,24 @@ pub(crate) struct DescriptorPool {
     shared: Arc<DeviceShared>,
     raw: vk::DescriptorPool,
     pub(crate) set: vk::DescriptorSet,
+    /// The type of the set's buffer binding.
+    buffer_type: vk::DescriptorType,
 }
 
 impl DescriptorPool {
-    /// Creates the pool and allocates one set of `layout`.
-    /// Needs at least one descriptor (`uniform || samplers > 0`).
+    /// Creates the pool and allocates one set of `layout`, whose buffer
+    /// binding (if `buffer`) has that type.
+    /// Needs at least one descriptor (`buffer.is_some() || samplers > 0`).
     pub(crate) fn with_one_set(
         shared: &Arc<DeviceShared>,
         layout: vk::DescriptorSetLayout,
-        uniform: bool,
+        buffer: Option<vk::DescriptorType>,
         samplers: u32,
     ) -> Result<Self> {
         let mut sizes = Vec::new();
-        if uniform {
+        if let Some(ty) = buffer {
             sizes.push(vk::DescriptorPoolSize {
-                ty: vk::DescriptorType::UNIFORM_BUFFER,
+                ty,
                 descriptor_count: 1,
             });
         }
@@ -82,6 +97,7 @@ impl DescriptorPool {
             shared: Arc::clone(shared),
             raw,
             set: vk::DescriptorSet::null(),
+            buffer_type: buffer.unwrap_or(vk::DescriptorType::UNIFORM_BUFFER),
         };
         let layouts = [layout];
         let alloc = vk::DescriptorSetAllocateInfo::default()
@@ -127,7 +143,7 @@ impl DescriptorPool {
                 vk::WriteDescriptorSet::default()
                     .dst_set(self.set)
                     .dst_binding(binding)
-                    .descriptor_type(vk::DescriptorType::UNIFORM_BUFFER)
+                    .descriptor_type(self.buffer_type)
                     .buffer_info(info),
             );
         }

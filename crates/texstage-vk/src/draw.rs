@@ -149,12 +149,12 @@ fn upload_buffers(
     };
     let uniform = match (pipeline.iface.uniform_binding, inputs.uniform_data) {
         (Some(binding), Some(data)) => {
-            let buffer = Buffer::host_visible(
-                shared,
-                data.len() as u64,
-                vk::BufferUsageFlags::UNIFORM_BUFFER,
-                "uniforms",
-            )?;
+            let usage = if pipeline.iface.uniform_is_storage {
+                vk::BufferUsageFlags::STORAGE_BUFFER
+            } else {
+                vk::BufferUsageFlags::UNIFORM_BUFFER
+            };
+            let buffer = Buffer::host_visible(shared, data.len() as u64, usage, "uniforms")?;
             buffer.write(data)?;
             Some((binding, buffer))
         }
@@ -231,7 +231,10 @@ fn write_descriptors(
     let pool = DescriptorPool::with_one_set(
         shared,
         pipeline.set_layout,
-        buffers.uniform.is_some(),
+        buffers
+            .uniform
+            .is_some()
+            .then(|| crate::descriptor::buffer_type(pipeline.iface.uniform_is_storage)),
         textures.len() as u32,
     )?;
     let images: Vec<_> = textures

@@ -77,8 +77,12 @@ impl Pipeline {
             create_ms: 0.0,
         };
 
-        p.set_layout =
-            crate::descriptor::create_set_layout(shared, desc.uniform_binding, desc.sampler_bindings)?;
+        p.set_layout = crate::descriptor::create_set_layout(
+            shared,
+            desc.uniform_binding,
+            crate::descriptor::buffer_type(p.iface.uniform_is_storage),
+            desc.sampler_bindings,
+        )?;
         shared.name(p.set_layout, &format!("{name} set layout"));
         let set_layouts = [p.set_layout];
         let layout_info = vk::PipelineLayoutCreateInfo::default().set_layouts(&set_layouts);

@@ -44,6 +44,8 @@ pub(crate) const EXEC_FRAGMENT: u32 = 4;
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub(crate) enum ResourceKind {
     UniformBuffer,
+    /// A `buffer` block (`StorageBuffer`, or `Uniform` with `BufferBlock`).
+    StorageBuffer,
     CombinedImageSampler,
     /// Anything this crate's layouts never declare (named for the error).
     Other(&'static str),
@@ -169,7 +171,8 @@ pub(crate) fn reflect(words: &[u32]) -> Result<Reflection, String> {
                     {
                         ResourceKind::UniformBuffer
                     }
-                    (SC_UNIFORM | SC_STORAGE_BUFFER, _) => ResourceKind::Other("storage buffer"),
+                    (SC_UNIFORM | SC_STORAGE_BUFFER, Some(OP_TYPE_STRUCT)) => ResourceKind::StorageBuffer,
+                    (SC_UNIFORM | SC_STORAGE_BUFFER, _) => ResourceKind::Other("buffer array"),
                     (_, Some(OP_TYPE_SAMPLED_IMAGE)) => ResourceKind::CombinedImageSampler,
                     (_, Some(OP_TYPE_IMAGE)) => ResourceKind::Other("separate image"),
                     (_, Some(OP_TYPE_SAMPLER)) => ResourceKind::Other("separate sampler"),
@@ -238,7 +241,7 @@ mod tests {
         assert_eq!(find(0).kind, ResourceKind::UniformBuffer);
         assert_eq!(find(2).kind, ResourceKind::CombinedImageSampler);
         assert_eq!(find(5).set, 1);
-        assert_eq!(find(5).kind, ResourceKind::Other("storage buffer"));
+        assert_eq!(find(5).kind, ResourceKind::StorageBuffer);
         assert!(!r.has_push_constants);
     }
 

@@ -181,7 +181,10 @@ pub struct PipelineDesc<'a> {
     pub attributes: &'a [VertexAttribute],
     /// Primitive topology.
     pub topology: Topology,
-    /// A uniform buffer at set 0 with this binding, visible to both stages.
+    /// A uniform buffer at set 0 with this binding, visible to both
+    /// stages: a uniform block, or a read-only storage buffer where the
+    /// shaders declare a `buffer` block there (its contents are
+    /// [`DrawInputs::uniform_data`] either way).
     pub uniform_binding: Option<u32>,
     /// Combined image samplers at set 0, fragment stage.
     pub sampler_bindings: &'a [u32],

@@ -22,6 +22,9 @@ pub(crate) struct Interface {
     /// Bytes per vertex, or 0 when there are no attributes.
     pub(crate) vertex_stride: u32,
     pub(crate) uniform_binding: Option<u32>,
+    /// The shaders declare the block at `uniform_binding` as a read-only
+    /// storage buffer (`buffer`) rather than a uniform block.
+    pub(crate) uniform_is_storage: bool,
     pub(crate) sampler_bindings: Vec<u32>,
 }
 
@@ -127,6 +130,7 @@ pub(crate) fn pipeline_desc(
     }
 
     // Shader resources against the layout.
+    let mut buffer_kinds = Vec::new();
     for (stage, r) in [("vertex", vs), ("fragment", fs)] {
         if r.has_push_constants {
             return invalid(format!(
@@ -137,13 +141,17 @@ pub(crate) fn pipeline_desc(
             let b = res.binding;
             let ok = res.set == 0
                 && match &res.kind {
-                    ResourceKind::UniformBuffer => desc.uniform_binding == Some(b),
+                    ResourceKind::UniformBuffer | ResourceKind::StorageBuffer => {
+                        buffer_kinds.push(res.kind.clone());
+                        desc.uniform_binding == Some(b)
+                    }
                     ResourceKind::CombinedImageSampler => stage == "fragment" && samplers.contains(&b),
                     ResourceKind::Other(_) => false,
                 };
             if !ok {
                 let what = match &res.kind {
                     ResourceKind::UniformBuffer => "uniform buffer",
+                    ResourceKind::StorageBuffer => "storage buffer",
                     ResourceKind::CombinedImageSampler => "combined image sampler",
                     ResourceKind::Other(s) => s,
                 };
@@ -156,8 +164,16 @@ pub(crate) fn pipeline_desc(
         }
     }
 
+    let uniform_is_storage = buffer_kinds.contains(&ResourceKind::StorageBuffer);
+    if uniform_is_storage && buffer_kinds.contains(&ResourceKind::UniformBuffer) {
+        return invalid(format!(
+            "pipeline {name:?}: one shader declares binding {:?} a uniform block, the other a storage buffer",
+            desc.uniform_binding
+        ));
+    }
     Ok(Interface {
         name: name.to_owned(),
+        uniform_is_storage,
         vertex_stride: if attrs.is_empty() { 0 } else { desc.vertex_stride },
         uniform_binding: desc.uniform_binding,
         sampler_bindings: samplers.to_vec(),

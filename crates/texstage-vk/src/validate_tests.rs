@@ -170,6 +170,7 @@ fn pipeline_errors_name_the_problem() {
 
 fn iface() -> Interface {
     Interface {
+        uniform_is_storage: false,
         name: "t".into(),
         vertex_stride: 24,
         uniform_binding: Some(0),

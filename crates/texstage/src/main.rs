@@ -262,7 +262,7 @@ enum Command {
         scenes: Vec<PathBuf>,
     },
     /// Measure cost (a new setup's first frame, ms/frame, Mpix/s) against error (vs the
-    /// CPU reference at the same tier and vs the ideal) per scene × profile × tier, as a
+    /// CPU reference at the same tier and vs the ideal) per scene × profile × tier × shader kind, as a
     /// table, JSON, a plot and heat maps, optionally beside a yardstick (`vkceil`).
     Bench {
         /// Scene files (.toml).
@@ -278,6 +278,11 @@ enum Command {
         /// Precision tiers, comma-separated, or `all`.
         #[arg(long, default_value = "fast")]
         tiers: String,
+        /// Shader kinds, comma-separated (`specialised`, `uber`), or `all`
+        /// (docs/shaders.md): each row's new setup to first frame is then
+        /// the kind's (uber: a warm ubershader, compiling nothing).
+        #[arg(long, default_value = "specialised")]
+        shaders: String,
         /// Render-target size WxH, overriding each scene's.
         #[arg(long, value_parser = parse_size)]
         size: Option<[u32; 2]>,
@@ -431,6 +436,7 @@ fn run(cli: Cli) -> Result<()> {
             frames,
             profiles,
             tiers,
+            shaders,
             size,
             json,
             plot,
@@ -448,6 +454,7 @@ fn run(cli: Cli) -> Result<()> {
                 scenes: &scenes,
                 profiles,
                 tiers: cmd::bench::parse_tiers(&tiers)?,
+                shaders: cmd::bench_shaders::parse_shader_kinds(&shaders)?,
                 size,
                 frames,
                 yardstick: yardstick.as_deref(),

@@ -3,11 +3,18 @@
 //! `post_cascade`) as one interpreter over the block's key, calling the
 //! same helper-library functions on the same values in the same order.
 //!
-//! Each stage slot is one call of `tsu_stage` with the slot's own 2D and
-//! cube samplers (a sampler is a function argument, so the eight calls
-//! share one body); a slot past the key's stage count is skipped. Every
-//! branch depends on the block only, so control flow is uniform and the
-//! implicit-derivative samples are as defined as the specialised shader's.
+//! Two phases. First each stage slot samples its texture (`tsu_sample`,
+//! one call per slot with the slot's own 2D and cube samplers: a sampler
+//! is a function argument, so the eight calls share one body), in slot
+//! order so a bump stage's texel moves the next slot's coordinates, with
+//! the colour key's test at slot 0. Then a loop over the key's stages
+//! combines (`tsu_combine_stage`): the loop is the one construct that
+//! skips work on llvmpipe, which runs both sides of every `if` under a
+//! lane mask (Mesa's gallivm `lp_exec_mask_cond_push`) but leaves a loop
+//! once no lane is in it (`lp_exec_endloop`), so the combiners cost the
+//! stages drawn, not eight. Every branch depends on the block only, so
+//! control flow is uniform and the implicit-derivative samples are as
+//! defined as the specialised shader's.
 
 use std::fmt::Write as _;
 
@@ -73,7 +80,8 @@ pub(super) fn generate(key: &UberKey) -> String {
         r#"
 // The registers. ts_read_cur is what this stage's CURRENT reads see (C·T
 // after a PREMODULATE stage); ts_t this stage's texel, ts_prev_t the
-// previous slot's (a bump stage's du, dv, L).
+// previous slot's (a bump stage's du, dv, L); ts_texel each slot's.
+vec4 ts_texel[{SLOTS}];
 vec4 ts_diffuse;
 vec4 ts_specular;
 vec4 cur;
@@ -138,7 +146,8 @@ vec3 tsu_uvw(vec4 c, int form) {{
     }}
 }}
 
-void tsu_stage(int k, sampler2D tex2d, samplerCube texcube, vec4 stc) {{
+// Phase 1: slot k's texel.
+void tsu_sample(int k, sampler2D tex2d, samplerCube texcube, vec4 stc) {{
     ivec4 ops = u.stage_ops[k];
     ivec4 tex = u.stage_tex[k];
     int flags = ops.z;
@@ -151,11 +160,11 @@ void tsu_stage(int k, sampler2D tex2d, samplerCube texcube, vec4 stc) {{
         if (tex.x == {tex_cube}) {{
             // A cube stage keeps its (u, v, w): the 2D offset does not apply.
             ts_t = texture(texcube, tsu_uvw(stc, tex.z));
-        }} else if (tex.w != 0) {{
-            // The offset is added after the projective divide (docs/sources.md b.8).
-            ts_t = texture(tex2d, tsu_uv(stc, tex.z) + ts_bump_offset(ts_prev_t, u.bumpenvmat[k]));
         }} else {{
-            ts_t = texture(tex2d, tsu_uv(stc, tex.z));
+            vec2 uv = tsu_uv(stc, tex.z);
+            // The offset is added after the projective divide (docs/sources.md b.8).
+            if (tex.w != 0) uv = uv + ts_bump_offset(ts_prev_t, u.bumpenvmat[k]);
+            ts_t = texture(tex2d, uv);
         }}
 "#,
         bump = texstage_model::stage::TextureOp::BumpEnvMap.code(),
@@ -190,6 +199,16 @@ void tsu_stage(int k, sampler2D tex2d, samplerCube texcube, vec4 stc) {{
     let _ = write!(
         fs,
         r#"    }}
+    ts_texel[k] = ts_t;
+    ts_prev_t = ts_t;
+}}
+
+// Phase 2: slot k's combiners.
+void tsu_combine_stage(int k) {{
+    ivec4 ops = u.stage_ops[k];
+    int flags = ops.z;
+    bool bump_stage = ops.x == {bump} || ops.x == {bump_lum};
+    ts_t = ts_texel[k];
     if ((flags & {pm}) != 0) {{
         // After PREMODULATE: C·T.
         vec4 product = {product};
@@ -216,7 +235,6 @@ void tsu_stage(int k, sampler2D tex2d, samplerCube texcube, vec4 stc) {{
             cur = dst;
         }}
     }}
-    ts_prev_t = ts_t;
 }}
 
 void main() {{
@@ -231,6 +249,8 @@ void main() {{
     ts_prev_t = vec4(0.0);
     int stages = u.frame.x;
 "#,
+        bump = texstage_model::stage::TextureOp::BumpEnvMap.code(),
+        bump_lum = texstage_model::stage::TextureOp::BumpEnvMapLuminance.code(),
         pm = layout::FLAG_PREMOD_RGB | layout::FLAG_PREMOD_ALPHA,
         pm_rgb = layout::FLAG_PREMOD_RGB,
         pm_a = layout::FLAG_PREMOD_ALPHA,
@@ -244,9 +264,10 @@ void main() {{
     for k in 0..SLOTS {
         let _ = writeln!(
             fs,
-            "    if (stages > {k}) tsu_stage({k}, ts_tex2d{k}, ts_texcube{k}, v_stc{k});"
+            "    if (stages > {k}) tsu_sample({k}, ts_tex2d{k}, ts_texcube{k}, v_stc{k});"
         );
     }
+    let _ = writeln!(fs, "    for (int k = 0; k < stages; k++) tsu_combine_stage(k);");
     if q {
         // The final combiner reads [0, 1] (docs/tiers.md).
         let _ = writeln!(fs, "    cur = tsq_output(cur);");

@@ -1,6 +1,6 @@
-//! The ubershader's uniform block (binding 0, std140, every member a
-//! `vec4` or an `ivec4`, so each is 16 bytes at a 16-byte offset) and the
-//! encoding of a canonical [`ShaderKey`] in it.
+//! The ubershader's state block (binding 0, a read-only storage buffer,
+//! every member a `vec4` or an `ivec4`, so each is 16 bytes at a 16-byte
+//! offset) and the encoding of a canonical [`ShaderKey`] in it.
 //!
 //! The block has two parts, in this order:
 //! 1. the values the specialised shaders read as [`UniformSlot`]s
@@ -133,10 +133,15 @@ pub fn block_bytes() -> usize {
     MEMBERS.iter().map(|&(_, _, n)| 16 * n).sum()
 }
 
-/// The block's GLSL declaration (`u` in both stages).
+/// The block's GLSL declaration (`u` in both stages): a read-only
+/// storage buffer, not a uniform block, so lavapipe does not inline its
+/// values into a new shader variant at each draw (Mesa's
+/// `lvp_inline_uniforms`, which inlines uniform-block values that control
+/// flow reads: a JIT per new state, the cost the ubershader exists to
+/// avoid). std430 lays these members out as std140 would.
 pub fn glsl_block() -> String {
     let mut s = format!(
-        "layout(set = 0, binding = {}, std140) uniform TsUber {{\n",
+        "layout(set = 0, binding = {}, std430) readonly buffer TsUber {{\n",
         crate::interface::UNIFORM_BINDING
     );
     for &(name, ty, n) in MEMBERS {

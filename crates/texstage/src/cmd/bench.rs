@@ -1,4 +1,5 @@
-//! `texstage bench`: for each scene × profile × precision tier, the cost
+//! `texstage bench`: for each scene × profile × precision tier × shader
+//! kind, the cost
 //! (a new setup's first frame, steady ms/frame, Mpix/s) against the error
 //! (against the CPU reference at the same tier and against the ideal),
 //! optionally beside a yardstick; a markdown table, JSON, a plot and heat
@@ -11,8 +12,13 @@
 //! (glslang started and lavapipe's JIT run once on a throwaway renderer
 //! before the first row) with the row's own keys, fresh unless an earlier
 //! row drew the same keys (then the table says "cached key", and the time
-//! is what a cached key costs). Steady ms/frame is the median over
-//! `--frames` fenced frames of a second call, each frame every pass.
+//! is what a cached key costs). With the ubershader (`--shaders uber`,
+//! [`super::bench_shaders`]) the renderer has already compiled it and
+//! built its pipeline on a setup no row draws, so a row's first frame is
+//! a warm process's first frame of a setup it never drew: no glslang, and
+//! a pipeline only for a new blend state, topology or target format.
+//! Steady ms/frame is the median over `--frames` fenced frames of a
+//! second call, each frame every pass.
 //!
 //! Error. "vs reference" is the CPU reference of the same draw at the same
 //! tier (`texstage_reference`'s `FloatArith` for `fast`: the comparison of
@@ -31,7 +37,7 @@ use texstage::textures::{write_png, PngChannels};
 use texstage::{Rendered, Renderer};
 use texstage_model::profile::Profile;
 use texstage_model::scene::{Scene, TargetFormat};
-use texstage_shadergen::{Options, TierKind};
+use texstage_shadergen::{Options, ShaderKind, TierKind};
 
 use super::bench_report::{self, BenchRow, ErrorSummary, Measured, RefusedRow, RunInfo};
 use crate::DeviceArgs;
@@ -112,29 +118,39 @@ pub(crate) fn parse_profiles(s: &str) -> Result<Vec<Option<Profile>>> {
         .collect()
 }
 
-/// One Vulkan renderer per tier, made when first asked for, so each tier's
-/// first frames start from empty shader and pipeline caches (the tier
-/// itself travels with each pass, `PreparedSetup::tier`).
+/// One Vulkan renderer per tier and shader kind, made when first asked
+/// for, so each tier's first frames start from empty shader and pipeline
+/// caches (the tier itself travels with each pass, `PreparedSetup::tier`);
+/// an ubershader renderer is warmed on `warm_scene` first
+/// ([`super::bench_shaders::warm_ubershader`]).
 pub(crate) struct TierRenderers<'d> {
     device: &'d DeviceArgs,
-    made: Vec<(TierKind, Renderer)>,
+    warm_scene: Option<PathBuf>,
+    made: Vec<((TierKind, ShaderKind), Renderer)>,
 }
 
 impl<'d> TierRenderers<'d> {
-    pub(crate) fn new(device: &'d DeviceArgs) -> Self {
+    pub(crate) fn new(device: &'d DeviceArgs, warm_scene: Option<&Path>) -> Self {
         Self {
             device,
+            warm_scene: warm_scene.map(Path::to_path_buf),
             made: Vec::new(),
         }
     }
 
-    /// The renderer whose shaders are generated at `tier`.
-    pub(crate) fn get(&mut self, tier: TierKind) -> Result<&mut Renderer> {
-        let i = match self.made.iter().position(|(t, _)| *t == tier) {
+    /// The renderer whose shaders are generated at `tier`, of `kind`.
+    pub(crate) fn get(&mut self, tier: TierKind, kind: ShaderKind) -> Result<&mut Renderer> {
+        let i = match self.made.iter().position(|(t, _)| *t == (tier, kind)) {
             Some(i) => i,
             None => {
-                let renderer = self.device.renderer_with(Options::default())?;
-                self.made.push((tier, renderer));
+                let mut renderer = self.device.renderer_with(Options {
+                    kind,
+                    ..Options::default()
+                })?;
+                if let (ShaderKind::Uber, Some(scene)) = (kind, &self.warm_scene) {
+                    super::bench_shaders::warm_ubershader(&mut renderer, tier, scene)?;
+                }
+                self.made.push(((tier, kind), renderer));
                 self.made.len() - 1
             }
         };
@@ -157,12 +173,13 @@ pub(crate) struct TierDraw {
 
 /// The one place a precision tier turns into a draw and its CPU reference:
 /// `passes` of `scene` put at `tier` on the card `profile`
-/// (`PreparedSetup::at_tier`), drawn on the renderer for `tier` (a first
-/// call of one frame, timed, then `frames` steady frames), and the
-/// reference's image of the same passes, which evaluates each at its tier.
+/// (`PreparedSetup::at_tier`), drawn on the renderer for `tier` and `kind`
+/// (a first call of one frame, timed, then `frames` steady frames), and
+/// the reference's image of the same passes, which evaluates each at its
+/// tier.
 pub(crate) fn draw_at_tier(
     renderers: &mut TierRenderers<'_>,
-    tier: TierKind,
+    (tier, kind): (TierKind, ShaderKind),
     profile: &Profile,
     scene: &Scene,
     passes: &[PreparedSetup],
@@ -171,7 +188,7 @@ pub(crate) fn draw_at_tier(
     let passes: Vec<PreparedSetup> = passes.iter().cloned().map(|p| p.at_tier(tier, profile)).collect();
     let passes = &passes[..];
     let reference = ReferenceImage::float_reference(scene, passes)?;
-    let renderer = renderers.get(tier)?;
+    let renderer = renderers.get(tier, kind)?;
     let start = Instant::now();
     let first = renderer.render_passes(scene, passes, 1)?;
     let first_frame_ms = start.elapsed().as_secs_f64() * 1e3;
@@ -205,6 +222,7 @@ pub(crate) struct BenchRequest<'a> {
     /// `None`: the scene as written.
     pub profiles: Vec<Option<Profile>>,
     pub tiers: Vec<TierKind>,
+    pub shaders: Vec<ShaderKind>,
     pub size: Option<[u32; 2]>,
     pub frames: u32,
     pub yardstick: Option<&'a Path>,
@@ -237,8 +255,11 @@ fn warm_up(device: &DeviceArgs, first_scene: &Path) -> Result<()> {
 
 pub(crate) fn bench(request: &BenchRequest<'_>, device: &DeviceArgs) -> Result<()> {
     let first_tier = request.tiers.first().copied().unwrap_or_default();
-    let mut renderers = TierRenderers::new(device);
-    let info = renderers.get(first_tier)?.device_info().clone();
+    let mut renderers = TierRenderers::new(device, request.scenes.first().map(PathBuf::as_path));
+    let info = renderers
+        .get(first_tier, ShaderKind::Specialised)?
+        .device_info()
+        .clone();
     let sampling = (info.driver_name == "llvmpipe")
         .then(|| texstage_vk::software_sampling::software_sampling().to_string());
     say!("device: {} ({})", info.name, info.driver_info);
@@ -249,7 +270,12 @@ pub(crate) fn bench(request: &BenchRequest<'_>, device: &DeviceArgs) -> Result<(
         warm_up(device, first)?;
     }
     let reference_profile = texstage_model::profile::find("reference")?;
-    let total = request.scenes.len() * request.profiles.len() * request.tiers.len();
+    let axes: Vec<(TierKind, ShaderKind)> = request
+        .tiers
+        .iter()
+        .flat_map(|&t| request.shaders.iter().map(move |&k| (t, k)))
+        .collect();
+    let total = request.scenes.len() * request.profiles.len() * axes.len();
     let bar = texstage::sheet::progress(total as u64);
     let mut rows = Vec::with_capacity(total);
     for path in request.scenes {
@@ -281,11 +307,12 @@ pub(crate) fn bench(request: &BenchRequest<'_>, device: &DeviceArgs) -> Result<(
                             .map(|(technique, r)| format!("{technique}: {} ({})", r.error.name(), r.missing))
                             .collect::<Vec<_>>()
                             .join("; ");
-                        for tier in &request.tiers {
+                        for (tier, kind) in &axes {
                             rows.push(BenchRow {
                                 scene: path.clone(),
                                 profile: name.clone(),
                                 tier: tier.name(),
+                                shaders: kind.name(),
                                 outcome: Err(RefusedRow {
                                     short: short.clone(),
                                     full: e.to_string(),
@@ -299,16 +326,24 @@ pub(crate) fn bench(request: &BenchRequest<'_>, device: &DeviceArgs) -> Result<(
                 },
             };
             let (technique, drawn_scene, passes) = drawn?;
-            for &tier in &request.tiers {
+            for &(tier, kind) in &axes {
                 bar.set_message(format!(
-                    "{} on {}, {}",
+                    "{} on {}, {}, {}",
                     path.display(),
                     name.as_deref().unwrap_or("as written"),
-                    tier.name()
+                    tier.name(),
+                    kind.name()
                 ));
                 // The card's combiners; as written, the reference profile's (float).
                 let card = profile.as_ref().unwrap_or(&reference_profile);
-                let d = draw_at_tier(&mut renderers, tier, card, &drawn_scene, &passes, request.frames)?;
+                let d = draw_at_tier(
+                    &mut renderers,
+                    (tier, kind),
+                    card,
+                    &drawn_scene,
+                    &passes,
+                    request.frames,
+                )?;
                 let vs_reference = ImageError::of(&d.reference, &d.steady.rgba8);
                 let vs_ideal = ImageError::of(&ideal, &d.steady.rgba8);
                 let ms = median(&mut d.steady.frame_ms.clone());
@@ -323,8 +358,13 @@ pub(crate) fn bench(request: &BenchRequest<'_>, device: &DeviceArgs) -> Result<(
                         _ => None,
                     });
                 }
+                // The specialised kind keeps the names it had before there were two.
+                let kind_suffix = match kind {
+                    ShaderKind::Specialised => String::new(),
+                    other => format!("-{}", other.name()),
+                };
                 let row_name = format!(
-                    "{stem}-{}-{}",
+                    "{stem}-{}-{}{kind_suffix}",
                     name.as_deref().unwrap_or("as_written"),
                     tier.name()
                 );
@@ -342,6 +382,7 @@ pub(crate) fn bench(request: &BenchRequest<'_>, device: &DeviceArgs) -> Result<(
                     scene: path.clone(),
                     profile: name.clone(),
                     tier: tier.name(),
+                    shaders: kind.name(),
                     outcome: Ok(Measured {
                         technique: technique.clone(),
                         passes: passes.len(),

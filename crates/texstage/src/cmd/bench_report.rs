@@ -1,4 +1,4 @@
-//! What `texstage bench` reports per scene × profile × tier row: the
+//! What `texstage bench` reports per scene × profile × tier × shader-kind row: the
 //! markdown table on stdout, the JSON for tools (written by hand: one
 //! object per row, no serialisation crate) and the points of the plot.
 
@@ -68,6 +68,8 @@ pub(crate) struct BenchRow {
     /// The profile's name; `None`: the scene as written.
     pub profile: Option<String>,
     pub tier: &'static str,
+    /// The shader kind (`specialised`, `uber`).
+    pub shaders: &'static str,
     /// The measurement, or why the card refused the scene.
     pub outcome: Result<Measured, RefusedRow>,
 }
@@ -107,21 +109,22 @@ fn error_cells(e: &ErrorSummary) -> String {
 /// The markdown table, header first.
 pub(crate) fn table(rows: &[BenchRow], frames: u32, with_yardstick: bool) -> Vec<String> {
     let mut header = format!(
-        "| scene | profile | tier | draws | size | new setup to first frame ms | glslang ms | pipeline ms \
+        "| scene | profile | tier | shaders | draws | size | new setup to first frame ms | glslang ms | pipeline ms \
          | ms/frame (median of {frames}) | Mpix/s | vs reference: max /255 | mean /255 | PSNR dB | differing \
          | vs ideal: max /255 | mean /255 | PSNR dB | differing |"
     );
-    let columns = 18 + if with_yardstick { 2 } else { 0 };
+    let columns = 19 + if with_yardstick { 2 } else { 0 };
     if with_yardstick {
         header.push_str(" yardstick ms/frame | yardstick / texstage |");
     }
     let mut lines = vec![header, format!("|{}", "---|".repeat(columns))];
     for row in rows {
         let mut line = format!(
-            "| {} | {} | {} | ",
+            "| {} | {} | {} | {} | ",
             row.scene.display(),
             row.profile_label(),
-            row.tier
+            row.tier,
+            row.shaders
         );
         match &row.outcome {
             Ok(m) => {
@@ -160,7 +163,7 @@ pub(crate) fn table(rows: &[BenchRow], frames: u32, with_yardstick: bool) -> Vec
                     line,
                     "refused: {} |{}",
                     why.short.replace('|', "/"),
-                    " - |".repeat(columns - 4)
+                    " - |".repeat(columns - 5)
                 );
             }
         }
@@ -217,9 +220,10 @@ fn json_row(row: &BenchRow) -> String {
         .as_deref()
         .map_or_else(|| "null".to_string(), json_string);
     let mut out = format!(
-        "{{\"scene\": {}, \"profile\": {profile}, \"tier\": {}",
+        "{{\"scene\": {}, \"profile\": {profile}, \"tier\": {}, \"shaders\": {}",
         json_string(&row.scene.display().to_string()),
-        json_string(row.tier)
+        json_string(row.tier),
+        json_string(row.shaders)
     );
     match &row.outcome {
         Ok(m) => {
@@ -297,7 +301,8 @@ pub(crate) const IDEAL_NOTE: &str = "the CPU float reference of the scene as wri
      its own technique, textures and an 8-bit target, no dither); today the float reference is the ideal";
 
 /// The plot: ms/frame against mean error vs the ideal, one point per
-/// measured row, a colour per profile and a marker per tier.
+/// measured row, a colour per profile and a marker per tier and shader
+/// kind (the specialised kind's marker named by its tier alone).
 pub(crate) fn plot(rows: &[BenchRow], frames: u32, title: String) -> ScatterPlot {
     let mut series: Vec<String> = Vec::new();
     let mut markers: Vec<String> = Vec::new();
@@ -311,7 +316,11 @@ pub(crate) fn plot(rows: &[BenchRow], frames: u32, title: String) -> ScatterPlot
             })
         };
         let s = index(&mut series, row.profile_label());
-        let k = index(&mut markers, row.tier);
+        let marker = match row.shaders {
+            "specialised" => row.tier.to_string(),
+            kind => format!("{}, {kind}", row.tier),
+        };
+        let k = index(&mut markers, &marker);
         points.push(PlotPoint {
             x: m.ms_per_frame,
             y: m.vs_ideal.mean,
@@ -362,6 +371,7 @@ mod tests {
                 scene: "scenes/a \"q\".toml".into(),
                 profile: None,
                 tier: "fast",
+                shaders: "specialised",
                 outcome: Ok(Measured {
                     technique: "as written".into(),
                     passes: 1,
@@ -381,6 +391,7 @@ mod tests {
                 scene: "scenes/b.toml".into(),
                 profile: Some("riva_tnt2".into()),
                 tier: "fast",
+                shaders: "uber",
                 outcome: Err(RefusedRow {
                     short: "D3DERR_UNSUPPORTEDCOLOROPERATION | x".into(),
                     full: "line one\nline \"two\"".into(),

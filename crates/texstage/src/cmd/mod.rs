@@ -2,6 +2,7 @@
 
 pub(crate) mod bench;
 pub(crate) mod bench_report;
+pub(crate) mod bench_shaders;
 pub(crate) mod compare;
 pub(crate) mod explain;
 pub(crate) mod info;

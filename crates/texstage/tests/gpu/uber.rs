@@ -82,15 +82,12 @@ fn gpu_every_shipped_scene_draws_the_same_image_with_the_ubershader() {
                         Err(CardError::Refused { .. }) => continue,
                         Err(e) => panic!("{name}: {e}"),
                     };
-                    let t0 = std::time::Instant::now();
                     let a = specialised
                         .render_passes(&draw.scene, &draw.passes, 1)
                         .unwrap_or_else(|e| panic!("{name}: {e}"));
-                    let t1 = std::time::Instant::now();
                     let b = uber
                         .render_passes(&draw.scene, &draw.passes, 1)
                         .unwrap_or_else(|e| panic!("{name} (uber): {e}"));
-                    println!("TIMING {name}: spec {:.1} ms (pipe {:.1}) uber {:.1} ms (pipe {:.1}, frame {:.1})", (t1-t0).as_secs_f64()*1e3, a.pipeline_ms, t1.elapsed().as_secs_f64()*1e3, b.pipeline_ms, b.frame_ms[0]);
                     assert_eq!(a.key, b.key, "{name}: both kinds draw the same key");
                     let (max, differing) = difference(&a.rgba8, &b.rgba8);
                     drawn += 1;
