@@ -126,3 +126,54 @@ fn gpu_bench_writes_a_row_per_scene_profile_and_tier_with_json_a_plot_and_heat_m
         }
     }
 }
+
+#[test]
+fn bench_refuses_an_unknown_shader_kind_and_lists_the_kinds() {
+    let o = texstage(&["bench", &scene("dot3.toml"), "--shaders", "uber,mega"]);
+    assert!(!o.status.success());
+    let err = stderr(&o);
+    assert!(err.contains("unknown shader kind \"mega\""), "{err}");
+    assert!(err.contains("the kinds are specialised, uber"), "{err}");
+}
+
+#[test]
+fn gpu_bench_measures_both_shader_kinds_and_the_ubershader_compiles_nothing_for_a_row() {
+    let dir = scratch("bench-kinds");
+    let json = dir.path().join("bench.json");
+    let o = texstage(&[
+        "bench",
+        &scene("dot3.toml"),
+        "--shaders",
+        "specialised,uber",
+        "--size",
+        "32x32",
+        "--frames",
+        "2",
+        "--json",
+        json.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(
+        out.contains("| fast | specialised |") && out.contains("| fast | uber |"),
+        "{out}"
+    );
+    let doc: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let rows = doc["rows"].as_array().expect("rows");
+    assert_eq!(rows.len(), 2, "one scene × one tier × two kinds: {doc}");
+    let kind = |k: &str| {
+        rows.iter()
+            .find(|r| r["shaders"] == k)
+            .unwrap_or_else(|| panic!("a {k} row in {doc}"))
+    };
+    let (specialised, uber) = (kind("specialised"), kind("uber"));
+    // The specialised row compiles its key; the warm ubershader nothing.
+    assert!(number(specialised, "compile_ms") > 0.0, "{specialised}");
+    assert_eq!(number(uber, "compile_ms"), 0.0, "{uber}");
+    assert_eq!(number(uber, "pipeline_ms"), 0.0, "{uber}");
+    assert!(out.contains("(nothing compiled)"), "the table says so:\n{out}");
+    // The same image: the same error against the same references.
+    for against in ["vs_reference", "vs_ideal"] {
+        assert_eq!(specialised[against], uber[against], "{against}");
+    }
+}

@@ -128,10 +128,12 @@ pub(crate) fn table(rows: &[BenchRow], frames: u32, with_yardstick: bool) -> Vec
         );
         match &row.outcome {
             Ok(m) => {
-                let first = if m.fresh_key {
-                    format!("{:.1}", m.first_frame_ms)
-                } else {
-                    format!("{:.1} (cached key)", m.first_frame_ms)
+                // A warm ubershader compiles nothing for a new setup: its
+                // first frame is never a cached key's.
+                let first = match (m.fresh_key, row.shaders) {
+                    (true, _) => format!("{:.1}", m.first_frame_ms),
+                    (false, "uber") => format!("{:.1} (nothing compiled)", m.first_frame_ms),
+                    (false, _) => format!("{:.1} (cached key)", m.first_frame_ms),
                 };
                 let _ = write!(
                     line,
