@@ -1,6 +1,7 @@
 //! The ubershader (`texstage_shadergen::uber`) against the specialised
 //! shaders on the device: every shipped scene on cards of each kind of
-//! combiner at both tiers draws the same image with either kind; a second
+//! combiner (and the `reference` profile's float one) at both tiers draws
+//! the same image with either kind; a second
 //! setup drawn with the ubershader compiles no shader and builds no
 //! pipeline; what the ubershader cannot draw is an error.
 
@@ -29,10 +30,12 @@ fn difference(a: &[u8], b: &[u8]) -> (u8, usize) {
     (max, differing)
 }
 
+/// Every shipped scene: `scenes/*.toml` and `scenes/bench/*.toml`.
 fn shipped_scenes() -> Vec<std::path::PathBuf> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes");
-    let mut files: Vec<_> = std::fs::read_dir(&dir)
-        .unwrap()
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes");
+    let mut files: Vec<_> = [root.clone(), root.join("bench")]
+        .iter()
+        .flat_map(|dir| std::fs::read_dir(dir).unwrap())
         .map(|e| e.unwrap().path())
         .filter(|p| p.extension().is_some_and(|e| e == "toml"))
         .collect();
@@ -50,17 +53,30 @@ fn renderer(gpu: &crate::harness::Gpu, kind: ShaderKind) -> Renderer {
     )
 }
 
-/// The ubershader's image differs from the specialised shader's by at
-/// most this, in 1/255 steps, on any channel of any pixel: measured 0
-/// (byte-identical) on every draw below (Mesa lavapipe, float sampling
-/// path). Both kinds call the same helper-library functions on the same
-/// values in the same order, so nothing but the compiler's choices could
-/// part them; no margin, so a difference fails and is looked at.
-const UBER_MAX_STEPS: u8 = 0;
+/// How far the ubershader's image may be from the specialised shader's,
+/// in 1/255 steps on any channel, and in the share of pixels that differ
+/// at all. Both kinds call the same helper-library functions on the same
+/// values in the same order; measured (Mesa 22.3.6 lavapipe, float
+/// sampling path, 128×128, 178 draws): byte-identical at the fast tier
+/// and on every card at the quantized tier, and 1/255 on 86 of 16384
+/// pixels (0.52 %) in one draw, emboss3.toml at the quantized tier on the
+/// `reference` profile (a float combiner: no grid rounding after each
+/// op). There the specialised shader multiplies the stage's 8-bit-rounded
+/// texel (`tsq_in8`) straight into MODULATE, an expression the compiler
+/// may reassociate as it likes (no NoContraction in either kind), while
+/// the ubershader's texel reaches the op through its argument select; the
+/// ubershader is the one nearer the CPU reference there (24.93 % of
+/// pixels differ from it at 1024², the specialised 25.16 %). The bounds:
+/// the fast tier exact; the quantized tier that one step, on at most
+/// 1 % of the pixels (the measured 0.52 % with a margin for another
+/// scene size landing more pixels on the rounding tie).
+const FAST_MAX_STEPS: u8 = 0;
+const QUANTIZED_MAX_STEPS: u8 = 1;
+const QUANTIZED_MAX_SHARE: f64 = 0.01;
 
 #[test]
 fn gpu_every_shipped_scene_draws_the_same_image_with_the_ubershader() {
-    let cards = ["riva_tnt2", "geforce256", "radeon8500"];
+    let cards = ["riva_tnt2", "geforce256", "radeon8500", "reference"];
     let mut drawn = 0;
     let mut off: Vec<String> = Vec::new();
     with_gpu(|gpu| {
@@ -68,7 +84,7 @@ fn gpu_every_shipped_scene_draws_the_same_image_with_the_ubershader() {
         let mut uber = renderer(gpu, ShaderKind::Uber);
         for path in shipped_scenes() {
             let mut scene = Scene::load(&path).unwrap();
-            scene.size = [64, 64];
+            scene.size = [128, 128];
             for card in cards {
                 let p = profile::find(card).unwrap();
                 for tier in TierKind::ALL {
@@ -91,7 +107,15 @@ fn gpu_every_shipped_scene_draws_the_same_image_with_the_ubershader() {
                     assert_eq!(a.key, b.key, "{name}: both kinds draw the same key");
                     let (max, differing) = difference(&a.rgba8, &b.rgba8);
                     drawn += 1;
-                    if max > UBER_MAX_STEPS {
+                    if differing > 0 {
+                        println!("{name}: max {max}/255, {differing} px differ");
+                    }
+                    let share = differing as f64 / (a.rgba8.len() / 4) as f64;
+                    let within = match tier {
+                        TierKind::Quantized => max <= QUANTIZED_MAX_STEPS && share <= QUANTIZED_MAX_SHARE,
+                        _ => max <= FAST_MAX_STEPS,
+                    };
+                    if !within {
                         off.push(format!(
                             "{name}: max {max}/255, {differing} px differ (key {})",
                             a.key
