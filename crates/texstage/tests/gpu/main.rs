@@ -30,5 +30,6 @@ mod texgen;
 mod textured;
 mod tiers;
 mod uber;
+mod uber_random;
 mod unbound;
 mod vertices;

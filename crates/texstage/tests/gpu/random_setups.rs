@@ -55,7 +55,7 @@ const TOLERANCE: f32 = crate::harness::ROUNDING;
 /// A stage's texture: its size, a seed for its texels, and whether they
 /// are ramps rather than noise.
 #[derive(Debug, Clone, Copy)]
-struct TextureCase {
+pub(crate) struct TextureCase {
     width: u32,
     height: u32,
     seed: u32,
@@ -64,11 +64,11 @@ struct TextureCase {
 
 /// A bump stage's settings.
 #[derive(Debug, Clone, Copy)]
-struct BumpCase {
-    luminance: bool,
-    matrix: [f32; 4],
-    lscale: f32,
-    loffset: f32,
+pub(crate) struct BumpCase {
+    pub(crate) luminance: bool,
+    pub(crate) matrix: [f32; 4],
+    pub(crate) lscale: f32,
+    pub(crate) loffset: f32,
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -86,7 +86,7 @@ struct StageCase {
     texture: TextureCase,
 }
 
-fn combining_op() -> impl Strategy<Value = TextureOp> {
+pub(crate) fn combining_op() -> impl Strategy<Value = TextureOp> {
     prop::sample::select(
         TextureOp::ALL
             .iter()
@@ -97,7 +97,7 @@ fn combining_op() -> impl Strategy<Value = TextureOp> {
 }
 
 /// Any op an alpha channel may name: a bump op there changes nothing.
-fn alpha_op() -> impl Strategy<Value = TextureOp> {
+pub(crate) fn alpha_op() -> impl Strategy<Value = TextureOp> {
     prop::sample::select(
         TextureOp::ALL
             .iter()
@@ -107,7 +107,7 @@ fn alpha_op() -> impl Strategy<Value = TextureOp> {
     )
 }
 
-fn arg() -> impl Strategy<Value = Arg> {
+pub(crate) fn arg() -> impl Strategy<Value = Arg> {
     (
         prop::sample::select(ArgSource::ALL.to_vec()),
         any::<bool>(),
@@ -120,11 +120,11 @@ fn arg() -> impl Strategy<Value = Arg> {
         })
 }
 
-fn combiner(op: impl Strategy<Value = TextureOp>) -> impl Strategy<Value = Combiner> {
+pub(crate) fn combiner(op: impl Strategy<Value = TextureOp>) -> impl Strategy<Value = Combiner> {
     (op, [arg(), arg(), arg()]).prop_map(|(op, args)| Combiner { op, args })
 }
 
-fn bump() -> impl Strategy<Value = BumpCase> {
+pub(crate) fn bump() -> impl Strategy<Value = BumpCase> {
     (
         any::<bool>(),
         [-0.5f32..0.5, -0.5f32..0.5, -0.5f32..0.5, -0.5f32..0.5],
@@ -142,7 +142,7 @@ fn bump() -> impl Strategy<Value = BumpCase> {
 /// DISABLE, COUNT1..4, or COUNT2..4 | PROJECTED, with a matrix that keeps
 /// the coordinates within a few periods; a projected divisor (column
 /// count − 1) stays between 0.4 and 2.6 for coordinates in −1..2.
-fn transform() -> impl Strategy<Value = TextureTransform> {
+pub(crate) fn transform() -> impl Strategy<Value = TextureTransform> {
     let flags = prop::sample::select(vec![
         0,
         1,
@@ -172,7 +172,7 @@ fn transform() -> impl Strategy<Value = TextureTransform> {
         })
 }
 
-fn texture() -> impl Strategy<Value = TextureCase> {
+pub(crate) fn texture() -> impl Strategy<Value = TextureCase> {
     let side = || prop::sample::select(vec![16u32, 32, 64]);
     (side(), side(), any::<u32>(), any::<bool>()).prop_map(|(width, height, seed, ramps)| TextureCase {
         width,
@@ -217,11 +217,11 @@ fn stage() -> impl Strategy<Value = StageCase> {
         )
 }
 
-fn uv_range() -> impl Strategy<Value = UvRange> {
+pub(crate) fn uv_range() -> impl Strategy<Value = UvRange> {
     [-1.0f32..2.0, -1.0f32..2.0, -1.0f32..2.0, -1.0f32..2.0].prop_map(|[u0, v0, u1, v1]| ([u0, v0], [u1, v1]))
 }
 
-fn unit() -> impl Strategy<Value = [f32; 4]> {
+pub(crate) fn unit() -> impl Strategy<Value = [f32; 4]> {
     [0.0f32..=1.0, 0.0f32..=1.0, 0.0f32..=1.0, 0.0f32..=1.0]
 }
 
@@ -269,7 +269,7 @@ fn value_noise(width: u32, height: u32, state: &mut u32) -> Vec<[f32; 4]> {
 
 /// RGBA8 texels: [`value_noise`], or ramps (red across, green down, blue
 /// and alpha diagonal) offset by the seed.
-fn unsigned_texture(t: TextureCase) -> TextureImage {
+pub(crate) fn unsigned_texture(t: TextureCase) -> TextureImage {
     let mut state = t.seed;
     let mut image = TextureImage::solid(t.width, t.height, [0; 4]);
     image.rgba8 = if t.ramps {
@@ -294,7 +294,7 @@ fn unsigned_texture(t: TextureCase) -> TextureImage {
 
 /// Signed bump texels as a bump format decodes them: du, dv in −1..1, L in
 /// 0..1 ([`value_noise`], f16-stored as `TextureImage::from_f32` rounds them).
-fn signed_texture(t: TextureCase) -> TextureImage {
+pub(crate) fn signed_texture(t: TextureCase) -> TextureImage {
     let mut state = t.seed;
     let texels: Vec<[f32; 4]> = value_noise(t.width, t.height, &mut state)
         .into_iter()

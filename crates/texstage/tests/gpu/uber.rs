@@ -19,7 +19,7 @@ use crate::harness::{fullscreen_quad, with_gpu};
 
 /// The largest per-channel difference of two RGBA8 images (alpha
 /// included) and how many pixels differ at all.
-fn difference(a: &[u8], b: &[u8]) -> (u8, usize) {
+pub(crate) fn difference(a: &[u8], b: &[u8]) -> (u8, usize) {
     let mut max = 0u8;
     let mut differing = 0;
     for (pa, pb) in a.chunks_exact(4).zip(b.chunks_exact(4)) {
@@ -70,9 +70,9 @@ fn renderer(gpu: &crate::harness::Gpu, kind: ShaderKind) -> Renderer {
 /// the fast tier exact; the quantized tier that one step, on at most
 /// 1 % of the pixels (the measured 0.52 % with a margin for another
 /// scene size landing more pixels on the rounding tie).
-const FAST_MAX_STEPS: u8 = 0;
-const QUANTIZED_MAX_STEPS: u8 = 1;
-const QUANTIZED_MAX_SHARE: f64 = 0.01;
+pub(crate) const FAST_MAX_STEPS: u8 = 0;
+pub(crate) const QUANTIZED_MAX_STEPS: u8 = 1;
+pub(crate) const QUANTIZED_MAX_SHARE: f64 = 0.01;
 
 #[test]
 fn gpu_every_shipped_scene_draws_the_same_image_with_the_ubershader() {
