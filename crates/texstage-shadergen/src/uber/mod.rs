@@ -2,9 +2,9 @@
 //! machine at run time from a uniform block, beside the specialised
 //! shaders of [`crate::glsl`] (one per canonical [`ShaderKey`]).
 //!
-//! The design is DXVK's D3D9 fixed-function ubershader and Dolphin's
-//! "ubershaders" (Dolphin's `UberShaderPixel.cpp`, DXVK's
-//! `d3d9_fixed_function.cpp`): the stage state a specialised shader bakes
+//! The design is DXVK's D3D9 fixed-function ubershader
+//! (doitsujin/dxvk#5192) and Dolphin's ubershaders (dolphin-emu/dolphin
+//! `Source/Core/VideoCommon/UberShaderPixel.cpp`): the stage state a specialised shader bakes
 //! into its code is data instead, so a setup never drawn before needs no
 //! glslang and no new pipeline, only new bytes in the block. What the
 //! block holds is the canonical key itself ([`layout::state_words`]): every
@@ -23,7 +23,7 @@
 //! (one quantized ubershader for every card). Blending, the colour write
 //! mask, the topology and the target format stay pipeline state, as for
 //! the specialised kind. The exact tier has no ubershader yet
-//! ([`GenError::Uber`]).
+//! ([`GenError::Uber`]). docs/shaders.md has the costs measured.
 
 pub mod layout;
 
