@@ -100,6 +100,32 @@ fn good_pipeline_passes() {
 }
 
 #[test]
+fn a_storage_buffer_at_the_uniform_binding_is_bound_as_one() {
+    let (mut vs, mut fs) = shaders();
+    let iface = pipeline_desc(&desc(&ATTRS, &[1]), &limits(), &vs, &fs).unwrap();
+    assert!(!iface.uniform_is_storage, "a uniform block stays one");
+    fs.resources[0].kind = ResourceKind::StorageBuffer;
+    let iface = pipeline_desc(&desc(&ATTRS, &[1]), &limits(), &vs, &fs).unwrap();
+    assert!(iface.uniform_is_storage);
+    // Both stages must agree on what the binding is.
+    vs.resources.push(Resource {
+        set: 0,
+        binding: 0,
+        kind: ResourceKind::UniformBuffer,
+    });
+    is_invalid(
+        pipeline_desc(&desc(&ATTRS, &[1]), &limits(), &vs, &fs),
+        "the other a storage buffer",
+    );
+    // And a storage buffer elsewhere is still not in the layout.
+    fs.resources[0].binding = 5;
+    is_invalid(
+        pipeline_desc(&desc(&ATTRS, &[1]), &limits(), &shaders().0, &fs),
+        "storage buffer at set 0 binding 5",
+    );
+}
+
+#[test]
 fn pipeline_errors_name_the_problem() {
     let (vs, fs) = shaders();
     let l = limits();

@@ -129,7 +129,9 @@ pub struct Renderer {
     ctx: vk::Context,
     pipelines: HashMap<PipelineKey, CachedPipeline>,
     /// The generator's options; each draw's tier is its pass's own
-    /// ([`PreparedSetup::tier`]), whatever `options.tier` says.
+    /// ([`PreparedSetup::tier`]), whatever `options.tier` says, and
+    /// `options.kind` draws every pass with its specialised shader or its
+    /// tier's ubershader (docs/shaders.md).
     options: Options,
     shaders: ShaderCache,
     /// The pipeline cache's load event (the shader cache keeps its own).
@@ -356,22 +358,21 @@ impl Renderer {
             uniform_bytes(&prepared.setup, &interface.uniforms)
         };
         // Each sampled stage's binding, at its descriptor slot.
-        let bound: Vec<(u32, usize, &StageBinding)> = if uber {
-            crate::uber_state::bound_bindings(&key, |stage| prepared.bindings.get(stage))
-        } else {
-            interface
-                .samplers
-                .iter()
-                .map(|slot| {
-                    let stage = slot.stage as usize;
-                    let binding = prepared.bindings.get(stage);
-                    let binding = binding.unwrap_or_else(|| {
-                        unreachable!("the key only binds samplers for stages with a texture")
-                    });
-                    (slot.binding, stage, binding)
-                })
-                .collect()
-        };
+        // The ubershader's bound slots are the key's (crate::uber_state), not its interface's.
+        let samplers = if uber { &[][..] } else { &interface.samplers[..] };
+        let mut bound: Vec<(u32, usize, &StageBinding)> = samplers
+            .iter()
+            .map(|slot| {
+                let stage = slot.stage as usize;
+                let binding = prepared.bindings.get(stage);
+                let binding = binding
+                    .unwrap_or_else(|| unreachable!("the key only binds samplers for stages with a texture"));
+                (slot.binding, stage, binding)
+            })
+            .collect();
+        if uber {
+            bound = crate::uber_state::bound_bindings(&key, |stage| prepared.bindings.get(stage));
+        }
         let mips: Vec<Vec<&[u8]>> = bound
             .iter()
             .map(|(_, _, b)| crate::samplers::mip_bytes(b))
