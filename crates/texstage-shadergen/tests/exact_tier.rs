@@ -452,7 +452,7 @@ proptest! {
         let kinds: StageKinds = std::array::from_fn(|n| {
             bound[n].then_some(if cube[n] { TextureKind::Cube } else { TextureKind::Flat })
         });
-        let Ok(key) = texstage_shadergen::key_of(&setup, &kinds, &texstage_shadergen::Options { tier: exact(card) })
+        let Ok(key) = texstage_shadergen::key_of(&setup, &kinds, &texstage_shadergen::Options { tier: exact(card), ..Default::default() })
         else {
             return Ok(());
         };

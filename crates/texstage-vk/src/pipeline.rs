@@ -84,7 +84,12 @@ impl Pipeline {
             .copied()
             .chain(desc.previous_target_binding)
             .collect();
-        p.set_layout = crate::descriptor::create_set_layout(shared, desc.uniform_binding, &samplers)?;
+        p.set_layout = crate::descriptor::create_set_layout(
+            shared,
+            desc.uniform_binding,
+            crate::descriptor::buffer_type(p.iface.uniform_is_storage),
+            &samplers,
+        )?;
         shared.name(p.set_layout, &format!("{name} set layout"));
         let set_layouts = [p.set_layout];
         let layout_info = vk::PipelineLayoutCreateInfo::default().set_layouts(&set_layouts);

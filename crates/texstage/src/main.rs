@@ -113,6 +113,23 @@ impl TierArgs {
     }
 }
 
+#[derive(clap::Args)]
+struct ShaderArgs {
+    /// Shader kind (docs/shaders.md): `specialised` (one shader per
+    /// canonical key, compiled on first use) or `uber` (one ubershader per
+    /// tier reading the stage state from a uniform block: a new setup
+    /// compiles nothing, every stage's textures are bound).
+    #[arg(long, default_value = "specialised", value_parser = ["specialised", "uber"])]
+    shaders: String,
+}
+
+impl ShaderArgs {
+    fn kind(&self) -> texstage_shadergen::ShaderKind {
+        texstage_shadergen::ShaderKind::from_name(&self.shaders)
+            .unwrap_or_else(|| unreachable!("clap admits only shader kinds"))
+    }
+}
+
 /// `--profiles A,B,C` or `all`.
 fn parse_profile_list(s: &str) -> Result<Vec<texstage_model::profile::Profile>> {
     if s.trim().eq_ignore_ascii_case("all") {
@@ -211,6 +228,8 @@ enum Command {
         #[command(flatten)]
         tier: TierArgs,
         #[command(flatten)]
+        shaders: ShaderArgs,
+        #[command(flatten)]
         profile: ProfileArgs,
         #[command(flatten)]
         device: DeviceArgs,
@@ -277,7 +296,7 @@ enum Command {
         device: DeviceArgs,
     },
     /// Measure cost (a new setup's first frame, ms/frame, Mpix/s) against error (vs the
-    /// CPU reference at the same tier and vs the ideal) per scene × profile × tier, as a
+    /// CPU reference at the same tier and vs the ideal) per scene × profile × tier × shader kind, as a
     /// table, JSON, a plot and heat maps, optionally beside a yardstick (`vkceil`).
     Bench {
         /// Scene files (.toml).
@@ -293,6 +312,11 @@ enum Command {
         /// Precision tiers, comma-separated, or `all`.
         #[arg(long, default_value = "fast")]
         tiers: String,
+        /// Shader kinds, comma-separated (`specialised`, `uber`), or `all`
+        /// (docs/shaders.md): each row's new setup to first frame is then
+        /// the kind's (uber: a warm ubershader, compiling nothing).
+        #[arg(long, default_value = "specialised")]
+        shaders: String,
         /// Render-target size WxH, overriding each scene's.
         #[arg(long, value_parser = parse_size)]
         size: Option<[u32; 2]>,
@@ -367,6 +391,7 @@ fn run(cli: Cli) -> Result<()> {
             alpha,
             frames,
             tier,
+            shaders,
             profile,
             device,
         } => {
@@ -384,6 +409,7 @@ fn run(cli: Cli) -> Result<()> {
                 channels,
                 profile: profile.as_ref(),
                 tier: tier.kind(),
+                shaders: shaders.kind(),
             };
             cmd::render::render(&scene, &request, &device)
         }
@@ -465,6 +491,7 @@ fn run(cli: Cli) -> Result<()> {
             frames,
             profiles,
             tiers,
+            shaders,
             size,
             json,
             plot,
@@ -482,6 +509,7 @@ fn run(cli: Cli) -> Result<()> {
                 scenes: &scenes,
                 profiles,
                 tiers: cmd::bench::parse_tiers(&tiers)?,
+                shaders: cmd::bench_shaders::parse_shader_kinds(&shaders)?,
                 size,
                 frames,
                 yardstick: yardstick.as_deref(),

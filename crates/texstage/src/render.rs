@@ -28,9 +28,7 @@ use texstage_model::render_target::{target_clear, target_render_state};
 use texstage_model::scene::Scene;
 use texstage_model::HostVertex;
 use texstage_reference::frame::ReferenceDraw;
-use texstage_shadergen::{
-    GenError, KeyDither, Options, SamplerSlot, SamplerView, ShaderKey, ShaderSource, Tier,
-};
+use texstage_shadergen::{GenError, KeyDither, Options, SamplerView, ShaderKey, ShaderSource, Tier};
 use texstage_vk as vk;
 
 use crate::cache::{CacheEvent, DiskCache};
@@ -137,7 +135,9 @@ pub struct Renderer {
     ctx: vk::Context,
     pipelines: HashMap<PipelineKey, CachedPipeline>,
     /// The generator's options; each draw's tier is its pass's own
-    /// ([`PreparedSetup::tier`]), whatever `options.tier` says.
+    /// ([`PreparedSetup::tier`]), whatever `options.tier` says, and
+    /// `options.kind` draws every pass with its specialised shader or its
+    /// tier's ubershader (docs/shaders.md).
     options: Options,
     shaders: ShaderCache,
     /// The pipeline cache's load event (the shader cache keeps its own).
@@ -217,6 +217,13 @@ impl Renderer {
     /// interpolant captures).
     pub fn pipeline_count(&self) -> usize {
         self.pipelines.len()
+    }
+
+    /// The number of distinct shader pairs compiled or loaded so far (the
+    /// shader cache's size): one per key for the specialised kind, one per
+    /// tier for the ubershader.
+    pub fn shader_count(&self) -> usize {
+        self.shaders.len()
     }
 
     /// Builds the pipeline for `key`, its shader from the shader cache,
@@ -361,8 +368,11 @@ impl Renderer {
         } else {
             (PipelineState::new(&render), vk_target_format(format))
         };
+        // The key's own shader, or its tier's ubershader (crate::uber_state).
+        let source = crate::uber_state::shader_source(&key, self.options.kind).map_err(located)?;
+        let uber = matches!(source, ShaderSource::Uber(_));
         let pipeline_key = PipelineKey {
-            source: key.clone().into(),
+            source,
             state,
             topology: desc.options.topology(),
             format: vk_format,
@@ -371,19 +381,28 @@ impl Renderer {
         let (ctx, pipeline, shader) = self.built(&pipeline_key);
         let caps = crate::samplers::DeviceCaps::of(ctx);
         let interface = &shader.glsl.interface;
-        let uniforms = uniform_bytes(setup, &interface.uniforms);
-        // Each sampled stage's binding, at its descriptor slot.
-        let bound: Vec<(&SamplerSlot, usize, &StageBinding)> = interface
-            .samplers
+        let uniforms = if uber {
+            crate::uber_state::state_bytes(&key, setup)
+        } else {
+            uniform_bytes(setup, &interface.uniforms)
+        };
+        // Each sampled stage's binding, at its descriptor slot, and how the
+        // exact tier views it (a cube as its six layers).
+        // The ubershader's bound slots are the key's (crate::uber_state), not its interface's.
+        let samplers = if uber { &[][..] } else { &interface.samplers[..] };
+        let mut bound: Vec<(u32, usize, &StageBinding)> = samplers
             .iter()
             .map(|slot| {
                 let stage = slot.stage as usize;
                 let binding = prepared.bindings.get(stage);
                 let binding = binding
                     .unwrap_or_else(|| unreachable!("the key only binds samplers for stages with a texture"));
-                (slot, stage, binding)
+                (slot.binding, stage, binding)
             })
             .collect();
+        if uber {
+            bound = crate::uber_state::bound_bindings(&key, |stage| prepared.bindings.get(stage));
+        }
         let mips: Vec<Vec<&[u8]>> = bound
             .iter()
             .map(|(_, _, b)| crate::samplers::mip_bytes(b))
@@ -391,12 +410,11 @@ impl Renderer {
         let mut textures = Vec::with_capacity(bound.len());
         for (&(slot, stage, binding), mips) in bound.iter().zip(&mips) {
             if exact {
-                let layers = slot.view == SamplerView::CubeLayers;
-                textures.push(crate::samplers::fetched_texture_data(
-                    binding,
-                    slot.binding,
-                    layers,
-                ));
+                let layers = interface
+                    .samplers
+                    .iter()
+                    .any(|s| s.binding == slot && s.view == SamplerView::CubeLayers);
+                textures.push(crate::samplers::fetched_texture_data(binding, slot, layers));
                 continue;
             }
             let sampler_error = |error: crate::samplers::SamplerError| {
@@ -405,9 +423,12 @@ impl Renderer {
                 RenderError::Sampler { file, error }
             };
             textures.push(
-                crate::samplers::texture_data(stage, binding, slot.binding, mips, caps)
-                    .map_err(sampler_error)?,
+                crate::samplers::texture_data(stage, binding, slot, mips, caps).map_err(sampler_error)?,
             );
+        }
+        if uber {
+            let used: Vec<u32> = bound.iter().map(|b| b.0).collect();
+            textures.extend(crate::uber_state::dummy_textures(&interface.samplers, &used));
         }
         // What the target holds before the draw, in its own terms: levels
         // for an exact-tier draw, RGBA8 otherwise.

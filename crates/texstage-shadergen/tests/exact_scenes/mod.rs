@@ -99,6 +99,7 @@ fn exact_passes(path: &Path, card: &Profile) -> Vec<ExactPass> {
                 &kinds,
                 &texstage_shadergen::Options {
                     tier: TierKind::Exact.on(card),
+                    ..Default::default()
                 },
             )
             .unwrap_or_else(|e| panic!("{}: {e}", path.display()))

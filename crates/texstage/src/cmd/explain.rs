@@ -64,7 +64,10 @@ fn explain_setup(
         eprintln!("{w}");
     }
     let cannot = || format!("{}: cannot generate a shader", file.display());
-    let options = texstage_shadergen::Options { tier };
+    let options = texstage_shadergen::Options {
+        tier,
+        ..Default::default()
+    };
     // The exact tier draws with texgen done on the host into the target's
     // levels (texstage::exact): explain the shader it draws with.
     let exact = matches!(tier, texstage_shadergen::Tier::Exact(_));

@@ -18,6 +18,7 @@ pub(crate) struct RenderRequest<'a> {
     pub channels: PngChannels,
     pub profile: Option<&'a texstage_model::profile::Profile>,
     pub tier: texstage_shadergen::TierKind,
+    pub shaders: texstage_shadergen::ShaderKind,
 }
 
 pub(crate) fn render(scene_path: &Path, request: &RenderRequest<'_>, device: &DeviceArgs) -> Result<()> {
@@ -29,6 +30,7 @@ pub(crate) fn render(scene_path: &Path, request: &RenderRequest<'_>, device: &De
         channels,
         profile,
         tier,
+        shaders,
     } = *request;
     // Before any work: a PNG name, not a folder, not an existing file
     // without --force (checked again, atomically, when the file is written).
@@ -45,7 +47,10 @@ pub(crate) fn render(scene_path: &Path, request: &RenderRequest<'_>, device: &De
         }
         scene.size = size;
     }
-    let mut renderer = device.renderer()?;
+    let mut renderer = device.renderer_with(texstage_shadergen::Options {
+        kind: shaders,
+        ..Default::default()
+    })?;
     // One prepare for the draw and the warnings of every pass; on a card,
     // the technique it runs, its passes and its adapted textures.
     let (scene, passes, card_lines) = crate::cmd::prepare_at(scene, profile, tier)?;
@@ -93,12 +98,13 @@ pub(crate) fn render(scene_path: &Path, request: &RenderRequest<'_>, device: &De
         format!("draw {first:.2} ms")
     };
     say!(
-        "{} -> {} ({}x{}, {} on {}, compile {:.1} ms, pipeline {:.1} ms, {timing})",
+        "{} -> {} ({}x{}, {} {} on {}, compile {:.1} ms, pipeline {:.1} ms, {timing})",
         scene_path.display(),
         output.display(),
         out.width,
         out.height,
         out.key.tier,
+        shaders.name(),
         renderer.device_info().name,
         out.compile_ms,
         out.pipeline_ms,

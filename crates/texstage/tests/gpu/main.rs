@@ -31,5 +31,7 @@ mod texcoords;
 mod texgen;
 mod textured;
 mod tiers;
+mod uber;
+mod uber_random;
 mod unbound;
 mod vertices;
