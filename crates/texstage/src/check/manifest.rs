@@ -18,7 +18,7 @@
 use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
-use texstage_shadergen::TierKind;
+use texstage_shadergen::{ShaderKind, TierKind};
 
 use super::metric::Metric;
 
@@ -32,8 +32,8 @@ pub struct CheckEntry {
     pub profile: Option<String>,
     /// The precision tier.
     pub tier: TierKind,
-    /// The shader kind's name (`specialised`).
-    pub shaders: String,
+    /// The shader kind (docs/shaders.md).
+    pub shaders: ShaderKind,
     /// Width and height.
     pub size: [u32; 2],
     /// How the render is compared with its golden.
@@ -53,7 +53,7 @@ impl CheckEntry {
             "{stem}/{}-{}-{}-{}x{}",
             self.profile.as_deref().unwrap_or("none"),
             self.tier.name(),
-            self.shaders,
+            self.shaders.name(),
             self.size[0],
             self.size[1]
         )
@@ -113,9 +113,6 @@ struct RawGroup {
     metric: Option<Metric>,
 }
 
-/// The shader kinds this build draws.
-pub const SHADER_KINDS: &[&str] = &["specialised"];
-
 /// A parsed manifest: its entries in order.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Manifest {
@@ -169,27 +166,30 @@ impl Manifest {
             }
             let profiles = profiles(group.profiles.as_deref()).map_err(&value)?;
             let tiers = tiers(group.tiers.as_deref()).map_err(&value)?;
-            let kinds = group
+            let names = group
                 .shaders
                 .clone()
                 .unwrap_or_else(|| vec!["specialised".into()]);
-            for k in &kinds {
-                if !SHADER_KINDS.contains(&k.as_str()) {
-                    return Err(value(format!(
-                        "shaders \"{k}\" is not a shader kind of this build: use one of {}",
-                        SHADER_KINDS.join(", ")
-                    )));
-                }
+            let mut kinds = Vec::new();
+            for k in &names {
+                let kind = ShaderKind::from_name(k).ok_or_else(|| {
+                    let known: Vec<&str> = ShaderKind::ALL.iter().map(|k| k.name()).collect();
+                    value(format!(
+                        "shaders \"{k}\" is not a shader kind: use one of {}",
+                        known.join(", ")
+                    ))
+                })?;
+                kinds.push(kind);
             }
             for scene in &scenes {
                 for profile in &profiles {
                     for &tier in &tiers {
-                        for k in &kinds {
+                        for &k in &kinds {
                             entries.push(CheckEntry {
                                 scene: scene.clone(),
                                 profile: profile.clone(),
                                 tier,
-                                shaders: k.clone(),
+                                shaders: k,
                                 size,
                                 metric: group.metric.unwrap_or_else(|| Metric::for_tier(tier)),
                             });

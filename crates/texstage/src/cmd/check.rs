@@ -75,15 +75,27 @@ pub(crate) fn check(request: &CheckRequest<'_>, device: &DeviceArgs) -> Result<(
             );
         }
     }
-    let mut renderer = device.renderer()?;
-    let info = renderer.device_info().clone();
+    // One renderer per shader kind the manifest uses, made when first needed.
+    let mut renderers: Vec<(texstage_shadergen::ShaderKind, texstage::Renderer)> = Vec::new();
+    let info = {
+        let kind = entries[0].shaders;
+        renderers.push((kind, renderer_for(device, kind)?));
+        renderers[0].1.device_info().clone()
+    };
     let device_line = format!("{} ({} {})", info.name, info.driver_name, info.driver_info);
     let bar = texstage::sheet::progress(entries.len() as u64);
     let mut rows = Vec::with_capacity(entries.len());
     for entry in &entries {
         bar.set_message(entry.name());
         let t = Instant::now();
-        let mut row = run_entry(entry, &golden_dir, request, &mut renderer, &info);
+        let i = match renderers.iter().position(|(k, _)| *k == entry.shaders) {
+            Some(i) => i,
+            None => {
+                renderers.push((entry.shaders, renderer_for(device, entry.shaders)?));
+                renderers.len() - 1
+            }
+        };
+        let mut row = run_entry(entry, &golden_dir, request, &mut renderers[i].1, &info);
         row.ms = t.elapsed().as_secs_f64() * 1e3;
         rows.push(row);
         bar.inc(1);
@@ -125,6 +137,13 @@ pub(crate) fn check(request: &CheckRequest<'_>, device: &DeviceArgs) -> Result<(
     Ok(())
 }
 
+fn renderer_for(device: &DeviceArgs, kind: texstage_shadergen::ShaderKind) -> Result<texstage::Renderer> {
+    device.renderer_with(texstage_shadergen::Options {
+        kind,
+        ..Default::default()
+    })
+}
+
 fn write_file(path: &Path, text: &str) -> Result<()> {
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir)
@@ -140,7 +159,7 @@ fn row(entry: &CheckEntry, status: Status, message: String) -> CheckRow {
         scene: entry.scene.display().to_string(),
         profile: entry.profile.clone().unwrap_or_else(|| "none".into()),
         tier: entry.tier.name().into(),
-        shaders: entry.shaders.clone(),
+        shaders: entry.shaders.name().into(),
         metric: entry.metric.describe(),
         status,
         message,
