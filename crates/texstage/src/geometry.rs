@@ -13,9 +13,11 @@
 //! B = −y (along v) and N = +z: the lecture's tangent space (§3), where an
 //! unperturbed normal-map texel reads (0, 0, 1).
 
-use glam::{Mat4, Vec3, Vec4};
+use glam::{Mat4, Vec2, Vec3, Vec4};
 use texstage_model::scene::{Geometry, LightSpace, Scene, Shape};
 use texstage_model::HostVertex;
+
+use crate::mesh::{Frame, Mesh};
 
 /// The tangent frame of the quad (see the module notes).
 pub const TANGENT: Vec3 = Vec3::X;
@@ -25,14 +27,21 @@ pub const BITANGENT: Vec3 = Vec3::NEG_Y;
 pub const NORMAL: Vec3 = Vec3::Z;
 
 /// The unit vector from `world` towards the scene's light, in the tangent
-/// space of `g` (the geometry drawn: the scene's, or a pass's own).
+/// space of `g` (the geometry drawn: the scene's, or a pass's own) at its
+/// quad frame (see [`quad_frame`]).
 ///
 /// A light exactly at the point (zero-length vector) gives (0, 0, 1): the
 /// light straight overhead, which is also what the limit gives for emboss
 /// (du = dv = 0, the lecture's "under the light" shortcoming).
 pub fn tangent_light(scene: &Scene, g: &Geometry, world: Vec3) -> Vec3 {
+    tangent_light_in(scene, &quad_frame(g), world)
+}
+
+/// [`tangent_light`] in the world-space tangent frame `frame` (a mesh
+/// vertex's, [`crate::mesh::tangent_frames`]).
+pub fn tangent_light_in(scene: &Scene, frame: &Frame, world: Vec3) -> Vec3 {
     // The tangent frame is a rotation, so normalising after it is the same.
-    let l = tangent_light_unnormalized(scene, g, world).normalize_or_zero();
+    let l = tangent_light_unnormalized_in(scene, frame, world).normalize_or_zero();
     if l == Vec3::ZERO {
         return Vec3::Z;
     }
@@ -43,19 +52,34 @@ pub fn tangent_light(scene: &Scene, g: &Geometry, world: Vec3) -> Vec3 {
 /// normalised (L − V for a point light, the direction for a directional
 /// one): what a normalisation cube map is addressed with.
 pub fn tangent_light_unnormalized(scene: &Scene, g: &Geometry, world: Vec3) -> Vec3 {
-    let frame = model_rotation(g);
+    tangent_light_unnormalized_in(scene, &quad_frame(g), world)
+}
+
+/// [`tangent_light_unnormalized`] in the world-space tangent frame `frame`.
+pub fn tangent_light_unnormalized_in(scene: &Scene, frame: &Frame, world: Vec3) -> Vec3 {
     let l = match (scene.light.position, scene.light.direction) {
         (Some(p), _) => Vec3::from(p) - world,
         (None, Some(d)) => Vec3::from(d),
         (None, None) => Vec3::Z,
     };
     match scene.light.space {
-        LightSpace::Tangent => Vec3::new(
-            l.dot(frame * TANGENT),
-            l.dot(frame * BITANGENT),
-            l.dot(frame * NORMAL),
-        ),
+        LightSpace::Tangent => Vec3::new(l.dot(frame.tangent), l.dot(frame.bitangent), l.dot(frame.normal)),
         LightSpace::World => l,
+    }
+}
+
+/// The quad's tangent frame ([`TANGENT`], [`BITANGENT`], [`NORMAL`])
+/// turned by `g`'s rotation: the frame of the tessellated quad at every
+/// vertex (exact; what [`crate::mesh::tangent_frames`] computes from its
+/// texture coordinates, to rounding), and the frame TEXTUREFACTOR's light
+/// is encoded in for every shape.
+pub fn quad_frame(g: &Geometry) -> Frame {
+    let r = model_rotation(g);
+    Frame {
+        tangent: r * TANGENT,
+        bitangent: r * BITANGENT,
+        normal: r * NORMAL,
+        fallback: false,
     }
 }
 
@@ -63,7 +87,7 @@ pub fn tangent_light_unnormalized(scene: &Scene, g: &Geometry, world: Vec3) -> V
 pub fn camera_view(scene: &Scene, shape: Shape) -> Mat4 {
     let flip = Mat4::from_scale(Vec3::new(1.0, 1.0, -1.0));
     let view = match (scene.camera, shape) {
-        (Some(c), Shape::TessellatedQuad | Shape::Triangles | Shape::Strip) => {
+        (Some(c), s) if s != Shape::FullscreenQuad => {
             glam::camera::rh::view::look_at_mat4(c.eye.into(), c.target.into(), c.up.into())
         }
         _ => glam::camera::rh::view::look_at_mat4(Vec3::Z, Vec3::ZERO, Vec3::Y),
@@ -71,7 +95,7 @@ pub fn camera_view(scene: &Scene, shape: Shape) -> Mat4 {
     flip * view
 }
 
-/// The tessellated quad's rotation (x, then y, then z).
+/// The tessellated quad's or mesh's rotation (x, then y, then z).
 pub fn model_rotation(g: &Geometry) -> glam::Mat3 {
     let [x, y, z] = g.rotate_deg.map(f32::to_radians);
     glam::Mat3::from_rotation_z(z) * glam::Mat3::from_rotation_y(y) * glam::Mat3::from_rotation_x(x)
@@ -112,6 +136,9 @@ pub fn build_for(scene: &Scene, g: &Geometry) -> Vec<HostVertex> {
         };
         return texstage_model::assembly::as_triangle_list(&drawn.data, primitive);
     }
+    if let Some(mesh) = crate::mesh::for_geometry(g) {
+        return build_mesh(scene, g, &mesh);
+    }
     let (grid, to_world): (u32, Box<dyn Fn(f32, f32) -> Vec3>) = match g.shape {
         // Clip space directly: x, y in −1..1; the camera does not apply.
         Shape::FullscreenQuad => (1, Box::new(|s, t| Vec3::new(2.0 * s - 1.0, 1.0 - 2.0 * t, 0.0))),
@@ -123,55 +150,23 @@ pub fn build_for(scene: &Scene, g: &Geometry) -> Vec<HostVertex> {
                 Box::new(move |s, t| r * Vec3::new((s - 0.5) * e, (0.5 - t) * e, 0.0)),
             )
         }
-        Shape::Triangles | Shape::Strip => unreachable!("explicit vertices returned above"),
+        // An OBJ shape always carries its mesh once checked.
+        _ => return Vec::new(),
     };
-    let vp = match g.shape {
-        Shape::FullscreenQuad => Mat4::IDENTITY,
-        _ => view_projection(scene),
+    let frame = match g.shape {
+        Shape::FullscreenQuad => Frame {
+            tangent: TANGENT,
+            bitangent: BITANGENT,
+            normal: NORMAL,
+            fallback: false,
+        },
+        _ => quad_frame(g),
     };
-    let diffuse = Vec4::from(g.diffuse.to_unit());
-    let specular = Vec4::from(g.specular.to_unit());
-    let camera = camera_view(scene, g.shape);
-    let normal_world = match g.shape {
-        Shape::FullscreenQuad => NORMAL,
-        Shape::TessellatedQuad => model_rotation(g) * NORMAL,
-        Shape::Triangles | Shape::Strip => unreachable!("explicit vertices returned above"),
-    };
-    let camera_normal = camera.transform_vector3(normal_world).extend(0.0);
+    let drawer = VertexDrawer::new(scene, g);
     let vertex_at = |i: u32, j: u32| -> HostVertex {
         let s = i as f32 / grid as f32;
         let t = j as f32 / grid as f32;
-        let world = to_world(s, t);
-        let mut position = vp * world.extend(1.0);
-        if scene.camera.is_none() || g.shape == Shape::FullscreenQuad {
-            position.z = 0.5;
-        }
-        let uv = Vec4::new(s * g.uv_scale[0], t * g.uv_scale[1], 0.0, 1.0);
-        let light = tangent_light(scene, g, world);
-        let mut texcoords = [uv; 8];
-        if let Some(e) = g.emboss {
-            texcoords[e.set as usize] = uv + Vec4::new(light.x * e.scale, light.y * e.scale, 0.0, 0.0);
-        }
-        if let Some(set) = g.light_in_texcoord {
-            let l = tangent_light_unnormalized(scene, g, world);
-            texcoords[usize::from(set & 7)] = l.extend(1.0);
-        }
-        for (tc, &size) in texcoords.iter_mut().zip(&g.texcoord_sizes.0) {
-            *tc = Vec4::from(texstage_model::texcoord::complete(size, tc.to_array()));
-        }
-        let diffuse = if g.light_in_diffuse {
-            encode_vector(light)
-        } else {
-            diffuse
-        };
-        HostVertex {
-            position: position.to_array(),
-            diffuse: diffuse.to_array(),
-            specular: specular.to_array(),
-            texcoords: texcoords.map(|t| t.to_array()),
-            camera_position: camera.transform_point3(world).extend(1.0).to_array(),
-            camera_normal: camera_normal.to_array(),
-        }
+        drawer.vertex(to_world(s, t), Vec2::new(s, t), &frame)
     };
     let mut data = Vec::with_capacity((grid * grid * 6) as usize);
     for j in 0..grid {
@@ -188,6 +183,154 @@ pub fn build_for(scene: &Scene, g: &Geometry) -> Vec<HostVertex> {
         }
     }
     data
+}
+
+/// What every generated vertex of one geometry shares: the transforms,
+/// colours and options that turn a world position, texture coordinate and
+/// tangent frame into a [`HostVertex`].
+struct VertexDrawer<'a> {
+    scene: &'a Scene,
+    g: &'a Geometry,
+    vp: Mat4,
+    camera: Mat4,
+    diffuse: Vec4,
+    specular: Vec4,
+    /// Depth fixed at 0.5 (no camera, or the fullscreen quad).
+    flat_depth: bool,
+}
+
+impl<'a> VertexDrawer<'a> {
+    fn new(scene: &'a Scene, g: &'a Geometry) -> Self {
+        Self {
+            scene,
+            g,
+            vp: match g.shape {
+                Shape::FullscreenQuad => Mat4::IDENTITY,
+                _ => view_projection(scene),
+            },
+            camera: camera_view(scene, g.shape),
+            diffuse: Vec4::from(g.diffuse.to_unit()),
+            specular: Vec4::from(g.specular.to_unit()),
+            flat_depth: scene.camera.is_none() || g.shape == Shape::FullscreenQuad,
+        }
+    }
+
+    /// The vertex at `world` with set-0 coordinates `st` (before
+    /// `uv_scale`) and world-space tangent frame `frame`: the emboss
+    /// offset, light-in-diffuse and light-in-texcoord vectors in that frame.
+    fn vertex(&self, world: Vec3, st: Vec2, frame: &Frame) -> HostVertex {
+        let (scene, g) = (self.scene, self.g);
+        let mut position = self.vp * world.extend(1.0);
+        if self.flat_depth {
+            position.z = 0.5;
+        }
+        let uv = Vec4::new(st.x * g.uv_scale[0], st.y * g.uv_scale[1], 0.0, 1.0);
+        let light = tangent_light_in(scene, frame, world);
+        let mut texcoords = [uv; 8];
+        if let Some(e) = g.emboss {
+            texcoords[e.set as usize] = uv + Vec4::new(light.x * e.scale, light.y * e.scale, 0.0, 0.0);
+        }
+        if let Some(set) = g.light_in_texcoord {
+            let l = tangent_light_unnormalized_in(scene, frame, world);
+            texcoords[usize::from(set & 7)] = l.extend(1.0);
+        }
+        for (tc, &size) in texcoords.iter_mut().zip(&g.texcoord_sizes.0) {
+            *tc = Vec4::from(texstage_model::texcoord::complete(size, tc.to_array()));
+        }
+        let diffuse = if g.light_in_diffuse {
+            encode_vector(light)
+        } else {
+            self.diffuse
+        };
+        HostVertex {
+            position: position.to_array(),
+            diffuse: diffuse.to_array(),
+            specular: self.specular.to_array(),
+            texcoords: texcoords.map(|t| t.to_array()),
+            camera_position: self.camera.transform_point3(world).extend(1.0).to_array(),
+            camera_normal: self.camera.transform_vector3(frame.normal).extend(0.0).to_array(),
+        }
+    }
+}
+
+/// Where the eye is, for culling and ordering a mesh: the camera's eye,
+/// or (no camera: the mesh drawn straight into clip space) a view along
+/// −z from infinitely far.
+enum Eye {
+    At(Vec3),
+    AlongNegZ,
+}
+
+impl Eye {
+    /// The unit-free direction from `p` towards the eye.
+    fn towards(&self, p: Vec3) -> Vec3 {
+        match self {
+            Eye::At(e) => *e - p,
+            Eye::AlongNegZ => Vec3::Z,
+        }
+    }
+
+    /// Larger is farther from the eye.
+    fn distance_key(&self, p: Vec3) -> f32 {
+        match self {
+            Eye::At(e) => (p - *e).length_squared(),
+            Eye::AlongNegZ => -p.z,
+        }
+    }
+}
+
+/// The triangles of `mesh` that face the eye, far to near, turned by
+/// `g`'s rotation, each vertex with its tangent frame.
+///
+/// texstage draws without a depth buffer, so a mesh is back-face culled
+/// (by its geometric face normal, turned to agree with the vertex
+/// normals, whatever the winding) and sorted by the distance of each
+/// triangle's centroid from the eye, farthest first, as a Direct3D
+/// application without a z-buffer would (the painter's algorithm). A
+/// convex mesh (sphere, cube) then has no overlapping triangles; where a
+/// torus seen at an angle overlaps itself, the nearer triangle is drawn
+/// later and covers the farther one.
+pub fn build_mesh(scene: &Scene, g: &Geometry, mesh: &Mesh) -> Vec<HostVertex> {
+    let r = model_rotation(g);
+    let frames = crate::mesh::tangent_frames(mesh, Vec2::from(g.uv_scale));
+    let world: Vec<Vec3> = mesh.positions.iter().map(|&p| r * p).collect();
+    let eye = match scene.camera {
+        Some(c) => Eye::At(Vec3::from(c.eye)),
+        None => Eye::AlongNegZ,
+    };
+    let mut facing: Vec<(f32, [usize; 3])> = mesh
+        .indices
+        .chunks_exact(3)
+        .filter_map(|tri| {
+            let idx = [0, 1, 2].map(|k| tri[k] as usize);
+            let [a, b, c] = idx.map(|i| world[i]);
+            let mut face = (b - a).cross(c - a);
+            let normals: Vec3 = idx.iter().map(|&i| r * mesh.normals[i]).sum();
+            if face.dot(normals) < 0.0 {
+                face = -face;
+            }
+            let centroid = (a + b + c) / 3.0;
+            (face.dot(eye.towards(centroid)) > 0.0).then(|| (eye.distance_key(centroid), idx))
+        })
+        .collect();
+    facing.sort_by(|x, y| y.0.total_cmp(&x.0));
+    let drawer = VertexDrawer::new(scene, g);
+    let vertices: Vec<HostVertex> = (0..mesh.positions.len())
+        .map(|i| {
+            let f = frames[i];
+            let frame = Frame {
+                tangent: r * f.tangent,
+                bitangent: r * f.bitangent,
+                normal: r * f.normal,
+                fallback: f.fallback,
+            };
+            drawer.vertex(world[i], mesh.uvs[i], &frame)
+        })
+        .collect();
+    facing
+        .iter()
+        .flat_map(|(_, idx)| idx.iter().map(|&i| vertices[i]))
+        .collect()
 }
 
 /// The D3DCOLOR encoding of the tangent-space light at the centre of the

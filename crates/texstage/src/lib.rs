@@ -27,6 +27,7 @@ pub mod exact;
 pub mod geometry;
 pub mod host_data;
 pub mod measure;
+pub mod mesh;
 pub mod output;
 pub mod pipeline_state;
 pub mod prepare;

@@ -10,7 +10,7 @@ use std::path::Path;
 
 use toml::Spanned;
 
-use super::geometry::{EmbossOffset, Geometry, MAX_DIVISIONS};
+use super::geometry::{EmbossOffset, Geometry, Shape, MAX_DIVISIONS, MIN_SEGMENTS};
 use super::raw::{RawCamera, RawFallback, RawGeometry, RawLight, RawPass, RawScene, RawTextures};
 use super::value::{ColorValue, HexColor};
 use super::view::{Camera, Light};
@@ -278,10 +278,74 @@ impl<'a> Checker<'a> {
             }
             s => s.as_ref().map(|s| *s.get_ref()),
         };
+        let shape = match (&g.shape, &g.obj) {
+            (None, Some(_)) => Shape::Obj,
+            (Some(s), Some(o)) if *s.get_ref() != Shape::Obj => {
+                return Err(self.at_key(
+                    o.span(),
+                    format!("obj is given but shape is {:?}", s.get_ref()),
+                    "leave shape out (or write shape = \"obj\") to draw the OBJ file",
+                ))
+            }
+            (Some(s), None) if *s.get_ref() == Shape::Obj => {
+                return Err(self.at_value(
+                    s.span(),
+                    "shape = \"obj\" needs obj = \"file.obj\"".into(),
+                    "name the OBJ file, relative to the scene file",
+                ))
+            }
+            (s, _) => s.as_ref().map_or(d.shape, |s| *s.get_ref()),
+        };
+        let segments = match &g.segments {
+            None => d.segments,
+            Some(v) => {
+                let [a, b] = *v.get_ref();
+                if [a, b].iter().any(|n| !(MIN_SEGMENTS..=MAX_DIVISIONS).contains(n)) {
+                    return Err(self.at_value(
+                        v.span(),
+                        format!("segments = [{a}, {b}] is out of range"),
+                        format!("use {MIN_SEGMENTS}..={MAX_DIVISIONS} for each"),
+                    ));
+                }
+                [a, b]
+            }
+        };
+        let radius = self.float("radius", &g.radius, d.radius)?;
+        let tube_radius = self.float("tube_radius", &g.tube_radius, d.tube_radius)?;
+        if let Some(r) = g.radius.as_ref().filter(|_| radius <= 0.0) {
+            return Err(self.at_value(
+                r.span(),
+                format!("radius = {radius} is not positive"),
+                "use a radius > 0",
+            ));
+        }
+        if let Some(span) = g.tube_radius.as_ref().map(Spanned::span).or(g.radius.as_ref().map(Spanned::span)) {
+            if shape == Shape::Torus && !(tube_radius > 0.0 && tube_radius < radius) {
+                return Err(self.at_value(
+                    span,
+                    format!("tube_radius = {tube_radius} with radius = {radius}: the torus would not be a ring"),
+                    "use 0 < tube_radius < radius",
+                ));
+            }
+        }
+        let obj = match &g.obj {
+            None => None,
+            Some(o) => {
+                let base = self.file.parent().unwrap_or(Path::new(""));
+                let mesh = super::obj::load(&base.join(o.get_ref()), o.get_ref()).map_err(|e| {
+                    self.at_value(o.span(), e.to_string(), "give a Wavefront OBJ file with positions (v), texture coordinates (vt) and faces (f)")
+                })?;
+                Some(std::sync::Arc::new(mesh))
+            }
+        };
         let geometry = Geometry {
-            shape: g.shape.as_ref().map_or(d.shape, |s| *s.get_ref()),
+            shape,
             divisions,
             extent: self.float("extent", &g.extent, d.extent)?,
+            segments,
+            radius,
+            tube_radius,
+            obj,
             diffuse: self.colour("diffuse", &g.diffuse, d.diffuse)?,
             specular: self.colour("specular", &g.specular, d.specular)?,
             uv_scale: self.floats("uv_scale", &g.uv_scale, d.uv_scale)?,

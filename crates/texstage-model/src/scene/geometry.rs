@@ -1,6 +1,6 @@
 //! The checked geometry of a scene or a pass (`[geometry]`,
-//! `[passes.geometry]`): the shape drawn, generated-quad options and
-//! explicit vertices. Built by `check` from the raw table.
+//! `[passes.geometry]`): the shape drawn, generated-quad and mesh options,
+//! a loaded OBJ mesh and explicit vertices. Built by `check` from the raw table.
 
 use serde::Deserialize;
 
@@ -15,6 +15,17 @@ pub enum Shape {
     FullscreenQuad,
     /// A square in the z = 0 plane split into `divisions`² quads.
     TessellatedQuad,
+    /// A UV sphere of `radius` about the origin, poles on ±y, split into
+    /// `segments` = [around, pole to pole] quads (the pole rows triangles).
+    Sphere,
+    /// A torus about the y axis: ring `radius`, tube `tube_radius`, split
+    /// into `segments` = [around the ring, around the tube] quads.
+    Torus,
+    /// A cube of edge `extent` about the origin, each face split into
+    /// `divisions`² quads.
+    Cube,
+    /// The triangles of an OBJ file (`obj = "file.obj"`).
+    Obj,
     /// `[[geometry.vertices]]`, every three a triangle (`D3DPT_TRIANGLELIST`).
     Triangles,
     /// `[[geometry.vertices]]` as a triangle strip (`D3DPT_TRIANGLESTRIP`).
@@ -28,9 +39,31 @@ impl Shape {
         match self {
             Shape::Triangles => Some(Primitive::TriangleList),
             Shape::Strip => Some(Primitive::TriangleStrip),
-            Shape::FullscreenQuad | Shape::TessellatedQuad => None,
+            _ => None,
         }
     }
+
+    /// True for the closed meshes (sphere, torus, cube, OBJ), which are
+    /// back-face culled and drawn far to near (there is no depth buffer).
+    pub fn is_mesh(self) -> bool {
+        matches!(self, Shape::Sphere | Shape::Torus | Shape::Cube | Shape::Obj)
+    }
+}
+
+/// The triangles of an OBJ file as loaded (one index per corner), v of
+/// the texture coordinates already flipped to Direct3D's (0 at the top).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct ObjMesh {
+    /// The file, as the scene names it (relative to the scene file).
+    pub path: std::path::PathBuf,
+    /// Vertex positions.
+    pub positions: Vec<[f32; 3]>,
+    /// Unit vertex normals (the file's, or area-weighted face normals when it has none).
+    pub normals: Vec<[f32; 3]>,
+    /// Texture coordinates (u, v), v downwards.
+    pub uvs: Vec<[f32; 2]>,
+    /// Three indices a triangle.
+    pub indices: Vec<u32>,
 }
 
 /// Emboss texture-coordinate offsetting (the lecture's §1).
@@ -42,8 +75,11 @@ pub struct EmbossOffset {
     pub scale: f32,
 }
 
-/// The most quads per side of a tessellated quad.
+/// The most quads per side of a tessellated quad (and per mesh segment count).
 pub const MAX_DIVISIONS: u32 = 512;
+
+/// The fewest segments of a sphere or torus in either direction.
+pub const MIN_SEGMENTS: u32 = 3;
 
 /// What a scene (or a pass) draws: checked, every float finite, explicit
 /// vertices of one Direct3D vertex format ([`crate::vertices::check_vertices`]).
@@ -53,8 +89,17 @@ pub struct Geometry {
     pub shape: Shape,
     /// Quads per side of a tessellated quad (1..=[`MAX_DIVISIONS`]).
     pub divisions: u32,
-    /// Side length of the tessellated quad in world units.
+    /// Side length of the tessellated quad (the cube's edge) in world units.
     pub extent: f32,
+    /// Segments of a sphere ([around, pole to pole]) or torus ([around
+    /// the ring, around the tube]), each [`MIN_SEGMENTS`]..=[`MAX_DIVISIONS`].
+    pub segments: [u32; 2],
+    /// The sphere's radius, the torus's ring radius (> 0).
+    pub radius: f32,
+    /// The torus's tube radius (0 < tube_radius < radius).
+    pub tube_radius: f32,
+    /// The loaded OBJ mesh (`shape = "obj"`).
+    pub obj: Option<std::sync::Arc<ObjMesh>>,
     /// Per-vertex diffuse colour.
     pub diffuse: ColorValue,
     /// Per-vertex specular colour.
@@ -65,8 +110,8 @@ pub struct Geometry {
     pub light_in_diffuse: bool,
     /// Emboss coordinate shifting.
     pub emboss: Option<EmbossOffset>,
-    /// Rotation of the tessellated quad about x, then y, then z, in degrees;
-    /// its tangent frame turns with it.
+    /// Rotation of the tessellated quad or mesh about x, then y, then z, in
+    /// degrees; its tangent frames turn with it.
     pub rotate_deg: [f32; 3],
     /// Components per coordinate set (`D3DFVF_TEXCOORDSIZEn`), sets 0..;
     /// missing components get Direct3D's values ([`crate::texcoord`]).
@@ -85,6 +130,10 @@ impl Default for Geometry {
             shape: Shape::default(),
             divisions: 8,
             extent: 2.0,
+            segments: [32, 16],
+            radius: 1.0,
+            tube_radius: 0.35,
+            obj: None,
             diffuse: ColorValue::Hex(HexColor(0xffff_ffff)),
             specular: ColorValue::Hex(HexColor(0)),
             uv_scale: [1.0, 1.0],

@@ -12,6 +12,7 @@
 
 mod check;
 pub mod geometry;
+pub mod obj;
 mod raw;
 pub mod target;
 pub mod value;
@@ -25,7 +26,7 @@ use std::path::{Path, PathBuf};
 use crate::diag::{Diagnostic, Severity, SourceLocation};
 use crate::scene_texture::TextureSource;
 
-pub use geometry::{EmbossOffset, Geometry, Shape, MAX_DIVISIONS};
+pub use geometry::{EmbossOffset, Geometry, ObjMesh, Shape, MAX_DIVISIONS, MIN_SEGMENTS};
 pub use target::{Api, PixelCentre, TargetFormat};
 pub use value::{ColorValue, HexColor};
 pub use view::{Camera, Light, LightSpace};

@@ -79,6 +79,14 @@ pub(super) struct RawGeometry {
     #[serde(default)]
     pub extent: Option<Spanned<f32>>,
     #[serde(default)]
+    pub segments: Option<Spanned<[u32; 2]>>,
+    #[serde(default)]
+    pub radius: Option<Spanned<f32>>,
+    #[serde(default)]
+    pub tube_radius: Option<Spanned<f32>>,
+    #[serde(default)]
+    pub obj: Option<Spanned<PathBuf>>,
+    #[serde(default)]
     pub diffuse: Option<Spanned<ColorValue>>,
     #[serde(default)]
     pub specular: Option<Spanned<ColorValue>>,

@@ -3,9 +3,13 @@
 //! the covering triangle and interpolates every attribute perspective-
 //! correctly (barycentrics divided by clip w), as Vulkan does.
 //!
-//! Coverage at shared edges follows no fill rule (the first triangle found
-//! wins), so comparisons should skip pixels on triangle edges; interior
-//! pixels are what the tests compare.
+//! Where triangles overlap, the one drawn last wins: Direct3D without a
+//! z-buffer (`D3DRS_ZENABLE` FALSE; MSDN "Depth Buffers (Direct3D 9)"),
+//! and Vulkan's primitive order ("Primitive Order" in the Vulkan spec)
+//! with no depth attachment, which is how texstage draws (meshes come far
+//! to near). Coverage at shared edges follows no fill rule, so
+//! comparisons should skip pixels on triangle edges; interior pixels are
+//! what the tests compare.
 //!
 //! Pixel (x, y) is sampled at (x + 0.5, y + 0.5) in Vulkan's convention
 //! and at (x, y) in Direct3D 9's ([`RasterOptions::centre`]; the GPU gets
@@ -99,7 +103,7 @@ pub fn sample_at_with(
     py: u32,
     options: RasterOptions,
 ) -> Option<Sample> {
-    vertices.chunks_exact(3).find_map(|tri| {
+    vertices.chunks_exact(3).rev().find_map(|tri| {
         let screen = screen_triangle(tri, size)?;
         sample_triangle(tri, &screen, px, py, options)
     })
@@ -136,9 +140,8 @@ pub fn rasterize_with(
         );
         for y in y0..y1 {
             for x in x0..x1 {
-                let slot = &mut out[(y * size[0] + x) as usize];
-                if slot.is_none() {
-                    *slot = sample_triangle(tri, &screen, x, y, options);
+                if let Some(s) = sample_triangle(tri, &screen, x, y, options) {
+                    out[(y * size[0] + x) as usize] = Some(s);
                 }
             }
         }
