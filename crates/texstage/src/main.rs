@@ -208,6 +208,14 @@ enum Command {
         /// frame, which includes lavapipe's shader JIT, is reported apart).
         #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=10000))]
         frames: u32,
+        /// The animation frame to draw (a `[light] orbit` turns the light
+        /// by its angle this many times).
+        #[arg(long, default_value_t = 0)]
+        frame: u32,
+        /// Draw this many animation frames from --frame on, side by side
+        /// left to right in one PNG (a frame strip).
+        #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=64))]
+        strip: u32,
         #[command(flatten)]
         tier: TierArgs,
         #[command(flatten)]
@@ -366,6 +374,8 @@ fn run(cli: Cli) -> Result<()> {
             force,
             alpha,
             frames,
+            frame,
+            strip,
             tier,
             profile,
             device,
@@ -381,6 +391,7 @@ fn run(cli: Cli) -> Result<()> {
                 size,
                 force,
                 frames,
+                animation: frame..frame.saturating_add(strip),
                 channels,
                 profile: profile.as_ref(),
                 tier: tier.kind(),

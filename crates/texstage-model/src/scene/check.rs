@@ -463,11 +463,33 @@ impl<'a> Checker<'a> {
                 "keep one of them",
             ));
         }
+        let orbit = match &l.orbit {
+            None => None,
+            Some(o) => {
+                let o = o.get_ref();
+                self.finite("axis", o.axis.span(), o.axis.get_ref())?;
+                let degrees_per_frame = self.float("degrees_per_frame", &Some(o.degrees_per_frame.clone()), 0.0)?;
+                let [x, y, z] = *o.axis.get_ref();
+                let len = (x * x + y * y + z * z).sqrt();
+                if !(len > 1e-6 && len.is_finite()) {
+                    return Err(self.at_value(
+                        o.axis.span(),
+                        format!("orbit axis [{x}, {y}, {z}] has no direction"),
+                        "give a non-zero axis, e.g. [0, 0, 1]",
+                    ));
+                }
+                Some(super::view::Orbit {
+                    axis: [x / len, y / len, z / len],
+                    degrees_per_frame,
+                })
+            }
+        };
         Ok(Light {
             position: position.transpose()?,
             direction: direction.transpose()?,
             tfactor: l.tfactor,
             space: l.space,
+            orbit,
         })
     }
 

@@ -29,7 +29,7 @@ use crate::scene_texture::TextureSource;
 pub use geometry::{EmbossOffset, Geometry, ObjMesh, Shape, MAX_DIVISIONS, MIN_SEGMENTS};
 pub use target::{Api, PixelCentre, TargetFormat};
 pub use value::{ColorValue, HexColor};
-pub use view::{Camera, Light, LightSpace};
+pub use view::{Camera, Light, LightSpace, Orbit};
 
 /// A further pass (`[[passes]]`), checked: drawn after the scene's own
 /// setup into the same framebuffer, blended by its own render state, with
@@ -287,6 +287,22 @@ impl Scene {
             ..self.clone()
         });
         std::iter::once(own).chain(rest).collect()
+    }
+
+    /// The scene at animation frame `frame`: its light, and each
+    /// fallback's own, turned by their `orbit` ([`Light::at_frame`]).
+    pub fn at_frame(&self, frame: u32) -> Scene {
+        let mut scene = self.clone();
+        scene.light = self.light.at_frame(frame);
+        for f in &mut scene.fallbacks {
+            f.light = f.light.map(|l| l.at_frame(frame));
+        }
+        scene
+    }
+
+    /// True when some light of the scene moves from frame to frame.
+    pub fn is_animated(&self) -> bool {
+        self.light.orbit.is_some() || self.fallbacks.iter().any(|f| f.light.is_some_and(|l| l.orbit.is_some()))
     }
 
     /// The setup file, resolved against the scene's directory.

@@ -139,6 +139,16 @@ pub(super) struct RawLight {
     pub tfactor: bool,
     #[serde(default)]
     pub space: LightSpace,
+    #[serde(default)]
+    pub orbit: Option<Spanned<RawOrbit>>,
+}
+
+/// `orbit = { axis, degrees_per_frame }`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawOrbit {
+    pub axis: Spanned<[f32; 3]>,
+    pub degrees_per_frame: Spanned<f32>,
 }
 
 /// One `[[passes]]` entry.

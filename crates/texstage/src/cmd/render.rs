@@ -1,4 +1,7 @@
-//! `texstage render`: a scene to a PNG, never overwriting without `--force`.
+//! `texstage render`: a scene to a PNG, never overwriting without `--force`;
+//! with `--frame K` the scene's animation frame K (its `[light] orbit`
+//! turned K times), with `--strip N` frames K..K+N side by side in one PNG,
+//! each drawn through the same renderer as a single frame.
 
 use std::path::Path;
 
@@ -9,12 +12,16 @@ use crate::DeviceArgs;
 use texstage::output::{check_png_output, write_png, Replace};
 use texstage::textures::PngChannels;
 
+/// The widest frame strip `--strip` writes (pixels).
+const MAX_STRIP_WIDTH: u32 = 16384;
+
 /// What `render` was asked for besides the scene and the device.
 pub(crate) struct RenderRequest<'a> {
     pub output: &'a Path,
     pub size: Option<[u32; 2]>,
     pub force: bool,
     pub frames: u32,
+    pub animation: std::ops::Range<u32>,
     pub channels: PngChannels,
     pub profile: Option<&'a texstage_model::profile::Profile>,
     pub tier: texstage_shadergen::TierKind,
@@ -26,6 +33,7 @@ pub(crate) fn render(scene_path: &Path, request: &RenderRequest<'_>, device: &De
         size,
         force,
         frames,
+        ref animation,
         channels,
         profile,
         tier,
@@ -45,34 +53,26 @@ pub(crate) fn render(scene_path: &Path, request: &RenderRequest<'_>, device: &De
         }
         scene.size = size;
     }
+    let strip_width = u64::from(scene.size[0]) * u64::from(animation.end - animation.start);
+    if strip_width > u64::from(MAX_STRIP_WIDTH) {
+        bail!("--strip of {} frames {} wide is {strip_width} pixels wide: at most {MAX_STRIP_WIDTH}; draw fewer or smaller frames", animation.end - animation.start, scene.size[0]);
+    }
     let mut renderer = device.renderer()?;
-    // One prepare for the draw and the warnings of every pass; on a card,
-    // the technique it runs, its passes and its adapted textures.
-    let (scene, passes, card_lines) = crate::cmd::prepare_at(scene, profile, tier)?;
-    for line in &card_lines {
-        say!("{line}");
+    let mut strip: Vec<texstage::render::Rendered> = Vec::new();
+    for k in animation.clone() {
+        let out = render_frame(&mut renderer, scene.at_frame(k), profile, tier, frames, k == animation.start)?;
+        strip.push(out);
     }
-    let out = renderer.render_passes(&scene, &passes, frames)?;
-    for w in renderer.take_cache_warnings() {
-        eprintln!("warning: {w}");
-    }
-    for e in renderer.take_cache_events() {
-        if matches!(e, texstage::cache::CacheEvent::Rejected { .. }) {
-            eprintln!("warning: {e}");
-        }
-    }
-    // A setup file two passes share warns once.
-    let mut warned = std::collections::HashSet::new();
-    for w in passes.iter().flat_map(|p| &p.setup.warnings) {
-        if warned.insert(w.to_string()) {
-            eprintln!("{w}");
-        }
-    }
+    let Some(out) = strip.first() else {
+        bail!("--strip draws at least one frame");
+    };
+    let (width, height) = (out.width, out.height);
+    let rgba8 = side_by_side(&strip);
     write_png(
         output,
-        out.width,
-        out.height,
-        &out.rgba8,
+        width * strip.len() as u32,
+        height,
+        &rgba8,
         channels,
         Replace::from_force(force),
     )?;
@@ -80,6 +80,7 @@ pub(crate) fn render(scene_path: &Path, request: &RenderRequest<'_>, device: &De
     for m in &messages {
         eprintln!("validation: {m}");
     }
+    let out = &strip[0];
     let first = out.frame_ms.first().copied().unwrap_or(0.0);
     let timing = if out.frame_ms.len() > 1 {
         let mut rest = out.frame_ms[1..].to_vec();
@@ -96,8 +97,8 @@ pub(crate) fn render(scene_path: &Path, request: &RenderRequest<'_>, device: &De
         "{} -> {} ({}x{}, {} on {}, compile {:.1} ms, pipeline {:.1} ms, {timing})",
         scene_path.display(),
         output.display(),
-        out.width,
-        out.height,
+        width * strip.len() as u32,
+        height,
         out.key.tier,
         renderer.device_info().name,
         out.compile_ms,
@@ -107,4 +108,54 @@ pub(crate) fn render(scene_path: &Path, request: &RenderRequest<'_>, device: &De
         bail!("the Vulkan validation layer reported errors (above)");
     }
     Ok(())
+}
+
+/// One animation frame: prepared (warnings and card lines printed with
+/// the first) and drawn `frames` times.
+fn render_frame(
+    renderer: &mut texstage::Renderer,
+    scene: Scene,
+    profile: Option<&texstage_model::profile::Profile>,
+    tier: texstage_shadergen::TierKind,
+    frames: u32,
+    first: bool,
+) -> Result<texstage::render::Rendered> {
+    // One prepare for the draw and the warnings of every pass; on a card,
+    // the technique it runs, its passes and its adapted textures.
+    let (scene, passes, card_lines) = crate::cmd::prepare_at(scene, profile, tier)?;
+    for line in &card_lines {
+        if first {
+            say!("{line}");
+        }
+    }
+    let out = renderer.render_passes(&scene, &passes, frames)?;
+    for w in renderer.take_cache_warnings() {
+        eprintln!("warning: {w}");
+    }
+    for e in renderer.take_cache_events() {
+        if matches!(e, texstage::cache::CacheEvent::Rejected { .. }) {
+            eprintln!("warning: {e}");
+        }
+    }
+    // A setup file two passes share warns once.
+    let mut warned = std::collections::HashSet::new();
+    for w in passes.iter().flat_map(|p| &p.setup.warnings) {
+        if first && warned.insert(w.to_string()) {
+            eprintln!("{w}");
+        }
+    }
+    Ok(out)
+}
+
+/// The frames' pixels side by side, left to right (all the same size).
+fn side_by_side(frames: &[texstage::render::Rendered]) -> Vec<u8> {
+    let mut rgba8 = Vec::with_capacity(frames.iter().map(|f| f.rgba8.len()).sum());
+    let Some(first) = frames.first() else { return rgba8 };
+    let row = first.width as usize * 4;
+    for y in 0..first.height as usize {
+        for f in frames {
+            rgba8.extend_from_slice(&f.rgba8[y * row..(y + 1) * row]);
+        }
+    }
+    rgba8
 }
