@@ -20,6 +20,8 @@ pub mod view;
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests_mesh;
 
 use std::path::{Path, PathBuf};
 
