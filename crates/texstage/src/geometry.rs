@@ -381,6 +381,48 @@ mod tests {
         assert!((tc1[0] - tc0[0] - 0.01).abs() < 1e-6 && (tc1[1] - tc0[1]).abs() < 1e-6);
     }
     #[test]
+    fn a_sphere_is_culled_to_its_near_half_and_drawn_far_to_near() {
+        let s = scene("setup = \"a.tss\"\n[geometry]\nshape = \"sphere\"\nsegments = [16, 8]\n[camera]\neye = [0.0, 0.0, 4.0]\n");
+        let data = build(&s);
+        let all = 16 * 8 * 2 - 2 * 16;
+        let drawn = data.len() / 3;
+        // The eye is 4 radii away, so it sees the cap within acos(1/4) =
+        // 75.5° of its direction: (1 − 1/4)/2 = 37.5 % of the surface
+        // (72 of 224 triangles at this coarse tessellation, 32 %); never
+        // half of it, never all.
+        assert!(drawn * 4 > all && drawn * 2 < all, "{drawn} of {all}");
+        let depth = |t: &[HostVertex]| -t.iter().map(|v| v.camera_position[2]).sum::<f32>();
+        let order: Vec<f32> = data.chunks_exact(3).map(depth).collect();
+        // Direct3D camera z grows away from the eye: far (large z) first.
+        assert!(order.windows(2).all(|w| w[0] <= w[1] + 1e-4), "not far to near");
+        assert!(data.iter().all(|v| v.camera_position[2] < 4.0 + 1e-4));
+    }
+
+    #[test]
+    fn mesh_vectors_are_in_each_vertex_frame() {
+        // A directional light along +x, the sphere's light-in-diffuse: at
+        // the vertex facing +x (u = 3/4, v = 1/2), the light is straight
+        // overhead, (0, 0, 1); at the vertex facing +z (u = 1/2) it runs
+        // along +u, (1, 0, 0).
+        let s = scene("setup = \"a.tss\"\n[light]\ndirection = [1.0, 0.0, 0.0]\n[geometry]\nshape = \"sphere\"\nsegments = [16, 8]\nlight_in_diffuse = true\nemboss = { set = 1, scale = 0.5 }\n[camera]\neye = [3.0, 0.0, 3.0]\n");
+        let data = build(&s);
+        let find = |u: f32, v: f32| {
+            data.iter()
+                .find(|h| (h.texcoords[0][0] - u).abs() < 1e-6 && (h.texcoords[0][1] - v).abs() < 1e-6)
+                .unwrap()
+        };
+        let facing_x = find(0.75, 0.5);
+        let d = facing_x.diffuse;
+        assert!((d[0] - 0.5).abs() < 1e-5 && (d[1] - 0.5).abs() < 1e-5 && (d[2] - 1.0).abs() < 1e-5, "{d:?}");
+        let facing_z = find(0.5, 0.5);
+        let d = facing_z.diffuse;
+        assert!((d[0] - 1.0).abs() < 1e-5 && (d[1] - 0.5).abs() < 1e-5 && (d[2] - 0.5).abs() < 1e-5, "{d:?}");
+        // Emboss: shifted along +u by the scale there, not at all overhead.
+        assert!((facing_z.texcoords[1][0] - 1.0).abs() < 1e-5 && (facing_z.texcoords[1][1] - 0.5).abs() < 1e-5);
+        assert!((facing_x.texcoords[1][0] - 0.75).abs() < 1e-5);
+    }
+
+    #[test]
     fn short_sets_get_direct3d_missing_components() {
         let s = scene("setup = \"a.tss\"\n[geometry]\ntexcoord_sizes = [2, 1, 3]\n");
         let data = build(&s);

@@ -254,6 +254,22 @@ mod tests {
     }
 
     #[test]
+    fn the_last_covering_triangle_wins() {
+        // Two full-target triangles, u = 0 then u = 1: the later one is
+        // what a draw without a depth buffer leaves.
+        let mut data = vertex(-1.0, -1.0, 1.0, 0.0);
+        data.extend(vertex(3.0, -1.0, 1.0, 0.0));
+        data.extend(vertex(-1.0, 3.0, 1.0, 0.0));
+        data.extend(vertex(-1.0, -1.0, 1.0, 1.0));
+        data.extend(vertex(3.0, -1.0, 1.0, 1.0));
+        data.extend(vertex(-1.0, 3.0, 1.0, 1.0));
+        let at = sample_at(&data, [8, 8], 3, 3).unwrap();
+        assert_eq!(at.inputs.texcoords[0][0], 1.0);
+        let all = rasterize(&data, [8, 8]);
+        assert!(all.iter().all(|s| s.unwrap().inputs.texcoords[0][0] == 1.0));
+    }
+
+    #[test]
     fn interpolation_is_perspective_correct() {
         // A triangle whose right edge is twice as far away (w = 2): at the
         // screen midpoint u is 1/3, not 1/2.

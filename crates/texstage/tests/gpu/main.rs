@@ -15,6 +15,7 @@ mod dither;
 mod exact;
 mod formats;
 mod harness;
+mod meshes;
 mod passes;
 mod period;
 mod post_cascade;
