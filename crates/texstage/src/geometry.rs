@@ -413,12 +413,20 @@ mod tests {
         };
         let facing_x = find(0.75, 0.5);
         let d = facing_x.diffuse;
-        assert!((d[0] - 0.5).abs() < 1e-5 && (d[1] - 0.5).abs() < 1e-5 && (d[2] - 1.0).abs() < 1e-5, "{d:?}");
+        assert!(
+            (d[0] - 0.5).abs() < 1e-5 && (d[1] - 0.5).abs() < 1e-5 && (d[2] - 1.0).abs() < 1e-5,
+            "{d:?}"
+        );
         let facing_z = find(0.5, 0.5);
         let d = facing_z.diffuse;
-        assert!((d[0] - 1.0).abs() < 1e-5 && (d[1] - 0.5).abs() < 1e-5 && (d[2] - 0.5).abs() < 1e-5, "{d:?}");
+        assert!(
+            (d[0] - 1.0).abs() < 1e-5 && (d[1] - 0.5).abs() < 1e-5 && (d[2] - 0.5).abs() < 1e-5,
+            "{d:?}"
+        );
         // Emboss: shifted along +u by the scale there, not at all overhead.
-        assert!((facing_z.texcoords[1][0] - 1.0).abs() < 1e-5 && (facing_z.texcoords[1][1] - 0.5).abs() < 1e-5);
+        assert!(
+            (facing_z.texcoords[1][0] - 1.0).abs() < 1e-5 && (facing_z.texcoords[1][1] - 0.5).abs() < 1e-5
+        );
         assert!((facing_x.texcoords[1][0] - 0.75).abs() < 1e-5);
     }
 

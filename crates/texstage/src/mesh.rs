@@ -200,7 +200,8 @@ pub fn cube(extent: f32, divisions: u32) -> Mesh {
         for j in 0..=divisions {
             for i in 0..=divisions {
                 let (u, v) = (i as f32 / divisions as f32, j as f32 / divisions as f32);
-                m.positions.push((n * 0.5 + t * (u - 0.5) + b * (v - 0.5)) * extent);
+                m.positions
+                    .push((n * 0.5 + t * (u - 0.5) + b * (v - 0.5)) * extent);
                 m.normals.push(n);
                 m.uvs.push(Vec2::new(u, v));
             }
@@ -251,9 +252,9 @@ fn weld_wrapped_seams(mesh: &Mesh, uv_scale: Vec2, tangents: &mut [Vec3], bitang
     for group in groups.values().filter(|g| g.len() > 1) {
         let t: Vec3 = group.iter().map(|&i| tangents[i]).sum();
         let b: Vec3 = group.iter().map(|&i| bitangents[i]).sum();
-        let agree = group
-            .iter()
-            .all(|&i| tangents[i].dot(tangents[group[0]]) > 0.0 && bitangents[i].dot(bitangents[group[0]]) > 0.0);
+        let agree = group.iter().all(|&i| {
+            tangents[i].dot(tangents[group[0]]) > 0.0 && bitangents[i].dot(bitangents[group[0]]) > 0.0
+        });
         if agree {
             for &i in group {
                 tangents[i] = t;

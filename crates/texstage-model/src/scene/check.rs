@@ -319,11 +319,18 @@ impl<'a> Checker<'a> {
                 "use a radius > 0",
             ));
         }
-        if let Some(span) = g.tube_radius.as_ref().map(Spanned::span).or(g.radius.as_ref().map(Spanned::span)) {
+        if let Some(span) = g
+            .tube_radius
+            .as_ref()
+            .map(Spanned::span)
+            .or(g.radius.as_ref().map(Spanned::span))
+        {
             if shape == Shape::Torus && !(tube_radius > 0.0 && tube_radius < radius) {
                 return Err(self.at_value(
                     span,
-                    format!("tube_radius = {tube_radius} with radius = {radius}: the torus would not be a ring"),
+                    format!(
+                        "tube_radius = {tube_radius} with radius = {radius}: the torus would not be a ring"
+                    ),
                     "use 0 < tube_radius < radius",
                 ));
             }
@@ -468,7 +475,8 @@ impl<'a> Checker<'a> {
             Some(o) => {
                 let o = o.get_ref();
                 self.finite("axis", o.axis.span(), o.axis.get_ref())?;
-                let degrees_per_frame = self.float("degrees_per_frame", &Some(o.degrees_per_frame.clone()), 0.0)?;
+                let degrees_per_frame =
+                    self.float("degrees_per_frame", &Some(o.degrees_per_frame.clone()), 0.0)?;
                 let [x, y, z] = *o.axis.get_ref();
                 let len = (x * x + y * y + z * z).sqrt();
                 if !(len > 1e-6 && len.is_finite()) {

@@ -304,7 +304,11 @@ impl Scene {
 
     /// True when some light of the scene moves from frame to frame.
     pub fn is_animated(&self) -> bool {
-        self.light.orbit.is_some() || self.fallbacks.iter().any(|f| f.light.is_some_and(|l| l.orbit.is_some()))
+        self.light.orbit.is_some()
+            || self
+                .fallbacks
+                .iter()
+                .any(|f| f.light.is_some_and(|l| l.orbit.is_some()))
     }
 
     /// The setup file, resolved against the scene's directory.

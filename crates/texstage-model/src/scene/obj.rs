@@ -58,12 +58,13 @@ fn options() -> tobj::LoadOptions {
         triangulate: true,
         ignore_points: true,
         ignore_lines: true,
-        ..Default::default()
     }
 }
 
 fn parse(text: &str) -> tobj::LoadResult {
-    tobj::load_obj_buf(&mut text.as_bytes(), &options(), |_| Err(tobj::LoadError::OpenFileFailed))
+    tobj::load_obj_buf(&mut text.as_bytes(), &options(), |_| {
+        Err(tobj::LoadError::OpenFileFailed)
+    })
 }
 
 /// The 1-based line at which tobj first fails on `text` (which fails whole).
@@ -116,14 +117,22 @@ pub fn load(file: &Path, named: &Path) -> Result<ObjMesh, ObjError> {
             )));
         }
         let base = mesh.positions.len() as u32;
-        mesh.positions.extend(m.positions.chunks_exact(3).map(|p| [p[0], p[1], p[2]]));
-        mesh.uvs.extend(m.texcoords.chunks_exact(2).map(|t| [t[0], 1.0 - t[1]]));
+        mesh.positions
+            .extend(m.positions.chunks_exact(3).map(|p| [p[0], p[1], p[2]]));
+        mesh.uvs
+            .extend(m.texcoords.chunks_exact(2).map(|t| [t[0], 1.0 - t[1]]));
         let normals: Vec<[f32; 3]> = if m.normals.len() / 3 == count {
             m.normals.chunks_exact(3).map(|n| [n[0], n[1], n[2]]).collect()
         } else {
             Vec::new()
         };
-        mesh.normals.extend(normals.iter().copied().chain(std::iter::repeat([0.0; 3])).take(count));
+        mesh.normals.extend(
+            normals
+                .iter()
+                .copied()
+                .chain(std::iter::repeat([0.0; 3]))
+                .take(count),
+        );
         mesh.indices.extend(m.indices.iter().map(|i| i + base));
         if normals.is_empty() {
             let first = base as usize;

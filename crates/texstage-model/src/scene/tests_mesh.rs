@@ -13,21 +13,50 @@ fn parse(text: &str) -> Result<Scene, String> {
 fn mesh_shapes_take_their_parameters_and_defaults() {
     let s = parse("setup = \"a.tss\"\n[geometry]\nshape = \"torus\"\nradius = 2.0\ntube_radius = 0.5\nsegments = [40, 20]\n").unwrap();
     assert_eq!(s.geometry.shape, Shape::Torus);
-    assert_eq!((s.geometry.radius, s.geometry.tube_radius, s.geometry.segments), (2.0, 0.5, [40, 20]));
+    assert_eq!(
+        (s.geometry.radius, s.geometry.tube_radius, s.geometry.segments),
+        (2.0, 0.5, [40, 20])
+    );
     let s = parse("setup = \"a.tss\"\n[geometry]\nshape = \"sphere\"\n").unwrap();
     assert_eq!((s.geometry.radius, s.geometry.segments), (1.0, [32, 16]));
     assert!(s.geometry.shape.is_mesh() && !Shape::TessellatedQuad.is_mesh());
-    assert_eq!(parse("setup = \"a.tss\"\n[geometry]\nshape = \"cube\"\n").unwrap().geometry.shape, Shape::Cube);
+    assert_eq!(
+        parse("setup = \"a.tss\"\n[geometry]\nshape = \"cube\"\n")
+            .unwrap()
+            .geometry
+            .shape,
+        Shape::Cube
+    );
 }
 
 #[test]
 fn bad_mesh_parameters_are_located() {
     for (text, at, needle) in [
-        ("setup = \"a.tss\"\n[geometry]\nshape = \"sphere\"\nsegments = [2, 8]\n", "s.toml:4:12", "out of range"),
-        ("setup = \"a.tss\"\n[geometry]\nshape = \"sphere\"\nradius = -1.0\n", "s.toml:4:10", "not positive"),
-        ("setup = \"a.tss\"\n[geometry]\nshape = \"torus\"\ntube_radius = 1.5\n", "s.toml:4:15", "not be a ring"),
-        ("setup = \"a.tss\"\n[geometry]\nshape = \"obj\"\n", "s.toml:3:9", "needs obj"),
-        ("setup = \"a.tss\"\n[geometry]\nshape = \"cube\"\nobj = \"m.obj\"\n", "s.toml:4:1", "obj is given"),
+        (
+            "setup = \"a.tss\"\n[geometry]\nshape = \"sphere\"\nsegments = [2, 8]\n",
+            "s.toml:4:12",
+            "out of range",
+        ),
+        (
+            "setup = \"a.tss\"\n[geometry]\nshape = \"sphere\"\nradius = -1.0\n",
+            "s.toml:4:10",
+            "not positive",
+        ),
+        (
+            "setup = \"a.tss\"\n[geometry]\nshape = \"torus\"\ntube_radius = 1.5\n",
+            "s.toml:4:15",
+            "not be a ring",
+        ),
+        (
+            "setup = \"a.tss\"\n[geometry]\nshape = \"obj\"\n",
+            "s.toml:3:9",
+            "needs obj",
+        ),
+        (
+            "setup = \"a.tss\"\n[geometry]\nshape = \"cube\"\nobj = \"m.obj\"\n",
+            "s.toml:4:1",
+            "obj is given",
+        ),
     ] {
         let e = parse(text).unwrap_err();
         assert!(e.starts_with(at) && e.contains(needle), "{text}: {e}");
@@ -63,21 +92,38 @@ fn the_shipped_obj_loads() {
     let s = Scene::load(&file).unwrap();
     let m = s.geometry.obj.as_deref().unwrap();
     assert_eq!(m.indices.len() / 3, 32);
-    assert!(m.normals.iter().all(|n| ((n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt() - 1.0).abs() < 1e-5));
+    assert!(m
+        .normals
+        .iter()
+        .all(|n| ((n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt() - 1.0).abs() < 1e-5));
 }
 
 #[test]
 fn bad_obj_files_are_located_errors() {
     let dir = tempfile::tempdir().unwrap();
     let text = "setup = \"a.tss\"\n[geometry]\nobj = \"missing.obj\"\n";
-    let e = Scene::parse(text, &dir.path().join("s.toml")).unwrap_err().to_string();
-    assert!(e.contains("s.toml:3:7") && e.contains("missing.obj: cannot read the OBJ file"), "{e}");
+    let e = Scene::parse(text, &dir.path().join("s.toml"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("s.toml:3:7") && e.contains("missing.obj: cannot read the OBJ file"),
+        "{e}"
+    );
     for (obj, needle) in [
-        ("v 0 0 0\nv 1 0 0\nv 0 x 0\nvt 0 0\nf 1/1 2/1 3/1\n", "m.obj:3: malformed OBJ"),
-        ("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 9/1\n", "m.obj:5: malformed OBJ"),
+        (
+            "v 0 0 0\nv 1 0 0\nv 0 x 0\nvt 0 0\nf 1/1 2/1 3/1\n",
+            "m.obj:3: malformed OBJ",
+        ),
+        (
+            "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 9/1\n",
+            "m.obj:5: malformed OBJ",
+        ),
         ("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "no texture coordinates"),
         ("v 0 0 0\nvt 0 0\n", "no faces"),
-        ("v 0 0 0\nv 0 0 0\nv 0 0 0\nvt 0 0\nf 1/1 2/1 3/1\n", "normal is zero"),
+        (
+            "v 0 0 0\nv 0 0 0\nv 0 0 0\nvt 0 0\nf 1/1 2/1 3/1\n",
+            "normal is zero",
+        ),
     ] {
         let (_dir, r) = with_obj(obj);
         let e = r.unwrap_err();
@@ -93,7 +139,10 @@ fn an_orbiting_light_turns_by_frame() {
     assert_eq!(s.at_frame(0).light.position, Some([1.0, 0.0, 0.0]));
     let p = s.at_frame(1).light.position.unwrap();
     // 90° about +z, counter-clockwise: +x to +y.
-    assert!((p[0]).abs() < 1e-6 && (p[1] - 1.0).abs() < 1e-6 && p[2] == 0.0, "{p:?}");
+    assert!(
+        (p[0]).abs() < 1e-6 && (p[1] - 1.0).abs() < 1e-6 && p[2] == 0.0,
+        "{p:?}"
+    );
     let p = s.at_frame(6).light.position.unwrap();
     assert!((p[0] + 1.0).abs() < 1e-6 && p[1].abs() < 1e-5, "{p:?}");
     assert!(!parse("setup = \"a.tss\"\n").unwrap().is_animated());

@@ -60,7 +60,14 @@ pub(crate) fn render(scene_path: &Path, request: &RenderRequest<'_>, device: &De
     let mut renderer = device.renderer()?;
     let mut strip: Vec<texstage::render::Rendered> = Vec::new();
     for k in animation.clone() {
-        let out = render_frame(&mut renderer, scene.at_frame(k), profile, tier, frames, k == animation.start)?;
+        let out = render_frame(
+            &mut renderer,
+            scene.at_frame(k),
+            profile,
+            tier,
+            frames,
+            k == animation.start,
+        )?;
         strip.push(out);
     }
     let Some(out) = strip.first() else {

@@ -5,7 +5,11 @@ use super::*;
 
 /// Largest angle (degrees) between two directions.
 fn angle_deg(a: Vec3, b: Vec3) -> f32 {
-    a.normalize().dot(b.normalize()).clamp(-1.0, 1.0).acos().to_degrees()
+    a.normalize()
+        .dot(b.normalize())
+        .clamp(-1.0, 1.0)
+        .acos()
+        .to_degrees()
 }
 
 /// Orthonormal to 1e-5 (rounding of f32 normalisation and cross
@@ -19,13 +23,21 @@ fn assert_orthonormal(frames: &[Frame], h: f32) {
         assert!(f.tangent.dot(f.normal).abs() < 1e-5, "vertex {i}: {f:?}");
         assert!(f.bitangent.dot(f.normal).abs() < 1e-5, "vertex {i}: {f:?}");
         let handed = f.tangent.cross(f.bitangent).dot(f.normal);
-        assert!((handed - h).abs() < 1e-5, "vertex {i}: T×B·N = {handed}, want {h}: {f:?}");
+        assert!(
+            (handed - h).abs() < 1e-5,
+            "vertex {i}: T×B·N = {handed}, want {h}: {f:?}"
+        );
     }
 }
 
 /// The worst angle between computed and analytic T and B over the
 /// vertices `keep` selects.
-fn worst(mesh: &Mesh, frames: &[Frame], analytic: impl Fn(Vec2) -> [Vec3; 3], keep: impl Fn(Vec2) -> bool) -> f32 {
+fn worst(
+    mesh: &Mesh,
+    frames: &[Frame],
+    analytic: impl Fn(Vec2) -> [Vec3; 3],
+    keep: impl Fn(Vec2) -> bool,
+) -> f32 {
     let mut worst = 0.0f32;
     for (i, f) in frames.iter().enumerate() {
         let uv = mesh.uvs[i];
@@ -41,7 +53,12 @@ fn worst(mesh: &Mesh, frames: &[Frame], analytic: impl Fn(Vec2) -> [Vec3; 3], ke
 
 #[test]
 fn generated_meshes_have_orthonormal_unmirrored_frames() {
-    for mesh in [sphere(1.0, 32, 16), torus(1.0, 0.35, 48, 24), cube(2.0, 4), sphere(2.0, 3, 3)] {
+    for mesh in [
+        sphere(1.0, 32, 16),
+        torus(1.0, 0.35, 48, 24),
+        cube(2.0, 4),
+        sphere(2.0, 3, 3),
+    ] {
         let frames = tangent_frames(&mesh, Vec2::ONE);
         assert!(frames.iter().all(|f| !f.fallback));
         assert_orthonormal(&frames, -1.0);
@@ -56,9 +73,12 @@ fn sphere_frame_matches_the_analytic_frame_away_from_the_poles() {
         let step = 1.0 / across as f32;
         let near = |v: f32| (v - step).abs() < 1e-6 || (v - (1.0 - step)).abs() < 1e-6;
         let e_near = worst(&mesh, &frames, |uv| sphere_frame(uv.x, uv.y), |uv| near(uv.y));
-        let e_rest = worst(&mesh, &frames, |uv| sphere_frame(uv.x, uv.y), |uv| {
-            uv.y > 0.0 && uv.y < 1.0 && !near(uv.y)
-        });
+        let e_rest = worst(
+            &mesh,
+            &frames,
+            |uv| sphere_frame(uv.x, uv.y),
+            |uv| uv.y > 0.0 && uv.y < 1.0 && !near(uv.y),
+        );
         println!("sphere {around}x{across}: worst frame angle {e_near:.4}° next to the poles, {e_rest:.4}° elsewhere");
         // Measured 1.82° (32×16) and 0.47° (128×64) on the rows next to
         // the poles, where one side's triangles are the pole fans, and
@@ -75,7 +95,9 @@ fn sphere_poles_take_the_limit_of_their_meridian() {
     let (around, across) = (32, 16);
     let mesh = sphere(1.0, around, across);
     let frames = tangent_frames(&mesh, Vec2::ONE);
-    let poles: Vec<usize> = (0..mesh.uvs.len()).filter(|&i| mesh.uvs[i].y == 0.0 || mesh.uvs[i].y == 1.0).collect();
+    let poles: Vec<usize> = (0..mesh.uvs.len())
+        .filter(|&i| mesh.uvs[i].y == 0.0 || mesh.uvs[i].y == 1.0)
+        .collect();
     assert_eq!(poles.len(), 2 * around as usize);
     let mut e = 0.0f32;
     for &i in &poles {
@@ -84,7 +106,9 @@ fn sphere_poles_take_the_limit_of_their_meridian() {
         // (The analytic T and B at v = 0 or 1 are that limit.)
         let [t, b, _] = sphere_frame(uv.x, uv.y);
         assert!(!frames[i].fallback);
-        e = e.max(angle_deg(frames[i].tangent, t)).max(angle_deg(frames[i].bitangent, b));
+        e = e
+            .max(angle_deg(frames[i].tangent, t))
+            .max(angle_deg(frames[i].bitangent, b));
     }
     // Measured 0.020°: the pole triangle is symmetric about the meridian
     // through its pole vertex, so T is the analytic one to float rounding
@@ -143,7 +167,10 @@ fn mirrored_coordinates_flip_the_handedness_and_keep_b_along_v() {
     let per_face = mesh.positions.len() / 6;
     for (i, f) in frames.iter().enumerate() {
         let [_, t, b] = CUBE_FACES[i / per_face];
-        assert!(angle_deg(f.tangent, -t) < 1e-3 && angle_deg(f.bitangent, b) < 1e-3, "{f:?}");
+        assert!(
+            angle_deg(f.tangent, -t) < 1e-3 && angle_deg(f.bitangent, b) < 1e-3,
+            "{f:?}"
+        );
     }
 }
 

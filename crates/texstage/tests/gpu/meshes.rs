@@ -15,7 +15,9 @@ use crate::harness::{with_renderer, ROUNDING};
 
 /// A scene written as if it lay in `scenes/` (its setup and textures resolve there).
 fn scene(name: &str, text: &str) -> Scene {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes").join(name);
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../scenes")
+        .join(name);
     Scene::parse(text, &path).unwrap_or_else(|e| panic!("{e}"))
 }
 
@@ -49,12 +51,23 @@ fn overlapped_pixels(data: &[HostVertex], size: [u32; 2]) -> usize {
     for tri in data.chunks_exact(3) {
         let p = [&tri[0], &tri[1], &tri[2]].map(|v| {
             let [x, y, _, w] = v.position;
-            [(x / w * 0.5 + 0.5) * size[0] as f32, (0.5 - y / w * 0.5) * size[1] as f32]
+            [
+                (x / w * 0.5 + 0.5) * size[0] as f32,
+                (0.5 - y / w * 0.5) * size[1] as f32,
+            ]
         });
-        let edge = |a: [f32; 2], b: [f32; 2], c: [f32; 2]| (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+        let edge = |a: [f32; 2], b: [f32; 2], c: [f32; 2]| {
+            (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+        };
         let area = edge(p[0], p[1], p[2]);
-        let (x0, x1) = (p.iter().map(|q| q[0]).fold(f32::MAX, f32::min), p.iter().map(|q| q[0]).fold(f32::MIN, f32::max));
-        let (y0, y1) = (p.iter().map(|q| q[1]).fold(f32::MAX, f32::min), p.iter().map(|q| q[1]).fold(f32::MIN, f32::max));
+        let (x0, x1) = (
+            p.iter().map(|q| q[0]).fold(f32::MAX, f32::min),
+            p.iter().map(|q| q[0]).fold(f32::MIN, f32::max),
+        );
+        let (y0, y1) = (
+            p.iter().map(|q| q[1]).fold(f32::MAX, f32::min),
+            p.iter().map(|q| q[1]).fold(f32::MIN, f32::max),
+        );
         for y in (y0.max(0.0) as u32)..(y1.ceil().min(size[1] as f32) as u32) {
             for x in (x0.max(0.0) as u32)..(x1.ceil().min(size[0] as f32) as u32) {
                 let c = [x as f32 + 0.5, y as f32 + 0.5];
@@ -86,7 +99,8 @@ fn gpu_meshes_match_the_reference() {
         for (name, scene) in cases() {
             let passes = texstage::render::prepare_passes(&scene).expect("scene prepares");
             let out = r.render_passes(&scene, &passes, 1).expect("scene renders");
-            let cpu = compare_passes_with_reference(&scene, &passes, &out.rgba8).expect("reference evaluates");
+            let cpu =
+                compare_passes_with_reference(&scene, &passes, &out.rgba8).expect("reference evaluates");
             let captured = compare_passes_with_reference_captured(r, &scene, &passes, &out.rgba8)
                 .expect("capture and reference evaluate");
             for (how, e) in [("CPU rasteriser", &cpu), ("captured", &captured)] {
@@ -98,8 +112,17 @@ fn gpu_meshes_match_the_reference() {
                     100.0 * e.share_over_one()
                 );
                 // A fifth of the target at least: the meshes cover about half.
-                assert!(e.compared > 128 * 128 / 5, "{name} ({how}): {} pixels", e.compared);
-                assert!(e.max <= ROUNDING, "{name} ({how}): max {:.2}/255 at {:?}", e.max, e.worst);
+                assert!(
+                    e.compared > 128 * 128 / 5,
+                    "{name} ({how}): {} pixels",
+                    e.compared
+                );
+                assert!(
+                    e.max <= ROUNDING,
+                    "{name} ({how}): max {:.2}/255 at {:?}",
+                    e.max,
+                    e.worst
+                );
                 assert_eq!(e.share_over_one(), 0.0, "{name} ({how})");
             }
         }
