@@ -82,7 +82,7 @@ fn a_colour_key_the_texture_format_cannot_hold_is_located() {
 fn malformed_scene_reports_file_line_col_and_fails() {
     let tmp = scratch("bad-scene");
     let dir = tmp.path().to_path_buf();
-    let scene = write_scene(&dir, "", "[geometry]\nshape = \"sphere\"\n");
+    let scene = write_scene(&dir, "", "[geometry]\nshape = \"teapot\"\n");
     let o = render_to_scratch(&scene, &dir);
     assert_clean_failure(&o);
     assert!(stderr(&o).contains("scene.toml:4:9"), "{}", stderr(&o));
