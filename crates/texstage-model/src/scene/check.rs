@@ -10,7 +10,7 @@ use std::path::Path;
 
 use toml::Spanned;
 
-use super::geometry::{EmbossOffset, Geometry, MAX_DIVISIONS};
+use super::geometry::{EmbossOffset, Geometry, Shape, MAX_DIVISIONS, MIN_SEGMENTS};
 use super::raw::{RawCamera, RawFallback, RawGeometry, RawLight, RawPass, RawScene, RawTextures};
 use super::value::{ColorValue, HexColor};
 use super::view::{Camera, Light};
@@ -278,10 +278,81 @@ impl<'a> Checker<'a> {
             }
             s => s.as_ref().map(|s| *s.get_ref()),
         };
+        let shape = match (&g.shape, &g.obj) {
+            (None, Some(_)) => Shape::Obj,
+            (Some(s), Some(o)) if *s.get_ref() != Shape::Obj => {
+                return Err(self.at_key(
+                    o.span(),
+                    format!("obj is given but shape is {:?}", s.get_ref()),
+                    "leave shape out (or write shape = \"obj\") to draw the OBJ file",
+                ))
+            }
+            (Some(s), None) if *s.get_ref() == Shape::Obj => {
+                return Err(self.at_value(
+                    s.span(),
+                    "shape = \"obj\" needs obj = \"file.obj\"".into(),
+                    "name the OBJ file, relative to the scene file",
+                ))
+            }
+            (s, _) => s.as_ref().map_or(d.shape, |s| *s.get_ref()),
+        };
+        let segments = match &g.segments {
+            None => d.segments,
+            Some(v) => {
+                let [a, b] = *v.get_ref();
+                if [a, b].iter().any(|n| !(MIN_SEGMENTS..=MAX_DIVISIONS).contains(n)) {
+                    return Err(self.at_value(
+                        v.span(),
+                        format!("segments = [{a}, {b}] is out of range"),
+                        format!("use {MIN_SEGMENTS}..={MAX_DIVISIONS} for each"),
+                    ));
+                }
+                [a, b]
+            }
+        };
+        let radius = self.float("radius", &g.radius, d.radius)?;
+        let tube_radius = self.float("tube_radius", &g.tube_radius, d.tube_radius)?;
+        if let Some(r) = g.radius.as_ref().filter(|_| radius <= 0.0) {
+            return Err(self.at_value(
+                r.span(),
+                format!("radius = {radius} is not positive"),
+                "use a radius > 0",
+            ));
+        }
+        if let Some(span) = g
+            .tube_radius
+            .as_ref()
+            .map(Spanned::span)
+            .or(g.radius.as_ref().map(Spanned::span))
+        {
+            if shape == Shape::Torus && !(tube_radius > 0.0 && tube_radius < radius) {
+                return Err(self.at_value(
+                    span,
+                    format!(
+                        "tube_radius = {tube_radius} with radius = {radius}: the torus would not be a ring"
+                    ),
+                    "use 0 < tube_radius < radius",
+                ));
+            }
+        }
+        let obj = match &g.obj {
+            None => None,
+            Some(o) => {
+                let base = self.file.parent().unwrap_or(Path::new(""));
+                let mesh = super::obj::load(&base.join(o.get_ref()), o.get_ref()).map_err(|e| {
+                    self.at_value(o.span(), e.to_string(), "give a Wavefront OBJ file with positions (v), texture coordinates (vt) and faces (f)")
+                })?;
+                Some(std::sync::Arc::new(mesh))
+            }
+        };
         let geometry = Geometry {
-            shape: g.shape.as_ref().map_or(d.shape, |s| *s.get_ref()),
+            shape,
             divisions,
             extent: self.float("extent", &g.extent, d.extent)?,
+            segments,
+            radius,
+            tube_radius,
+            obj,
             diffuse: self.colour("diffuse", &g.diffuse, d.diffuse)?,
             specular: self.colour("specular", &g.specular, d.specular)?,
             uv_scale: self.floats("uv_scale", &g.uv_scale, d.uv_scale)?,
@@ -399,11 +470,34 @@ impl<'a> Checker<'a> {
                 "keep one of them",
             ));
         }
+        let orbit = match &l.orbit {
+            None => None,
+            Some(o) => {
+                let o = o.get_ref();
+                self.finite("axis", o.axis.span(), o.axis.get_ref())?;
+                let degrees_per_frame =
+                    self.float("degrees_per_frame", &Some(o.degrees_per_frame.clone()), 0.0)?;
+                let [x, y, z] = *o.axis.get_ref();
+                let len = (x * x + y * y + z * z).sqrt();
+                if !(len > 1e-6 && len.is_finite()) {
+                    return Err(self.at_value(
+                        o.axis.span(),
+                        format!("orbit axis [{x}, {y}, {z}] has no direction"),
+                        "give a non-zero axis, e.g. [0, 0, 1]",
+                    ));
+                }
+                Some(super::view::Orbit {
+                    axis: [x / len, y / len, z / len],
+                    degrees_per_frame,
+                })
+            }
+        };
         Ok(Light {
             position: position.transpose()?,
             direction: direction.transpose()?,
             tfactor: l.tfactor,
             space: l.space,
+            orbit,
         })
     }
 

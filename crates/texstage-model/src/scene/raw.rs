@@ -79,6 +79,14 @@ pub(super) struct RawGeometry {
     #[serde(default)]
     pub extent: Option<Spanned<f32>>,
     #[serde(default)]
+    pub segments: Option<Spanned<[u32; 2]>>,
+    #[serde(default)]
+    pub radius: Option<Spanned<f32>>,
+    #[serde(default)]
+    pub tube_radius: Option<Spanned<f32>>,
+    #[serde(default)]
+    pub obj: Option<Spanned<PathBuf>>,
+    #[serde(default)]
     pub diffuse: Option<Spanned<ColorValue>>,
     #[serde(default)]
     pub specular: Option<Spanned<ColorValue>>,
@@ -131,6 +139,16 @@ pub(super) struct RawLight {
     pub tfactor: bool,
     #[serde(default)]
     pub space: LightSpace,
+    #[serde(default)]
+    pub orbit: Option<Spanned<RawOrbit>>,
+}
+
+/// `orbit = { axis, degrees_per_frame }`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawOrbit {
+    pub axis: Spanned<[f32; 3]>,
+    pub degrees_per_frame: Spanned<f32>,
 }
 
 /// One `[[passes]]` entry.
