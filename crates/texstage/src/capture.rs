@@ -55,6 +55,63 @@ impl Renderer {
         flat: bool,
     ) -> Result<CapturedInterpolants, RenderError> {
         let layout = CaptureLayout::new(sets).with_flat_colors(flat);
+        let scalars = layout.scalars();
+        let pixels = size[0] as usize * size[1] as usize;
+        let mut planes: Vec<Vec<f32>> = Vec::with_capacity(scalars.len());
+        self.draw_capture_planes(vertices, size, &layout, options, |rgba8| {
+            let plane = rgba8
+                .chunks_exact(4)
+                .map(|p| capture::unpack([p[0], p[1], p[2], p[3]]))
+                .collect::<Vec<f32>>();
+            debug_assert_eq!(plane.len(), pixels);
+            planes.push(plane);
+        })?;
+        let samples = (0..pixels).map(|i| assemble(&scalars, &planes, i)).collect();
+        Ok(CapturedInterpolants {
+            width: size[0],
+            height: size[1],
+            sets: layout.sets,
+            samples,
+        })
+    }
+
+    /// [`Renderer::capture_interpolants`] at pixel (x, y) alone: the same
+    /// draws, of which only that pixel's bytes are kept, so tracing one
+    /// pixel of a large target holds one [`Sample`], not one per pixel.
+    /// `None` when the GPU does not cover the pixel (or it is outside).
+    pub fn capture_interpolants_at(
+        &mut self,
+        vertices: &[HostVertex],
+        size: [u32; 2],
+        sets: impl IntoIterator<Item = u8>,
+        options: DrawOptions<'_>,
+        flat: bool,
+        [x, y]: [u32; 2],
+    ) -> Result<Option<Sample>, RenderError> {
+        if x >= size[0] || y >= size[1] {
+            return Ok(None);
+        }
+        let layout = CaptureLayout::new(sets).with_flat_colors(flat);
+        let scalars = layout.scalars();
+        let at = (y as usize * size[0] as usize + x as usize) * 4;
+        let mut planes: Vec<Vec<f32>> = Vec::with_capacity(scalars.len());
+        self.draw_capture_planes(vertices, size, &layout, options, |rgba8| {
+            let p = rgba8.get(at..at + 4).unwrap_or(&[0; 4]);
+            planes.push(vec![capture::unpack([p[0], p[1], p[2], p[3]])]);
+        })?;
+        Ok(assemble(&scalars, &planes, 0))
+    }
+
+    /// Draws one capture plane per scalar of `layout`, handing each
+    /// readback (RGBA8, rows top first) to `plane` in scalar order.
+    fn draw_capture_planes(
+        &mut self,
+        vertices: &[HostVertex],
+        size: [u32; 2],
+        layout: &CaptureLayout,
+        options: DrawOptions<'_>,
+        mut plane: impl FnMut(&[u8]),
+    ) -> Result<(), RenderError> {
         // Through the shader and pipeline caches: compiled once per layout.
         let key = PipelineKey {
             source: ShaderSource::Capture(layout.clone()),
@@ -68,10 +125,7 @@ impl Renderer {
         })?;
         let (ctx, pipeline, _) = self.built(&key);
         let vertex_data = HostVertex::to_floats(vertices);
-        let scalars = layout.scalars();
-        let pixels = (size[0] * size[1]) as usize;
-        let mut planes: Vec<Vec<f32>> = Vec::with_capacity(scalars.len());
-        for index in 0..scalars.len() {
+        for index in 0..layout.scalars().len() {
             let select = capture::select_bytes(index);
             let out = ctx.draw(
                 pipeline,
@@ -88,21 +142,9 @@ impl Renderer {
                     initial_rgba8: None,
                 },
             )?;
-            let plane = out
-                .rgba8
-                .chunks_exact(4)
-                .map(|p| capture::unpack([p[0], p[1], p[2], p[3]]))
-                .collect::<Vec<f32>>();
-            debug_assert_eq!(plane.len(), pixels);
-            planes.push(plane);
+            plane(&out.rgba8);
         }
-        let samples = (0..pixels).map(|i| assemble(&scalars, &planes, i)).collect();
-        Ok(CapturedInterpolants {
-            width: size[0],
-            height: size[1],
-            sets: layout.sets,
-            samples,
-        })
+        Ok(())
     }
 }
 

@@ -11,9 +11,8 @@
 //! what it does not give.
 
 use texstage_model::scene::Scene;
-use texstage_reference::frame::{Frame, PassInput};
 
-use crate::accuracy::{pass_references, AccuracyError};
+use crate::accuracy::{covered, near_edge, pass_references, walk_bands, AccuracyError};
 use crate::render::PreparedSetup;
 use crate::sheet::Difference;
 
@@ -36,20 +35,18 @@ impl ReferenceImage {
     /// draws it.
     pub fn float_reference(scene: &Scene, passes: &[PreparedSetup]) -> Result<Self, AccuracyError> {
         let refs = pass_references(scene, passes)?;
-        let samples: Vec<_> = refs.iter().map(|r| r.cpu_samples(scene)).collect();
-        let inputs: Vec<PassInput<'_>> = refs.iter().zip(&samples).map(|(r, s)| r.input(s)).collect();
-        let frame = Frame::new(&inputs, scene.clear.to_unit(), scene.format)
-            .with_dither(refs.first().and_then(|r| r.dither()), scene.size[0]);
         let pixels = scene.size[0] as usize * scene.size[1] as usize;
         let mut values = Vec::with_capacity(pixels);
-        for i in 0..pixels {
-            if !frame.covered(i) || frame.near_edge(i) {
+        let band = |n: usize, rows| refs[n].cpu_samples_rows(scene, rows);
+        walk_bands(scene, &refs, band, |frame, i, at| {
+            if !covered(at) || near_edge(at) {
                 values.push(None);
-                continue;
+            } else {
+                let v = frame.walk_samples(i, at)?.value;
+                values.push(Some(v.map(|c| c.clamp(0.0, 1.0))));
             }
-            let v = frame.walk_pixel(i)?.value;
-            values.push(Some(v.map(|c| c.clamp(0.0, 1.0))));
-        }
+            Ok(())
+        })?;
         Ok(Self {
             width: scene.size[0],
             height: scene.size[1],

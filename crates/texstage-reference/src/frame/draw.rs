@@ -17,7 +17,7 @@ use texstage_model::texgen::TexGen;
 use texstage_model::vertices::Primitive;
 use texstage_model::{HostVertex, StageSetup, MAX_STAGES};
 
-use super::raster::{rasterize_with, RasterOptions, Sample};
+use super::raster::{rasterize_rows_with, rasterize_with, sample_at_with, RasterOptions, Sample};
 
 /// The vertices and setup the reference evaluates for `setup` drawn over
 /// `vertices`. Unchanged when no active stage generates.
@@ -92,6 +92,25 @@ impl ReferenceDraw {
     pub fn rasterize(&self, size: [u32; 2], centre: PixelCentre) -> Vec<Option<Sample>> {
         let list = as_triangle_list(&self.vertices, self.primitive);
         rasterize_with(&list, size, self.raster_options(centre))
+    }
+
+    /// The CPU rasteriser's interpolants for the rows `rows` of a `size`
+    /// target only ([`rasterize_rows_with`]).
+    pub fn rasterize_rows(
+        &self,
+        size: [u32; 2],
+        centre: PixelCentre,
+        rows: std::ops::Range<u32>,
+    ) -> Vec<Option<Sample>> {
+        let list = as_triangle_list(&self.vertices, self.primitive);
+        rasterize_rows_with(&list, size, rows, self.raster_options(centre))
+    }
+
+    /// The CPU rasteriser's interpolants at pixel (x, y) of a `size`
+    /// target alone: one pixel's work, whatever the target's size.
+    pub fn sample_at(&self, size: [u32; 2], centre: PixelCentre, x: u32, y: u32) -> Option<Sample> {
+        let list = as_triangle_list(&self.vertices, self.primitive);
+        sample_at_with(&list, size, x, y, self.raster_options(centre))
     }
 }
 

@@ -17,5 +17,7 @@ pub mod raster;
 pub mod walk;
 
 pub use draw::{reference_vertices, ReferenceDraw};
-pub use raster::{rasterize, rasterize_with, sample_at, sample_at_with, RasterOptions, Sample};
+pub use raster::{
+    rasterize, rasterize_rows_with, rasterize_with, sample_at, sample_at_with, RasterOptions, Sample,
+};
 pub use walk::{Frame, PassInput, PassStep, PixelWalk};

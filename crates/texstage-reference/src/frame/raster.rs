@@ -118,7 +118,21 @@ pub fn rasterize_with(
     size: [u32; 2],
     options: RasterOptions,
 ) -> Vec<Option<Sample>> {
-    let mut out = vec![None; size[0] as usize * size[1] as usize];
+    rasterize_rows_with(vertices, size, 0..size[1], options)
+}
+
+/// [`rasterize_with`] for the rows `rows` of a `size` target only
+/// (row-major from row `rows.start`; rows past the target are empty), so a
+/// comparison can walk a large target band by band: a [`Sample`] is about
+/// 430 bytes, 29 GB for every pixel of 8192².
+pub fn rasterize_rows_with(
+    vertices: &[HostVertex],
+    size: [u32; 2],
+    rows: std::ops::Range<u32>,
+    options: RasterOptions,
+) -> Vec<Option<Sample>> {
+    let rows = rows.start.min(size[1])..rows.end.min(size[1]);
+    let mut out = vec![None; size[0] as usize * rows.len()];
     for tri in vertices.chunks_exact(3) {
         let Some(screen) = screen_triangle(tri, size) else {
             continue;
@@ -131,12 +145,12 @@ pub fn rasterize_with(
             clamp(xs.fold(f32::MIN, f32::max).ceil() + 1.0, size[0]),
         );
         let (y0, y1) = (
-            clamp(ys.clone().fold(f32::MAX, f32::min).floor(), size[1]),
-            clamp(ys.fold(f32::MIN, f32::max).ceil() + 1.0, size[1]),
+            clamp(ys.clone().fold(f32::MAX, f32::min).floor(), size[1]).max(rows.start),
+            clamp(ys.fold(f32::MIN, f32::max).ceil() + 1.0, size[1]).min(rows.end),
         );
         for y in y0..y1 {
             for x in x0..x1 {
-                let slot = &mut out[(y * size[0] + x) as usize];
+                let slot = &mut out[(y - rows.start) as usize * size[0] as usize + x as usize];
                 if slot.is_none() {
                     *slot = sample_triangle(tri, &screen, x, y, options);
                 }
@@ -319,6 +333,33 @@ mod tests {
                 assert_eq!(a, b, "pixel ({x}, {y})");
             }
         }
+    }
+
+    #[test]
+    fn bands_of_rows_are_the_rows_of_the_whole_target() {
+        let mut data = vertex(-1.0, -1.0, 1.0, 0.0);
+        data.extend(vertex(1.0, -1.0, 2.0, 1.0));
+        data.extend(vertex(-1.0, 1.0, 1.0, 0.0));
+        let all = rasterize(&data, [16, 12]);
+        let options = RasterOptions::default();
+        for band in [0..5, 5..12, 3..4, 11..40, 12..20] {
+            let rows = rasterize_rows_with(&data, [16, 12], band.clone(), options);
+            let (start, end) = (band.start.min(12) as usize, band.end.min(12) as usize);
+            assert_eq!(rows, all[start * 16..end * 16], "rows {band:?}");
+        }
+    }
+
+    #[test]
+    fn one_pixel_of_a_huge_target_costs_one_pixel() {
+        // 8192² would be 29 GB of samples rasterised whole; one pixel is one sample.
+        let mut data = vertex(-1.0, -1.0, 1.0, 0.0);
+        data.extend(vertex(1.0, -1.0, 2.0, 1.0));
+        data.extend(vertex(-1.0, 1.0, 1.0, 0.0));
+        let s = sample_at(&data, [8192, 8192], 1, 8190).expect("covered");
+        assert!(s.inputs.texcoords[0][0] < 0.01);
+        let band = rasterize_rows_with(&data, [8192, 8192], 8190..8191, RasterOptions::default());
+        assert_eq!(band.len(), 8192);
+        assert_eq!(band[1], Some(s));
     }
 
     #[test]

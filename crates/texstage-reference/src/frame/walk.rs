@@ -184,14 +184,25 @@ impl<'a> Frame<'a> {
 
     /// `pixel` (row-major index) through every pass.
     pub fn walk_pixel(&self, pixel: usize) -> Result<PixelWalk, ReferenceError> {
+        let samples: Vec<Option<Sample>> = self.passes.iter().map(|p| p.samples[pixel]).collect();
+        self.walk_samples(pixel, &samples)
+    }
+
+    /// `pixel` (row-major index, for the dither's position) through every
+    /// pass, pass `n` at `samples[n]` instead of its
+    /// [`PassInput::samples`]: how one pixel, or one band of rows, is
+    /// walked without holding every pixel's interpolants (the passes'
+    /// `samples` may then be empty). A pass without an entry covers nothing.
+    pub fn walk_samples(&self, pixel: usize, samples: &[Option<Sample>]) -> Result<PixelWalk, ReferenceError> {
+        let sample_of = |n: usize| samples.get(n).copied().flatten();
         if self.integer {
-            return self.walk_pixel_levels(pixel);
+            return self.walk_pixel_levels(pixel, sample_of);
         }
         let mut dst = self.cleared;
         let eight_bit = self.format.bits()[0] == 8;
         let mut steps = Vec::with_capacity(self.passes.len());
         for (n, pass) in self.passes.iter().enumerate() {
-            let Some(sample) = pass.samples[pixel] else {
+            let Some(sample) = sample_of(n) else {
                 steps.push(None);
                 continue;
             };
@@ -226,12 +237,16 @@ impl<'a> Frame<'a> {
     /// colour as bytes: an exact pass's colour is k/255, which this
     /// recovers exactly; a float-tier pass in the same frame (no drawing
     /// mixes tiers) is saturated and rounded to nearest.
-    fn walk_pixel_levels(&self, pixel: usize) -> Result<PixelWalk, ReferenceError> {
+    fn walk_pixel_levels(
+        &self,
+        pixel: usize,
+        sample_of: impl Fn(usize) -> Option<Sample>,
+    ) -> Result<PixelWalk, ReferenceError> {
         let byte = |c: f32| (c.clamp(0.0, 1.0) * 255.0).round() as i32;
         let mut levels = framebuffer::clear_levels(self.cleared, self.format);
         let mut steps = Vec::with_capacity(self.passes.len());
         for (n, pass) in self.passes.iter().enumerate() {
-            let Some(sample) = pass.samples[pixel] else {
+            let Some(sample) = sample_of(n) else {
                 steps.push(None);
                 continue;
             };

@@ -352,12 +352,12 @@ fn write_failure_images(
 fn worst_pixel_trace(drawn: &Drawn, [x, y]: [u32; 2], golden: &[u8]) -> Result<String> {
     let scene = &drawn.scene;
     let refs = texstage::accuracy::pass_references(scene, &drawn.passes)?;
-    let cpu: Vec<_> = refs.iter().map(|r| r.cpu_samples(scene)).collect();
-    let inputs: Vec<_> = refs.iter().zip(&cpu).map(|(r, s)| r.input(s)).collect();
-    let pixel = (y * scene.size[0] + x) as usize;
+    let cpu: Vec<_> = refs.iter().map(|r| r.cpu_sample_at(scene, x, y)).collect();
+    let inputs: Vec<_> = refs.iter().map(|r| r.input(&[])).collect();
+    let pixel = y as usize * scene.size[0] as usize + x as usize;
     let walk = Frame::new(&inputs, scene.clear.to_unit(), scene.format)
         .with_dither(refs.first().and_then(|r| r.dither()), scene.size[0])
-        .walk_pixel(pixel)?;
+        .walk_samples(pixel, &cpu)?;
     let i = pixel * 4;
     let mut s = format!(
         "worst pixel ({x}, {y}): render {:?}, golden {:?}\n",

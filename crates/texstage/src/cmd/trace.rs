@@ -34,24 +34,25 @@ pub(crate) fn trace(
     let i = ((y * out.width + x) * 4) as usize;
     let gpu = &out.rgba8[i..i + 4];
     say!("{}: pixel ({x}, {y}), key {}", scene_path.display(), out.key);
-    let pixel = (y * scene.size[0] + x) as usize;
+    let pixel = y as usize * scene.size[0] as usize + x as usize;
     // Each pass as the reference draws it (texgen per vertex on the CPU:
     // the traced setup reads stage n's coordinate from set n when a stage
     // generates), with the CPU rasteriser's and the GPU's own interpolants
-    // (texstage::capture).
+    // (texstage::capture) at this pixel alone: one pixel's work on the
+    // CPU whatever the target's size.
     let refs = texstage::accuracy::pass_references(&scene, &passes)?;
-    let cpu: Vec<_> = refs.iter().map(|r| r.cpu_samples(&scene)).collect();
+    let cpu: Vec<_> = refs.iter().map(|r| r.cpu_sample_at(&scene, x, y)).collect();
     let captured = refs
         .iter()
-        .map(|r| r.captured_samples(&mut renderer, &scene))
+        .map(|r| r.captured_sample_at(&mut renderer, &scene, x, y))
         .collect::<Result<Vec<_>, _>>()?;
     let chosen = if cpu_interpolants { &cpu } else { &captured };
-    let inputs: Vec<_> = refs.iter().zip(chosen).map(|(r, s)| r.input(s)).collect();
+    let inputs: Vec<_> = refs.iter().map(|r| r.input(&[])).collect();
     // The same walk the accuracy comparison makes: blended over what the
     // target holds, stored in its format's bits.
     let walk = Frame::new(&inputs, scene.clear.to_unit(), scene.format)
         .with_dither(refs.first().and_then(|r| r.dither()), scene.size[0])
-        .walk_pixel(pixel)?;
+        .walk_samples(pixel, chosen)?;
     let source = if cpu_interpolants {
         "CPU rasteriser"
     } else {
@@ -63,7 +64,7 @@ pub(crate) fn trace(
             say!("pass {} of {}:", n + 1, passes.len());
         }
         let sets = pass.draw.sets_read();
-        let (c, g) = (&cpu[n][pixel], &captured[n][pixel]);
+        let (c, g) = (&cpu[n], &captured[n]);
         if let (Some(c), Some(g)) = (c, g) {
             let d = interpolant_difference(&c.inputs, &g.inputs, &sets);
             say!("interpolants from the {source}; CPU rasteriser and GPU differ by at most {d:e}");
