@@ -17,7 +17,7 @@ use texstage_shadergen::{Tier, TierKind};
 
 use crate::error::RenderError;
 use crate::geometry;
-use crate::textures::load_texture;
+use crate::textures::TextureLoader;
 
 /// Makes every stage's texture matrix the identity, as Direct3D treats
 /// them for pre-transformed vertices (see [`prepare`]).
@@ -170,7 +170,7 @@ fn source_format(source: &TextureSource) -> Option<TextureFormat> {
 /// Direct3D does not apply them to XYZRHW vertices (the TEXTURETRANSFORMFLAGS
 /// count and projection still apply; docs/sources.md d.14, DXVK PR #4015).
 pub fn prepare(scene: &Scene) -> Result<PreparedSetup, RenderError> {
-    prepare_pass(scene, &scene.first_pass())
+    prepare_pass(scene, &scene.first_pass(), &mut TextureLoader::new())
 }
 
 /// Every pass of `scene` prepared ([`Scene::passes`]), the scene's own
@@ -179,10 +179,18 @@ pub fn prepare(scene: &Scene) -> Result<PreparedSetup, RenderError> {
 /// pre-transformed, and its own texture overrides, loaded and bound as the
 /// scene's own are.
 pub fn prepare_passes(scene: &Scene) -> Result<Vec<PreparedSetup>, RenderError> {
-    scene.passes().map(|pass| prepare_pass(scene, &pass)).collect()
+    // One loader for every pass: a file bound on several stages or passes
+    // is decoded once.
+    let mut loader = TextureLoader::new();
+    scene.passes().map(|pass| prepare_pass(scene, &pass, &mut loader)).collect()
 }
 
-fn prepare_pass(scene: &Scene, pass: &PassSpec<'_>) -> Result<PreparedSetup, RenderError> {
+fn prepare_pass(
+    scene: &Scene,
+    pass: &PassSpec<'_>,
+    loader: &mut TextureLoader,
+) -> Result<PreparedSetup, RenderError> {
+    loader.start_pass();
     let setup_path = &pass.setup_path;
     let mut setup = load_tss(setup_path)?;
     if scene.light.tfactor {
@@ -199,14 +207,14 @@ fn prepare_pass(scene: &Scene, pass: &PassSpec<'_>) -> Result<PreparedSetup, Ren
     let setup_name = setup_path.display().to_string();
     for (stage, binding) in setup.textures.iter().enumerate() {
         if let Some(b) = binding {
-            textures[stage] = Some((load_texture(&b.path, stage, &setup_name)?, TextureKind::Flat));
+            textures[stage] = Some((loader.load(&b.path, stage, &setup_name)?, TextureKind::Flat));
             let alpha = crate::textures::png_has_alpha(&b.path, stage, &setup_name)?;
             formats[stage] = Some(legacy::png_format(alpha));
         }
     }
     for (stage, source) in pass.texture_sources {
         // A cube's faces are stacked in the image (`load_cube`).
-        let image = crate::textures::load_scene_texture(scene, *stage, source)?;
+        let image = loader.load_scene_texture(scene, *stage, source)?;
         let image = texstage_model::binding::bump_view(&setup, *stage, source, image);
         textures[*stage] = Some((image, TextureKind::of_source(source)));
         named[*stage] = source_format(source);
