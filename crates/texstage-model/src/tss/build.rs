@@ -66,6 +66,10 @@ pub(crate) enum Written {
     Transform(u32),
 }
 
+/// The most warnings kept for one file; past it they are counted and
+/// summed up in one more.
+pub const MAX_WARNINGS_PER_FILE: usize = 50;
+
 /// Collects the setup as statements are read.
 pub(crate) struct Builder {
     pub setup: StageSetup,
@@ -74,6 +78,10 @@ pub(crate) struct Builder {
     /// The directory textures are resolved against.
     dir: PathBuf,
     warnings: Vec<Note>,
+    /// Warnings past [`MAX_WARNINGS_PER_FILE`], counted, not kept, and
+    /// where the first of them was.
+    suppressed: usize,
+    first_suppressed: Option<Pos>,
     /// Where a stage-0 blend state (COLOROP, ALPHAOP, their ARG1/ARG2) was
     /// first written explicitly, and whether TEXTUREMAPBLEND and such a
     /// state have been mixed already (warned once).
@@ -98,13 +106,33 @@ impl Builder {
             file: file.to_path_buf(),
             dir: file.parent().map(Path::to_path_buf).unwrap_or_default(),
             warnings: Vec::new(),
+            suppressed: 0,
+            first_suppressed: None,
             stage0_blend_at: None,
             mixing_warned: false,
         }
     }
 
+    /// Records a warning: the first [`MAX_WARNINGS_PER_FILE`] are kept,
+    /// the rest only counted (10 MB of unknown calls once printed 903 274
+    /// warnings), and [`Builder::finish`] adds one that says how many.
     pub fn warn(&mut self, note: Note) {
-        self.warnings.push(note);
+        if self.warnings.len() < MAX_WARNINGS_PER_FILE {
+            self.warnings.push(note);
+        } else {
+            self.suppressed += 1;
+            self.first_suppressed.get_or_insert(note.pos);
+        }
+    }
+
+    /// Warns that the file holds nothing at all: an empty setup renders
+    /// the default cascade (texture times diffuse, nothing bound) over
+    /// the clear colour, which is rarely what was meant.
+    pub fn warn_empty(&mut self) {
+        self.warn(
+            Note::new(Pos { line: 1, col: 1 }, "the file is empty: it sets no state, texture or vertex format")
+                .help("a setup holds SetTextureStageState / SetRenderState calls or `stage N { ... }` blocks (docs/tss-format.md)"),
+        );
     }
 
     /// Writes one stage state (`stage` already checked against [`MAX_STAGES`]).
@@ -239,8 +267,19 @@ impl Builder {
             .insert(state, SourceLocation::new(&self.file, pos.line, pos.col));
     }
 
-    /// The finished setup, warnings included.
+    /// The finished setup, warnings included, with a summary of those past
+    /// [`MAX_WARNINGS_PER_FILE`].
     pub fn finish(mut self) -> StageSetup {
+        if let Some(pos) = self.first_suppressed {
+            let n = self.suppressed;
+            self.warnings.push(
+                Note::new(
+                    pos,
+                    format!("{n} more warning{} from here on not shown", if n == 1 { "" } else { "s" }),
+                )
+                .help(format!("texstage shows the first {MAX_WARNINGS_PER_FILE} warnings of a file")),
+            );
+        }
         let file = self.file;
         self.setup.warnings = self
             .warnings

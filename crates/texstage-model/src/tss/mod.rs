@@ -21,6 +21,8 @@ mod sampler;
 mod states;
 mod values;
 
+pub use build::MAX_WARNINGS_PER_FILE;
+
 #[cfg(test)]
 mod tests_d3d;
 #[cfg(test)]
@@ -143,6 +145,9 @@ pub fn detect_syntax(source: &str) -> Syntax {
 /// Parses `.tss` text; `file` names it in diagnostics and is the base for texture paths.
 pub fn parse_tss(source: &str, file: &Path) -> Result<StageSetup, TssError> {
     let mut b = build::Builder::new(file);
+    if source.trim().is_empty() {
+        b.warn_empty();
+    }
     let parsed = match detect_syntax(source) {
         Syntax::Native => native::parse(source, &mut b),
         Syntax::Direct3D => d3d::parse(source, &mut b),

@@ -508,3 +508,42 @@ fn native_setting_errors() {
         "",
     );
 }
+
+#[test]
+fn warnings_past_fifty_are_counted_in_one_summary() {
+    // Before: 10 MB of unknown calls gave 903 274 warnings, each printed.
+    let calls = 20_000;
+    let text = "pDev->FrobnicateWidget(0, 1);\n".repeat(calls);
+    let setup = crate::tss::parse_tss(&text, std::path::Path::new("many.tss")).unwrap();
+    let max = crate::tss::MAX_WARNINGS_PER_FILE;
+    assert_eq!(setup.warnings.len(), max + 1);
+    let summary = setup.warnings.last().unwrap().to_string();
+    assert!(
+        summary.starts_with(&format!("many.tss:{}:", max + 1))
+            && summary.contains(&format!("{} more warnings from here on not shown", calls - max))
+            && summary.contains("the first 50 warnings"),
+        "{summary}"
+    );
+}
+
+#[test]
+fn an_empty_setup_warns_that_it_sets_nothing() {
+    for text in ["", "\n\n", "  \t\r\n"] {
+        let setup = crate::tss::parse_tss(text, std::path::Path::new("empty.tss")).unwrap();
+        assert_eq!(setup.warnings.len(), 1, "{text:?}");
+        let w = setup.warnings[0].to_string();
+        assert!(w.starts_with("empty.tss:1:1: warning: the file is empty"), "{w}");
+    }
+    // A file that sets something does not.
+    let setup = crate::tss::parse_tss("SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_MODULATE);", std::path::Path::new("x.tss")).unwrap();
+    assert!(setup.warnings.is_empty());
+}
+
+#[test]
+fn a_long_file_without_defines_is_not_a_macro_expansion_error() {
+    // Before: 300 000 plain tokens were reported as "#defines expand this
+    // setup past 250 000 tokens" though nothing was defined.
+    let text = "SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_MODULATE);\n".repeat(40_000);
+    let setup = crate::tss::parse_tss(&text, std::path::Path::new("long.tss")).unwrap();
+    assert!(setup.warnings.is_empty());
+}

@@ -25,8 +25,10 @@ use crate::tss::lexer::{lex, Mode, Tok, Token};
 /// compilers allow more; no SDK setup comes near it).
 pub const MAX_DEPTH: usize = 32;
 
-/// The most tokens a setup may hold after expansion: 250 000, 25 times
-/// the largest pasted setup seen (about 10 000 tokens), and about 25 MB.
+/// The most tokens `#define` expansion may produce in one setup: 250 000,
+/// 25 times the largest pasted setup seen (about 10 000 tokens), and about
+/// 25 MB. Tokens written out in the file do not count (the file itself is
+/// bounded by `text_file`'s 4 MiB).
 pub const MAX_EXPANDED_TOKENS: usize = 250_000;
 
 /// `toks` with every object-like macro defined in them expanded, and the
@@ -35,8 +37,9 @@ pub const MAX_EXPANDED_TOKENS: usize = 250_000;
 pub(super) fn expand(toks: Vec<Token>) -> Result<Vec<Token>, Note> {
     let mut defined: BTreeMap<String, Vec<Token>> = BTreeMap::new();
     let mut out = Vec::with_capacity(toks.len());
+    // Tokens the expansions produced so far.
+    let mut expanded = 0;
     for t in toks {
-        let at = t.pos;
         match &t.tok {
             Tok::Directive(text) => match directive(text) {
                 Some(Directive::Define(name, body)) => {
@@ -49,12 +52,12 @@ pub(super) fn expand(toks: Vec<Token>) -> Result<Vec<Token>, Note> {
             },
             Tok::Ident(name) if defined.contains_key(name) => {
                 let mut active = BTreeSet::new();
-                substitute(&t, &defined, &mut active, 0, &mut out).map_err(|limit| limit.note(&t))?;
+                let start = out.len();
+                let cap = start + (MAX_EXPANDED_TOKENS - expanded);
+                substitute(&t, &defined, &mut active, 0, cap, &mut out).map_err(|limit| limit.note(&t))?;
+                expanded += out.len() - start;
             }
             _ => out.push(t),
-        }
-        if out.len() > MAX_EXPANDED_TOKENS {
-            return Err(Limit::Size.note_at(at, "this line"));
         }
     }
     Ok(out)
@@ -139,9 +142,10 @@ fn substitute(
     defined: &BTreeMap<String, Vec<Token>>,
     active: &mut BTreeSet<String>,
     depth: usize,
+    cap: usize,
     out: &mut Vec<Token>,
 ) -> Result<(), Limit> {
-    if out.len() > MAX_EXPANDED_TOKENS {
+    if out.len() > cap {
         return Err(Limit::Size);
     }
     let Tok::Ident(name) = &at.tok else {
@@ -163,7 +167,7 @@ fn substitute(
             pos: at.pos,
             end: at.end,
         };
-        substitute(&placed, defined, active, depth + 1, out)?;
+        substitute(&placed, defined, active, depth + 1, cap, out)?;
     }
     active.remove(name);
     Ok(())
