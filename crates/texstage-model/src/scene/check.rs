@@ -111,7 +111,15 @@ impl<'a> Checker<'a> {
         default: ColorValue,
     ) -> Result<ColorValue, SceneError> {
         let Some(v) = value else { return Ok(default) };
-        self.finite(key, v.span(), &v.get_ref().to_unit())?;
+        let unit = v.get_ref().to_unit();
+        self.finite(key, v.span(), &unit)?;
+        if let Some(c) = unit.iter().find(|c| !(0.0..=1.0).contains(*c)) {
+            return Err(self.at_value(
+                v.span(),
+                format!("{key} holds {c}, outside 0..1"),
+                super::value::COLOR_FORMS,
+            ));
+        }
         Ok(*v.get_ref())
     }
 
@@ -374,10 +382,37 @@ impl<'a> Checker<'a> {
                 "use 1..=179 degrees",
             ));
         }
+        let eye = *c.eye.get_ref();
+        let target = self.floats("camera", &c.target, [0.0; 3])?;
+        let up = self.floats("camera", &c.up, [0.0, 1.0, 0.0])?;
+        // A look-at needs a direction (eye ≠ target) and an up not along
+        // it: otherwise the view matrix is NaN and nothing is drawn.
+        let view = [target[0] - eye[0], target[1] - eye[1], target[2] - eye[2]];
+        let length = |v: [f32; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        if length(view) <= 1e-6 * length(eye).max(1.0) {
+            return Err(self.at_value(
+                c.eye.span(),
+                format!("camera eye {eye:?} is at its target {target:?}: the camera looks nowhere"),
+                "move the eye away from the target (target defaults to [0, 0, 0])",
+            ));
+        }
+        let cross = [
+            view[1] * up[2] - view[2] * up[1],
+            view[2] * up[0] - view[0] * up[2],
+            view[0] * up[1] - view[1] * up[0],
+        ];
+        if length(cross) <= 1e-6 * length(view) * length(up) {
+            let span = c.up.as_ref().map_or_else(|| c.eye.span(), |u| u.span());
+            return Err(self.at_value(
+                span,
+                format!("camera up {up:?} is along the view direction {view:?}"),
+                "give an up vector not parallel to target - eye (up defaults to [0, 1, 0])",
+            ));
+        }
         Ok(Camera {
-            eye: *c.eye.get_ref(),
-            target: self.floats("camera", &c.target, [0.0; 3])?,
-            up: self.floats("camera", &c.up, [0.0, 1.0, 0.0])?,
+            eye,
+            target,
+            up,
             fov_y_deg,
         })
     }

@@ -417,3 +417,55 @@ fn fallback_errors_are_located() {
 fn parse(text: &str) -> Result<Scene, SceneError> {
     Scene::parse(text, Path::new("s.toml"))
 }
+
+#[test]
+fn a_bad_colour_says_what_a_colour_may_be() {
+    // Before: "data did not match any variant of untagged enum ColorValue".
+    for (value, col) in [
+        ("\"0xGG000000\"", 9),
+        ("\"red\"", 9),
+        ("\"0x1ff0000000\"", 9),
+        ("[1, 0]", 9),
+        ("[1, 0, 0, 0, 1]", 9),
+        ("true", 9),
+    ] {
+        let text = format!("setup = \"a.tss\"\nclear = {value}\n");
+        let e = Scene::parse(&text, Path::new("s.toml")).unwrap_err().to_string();
+        assert!(e.starts_with(&format!("s.toml:2:{col}: error:")), "{value}: {e}");
+        assert!(
+            e.contains("\"0xAARRGGBB\" (eight hexadecimal digits) or [r, g, b, a] with each in 0..1"),
+            "{value}: {e}"
+        );
+        assert!(!e.contains("untagged"), "{value}: {e}");
+    }
+}
+
+#[test]
+fn colours_outside_0_to_1_are_refused_at_the_value() {
+    // Before: accepted silently although the docs say 0..1.
+    let text = "setup = \"a.tss\"\nclear = [2.0, -1.0, 0, 1]\n";
+    let e = Scene::parse(text, Path::new("s.toml")).unwrap_err().to_string();
+    assert!(e.starts_with("s.toml:2:9: error: clear holds 2, outside 0..1"), "{e}");
+    let text = "setup = \"a.tss\"\n[geometry]\nspecular = [0, 0, 1.5, 1]\n";
+    let e = Scene::parse(text, Path::new("s.toml")).unwrap_err().to_string();
+    assert!(e.starts_with("s.toml:3:12: error: specular holds 1.5"), "{e}");
+    // The ends of the range are colours.
+    Scene::parse("setup = \"a.tss\"\nclear = [0, 1, 0.0, 1.0]\n", Path::new("s.toml")).unwrap();
+}
+
+#[test]
+fn a_camera_at_its_target_or_with_up_along_the_view_is_refused() {
+    // Before: eye == target rendered only the clear colour.
+    let text = "setup = \"a.tss\"\n[camera]\neye = [1, 2, 3]\ntarget = [1, 2, 3]\n";
+    let e = Scene::parse(text, Path::new("s.toml")).unwrap_err().to_string();
+    assert!(e.starts_with("s.toml:3:7: error: camera eye"), "{e}");
+    assert!(e.contains("looks nowhere") && e.contains("help: move the eye"), "{e}");
+    let e = Scene::parse("setup = \"a.tss\"\n[camera]\neye = [0, 0, 0]\n", Path::new("s.toml"))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("looks nowhere"), "{e}");
+    let text = "setup = \"a.tss\"\n[camera]\neye = [0, 5, 0]\nup = [0, 2, 0]\n";
+    let e = Scene::parse(text, Path::new("s.toml")).unwrap_err().to_string();
+    assert!(e.starts_with("s.toml:4:6: error: camera up"), "{e}");
+    Scene::parse("setup = \"a.tss\"\n[camera]\neye = [0, 0, -3]\n", Path::new("s.toml")).unwrap();
+}
