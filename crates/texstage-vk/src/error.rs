@@ -15,7 +15,10 @@ pub enum VkError {
     #[error("cannot load the Vulkan loader: {0} (install libvulkan1 mesa-vulkan-drivers)")]
     Loader(String),
     /// The instance exposes no physical device with a graphics queue.
-    #[error("no Vulkan device with a graphics queue was found (install mesa-vulkan-drivers for lavapipe)")]
+    #[error(
+        "no Vulkan device with a graphics queue was found (install mesa-vulkan-drivers for lavapipe, \
+         and check that VK_ICD_FILENAMES / VK_DRIVER_FILES, if set, name its manifest)"
+    )]
     NoDevice,
     /// `ContextDesc::device_index` is out of range.
     #[error("device index {index} is out of range; {count} device(s) available:\n{available}")]
@@ -32,6 +35,34 @@ pub enum VkError {
         "VK_LAYER_KHRONOS_validation was required but is not installed (install vulkan-validationlayers)"
     )]
     ValidationLayerMissing,
+    /// `ValidationMode::Required` but the environment hides the layer from
+    /// the loader (`VK_LOADER_LAYERS_DISABLE`), installed or not.
+    #[error(
+        "VK_LAYER_KHRONOS_validation was required but the environment disables it ({variable}={value})\n  \
+         help: unset {variable}, or run with --validation off"
+    )]
+    ValidationLayerDisabled {
+        /// The variable.
+        variable: &'static str,
+        /// Its value.
+        value: String,
+    },
+    /// The loader found no driver it could use: none installed, or
+    /// the ICD manifests the environment selects are missing or not JSON.
+    #[error(
+        "{call} failed: {result}: no usable Vulkan driver{selected}\n  \
+         help: install lavapipe, Mesa's CPU driver (apt-get install mesa-vulkan-drivers), and select it with \
+         VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json (VK_DRIVER_FILES on newer loaders); \
+         a file named there must be the driver's JSON manifest"
+    )]
+    NoDriver {
+        /// The loader call that failed (`vkCreateInstance`, or a query before it).
+        call: &'static str,
+        /// The `VkResult`.
+        result: String,
+        /// What the environment selects, and what is wrong with it (or empty).
+        selected: String,
+    },
     /// A Vulkan call returned an error code.
     #[error("{call} failed: {result}")]
     Vulkan {

@@ -44,7 +44,7 @@ impl InstanceShared {
 
         // SAFETY: plain global query; no handles involved.
         let loader_version = unsafe { entry.try_enumerate_instance_version() }
-            .map_err(vk_err("vkEnumerateInstanceVersion"))?
+            .map_err(driver_error("vkEnumerateInstanceVersion"))?
             .unwrap_or(vk::API_VERSION_1_0);
         if loader_version < vk::API_VERSION_1_1 {
             return Err(VkError::Loader(format!(
@@ -59,7 +59,10 @@ impl InstanceShared {
             ValidationMode::IfPresent | ValidationMode::Required => {
                 let present = layer_present(&entry)?;
                 if !present && validation == ValidationMode::Required {
-                    return Err(VkError::ValidationLayerMissing);
+                    return Err(match layers_disabled_by_environment() {
+                        Some((variable, value)) => VkError::ValidationLayerDisabled { variable, value },
+                        None => VkError::ValidationLayerMissing,
+                    });
                 }
                 present
             }
@@ -95,7 +98,7 @@ impl InstanceShared {
         // SAFETY: `create_info` and everything it points to (app info,
         // layer/extension name arrays of 'static C strings, the chained
         // messenger info) outlive the call.
-        let raw = unsafe { entry.create_instance(&create_info, None) }.map_err(vk_err("vkCreateInstance"))?;
+        let raw = unsafe { entry.create_instance(&create_info, None) }.map_err(driver_error("vkCreateInstance"))?;
 
         let mut shared = InstanceShared {
             raw,
@@ -135,10 +138,81 @@ impl Drop for InstanceShared {
     }
 }
 
+/// A loader call's failure (`vkCreateInstance`, or a global query). The loader answers
+/// `ERROR_INCOMPATIBLE_DRIVER` when it finds no driver, and has been seen
+/// to answer `ERROR_OUT_OF_HOST_MEMORY` for an ICD manifest that is not
+/// JSON: both say which driver files the environment selects.
+/// The same for the global queries made before it.
+fn driver_error(call: &'static str) -> impl Fn(vk::Result) -> VkError {
+    move |result| match result {
+        vk::Result::ERROR_INCOMPATIBLE_DRIVER
+        | vk::Result::ERROR_INITIALIZATION_FAILED
+        | vk::Result::ERROR_OUT_OF_HOST_MEMORY => VkError::NoDriver {
+            call,
+            result: format!("{result:?}"),
+            selected: selected_drivers(),
+        },
+        other => vk_err(call)(other),
+    }
+}
+
+/// What `VK_DRIVER_FILES` / `VK_ICD_FILENAMES` select (the Vulkan
+/// loader's documentation, "Driver Discovery"), with each named file that
+/// is missing or does not start as a JSON object; empty when neither is set.
+fn selected_drivers() -> String {
+    let mut out = String::new();
+    for variable in ["VK_DRIVER_FILES", "VK_ICD_FILENAMES"] {
+        let Some(value) = std::env::var_os(variable) else { continue };
+        let value = value.to_string_lossy().into_owned();
+        let problems: Vec<String> = std::env::split_paths(&value)
+            .filter(|p| !p.as_os_str().is_empty())
+            .filter_map(|p| match std::fs::read(&p) {
+                Err(e) => Some(format!("{}: {e}", p.display())),
+                Ok(bytes) if bytes.trim_ascii_start().first() != Some(&b'{') => {
+                    Some(format!("{} is not a JSON manifest", p.display()))
+                }
+                Ok(_) => None,
+            })
+            .collect();
+        out.push_str(&format!("; {variable}={value}"));
+        if !problems.is_empty() {
+            out.push_str(&format!(" ({})", problems.join("; ")));
+        }
+    }
+    out
+}
+
+/// The variable that keeps the loader from offering the validation layer,
+/// when one does: `VK_LOADER_LAYERS_DISABLE` (loader 1.3.234 and later;
+/// its documentation, "Layer Filtering") naming `~all~`, `~explicit~` or
+/// a filter that matches the layer's name.
+fn layers_disabled_by_environment() -> Option<(&'static str, String)> {
+    let variable = "VK_LOADER_LAYERS_DISABLE";
+    let value = std::env::var(variable).ok()?;
+    let name = "vk_layer_khronos_validation";
+    let disables = value.split(',').map(str::trim).any(|f| {
+        let f = f.to_ascii_lowercase();
+        match f.as_str() {
+            "~all~" | "~explicit~" => true,
+            _ => {
+                let core = f.trim_matches('*');
+                !core.is_empty()
+                    && match (f.starts_with('*'), f.ends_with('*')) {
+                        (true, true) => name.contains(core),
+                        (true, false) => name.ends_with(core),
+                        (false, true) => name.starts_with(core),
+                        (false, false) => name == core,
+                    }
+            }
+        }
+    });
+    disables.then_some((variable, value))
+}
+
 fn layer_present(entry: &ash::Entry) -> Result<bool> {
     // SAFETY: plain global query.
     let layers = unsafe { entry.enumerate_instance_layer_properties() }
-        .map_err(vk_err("vkEnumerateInstanceLayerProperties"))?;
+        .map_err(driver_error("vkEnumerateInstanceLayerProperties"))?;
     Ok(layers
         .iter()
         .any(|l| l.layer_name_as_c_str() == Ok(VALIDATION_LAYER)))
@@ -148,7 +222,7 @@ fn debug_utils_available(entry: &ash::Entry, with_layer: bool) -> Result<bool> {
     let has = |layer: Option<&CStr>| -> Result<bool> {
         // SAFETY: plain global query; `layer` is a valid C string.
         let exts = unsafe { entry.enumerate_instance_extension_properties(layer) }
-            .map_err(vk_err("vkEnumerateInstanceExtensionProperties"))?;
+            .map_err(driver_error("vkEnumerateInstanceExtensionProperties"))?;
         Ok(exts
             .iter()
             .any(|e| e.extension_name_as_c_str() == Ok(ash::ext::debug_utils::NAME)))

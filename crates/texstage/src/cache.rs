@@ -58,6 +58,12 @@ pub enum CacheError {
         /// The OS error.
         source: io::Error,
     },
+    /// `--cache-dir` names something that is not a folder.
+    #[error("shader cache: {path} is a file, not a folder\n  help: give --cache-dir (or TEXSTAGE_CACHE_DIR) a folder; it is created if missing")]
+    NotAFolder {
+        /// What was named.
+        path: PathBuf,
+    },
 }
 
 /// What a cache lookup or store did, for logs and statistics. `key` is
@@ -144,7 +150,9 @@ impl DiskCache {
             path: dir.to_owned(),
             source,
         };
-        // Fails (AlreadyExists) when `dir` is a file.
+        if fs::metadata(dir).is_ok_and(|m| !m.is_dir()) {
+            return Err(CacheError::NotAFolder { path: dir.to_owned() });
+        }
         fs::create_dir_all(dir).map_err(io_err)?;
         Ok(DiskCache {
             dir: dir.to_owned(),

@@ -32,7 +32,8 @@ struct DeviceArgs {
     /// Vulkan device index (see `texstage info`); default: a GPU if present, else lavapipe.
     #[arg(long)]
     device: Option<usize>,
-    /// Vulkan validation layers: off, if-present, required (default: required in debug builds, off in release).
+    /// Vulkan validation layers: off, if-present, required (default: if-present in debug builds, off in
+    /// release; if-present says so on stderr when the layer is missing).
     #[arg(long, value_parser = ["off", "if-present", "required"])]
     validation: Option<String>,
     /// Keep compiled SPIR-V and the Vulkan pipeline cache in DIR across runs
@@ -52,7 +53,16 @@ impl DeviceArgs {
             Some(dir) => Some(texstage::cache::DiskCache::open(dir)?),
             None => None,
         };
-        Ok(Renderer::with_disk_cache(&self.desc(), options, disk)?)
+        let desc = self.desc();
+        let renderer = Renderer::with_disk_cache(&desc, options, disk)?;
+        if desc.validation == ValidationMode::IfPresent && !renderer.validation_enabled() {
+            // Not silent: a run meant to be checked should know it was not.
+            eprintln!(
+                "warning: VK_LAYER_KHRONOS_validation is not available; running without validation \
+                 (install vulkan-validationlayers, or pass --validation off to silence this)"
+            );
+        }
+        Ok(renderer)
     }
 
     fn desc(&self) -> ContextDesc {

@@ -208,6 +208,11 @@ impl Renderer {
             .map_err(|e| e.to_string())
     }
 
+    /// True when the Vulkan validation layer is active.
+    pub fn validation_enabled(&self) -> bool {
+        self.ctx.validation_enabled()
+    }
+
     /// The device in use.
     pub fn device_info(&self) -> &vk::DeviceInfo {
         self.ctx.device_info()

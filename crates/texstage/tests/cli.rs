@@ -510,3 +510,91 @@ fn png_is_rgb_by_default_and_keeps_alpha_on_request() {
     assert_eq!(rgba.color(), image::ColorType::Rgba8);
     assert_eq!(rgba.into_rgba8().get_pixel(3, 3).0, [0xc0, 0x80, 0x20, 0x40]);
 }
+
+#[test]
+fn a_setup_given_where_a_scene_is_read_says_a_scene_toml_is_wanted() {
+    // Before: a TOML parse error at 1:4 of the .tss.
+    let tss = scenes_dir().join("dot3.tss");
+    for args in [
+        vec!["trace", tss.to_str().unwrap(), "--pixel", "1,1"],
+        vec!["keys", tss.to_str().unwrap()],
+    ] {
+        let o = texstage(&args);
+        assert_clean_failure(&o);
+        let e = stderr(&o);
+        assert!(
+            e.contains("dot3.tss: is a stage setup (.tss), and this command takes a scene .toml")
+                && e.contains("setup = \"dot3.tss\""),
+            "{args:?}: {e}"
+        );
+    }
+}
+
+#[test]
+fn a_cache_dir_naming_a_file_asks_for_a_folder() {
+    // Before: "File exists (os error 17)".
+    let dir = scratch("cache-file");
+    let file = dir.path().join("cache");
+    std::fs::write(&file, "x").unwrap();
+    let o = texstage(&[
+        "render",
+        scenes_dir().join("dot3.toml").to_str().unwrap(),
+        "-o",
+        dir.path().join("o.png").to_str().unwrap(),
+        "--cache-dir",
+        file.to_str().unwrap(),
+    ]);
+    assert_clean_failure(&o);
+    let e = stderr(&o);
+    assert!(e.contains("is a file, not a folder") && e.contains("help: give --cache-dir"), "{e}");
+    assert!(!e.contains("os error 17"), "{e}");
+    assert_eq!(std::fs::read(&file).unwrap(), b"x", "the file is untouched");
+}
+
+#[test]
+fn an_empty_setup_warns_that_it_is_empty() {
+    let dir = scratch("empty-setup");
+    std::fs::write(dir.path().join("empty.tss"), "").unwrap();
+    let o = texstage(&["explain", dir.path().join("empty.tss").to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("empty.tss:1:1: warning: the file is empty"), "{}", stderr(&o));
+}
+
+#[test]
+fn gpu_validation_if_present_says_when_the_layer_is_missing_and_required_says_when_disabled() {
+    let dir = scratch("no-layer");
+    let run = |env: (&str, &str), validation: &str| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_texstage"))
+            .args([
+                "render",
+                &scene("dot3.toml"),
+                "--size",
+                "8x8",
+                "--force",
+                "-o",
+                dir.path().join("o.png").to_str().unwrap(),
+                "--validation",
+                validation,
+            ])
+            .env("RUST_BACKTRACE", "0")
+            .env(env.0, env.1)
+            .output()
+            .unwrap()
+    };
+    // Before: if-present without the layer ran silently.
+    let o = run(("VK_LAYER_PATH", "/nonexistent-texstage-layer-dir"), "if-present");
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("warning: VK_LAYER_KHRONOS_validation is not available; running without validation"),
+        "{}",
+        stderr(&o)
+    );
+    // Before: "required but is not installed" although it is installed.
+    let o = run(("VK_LOADER_LAYERS_DISABLE", "~all~"), "required");
+    assert_clean_failure(&o);
+    assert!(
+        stderr(&o).contains("the environment disables it (VK_LOADER_LAYERS_DISABLE=~all~)"),
+        "{}",
+        stderr(&o)
+    );
+}

@@ -159,6 +159,17 @@ pub enum SceneError {
     /// The file is malformed or holds an invalid value.
     #[error("{0}")]
     Invalid(Diagnostic),
+    /// A stage setup (`.tss`) was given where a scene is read.
+    #[error(
+        "{path}: is a stage setup (.tss), and this command takes a scene .toml\n  \
+         help: write a scene naming it (`setup = \"{}\"`, docs/scene-format.md); \
+         `texstage explain` also takes a .tss alone",
+        path.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned())
+    )]
+    SetupNotScene {
+        /// The file given.
+        path: PathBuf,
+    },
 }
 
 /// Converts a byte offset in `text` to a 1-based line and column.
@@ -182,6 +193,9 @@ pub fn line_col(text: &str, offset: usize) -> (u32, u32) {
 impl Scene {
     /// Reads and checks a scene file.
     pub fn load(path: &Path) -> Result<Scene, SceneError> {
+        if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("tss")) {
+            return Err(SceneError::SetupNotScene { path: path.to_path_buf() });
+        }
         let text = crate::text_file::read(path).map_err(|source| SceneError::Io {
             path: path.to_path_buf(),
             source,
