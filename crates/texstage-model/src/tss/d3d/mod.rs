@@ -12,6 +12,7 @@ mod calls;
 mod colorkey;
 mod fvf;
 mod macros;
+pub use macros::{MAX_DEPTH as MAX_MACRO_DEPTH, MAX_EXPANDED_TOKENS};
 mod render;
 mod samplers;
 mod transform;
