@@ -45,6 +45,9 @@ pub enum RenderError {
         /// What disagrees.
         error: crate::vertices::FormatMismatch,
     },
+    /// `render_passes` was given no pass to draw.
+    #[error("nothing to draw: no pass was given (prepare the scene with texstage::render::prepare_passes)")]
+    NoPasses,
     /// A texture's source colour key cannot be read in its format; `file`
     /// is `path:line:col` of the `SetColorKey` that set it, when known.
     #[error("{file}: error: stage {stage}'s colour key: {error}\n  help: write the key as a texel of the texture's format (0x00ff00ff in X8R8G8B8, 0xf81f in R5G6B5), each channel's low value at most its high value; colour keys apply to A8R8G8B8, X8R8G8B8, R5G6B5, X1R5G5B5, A1R5G5B5, A4R4G4B4, R3G3B2, A8, L8, A8L8 and A4L4 textures")]

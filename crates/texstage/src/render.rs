@@ -324,10 +324,9 @@ impl Renderer {
             }
             last = Some(out);
         }
-        let Some(out) = last else {
-            unreachable!("a scene has at least its own setup")
-        };
-        Ok(out)
+        // `prepare_passes` gives at least the scene's own setup; an empty
+        // list from a caller is its mistake, reported.
+        last.ok_or(RenderError::NoPasses)
     }
 
     /// Draws a prepared setup as `desc` says. At the exact tier the GPU

@@ -160,11 +160,17 @@ fn host_vertex(scene: &Scene, shape: Shape, v: &SceneVertex) -> HostVertex {
             )
         }
         (None, Some(p)) => {
-            let p = Vec4::new(p[0], p[1], p[2], p.get(3).copied().unwrap_or(1.0));
+            // Scene loading checks 3 or 4 components; a hand-built vertex
+            // with fewer reads 0 for the missing ones rather than panicking.
+            let at = |i: usize| p.get(i).copied().unwrap_or(0.0);
+            let p = Vec4::new(at(0), at(1), at(2), p.get(3).copied().unwrap_or(1.0));
             camera_position = crate::geometry::camera_view(scene, shape) * p;
             view_projection(scene) * p
         }
-        (None, None) => unreachable!("the scene checks every vertex has a position"),
+        // Scene loading refuses a vertex without a position; one built by
+        // hand without it gets w = 0, which no triangle covers (clipped on
+        // the GPU, skipped by the reference's rasteriser), not a panic.
+        (None, None) => Vec4::ZERO,
     };
     let color = |c: Option<texstage_model::scene::ColorValue>, default: Vec4| {
         c.map_or(default, |c| Vec4::from(c.to_unit()))

@@ -1,0 +1,9 @@
+//! The scene loader (TOML, then every check).
+#![no_main]
+
+use libfuzzer_sys::fuzz_target;
+
+fuzz_target!(|data: &[u8]| {
+    let text = String::from_utf8_lossy(data);
+    let _ = texstage_model::scene::Scene::parse(&text, std::path::Path::new("fuzz.toml"));
+});
