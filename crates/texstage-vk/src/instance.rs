@@ -98,7 +98,8 @@ impl InstanceShared {
         // SAFETY: `create_info` and everything it points to (app info,
         // layer/extension name arrays of 'static C strings, the chained
         // messenger info) outlive the call.
-        let raw = unsafe { entry.create_instance(&create_info, None) }.map_err(driver_error("vkCreateInstance"))?;
+        let raw =
+            unsafe { entry.create_instance(&create_info, None) }.map_err(driver_error("vkCreateInstance"))?;
 
         let mut shared = InstanceShared {
             raw,
@@ -162,7 +163,9 @@ fn driver_error(call: &'static str) -> impl Fn(vk::Result) -> VkError {
 fn selected_drivers() -> String {
     let mut out = String::new();
     for variable in ["VK_DRIVER_FILES", "VK_ICD_FILENAMES"] {
-        let Some(value) = std::env::var_os(variable) else { continue };
+        let Some(value) = std::env::var_os(variable) else {
+            continue;
+        };
         let value = value.to_string_lossy().into_owned();
         let problems: Vec<String> = std::env::split_paths(&value)
             .filter(|p| !p.as_os_str().is_empty())

@@ -32,7 +32,10 @@ fn gpu_a_missing_or_broken_driver_and_a_disabled_layer_are_explained() {
         }
         let e = context(ValidationMode::Off).expect_err("no driver").to_string();
         assert!(e.contains("no usable Vulkan driver"), "{e}");
-        assert!(e.contains(&format!("VK_ICD_FILENAMES={}", icd.display())) && e.contains(why), "{e}");
+        assert!(
+            e.contains(&format!("VK_ICD_FILENAMES={}", icd.display())) && e.contains(why),
+            "{e}"
+        );
         assert!(
             e.contains("apt-get install mesa-vulkan-drivers") && e.contains("lvp_icd"),
             "{e}"
@@ -49,7 +52,10 @@ fn gpu_a_missing_or_broken_driver_and_a_disabled_layer_are_explained() {
     match context(ValidationMode::Required) {
         Err(e @ VkError::ValidationLayerDisabled { .. }) => {
             let text = e.to_string();
-            assert!(text.contains("the environment disables it (VK_LOADER_LAYERS_DISABLE=~all~)"), "{text}");
+            assert!(
+                text.contains("the environment disables it (VK_LOADER_LAYERS_DISABLE=~all~)"),
+                "{text}"
+            );
         }
         // A loader older than 1.3.234 ignores the variable: the layer loads.
         Ok(ctx) => assert!(ctx.validation_enabled()),

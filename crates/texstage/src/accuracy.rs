@@ -117,7 +117,8 @@ impl<'p> PassReference<'p> {
 
     /// The CPU rasteriser's interpolants for the rows `rows` only.
     pub fn cpu_samples_rows(&self, scene: &Scene, rows: Range<u32>) -> Vec<Option<Sample>> {
-        self.draw.rasterize_rows(scene.size, scene.api.pixel_centre(), rows)
+        self.draw
+            .rasterize_rows(scene.size, scene.api.pixel_centre(), rows)
     }
 
     /// The GPU's own interpolants for every pixel, drawn with the same
@@ -135,7 +136,13 @@ impl<'p> PassReference<'p> {
         let draw = &self.draw;
         let flat = draw.setup.render.shade_mode.is_flat();
         let captured = renderer
-            .capture_interpolants(&draw.vertices, scene.size, draw.sets_read(), self.draw_options(scene), flat)
+            .capture_interpolants(
+                &draw.vertices,
+                scene.size,
+                draw.sets_read(),
+                self.draw_options(scene),
+                flat,
+            )
             .map_err(Box::new)?;
         Ok(captured.samples)
     }
@@ -208,7 +215,12 @@ pub fn compare_passes_with_reference(
     rgba8: &[u8],
 ) -> Result<ErrorStats, AccuracyError> {
     let refs = pass_references(scene, passes)?;
-    compare_passes_on(scene, &refs, |n, rows| refs[n].cpu_samples_rows(scene, rows), rgba8)
+    compare_passes_on(
+        scene,
+        &refs,
+        |n, rows| refs[n].cpu_samples_rows(scene, rows),
+        rgba8,
+    )
 }
 
 /// [`compare_passes_with_reference`] on the GPU's captured interpolants:

@@ -182,7 +182,10 @@ pub fn prepare_passes(scene: &Scene) -> Result<Vec<PreparedSetup>, RenderError> 
     // One loader for every pass: a file bound on several stages or passes
     // is decoded once.
     let mut loader = TextureLoader::new();
-    scene.passes().map(|pass| prepare_pass(scene, &pass, &mut loader)).collect()
+    scene
+        .passes()
+        .map(|pass| prepare_pass(scene, &pass, &mut loader))
+        .collect()
 }
 
 fn prepare_pass(

@@ -245,7 +245,9 @@ fn header_size(path: &Path, stage: usize, named_in: &str) -> Result<(u32, u32), 
         // The PNG's own IHDR first: the image crate refuses a huge header
         // ("Memory limit exceeded") without saying its size.
         Some(size) => size,
-        None => reader.into_dimensions().map_err(|e| decode_error(path, stage, e))?,
+        None => reader
+            .into_dimensions()
+            .map_err(|e| decode_error(path, stage, e))?,
     };
     if width == 0 || height == 0 || width > MAX_TEXTURE_DIMENSION || height > MAX_TEXTURE_DIMENSION {
         return Err(TextureError::Size {
@@ -275,7 +277,13 @@ fn png_header_size(path: &Path) -> Option<(u32, u32)> {
 }
 
 /// Decodes `path` (of the checked size `width` × `height`) to RGBA8.
-fn decode(path: &Path, stage: usize, named_in: &str, width: u32, height: u32) -> Result<TextureImage, TextureError> {
+fn decode(
+    path: &Path,
+    stage: usize,
+    named_in: &str,
+    width: u32,
+    height: u32,
+) -> Result<TextureImage, TextureError> {
     let image = image::ImageReader::open(path)
         .and_then(image::ImageReader::with_guessed_format)
         .map_err(|e| open_error(path, stage, named_in, e))?

@@ -546,7 +546,10 @@ fn a_cache_dir_naming_a_file_asks_for_a_folder() {
     ]);
     assert_clean_failure(&o);
     let e = stderr(&o);
-    assert!(e.contains("is a file, not a folder") && e.contains("help: give --cache-dir"), "{e}");
+    assert!(
+        e.contains("is a file, not a folder") && e.contains("help: give --cache-dir"),
+        "{e}"
+    );
     assert!(!e.contains("os error 17"), "{e}");
     assert_eq!(std::fs::read(&file).unwrap(), b"x", "the file is untouched");
 }
@@ -557,7 +560,11 @@ fn an_empty_setup_warns_that_it_is_empty() {
     std::fs::write(dir.path().join("empty.tss"), "").unwrap();
     let o = texstage(&["explain", dir.path().join("empty.tss").to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));
-    assert!(stderr(&o).contains("empty.tss:1:1: warning: the file is empty"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("empty.tss:1:1: warning: the file is empty"),
+        "{}",
+        stderr(&o)
+    );
 }
 
 #[test]
@@ -585,7 +592,8 @@ fn gpu_validation_if_present_says_when_the_layer_is_missing_and_required_says_wh
     let o = run(("VK_LAYER_PATH", "/nonexistent-texstage-layer-dir"), "if-present");
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(
-        stderr(&o).contains("warning: VK_LAYER_KHRONOS_validation is not available; running without validation"),
+        stderr(&o)
+            .contains("warning: VK_LAYER_KHRONOS_validation is not available; running without validation"),
         "{}",
         stderr(&o)
     );

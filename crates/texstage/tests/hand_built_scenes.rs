@@ -11,7 +11,11 @@ fn triangle_scene() -> Scene {
         [[geometry.vertices]]\nposition = [-1, -1, 0.5]\n\
         [[geometry.vertices]]\nposition = [1, -1, 0.5]\n\
         [[geometry.vertices]]\nposition = [-1, 1, 0.5]\n";
-    Scene::parse(text, &Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes/x.toml")).unwrap()
+    Scene::parse(
+        text,
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes/x.toml"),
+    )
+    .unwrap()
 }
 
 #[test]
@@ -24,5 +28,8 @@ fn a_vertex_without_a_position_or_with_too_few_components_draws_nothing_there() 
     let drawn = texstage::vertices::build_for(&scene, &scene.geometry, None).unwrap();
     assert_eq!(drawn.data.len(), 3);
     assert_eq!(drawn.data[0].position[3], 0.0, "w = 0: covers nothing");
-    assert!(drawn.data.iter().all(|v| v.position.iter().all(|c| c.is_finite())));
+    assert!(drawn
+        .data
+        .iter()
+        .all(|v| v.position.iter().all(|c| c.is_finite())));
 }

@@ -26,7 +26,10 @@ fn one_pixel_of_an_8192_square_target_is_traced_without_the_rest() {
     let refs = pass_references(&scene, &passes).unwrap();
     let (x, y) = (4100, 4000);
     let at: Vec<_> = refs.iter().map(|r| r.cpu_sample_at(&scene, x, y)).collect();
-    assert!(at.iter().all(Option::is_some), "the centre is covered by every pass");
+    assert!(
+        at.iter().all(Option::is_some),
+        "the centre is covered by every pass"
+    );
     // The same sample as the band that holds the pixel.
     for (r, s) in refs.iter().zip(&at) {
         let band = r.cpu_samples_rows(&scene, y..y + 1);

@@ -194,7 +194,9 @@ impl Scene {
     /// Reads and checks a scene file.
     pub fn load(path: &Path) -> Result<Scene, SceneError> {
         if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("tss")) {
-            return Err(SceneError::SetupNotScene { path: path.to_path_buf() });
+            return Err(SceneError::SetupNotScene {
+                path: path.to_path_buf(),
+            });
         }
         let text = crate::text_file::read(path).map_err(|source| SceneError::Io {
             path: path.to_path_buf(),

@@ -445,12 +445,19 @@ fn colours_outside_0_to_1_are_refused_at_the_value() {
     // Before: accepted silently although the docs say 0..1.
     let text = "setup = \"a.tss\"\nclear = [2.0, -1.0, 0, 1]\n";
     let e = Scene::parse(text, Path::new("s.toml")).unwrap_err().to_string();
-    assert!(e.starts_with("s.toml:2:9: error: clear holds 2, outside 0..1"), "{e}");
+    assert!(
+        e.starts_with("s.toml:2:9: error: clear holds 2, outside 0..1"),
+        "{e}"
+    );
     let text = "setup = \"a.tss\"\n[geometry]\nspecular = [0, 0, 1.5, 1]\n";
     let e = Scene::parse(text, Path::new("s.toml")).unwrap_err().to_string();
     assert!(e.starts_with("s.toml:3:12: error: specular holds 1.5"), "{e}");
     // The ends of the range are colours.
-    Scene::parse("setup = \"a.tss\"\nclear = [0, 1, 0.0, 1.0]\n", Path::new("s.toml")).unwrap();
+    Scene::parse(
+        "setup = \"a.tss\"\nclear = [0, 1, 0.0, 1.0]\n",
+        Path::new("s.toml"),
+    )
+    .unwrap();
 }
 
 #[test]
@@ -459,13 +466,23 @@ fn a_camera_at_its_target_or_with_up_along_the_view_is_refused() {
     let text = "setup = \"a.tss\"\n[camera]\neye = [1, 2, 3]\ntarget = [1, 2, 3]\n";
     let e = Scene::parse(text, Path::new("s.toml")).unwrap_err().to_string();
     assert!(e.starts_with("s.toml:3:7: error: camera eye"), "{e}");
-    assert!(e.contains("looks nowhere") && e.contains("help: move the eye"), "{e}");
-    let e = Scene::parse("setup = \"a.tss\"\n[camera]\neye = [0, 0, 0]\n", Path::new("s.toml"))
-        .unwrap_err()
-        .to_string();
+    assert!(
+        e.contains("looks nowhere") && e.contains("help: move the eye"),
+        "{e}"
+    );
+    let e = Scene::parse(
+        "setup = \"a.tss\"\n[camera]\neye = [0, 0, 0]\n",
+        Path::new("s.toml"),
+    )
+    .unwrap_err()
+    .to_string();
     assert!(e.contains("looks nowhere"), "{e}");
     let text = "setup = \"a.tss\"\n[camera]\neye = [0, 5, 0]\nup = [0, 2, 0]\n";
     let e = Scene::parse(text, Path::new("s.toml")).unwrap_err().to_string();
     assert!(e.starts_with("s.toml:4:6: error: camera up"), "{e}");
-    Scene::parse("setup = \"a.tss\"\n[camera]\neye = [0, 0, -3]\n", Path::new("s.toml")).unwrap();
+    Scene::parse(
+        "setup = \"a.tss\"\n[camera]\neye = [0, 0, -3]\n",
+        Path::new("s.toml"),
+    )
+    .unwrap();
 }

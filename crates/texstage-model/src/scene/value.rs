@@ -6,7 +6,8 @@
 use serde::Deserialize;
 
 /// What a colour may be, for errors.
-pub(crate) const COLOR_FORMS: &str = "a colour is \"0xAARRGGBB\" (eight hexadecimal digits) or [r, g, b, a] with each in 0..1";
+pub(crate) const COLOR_FORMS: &str =
+    "a colour is \"0xAARRGGBB\" (eight hexadecimal digits) or [r, g, b, a] with each in 0..1";
 
 /// A colour written as a `D3DCOLOR` string (`"0xAARRGGBB"`) or `[r, g, b, a]` in 0..1.
 /// Deserialised by hand, not `untagged`, so a bad value says what a
@@ -29,13 +30,17 @@ impl<'de> Deserialize<'de> for HexColor {
         let digits = s
             .strip_prefix("0x")
             .or_else(|| s.strip_prefix("0X"))
-            .ok_or_else(|| serde::de::Error::custom(format!("colour {s:?} does not start with 0x; {COLOR_FORMS}")))?;
+            .ok_or_else(|| {
+                serde::de::Error::custom(format!("colour {s:?} does not start with 0x; {COLOR_FORMS}"))
+            })?;
         let hex = digits.len() <= 8 && !digits.is_empty() && digits.bytes().all(|b| b.is_ascii_hexdigit());
         hex.then(|| u32::from_str_radix(digits, 16).ok())
             .flatten()
             .map(HexColor)
             .ok_or_else(|| {
-                serde::de::Error::custom(format!("colour {s:?} is not a hexadecimal D3DCOLOR; {COLOR_FORMS}"))
+                serde::de::Error::custom(format!(
+                    "colour {s:?} is not a hexadecimal D3DCOLOR; {COLOR_FORMS}"
+                ))
             })
     }
 }

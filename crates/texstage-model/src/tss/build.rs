@@ -275,9 +275,14 @@ impl Builder {
             self.warnings.push(
                 Note::new(
                     pos,
-                    format!("{n} more warning{} from here on not shown", if n == 1 { "" } else { "s" }),
+                    format!(
+                        "{n} more warning{} from here on not shown",
+                        if n == 1 { "" } else { "s" }
+                    ),
                 )
-                .help(format!("texstage shows the first {MAX_WARNINGS_PER_FILE} warnings of a file")),
+                .help(format!(
+                    "texstage shows the first {MAX_WARNINGS_PER_FILE} warnings of a file"
+                )),
             );
         }
         let file = self.file;

@@ -535,7 +535,11 @@ fn an_empty_setup_warns_that_it_sets_nothing() {
         assert!(w.starts_with("empty.tss:1:1: warning: the file is empty"), "{w}");
     }
     // A file that sets something does not.
-    let setup = crate::tss::parse_tss("SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_MODULATE);", std::path::Path::new("x.tss")).unwrap();
+    let setup = crate::tss::parse_tss(
+        "SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_MODULATE);",
+        std::path::Path::new("x.tss"),
+    )
+    .unwrap();
     assert!(setup.warnings.is_empty());
 }
 

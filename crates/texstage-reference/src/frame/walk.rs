@@ -193,7 +193,11 @@ impl<'a> Frame<'a> {
     /// [`PassInput::samples`]: how one pixel, or one band of rows, is
     /// walked without holding every pixel's interpolants (the passes'
     /// `samples` may then be empty). A pass without an entry covers nothing.
-    pub fn walk_samples(&self, pixel: usize, samples: &[Option<Sample>]) -> Result<PixelWalk, ReferenceError> {
+    pub fn walk_samples(
+        &self,
+        pixel: usize,
+        samples: &[Option<Sample>],
+    ) -> Result<PixelWalk, ReferenceError> {
         let sample_of = |n: usize| samples.get(n).copied().flatten();
         if self.integer {
             return self.walk_pixel_levels(pixel, sample_of);
