@@ -58,12 +58,6 @@ pub enum CacheError {
         /// The OS error.
         source: io::Error,
     },
-    /// `--cache-dir` names something that is not a folder.
-    #[error("shader cache: {path} is a file, not a folder\n  help: give --cache-dir (or TEXSTAGE_CACHE_DIR) a folder; it is created if missing")]
-    NotAFolder {
-        /// What was named.
-        path: PathBuf,
-    },
 }
 
 /// What a cache lookup or store did, for logs and statistics. `key` is
@@ -150,8 +144,12 @@ impl DiskCache {
             path: dir.to_owned(),
             source,
         };
+        // create_dir_all on a file says only "File exists (os error 17)".
         if fs::metadata(dir).is_ok_and(|m| !m.is_dir()) {
-            return Err(CacheError::NotAFolder { path: dir.to_owned() });
+            return Err(io_err(io::Error::new(
+                io::ErrorKind::AlreadyExists,
+                "is a file, not a folder\n  help: give --cache-dir (or TEXSTAGE_CACHE_DIR) a folder; it is created if missing",
+            )));
         }
         fs::create_dir_all(dir).map_err(io_err)?;
         Ok(DiskCache {
