@@ -144,7 +144,13 @@ impl DiskCache {
             path: dir.to_owned(),
             source,
         };
-        // Fails (AlreadyExists) when `dir` is a file.
+        // create_dir_all on a file says only "File exists (os error 17)".
+        if fs::metadata(dir).is_ok_and(|m| !m.is_dir()) {
+            return Err(io_err(io::Error::new(
+                io::ErrorKind::AlreadyExists,
+                "is a file, not a folder\n  help: give --cache-dir (or TEXSTAGE_CACHE_DIR) a folder; it is created if missing",
+            )));
+        }
         fs::create_dir_all(dir).map_err(io_err)?;
         Ok(DiskCache {
             dir: dir.to_owned(),

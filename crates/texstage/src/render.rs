@@ -208,6 +208,11 @@ impl Renderer {
             .map_err(|e| e.to_string())
     }
 
+    /// True when the Vulkan validation layer is active.
+    pub fn validation_enabled(&self) -> bool {
+        self.ctx.validation_enabled()
+    }
+
     /// The device in use.
     pub fn device_info(&self) -> &vk::DeviceInfo {
         self.ctx.device_info()
@@ -326,10 +331,9 @@ impl Renderer {
             }
             last = Some(out);
         }
-        let Some(out) = last else {
-            unreachable!("a scene has at least its own setup")
-        };
-        Ok(out)
+        // `prepare_passes` gives at least the scene's own setup; an empty
+        // list from a caller is its mistake, reported.
+        last.ok_or(RenderError::NoPasses)
     }
 
     /// Draws a prepared setup as `desc` says. At the exact tier the GPU
