@@ -48,7 +48,7 @@ pub enum TierKind {
 
 impl TierKind {
     /// Every tier, in order of cost.
-    pub const ALL: [TierKind; 2] = [TierKind::Fast, TierKind::Quantized];
+    pub const ALL: [TierKind; 3] = [TierKind::Fast, TierKind::Quantized, TierKind::Exact];
 
     /// The tier's name on the command line.
     pub fn name(self) -> &'static str {
@@ -61,9 +61,7 @@ impl TierKind {
 
     /// The tier named `name`, if any.
     pub fn from_name(name: &str) -> Option<Self> {
-        [TierKind::Fast, TierKind::Quantized, TierKind::Exact]
-            .into_iter()
-            .find(|k| k.name() == name)
+        Self::ALL.into_iter().find(|k| k.name() == name)
     }
 
     /// This tier on the card `profile`.
@@ -264,6 +262,11 @@ pub struct KeyStage {
     pub texgen: TexGen,
     /// The bound texture is a cube map, sampled with (u, v, w).
     pub cube: bool,
+    /// The exact tier's reading of the stage's sampler state: only in an
+    /// exact-tier key, and there only for a stage that samples a bound
+    /// texture (the other tiers' sampling is Vulkan sampler state, outside
+    /// the key).
+    pub exact_sampler: Option<crate::exact::ExactSampler>,
 }
 
 /// `D3DTSS_TEXTURETRANSFORMFLAGS` as the shader sees it: the matrix is
@@ -431,6 +434,12 @@ impl ShaderKey {
                 (StageTexture::Bound { .. }, true) => KeyTransform::new_cube(&s.transform),
                 _ => None,
             };
+            let exact_sampler = match (tier, texture) {
+                (Tier::Exact(_), StageTexture::Bound { .. }) => {
+                    Some(crate::exact::ExactSampler::new(&setup.samplers[n], cube))
+                }
+                _ => None,
+            };
             let bumped_by_previous = n
                 .checked_sub(1)
                 .map(|p| runs[p].color.op)
@@ -452,6 +461,7 @@ impl ShaderKey {
                 transform,
                 texgen,
                 cube,
+                exact_sampler,
             });
         }
         // TEMP is only modelled when something reads it. A stage that writes
@@ -522,6 +532,9 @@ impl fmt::Display for ShaderKey {
             }
             if st.cube {
                 write!(f, " cube")?;
+            }
+            if let Some(sampler) = &st.exact_sampler {
+                write!(f, " {sampler}")?;
             }
 
             if st.premodulated != (false, false) {

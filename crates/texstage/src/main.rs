@@ -96,10 +96,13 @@ impl ProfileArgs {
 
 #[derive(clap::Args)]
 struct TierArgs {
-    /// Precision tier (docs/tiers.md): `fast` (float), or `quantized` (every
+    /// Precision tier (docs/tiers.md): `fast` (float), `quantized` (every
     /// stage rounded to the card's combiner precision and clamped to its
-    /// range; without --profile, the `reference` profile's float precision).
-    #[arg(long, default_value = "fast", value_parser = ["fast", "quantized"])]
+    /// range; without --profile, the `reference` profile's float
+    /// precision), or `exact` (the card's integer arithmetic, texture
+    /// filtering and framebuffer blending, bit for bit the CPU reference's;
+    /// without --profile, an 8-bit [0, 1] card).
+    #[arg(long, default_value = "fast", value_parser = ["fast", "quantized", "exact"])]
     tier: String,
 }
 
@@ -260,6 +263,37 @@ enum Command {
         /// Scene files (.toml).
         #[arg(required = true)]
         scenes: Vec<PathBuf>,
+    },
+    /// Render checks: every entry of a manifest (scene × profile × tier ×
+    /// shader kind × size) compared with its golden image by its tier's
+    /// metric (exact: bit-identical; quantized: a per-channel threshold;
+    /// fast: FLIP), in one process. Non-zero exit when any fails.
+    Check {
+        /// The manifest.
+        #[arg(default_value = "ci/checks.toml")]
+        manifest: PathBuf,
+        /// The golden folder (default: golden/ beside the manifest).
+        #[arg(long, value_name = "DIR")]
+        golden: Option<PathBuf>,
+        /// Where failure images (actual, golden, difference) and report.html go.
+        #[arg(short, long, default_value = "out/check")]
+        output: PathBuf,
+        /// Write or replace the goldens of the entries that differ (only those
+        /// whose name contains FILTER, when given), listing each with its
+        /// metric before and after.
+        #[arg(long, value_name = "FILTER", num_args = 0..=1, default_missing_value = "")]
+        bless: Option<String>,
+        /// Also write JUnit XML.
+        #[arg(long, value_name = "PATH")]
+        junit: Option<PathBuf>,
+        /// Also write the results as JSON.
+        #[arg(long, value_name = "PATH")]
+        json: Option<PathBuf>,
+        /// Run shard I of N (1-based), for a CI matrix.
+        #[arg(long, value_name = "I/N", value_parser = cmd::check::parse_shard)]
+        shard: Option<(usize, usize)>,
+        #[command(flatten)]
+        device: DeviceArgs,
     },
     /// Measure cost (a new setup's first frame, ms/frame, Mpix/s) against error (vs the
     /// CPU reference at the same tier and vs the ideal) per scene × profile × tier × shader kind, as a
@@ -431,6 +465,27 @@ fn run(cli: Cli) -> Result<()> {
         }
         Command::Info { device } => cmd::info::info(&device),
         Command::Keys { scenes } => cmd::keys::keys(&scenes),
+        Command::Check {
+            manifest,
+            golden,
+            output,
+            bless,
+            junit,
+            json,
+            shard,
+            device,
+        } => cmd::check::check(
+            &cmd::check::CheckRequest {
+                manifest: &manifest,
+                golden: golden.as_deref(),
+                output: &output,
+                bless: bless.as_deref(),
+                junit: junit.as_deref(),
+                json: json.as_deref(),
+                shard,
+            },
+            &device,
+        ),
         Command::Bench {
             scenes,
             frames,
@@ -509,8 +564,15 @@ fn main() -> ExitCode {
         Err(e) if is_broken_pipe(&e) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("texstage: {e}");
+            // A cause whose text the message above already shows (most of
+            // texstage's errors print their source) is not repeated.
+            let mut shown = e.to_string();
             for cause in e.chain().skip(1) {
-                eprintln!("  caused by: {cause}");
+                let text = cause.to_string();
+                if !shown.contains(&text) {
+                    eprintln!("  caused by: {text}");
+                    shown.push_str(&text);
+                }
             }
             ExitCode::FAILURE
         }

@@ -136,6 +136,85 @@ fn existing_output_is_not_overwritten_without_force() {
     assert_eq!(std::fs::read(&out).unwrap(), b"user data");
 }
 
+/// Issue 12's reproductions: `-o existing.jpg --force` used to fail after
+/// rendering and leave the old file at 0 bytes; `-o` a folder or a name
+/// without an extension got "The image format could not be determined".
+/// Now each is refused before any work, naming what to write, and the old
+/// file keeps its bytes.
+#[test]
+fn unwritable_outputs_are_refused_before_rendering_and_lose_nothing() {
+    let tmp = scratch("bad-outputs");
+    let dir = tmp.path().to_path_buf();
+    let scene = write_scene(&dir, "", "");
+    for name in ["old.jpg", "old.bmp", "old.tga", "old.gif", "old.webp", "old.tiff"] {
+        let out = dir.join(name);
+        std::fs::write(&out, b"user data").unwrap();
+        let o = texstage(&[
+            "render",
+            scene.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+            "--force",
+        ]);
+        assert_clean_failure(&o);
+        assert!(stderr(&o).contains("PNG images only"), "{name}: {}", stderr(&o));
+        assert_eq!(std::fs::read(&out).unwrap(), b"user data", "{name} was touched");
+    }
+    let o = texstage(&[
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        dir.to_str().unwrap(),
+        "--force",
+    ]);
+    assert_clean_failure(&o);
+    assert!(stderr(&o).contains("is a directory"), "{}", stderr(&o));
+    let o = texstage(&[
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        dir.join("noext").to_str().unwrap(),
+    ]);
+    assert_clean_failure(&o);
+    assert!(stderr(&o).contains("name the output *.png"), "{}", stderr(&o));
+    // No temporary file is left behind by any of them.
+    let parts: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(Result::ok)
+        .filter(|e| e.file_name().to_string_lossy().ends_with(".part"))
+        .collect();
+    assert!(parts.is_empty(), "{parts:?}");
+}
+
+/// Issue 12's reproductions: `explain /dev/zero` read until memory ran
+/// out; a setup with invalid UTF-8 had no line:col. Now both are refused
+/// with the reason, before reading (the device) or at the byte (the text).
+#[test]
+fn devices_and_non_utf8_setups_are_refused_with_the_reason() {
+    #[cfg(unix)]
+    {
+        let o = texstage(&["explain", "/dev/zero"]);
+        assert_clean_failure(&o);
+        assert!(stderr(&o).contains("not a regular file"), "{}", stderr(&o));
+    }
+    let tmp = scratch("non-utf8");
+    let setup = tmp.path().join("bad.tss");
+    std::fs::write(
+        &setup,
+        b"stage 0 {\n    color = texture\n    texture = \"caf\xe9.png\"\n}\n",
+    )
+    .unwrap();
+    let o = texstage(&["explain", setup.to_str().unwrap()]);
+    assert_clean_failure(&o);
+    assert!(
+        stderr(&o).contains("byte 0xe9 at line 3, column 19"),
+        "{}",
+        stderr(&o)
+    );
+    // Said once: the cause is part of the message, not repeated under it.
+    assert_eq!(stderr(&o).matches("not UTF-8").count(), 1, "{}", stderr(&o));
+}
+
 #[test]
 fn missing_texture_names_the_file_and_the_setup() {
     let tmp = scratch("missing-texture");
@@ -259,9 +338,24 @@ fn explain_at_the_quantized_tier_prints_the_cards_precision_in_the_key() {
         text.contains("key: tier=quantized(32 bits [0, 1] per_stage)"),
         "{text}"
     );
-    let o = texstage(&["explain", scene, "--tier", "exact"]);
+    // The exact tier explains the shader it draws with: the card's integer
+    // precision and the scene's framebuffer in the key.
+    let o = texstage(&["explain", scene, "--tier", "exact", "--profile", "geforce256"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        text.contains("key: tier=exact(9 bits [-1, 1] per_stage")
+            && text.contains("| target r8g8b8a8 no blend"),
+        "{text}"
+    );
+    // An unknown tier is refused with the tiers there are.
+    let o = texstage(&["explain", scene, "--tier", "ideal"]);
     assert!(!o.status.success());
-    assert!(stderr(&o).contains("quantized"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("quantized") && stderr(&o).contains("exact"),
+        "{}",
+        stderr(&o)
+    );
 }
 
 #[test]

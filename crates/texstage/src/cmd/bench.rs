@@ -32,8 +32,9 @@ use std::time::Instant;
 
 use anyhow::{bail, Context as _, Result};
 use texstage::measure::{ImageError, ReferenceImage};
+use texstage::output::{write_png, Replace};
 use texstage::render::PreparedSetup;
-use texstage::textures::{write_png, PngChannels};
+use texstage::textures::PngChannels;
 use texstage::{Rendered, Renderer};
 use texstage_model::profile::Profile;
 use texstage_model::scene::{Scene, TargetFormat};
@@ -232,12 +233,15 @@ pub(crate) struct BenchRequest<'a> {
 }
 
 fn write_image(path: &Path, image: &texstage::sheet::SheetImage) -> Result<()> {
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir)
-            .with_context(|| format!("{}: cannot create directory", dir.display()))?;
-    }
-    write_png(path, image.width, image.height, &image.rgba8, PngChannels::Rgb)
-        .with_context(|| format!("{}: cannot write PNG", path.display()))
+    // bench's outputs are its own results, rewritten on every run.
+    Ok(write_png(
+        path,
+        image.width,
+        image.height,
+        &image.rgba8,
+        PngChannels::Rgb,
+        Replace::Allowed,
+    )?)
 }
 
 /// glslang's one-time start-up and lavapipe's first JIT, on a throwaway
@@ -336,6 +340,23 @@ pub(crate) fn bench(request: &BenchRequest<'_>, device: &DeviceArgs) -> Result<(
                 ));
                 // The card's combiners; as written, the reference profile's (float).
                 let card = profile.as_ref().unwrap_or(&reference_profile);
+                // What the exact tier refuses is a refused row of its own.
+                if tier == TierKind::Exact {
+                    if let Err(r) = texstage::exact::check_passes(&path.display().to_string(), &passes) {
+                        rows.push(BenchRow {
+                            scene: path.clone(),
+                            profile: name.clone(),
+                            tier: tier.name(),
+                            shaders: kind.name(),
+                            outcome: Err(RefusedRow {
+                                short: format!("exact tier: {}", r.state),
+                                full: r.to_string(),
+                            }),
+                        });
+                        bar.inc(1);
+                        continue;
+                    }
+                }
                 let d = draw_at_tier(
                     &mut renderers,
                     (tier, kind),
@@ -483,9 +504,13 @@ mod tests {
         assert_eq!(parse_tiers("fast").unwrap(), vec![TierKind::Fast]);
         assert_eq!(parse_tiers("all").unwrap(), TIERS.to_vec());
         assert_eq!(parse_tiers(" fast , fast").unwrap(), vec![TierKind::Fast]);
-        let e = parse_tiers("fast,exact").unwrap_err().to_string();
+        assert_eq!(
+            parse_tiers("fast,exact").unwrap(),
+            vec![TierKind::Fast, TierKind::Exact]
+        );
+        let e = parse_tiers("fast,ideal").unwrap_err().to_string();
         assert!(
-            e.contains("unknown tier \"exact\"") && e.contains("the tiers are fast"),
+            e.contains("unknown tier \"ideal\"") && e.contains("the tiers are fast, quantized, exact"),
             "{e}"
         );
     }

@@ -4,6 +4,7 @@
 //! work and fails the test on any validation message (wgpu's validation
 //! canary).
 
+mod batches;
 mod bump_filter;
 mod cards;
 mod constant_inputs;
@@ -11,6 +12,7 @@ mod cube;
 mod cube_mips;
 mod disk_cache;
 mod dither;
+mod exact;
 mod formats;
 mod harness;
 mod passes;
