@@ -374,7 +374,7 @@ fn refused(at: StateRef, what: &'static str) -> GenError {
 
 /// What the exact tier refuses (docs/tiers.md, "exact"), as an error
 /// located at the state that asks for it.
-fn check_refusals(key: &ShaderKey) -> Result<(), GenError> {
+pub(crate) fn check_refusals(key: &ShaderKey) -> Result<(), GenError> {
     for st in &key.stages {
         let at = |name| StateRef::stage(st.index.into(), name);
         if st.texgen != TexGen::PassThru {

@@ -1,7 +1,7 @@
 //! The ubershader: one pair per tier that glslang compiles and `spirv-val`
-//! accepts, keyed by the tier alone (every card's quantized precision
-//! shares one shader), binding every stage slot, and refusing what it
-//! cannot draw with an error.
+//! accepts, keyed by the tier alone (every card's quantized or exact
+//! precision shares one shader), binding every stage slot, and refusing
+//! what the exact tier refuses with the same error.
 
 use std::io::Write as _;
 use std::process::{Command, Stdio};
@@ -9,7 +9,7 @@ use std::process::{Command, Stdio};
 use texstage_model::profile::{ClampPoint, CombinerPrecision};
 use texstage_model::StageSetup;
 use texstage_shadergen::exact::ExactPrecision;
-use texstage_shadergen::interface::SamplerView;
+use texstage_shadergen::interface::{OutputKind, SamplerView};
 use texstage_shadergen::uber::{self, layout};
 use texstage_shadergen::{compile_glsl_pair, GenError, ShaderKey, ShaderSource, Tier, TierKind, UberKey};
 
@@ -92,20 +92,60 @@ fn the_fast_ubershader_reads_no_precision_and_includes_the_fast_library() {
     assert!(q.fragment.contains("case 4: return tsq_modulate(a1, a2);"));
 }
 
-#[test]
-fn the_exact_tier_is_an_error_not_a_panic() {
-    let p = ExactPrecision {
+fn exact_precision() -> ExactPrecision {
+    ExactPrecision {
         combiner: precision(9, -1, 1, ClampPoint::PerStage),
         bilinear_weight_bits: 6,
         bump_env_bits: 8,
-    };
-    let key = ShaderKey::new(&StageSetup::default(), &[None; 8], Tier::Exact(p));
-    let e = UberKey::of(&key).unwrap_err();
-    assert!(matches!(e, GenError::Uber { .. }), "{e:?}");
-    assert!(e.to_string().contains("exact tier"), "{e}");
-    let e = uber::generate(&UberKey {
+    }
+}
+
+#[test]
+fn the_exact_ubershader_compiles_validates_and_writes_levels() {
+    let glsl = uber::generate(&UberKey {
         tier: TierKind::Exact,
     })
-    .unwrap_err();
-    assert!(e.to_string().contains("ubershader"), "{e}");
+    .expect("generates");
+    let (vs, fs, _) = compile_glsl_pair(&glsl).unwrap_or_else(|e| panic!("{e}\n{}", glsl.fragment));
+    for words in [&vs, &fs] {
+        if let Some(result) = spirv_val(words) {
+            result.unwrap_or_else(|e| panic!("spirv-val: {e}"));
+        }
+    }
+    assert!(glsl.fragment.contains("#include \"texstage_exact.glsl\""));
+    assert!(glsl.fragment.contains("#define TSX_WB (u.exact.z)"));
+    assert_eq!(glsl.interface.output, OutputKind::Levels);
+    assert!(glsl.interface.reads_target);
+    assert_eq!(
+        glsl.interface
+            .samplers
+            .iter()
+            .filter(|s| s.view == SamplerView::CubeLayers)
+            .count(),
+        layout::SLOTS
+    );
+    // Every card's exact precision is data: one shader.
+    let key = ShaderKey::new(&StageSetup::default(), &[None; 8], Tier::Exact(exact_precision()));
+    assert_eq!(
+        UberKey::of(&key).unwrap(),
+        UberKey {
+            tier: TierKind::Exact
+        }
+    );
+}
+
+#[test]
+fn what_the_exact_tier_refuses_the_exact_ubershader_refuses_alike() {
+    use texstage_model::texgen::TexGen;
+    use texstage_model::TextureKind;
+    let mut setup = StageSetup::default();
+    setup.stages[0].texgen = TexGen::CameraSpaceNormal;
+    let mut kinds = [None; 8];
+    kinds[0] = Some(TextureKind::Flat);
+    let key = ShaderKey::new(&setup, &kinds, Tier::Exact(exact_precision()));
+    let specialised = texstage_shadergen::glsl::generate(&key).unwrap_err();
+    let uber = UberKey::of(&key).unwrap_err();
+    assert!(matches!(uber, GenError::ExactRefused { .. }), "{uber:?}");
+    assert_eq!(uber.to_string(), specialised.to_string());
+    assert_eq!(uber.state(), specialised.state());
 }

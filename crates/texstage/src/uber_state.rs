@@ -83,20 +83,21 @@ static WHITE: [u8; 24] = [255; 24];
 
 /// A 1×1 dummy (point-sampled, opaque white) for each of `interface`'s
 /// sampler bindings not in `used`: a 2D texture, or a cube for a cube
-/// binding. The ubershader reads none of them: its key samples only the
+/// binding (viewed as six layers where the exact tier fetches them). The ubershader reads none of them: its key samples only the
 /// slots it binds.
 pub fn dummy_textures(samplers: &[SamplerSlot], used: &[u32]) -> Vec<vk::TextureData<'static>> {
     samplers
         .iter()
         .filter(|s| !used.contains(&s.binding))
         .map(|s| {
-            let cube = s.view == SamplerView::Cube;
+            let cube = matches!(s.view, SamplerView::Cube | SamplerView::CubeLayers);
             vk::TextureData {
                 binding: s.binding,
                 width: 1,
                 height: 1,
                 rgba8: if cube { &WHITE[..] } else { &WHITE[..4] },
                 cube,
+                cube_as_layers: s.view == SamplerView::CubeLayers,
                 ..vk::TextureData::default()
             }
         })

@@ -117,7 +117,7 @@ vec4 tsu_combine(int op, ivec4 args, int k) {{
     switch (op) {{
 "#
     );
-    for (op, call) in layout::op_calls(prefix) {
+    for (op, call) in layout::op_calls(prefix, "ts_diffuse", "u.tfactor") {
         let _ = writeln!(fs, "    case {}: return {call}; // {}", op.code(), op.d3d_name());
     }
     let _ = write!(

@@ -74,6 +74,9 @@ pub const COORD_CAMERA_POSITION: i32 = 9;
 pub const COORD_REFLECTION: i32 = 10;
 /// `stage_tex.y` flag: the vertex shader applies the stage's texture matrix.
 pub const COORD_MATRIX: i32 = 16;
+/// `stage_tex.y` flag: the fragment shader applies it (the exact tier,
+/// `tsx_transform`, in the reference's order).
+pub const COORD_FRAGMENT_MATRIX: i32 = 32;
 
 /// `frame.w` flag: `D3DRS_SHADEMODE` FLAT (the key's `flat_colours`).
 pub const FRAME_FLAT: i32 = 1;
@@ -101,6 +104,7 @@ pub const MEMBERS: &[(&str, MemberType, usize)] = &[
     ("fogparams", MemberType::Vec4, 1),
     ("colorkey_low", MemberType::Vec4, 1),
     ("colorkey_high", MemberType::Vec4, 1),
+    ("blendfactor", MemberType::Vec4, 1),
     ("constant", MemberType::Vec4, SLOTS),
     ("bumpenvmat", MemberType::Vec4, SLOTS),
     ("bumpenvlum", MemberType::Vec4, SLOTS),
@@ -123,10 +127,22 @@ pub const MEMBERS: &[(&str, MemberType, usize)] = &[
     // (TEX_*, coordinate source | COORD_MATRIX, coordinate form, bump:
     // 0 none, 1 bumped by the previous slot, 2 with its luminance).
     ("stage_tex", MemberType::IVec4, SLOTS),
+    // The exact tier (docs/tiers.md, "exact"; exact.rs's defines):
+    // (TSX_LO, TSX_HI, TSX_WB, TSX_EB).
+    ("exact", MemberType::IVec4, 1),
+    // The framebuffer's bits per channel (r, g, b, a).
+    ("fb_bits", MemberType::IVec4, 1),
+    // (blends, source factor, destination factor, op): D3DBLEND and
+    // D3DBLENDOP codes, BOTH* resolved.
+    ("fb_blend", MemberType::IVec4, 1),
+    // Per slot: (LINEAR, ADDRESSU, ADDRESSV, 0), D3DTADDRESS codes; the
+    // border colour's bytes (r, g, b, a).
+    ("stage_sampler", MemberType::IVec4, SLOTS),
+    ("stage_border", MemberType::IVec4, SLOTS),
 ];
 
 /// The number of `vec4`s of part 1 (the [`float_slots`]).
-pub const FLOAT_SLOTS: usize = 6 + 3 * SLOTS + 4 * SLOTS;
+pub const FLOAT_SLOTS: usize = 7 + 3 * SLOTS + 4 * SLOTS;
 
 /// The block's size in bytes.
 pub fn block_bytes() -> usize {
@@ -174,6 +190,7 @@ pub fn float_slots(key: &ShaderKey) -> Vec<UniformSlot> {
         UniformSlot::FogParams,
         UniformSlot::ColorKeyLow,
         UniformSlot::ColorKeyHigh,
+        UniformSlot::BlendFactor,
     ];
     let bumper = |k: usize| {
         if k > 0 && k < key.stages.len() && key.stages[k].bumped_by_previous.is_some() {
@@ -229,7 +246,7 @@ fn coordinate_form(transform: Option<KeyTransform>, cube: bool) -> i32 {
     }
 }
 
-fn tex_word(st: &KeyStage) -> [i32; 4] {
+fn tex_word(st: &KeyStage, exact: bool) -> [i32; 4] {
     let mode = match st.texture {
         StageTexture::None => TEX_NONE,
         StageTexture::Unbound => TEX_UNBOUND,
@@ -244,7 +261,11 @@ fn tex_word(st: &KeyStage) -> [i32; 4] {
         _ => 0,
     };
     if st.transform.is_some_and(|t| t.matrix) {
-        source |= COORD_MATRIX;
+        source |= if exact {
+            COORD_FRAGMENT_MATRIX
+        } else {
+            COORD_MATRIX
+        };
     }
     let bump = match (st.texture, st.bumped_by_previous) {
         (StageTexture::Bound { .. }, Some(true)) => 2,
@@ -368,17 +389,73 @@ pub fn state_words(key: &ShaderKey) -> Vec<Word> {
     words.extend(per_slot(&|st| ops_word(key, st)));
     words.extend(per_slot(&|st| args_word(Some(&st.color))));
     words.extend(per_slot(&|st| args_word(st.alpha.as_ref())));
-    words.extend(per_slot(&tex_word));
+    let exact = matches!(key.tier, Tier::Exact(_));
+    words.extend(per_slot(&|st| tex_word(st, exact)));
+    words.extend(exact_words(key));
     debug_assert_eq!(FLOAT_SLOTS + words.len(), block_bytes() / 16);
     words
 }
 
+/// The exact tier's part of the block: its precision, the framebuffer and
+/// each slot's sampler state (all zero at the other tiers).
+fn exact_words(key: &ShaderKey) -> Vec<Word> {
+    let mut words = Vec::new();
+    let (precision, fb) = match key.tier {
+        Tier::Exact(p) => {
+            let (lo, hi) = p.op_range();
+            let fb = key.framebuffer.unwrap_or(crate::exact::KeyFramebuffer::DEFAULT);
+            (
+                [lo, hi, i32::from(p.weight_bits()), i32::from(p.bump_bits())],
+                Some(fb),
+            )
+        }
+        _ => ([0; 4], None),
+    };
+    words.push(Word::Int(precision));
+    words.push(Word::Int(fb.map_or([0; 4], |f| f.bits.map(i32::from))));
+    let blend = fb.and_then(|f| f.blend).map_or([0; 4], |b| {
+        [1, blend_code(b.src), blend_code(b.dst), b.op.code() as i32]
+    });
+    words.push(Word::Int(blend));
+    let sampler = |st: &KeyStage| -> ([i32; 4], [i32; 4]) {
+        let Some(s) = st
+            .exact_sampler
+            .filter(|_| matches!(st.texture, StageTexture::Bound { .. }))
+        else {
+            return ([0; 4], [0; 4]);
+        };
+        let linear = i32::from(s.mag == texstage_model::sampler::TextureFilter::Linear);
+        let [u, v] = s.address.map(|a| a.code() as i32);
+        ([linear, u, v, 0], s.border_bytes().map(i32::from))
+    };
+    for k in 0..SLOTS {
+        words.push(Word::Int(key.stages.get(k).map_or([0; 4], |st| sampler(st).0)));
+    }
+    for k in 0..SLOTS {
+        words.push(Word::Int(key.stages.get(k).map_or([0; 4], |st| sampler(st).1)));
+    }
+    words
+}
+
+/// A blend factor's `D3DBLEND` code as `texstage_exact.glsl`'s
+/// `tsx_blend_factor` reads it, BOTHSRCALPHA and BOTHINVSRCALPHA as the
+/// source factors they name (exact_gen.rs's `blend_factor_constant`).
+fn blend_code(b: texstage_model::post_cascade::Blend) -> i32 {
+    use texstage_model::post_cascade::Blend;
+    match b {
+        Blend::BothSrcAlpha => Blend::SrcAlpha.code() as i32,
+        Blend::BothInvSrcAlpha => Blend::InvSrcAlpha.code() as i32,
+        b => b.code() as i32,
+    }
+}
+
 /// The ops the interpreter dispatches (every op that combines), with the
 /// helper-library call the specialised generator writes for each
-/// (`glsl.rs`'s `combiner`), given `prefix` (`ts_` or `tsq_`): arguments
-/// `a0`, `a1`, `a2`, the BLEND*ALPHA ops' alpha from `ts_diffuse`, `ts_t`,
-/// `u.tfactor`, `ts_read_cur`.
-pub(crate) fn op_calls(prefix: &str) -> Vec<(TextureOp, String)> {
+/// (`glsl.rs`'s and `exact_gen.rs`'s `combiner`), given `prefix` (`ts_`,
+/// `tsq_` or `tsx_`) and the names of the DIFFUSE and TFACTOR registers:
+/// arguments `a0`, `a1`, `a2`, the BLEND*ALPHA ops' alpha from those,
+/// `ts_t` and `ts_read_cur`.
+pub(crate) fn op_calls(prefix: &str, diffuse: &str, tfactor: &str) -> Vec<(TextureOp, String)> {
     TextureOp::ALL
         .iter()
         .filter(|op| op.combines())
@@ -391,9 +468,9 @@ pub(crate) fn op_calls(prefix: &str) -> Vec<(TextureOp, String)> {
                 .collect();
             let args = args.join(", ");
             let call = match op {
-                TextureOp::BlendDiffuseAlpha => format!("{prefix}blend({args}, ts_diffuse.a)"),
+                TextureOp::BlendDiffuseAlpha => format!("{prefix}blend({args}, {diffuse}.a)"),
                 TextureOp::BlendTextureAlpha => format!("{prefix}blend({args}, ts_t.a)"),
-                TextureOp::BlendFactorAlpha => format!("{prefix}blend({args}, u.tfactor.a)"),
+                TextureOp::BlendFactorAlpha => format!("{prefix}blend({args}, {tfactor}.a)"),
                 TextureOp::BlendCurrentAlpha => format!("{prefix}blend({args}, ts_read_cur.a)"),
                 TextureOp::BlendTextureAlphaPm => format!("{prefix}blendpm({args}, ts_t.a)"),
                 TextureOp::PreModulate => format!("{prefix}selectarg1({args})"),
@@ -423,7 +500,7 @@ mod tests {
 
     #[test]
     fn every_combining_op_has_a_call() {
-        let calls = op_calls("ts_");
+        let calls = op_calls("ts_", "ts_diffuse", "u.tfactor");
         assert_eq!(calls.len(), TextureOp::ALL.len() - 3);
         let find = |op| calls.iter().find(|(o, _)| *o == op).map(|(_, c)| c.as_str());
         assert_eq!(find(TextureOp::Lerp), Some("ts_lerp(a0, a1, a2)"));

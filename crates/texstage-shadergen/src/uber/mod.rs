@@ -22,18 +22,19 @@
 //! eight stage slots. The quantized tier's precision is in the block too
 //! (one quantized ubershader for every card). Blending, the colour write
 //! mask, the topology and the target format stay pipeline state, as for
-//! the specialised kind. The exact tier has no ubershader yet
-//! ([`GenError::Uber`]). docs/shaders.md has the costs measured.
+//! the specialised kind (the exact tier blends in the shader, so its
+//! blend is in the block too). docs/shaders.md has the costs measured.
 
 pub mod layout;
 
+mod exact;
 mod fragment;
 mod vertex;
 
 use std::fmt;
 
 use crate::glsl::GeneratedGlsl;
-use crate::interface::{SamplerSlot, SamplerView, ShaderInterface, VertexInput};
+use crate::interface::{OutputKind, SamplerSlot, SamplerView, ShaderInterface, VertexInput};
 use crate::key::{ShaderKey, Tier, TierKind};
 use crate::GenError;
 
@@ -81,17 +82,17 @@ impl UberKey {
     /// The ubershader that draws `key`, or why none can.
     pub fn of(key: &ShaderKey) -> Result<Self, GenError> {
         match key.tier {
-            Tier::Fast | Tier::Quantized(_) => {}
-            Tier::Exact(_) => {
+            Tier::Fast | Tier::Quantized(_) if key.framebuffer.is_some() => {
                 return Err(GenError::Uber {
-                    what: "the exact tier has no ubershader yet".into(),
+                    what: format!(
+                        "a {} key with the exact tier's framebuffer (levels written by the shader)",
+                        key.tier.name()
+                    ),
                 })
             }
-        }
-        if key.framebuffer.is_some() {
-            return Err(GenError::Uber {
-                what: "a shader that writes the framebuffer's levels itself (exact tier)".into(),
-            });
+            Tier::Fast | Tier::Quantized(_) => {}
+            // What the exact tier refuses, the ubershader refuses alike.
+            Tier::Exact(_) => crate::exact_gen::check_refusals(key)?,
         }
         if key.stages.len() > layout::SLOTS {
             return Err(GenError::Uber {
@@ -110,6 +111,11 @@ impl UberKey {
     /// True for the quantized tier's ubershader.
     pub(crate) fn quantized(self) -> bool {
         self.tier == TierKind::Quantized
+    }
+
+    /// True for the exact tier's ubershader.
+    pub(crate) fn exact(self) -> bool {
+        self.tier == TierKind::Exact
     }
 
     /// The tier's helper library, as the specialised shaders include it.
@@ -139,11 +145,13 @@ pub fn vertex_inputs() -> Vec<VertexInput> {
 
 /// The vertex and fragment shader of the ubershader `key`.
 pub fn generate(key: &UberKey) -> Result<GeneratedGlsl, GenError> {
-    if key.tier == TierKind::Exact {
-        return Err(GenError::Uber {
-            what: "the exact tier has no ubershader yet".into(),
-        });
-    }
+    // The exact tier fetches a cube's faces as layers and writes levels,
+    // blending against the previous pass's itself.
+    let (cube_view, output) = if key.exact() {
+        (SamplerView::CubeLayers, OutputKind::Levels)
+    } else {
+        (SamplerView::Cube, OutputKind::UnitColor)
+    };
     let mut samplers = Vec::with_capacity(2 * layout::SLOTS);
     for slot in 0..layout::SLOTS as u8 {
         samplers.push(SamplerSlot {
@@ -156,18 +164,23 @@ pub fn generate(key: &UberKey) -> Result<GeneratedGlsl, GenError> {
         samplers.push(SamplerSlot {
             binding: layout::cube_binding(slot),
             stage: slot,
-            view: SamplerView::Cube,
+            view: cube_view,
         });
     }
     Ok(GeneratedGlsl {
         vertex: vertex::generate(key),
-        fragment: fragment::generate(key),
+        fragment: if key.exact() {
+            exact::generate(key)
+        } else {
+            fragment::generate(key)
+        },
         interface: ShaderInterface {
             vertex_inputs: vertex_inputs(),
             // The block is the ubershader's own ([`layout`]), not a list of slots.
             uniforms: Vec::new(),
             samplers,
-            ..ShaderInterface::default()
+            output,
+            reads_target: key.exact(),
         },
     })
 }

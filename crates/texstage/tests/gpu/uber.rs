@@ -1,9 +1,9 @@
 //! The ubershader (`texstage_shadergen::uber`) against the specialised
 //! shaders on the device: every shipped scene on cards of each kind of
-//! combiner (and the `reference` profile's float one) at both tiers draws
-//! the same image with either kind; a second
-//! setup drawn with the ubershader compiles no shader and builds no
-//! pipeline; what the ubershader cannot draw is an error.
+//! combiner (and the `reference` profile's float one) at every tier draws
+//! the same image with either kind; a second setup drawn with the
+//! ubershader compiles no shader and builds no pipeline; what the
+//! ubershader cannot draw is the error the specialised shader gives.
 
 use std::path::Path;
 
@@ -57,18 +57,19 @@ fn renderer(gpu: &crate::harness::Gpu, kind: ShaderKind) -> Renderer {
 /// in 1/255 steps on any channel, and in the share of pixels that differ
 /// at all. Both kinds call the same helper-library functions on the same
 /// values in the same order; measured (Mesa 22.3.6 lavapipe, float
-/// sampling path, 128×128, 178 draws): byte-identical at the fast tier
-/// and on every card at the quantized tier, and 1/255 on 86 of 16384
-/// pixels (0.52 %) in one draw, emboss3.toml at the quantized tier on the
-/// `reference` profile (a float combiner: no grid rounding after each
-/// op). There the specialised shader multiplies the stage's 8-bit-rounded
-/// texel (`tsq_in8`) straight into MODULATE, an expression the compiler
-/// may reassociate as it likes (no NoContraction in either kind), while
-/// the ubershader's texel reaches the op through its argument select; the
-/// ubershader is the one nearer the CPU reference there (24.93 % of
-/// pixels differ from it at 1024², the specialised 25.16 %). The bounds:
-/// the fast tier exact; the quantized tier that one step, on at most
-/// 1 % of the pixels (the measured 0.52 % with a margin for another
+/// sampling path, 128×128, 267 draws): byte-identical at the fast and
+/// exact tiers and on every card at the quantized tier, and 1/255 on 86
+/// of 16384 pixels (0.52 %) in one draw, emboss3.toml at the quantized
+/// tier on the `reference` profile (a float combiner: no grid rounding
+/// after each op). There the specialised shader multiplies the stage's
+/// 8-bit-rounded texel (`tsq_in8`) straight into MODULATE, an expression
+/// the compiler may reassociate as it likes (no NoContraction in either
+/// kind), while the ubershader's texel reaches the op through its argument
+/// select; the ubershader is the one nearer the CPU reference there
+/// (24.93 % of pixels differ from it at 1024², the specialised 25.16 %).
+/// The exact tier is integer or `precise` throughout. The bounds: the
+/// fast and exact tiers exact; the quantized tier that one step, on at
+/// most 1 % of the pixels (the measured 0.52 % with a margin for another
 /// scene size landing more pixels on the rounding tie).
 pub(crate) const FAST_MAX_STEPS: u8 = 0;
 pub(crate) const QUANTIZED_MAX_STEPS: u8 = 1;
@@ -87,7 +88,7 @@ fn gpu_every_shipped_scene_draws_the_same_image_with_the_ubershader() {
             scene.size = [128, 128];
             for card in cards {
                 let p = profile::find(card).unwrap();
-                for tier in [TierKind::Fast, TierKind::Quantized] {
+                for tier in TierKind::ALL {
                     let name = format!(
                         "{} on {card} at {}",
                         path.file_name().unwrap().to_string_lossy(),
@@ -125,7 +126,7 @@ fn gpu_every_shipped_scene_draws_the_same_image_with_the_ubershader() {
             }
         }
         // Two shaders in all (one per tier), however many setups.
-        assert_eq!(uber.shader_count(), 2);
+        assert_eq!(uber.shader_count(), TierKind::ALL.len());
         println!(
             "drawn {drawn}: specialised {} shaders, {} pipelines; uber {} shaders, {} pipelines",
             specialised.shader_count(),
@@ -211,29 +212,37 @@ fn gpu_a_second_setup_on_the_ubershader_compiles_nothing_and_builds_no_pipeline(
 }
 
 #[test]
-fn gpu_what_the_ubershader_cannot_draw_is_an_error() {
+fn gpu_what_the_ubershader_cannot_draw_is_the_specialised_shaders_error() {
     with_gpu(|gpu| {
-        let mut uber = renderer(gpu, ShaderKind::Uber);
         let v = fullscreen_quad([1.0; 4], [0.0; 4]);
         let p = profile::find("geforce256").unwrap();
+        // The exact tier has no model of PROJECTED's divide.
+        let mut exact = one_stage();
+        exact.setup.stages[0].transform.flags = 2 | texstage_model::stage::D3DTTFF_PROJECTED;
         let exact = PreparedSetup {
             tier: TierKind::Exact.on(&p),
-            ..one_stage()
+            ..exact
         };
-        let e = uber
-            .draw(&DrawDesc::new(&exact, "exact.tss", &v, [4, 4]))
-            .unwrap_err();
+        let error = |kind| {
+            let mut r = renderer(gpu, kind);
+            let e = r
+                .draw(&DrawDesc::new(&exact, "exact.tss", &v, [4, 4]))
+                .unwrap_err();
+            assert_eq!(r.pipeline_count(), 0);
+            e
+        };
+        let (specialised, uber) = (error(ShaderKind::Specialised), error(ShaderKind::Uber));
         assert!(
             matches!(
-                &e,
+                &uber,
                 RenderError::Shader {
-                    error: GenError::Uber { .. },
+                    error: GenError::ExactRefused { .. },
                     ..
                 }
             ),
-            "{e:?}"
+            "{uber:?}"
         );
-        assert!(e.to_string().contains("exact tier"), "{e}");
-        assert_eq!(uber.pipeline_count(), 0);
+        assert!(uber.to_string().contains("PROJECTED"), "{uber}");
+        assert_eq!(uber.to_string(), specialised.to_string());
     });
 }

@@ -5,7 +5,8 @@
 //! luminance, TEXCOORDINDEX and texture transforms, texgen, cube and
 //! unbound stages, the colour key, the post-cascade (specular add, every
 //! fog formula, every alpha test), flat shading and the dither, at the
-//! fast tier and the quantized tier of a float and a 9-bit combiner.
+//! fast tier, the quantized tier of a float and a 9-bit combiner, and the
+//! exact tier (where both kinds must refuse alike or draw alike).
 //!
 //! Every stage samples bilinearly with WRAP, and the ubershader's dummies
 //! do too, so llvmpipe's shader variants (one per combination of sampler
@@ -41,11 +42,12 @@ const SIZE: [u32; 2] = [32, 32];
 /// Cases per run: each a specialised compile and pipeline, and two draws.
 /// 48 measured 97 s with Mesa's shader cache cold on this 2-core machine
 /// under other builds (each new combination of sampler states and blend
-/// is a JIT of the ubershader), and give 7 PREMODULATE pairs, 10 bumped
-/// stages, 2 colour keys, 8 to 16 of each fog formula, 19 alpha tests, 22
-/// flat, 12 dithered, 10 cube, 7 unbound, 28 TEMP, 27 texgen and 31
-/// transformed stages; 14 fast, 34 quantized. Measured: byte-identical
-/// on every case.
+/// is a JIT of an ubershader), 19 s warm. Their keys: 9 fast, 15
+/// quantized on a float and 7 on a 9-bit combiner, 17 exact; 7
+/// PREMODULATE pairs, 10 bumped stages, 2 colour keys, 16 vertex and 19
+/// table fogs, 19 alpha tests, 22 flat, 12 dithered, 10 cube, 7 unbound,
+/// 28 TEMP and 31 transformed stages, 7 ALPHAOP DISABLE. Measured:
+/// byte-identical on every case.
 const CASES: u32 = 48;
 
 const SEED: u64 = 0x0b3e_5eed;
@@ -130,7 +132,8 @@ struct FrameCase {
     flat: bool,
     dither: bool,
     color_key: Option<([f32; 4], [f32; 4])>,
-    /// 0: fast; 1: quantized on the reference profile (float); 2: on a GeForce 256 (9 bits).
+    /// 0: fast; 1: quantized on the reference profile (float); 2: on a
+    /// GeForce 256 (9 bits); 3: exact on a GeForce 256.
     tier: u8,
 }
 
@@ -140,7 +143,7 @@ fn frame() -> impl Strategy<Value = FrameCase> {
         prop::option::weighted(0.3, (prop::sample::select(CompareFunc::ALL.to_vec()), 0u32..256)),
         (any::<bool>(), prop::bool::weighted(0.2)),
         prop::option::weighted(0.2, (unit(), unit())),
-        0u8..3,
+        0u8..4,
     )
         .prop_map(
             |((tfactor, specular_add, fog, fog_color), alpha_test, (flat, dither), color_key, tier)| {
@@ -164,6 +167,9 @@ fn frame() -> impl Strategy<Value = FrameCase> {
 }
 
 fn prepared(stages: &[StageCase], f: &FrameCase) -> PreparedSetup {
+    // The exact tier refuses PROJECTED and fog of the depth (both kinds
+    // alike: tests/gpu/uber.rs); its cases leave them out to draw.
+    let exact = f.tier == 3;
     let mut s = StageSetup::default();
     let r = &mut s.render;
     r.texture_factor = f.tfactor;
@@ -172,6 +178,7 @@ fn prepared(stages: &[StageCase], f: &FrameCase) -> PreparedSetup {
     r.fog_color = f.fog_color;
     (r.fog_start, r.fog_end, r.fog_density) = (0.2, 0.9, 1.5);
     match f.fog {
+        _ if exact => {}
         2 => r.fog_table_mode = FogMode::Linear,
         3 => r.fog_table_mode = FogMode::Exp,
         4 => r.fog_table_mode = FogMode::Exp2,
@@ -199,6 +206,9 @@ fn prepared(stages: &[StageCase], f: &FrameCase) -> PreparedSetup {
         st.texcoord_index = case.texcoord_index;
         st.texgen = case.texgen;
         st.transform = case.transform;
+        if exact {
+            st.transform.flags &= !texstage_model::stage::D3DTTFF_PROJECTED;
+        }
         let sampler = &mut s.samplers[n];
         (sampler.mag_filter, sampler.min_filter) = (TextureFilter::Linear, TextureFilter::Linear);
         images[n] = match (case.bump, case.bound) {
@@ -227,13 +237,13 @@ fn prepared(stages: &[StageCase], f: &FrameCase) -> PreparedSetup {
         p.bindings.0[n] = image.map(|(image, kind)| StageBinding::new(&p.setup, n, image, kind));
     }
     let card = match f.tier {
-        2 => profile::find("geforce256").unwrap(),
+        2 | 3 => profile::find("geforce256").unwrap(),
         _ => profile::find("reference").unwrap(),
     };
-    let tier = if f.tier == 0 {
-        TierKind::Fast
-    } else {
-        TierKind::Quantized
+    let tier = match f.tier {
+        0 => TierKind::Fast,
+        3 => TierKind::Exact,
+        _ => TierKind::Quantized,
     };
     p.at_tier(tier, &card)
 }
@@ -274,6 +284,8 @@ fn gpu_random_setups_draw_the_same_image_with_the_ubershader() {
             renderer(gpu, ShaderKind::Uber),
         ));
         let worst = RefCell::new((0u8, 0usize, String::new()));
+        let refused = std::cell::Cell::new(0u32);
+        let drawn = RefCell::new([0u32; 4]);
         let mut runner = TestRunner::new(config);
         let result = runner.run(&strategy, |(stages, f, sets, (diffuse, specular, corner))| {
             let p = prepared(&stages, &f);
@@ -297,12 +309,22 @@ fn gpu_random_setups_draw_the_same_image_with_the_ubershader() {
                 ..DrawDesc::new(&p, "random setup", &vertices, SIZE)
             };
             let (specialised, uber) = &mut *renderers.borrow_mut();
-            let a = specialised
-                .draw(&desc)
-                .map_err(|e| TestCaseError::fail(format!("specialised: {e}")))?;
-            let b = uber
-                .draw(&desc)
-                .map_err(|e| TestCaseError::fail(format!("uber: {e}")))?;
+            let (a, b) = match (specialised.draw(&desc), uber.draw(&desc)) {
+                (Ok(a), Ok(b)) => (a, b),
+                // What the exact tier refuses, both kinds refuse alike.
+                (Err(a), Err(b)) if a.to_string() == b.to_string() => {
+                    refused.set(refused.get() + 1);
+                    return Ok(());
+                }
+                (a, b) => {
+                    return Err(TestCaseError::fail(format!(
+                        "specialised {:?}, uber {:?}",
+                        a.map(|r| r.key.to_string()),
+                        b.map(|r| r.key.to_string())
+                    )))
+                }
+            };
+            drawn.borrow_mut()[usize::from(f.tier)] += 1;
             let (max, differing) = crate::uber::difference(&a.rgba8, &b.rgba8);
             let mut w = worst.borrow_mut();
             if (max, differing) > (w.0, w.1) {
@@ -325,11 +347,16 @@ fn gpu_random_setups_draw_the_same_image_with_the_ubershader() {
             }
         });
         let (max, differing, key) = worst.into_inner();
-        eprintln!("random setups with the ubershader: worst {max}/255 on {differing} px ({key})");
+        eprintln!(
+            "random setups with the ubershader: worst {max}/255 on {differing} px ({key}); drawn {:?} \
+             (fast, quantized float, quantized 9-bit, exact), {} refused by both",
+            drawn.borrow(),
+            refused.get()
+        );
         let (specialised, uber) = renderers.into_inner();
         assert_eq!(
             uber.shader_count(),
-            2,
+            TierKind::ALL.len(),
             "one ubershader per tier, however many setups"
         );
         assert!(specialised.shader_count() > 10);
