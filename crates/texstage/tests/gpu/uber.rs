@@ -71,7 +71,6 @@ fn renderer(gpu: &crate::harness::Gpu, kind: ShaderKind) -> Renderer {
 /// fast and exact tiers exact; the quantized tier that one step, on at
 /// most 1 % of the pixels (the measured 0.52 % with a margin for another
 /// scene size landing more pixels on the rounding tie).
-pub(crate) const FAST_MAX_STEPS: u8 = 0;
 pub(crate) const QUANTIZED_MAX_STEPS: u8 = 1;
 pub(crate) const QUANTIZED_MAX_SHARE: f64 = 0.01;
 
@@ -114,7 +113,8 @@ fn gpu_every_shipped_scene_draws_the_same_image_with_the_ubershader() {
                     let share = differing as f64 / (a.rgba8.len() / 4) as f64;
                     let within = match tier {
                         TierKind::Quantized => max <= QUANTIZED_MAX_STEPS && share <= QUANTIZED_MAX_SHARE,
-                        _ => max <= FAST_MAX_STEPS,
+                        // The fast and exact tiers: byte-identical.
+                        _ => differing == 0,
                     };
                     if !within {
                         off.push(format!(

@@ -335,7 +335,8 @@ fn gpu_random_setups_draw_the_same_image_with_the_ubershader() {
                 TierKind::Quantized => {
                     max <= crate::uber::QUANTIZED_MAX_STEPS && share <= crate::uber::QUANTIZED_MAX_SHARE
                 }
-                _ => max <= crate::uber::FAST_MAX_STEPS,
+                // The fast and exact tiers: byte-identical.
+                _ => differing == 0,
             };
             if bound {
                 Ok(())
