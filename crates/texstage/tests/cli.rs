@@ -510,3 +510,39 @@ fn png_is_rgb_by_default_and_keeps_alpha_on_request() {
     assert_eq!(rgba.color(), image::ColorType::Rgba8);
     assert_eq!(rgba.into_rgba8().get_pixel(3, 3).0, [0xc0, 0x80, 0x20, 0x40]);
 }
+
+#[test]
+fn gpu_render_with_the_ubershader_writes_the_specialised_shaders_png() {
+    let tmp = scratch("shaders");
+    let scene = scenes_dir().join("embm.toml");
+    let render = |kind: &str| {
+        let out = tmp.path().join(format!("{kind}.png"));
+        let o = texstage(&[
+            "render",
+            scene.to_str().unwrap(),
+            "--size",
+            "32x32",
+            "--shaders",
+            kind,
+            "-o",
+            out.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        assert!(stdout(&o).contains(&format!(" {kind} on ")), "{}", stdout(&o));
+        std::fs::read(out).unwrap()
+    };
+    assert_eq!(render("uber"), render("specialised"));
+    let o = texstage(&[
+        "render",
+        scene.to_str().unwrap(),
+        "--shaders",
+        "mega",
+        "-o",
+        "x.png",
+    ]);
+    assert!(
+        !o.status.success() && stderr(&o).contains("specialised"),
+        "{}",
+        stderr(&o)
+    );
+}

@@ -424,7 +424,9 @@ pub(crate) fn bench(request: &BenchRequest<'_>, device: &DeviceArgs) -> Result<(
         }
     }
     bar.finish_and_clear();
-    for line in bench_report::table(&rows, request.frames, request.yardstick.is_some()) {
+    // The kind is a column once the run measures more than the default kind.
+    let with_shaders = request.shaders != [ShaderKind::Specialised];
+    for line in bench_report::table(&rows, request.frames, request.yardstick.is_some(), with_shaders) {
         say!("{line}");
     }
     say!("ideal: {}", bench_report::IDEAL_NOTE);

@@ -106,26 +106,30 @@ fn error_cells(e: &ErrorSummary) -> String {
     )
 }
 
-/// The markdown table, header first.
-pub(crate) fn table(rows: &[BenchRow], frames: u32, with_yardstick: bool) -> Vec<String> {
+/// The markdown table, header first; a `shaders` column after the tier
+/// when `with_shaders` (the run measured a kind besides the specialised).
+pub(crate) fn table(rows: &[BenchRow], frames: u32, with_yardstick: bool, with_shaders: bool) -> Vec<String> {
+    let shaders = if with_shaders { " shaders |" } else { "" };
     let mut header = format!(
-        "| scene | profile | tier | shaders | draws | size | new setup to first frame ms | glslang ms | pipeline ms \
+        "| scene | profile | tier |{shaders} draws | size | new setup to first frame ms | glslang ms | pipeline ms \
          | ms/frame (median of {frames}) | Mpix/s | vs reference: max /255 | mean /255 | PSNR dB | differing \
          | vs ideal: max /255 | mean /255 | PSNR dB | differing |"
     );
-    let columns = 19 + if with_yardstick { 2 } else { 0 };
+    let columns = 18 + usize::from(with_shaders) + if with_yardstick { 2 } else { 0 };
     if with_yardstick {
         header.push_str(" yardstick ms/frame | yardstick / texstage |");
     }
     let mut lines = vec![header, format!("|{}", "---|".repeat(columns))];
     for row in rows {
         let mut line = format!(
-            "| {} | {} | {} | {} | ",
+            "| {} | {} | {} | ",
             row.scene.display(),
             row.profile_label(),
-            row.tier,
-            row.shaders
+            row.tier
         );
+        if with_shaders {
+            let _ = write!(line, "{} | ", row.shaders);
+        }
         match &row.outcome {
             Ok(m) => {
                 // A warm ubershader compiles nothing for a new setup: its
@@ -165,7 +169,7 @@ pub(crate) fn table(rows: &[BenchRow], frames: u32, with_yardstick: bool) -> Vec
                     line,
                     "refused: {} |{}",
                     why.short.replace('|', "/"),
-                    " - |".repeat(columns - 5)
+                    " - |".repeat(columns - 4 - usize::from(with_shaders))
                 );
             }
         }
@@ -429,7 +433,13 @@ mod tests {
 
     #[test]
     fn table_rows_have_as_many_cells_as_the_header() {
-        let lines = table(&rows(), 3, true);
+        for with_shaders in [false, true] {
+            let lines = table(&rows(), 3, true, with_shaders);
+            let cells = |l: &str| l.matches('|').count();
+            assert!(lines.iter().all(|l| cells(l) == cells(&lines[0])), "{lines:#?}");
+            assert_eq!(lines[3].contains("| uber |"), with_shaders, "{}", lines[3]);
+        }
+        let lines = table(&rows(), 3, true, false);
         let cells = |l: &str| l.matches('|').count();
         assert!(lines.iter().all(|l| cells(l) == cells(&lines[0])), "{lines:#?}");
         assert!(lines[2].contains("| inf |"), "{}", lines[2]);
