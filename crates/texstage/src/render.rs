@@ -28,7 +28,9 @@ use texstage_model::render_target::{target_clear, target_render_state};
 use texstage_model::scene::Scene;
 use texstage_model::HostVertex;
 use texstage_reference::frame::ReferenceDraw;
-use texstage_shadergen::{GenError, KeyDither, Options, SamplerView, ShaderKey, ShaderSource, Tier};
+use texstage_shadergen::{
+    GenError, KeyDither, Options, SamplerSlot, SamplerView, ShaderKey, ShaderSource, Tier,
+};
 use texstage_vk as vk;
 
 use crate::cache::{CacheEvent, DiskCache};
@@ -390,22 +392,24 @@ impl Renderer {
         } else {
             uniform_bytes(setup, &interface.uniforms)
         };
-        // Each sampled stage's binding, at its descriptor slot, and how the
-        // exact tier views it (a cube as its six layers).
-        // The ubershader's bound slots are the key's (crate::uber_state), not its interface's.
+        // Each sampled stage's binding, at its descriptor slot; the
+        // ubershader's bound slots are the key's (crate::uber_state), not
+        // its interface's.
         let samplers = if uber { &[][..] } else { &interface.samplers[..] };
-        let mut bound: Vec<(u32, usize, &StageBinding)> = samplers
+        let mut bound: Vec<(&SamplerSlot, usize, &StageBinding)> = samplers
             .iter()
             .map(|slot| {
                 let stage = slot.stage as usize;
                 let binding = prepared.bindings.get(stage);
                 let binding = binding
                     .unwrap_or_else(|| unreachable!("the key only binds samplers for stages with a texture"));
-                (slot.binding, stage, binding)
+                (slot, stage, binding)
             })
             .collect();
         if uber {
-            bound = crate::uber_state::bound_bindings(&key, |stage| prepared.bindings.get(stage));
+            bound = crate::uber_state::bound_bindings(&key, &interface.samplers, |stage| {
+                prepared.bindings.get(stage)
+            });
         }
         let mips: Vec<Vec<&[u8]>> = bound
             .iter()
@@ -414,11 +418,12 @@ impl Renderer {
         let mut textures = Vec::with_capacity(bound.len());
         for (&(slot, stage, binding), mips) in bound.iter().zip(&mips) {
             if exact {
-                let layers = interface
-                    .samplers
-                    .iter()
-                    .any(|s| s.binding == slot && s.view == SamplerView::CubeLayers);
-                textures.push(crate::samplers::fetched_texture_data(binding, slot, layers));
+                let layers = slot.view == SamplerView::CubeLayers;
+                textures.push(crate::samplers::fetched_texture_data(
+                    binding,
+                    slot.binding,
+                    layers,
+                ));
                 continue;
             }
             let sampler_error = |error: crate::samplers::SamplerError| {
@@ -427,11 +432,12 @@ impl Renderer {
                 RenderError::Sampler { file, error }
             };
             textures.push(
-                crate::samplers::texture_data(stage, binding, slot, mips, caps).map_err(sampler_error)?,
+                crate::samplers::texture_data(stage, binding, slot.binding, mips, caps)
+                    .map_err(sampler_error)?,
             );
         }
         if uber {
-            let used: Vec<u32> = bound.iter().map(|b| b.0).collect();
+            let used: Vec<u32> = bound.iter().map(|b| b.0.binding).collect();
             textures.extend(crate::uber_state::dummy_textures(&interface.samplers, &used));
         }
         // What the target holds before the draw, in its own terms: levels

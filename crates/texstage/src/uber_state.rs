@@ -10,7 +10,7 @@ use texstage_model::StageSetup;
 use texstage_shadergen::interface::SamplerView;
 use texstage_shadergen::key::StageTexture;
 use texstage_shadergen::uber::layout;
-use texstage_shadergen::{GenError, ShaderKey, ShaderKind, ShaderSource, UberKey};
+use texstage_shadergen::{GenError, SamplerSlot, ShaderKey, ShaderKind, ShaderSource, UberKey};
 use texstage_vk as vk;
 
 use crate::host_data::uniform_bytes;
@@ -56,17 +56,24 @@ pub fn bound_stages(key: &ShaderKey) -> Vec<(u32, usize)> {
         .collect()
 }
 
-/// [`bound_stages`] with each stage's binding from `binding_of`.
-pub fn bound_bindings<'a>(
+/// [`bound_stages`] as the draw binds them: each slot's sampler in the
+/// ubershader's `samplers` (its interface) and its stage's binding from
+/// `binding_of`.
+pub fn bound_bindings<'a, 's>(
     key: &ShaderKey,
+    samplers: &'s [SamplerSlot],
     binding_of: impl Fn(usize) -> Option<&'a StageBinding>,
-) -> Vec<(u32, usize, &'a StageBinding)> {
+) -> Vec<(&'s SamplerSlot, usize, &'a StageBinding)> {
     bound_stages(key)
         .into_iter()
-        .map(|(slot, stage)| {
-            let binding = binding_of(stage)
+        .map(|(binding, stage)| {
+            let slot = samplers
+                .iter()
+                .find(|s| s.binding == binding)
+                .unwrap_or_else(|| unreachable!("the ubershader declares every slot's bindings"));
+            let texture = binding_of(stage)
                 .unwrap_or_else(|| unreachable!("the key only samples stages with a texture bound"));
-            (slot, stage, binding)
+            (slot, stage, texture)
         })
         .collect()
 }
@@ -76,23 +83,21 @@ static WHITE: [u8; 24] = [255; 24];
 
 /// A 1×1 dummy (point-sampled, opaque white) for each of `interface`'s
 /// sampler bindings not in `used`: a 2D texture, or a cube for a cube
-/// binding. The ubershader reads none of them: its key samples only the
+/// binding (viewed as six layers where the exact tier fetches them). The ubershader reads none of them: its key samples only the
 /// slots it binds.
-pub fn dummy_textures(
-    samplers: &[texstage_shadergen::SamplerSlot],
-    used: &[u32],
-) -> Vec<vk::TextureData<'static>> {
+pub fn dummy_textures(samplers: &[SamplerSlot], used: &[u32]) -> Vec<vk::TextureData<'static>> {
     samplers
         .iter()
         .filter(|s| !used.contains(&s.binding))
         .map(|s| {
-            let cube = s.view == SamplerView::Cube;
+            let cube = matches!(s.view, SamplerView::Cube | SamplerView::CubeLayers);
             vk::TextureData {
                 binding: s.binding,
                 width: 1,
                 height: 1,
                 rgba8: if cube { &WHITE[..] } else { &WHITE[..4] },
                 cube,
+                cube_as_layers: s.view == SamplerView::CubeLayers,
                 ..vk::TextureData::default()
             }
         })

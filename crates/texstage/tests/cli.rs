@@ -607,3 +607,39 @@ fn gpu_validation_if_present_says_when_the_layer_is_missing_and_required_says_wh
         stderr(&o)
     );
 }
+
+#[test]
+fn gpu_render_with_the_ubershader_writes_the_specialised_shaders_png() {
+    let tmp = scratch("shaders");
+    let scene = scenes_dir().join("embm.toml");
+    let render = |kind: &str| {
+        let out = tmp.path().join(format!("{kind}.png"));
+        let o = texstage(&[
+            "render",
+            scene.to_str().unwrap(),
+            "--size",
+            "32x32",
+            "--shaders",
+            kind,
+            "-o",
+            out.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        assert!(stdout(&o).contains(&format!(" {kind} on ")), "{}", stdout(&o));
+        std::fs::read(out).unwrap()
+    };
+    assert_eq!(render("uber"), render("specialised"));
+    let o = texstage(&[
+        "render",
+        scene.to_str().unwrap(),
+        "--shaders",
+        "mega",
+        "-o",
+        "x.png",
+    ]);
+    assert!(
+        !o.status.success() && stderr(&o).contains("specialised"),
+        "{}",
+        stderr(&o)
+    );
+}
