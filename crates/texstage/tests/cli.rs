@@ -473,13 +473,14 @@ fn gpu_bench_prints_cost_and_error_per_scene() {
         .lines()
         .find(|l| l.contains("tex1.toml"))
         .unwrap_or_else(|| panic!("{text}"));
-    // Columns: scene, profile, tier, shaders, draws, size, first frame, glslang, pipeline,
+    // Columns: scene, profile, tier, draws, size, first frame, glslang, pipeline,
     // ms/frame, Mpix/s, then vs the reference and vs the ideal each max, mean, PSNR,
-    // differing (no yardstick columns without --yardstick).
+    // differing (no yardstick columns without --yardstick, no shaders column
+    // without --shaders naming the ubershader: bench_cli.rs reads that one).
     let cols: Vec<&str> = row.split('|').map(str::trim).filter(|c| !c.is_empty()).collect();
-    assert_eq!(cols.len(), 19, "{row}");
-    assert_eq!(cols[3], "specialised", "{row}");
-    let max_err: f32 = cols[11].parse().unwrap();
+    assert_eq!(cols.len(), 18, "{row}");
+    assert_eq!((cols[2], cols[3]), ("fast", "as written, 1 pass"), "{row}");
+    let max_err: f32 = cols[10].parse().unwrap();
     assert!(
         max_err <= 1.0,
         "one-stage MODULATE stays within 1/255 of the reference: {row}"
