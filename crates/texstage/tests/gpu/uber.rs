@@ -57,7 +57,7 @@ fn renderer(gpu: &crate::harness::Gpu, kind: ShaderKind) -> Renderer {
 /// in 1/255 steps on any channel, and in the share of pixels that differ
 /// at all. Both kinds call the same helper-library functions on the same
 /// values in the same order; measured (Mesa 22.3.6 lavapipe, float
-/// sampling path, 128×128, 267 draws): byte-identical at the fast and
+/// sampling path, 128×128, 327 draws): byte-identical at the fast and
 /// exact tiers and on every card at the quantized tier, and 1/255 on 86
 /// of 16384 pixels (0.52 %) in one draw, emboss3.toml at the quantized
 /// tier on the `reference` profile (a float combiner: no grid rounding
@@ -87,8 +87,7 @@ fn gpu_every_shipped_scene_draws_the_same_image_with_the_ubershader() {
             scene.size = [128, 128];
             for card in cards {
                 let p = profile::find(card).unwrap();
-                // The tiers with an ubershader (the exact tier's is refused: see below).
-                for tier in [TierKind::Fast, TierKind::Quantized] {
+                for tier in TierKind::ALL {
                     let name = format!(
                         "{} on {card} at {}",
                         path.file_name().unwrap().to_string_lossy(),
@@ -126,8 +125,8 @@ fn gpu_every_shipped_scene_draws_the_same_image_with_the_ubershader() {
                 }
             }
         }
-        // Two shaders in all (one per tier), however many setups.
-        assert_eq!(uber.shader_count(), 2);
+        // One shader per tier, however many setups.
+        assert_eq!(uber.shader_count(), TierKind::ALL.len());
         println!(
             "drawn {drawn}: specialised {} shaders, {} pipelines; uber {} shaders, {} pipelines",
             specialised.shader_count(),
