@@ -150,11 +150,7 @@ pub fn texture_data<'a>(
         binding: slot,
         width,
         height,
-        format: if image.is_float() {
-            vk::TexelFormat::Rgba16Float
-        } else {
-            vk::TexelFormat::Rgba8Unorm
-        },
+        format: texel_format(image),
         rgba8: image.bytes(),
         mip_levels: mips,
         mag_filter: filter(s.mag_filter),
@@ -168,6 +164,16 @@ pub fn texture_data<'a>(
         cube: binding.kind() == TextureKind::Cube,
         cube_as_layers: false,
     })
+}
+
+/// How `image`'s texels are uploaded: 16-bit float for a float-stored
+/// (signed or bump) image, 8-bit UNORM otherwise.
+fn texel_format(image: &texstage_model::TextureImage) -> vk::TexelFormat {
+    if image.is_float() {
+        vk::TexelFormat::Rgba16Float
+    } else {
+        vk::TexelFormat::Rgba8Unorm
+    }
 }
 
 /// The Vulkan texture of `binding` at descriptor `slot` for a shader that
@@ -184,11 +190,7 @@ pub fn fetched_texture_data(binding: &StageBinding, slot: u32, cube_as_layers: b
         binding: slot,
         width,
         height,
-        format: if image.is_float() {
-            vk::TexelFormat::Rgba16Float
-        } else {
-            vk::TexelFormat::Rgba8Unorm
-        },
+        format: texel_format(image),
         rgba8: image.bytes(),
         mip_levels: &[],
         mag_filter: vk::Filter::Nearest,
