@@ -37,12 +37,16 @@ impl Checker<'_> {
     }
 
     fn error(&self, span: Range<usize>, message: String, help: impl Into<String>) -> ProfileError {
-        ProfileError::Invalid(Box::new(Diagnostic {
-            severity: Severity::Error,
-            location: self.location(span.start),
-            message,
-            help: Some(help.into()),
-        }))
+        ProfileError::Invalid(Box::new(
+            Diagnostic {
+                severity: Severity::Error,
+                location: self.location(span.start),
+                message,
+                help: Some(help.into()),
+                source_line: None,
+            }
+            .with_source(self.text),
+        ))
     }
 
     /// The provenance of a field written at `span`.

@@ -15,7 +15,7 @@ use super::raw::{RawCamera, RawFallback, RawGeometry, RawLight, RawPass, RawScen
 use super::value::{ColorValue, HexColor};
 use super::view::{Camera, Light};
 use super::{line_col, Fallback, Pass, Scene, SceneError, TextureColorKey, MAX_FALLBACKS, MAX_PASSES};
-use crate::diag::{Diagnostic, Severity, SourceLocation};
+use crate::diag::{Diagnostic, Diagnostics, Severity, SourceLocation};
 use crate::scene_texture::TextureSource;
 use crate::texture::MAX_TEXTURE_DIMENSION;
 
@@ -54,12 +54,16 @@ impl<'a> Checker<'a> {
     /// An error at byte `offset` of the text.
     pub(super) fn error_at(&self, offset: usize, message: String, help: impl Into<String>) -> SceneError {
         let (line, col) = line_col(self.text, offset);
-        SceneError::Invalid(Diagnostic {
-            severity: Severity::Error,
-            location: SourceLocation::new(self.file, line, col),
-            message,
-            help: Some(help.into()),
-        })
+        SceneError::Invalid(Diagnostics::one(
+            Diagnostic {
+                severity: Severity::Error,
+                location: SourceLocation::new(self.file, line, col),
+                message,
+                help: Some(help.into()),
+                source_line: None,
+            }
+            .with_source(self.text),
+        ))
     }
 
     /// An error about the value written at `span`.
@@ -123,53 +127,77 @@ impl<'a> Checker<'a> {
         Ok(*v.get_ref())
     }
 
-    /// The whole scene; `base_dir` and `file` are filled by the caller.
-    pub(super) fn scene(&self, raw: RawScene) -> Result<Scene, SceneError> {
-        let size = match &raw.size {
-            None => [256, 256],
-            Some(s) => {
-                let [w, h] = *s.get_ref();
-                if w == 0 || h == 0 || w > MAX_TEXTURE_DIMENSION || h > MAX_TEXTURE_DIMENSION {
-                    return Err(self.at_value(
-                        s.span(),
-                        format!("render-target size {w}x{h} is out of range"),
-                        format!("use 1..={MAX_TEXTURE_DIMENSION} for width and height"),
-                    ));
-                }
-                [w, h]
+    /// The value of a section's check, or `None` with its errors added to `errors`.
+    fn keep<T>(&self, errors: &mut Vec<Diagnostic>, checked: Result<T, SceneError>) -> Option<T> {
+        match checked {
+            Ok(v) => Some(v),
+            Err(SceneError::Invalid(all)) => {
+                errors.extend(all.iter().cloned());
+                None
             }
-        };
-        let clear = self.colour("clear", &raw.clear, ColorValue::Hex(HexColor(0xff00_0000)))?;
-        let geometry = self.geometry(raw.geometry.as_ref())?;
-        let camera = raw.camera.as_ref().map(|c| self.camera(c)).transpose()?;
-        let light = raw
-            .light
-            .as_ref()
-            .map_or(Ok(Light::default()), |l| self.light(l))?;
-        let (texture_sources, texture_color_keys) = self.textures(&raw.textures)?;
-        let further_passes = self.passes(&raw.passes)?;
-        if let Some(extra) = raw.fallback.get(MAX_FALLBACKS) {
-            return Err(self.at_value(
-                extra.span(),
-                format!(
-                    "{} fallbacks; a scene lists at most {MAX_FALLBACKS}",
-                    raw.fallback.len()
-                ),
-                "keep the techniques a card of the period would pick between",
-            ));
-        }
-        let mut fallbacks: Vec<Fallback> = Vec::new();
-        for f in &raw.fallback {
-            let fallback = self.fallback(f.get_ref())?;
-            if fallbacks.iter().any(|g| g.name == fallback.name) {
-                return Err(self.at_value(
-                    f.get_ref().name.span(),
-                    format!("a second fallback named {:?}", fallback.name),
-                    "give each fallback its own name",
+            Err(other) => {
+                errors.push(Diagnostic::error(
+                    SourceLocation::new(self.file, 1, 1),
+                    other.to_string(),
+                    None,
                 ));
+                None
             }
-            fallbacks.push(fallback);
         }
+    }
+
+    /// The whole scene; `base_dir` and `file` are filled by the caller.
+    /// Each section is checked even when one before it failed, so every
+    /// section's first error is reported at once.
+    pub(super) fn scene(&self, raw: RawScene) -> Result<Scene, SceneError> {
+        let mut errors = Vec::new();
+        let size = self.keep(&mut errors, self.size(raw.size.as_ref()));
+        let clear = self.keep(
+            &mut errors,
+            self.colour("clear", &raw.clear, ColorValue::Hex(HexColor(0xff00_0000))),
+        );
+        let geometry = self.keep(&mut errors, self.geometry(raw.geometry.as_ref()));
+        let camera = self.keep(
+            &mut errors,
+            raw.camera.as_ref().map(|c| self.camera(c)).transpose(),
+        );
+        let light = self.keep(
+            &mut errors,
+            raw.light.as_ref().map_or(Ok(Light::default()), |l| self.light(l)),
+        );
+        let textures = self.keep(&mut errors, self.textures(&raw.textures));
+        let further_passes = self.keep(&mut errors, self.passes(&raw.passes));
+        let fallbacks = self.keep(&mut errors, self.fallbacks(&raw.fallback));
+        let (
+            Some(size),
+            Some(clear),
+            Some(geometry),
+            Some(camera),
+            Some(light),
+            Some((texture_sources, texture_color_keys)),
+            Some(further_passes),
+            Some(fallbacks),
+        ) = (
+            size,
+            clear,
+            geometry,
+            camera,
+            light,
+            textures,
+            further_passes,
+            fallbacks,
+        )
+        else {
+            return Err(SceneError::Invalid(Diagnostics::from_vec(errors).unwrap_or_else(
+                || {
+                    Diagnostics::one(Diagnostic::error(
+                        SourceLocation::new(self.file, 1, 1),
+                        "the scene failed its checks without a message",
+                        None,
+                    ))
+                },
+            )));
+        };
         let technique = raw.technique.clone().unwrap_or_else(|| {
             raw.setup
                 .file_stem()
@@ -192,6 +220,44 @@ impl<'a> Checker<'a> {
             base_dir: Default::default(),
             file: Default::default(),
         })
+    }
+
+    /// The render-target size, or 256×256.
+    fn size(&self, value: Option<&Spanned<[u32; 2]>>) -> Result<[u32; 2], SceneError> {
+        let Some(s) = value else { return Ok([256, 256]) };
+        let [w, h] = *s.get_ref();
+        if w == 0 || h == 0 || w > MAX_TEXTURE_DIMENSION || h > MAX_TEXTURE_DIMENSION {
+            return Err(self.at_value(
+                s.span(),
+                format!("render-target size {w}x{h} is out of range"),
+                format!("use 1..={MAX_TEXTURE_DIMENSION} for width and height"),
+            ));
+        }
+        Ok([w, h])
+    }
+
+    /// The `[[fallback]]` entries: at most [`MAX_FALLBACKS`], names unique.
+    fn fallbacks(&self, raw: &[Spanned<RawFallback>]) -> Result<Vec<Fallback>, SceneError> {
+        if let Some(extra) = raw.get(MAX_FALLBACKS) {
+            return Err(self.at_value(
+                extra.span(),
+                format!("{} fallbacks; a scene lists at most {MAX_FALLBACKS}", raw.len()),
+                "keep the techniques a card of the period would pick between",
+            ));
+        }
+        let mut fallbacks: Vec<Fallback> = Vec::new();
+        for f in raw {
+            let fallback = self.fallback(f.get_ref())?;
+            if fallbacks.iter().any(|g| g.name == fallback.name) {
+                return Err(self.at_value(
+                    f.get_ref().name.span(),
+                    format!("a second fallback named {:?}", fallback.name),
+                    "give each fallback its own name",
+                ));
+            }
+            fallbacks.push(fallback);
+        }
+        Ok(fallbacks)
     }
 
     fn passes(&self, raw: &[Spanned<RawPass>]) -> Result<Vec<Pass>, SceneError> {

@@ -25,7 +25,7 @@ mod tests_mesh;
 
 use std::path::{Path, PathBuf};
 
-use crate::diag::{Diagnostic, Severity, SourceLocation};
+use crate::diag::{Diagnostic, Diagnostics, Severity, SourceLocation};
 use crate::scene_texture::TextureSource;
 
 pub use geometry::{EmbossOffset, Geometry, ObjMesh, Shape, MAX_DIVISIONS, MIN_SEGMENTS};
@@ -161,7 +161,7 @@ pub enum SceneError {
     },
     /// The file is malformed or holds an invalid value.
     #[error("{0}")]
-    Invalid(Diagnostic),
+    Invalid(Diagnostics),
     /// A stage setup (`.tss`) was given where a scene is read.
     #[error(
         "{path}: is a stage setup (.tss), and this command takes a scene .toml\n  \
@@ -212,12 +212,16 @@ impl Scene {
     pub fn parse(text: &str, path: &Path) -> Result<Scene, SceneError> {
         let raw: raw::RawScene = toml::from_str(text).map_err(|e| {
             let (line, col) = e.span().map_or((1, 1), |s| line_col(text, s.start));
-            SceneError::Invalid(Diagnostic {
-                severity: Severity::Error,
-                location: SourceLocation::new(path, line, col),
-                message: e.message().to_string(),
-                help: Some("see docs/scene-format.md for the keys a scene file accepts".into()),
-            })
+            SceneError::Invalid(Diagnostics::one(
+                Diagnostic {
+                    severity: Severity::Error,
+                    location: SourceLocation::new(path, line, col),
+                    message: e.message().to_string(),
+                    help: Some("see docs/scene-format.md for the keys a scene file accepts".into()),
+                    source_line: None,
+                }
+                .with_source(text),
+            ))
         })?;
         let mut scene = check::Checker::new(text, path).scene(raw)?;
         scene.base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();

@@ -486,3 +486,21 @@ fn a_camera_at_its_target_or_with_up_along_the_view_is_refused() {
     )
     .unwrap();
 }
+
+#[test]
+fn errors_in_several_sections_are_all_reported_with_their_lines() {
+    let text = "setup = \"a.tss\"\nsize = [0, 64]\nclear = [2.0, 0, 0, 1]\n\
+                [geometry]\nextent = nan\n";
+    let e = Scene::parse(text, Path::new("s.toml")).unwrap_err();
+    let SceneError::Invalid(all) = &e else {
+        panic!("{e}")
+    };
+    let lines: Vec<u32> = all.iter().map(|d| d.location.line).collect();
+    assert_eq!(lines, [2, 3, 5], "{e}");
+    let shown = e.to_string();
+    assert!(
+        shown.contains(" 3 | clear = [2.0, 0, 0, 1]\n   |         ^"),
+        "{shown}"
+    );
+    assert!(shown.ends_with("3 errors in s.toml"), "{shown}");
+}

@@ -46,8 +46,21 @@ impl Note {
             location: SourceLocation::new(file, self.pos.line, self.pos.col),
             message: self.message,
             help: self.help,
+            source_line: None,
         }
     }
+}
+
+/// The note that ends a parse at [`crate::diag::MAX_ERRORS_PER_FILE`] errors.
+pub(crate) fn stopped_note(pos: Pos) -> Note {
+    Note::new(
+        pos,
+        format!(
+            "stopped after {} errors; the rest of the file was not read",
+            crate::diag::MAX_ERRORS_PER_FILE
+        ),
+    )
+    .help("fix these first")
 }
 
 /// A parse result: a value or the located error.

@@ -23,6 +23,11 @@ impl<'t> Cursor<'t> {
         }
     }
 
+    /// How many tokens have been read.
+    pub fn index(&self) -> usize {
+        self.i
+    }
+
     pub fn peek(&self) -> Option<&'t Token> {
         self.toks.get(self.i)
     }

@@ -47,7 +47,7 @@ mod tests_transform;
 
 use std::path::Path;
 
-use crate::diag::{Diagnostic, Severity};
+use crate::diag::{Diagnostics, Severity};
 use crate::setup::StageSetup;
 
 pub(crate) use build::{Note, Pos};
@@ -63,9 +63,9 @@ pub enum TssError {
         /// The I/O error.
         source: std::io::Error,
     },
-    /// The file has an error at a location.
+    /// The file has errors, each at a location, shown with its line.
     #[error("{0}")]
-    Syntax(Diagnostic),
+    Syntax(Diagnostics),
 }
 
 /// The two `.tss` syntaxes.
@@ -153,7 +153,19 @@ pub fn parse_tss(source: &str, file: &Path) -> Result<StageSetup, TssError> {
         Syntax::Native => native::parse(source, &mut b),
         Syntax::Direct3D => d3d::parse(source, &mut b),
     };
-    parsed.map_err(|e| TssError::Syntax(e.into_diagnostic(file, Severity::Error)))?;
+    parsed.map_err(|notes| {
+        let all = notes
+            .into_iter()
+            .map(|n| n.into_diagnostic(file, Severity::Error))
+            .collect();
+        match Diagnostics::from_vec(all) {
+            Some(d) => TssError::Syntax(d.with_source(source)),
+            None => TssError::Syntax(Diagnostics::one(
+                Note::new(Pos { line: 1, col: 1 }, "the parse failed without a message")
+                    .into_diagnostic(file, Severity::Error),
+            )),
+        }
+    })?;
     Ok(b.finish())
 }
 

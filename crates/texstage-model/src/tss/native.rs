@@ -6,12 +6,13 @@ mod transform;
 
 use crate::stage::{Arg, ArgSource, TextureOp};
 
-use super::build::{stage_index, Builder, Note, PResult, Pos, Written};
+use super::build::{stage_index, stopped_note, Builder, Note, PResult, Pos, Written};
 use super::cursor::Cursor;
 use super::expr::{value, Env, Spanned, Vars, Want};
 use super::lexer::{clip, lex, Mode, Tok};
 use super::states::{closest, state_of, suggest, Channel, FloatSlot, StateKind};
 use super::values::{as_color, as_float, as_texcoord, result_of, unmodelled_texgen};
+use crate::diag::MAX_ERRORS_PER_FILE;
 
 /// Settings allowed outside a stage block (besides `stage`).
 const GLOBAL_KEYS: &[&str] = &["tfactor", "texturefactor"];
@@ -61,20 +62,33 @@ fn strings(words: &[&str]) -> Vec<String> {
     words.iter().map(|w| w.to_string()).collect()
 }
 
-/// Parses native-syntax text into `b`.
-pub(crate) fn parse(src: &str, b: &mut Builder) -> PResult<()> {
-    let toks = lex(src, Mode::Native)?;
+/// Parses native-syntax text into `b`. A setting in error is reported
+/// and reading goes on after it (see [`Parser::recover`]), so every bad
+/// setting is reported at once (up to [`MAX_ERRORS_PER_FILE`]); a lexical
+/// error or a malformed `stage N {` header ends the parse.
+pub(crate) fn parse(src: &str, b: &mut Builder) -> Result<(), Vec<Note>> {
+    let toks = lex(src, Mode::Native).map_err(|e| vec![e])?;
     let end = toks.last().map_or(Pos { line: 1, col: 1 }, |t| t.end);
-    Parser {
+    let mut parser = Parser {
         c: Cursor::new(&toks, end, "the end of the file"),
         b,
+        errors: Vec::new(),
+    };
+    if let Err(fatal) = parser.run() {
+        parser.errors.push(fatal);
     }
-    .run()
+    if parser.errors.is_empty() {
+        Ok(())
+    } else {
+        Err(parser.errors)
+    }
 }
 
 struct Parser<'t, 'b> {
     c: Cursor<'t>,
     b: &'b mut Builder,
+    /// The settings in error so far.
+    errors: Vec<Note>,
 }
 
 impl Parser<'_, '_> {
@@ -84,34 +98,81 @@ impl Parser<'_, '_> {
                 self.c.bump();
                 continue;
             }
-            let Some((key, pos)) = self.c.ident() else {
-                return Err(self.c.error_expected("`stage N { ... }` or `tfactor = ...`"));
-            };
-            let lower = key.to_ascii_lowercase();
-            if lower == "stage" {
+            if t.ident().is_some_and(|k| k.eq_ignore_ascii_case("stage")) {
+                self.c.bump();
                 self.stage_block()?;
-            } else if GLOBAL_KEYS.contains(&lower.as_str()) {
-                self.c.expect("=", &format!("after `{key}`"))?;
-                let v = self.value(Want::Color)?;
-                let color = as_color(&v)?;
-                self.b.set_tfactor(color, v.pos);
-            } else if render::is_render_key(&lower) {
-                self.render_setting(key, pos)?;
-            } else if STAGE_KEYS.contains(&lower.as_str()) || sampler::is_sampler_key(&lower) {
-                return Err(
-                    Note::new(pos, format!("`{key}` must be inside a `stage N {{ ... }}` block"))
-                        .help(format!("write e.g. `stage 0 {{ {key} = ... }}`")),
-                );
-            } else {
-                let mut keys = strings(GLOBAL_KEYS);
-                keys.push("stage".into());
-                keys.extend(strings(render::KEYS));
-                return Err(
-                    Note::new(pos, format!("unknown setting `{}`", clip(key))).help(suggest(key, &keys))
-                );
+                continue;
+            }
+            let start = self.c.index();
+            if let Err(e) = self.global_setting() {
+                self.failed(e, start, t.pos.line)?;
             }
         }
         Ok(())
+    }
+
+    /// Records a setting's error and skips to where the next setting
+    /// starts; fails once [`MAX_ERRORS_PER_FILE`] errors are recorded.
+    fn failed(&mut self, e: Note, start: usize, line: u32) -> PResult<()> {
+        let at = e.pos;
+        self.errors.push(e);
+        if self.errors.len() >= MAX_ERRORS_PER_FILE {
+            return Err(stopped_note(at));
+        }
+        self.recover(start, line);
+        Ok(())
+    }
+
+    /// After an error in a setting that began at token `start` on `line`:
+    /// skips the rest of it, up to and including a `;` or `,` outside
+    /// brackets, or up to (not including) a `}` outside brackets or the
+    /// first token on a later line, consuming at least one token.
+    fn recover(&mut self, start: usize, line: u32) {
+        if self.c.index() == start {
+            self.c.bump();
+        }
+        let mut depth = 0usize;
+        while let Some(t) = self.c.peek() {
+            match &t.tok {
+                Tok::Punct("(" | "[") => depth += 1,
+                Tok::Punct(")" | "]") => depth = depth.saturating_sub(1),
+                Tok::Punct(";" | ",") if depth == 0 => {
+                    self.c.bump();
+                    return;
+                }
+                Tok::Punct("}") if depth == 0 => return,
+                _ if depth == 0 && t.pos.line > line => return,
+                _ => {}
+            }
+            self.c.bump();
+        }
+    }
+
+    /// One setting outside the stage blocks: `tfactor = ...` or render state.
+    fn global_setting(&mut self) -> PResult<()> {
+        let Some((key, pos)) = self.c.ident() else {
+            return Err(self.c.error_expected("`stage N { ... }` or `tfactor = ...`"));
+        };
+        let lower = key.to_ascii_lowercase();
+        if GLOBAL_KEYS.contains(&lower.as_str()) {
+            self.c.expect("=", &format!("after `{key}`"))?;
+            let v = self.value(Want::Color)?;
+            let color = as_color(&v)?;
+            self.b.set_tfactor(color, v.pos);
+            Ok(())
+        } else if render::is_render_key(&lower) {
+            self.render_setting(key, pos)
+        } else if STAGE_KEYS.contains(&lower.as_str()) || sampler::is_sampler_key(&lower) {
+            Err(
+                Note::new(pos, format!("`{key}` must be inside a `stage N {{ ... }}` block"))
+                    .help(format!("write e.g. `stage 0 {{ {key} = ... }}`")),
+            )
+        } else {
+            let mut keys = strings(GLOBAL_KEYS);
+            keys.push("stage".into());
+            keys.extend(strings(render::KEYS));
+            Err(Note::new(pos, format!("unknown setting `{}`", clip(key))).help(suggest(key, &keys)))
+        }
     }
 
     fn value(&mut self, want: Want) -> PResult<Spanned> {
@@ -157,15 +218,19 @@ impl Parser<'_, '_> {
                 self.c.bump();
                 continue;
             }
-            let Some((key, kpos)) = self.c.ident() else {
-                return Err(self
-                    .c
-                    .error_expected("a setting such as `color = modulate(texture, current)`, or `}`"));
-            };
-            if key.eq_ignore_ascii_case("stage") {
+            if t.ident().is_some_and(|k| k.eq_ignore_ascii_case("stage")) {
                 return Err(unclosed("add `}` before the next `stage`"));
             }
-            self.setting(stage, key, kpos)?;
+            let start = self.c.index();
+            let result = match self.c.ident() {
+                Some((key, kpos)) => self.setting(stage, key, kpos),
+                None => Err(self
+                    .c
+                    .error_expected("a setting such as `color = modulate(texture, current)`, or `}`")),
+            };
+            if let Err(e) = result {
+                self.failed(e, start, t.pos.line)?;
+            }
         }
     }
 

@@ -23,10 +23,13 @@ pub(super) fn parse_at(src: &str, file: &str) -> StageSetup {
 /// The error `src` gives, as displayed.
 pub(super) fn parse_err(src: &str) -> String {
     match parse_tss(src, Path::new("setup.tss")) {
-        Err(TssError::Syntax(d)) => {
-            assert_eq!(d.severity, Severity::Error);
-            assert!(d.help.is_some(), "error without help: {d}");
-            d.to_string()
+        Err(TssError::Syntax(all)) => {
+            for d in all.iter() {
+                assert_eq!(d.severity, Severity::Error);
+                assert!(d.help.is_some(), "error without help: {d}");
+                assert!(d.source_line.is_some(), "error without its line: {d}");
+            }
+            all.to_string()
         }
         Err(e) => panic!("unexpected error {e}"),
         Ok(_) => panic!("parsed without error:\n{src}"),

@@ -551,3 +551,50 @@ fn a_long_file_without_defines_is_not_a_macro_expansion_error() {
     let setup = crate::tss::parse_tss(&text, std::path::Path::new("long.tss")).unwrap();
     assert!(setup.warnings.is_empty());
 }
+
+/// The `file:line:col` heads of every error in `e`, in order.
+fn heads(e: &str) -> Vec<&str> {
+    e.lines()
+        .filter_map(|l| l.strip_prefix("setup.tss:"))
+        .filter_map(|l| l.split_once(": error: ").map(|(at, _)| at))
+        .collect()
+}
+
+#[test]
+fn every_bad_statement_in_pasted_code_is_reported_with_its_line() {
+    let src = "SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_MODULTE);\n\
+               SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_TEXTURE);\n\
+               SetTextureStageState(0, D3DTSS_COLORARG2, D3DTA_DIFUSE);\n\
+               SetTextureStageState(1, D3DTSS_FROB, 0);\n";
+    let e = parse_err(src);
+    assert_eq!(heads(&e), ["1:41", "3:43", "4:25"], "{e}");
+    assert!(e.ends_with("3 errors in setup.tss"), "{e}");
+    // Each error shows its line and a caret under the column.
+    assert!(
+        e.contains(" 3 | SetTextureStageState(0, D3DTSS_COLORARG2, D3DTA_DIFUSE);\n   | "),
+        "{e}"
+    );
+    let caret_line = e
+        .lines()
+        .find(|l| l.trim_end().ends_with('^'))
+        .unwrap_or_default();
+    assert_eq!(caret_line.find('^'), Some(" 1 | ".len() + 40), "{e}");
+}
+
+#[test]
+fn every_bad_native_setting_is_reported_without_cascades() {
+    let src = "stage 0 {\n  color = modulte(texture, current)\n  alpha = selectarg1(texture)\n  \
+               colorarg9 = texture\n}\nfrobnicate = 3\nstage 1 { color = modulate(current, diffuse) }\n";
+    let e = parse_err(src);
+    assert_eq!(heads(&e), ["2:11", "4:3", "6:1"], "{e}");
+}
+
+#[test]
+fn a_file_of_errors_stops_after_the_cap_and_says_so() {
+    let src: String = (0..30)
+        .map(|i| format!("SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_BAD{i});\n"))
+        .collect();
+    let e = parse_err(&src);
+    assert_eq!(heads(&e).len(), crate::diag::MAX_ERRORS_PER_FILE + 1, "{e}");
+    assert!(e.contains("stopped after 20 errors"), "{e}");
+}

@@ -20,12 +20,14 @@ fn check_locations(src: &str) {
                 );
             }
         }
-        Err(TssError::Syntax(d)) => {
-            assert!(
-                d.location.line >= 1 && d.location.line <= lines && d.location.col >= 1,
-                "{d}"
-            );
-            assert!(d.help.is_some(), "{d}");
+        Err(TssError::Syntax(all)) => {
+            for d in all.iter() {
+                assert!(
+                    d.location.line >= 1 && d.location.line <= lines && d.location.col >= 1,
+                    "{d}"
+                );
+                assert!(d.help.is_some(), "{d}");
+            }
         }
         Err(e) => panic!("{e}"),
     }

@@ -17,27 +17,39 @@ mod render;
 mod samplers;
 mod transform;
 
-use super::build::{Builder, Note, PResult, Pos};
+use super::build::{stopped_note, Builder, Note, PResult, Pos};
 use super::cursor::Cursor;
 use super::expr::{value, Env, Family, IntVal, Val, Var, Vars, Want};
 use super::lexer::{clip, lex, Mode, Tok, Token};
+use crate::diag::MAX_ERRORS_PER_FILE;
 
 use calls::Call;
 
 const END: &str = "the end of the statement";
 const READS: &str = "texstage reads SetTextureStageState, SetRenderState and SetTexture(stage, \"file\")";
 
-/// Parses pasted Direct3D code into `b`.
-pub(crate) fn parse(src: &str, b: &mut Builder) -> PResult<()> {
-    let toks = macros::expand(lex(src, Mode::C)?)?;
-    Parser {
+/// Parses pasted Direct3D code into `b`. A statement in error is
+/// reported and the next one read, so every bad statement is reported at
+/// once (up to [`MAX_ERRORS_PER_FILE`]); a lexical or preprocessor error,
+/// or an unclosed control header, ends the parse.
+pub(crate) fn parse(src: &str, b: &mut Builder) -> Result<(), Vec<Note>> {
+    let toks = macros::expand(lex(src, Mode::C).map_err(|e| vec![e])?).map_err(|e| vec![e])?;
+    let mut parser = Parser {
         toks: &toks,
         i: 0,
         vars: Vars::new(),
         mats: std::collections::BTreeMap::new(),
         b,
+        errors: Vec::new(),
+    };
+    if let Err(fatal) = parser.run() {
+        parser.errors.push(fatal);
     }
-    .run()
+    if parser.errors.is_empty() {
+        Ok(())
+    } else {
+        Err(parser.errors)
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -115,6 +127,8 @@ struct Parser<'a> {
     /// Matrices declared so far (`D3DXMATRIX m(...)`), `_11 .. _44`.
     mats: std::collections::BTreeMap<String, [f32; 16]>,
     b: &'a mut Builder,
+    /// The statements in error so far.
+    errors: Vec<Note>,
 }
 
 impl Parser<'_> {
@@ -128,7 +142,16 @@ impl Parser<'_> {
                 }
                 Tok::Punct(";" | "{" | "}") => self.i += 1,
                 Tok::Ident(kw) if CONTROL.contains(&kw.as_str()) => self.control(kw, t.pos)?,
-                _ => self.statement_tokens()?,
+                _ => {
+                    // The statement's tokens are consumed before it is read,
+                    // so after its error the next statement starts clean.
+                    if let Err(e) = self.statement_tokens() {
+                        self.errors.push(e);
+                        if self.errors.len() >= MAX_ERRORS_PER_FILE {
+                            return Err(stopped_note(t.pos));
+                        }
+                    }
+                }
             }
         }
         Ok(())
