@@ -73,6 +73,7 @@ pub fn compile_glsl(stage: Stage, source: &str) -> Result<Vec<u32>, GenError> {
             log: "source contains a NUL byte".into(),
         });
     }
+    let source_text = source;
     // glslang-rs's From<String> unwraps CString::new, so NUL is ruled out above.
     let source = ShaderSource::from(source.to_string());
     let options = CompilerOptions {
@@ -100,12 +101,51 @@ pub fn compile_glsl(stage: Stage, source: &str) -> Result<Vec<u32>, GenError> {
         .parse()
         .map_err(|e| GenError::Glslang {
             stage,
-            log: e.to_string(),
+            log: with_generated_lines(&e.to_string(), source_text),
         })?;
     let mut program = Program::new(compiler);
     program.add_shader(&shader);
     program.compile(glslang_stage).map_err(|e| GenError::Glslang {
         stage,
-        log: e.to_string(),
+        log: with_generated_lines(&e.to_string(), source_text),
     })
+}
+
+/// `log` with each error's generated line quoted under it: glslang names
+/// lines of the main source as `ERROR: 0:LINE:`, and the generated text
+/// is not on disk for the reader to look up.
+fn with_generated_lines(log: &str, source: &str) -> String {
+    let lines: Vec<&str> = source.lines().collect();
+    let mut out = String::new();
+    for entry in log.lines() {
+        out.push_str(entry);
+        out.push('\n');
+        let line_no = entry
+            .trim_start()
+            .strip_prefix("ERROR: 0:")
+            .and_then(|rest| rest.split(':').next())
+            .and_then(|n| n.trim().parse::<usize>().ok());
+        if let Some(text) = line_no.and_then(|n| lines.get(n.checked_sub(1)?)) {
+            out.push_str(&format!(
+                "  generated GLSL line {}: {}\n",
+                line_no.unwrap_or(0),
+                text.trim()
+            ));
+        }
+    }
+    out.trim_end().to_string()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_rejected_shader_names_the_generated_line() {
+        let source =
+            "#version 450\nlayout(location = 0) out vec4 o;\nvoid main() {\n    o = undefined_thing;\n}\n";
+        let e = compile_glsl(Stage::Fragment, source).unwrap_err().to_string();
+        assert!(e.contains("a texstage bug"), "{e}");
+        assert!(e.contains("generated GLSL line 4: o = undefined_thing;"), "{e}");
+    }
 }

@@ -18,6 +18,8 @@ pub(crate) struct Buffer {
     shared: Arc<DeviceShared>,
     pub(crate) raw: vk::Buffer,
     memory: vk::DeviceMemory,
+    /// Bytes allocated for `memory` (the requirements' size).
+    allocated: u64,
     pub(crate) size: u64,
     coherent: bool,
 }
@@ -47,6 +49,7 @@ impl Buffer {
             shared: Arc::clone(shared),
             raw,
             memory: vk::DeviceMemory::null(),
+            allocated: 0,
             size,
             coherent: false,
         };
@@ -59,11 +62,8 @@ impl Buffer {
             vk::MemoryPropertyFlags::HOST_VISIBLE,
             vk::MemoryPropertyFlags::HOST_COHERENT,
         )?;
-        let alloc = vk::MemoryAllocateInfo::default()
-            .allocation_size(req.size)
-            .memory_type_index(type_index);
-        // SAFETY: valid allocate info with a type index from this device.
-        buffer.memory = unsafe { dev.allocate_memory(&alloc, None) }.map_err(vk_err("vkAllocateMemory"))?;
+        buffer.memory = shared.allocate_memory(req.size, type_index)?;
+        buffer.allocated = req.size;
         buffer.coherent = flags.contains(vk::MemoryPropertyFlags::HOST_COHERENT);
         // SAFETY: the memory is fresh, large enough (`req.size`) and of an
         // allowed type; offset 0 satisfies any alignment.
@@ -127,7 +127,7 @@ impl Drop for Buffer {
         // SAFETY: every submit using this buffer was fence-waited, so the
         // GPU is done with it; null handles are ignored by Vulkan.
         unsafe { self.shared.raw.destroy_buffer(self.raw, None) };
-        // SAFETY: the buffer bound to it is destroyed; freed exactly once.
-        unsafe { self.shared.raw.free_memory(self.memory, None) };
+        // The buffer bound to it is destroyed; freed exactly once.
+        self.shared.free_memory(self.memory, self.allocated);
     }
 }

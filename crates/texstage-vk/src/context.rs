@@ -52,6 +52,7 @@ impl Context {
         }
         let chosen = adapter::select(adapters, desc.device_index)?;
         let mut shared = DeviceShared::new(instance, &chosen)?;
+        shared.memory_budget = desc.memory_budget;
         // On error `shared` drops and destroys the device.
         let (cache, cache_status) =
             pipeline_cache::create(&shared.raw, &chosen.info, desc.pipeline_cache.as_deref())?;
@@ -74,6 +75,12 @@ impl Context {
     /// [`ContextDesc::pipeline_cache`] of a later context on this device.
     pub fn pipeline_cache_data(&self) -> Result<Vec<u8>> {
         pipeline_cache::data(&self.shared.raw, self.shared.pipeline_cache)
+    }
+
+    /// Bytes of device memory the context holds now (buffers, images,
+    /// cached targets); compare [`ContextDesc::memory_budget`].
+    pub fn memory_in_use(&self) -> u64 {
+        self.shared.memory_in_use()
     }
 
     /// The opened device.
@@ -134,6 +141,25 @@ impl Context {
             unsafe { self.shared.raw.destroy_sampler(sampler, None) };
         }
         true
+    }
+
+    /// Creates one small buffer and never destroys it, so tests can prove
+    /// the validation layer reports an object left alive at device
+    /// destruction (VUID-vkDestroyDevice-device-05137). Does nothing and
+    /// returns `false` unless validation is enabled.
+    #[doc(hidden)]
+    pub fn debug_leak_buffer(&self) -> bool {
+        if !self.validation_enabled() {
+            return false;
+        }
+        let info = vk::BufferCreateInfo::default()
+            .size(16)
+            .usage(vk::BufferUsageFlags::UNIFORM_BUFFER)
+            .sharing_mode(vk::SharingMode::EXCLUSIVE);
+        // SAFETY: valid create info; the buffer is never bound or used, and
+        // is deliberately left for the layer to report at vkDestroyDevice.
+        let created = unsafe { self.shared.raw.create_buffer(&info, None) };
+        created.is_ok()
     }
 }
 

@@ -11,6 +11,7 @@
 //! The one queue is behind a `Mutex` because `vkQueueSubmit` needs external
 //! synchronisation and `Context` is `Sync`.
 
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Mutex, MutexGuard};
 
 use ash::vk;
@@ -38,6 +39,11 @@ pub(crate) struct DeviceShared {
     /// The context's pipeline cache, used by every pipeline; null until
     /// `Context::new` creates it, destroyed just before the device.
     pub(crate) pipeline_cache: vk::PipelineCache,
+    /// The most device memory texstage may hold at once
+    /// ([`crate::ContextDesc::memory_budget`]); `None` for the driver's limits only.
+    pub(crate) memory_budget: Option<u64>,
+    /// Bytes of device memory allocated and not yet freed.
+    memory_in_use: AtomicU64,
     /// Dropped after `Drop::drop` has destroyed the device.
     pub(crate) instance: InstanceShared,
 }
@@ -110,10 +116,58 @@ impl DeviceShared {
             debug_utils,
             enabled,
             pipeline_cache: vk::PipelineCache::null(),
+            memory_budget: None,
+            memory_in_use: AtomicU64::new(0),
             instance,
         };
         shared.name(queue, "texstage queue");
         Ok(shared)
+    }
+
+    /// Allocates `size` bytes of memory type `type_index`, refused with
+    /// [`VkError::OutOfMemory`] before the call when it would take the
+    /// memory in use past [`DeviceShared::memory_budget`]. Freed with
+    /// [`DeviceShared::free_memory`] and the same size.
+    pub(crate) fn allocate_memory(&self, size: u64, type_index: u32) -> Result<vk::DeviceMemory> {
+        let before = self.memory_in_use.fetch_add(size, Ordering::SeqCst);
+        if let Some(budget) = self.memory_budget {
+            if before.saturating_add(size) > budget {
+                self.memory_in_use.fetch_sub(size, Ordering::SeqCst);
+                return Err(VkError::OutOfMemory {
+                    call: "vkAllocateMemory",
+                    result: format!(
+                        "{size} more bytes would pass the memory budget of {budget} bytes \
+                         ({before} in use; --max-device-memory / ContextDesc::memory_budget)"
+                    ),
+                });
+            }
+        }
+        let alloc = vk::MemoryAllocateInfo::default()
+            .allocation_size(size)
+            .memory_type_index(type_index);
+        // SAFETY: valid allocate info; the caller passes a type index from
+        // `memory_type` of this device and the size its requirements gave.
+        let memory = unsafe { self.raw.allocate_memory(&alloc, None) };
+        memory.map_err(|e| {
+            self.memory_in_use.fetch_sub(size, Ordering::SeqCst);
+            vk_err("vkAllocateMemory")(e)
+        })
+    }
+
+    /// Frees memory from [`DeviceShared::allocate_memory`] of `size` bytes;
+    /// a null handle (nothing was allocated) is ignored.
+    pub(crate) fn free_memory(&self, memory: vk::DeviceMemory, size: u64) {
+        if memory == vk::DeviceMemory::null() {
+            return;
+        }
+        // SAFETY: the caller destroyed what was bound to it and frees it once.
+        unsafe { self.raw.free_memory(memory, None) };
+        self.memory_in_use.fetch_sub(size, Ordering::SeqCst);
+    }
+
+    /// Bytes of device memory allocated and not yet freed.
+    pub(crate) fn memory_in_use(&self) -> u64 {
+        self.memory_in_use.load(Ordering::SeqCst)
     }
 
     /// Locks the queue for a submit or wait.

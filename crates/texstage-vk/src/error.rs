@@ -63,6 +63,31 @@ pub enum VkError {
         /// What the environment selects, and what is wrong with it (or empty).
         selected: String,
     },
+    /// A Vulkan call ran out of host or device memory.
+    #[error(
+        "{call} failed: {result}\n  \
+         help: render at a smaller size (--size, or the scene's `size`), use smaller or fewer textures, or \
+         free memory; lavapipe takes its device memory from system RAM (docs/limits.md lists what one \
+         draw may use)"
+    )]
+    OutOfMemory {
+        /// The Vulkan entry point.
+        call: &'static str,
+        /// `ERROR_OUT_OF_HOST_MEMORY` or `ERROR_OUT_OF_DEVICE_MEMORY` and
+        /// what it means, or the budget that refused the allocation.
+        result: String,
+    },
+    /// The device was lost: the driver crashed, was reset, or timed a draw out.
+    #[error(
+        "{call} failed: ERROR_DEVICE_LOST: the Vulkan device stopped working (a driver crash or reset, \
+         or a draw the driver timed out); no output was written\n  \
+         help: run again; if it repeats, try a smaller size or the built-in lavapipe driver (unset \
+         TEXSTAGE_ANY_DEVICE), and report it with the output of `texstage info`"
+    )]
+    DeviceLost {
+        /// The Vulkan entry point.
+        call: &'static str,
+    },
     /// A Vulkan call returned an error code.
     #[error("{call} failed: {result}")]
     Vulkan {
@@ -84,19 +109,31 @@ pub type Result<T, E = VkError> = std::result::Result<T, E>;
 
 impl From<vk::Result> for VkError {
     fn from(result: vk::Result) -> Self {
-        VkError::Vulkan {
-            call: "vulkan",
-            result: format!("{result:?}"),
+        from_result("vulkan", result)
+    }
+}
+
+/// The error for `call` returning `result`: out-of-memory and device-lost
+/// codes get their own message with what to do, every other code its name.
+fn from_result(call: &'static str, result: vk::Result) -> VkError {
+    match result {
+        vk::Result::ERROR_OUT_OF_HOST_MEMORY | vk::Result::ERROR_OUT_OF_DEVICE_MEMORY => {
+            VkError::OutOfMemory {
+                call,
+                result: format!("{result:?}: the Vulkan driver ran out of memory"),
+            }
         }
+        vk::Result::ERROR_DEVICE_LOST => VkError::DeviceLost { call },
+        _ => VkError::Vulkan {
+            call,
+            result: format!("{result:?}"),
+        },
     }
 }
 
 /// Builds a `map_err` closure naming the failing Vulkan call.
 pub(crate) fn vk_err(call: &'static str) -> impl Fn(vk::Result) -> VkError {
-    move |result| VkError::Vulkan {
-        call,
-        result: format!("{result:?}"),
-    }
+    move |result| from_result(call, result)
 }
 
 /// Shorthand for an [`VkError::InvalidInput`] error.
@@ -110,8 +147,40 @@ mod tests {
 
     #[test]
     fn vk_err_names_the_call() {
-        let e = vk_err("vkCreateImage")(vk::Result::ERROR_OUT_OF_DEVICE_MEMORY);
-        assert_eq!(e.to_string(), "vkCreateImage failed: ERROR_OUT_OF_DEVICE_MEMORY");
+        let e = vk_err("vkCreateImage")(vk::Result::ERROR_FORMAT_NOT_SUPPORTED);
+        assert_eq!(e.to_string(), "vkCreateImage failed: ERROR_FORMAT_NOT_SUPPORTED");
+    }
+
+    #[test]
+    fn out_of_memory_says_what_to_shrink() {
+        for code in [
+            vk::Result::ERROR_OUT_OF_DEVICE_MEMORY,
+            vk::Result::ERROR_OUT_OF_HOST_MEMORY,
+        ] {
+            let e = vk_err("vkAllocateMemory")(code);
+            assert!(matches!(e, VkError::OutOfMemory { .. }), "{e:?}");
+            let text = e.to_string();
+            assert!(
+                text.starts_with(&format!("vkAllocateMemory failed: {code:?}")),
+                "{text}"
+            );
+            assert!(text.contains("help: render at a smaller size"), "{text}");
+        }
+    }
+
+    #[test]
+    fn device_lost_says_nothing_was_written() {
+        let e = vk_err("vkQueueSubmit")(vk::Result::ERROR_DEVICE_LOST);
+        assert!(
+            matches!(
+                e,
+                VkError::DeviceLost {
+                    call: "vkQueueSubmit"
+                }
+            ),
+            "{e:?}"
+        );
+        assert!(e.to_string().contains("no output was written"), "{e}");
     }
 
     #[test]

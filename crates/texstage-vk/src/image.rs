@@ -79,6 +79,8 @@ pub(crate) struct Image {
     shared: Arc<DeviceShared>,
     pub(crate) raw: vk::Image,
     memory: vk::DeviceMemory,
+    /// Bytes allocated for `memory` (the requirements' size).
+    allocated: u64,
     pub(crate) view: vk::ImageView,
     pub(crate) extent: vk::Extent2D,
     pub(crate) levels: u32,
@@ -143,6 +145,7 @@ impl Image {
             shared: Arc::clone(shared),
             raw,
             memory: vk::DeviceMemory::null(),
+            allocated: 0,
             view: vk::ImageView::null(),
             extent,
             levels,
@@ -157,11 +160,8 @@ impl Image {
             vk::MemoryPropertyFlags::empty(),
             vk::MemoryPropertyFlags::DEVICE_LOCAL,
         )?;
-        let alloc = vk::MemoryAllocateInfo::default()
-            .allocation_size(req.size)
-            .memory_type_index(type_index);
-        // SAFETY: valid allocate info with a type index from this device.
-        image.memory = unsafe { dev.allocate_memory(&alloc, None) }.map_err(vk_err("vkAllocateMemory"))?;
+        image.memory = shared.allocate_memory(req.size, type_index)?;
+        image.allocated = req.size;
         // SAFETY: fresh memory of an allowed type and sufficient size.
         unsafe { dev.bind_image_memory(raw, image.memory, 0) }.map_err(vk_err("vkBindImageMemory"))?;
 
@@ -191,8 +191,8 @@ impl Drop for Image {
         unsafe { dev.destroy_image_view(self.view, None) };
         // SAFETY: as above; the view on it is gone.
         unsafe { dev.destroy_image(self.raw, None) };
-        // SAFETY: the image bound to it is destroyed; freed exactly once.
-        unsafe { dev.free_memory(self.memory, None) };
+        // The image bound to it is destroyed; freed exactly once.
+        self.shared.free_memory(self.memory, self.allocated);
     }
 }
 

@@ -30,6 +30,10 @@ pub struct ContextDesc {
     /// its header matches the device; see
     /// [`crate::Context::pipeline_cache_status`].
     pub pipeline_cache: Option<Vec<u8>>,
+    /// The most device memory (bytes) the context may hold at once; an
+    /// allocation past it fails with [`crate::VkError::OutOfMemory`]
+    /// before reaching the driver. `None`: only the driver's limits.
+    pub memory_budget: Option<u64>,
 }
 
 impl std::fmt::Debug for ContextDesc {
@@ -38,6 +42,7 @@ impl std::fmt::Debug for ContextDesc {
         f.debug_struct("ContextDesc")
             .field("device_index", &self.device_index)
             .field("validation", &self.validation)
+            .field("memory_budget", &self.memory_budget)
             .field(
                 "pipeline_cache",
                 &self.pipeline_cache.as_ref().map(|d| format!("{} bytes", d.len())),

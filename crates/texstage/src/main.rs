@@ -40,6 +40,12 @@ struct DeviceArgs {
     /// (also TEXSTAGE_CACHE_DIR). Corrupt or stale entries are reported and rebuilt.
     #[arg(long, value_name = "DIR", env = "TEXSTAGE_CACHE_DIR")]
     cache_dir: Option<PathBuf>,
+    /// Cap the device memory texstage holds at once, in MiB (also
+    /// TEXSTAGE_MAX_DEVICE_MEMORY); past it a draw fails with an
+    /// out-of-memory error and releases what it took. Default: the driver's limits.
+    #[arg(long, value_name = "MIB", env = "TEXSTAGE_MAX_DEVICE_MEMORY",
+          value_parser = clap::value_parser!(u64).range(1..=1 << 20))]
+    max_device_memory: Option<u64>,
 }
 
 impl DeviceArgs {
@@ -76,6 +82,7 @@ impl DeviceArgs {
         ContextDesc {
             device_index: self.device,
             validation,
+            memory_budget: self.max_device_memory.map(|mib| mib << 20),
             ..ContextDesc::default()
         }
     }

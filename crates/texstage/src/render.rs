@@ -220,6 +220,18 @@ impl Renderer {
         self.ctx.device_info()
     }
 
+    /// Bytes of device memory held now (cached targets, textures).
+    pub fn memory_in_use(&self) -> u64 {
+        self.ctx.memory_in_use()
+    }
+
+    /// Creates an object the renderer never destroys (see
+    /// `texstage_vk::Context::debug_leak_buffer`), for the leak canary test.
+    #[doc(hidden)]
+    pub fn debug_leak_buffer(&self) -> bool {
+        self.ctx.debug_leak_buffer()
+    }
+
     /// The number of distinct pipelines built so far (stage shaders and
     /// interpolant captures).
     pub fn pipeline_count(&self) -> usize {

@@ -644,3 +644,50 @@ fn gpu_render_with_the_ubershader_writes_the_specialised_shaders_png() {
         stderr(&o)
     );
 }
+
+#[test]
+fn gpu_a_draw_past_the_memory_cap_fails_cleanly_and_keeps_the_old_file() {
+    let tmp = scratch("memory_cap");
+    let dir = tmp.path().to_path_buf();
+    let out = dir.join("o.png");
+    std::fs::write(&out, b"the user's file").unwrap();
+    let scene = scenes_dir().join("dot3_two_pass.toml");
+    let o = texstage(&[
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+        "--force",
+        "--max-device-memory",
+        "1",
+    ]);
+    assert_clean_failure(&o);
+    let e = stderr(&o);
+    assert!(e.contains("would pass the memory budget of 1048576 bytes"), "{e}");
+    assert!(e.contains("help: render at a smaller size"), "{e}");
+    assert_eq!(std::fs::read(&out).unwrap(), b"the user's file");
+}
+
+#[test]
+fn every_error_in_a_setup_is_reported_with_a_caret() {
+    let tmp = scratch("several_errors");
+    let dir = tmp.path().to_path_buf();
+    let scene = write_scene(
+        &dir,
+        "SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_MODULAT);\n\
+         SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_TEXTUR);\n",
+        "",
+    );
+    let o = render_to_scratch(&scene, &dir);
+    assert_clean_failure(&o);
+    let e = stderr(&o);
+    assert!(
+        e.contains("setup.tss:1:41: error:") && e.contains("setup.tss:2:43: error:"),
+        "{e}"
+    );
+    assert!(
+        e.contains(" 2 | SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_TEXTUR);"),
+        "{e}"
+    );
+    assert!(e.contains("2 errors in"), "{e}");
+}

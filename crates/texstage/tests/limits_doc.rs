@@ -53,6 +53,10 @@ fn every_limit_is_documented_with_its_value() {
             texstage_model::scene_texture::MAX_PALETTE_ENTRIES.to_string(),
         ),
         (
+            "MAX_ERRORS_PER_FILE",
+            texstage_model::diag::MAX_ERRORS_PER_FILE.to_string(),
+        ),
+        (
             "MAX_WARNINGS_PER_FILE",
             texstage_model::tss::MAX_WARNINGS_PER_FILE.to_string(),
         ),

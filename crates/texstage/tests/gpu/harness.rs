@@ -57,6 +57,17 @@ impl Gpu {
         self.renderer_with(Default::default(), disk)
     }
 
+    /// A fresh renderer whose device memory is capped at `budget` bytes
+    /// (`texstage_vk::ContextDesc::memory_budget`).
+    pub fn renderer_with_budget(&self, budget: u64) -> Renderer {
+        let desc = ContextDesc {
+            memory_budget: Some(budget),
+            ..self.desc.clone()
+        };
+        Renderer::with_disk_cache(&desc, Default::default(), None)
+            .expect("open the Vulkan device with validation")
+    }
+
     /// [`Gpu::renderer`] generating shaders with `options` (a shader kind).
     pub fn renderer_with(&self, options: texstage_shadergen::Options, disk: Option<DiskCache>) -> Renderer {
         let renderer = Renderer::with_disk_cache(&self.desc, options, disk)
@@ -81,6 +92,18 @@ impl Gpu {
 /// tests that open their own renderers (a disk cache, several in turn);
 /// the others use [`with_renderer`].
 pub fn with_gpu<T>(f: impl FnOnce(&Gpu) -> T) -> T {
+    let (out, messages) = with_gpu_messages(f);
+    assert!(
+        messages.is_empty(),
+        "validation layer reported:\n{}",
+        messages.join("\n")
+    );
+    out
+}
+
+/// Runs `f` holding the GPU as [`with_gpu`] does, and returns what the
+/// validation layer reported meanwhile instead of asserting it is empty.
+pub fn with_gpu_messages<T>(f: impl FnOnce(&Gpu) -> T) -> (T, Vec<String>) {
     let _guard = GPU.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
     let _ = texstage_vk::take_validation_messages();
     request_exact_sampling();
@@ -92,13 +115,7 @@ pub fn with_gpu<T>(f: impl FnOnce(&Gpu) -> T) -> T {
         },
     };
     let out = f(&gpu);
-    let messages = texstage_vk::take_validation_messages();
-    assert!(
-        messages.is_empty(),
-        "validation layer reported:\n{}",
-        messages.join("\n")
-    );
-    out
+    (out, texstage_vk::take_validation_messages())
 }
 
 /// Runs `f` with a fresh renderer (validation required), then asserts the

@@ -12,6 +12,7 @@ mod cube;
 mod cube_mips;
 mod disk_cache;
 mod dither;
+mod error_paths;
 mod exact;
 mod formats;
 mod harness;
