@@ -31,6 +31,11 @@
 //! as Direct3D kept them (`D3DCOLOR` words, 8-bit texels), so an integer
 //! tier can consume the same model. This crate has no GPU dependency.
 #![forbid(unsafe_code)]
+// No panics on input: library code returns errors (the tests may unwrap).
+#![cfg_attr(
+    not(test),
+    deny(clippy::unwrap_used, clippy::expect_used, clippy::panic, clippy::unreachable)
+)]
 
 pub mod adapt;
 pub mod assembly;

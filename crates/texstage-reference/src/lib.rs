@@ -85,6 +85,11 @@
 //!     the colour write mask.
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
+// No panics on input: library code returns errors (the tests may unwrap).
+#![cfg_attr(
+    not(test),
+    deny(clippy::unwrap_used, clippy::expect_used, clippy::panic, clippy::unreachable)
+)]
 
 pub mod arith;
 pub mod cube;

@@ -150,8 +150,13 @@ impl<'k> Writer<'k> {
             // PREMODULATE outputs ARG1; the next stage's CURRENT reads are
             // modulated by its texture (see `stage`).
             TextureOp::PreModulate => format!("{}({args})", self.op_fn("selectarg1")),
+            // The stage writer handles these before any combiner is written.
             TextureOp::Disable | TextureOp::BumpEnvMap | TextureOp::BumpEnvMapLuminance => {
-                unreachable!("handled by the stage writer")
+                return Err(GenError::Unsupported {
+                    stage: stage.index,
+                    state: "COLOROP",
+                    what: "a DISABLE or BUMPENVMAP combiner outside the stage writer",
+                })
             }
             op => format!("{}({args})", self.op_fn(&op.d3d_name().to_ascii_lowercase())),
         })

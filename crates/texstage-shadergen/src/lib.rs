@@ -10,6 +10,11 @@
 //! `ts_<op>()`; the tier picks the helper library that implements them, so
 //! an integer tier can supply integer versions of the same functions.
 #![forbid(unsafe_code)]
+// No panics on input: library code returns errors (the tests may unwrap).
+#![cfg_attr(
+    not(test),
+    deny(clippy::unwrap_used, clippy::expect_used, clippy::panic, clippy::unreachable)
+)]
 
 mod assembly;
 pub mod capture;

@@ -37,6 +37,11 @@
 //! `conv` (enum maps), `types` (public value types), `error`.
 
 #![warn(missing_docs, trivial_casts)]
+// No panics on input: library code returns errors (the tests may unwrap).
+#![cfg_attr(
+    not(test),
+    deny(clippy::unwrap_used, clippy::expect_used, clippy::panic, clippy::unreachable)
+)]
 
 mod adapter;
 mod buffer;

@@ -129,6 +129,7 @@ pub fn build(scene: &Scene) -> Vec<HostVertex> {
 
 /// [`build`] for the geometry `g` (the scene's, or a pass's own) under the
 /// scene's camera, light and target.
+#[allow(clippy::unreachable)] // with no vertex format given, build_for cannot fail
 pub fn build_for(scene: &Scene, g: &Geometry) -> Vec<HostVertex> {
     if let Some(primitive) = g.shape.primitive() {
         let Ok(drawn) = crate::vertices::build_for(scene, g, None) else {

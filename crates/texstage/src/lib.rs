@@ -17,6 +17,11 @@
 //! and heat maps for `texstage bench`; [`sheet`] lays several cards' renders of
 //! one scene out side by side with heat maps of their differences.
 #![forbid(unsafe_code)]
+// No panics on input: library code returns errors (the tests may unwrap).
+#![cfg_attr(
+    not(test),
+    deny(clippy::unwrap_used, clippy::expect_used, clippy::panic, clippy::unreachable)
+)]
 
 pub mod accuracy;
 pub mod cache;

@@ -289,6 +289,7 @@ impl Renderer {
 
     /// The context, and the pipeline and shader [`Renderer::ensure_pipeline`]
     /// built for `key`.
+    #[allow(clippy::unreachable)] // an invariant of the renderer, not of input
     pub(crate) fn built(&self, key: &PipelineKey) -> (&vk::Context, &vk::Pipeline, &CachedShader) {
         let Some(cached) = self.pipelines.get(key) else {
             unreachable!("ensure_pipeline runs first")
@@ -413,6 +414,7 @@ impl Renderer {
             .map(|slot| {
                 let stage = slot.stage as usize;
                 let binding = prepared.bindings.get(stage);
+                #[allow(clippy::unreachable)] // an invariant of the key, not of input
                 let binding = binding
                     .unwrap_or_else(|| unreachable!("the key only binds samplers for stages with a texture"));
                 (slot, stage, binding)

@@ -59,6 +59,8 @@ pub fn bound_stages(key: &ShaderKey) -> Vec<(u32, usize)> {
 /// [`bound_stages`] as the draw binds them: each slot's sampler in the
 /// ubershader's `samplers` (its interface) and its stage's binding from
 /// `binding_of`.
+// Invariants of the key and the ubershader interface, not of input.
+#[allow(clippy::unreachable)]
 pub fn bound_bindings<'a, 's>(
     key: &ShaderKey,
     samplers: &'s [SamplerSlot],

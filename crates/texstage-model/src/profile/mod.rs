@@ -285,6 +285,8 @@ pub fn builtin() -> Vec<Profile> {
 
 /// The built-in profiles, parsed once per process (each lookup by
 /// [`find`] and each list reads them).
+// Built-in data compiled into the binary, not input: every file is parsed by the tests.
+#[allow(clippy::panic)]
 fn builtin_parsed() -> &'static [Profile] {
     static PARSED: std::sync::OnceLock<Vec<Profile>> = std::sync::OnceLock::new();
     PARSED.get_or_init(|| {

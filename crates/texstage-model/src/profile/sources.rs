@@ -29,6 +29,8 @@ pub fn registry() -> BTreeMap<String, SourceEntry> {
 
 /// The registry, parsed once per process (every profile parse checks its
 /// keys against it).
+// Built-in data compiled into the binary, not input: the tests parse it.
+#[allow(clippy::panic)]
 pub(super) fn registry_parsed() -> &'static BTreeMap<String, SourceEntry> {
     static PARSED: std::sync::OnceLock<BTreeMap<String, SourceEntry>> = std::sync::OnceLock::new();
     PARSED.get_or_init(|| toml::from_str(REGISTRY).unwrap_or_else(|e| panic!("profiles/sources.toml: {e}")))

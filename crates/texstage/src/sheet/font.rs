@@ -133,6 +133,7 @@ pub type Glyph = [u8; GLYPH_ROWS];
 
 /// Parses one glyph's art; a malformed entry stops the build, since every
 /// caller evaluates it in a constant.
+#[allow(clippy::panic)] // a compile-time check of the font table
 const fn parse_glyph(art: &str) -> Glyph {
     let bytes = art.as_bytes();
     let mut rows = [0u8; GLYPH_ROWS];
