@@ -82,11 +82,13 @@ pub(crate) struct Adapter {
     pub(crate) robust_buffer_access: bool,
     /// `VK_EXT_custom_border_color` is listed and `customBorderColors` is supported.
     pub(crate) custom_border_color: bool,
+    /// `VK_KHR_swapchain` is listed.
+    pub(crate) swapchain: bool,
 }
 
 /// Lists the physical devices, without validation or a debug messenger.
 pub fn enumerate_devices() -> Result<Vec<DeviceInfo>> {
-    let instance = InstanceShared::new(ValidationMode::Off, false)?;
+    let instance = InstanceShared::new(ValidationMode::Off, false, None)?;
     Ok(adapters(&instance)?.into_iter().map(|a| a.info).collect())
 }
 
@@ -204,6 +206,7 @@ fn query(instance: &InstanceShared, index: usize, raw: vk::PhysicalDevice) -> Re
         mirror_clamp_feature_12,
         robust_buffer_access,
         custom_border_color,
+        swapchain: has_extension(&exts, ash::khr::swapchain::NAME),
     })
 }
 

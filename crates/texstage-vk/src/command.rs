@@ -1,4 +1,4 @@
-//! Command pools, command buffers, fences and blocking submits.
+//! Command pools, command buffers, fences, semaphores and blocking submits.
 //!
 //! Every submit in this crate is followed by a fence wait before anything
 //! it used is touched or dropped; that is what makes the RAII wrappers
@@ -53,6 +53,34 @@ impl Drop for Fence {
     }
 }
 
+/// A binary semaphore (swapchain acquire and present ordering).
+pub(crate) struct Semaphore {
+    shared: Arc<DeviceShared>,
+    pub(crate) raw: vk::Semaphore,
+}
+
+impl Semaphore {
+    pub(crate) fn new(shared: &Arc<DeviceShared>, name: &str) -> Result<Self> {
+        let info = vk::SemaphoreCreateInfo::default();
+        // SAFETY: valid create info.
+        let raw =
+            unsafe { shared.raw.create_semaphore(&info, None) }.map_err(vk_err("vkCreateSemaphore"))?;
+        shared.name(raw, name);
+        Ok(Semaphore {
+            shared: Arc::clone(shared),
+            raw,
+        })
+    }
+}
+
+impl Drop for Semaphore {
+    fn drop(&mut self) {
+        // SAFETY: the owner waited for the device to go idle, so no
+        // submit or present still waits on or signals it.
+        unsafe { self.shared.raw.destroy_semaphore(self.raw, None) };
+    }
+}
+
 /// A command pool for the graphics queue family. Not shared between
 /// threads: each draw makes its own.
 pub(crate) struct CommandPool {
@@ -86,6 +114,19 @@ impl CommandPool {
         let cb = cbs[0];
         self.shared.name(cb, name);
         Ok(cb)
+    }
+
+    /// Returns every buffer of the pool to the initial state, for
+    /// re-recording (a window's per-frame buffer). None may be pending.
+    pub(crate) fn reset(&self) -> Result<()> {
+        // SAFETY: no buffer from the pool is pending (the caller
+        // fence-waited its last submit); the pool is used by this thread only.
+        unsafe {
+            self.shared
+                .raw
+                .reset_command_pool(self.raw, vk::CommandPoolResetFlags::empty())
+        }
+        .map_err(vk_err("vkResetCommandPool"))
     }
 
     /// Records `cb` with `record` between begin and end.

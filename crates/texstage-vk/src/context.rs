@@ -45,7 +45,7 @@ impl Context {
     /// Creates the instance (with validation per `desc.validation`), picks a
     /// device and opens it.
     pub fn new(desc: &ContextDesc) -> Result<Context> {
-        let instance = InstanceShared::new(desc.validation, true)?;
+        let instance = InstanceShared::new(desc.validation, true, desc.presentation.as_ref())?;
         let adapters = adapter::adapters(&instance)?;
         if adapters.is_empty() && desc.device_index.is_none() {
             return Err(VkError::NoDevice);

@@ -30,6 +30,10 @@ pub(crate) struct Enabled {
 
 pub(crate) struct DeviceShared {
     pub(crate) raw: ash::Device,
+    /// The physical device it was opened on (surface queries need it).
+    pub(crate) physical: vk::PhysicalDevice,
+    /// `VK_KHR_swapchain` is enabled (the instance has a presentation).
+    pub(crate) swapchain_enabled: bool,
     queue: Mutex<vk::Queue>,
     pub(crate) queue_family: u32,
     pub(crate) memory_properties: vk::PhysicalDeviceMemoryProperties,
@@ -79,6 +83,18 @@ impl DeviceShared {
             enabled.custom_border_color = true;
         }
 
+        // A viewer's context presents: VK_KHR_swapchain, only then.
+        let swapchain_enabled = instance.presentation;
+        if swapchain_enabled {
+            if !adapter.swapchain {
+                return Err(VkError::Unsupported(format!(
+                    "{} does not offer VK_KHR_swapchain: it cannot present to a window",
+                    adapter.info.name
+                )));
+            }
+            extensions.push(ash::khr::swapchain::NAME.as_ptr());
+        }
+
         let mut create_info = vk::DeviceCreateInfo::default()
             .queue_create_infos(&queue_info)
             .enabled_extension_names(&extensions)
@@ -104,6 +120,8 @@ impl DeviceShared {
 
         let shared = DeviceShared {
             raw,
+            physical: adapter.raw,
+            swapchain_enabled,
             queue: Mutex::new(queue),
             queue_family,
             memory_properties,

@@ -4,7 +4,8 @@
 //! without Vulkan gets [`VkError::Loader`] rather than a link failure. The
 //! instance asks for the loader's version capped at 1.3 (at least 1.1,
 //! which `vkGetPhysicalDeviceProperties2` needs). `VK_EXT_debug_utils` is
-//! enabled whenever the loader or the validation layer offers it.
+//! enabled whenever the loader or the validation layer offers it; the
+//! surface extensions only when a [`Presentation`] asks for them.
 //!
 //! [`InstanceShared`] destroys the messenger and then the instance in its
 //! `Drop`; it lives inside `DeviceShared`, which destroys the device first.
@@ -15,6 +16,7 @@ use ash::vk;
 
 use crate::debug;
 use crate::error::{vk_err, Result, VkError};
+use crate::surface::Presentation;
 use crate::types::ValidationMode;
 
 const VALIDATION_LAYER: &CStr = c"VK_LAYER_KHRONOS_validation";
@@ -28,6 +30,8 @@ pub(crate) struct InstanceShared {
     pub(crate) api_version: u32,
     /// Whether `VK_LAYER_KHRONOS_validation` is enabled.
     pub(crate) validation: bool,
+    /// Whether the surface extensions of a [`Presentation`] are enabled.
+    pub(crate) presentation: bool,
     /// Kept last: the loader library must outlive every function pointer.
     pub(crate) entry: ash::Entry,
 }
@@ -37,7 +41,13 @@ impl InstanceShared {
     ///
     /// `with_debug`: enable `VK_EXT_debug_utils` and create the messenger
     /// (when available). `enumerate_devices` passes `false`.
-    pub(crate) fn new(validation: ValidationMode, with_debug: bool) -> Result<Self> {
+    /// `presentation`: also enable the window system's surface extensions
+    /// (a viewer); `None` keeps the instance headless.
+    pub(crate) fn new(
+        validation: ValidationMode,
+        with_debug: bool,
+        presentation: Option<&Presentation>,
+    ) -> Result<Self> {
         // SAFETY: loading the system Vulkan loader runs its library
         // initialisers; it is the documented way to use the `loaded` feature.
         let entry = unsafe { ash::Entry::load() }.map_err(|e| VkError::Loader(e.to_string()))?;
@@ -75,11 +85,14 @@ impl InstanceShared {
         } else {
             Vec::new()
         };
-        let extensions: Vec<*const std::ffi::c_char> = if enable_debug_utils {
+        let mut extensions: Vec<*const std::ffi::c_char> = if enable_debug_utils {
             vec![ash::ext::debug_utils::NAME.as_ptr()]
         } else {
             Vec::new()
         };
+        if let Some(p) = presentation {
+            extensions.extend(p.extensions.iter().map(|n| n.as_ptr()));
+        }
 
         let app_info = vk::ApplicationInfo::default()
             .application_name(c"texstage")
@@ -106,6 +119,7 @@ impl InstanceShared {
             debug: None,
             api_version,
             validation: enable_layer,
+            presentation: presentation.is_some(),
             entry,
         };
         if enable_debug_utils {

@@ -16,6 +16,9 @@
 //!   `R8G8B8A8_UINT` levels target whose shader may read the target as it
 //!   was before the draw) `frames` times and returns the last image as
 //!   [`RenderOutput`] (rows top to bottom, clip-space y = -1 at the top).
+//! - [`WindowTarget`] (only for a context made with a
+//!   [`ContextDesc::presentation`]) shows such an output in a window:
+//!   surface and swapchain, a copy into the acquired image, present.
 //!
 //! ## Safety model
 //! Each `unsafe {}` block wraps a single Vulkan call and carries a
@@ -34,6 +37,8 @@
 //! `descriptor`, `pipeline`, `pipeline_cache` (header check, create, read
 //! back), `command` (pools, fences, submits), `draw`,
 //! `debug` (canary, object names), `spirv` (reflection), `validate`,
+//! `surface` (presentation extensions, `VkSurfaceKHR`), `swapchain`
+//! (swapchain, copy in, read back, present),
 //! `conv` (enum maps), `types` (public value types), `error`.
 
 #![warn(missing_docs, trivial_casts)]
@@ -54,6 +59,8 @@ mod pipeline;
 mod pipeline_cache;
 pub mod software_sampling;
 mod spirv;
+mod surface;
+mod swapchain;
 mod target;
 mod types;
 mod validate;
@@ -64,6 +71,8 @@ pub use debug::take_validation_messages;
 pub use error::{Result, VkError};
 pub use pipeline::Pipeline;
 pub use pipeline_cache::PipelineCacheStatus;
+pub use surface::{Presentation, WindowHandles};
+pub use swapchain::{PresentFrame, Presented, WindowTarget};
 pub use types::{
     AddressMode, BlendFactor, BlendOp, BlendState, BorderColor, ClearColor, ContextDesc, DrawInputs, Filter,
     MipmapMode, PipelineDesc, RenderOutput, TargetFormat, TexelFormat, TextureData, Topology, ValidationMode,

@@ -30,6 +30,10 @@ pub struct ContextDesc {
     /// its header matches the device; see
     /// [`crate::Context::pipeline_cache_status`].
     pub pipeline_cache: Option<Vec<u8>>,
+    /// Present to windows of this window system (`texstage view`): the
+    /// instance enables its surface extensions and the device
+    /// `VK_KHR_swapchain`. `None` (the default) is headless.
+    pub presentation: Option<crate::surface::Presentation>,
 }
 
 impl std::fmt::Debug for ContextDesc {
@@ -42,6 +46,7 @@ impl std::fmt::Debug for ContextDesc {
                 "pipeline_cache",
                 &self.pipeline_cache.as_ref().map(|d| format!("{} bytes", d.len())),
             )
+            .field("presentation", &self.presentation)
             .finish()
     }
 }

@@ -49,11 +49,24 @@ impl DeviceArgs {
 
     /// [`DeviceArgs::renderer`] generating shaders with `options` (a tier).
     fn renderer_with(&self, options: texstage_shadergen::Options) -> Result<Renderer> {
+        self.renderer_from(self.desc(), options)
+    }
+
+    /// [`DeviceArgs::renderer`] whose context can also present to windows
+    /// of `presentation`'s window system (`texstage view`).
+    fn renderer_presenting(&self, presentation: texstage_vk::Presentation) -> Result<Renderer> {
+        let desc = ContextDesc {
+            presentation: Some(presentation),
+            ..self.desc()
+        };
+        self.renderer_from(desc, Default::default())
+    }
+
+    fn renderer_from(&self, desc: ContextDesc, options: texstage_shadergen::Options) -> Result<Renderer> {
         let disk = match &self.cache_dir {
             Some(dir) => Some(texstage::cache::DiskCache::open(dir)?),
             None => None,
         };
-        let desc = self.desc();
         let renderer = Renderer::with_disk_cache(&desc, options, disk)?;
         if desc.validation == ValidationMode::IfPresent && !renderer.validation_enabled() {
             // Not silent: a run meant to be checked should know it was not.
@@ -249,6 +262,32 @@ enum Command {
         shaders: ShaderArgs,
         #[command(flatten)]
         profile: ProfileArgs,
+        #[command(flatten)]
+        device: DeviceArgs,
+    },
+    /// Open a scene in a window: drawn as `render` draws it, re-read when
+    /// its scene, setup or texture files change, with keys to switch card
+    /// and tier, step the animation, show the difference from the
+    /// reference profile, save a screenshot, and a click to trace a pixel
+    /// (docs/viewer.md lists the keys and script commands).
+    View {
+        /// The scene file (.toml).
+        scene: PathBuf,
+        #[command(flatten)]
+        tier: TierArgs,
+        #[command(flatten)]
+        profile: ProfileArgs,
+        /// Start at this animation frame.
+        #[arg(long, default_value_t = 0)]
+        frame: u32,
+        /// Start with the animation paused.
+        #[arg(long)]
+        paused: bool,
+        /// Also take commands from FILE (`-`: standard input), one a line:
+        /// key NAME, profile NAME|none, tier T, frame K, click X Y,
+        /// screenshot PATH, wait-reload, quit.
+        #[arg(long, value_name = "FILE")]
+        script: Option<PathBuf>,
         #[command(flatten)]
         device: DeviceArgs,
     },
@@ -484,6 +523,25 @@ fn run(cli: Cli) -> Result<()> {
                 &device,
             )
         }
+        Command::View {
+            scene,
+            tier,
+            profile,
+            frame,
+            paused,
+            script,
+            device,
+        } => cmd::view::view(
+            cmd::view::ViewRequest {
+                scene: &scene,
+                profile: profile.load()?,
+                tier: tier.kind(),
+                frame,
+                paused,
+                script: script.as_deref(),
+            },
+            &device,
+        ),
         Command::Info { device } => cmd::info::info(&device),
         Command::Keys { scenes } => cmd::keys::keys(&scenes),
         Command::Check {

@@ -220,6 +220,12 @@ impl Renderer {
         self.ctx.device_info()
     }
 
+    /// The Vulkan context every draw goes through (`texstage view`
+    /// presents to a window from it).
+    pub fn context(&self) -> &vk::Context {
+        &self.ctx
+    }
+
     /// The number of distinct pipelines built so far (stage shaders and
     /// interpolant captures).
     pub fn pipeline_count(&self) -> usize {

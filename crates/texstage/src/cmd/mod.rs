@@ -12,6 +12,7 @@ pub(crate) mod profiles;
 pub(crate) mod render;
 pub(crate) mod trace;
 pub(crate) mod validate;
+pub(crate) mod view;
 
 use anyhow::Result;
 use texstage::render::PreparedSetup;

@@ -136,12 +136,26 @@ fn render_frame(
     // One prepare for the draw and the warnings of every pass; on a card,
     // the technique it runs, its passes and its adapted textures.
     let (scene, passes, card_lines) = crate::cmd::prepare_at(scene, profile, tier)?;
-    for line in &card_lines {
+    draw_prepared(renderer, &scene, &passes, &card_lines, frames, first)
+}
+
+/// Draws a frame [`crate::cmd::prepare_at`] prepared `frames` times,
+/// printing its card lines and warnings when `first`: `render`'s draw,
+/// which `texstage view` shares (docs/viewer.md).
+pub(crate) fn draw_prepared(
+    renderer: &mut texstage::Renderer,
+    scene: &Scene,
+    passes: &[texstage::render::PreparedSetup],
+    card_lines: &[String],
+    frames: u32,
+    first: bool,
+) -> Result<texstage::render::Rendered> {
+    for line in card_lines {
         if first {
             say!("{line}");
         }
     }
-    let out = renderer.render_passes(&scene, &passes, frames)?;
+    let out = renderer.render_passes(scene, passes, frames)?;
     for w in renderer.take_cache_warnings() {
         eprintln!("warning: {w}");
     }

@@ -1,5 +1,8 @@
 //! `texstage trace`: one pixel through the CPU reference, stage by stage, next to the GPU's value.
+//! [`trace_scene`] is the walk itself, writing to any `Write`: `trace`
+//! prints it for a scene file, `texstage view` for the pixel clicked.
 
+use std::io::Write;
 use std::path::Path;
 
 use anyhow::{bail, Result};
@@ -7,6 +10,13 @@ use texstage_model::scene::Scene;
 use texstage_reference::frame::Frame;
 
 use crate::DeviceArgs;
+
+/// `writeln!` into the trace's output.
+macro_rules! out {
+    ($w:expr, $($arg:tt)*) => {
+        writeln!($w, $($arg)*)?
+    };
+}
 
 pub(crate) fn trace(
     scene_path: &Path,
@@ -17,23 +27,50 @@ pub(crate) fn trace(
     device: &DeviceArgs,
 ) -> Result<()> {
     let scene = Scene::load(scene_path)?;
+    check_pixel(&scene, pixel)?;
+    let mut renderer = device.renderer()?;
+    let request = TraceRequest {
+        pixel,
+        cpu_interpolants,
+        profile,
+        tier,
+    };
+    trace_scene(&mut std::io::stdout(), scene_path, scene, &request, &mut renderer)
+}
+
+/// Which pixel [`trace_scene`] follows, and how the scene is drawn.
+pub(crate) struct TraceRequest<'a> {
+    pub pixel: [u32; 2],
+    pub cpu_interpolants: bool,
+    pub profile: Option<&'a texstage_model::profile::Profile>,
+    pub tier: texstage_shadergen::TierKind,
+}
+
+/// The trace of one pixel of `scene` (loaded from `scene_path`, at the
+/// animation frame it was turned to), written to `w`.
+pub(crate) fn trace_scene(
+    w: &mut dyn Write,
+    scene_path: &Path,
+    scene: Scene,
+    request: &TraceRequest<'_>,
+    renderer: &mut texstage::Renderer,
+) -> Result<()> {
+    let TraceRequest {
+        pixel,
+        cpu_interpolants,
+        profile,
+        tier,
+    } = *request;
+    check_pixel(&scene, pixel)?;
     let [x, y] = pixel;
-    if x >= scene.size[0] || y >= scene.size[1] {
-        bail!(
-            "--pixel {x},{y} is outside the {}x{} render target",
-            scene.size[0],
-            scene.size[1]
-        );
-    }
     let (scene, passes, card_lines) = crate::cmd::prepare_at(scene, profile, tier)?;
     for line in &card_lines {
-        say!("{line}");
+        out!(w, "{line}");
     }
-    let mut renderer = device.renderer()?;
     let out = renderer.render_passes(&scene, &passes, 1)?;
     let i = ((y * out.width + x) * 4) as usize;
     let gpu = &out.rgba8[i..i + 4];
-    say!("{}: pixel ({x}, {y}), key {}", scene_path.display(), out.key);
+    out!(w, "{}: pixel ({x}, {y}), key {}", scene_path.display(), out.key);
     let pixel = y as usize * scene.size[0] as usize + x as usize;
     // Each pass as the reference draws it (texgen per vertex on the CPU:
     // the traced setup reads stage n's coordinate from set n when a stage
@@ -44,7 +81,7 @@ pub(crate) fn trace(
     let cpu: Vec<_> = refs.iter().map(|r| r.cpu_sample_at(&scene, x, y)).collect();
     let captured = refs
         .iter()
-        .map(|r| r.captured_sample_at(&mut renderer, &scene, x, y))
+        .map(|r| r.captured_sample_at(renderer, &scene, x, y))
         .collect::<Result<Vec<_>, _>>()?;
     let chosen = if cpu_interpolants { &cpu } else { &captured };
     let inputs: Vec<_> = refs.iter().map(|r| r.input(&[])).collect();
@@ -61,42 +98,44 @@ pub(crate) fn trace(
     let mut near_edge = false;
     for (n, pass) in refs.iter().enumerate() {
         if passes.len() > 1 {
-            say!("pass {} of {}:", n + 1, passes.len());
+            out!(w, "pass {} of {}:", n + 1, passes.len());
         }
         let sets = pass.draw.sets_read();
         let (c, g) = (&cpu[n], &captured[n]);
         if let (Some(c), Some(g)) = (c, g) {
             let d = interpolant_difference(&c.inputs, &g.inputs, &sets);
-            say!("interpolants from the {source}; CPU rasteriser and GPU differ by at most {d:e}");
+            out!(w, "interpolants from the {source}; CPU rasteriser and GPU differ by at most {d:e}");
         } else if c.is_some() != g.is_some() {
-            say!(
+            out!(
+                w,
                 "coverage differs: CPU rasteriser {}, GPU {}",
                 if c.is_some() { "covers" } else { "misses" },
                 if g.is_some() { "covers" } else { "misses" }
             );
         }
         let Some(step) = &walk.steps[n] else {
-            say!("no triangle covers this pixel ({source}): the target keeps its value");
+            out!(w, "no triangle covers this pixel ({source}): the target keeps its value");
             continue;
         };
         near_edge |= step.sample.is_near_edge();
         let inputs = &step.sample.inputs;
-        say!(
+        out!(
+                w,
             "interpolated: diffuse {:?} specular {:?}",
             inputs.diffuse,
             inputs.specular
         );
         for &set in &sets {
-            say!("  texcoord set {set}: {:?}", inputs.texcoords[usize::from(set)]);
+            out!(w, "  texcoord set {set}: {:?}", inputs.texcoords[usize::from(set)]);
         }
-        say!("{}", step.result.trace);
+        out!(w, "{}", step.result.trace);
         if step.result.discarded {
             let by = if step.result.trace.color_keyed {
                 "the source colour key"
             } else {
                 "the alpha test"
             };
-            say!("{by} discarded the pixel: the target keeps its value");
+            out!(w, "{by} discarded the pixel: the target keeps its value");
         }
     }
     let want = walk.value.map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8);
@@ -104,9 +143,21 @@ pub(crate) fn trace(
         .map(|c| (i32::from(gpu[c]) - i32::from(want[c])).abs())
         .max()
         .unwrap_or(0);
-    say!("reference {want:?}  GPU {gpu:?}  max difference {diff}/255");
+    out!(w, "reference {want:?}  GPU {gpu:?}  max difference {diff}/255");
     if near_edge {
-        say!("(the pixel is within one pixel of a triangle edge; coverage may differ)");
+        out!(w, "(the pixel is within one pixel of a triangle edge; coverage may differ)");
+    }
+    Ok(())
+}
+
+/// The pixel lies in the scene's render target.
+fn check_pixel(scene: &Scene, [x, y]: [u32; 2]) -> Result<()> {
+    if x >= scene.size[0] || y >= scene.size[1] {
+        bail!(
+            "--pixel {x},{y} is outside the {}x{} render target",
+            scene.size[0],
+            scene.size[1]
+        );
     }
     Ok(())
 }
