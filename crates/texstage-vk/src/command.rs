@@ -63,8 +63,7 @@ impl Semaphore {
     pub(crate) fn new(shared: &Arc<DeviceShared>, name: &str) -> Result<Self> {
         let info = vk::SemaphoreCreateInfo::default();
         // SAFETY: valid create info.
-        let raw =
-            unsafe { shared.raw.create_semaphore(&info, None) }.map_err(vk_err("vkCreateSemaphore"))?;
+        let raw = unsafe { shared.raw.create_semaphore(&info, None) }.map_err(vk_err("vkCreateSemaphore"))?;
         shared.name(raw, name);
         Ok(Semaphore {
             shared: Arc::clone(shared),

@@ -91,8 +91,9 @@ impl Surface {
         // `Presentation::for_display` named for this window system
         // (`swapchain_enabled` says so); the window is kept alive by
         // `_window` until the surface is destroyed.
-        let raw = unsafe { ash_window::create_surface(&instance.entry, &instance.raw, display, native, None) }
-            .map_err(vk_err("vkCreate*SurfaceKHR"))?;
+        let raw =
+            unsafe { ash_window::create_surface(&instance.entry, &instance.raw, display, native, None) }
+                .map_err(vk_err("vkCreate*SurfaceKHR"))?;
         let surface = Surface {
             shared: Arc::clone(shared),
             loader: ash::khr::surface::Instance::new(&instance.entry, &instance.raw),

@@ -154,8 +154,7 @@ impl WindowTarget {
         let extent = if caps.current_extent.width == u32::MAX {
             vk::Extent2D {
                 width: self.window_size[0].clamp(caps.min_image_extent.width, caps.max_image_extent.width),
-                height: self.window_size[1]
-                    .clamp(caps.min_image_extent.height, caps.max_image_extent.height),
+                height: self.window_size[1].clamp(caps.min_image_extent.height, caps.max_image_extent.height),
             }
         } else {
             caps.current_extent
@@ -525,15 +524,7 @@ fn record_copy_in(dev: &ash::Device, cb: vk::CommandBuffer, copy: &CopyIn) {
         float32: copy.background,
     };
     // SAFETY: the image is in TRANSFER_DST_OPTIMAL (barrier above).
-    unsafe {
-        dev.cmd_clear_color_image(
-            cb,
-            image,
-            L::TRANSFER_DST_OPTIMAL,
-            &clear,
-            &[color_range(1, 1)],
-        )
-    };
+    unsafe { dev.cmd_clear_color_image(cb, image, L::TRANSFER_DST_OPTIMAL, &clear, &[color_range(1, 1)]) };
     // The clear's writes before the copy's (write after write).
     barrier(
         dev,

@@ -273,6 +273,9 @@ enum Command {
     View {
         /// The scene file (.toml).
         scene: PathBuf,
+        /// Render-target size WxH, overriding the scene's.
+        #[arg(long, value_parser = parse_size)]
+        size: Option<[u32; 2]>,
         #[command(flatten)]
         tier: TierArgs,
         #[command(flatten)]
@@ -525,6 +528,7 @@ fn run(cli: Cli) -> Result<()> {
         }
         Command::View {
             scene,
+            size,
             tier,
             profile,
             frame,
@@ -534,6 +538,7 @@ fn run(cli: Cli) -> Result<()> {
         } => cmd::view::view(
             cmd::view::ViewRequest {
                 scene: &scene,
+                size,
                 profile: profile.load()?,
                 tier: tier.kind(),
                 frame,

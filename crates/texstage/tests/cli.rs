@@ -297,6 +297,7 @@ fn help_is_available_on_every_subcommand() {
         &["render", "--help"],
         &["info", "--help"],
         &["explain", "--help"],
+        &["view", "--help"],
     ] {
         let o = texstage(args);
         assert!(o.status.success());

@@ -115,7 +115,13 @@ impl Drop for Viewer {
 }
 
 fn render(scene: &Path, out: &Path, extra: &[&str]) -> Vec<u8> {
-    let mut args = vec!["render", scene.to_str().unwrap(), "-o", out.to_str().unwrap(), "--force"];
+    let mut args = vec![
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+        "--force",
+    ];
     args.extend_from_slice(extra);
     let o = texstage(&args);
     assert!(o.status.success(), "{}", stderr(&o));
@@ -144,13 +150,17 @@ fn the_viewer_shows_what_render_draws_follows_edits_and_keeps_the_last_good_imag
     let shot = out.join("first.png");
     let said = viewer.run(&format!("screenshot {}", shot.display()));
     assert!(
-        said.iter().any(|l| l.contains("read back from the swapchain image")),
+        said.iter()
+            .any(|l| l.contains("read back from the swapchain image")),
         "{said:?}\n{}",
         viewer.stderr()
     );
     let rendered = render(&scene_file, &out.join("render-first.png"), &[]);
     let first = std::fs::read(&shot).unwrap();
-    assert!(first == rendered, "the viewer's first frame differs from render's PNG");
+    assert!(
+        first == rendered,
+        "the viewer's first frame differs from render's PNG"
+    );
 
     // 2. An edit of the setup file shows: stage 0 adds the vertex colour
     // to itself, twice as bright, and the frame is render's of the edit.
@@ -161,21 +171,32 @@ fn the_viewer_shows_what_render_draws_follows_edits_and_keeps_the_last_good_imag
     assert_ne!(edited, original, "the setup's COLOROP line moved");
     std::fs::write(&setup, &edited).unwrap();
     let said = viewer.run("wait-reload");
-    assert!(said.contains(&"reload ok".to_owned()), "{said:?}\n{}", viewer.stderr());
+    assert!(
+        said.contains(&"reload ok".to_owned()),
+        "{said:?}\n{}",
+        viewer.stderr()
+    );
     let shot = out.join("edited.png");
     viewer.run(&format!("screenshot {}", shot.display()));
     let after_edit = std::fs::read(&shot).unwrap();
     assert!(after_edit != first, "the edit did not change the frame");
     let rendered = render(&scene_file, &out.join("render-edited.png"), &[]);
-    assert!(after_edit == rendered, "the edited frame differs from render's PNG");
+    assert!(
+        after_edit == rendered,
+        "the edited frame differs from render's PNG"
+    );
 
     // 3. A malformed edit: the error with its file:line:col, the last
     // good image stays, the viewer goes on.
     std::fs::write(&setup, edited.replace("D3DTOP_ADD", "D3DTOP_BOGUS")).unwrap();
     let said = viewer.run("wait-reload");
-    let located = format!("{}:7:52: error: unknown texture op `D3DTOP_BOGUS`", setup.display());
+    let located = format!(
+        "{}:7:52: error: unknown texture op `D3DTOP_BOGUS`",
+        setup.display()
+    );
     assert!(
-        said.iter().any(|l| l.starts_with("reload error: ") && l.contains(&located)),
+        said.iter()
+            .any(|l| l.starts_with("reload error: ") && l.contains(&located)),
         "{said:?}"
     );
     assert!(viewer.stderr().contains(&located), "{}", viewer.stderr());
@@ -193,15 +214,26 @@ fn the_viewer_shows_what_render_draws_follows_edits_and_keeps_the_last_good_imag
     viewer.run("profile voodoo3");
     let shot = out.join("voodoo3.png");
     viewer.run(&format!("screenshot {}", shot.display()));
-    let rendered = render(&scene_file, &out.join("render-voodoo3.png"), &["--profile", "voodoo3"]);
+    let rendered = render(
+        &scene_file,
+        &out.join("render-voodoo3.png"),
+        &["--profile", "voodoo3"],
+    );
     let on_card = std::fs::read(&shot).unwrap();
-    assert!(on_card == rendered, "the voodoo3 frame differs from render --profile voodoo3");
-    assert!(on_card != first, "voodoo3's dither draws the gradient as the scene does");
+    assert!(
+        on_card == rendered,
+        "the voodoo3 frame differs from render --profile voodoo3"
+    );
+    assert!(
+        on_card != first,
+        "voodoo3's dither draws the gradient as the scene does"
+    );
 
     // 5. A click's trace is `trace`'s.
     let said = viewer.run("click 100 20");
     assert!(
-        said.iter().any(|l| l.contains("pixel (100, 20)")) && said.iter().any(|l| l.starts_with("reference [")),
+        said.iter().any(|l| l.contains("pixel (100, 20)"))
+            && said.iter().any(|l| l.starts_with("reference [")),
         "{said:?}"
     );
 

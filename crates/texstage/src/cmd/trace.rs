@@ -104,7 +104,10 @@ pub(crate) fn trace_scene(
         let (c, g) = (&cpu[n], &captured[n]);
         if let (Some(c), Some(g)) = (c, g) {
             let d = interpolant_difference(&c.inputs, &g.inputs, &sets);
-            out!(w, "interpolants from the {source}; CPU rasteriser and GPU differ by at most {d:e}");
+            out!(
+                w,
+                "interpolants from the {source}; CPU rasteriser and GPU differ by at most {d:e}"
+            );
         } else if c.is_some() != g.is_some() {
             out!(
                 w,
@@ -114,19 +117,26 @@ pub(crate) fn trace_scene(
             );
         }
         let Some(step) = &walk.steps[n] else {
-            out!(w, "no triangle covers this pixel ({source}): the target keeps its value");
+            out!(
+                w,
+                "no triangle covers this pixel ({source}): the target keeps its value"
+            );
             continue;
         };
         near_edge |= step.sample.is_near_edge();
         let inputs = &step.sample.inputs;
         out!(
-                w,
+            w,
             "interpolated: diffuse {:?} specular {:?}",
             inputs.diffuse,
             inputs.specular
         );
         for &set in &sets {
-            out!(w, "  texcoord set {set}: {:?}", inputs.texcoords[usize::from(set)]);
+            out!(
+                w,
+                "  texcoord set {set}: {:?}",
+                inputs.texcoords[usize::from(set)]
+            );
         }
         out!(w, "{}", step.result.trace);
         if step.result.discarded {
@@ -145,7 +155,10 @@ pub(crate) fn trace_scene(
         .unwrap_or(0);
     out!(w, "reference {want:?}  GPU {gpu:?}  max difference {diff}/255");
     if near_edge {
-        out!(w, "(the pixel is within one pixel of a triangle edge; coverage may differ)");
+        out!(
+            w,
+            "(the pixel is within one pixel of a triangle edge; coverage may differ)"
+        );
     }
     Ok(())
 }

@@ -36,16 +36,36 @@ pub(crate) enum Action {
 
 /// The keys, by the names a script's `key NAME` uses, with what each does.
 pub(crate) const KEYS: &[(&str, Action, &str)] = &[
-    ("p", Action::NextProfile, "next card (profile); the first is the scene as written"),
+    (
+        "p",
+        Action::NextProfile,
+        "next card (profile); the first is the scene as written",
+    ),
     ("shift+p", Action::PreviousProfile, "previous card"),
-    ("t", Action::NextTier, "next precision tier: fast, quantized, exact"),
+    (
+        "t",
+        Action::NextTier,
+        "next precision tier: fast, quantized, exact",
+    ),
     ("shift+t", Action::PreviousTier, "previous tier"),
     ("space", Action::TogglePause, "pause or resume the animation"),
     ("right", Action::StepForward, "one animation frame on (pauses)"),
     ("left", Action::StepBack, "one animation frame back (pauses)"),
-    ("d", Action::ToggleDifference, "difference from the reference profile, as a heat map"),
-    ("s", Action::Screenshot, "save a screenshot (SCENE-CARD-TIER-fFRAME.png)"),
-    ("r", Action::Reload, "re-read the scene, setup and texture files now"),
+    (
+        "d",
+        Action::ToggleDifference,
+        "difference from the reference profile, as a heat map",
+    ),
+    (
+        "s",
+        Action::Screenshot,
+        "save a screenshot (SCENE-CARD-TIER-fFRAME.png)",
+    ),
+    (
+        "r",
+        Action::Reload,
+        "re-read the scene, setup and texture files now",
+    ),
     ("q", Action::Quit, "quit (also Escape, or closing the window)"),
 ];
 
@@ -58,7 +78,9 @@ pub(crate) fn key_action(name: &str) -> Option<Action> {
         "," => "left",
         other => other,
     };
-    KEYS.iter().find(|(n, _, _)| *n == name).map(|(_, a, _)| a.clone())
+    KEYS.iter()
+        .find(|(n, _, _)| *n == name)
+        .map(|(_, a, _)| a.clone())
 }
 
 /// One line of a script.
@@ -136,7 +158,10 @@ mod tests {
     fn script_lines_parse_to_commands() {
         assert_eq!(parse_command("  # a comment"), Ok(None));
         assert_eq!(parse_command(""), Ok(None));
-        assert_eq!(parse_command("key p"), Ok(Some(Command::Key(Action::NextProfile))));
+        assert_eq!(
+            parse_command("key p"),
+            Ok(Some(Command::Key(Action::NextProfile)))
+        );
         assert_eq!(
             parse_command("key Shift+P"),
             Ok(Some(Command::Key(Action::PreviousProfile)))
@@ -147,7 +172,10 @@ mod tests {
             parse_command("profile geforce2"),
             Ok(Some(Command::Profile(Some("geforce2".into()))))
         );
-        assert_eq!(parse_command("tier exact"), Ok(Some(Command::Tier(TierKind::Exact))));
+        assert_eq!(
+            parse_command("tier exact"),
+            Ok(Some(Command::Tier(TierKind::Exact)))
+        );
         assert_eq!(parse_command("frame 12"), Ok(Some(Command::Frame(12))));
         assert_eq!(parse_command("click 3,4"), Ok(Some(Command::Click([3, 4]))));
         assert_eq!(parse_command("click 3 4"), Ok(Some(Command::Click([3, 4]))));
@@ -160,11 +188,33 @@ mod tests {
     }
 
     #[test]
+    fn docs_viewer_md_lists_every_key_and_command() {
+        let doc = include_str!("../../../../../docs/viewer.md");
+        for (name, _, _) in KEYS {
+            assert!(
+                doc.contains(&format!("`{name}`")),
+                "docs/viewer.md lacks the key `{name}`"
+            );
+        }
+        for command in COMMANDS.split(", ") {
+            let word = command.split([' ', '|']).next().unwrap_or(command);
+            assert!(
+                doc.contains(&format!("| `{word}")),
+                "docs/viewer.md lacks the command `{word}`"
+            );
+        }
+    }
+
+    #[test]
     fn bad_script_lines_say_what_is_accepted() {
         let e = parse_command("key z").unwrap_err();
         assert!(e.contains("no key \"z\"") && e.contains("shift+p"), "{e}");
-        assert!(parse_command("tier slow").unwrap_err().contains("fast, quantized, exact"));
-        assert!(parse_command("frame -1").unwrap_err().contains("not a whole number"));
+        assert!(parse_command("tier slow")
+            .unwrap_err()
+            .contains("fast, quantized, exact"));
+        assert!(parse_command("frame -1")
+            .unwrap_err()
+            .contains("not a whole number"));
         assert!(parse_command("click 3").unwrap_err().contains("click takes X Y"));
         assert!(parse_command("dance").unwrap_err().contains("wait-reload"));
         assert!(parse_command("quit now").is_err());

@@ -45,6 +45,8 @@ const RELOAD_QUIET: Duration = Duration::from_millis(100);
 /// What `view` was asked for besides the device.
 pub(crate) struct ViewRequest<'a> {
     pub scene: &'a Path,
+    /// The render target's size instead of the scene's.
+    pub size: Option<[u32; 2]>,
     pub profile: Option<Profile>,
     pub tier: TierKind,
     pub frame: u32,
@@ -63,13 +65,29 @@ enum UserEvent {
 }
 
 pub(crate) fn view(request: ViewRequest<'_>, device: &DeviceArgs) -> Result<()> {
+    if let Some(size) = request.size {
+        let max = texstage_model::texture::MAX_TEXTURE_DIMENSION;
+        if size.iter().any(|&v| v == 0 || v > max) {
+            bail!(
+                "--size {}x{} is out of range: use 1..={max} per side",
+                size[0],
+                size[1]
+            );
+        }
+    }
     let event_loop = EventLoop::<UserEvent>::with_user_event().build().context(
         "cannot open a window: no display (set DISPLAY; without a screen, run under xvfb-run -a, \
          docs/viewer.md)",
     )?;
     let presentation = texstage_vk::Presentation::for_display(&event_loop)?;
     let renderer = device.renderer_presenting(presentation)?;
-    let mut viewer = Viewer::new(request.scene, request.profile, request.tier, request.frame);
+    let mut viewer = Viewer::new(
+        request.scene,
+        request.size,
+        request.profile,
+        request.tier,
+        request.frame,
+    );
     viewer.paused = request.paused;
 
     let proxy = event_loop.create_proxy();
@@ -98,7 +116,9 @@ pub(crate) fn view(request: ViewRequest<'_>, device: &DeviceArgs) -> Result<()> 
         validation_errors: 0,
         failed: None,
     };
-    event_loop.run_app(&mut app).context("the window's event loop failed")?;
+    event_loop
+        .run_app(&mut app)
+        .context("the window's event loop failed")?;
     app.drain_validation();
     if let Some(e) = app.failed.take() {
         return Err(e);
@@ -124,7 +144,10 @@ fn spawn_script_reader(script: &Path, proxy: winit::event_loop::EventLoopProxy<U
             let Ok(line) = line else { break };
             match control::parse_command(&line) {
                 Ok(Some(command)) => {
-                    if proxy.send_event(UserEvent::Command(line.trim().to_owned(), command)).is_err() {
+                    if proxy
+                        .send_event(UserEvent::Command(line.trim().to_owned(), command))
+                        .is_err()
+                    {
                         break;
                     }
                 }
@@ -222,8 +245,10 @@ impl App {
     fn reload(&mut self) {
         self.viewer.reload();
         self.viewer.draw(&mut self.renderer);
-        self.watch
-            .watch(&watch::folders(&self.viewer.scene_path, self.viewer.scene.as_ref()));
+        self.watch.watch(&watch::folders(
+            &self.viewer.scene_path,
+            self.viewer.scene.as_ref(),
+        ));
         self.reloads += 1;
         self.update_title();
         if let Some(w) = &self.window {
@@ -245,7 +270,14 @@ impl App {
         };
         self.watch.wrote(path);
         // `render`'s PNG: RGB, as a monitor showed it.
-        write_png(path, shown.width, shown.height, &pixels, PngChannels::Rgb, replace)?;
+        write_png(
+            path,
+            shown.width,
+            shown.height,
+            &pixels,
+            PngChannels::Rgb,
+            replace,
+        )?;
         say!(
             "screenshot {} ({}x{}, {source})",
             path.display(),
@@ -373,11 +405,7 @@ impl ApplicationHandler<UserEvent> for App {
         if self.window.is_some() {
             return;
         }
-        let [w, h] = self
-            .viewer
-            .scene
-            .as_ref()
-            .map_or([256, 256], |s| s.size);
+        let [w, h] = self.viewer.scene.as_ref().map_or([256, 256], |s| s.size);
         let attributes = Window::default_attributes()
             .with_title(self.viewer.title())
             .with_inner_size(PhysicalSize::new(w, h));
@@ -389,7 +417,12 @@ impl ApplicationHandler<UserEvent> for App {
         let handles: Arc<dyn texstage_vk::WindowHandles> = window.clone();
         match WindowTarget::new(self.renderer.context(), handles, [size.width, size.height]) {
             Ok(t) => self.target = Some(t),
-            Err(e) => return self.fail(event_loop, anyhow::Error::from(e).context("cannot present to the window")),
+            Err(e) => {
+                return self.fail(
+                    event_loop,
+                    anyhow::Error::from(e).context("cannot present to the window"),
+                )
+            }
         }
         window.request_redraw();
         self.window = Some(window);

@@ -35,6 +35,8 @@ pub(crate) struct Shown {
 /// The viewer's state (see the module notes).
 pub(crate) struct Viewer {
     pub scene_path: PathBuf,
+    /// `--size`: the render target's size instead of the scene's.
+    pub size: Option<[u32; 2]>,
     /// The scene as last read without error.
     pub scene: Option<Scene>,
     /// `None` first (the scene as written), then every built-in profile.
@@ -59,7 +61,13 @@ pub(crate) struct Viewer {
 
 impl Viewer {
     /// The viewer of `scene_path`, the scene read (an error is kept, not returned).
-    pub(crate) fn new(scene_path: &Path, profile: Option<Profile>, tier: TierKind, frame: u32) -> Viewer {
+    pub(crate) fn new(
+        scene_path: &Path,
+        size: Option<[u32; 2]>,
+        profile: Option<Profile>,
+        tier: TierKind,
+        frame: u32,
+    ) -> Viewer {
         let mut profiles: Vec<Option<Profile>> = vec![None];
         profiles.extend(texstage_model::profile::builtin().into_iter().map(Some));
         let index = match profile {
@@ -74,6 +82,7 @@ impl Viewer {
         };
         let mut viewer = Viewer {
             scene_path: scene_path.to_path_buf(),
+            size,
             scene: None,
             profiles,
             profile: index,
@@ -94,7 +103,10 @@ impl Viewer {
     /// Re-reads the scene file; on error keeps the last good scene.
     pub(crate) fn reload(&mut self) {
         match Scene::load(&self.scene_path) {
-            Ok(scene) => {
+            Ok(mut scene) => {
+                if let Some(size) = self.size {
+                    scene.size = size;
+                }
                 self.scene = Some(scene);
                 self.load_error = None;
             }
@@ -213,8 +225,7 @@ impl Viewer {
     fn draw_frame(&self, scene: &Scene, renderer: &mut texstage::Renderer, announce: bool) -> Result<Shown> {
         let profile = self.profile();
         let frame_scene = scene.at_frame(self.frame);
-        let (prepared, passes, card_lines) =
-            crate::cmd::prepare_at(frame_scene.clone(), profile, self.tier)?;
+        let (prepared, passes, card_lines) = crate::cmd::prepare_at(frame_scene.clone(), profile, self.tier)?;
         let technique = match (profile, card_lines.first()) {
             (Some(p), Some(line)) => line
                 .strip_prefix(&format!("{} on {}: ", prepared.file.display(), p.card))
@@ -234,7 +245,8 @@ impl Viewer {
         };
         if self.difference {
             let reference = texstage_model::profile::find("reference")?;
-            let (r_scene, r_passes, r_lines) = crate::cmd::prepare_at(frame_scene, Some(&reference), self.tier)?;
+            let (r_scene, r_passes, r_lines) =
+                crate::cmd::prepare_at(frame_scene, Some(&reference), self.tier)?;
             let r = crate::cmd::render::draw_prepared(renderer, &r_scene, &r_passes, &r_lines, 1, false)?;
             let panel = |title: &str, rgba8: &[u8], w, h| texstage::sheet::Panel {
                 title: title.to_owned(),
@@ -256,15 +268,23 @@ impl Viewer {
     /// The window title: scene, card, tier, technique, passes, ms/frame,
     /// frame, and the error when there is one.
     pub(crate) fn title(&self) -> String {
-        let name = self
-            .scene_path
-            .file_name()
-            .map_or_else(|| self.scene_path.display().to_string(), |n| n.to_string_lossy().into_owned());
+        let name = self.scene_path.file_name().map_or_else(
+            || self.scene_path.display().to_string(),
+            |n| n.to_string_lossy().into_owned(),
+        );
         let card = self.profile().map_or("as written", |p| p.card.as_str());
-        let mut parts = vec![format!("texstage view {name}"), card.to_owned(), self.tier.name().to_owned()];
+        let mut parts = vec![
+            format!("texstage view {name}"),
+            card.to_owned(),
+            self.tier.name().to_owned(),
+        ];
         if let Some(s) = &self.shown {
             parts.push(s.technique.clone());
-            parts.push(format!("{} pass{}", s.passes, if s.passes == 1 { "" } else { "es" }));
+            parts.push(format!(
+                "{} pass{}",
+                s.passes,
+                if s.passes == 1 { "" } else { "es" }
+            ));
             parts.push(format!("{:.1} ms/frame", s.ms));
             if let Some(max) = s.difference_max {
                 parts.push(format!("difference from reference, max {max}/255"));
@@ -272,7 +292,11 @@ impl Viewer {
         }
         let animated = self.scene.as_ref().is_some_and(Scene::is_animated);
         if animated || self.frame != 0 {
-            parts.push(format!("frame {}{}", self.frame, if self.paused { " (paused)" } else { "" }));
+            parts.push(format!(
+                "frame {}{}",
+                self.frame,
+                if self.paused { " (paused)" } else { "" }
+            ));
         }
         if let Some(e) = self.error() {
             parts.push(format!("ERROR {}", e.lines().next().unwrap_or_default()));

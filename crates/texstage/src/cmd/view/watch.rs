@@ -49,7 +49,10 @@ pub(crate) fn folders(scene_file: &Path, scene: Option<&Scene>) -> BTreeSet<Path
     files
         .iter()
         .map(|f| {
-            let dir = f.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
+            let dir = f
+                .parent()
+                .filter(|d| !d.as_os_str().is_empty())
+                .unwrap_or(Path::new("."));
             dir.canonicalize().unwrap_or_else(|_| dir.to_path_buf())
         })
         .collect()
@@ -74,8 +77,10 @@ impl FileWatch {
             if !matches!(
                 event.kind,
                 EventKind::Create(_) | EventKind::Modify(_) | EventKind::Remove(_) | EventKind::Any
-            ) || matches!(event.kind, EventKind::Modify(notify::event::ModifyKind::Metadata(_)))
-            {
+            ) || matches!(
+                event.kind,
+                EventKind::Modify(notify::event::ModifyKind::Metadata(_))
+            ) {
                 return;
             }
             let written = shared.lock().unwrap_or_else(|p| p.into_inner());
@@ -116,7 +121,11 @@ impl FileWatch {
     pub(crate) fn wrote(&self, file: &Path) {
         let absolute = match (file.parent(), file.file_name()) {
             (Some(dir), Some(name)) => {
-                let dir = if dir.as_os_str().is_empty() { Path::new(".") } else { dir };
+                let dir = if dir.as_os_str().is_empty() {
+                    Path::new(".")
+                } else {
+                    dir
+                };
                 dir.canonicalize().map(|d| d.join(name)).ok()
             }
             _ => None,
