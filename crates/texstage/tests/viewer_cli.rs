@@ -1,13 +1,14 @@
-//! `texstage view` end to end under Xvfb (`xvfb-run -a`, which ci/env.sh
-//! installs with the Vulkan packages): the window opens on lavapipe with
+//! `texstage view` end to end on an X server of the test's own (Xvfb,
+//! which ci/env.sh installs with the Vulkan packages): the window opens on lavapipe with
 //! the validation layer required, a screenshot read back from the
 //! swapchain image is byte for byte `render`'s PNG, an edit of the setup
 //! file shows, a malformed edit keeps the last good image and reports its
-//! `file:line:col`, a card switch draws as `render --profile` does, and
-//! `quit` (what a close request does) exits 0 with the layer silent.
+//! `file:line:col`, a card switch draws as `render --profile` does, a
+//! click prints `trace`, and the window manager's close request ends it
+//! with exit 0 and the layer silent.
 
 use std::io::{BufRead as _, BufReader, Write as _};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Child, ChildStdin, Command, Stdio};
 use std::sync::mpsc::{channel, Receiver};
 use std::sync::{Arc, Mutex};
@@ -20,17 +21,77 @@ use common::*;
 /// each wait ends as soon as its line arrives.
 const LINE_TIMEOUT: Duration = Duration::from_secs(60);
 
-/// `xvfb-run`, or a failure that says how to get it: the viewer's tests
-/// must not pass silently on a machine that cannot run them.
-fn xvfb_run() -> PathBuf {
-    let found = std::env::var_os("PATH").and_then(|paths| {
-        std::env::split_paths(&paths)
-            .map(|d| d.join("xvfb-run"))
-            .find(|p| p.is_file())
-    });
-    found.unwrap_or_else(|| {
-        panic!("xvfb-run not found: install xvfb (apt-get install xvfb; ci/env.sh installs it when missing)")
-    })
+/// An X server of the test's own (`Xvfb`, which ci/env.sh installs with
+/// the Vulkan packages), on the first free display: the viewer's tests
+/// must not pass silently on a machine that cannot run them, so a missing
+/// `Xvfb` fails them.
+struct XServer {
+    child: Child,
+    display: String,
+}
+
+impl XServer {
+    fn start() -> XServer {
+        let mut child = Command::new("Xvfb")
+            .args(["-displayfd", "1", "-screen", "0", "640x480x24", "-nolisten", "tcp"])
+            .stdin(Stdio::null())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::null())
+            .spawn()
+            .unwrap_or_else(|e| {
+                panic!("cannot run Xvfb ({e}): install xvfb (apt-get install xvfb; ci/env.sh installs it when missing)")
+            });
+        // Xvfb writes the display number it chose once it accepts clients.
+        let mut line = String::new();
+        BufReader::new(child.stdout.take().unwrap())
+            .read_line(&mut line)
+            .expect("read Xvfb's display number");
+        let number = line.trim();
+        assert!(
+            !number.is_empty() && number.chars().all(|c| c.is_ascii_digit()),
+            "Xvfb said {line:?}"
+        );
+        XServer {
+            child,
+            display: format!(":{number}"),
+        }
+    }
+
+    /// Sends every top-level window whose title starts with `title` the
+    /// window manager's close request (ICCCM WM_DELETE_WINDOW, what a
+    /// window's close button sends); returns how many it sent it to.
+    fn close_windows(&self, title: &str) -> usize {
+        use x11rb::connection::Connection as _;
+        use x11rb::protocol::xproto::{AtomEnum, ClientMessageEvent, ConnectionExt as _, EventMask};
+        let (conn, screen) = x11rb::connect(Some(&self.display)).expect("connect to Xvfb");
+        let root = conn.setup().roots[screen].root;
+        let atom = |name: &[u8]| conn.intern_atom(false, name).unwrap().reply().unwrap().atom;
+        let (protocols, delete) = (atom(b"WM_PROTOCOLS"), atom(b"WM_DELETE_WINDOW"));
+        let mut sent = 0;
+        for window in conn.query_tree(root).unwrap().reply().unwrap().children {
+            let name = conn
+                .get_property(false, window, AtomEnum::WM_NAME, AtomEnum::ANY, 0, 1024)
+                .unwrap()
+                .reply()
+                .unwrap()
+                .value;
+            if name.starts_with(title.as_bytes()) {
+                let event = ClientMessageEvent::new(32, window, protocols, [delete, 0, 0, 0, 0]);
+                conn.send_event(false, window, EventMask::NO_EVENT, event)
+                    .unwrap();
+                sent += 1;
+            }
+        }
+        conn.flush().unwrap();
+        sent
+    }
+}
+
+impl Drop for XServer {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
 }
 
 /// A running viewer with its script on stdin and its stdout read line by line.
@@ -42,19 +103,19 @@ struct Viewer {
 }
 
 impl Viewer {
-    fn start(scene: &Path) -> Viewer {
-        let mut child = Command::new(xvfb_run())
-            .args(["-a", "-s", "-screen 0 640x480x24"])
-            .arg(env!("CARGO_BIN_EXE_texstage"))
+    fn start(x: &XServer, scene: &Path) -> Viewer {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_texstage"))
             .arg("view")
             .arg(scene)
             .args(["--validation", "required", "--script", "-"])
             .env("RUST_BACKTRACE", "0")
+            .env("DISPLAY", &x.display)
+            .env_remove("WAYLAND_DISPLAY")
             .stdin(Stdio::piped())
             .stdout(Stdio::piped())
             .stderr(Stdio::piped())
             .spawn()
-            .expect("run xvfb-run texstage view");
+            .expect("run texstage view");
         let (tx, lines) = channel();
         let stdout = child.stdout.take().unwrap();
         std::thread::spawn(move || {
@@ -78,6 +139,22 @@ impl Viewer {
             stdin,
             lines,
             stderr,
+        }
+    }
+
+    /// The exit status, within [`LINE_TIMEOUT`].
+    fn wait_exit(&mut self) -> std::process::ExitStatus {
+        let start = std::time::Instant::now();
+        loop {
+            if let Some(status) = self.child.try_wait().unwrap() {
+                return status;
+            }
+            assert!(
+                start.elapsed() < LINE_TIMEOUT,
+                "the viewer did not exit; stderr:\n{}",
+                self.stderr()
+            );
+            std::thread::sleep(Duration::from_millis(20));
         }
     }
 
@@ -144,7 +221,8 @@ fn the_viewer_shows_what_render_draws_follows_edits_and_keeps_the_last_good_imag
     let setup = scenes.join("dither_r5g6b5.tss");
     let original = std::fs::read_to_string(&setup).unwrap();
 
-    let mut viewer = Viewer::start(&scene_file);
+    let x = XServer::start();
+    let mut viewer = Viewer::start(&x, &scene_file);
 
     // 1. The first frame, read back from the swapchain image, is render's PNG.
     let shot = out.join("first.png");
@@ -237,11 +315,14 @@ fn the_viewer_shows_what_render_draws_follows_edits_and_keeps_the_last_good_imag
         "{said:?}"
     );
 
-    // 6. Quit (the close request's path): exit 0, the validation layer silent.
-    let stdin = viewer.stdin.as_mut().unwrap();
-    writeln!(stdin, "quit").unwrap();
+    // 6. The window's close request: exit 0, the validation layer silent.
+    assert_eq!(
+        x.close_windows("texstage view dither_r5g6b5.toml"),
+        1,
+        "the viewer's window"
+    );
+    let status = viewer.wait_exit();
     drop(viewer.stdin.take());
-    let status = viewer.child.wait().unwrap();
     let err = viewer.stderr();
     assert!(status.success(), "viewer exited with {status}:\n{err}");
     assert!(!err.contains("validation:"), "the validation layer spoke:\n{err}");
