@@ -9,7 +9,7 @@ set -euo pipefail
 #   vulkan-validationlayers VK_LAYER_KHRONOS_validation (every GPU test runs with it)
 #   spirv-tools             spirv-val (every generated shader is validated)
 #   g++                     builds glslang (C++) for the glslang crate
-#   xvfb                    xvfb-run and Xvfb, the X server `texstage view`'s tests open windows on
+#   xvfb                    Xvfb, the X server `texstage view`'s tests open windows on (and xvfb-run)
 texstage_require_packages() {
     local missing=()
     dpkg -s libvulkan1 >/dev/null 2>&1 || missing+=(libvulkan1)
@@ -17,7 +17,7 @@ texstage_require_packages() {
     dpkg -s vulkan-validationlayers >/dev/null 2>&1 || missing+=(vulkan-validationlayers)
     command -v spirv-val >/dev/null 2>&1 || missing+=(spirv-tools)
     command -v g++ >/dev/null 2>&1 || missing+=(g++)
-    command -v xvfb-run >/dev/null 2>&1 || missing+=(xvfb)
+    command -v Xvfb >/dev/null 2>&1 || missing+=(xvfb)
     if [ ${#missing[@]} -eq 0 ]; then
         return 0
     fi
