@@ -288,7 +288,7 @@ enum Command {
         paused: bool,
         /// Also take commands from FILE (`-`: standard input), one a line:
         /// key NAME, profile NAME|none, tier T, frame K, click X Y,
-        /// screenshot PATH, wait-reload, quit.
+        /// screenshot PATH, wait-reload, title, quit.
         #[arg(long, value_name = "FILE")]
         script: Option<PathBuf>,
         #[command(flatten)]

@@ -102,6 +102,8 @@ pub(crate) enum Command {
     /// `wait-reload`: wait until the files changed since the last
     /// `wait-reload` (or the start) have been re-read and drawn.
     WaitReload,
+    /// `title`: print the window's title (drawing first what changed).
+    Title,
     /// `quit`: close the viewer, as closing the window does.
     Quit,
 }
@@ -109,7 +111,7 @@ pub(crate) enum Command {
 /// The script commands with their arguments, for `--help` and errors.
 pub(crate) const COMMANDS: &str =
     "key NAME, profile NAME|none, tier fast|quantized|exact, frame K, click X Y, screenshot PATH, \
-     wait-reload, quit";
+     wait-reload, title, quit";
 
 /// Parses one script line; `None` for a blank line or a `#` comment.
 pub(crate) fn parse_command(line: &str) -> Result<Option<Command>, String> {
@@ -144,6 +146,7 @@ pub(crate) fn parse_command(line: &str) -> Result<Option<Command>, String> {
         }
         "screenshot" if !rest.is_empty() => Command::Screenshot(PathBuf::from(rest)),
         "wait-reload" if rest.is_empty() => Command::WaitReload,
+        "title" if rest.is_empty() => Command::Title,
         "quit" if rest.is_empty() => Command::Quit,
         _ => return Err(format!("{line:?}: not a viewer command; commands: {COMMANDS}")),
     };
@@ -184,6 +187,7 @@ mod tests {
             Ok(Some(Command::Screenshot("out/a b.png".into())))
         );
         assert_eq!(parse_command("wait-reload"), Ok(Some(Command::WaitReload)));
+        assert_eq!(parse_command("title"), Ok(Some(Command::Title)));
         assert_eq!(parse_command("quit"), Ok(Some(Command::Quit)));
     }
 

@@ -338,6 +338,10 @@ impl App {
                 };
                 say!("{answer}");
             }
+            Command::Title => {
+                self.show(false)?;
+                say!("title: {}", self.title);
+            }
             Command::Quit => event_loop.exit(),
         }
         self.update_title();
