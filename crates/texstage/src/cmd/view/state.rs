@@ -339,3 +339,67 @@ fn report(e: &anyhow::Error) -> String {
     eprintln!("texstage view: {text}");
     text
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn viewer() -> Viewer {
+        let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes/dot3_sphere.toml");
+        Viewer::new(&scene, Some([64, 32]), None, TierKind::Fast, 0)
+    }
+
+    #[test]
+    fn keys_cycle_cards_and_tiers_and_step_frames() {
+        let mut v = viewer();
+        assert!(v.load_error.is_none(), "{:?}", v.load_error);
+        assert_eq!(v.scene.as_ref().map(|s| s.size), Some([64, 32]), "--size");
+        assert!(v.animating(), "dot3_sphere's light orbits");
+        let n = v.profiles.len();
+        assert!(n > 2);
+        assert!(v.apply(&Action::PreviousProfile));
+        assert_eq!(
+            v.profile,
+            n - 1,
+            "back from the scene as written wraps to the last card"
+        );
+        assert!(v.apply(&Action::NextProfile));
+        assert_eq!((v.profile, v.profile().map(|p| p.name.as_str())), (0, None));
+        v.apply(&Action::NextTier);
+        v.apply(&Action::NextTier);
+        assert_eq!(v.tier, TierKind::Exact);
+        v.apply(&Action::NextTier);
+        assert_eq!(v.tier, TierKind::Fast);
+        v.apply(&Action::PreviousTier);
+        assert_eq!(v.tier, TierKind::Exact);
+        v.apply(&Action::StepBack);
+        assert_eq!((v.frame, v.paused), (0, true), "frame 0 has no frame before it");
+        v.apply(&Action::StepForward);
+        assert_eq!(v.frame, 1);
+        assert!(!v.animating(), "a step pauses");
+        v.apply(&Action::TogglePause);
+        assert!(v.animating());
+        assert!(!v.apply(&Action::Screenshot), "the window saves screenshots");
+        v.select_profile(Some("voodoo3")).unwrap();
+        assert_eq!(v.profile().map(|p| p.name.as_str()), Some("voodoo3"));
+        let e = v.select_profile(Some("voodoo9")).unwrap_err().to_string();
+        assert!(e.contains("voodoo9"), "{e}");
+        let name = v.screenshot_name();
+        assert!(
+            name.to_string_lossy().starts_with("dot3_sphere-voodoo3-exact-f1"),
+            "{name:?}"
+        );
+    }
+
+    #[test]
+    fn a_scene_that_does_not_parse_is_an_error_with_its_location_not_a_panic() {
+        let dir = tempfile::tempdir().unwrap();
+        let scene = dir.path().join("bad.toml");
+        std::fs::write(&scene, "setup = \"a.tss\"\nsize = [0, 4]\n").unwrap();
+        let v = Viewer::new(&scene, None, None, TierKind::Fast, 0);
+        let e = v.error().expect("an error");
+        assert!(e.contains("bad.toml:2:"), "{e}");
+        assert!(v.scene.is_none() && v.shown.is_none());
+        assert!(v.title().contains("ERROR"), "{}", v.title());
+    }
+}
