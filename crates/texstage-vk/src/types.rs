@@ -34,6 +34,10 @@ pub struct ContextDesc {
     /// allocation past it fails with [`crate::VkError::OutOfMemory`]
     /// before reaching the driver. `None`: only the driver's limits.
     pub memory_budget: Option<u64>,
+    /// Present to windows of this window system (`texstage view`): the
+    /// instance enables its surface extensions and the device
+    /// `VK_KHR_swapchain`. `None` (the default) is headless.
+    pub presentation: Option<crate::surface::Presentation>,
 }
 
 impl std::fmt::Debug for ContextDesc {
@@ -47,6 +51,7 @@ impl std::fmt::Debug for ContextDesc {
                 "pipeline_cache",
                 &self.pipeline_cache.as_ref().map(|d| format!("{} bytes", d.len())),
             )
+            .field("presentation", &self.presentation)
             .finish()
     }
 }

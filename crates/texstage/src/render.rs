@@ -232,6 +232,12 @@ impl Renderer {
         self.ctx.debug_leak_buffer()
     }
 
+    /// The Vulkan context every draw goes through (`texstage view`
+    /// presents to a window from it).
+    pub fn context(&self) -> &vk::Context {
+        &self.ctx
+    }
+
     /// The number of distinct pipelines built so far (stage shaders and
     /// interpolant captures).
     pub fn pipeline_count(&self) -> usize {
