@@ -10,6 +10,8 @@ set -euo pipefail
 #   spirv-tools             spirv-val (every generated shader is validated)
 #   g++                     builds glslang (C++) for the glslang crate
 #   xvfb                    Xvfb, the X server `texstage view`'s tests open windows on (and xvfb-run)
+#   libxkbcommon-x11-0 libxcursor1 libxi6 libxrandr2
+#                           what winit's X11 backend loads at run time (`texstage view`)
 texstage_require_packages() {
     local missing=()
     dpkg -s libvulkan1 >/dev/null 2>&1 || missing+=(libvulkan1)
@@ -18,6 +20,10 @@ texstage_require_packages() {
     command -v spirv-val >/dev/null 2>&1 || missing+=(spirv-tools)
     command -v g++ >/dev/null 2>&1 || missing+=(g++)
     command -v Xvfb >/dev/null 2>&1 || missing+=(xvfb)
+    local lib
+    for lib in libxkbcommon-x11-0 libxcursor1 libxi6 libxrandr2; do
+        dpkg -s "$lib" >/dev/null 2>&1 || missing+=("$lib")
+    done
     if [ ${#missing[@]} -eq 0 ]; then
         return 0
     fi
