@@ -25,6 +25,7 @@ pub mod card;
 pub mod check;
 pub mod error;
 pub mod exact;
+pub mod extremes;
 pub mod geometry;
 pub mod host_data;
 pub mod measure;

@@ -275,6 +275,17 @@ enum Command {
         #[command(flatten)]
         device: DeviceArgs,
     },
+    /// Draw the numerical extremes (issue 13: divisions by zero, huge
+    /// coordinates, degenerate cube directions, 16-bit framebuffers over
+    /// passes, combiner chains past their range) at every tier on the
+    /// profiles each concerns, and write the report with a plot per case.
+    Sweep {
+        /// The report (its plots go to extremes/ beside it).
+        #[arg(short, long, default_value = "docs/extremes.md")]
+        output: PathBuf,
+        #[command(flatten)]
+        device: DeviceArgs,
+    },
     /// Measure the canonical key over a set of scenes: distinct pipelines against
     /// one shader per setup as written, glslang time and shader size per tier.
     Keys {
@@ -486,6 +497,7 @@ fn run(cli: Cli) -> Result<()> {
         }
         Command::Info { device } => cmd::info::info(&device),
         Command::Keys { scenes } => cmd::keys::keys(&scenes),
+        Command::Sweep { output, device } => cmd::sweep::sweep(&output, &device),
         Command::Check {
             manifest,
             golden,

@@ -10,6 +10,7 @@ pub(crate) mod info;
 pub(crate) mod keys;
 pub(crate) mod profiles;
 pub(crate) mod render;
+pub(crate) mod sweep;
 pub(crate) mod trace;
 pub(crate) mod validate;
 
