@@ -221,17 +221,16 @@ ivec4 tsx_linear(sampler2DArray tex, int face, ivec2 xs, ivec2 size) {
 // Vulkan table ("Cube Map Face Selection"; x before y before z on ties),
 // as the reference's face selection orders its tests. ma zero, NaN or not
 // a normal float: face +X, both positions at the face's centre (128·n).
-// Otherwise E = the exponent of ma, P = 2^(14-E) (E held to [-100, 100]),
+// Otherwise E = the exponent of ma, P = 2^(14-E) (E held to [-112, 127]),
 // MA = ma·P, S = floor(sc·P), T = floor(tc·P) (exact: scaling by a power
 // of two) clamped to [-MA, MA]; with A = (S + MA)·n,
 // Xs = (A / MA)·128 + ((A % MA)·128) / MA, Ys likewise from T.
 //
 // The doc gives no rule for an sc or tc that is NaN while ma is normal
 // (a direction with one NaN component): it becomes 0 here, as q makes NaN
-// 0, i.e. the face's centre on that axis. For |E| > 100 MA leaves
-// [2^14, 2^15) and the formula is not the doc's promise; the conversions
-// clamp as every other one does, and MA is held to at least 1 (below
-// 2^-114 it would be 0, and the divisions by it undefined).
+// 0, i.e. the face's centre on that axis. Below 2^-112 MA leaves
+// [2^14, 2^15) (at least 1 for a normal ma: 2^-126 * 2^126); the
+// position is coarser there, as the reference computes it.
 ivec3 tsx_cube_position(vec3 dir, int n) {
     float rx = dir.x;
     float ry = dir.y;
@@ -264,8 +263,8 @@ ivec3 tsx_cube_position(vec3 dir, int n) {
     if (biased == 0u || biased == 255u) {
         return ivec3(0, 128 * n, 128 * n);
     }
-    int e = clamp(int(biased) - 127, -100, 100);
-    // 2^(14 - e): a normal float for every e in [-100, 100].
+    int e = clamp(int(biased) - 127, -112, 127);
+    // 2^(14 - e): a normal float for every e in [-112, 127].
     float p = uintBitsToFloat(uint(127 + 14 - e) << 23);
     precise float map = ma * p;
     precise float scp = sc * p;

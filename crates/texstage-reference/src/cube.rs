@@ -43,6 +43,25 @@ use texstage_model::texture::TextureImage;
 
 use crate::texture::{Filter, SamplerState};
 
+/// A cube direction as the float tiers sample it (docs/extremes.md, "Cube
+/// directions"; the GPU's `ts_cube_dir` in shaders/texstage_fast.glsl): a
+/// NaN or infinite component, or a major axis that is zero or not a normal
+/// float, reads as +X (the face's centre); a denormal component reads 0
+/// (Vulkan lets a driver flush denormals). Scaling a direction by a power
+/// of two, as the GPU does beyond 2^±64, changes neither its face nor its
+/// (s, t), so the reference needs no such step.
+pub fn defined_direction(dir: [f32; 3]) -> [f32; 3] {
+    const PLUS_X: [f32; 3] = [1.0, 0.0, 0.0];
+    if dir.iter().any(|c| !c.is_finite()) {
+        return PLUS_X;
+    }
+    let d = dir.map(|c| if c.abs() < f32::MIN_POSITIVE { 0.0 } else { c });
+    if d.iter().all(|c| *c == 0.0) {
+        return PLUS_X;
+    }
+    d
+}
+
 /// The face a direction selects (0 = +X … 5 = −Z) and its (s, t) in 0..1.
 ///
 /// Ties between equal-magnitude axes are implementation-dependent in
@@ -146,6 +165,7 @@ pub fn sample_cube_levels(
     let Some(base) = levels.first() else {
         return [0.0, 0.0, 0.0, 1.0];
     };
+    let dir = defined_direction(dir);
     let lambda = derivatives.map(|(dx, dy)| {
         let (fx, fy) = (face_derivatives(dir, *dx), face_derivatives(dir, *dy));
         let d = crate::lod::Derivatives {

@@ -240,12 +240,23 @@ pub(crate) fn filtered(
     out.map(|c| c as f32)
 }
 
+/// A coordinate as every tier samples it (docs/extremes.md, "Large
+/// texture coordinates"; the GPU's `ts_coord` in shaders/texstage_fast.glsl
+/// states the same rule): NaN, ±Inf and denormals read 0 (Vulkan lets a
+/// driver flush denormals); a value with |c| ≥ 2048 is moved by a whole
+/// multiple of 1024 into [1024, 2048) (or its negative). The move is exact
+/// and changes no texel WRAP (period 1) or MIRROR (period 2) reads, and
+/// keeps CLAMP, BORDER and MIRRORONCE beyond the same edge.
 fn finite_or_zero(c: f32) -> f64 {
-    if c.is_finite() {
-        f64::from(c)
-    } else {
-        0.0
+    if !c.is_finite() || c.abs() < f32::MIN_POSITIVE {
+        return 0.0;
     }
+    let c = f64::from(c);
+    let a = c.abs();
+    if a < 2048.0 {
+        return c;
+    }
+    c.signum() * 1024.0 * (1.0 + (a / 1024.0).fract())
 }
 
 /// Far beyond any meaningful coordinate, small enough that `i + 1` and

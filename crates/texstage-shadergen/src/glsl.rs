@@ -180,6 +180,13 @@ impl<'k> Writer<'k> {
                     }
                     _ => uv,
                 };
+                // The extremes' guards (docs/extremes.md): NaN, Inf, huge
+                // coordinates and degenerate cube directions.
+                let coord = if st.cube {
+                    format!("ts_cube_dir({coord})")
+                } else {
+                    format!("ts_coord({coord})")
+                };
                 let _ = writeln!(self.body, "    vec4 t{n} = texture(ts_tex{n}, {coord});");
                 // The quantized tier's texture unit hands 8 bits on, after
                 // the colour key's test of the sample as stored; a bump
@@ -238,9 +245,9 @@ impl<'k> Writer<'k> {
         match (t.projected, t.count) {
             (false, 1) => format!("vec2({c}.x, 0.0)"),
             (false, _) => format!("{c}.xy"),
-            (true, 2) => format!("vec2({c}.x / {c}.y, 0.0)"),
-            (true, 3) => format!("({c}.xy / {c}.z)"),
-            (true, _) => format!("({c}.xy / {c}.w)"),
+            (true, 2) => format!("ts_project(vec2({c}.x, 0.0), {c}.y)"),
+            (true, 3) => format!("ts_project({c}.xy, {c}.z)"),
+            (true, _) => format!("ts_project({c}.xy, {c}.w)"),
         }
     }
 

@@ -20,7 +20,7 @@ const OPAQUE_BLACK: I4 = [0, 0, 0, 255];
 ///
 /// ma = 0, NaN or not a normal float: face +X at its centre (Xs = Ys =
 /// 128·size). Otherwise E = the exponent of ma (`(bits >> 23) − 127`, held
-/// to [−100, 100]), P = 2^(14−E), MA = floor(ma·P), S = floor(sc·P), T =
+/// to [−112, 127]: P stays a normal float), P = 2^(14−E), MA = floor(ma·P), S = floor(sc·P), T =
 /// floor(tc·P) (exact: scaling by a power of two) clamped to [−MA, MA];
 /// with A = (S + MA)·size, `Xs = (A / MA)·128 + ((A % MA)·128) / MA`, Ys
 /// likewise from T.
@@ -29,16 +29,16 @@ const OPAQUE_BLACK: I4 = [0, 0, 0, 255];
 /// in [2¹⁴, 2¹⁵)"): ma·P has ma's 24 mantissa bits, so MA is floored
 /// (ma > 0: the same as truncating); an S or T that is NaN (a NaN
 /// component beside a finite major axis) reads as 0; the integers are
-/// formed in i64, which for E within [−100, 100] gives exactly the i32
-/// results, and beyond it keeps a 2¹²⁰-long direction from overflowing
-/// (an MA floored to 0 there reads as ma = 0).
+/// formed in i64, which gives exactly the i32 results; below 2^−112 MA
+/// falls under 2^14 (at least 1 for a normal ma) and the position is
+/// coarser there, on both sides alike.
 pub fn face_position(dir: [f32; 3], size: u32) -> (usize, i32, i32) {
     let centre = (0, 128 * size as i32, 128 * size as i32);
     let (face, sc, tc, ma) = crate::cube::face_axes(dir);
     if !ma.is_normal() {
         return centre;
     }
-    let exponent = ((ma.to_bits() >> 23) as i32 - 127).clamp(-100, 100);
+    let exponent = ((ma.to_bits() >> 23) as i32 - 127).clamp(-112, 127);
     let p = f32::from_bits(((127 + 14 - exponent) as u32) << 23);
     let ma_fixed = (ma * p).floor() as i64;
     if ma_fixed <= 0 {

@@ -131,9 +131,9 @@ vec4 tsu_combine(int op, ivec4 args, int k) {{
 vec2 tsu_uv(vec4 c, int form) {{
     switch (form) {{
     case 1: return vec2(c.x, 0.0);
-    case 2: return vec2(c.x / c.y, 0.0);
-    case 3: return (c.xy / c.z);
-    case 4: return (c.xy / c.w);
+    case 2: return ts_project(vec2(c.x, 0.0), c.y);
+    case 3: return ts_project(c.xy, c.z);
+    case 4: return ts_project(c.xy, c.w);
     default: return c.xy;
     }}
 }}
@@ -159,12 +159,12 @@ void tsu_sample(int k, sampler2D tex2d, samplerCube texcube, vec4 stc) {{
     }} else if (bound) {{
         if (tex.x == {tex_cube}) {{
             // A cube stage keeps its (u, v, w): the 2D offset does not apply.
-            ts_t = texture(texcube, tsu_uvw(stc, tex.z));
+            ts_t = texture(texcube, ts_cube_dir(tsu_uvw(stc, tex.z)));
         }} else {{
             vec2 uv = tsu_uv(stc, tex.z);
             // The offset is added after the projective divide (docs/sources.md b.8).
             if (tex.w != 0) uv = uv + ts_bump_offset(ts_prev_t, u.bumpenvmat[k]);
-            ts_t = texture(tex2d, uv);
+            ts_t = texture(tex2d, ts_coord(uv));
         }}
 "#,
         bump = texstage_model::stage::TextureOp::BumpEnvMap.code(),
