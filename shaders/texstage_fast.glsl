@@ -57,6 +57,8 @@ vec2 ts_project(vec2 c, float w) {
 // MIRROR (period 2) read the same texel, CLAMP, BORDER and MIRRORONCE stay
 // beyond the edge, and the driver's sampler never scales a coordinate its
 // fixed-point texel position cannot hold (lavapipe diverged at 1e7).
+// The generator samples with textureGrad and the derivatives of the
+// coordinate before this move, so the level of detail does not see it.
 vec2 ts_coord(vec2 c) {
     bvec2 zero = bvec2(isnan(c.x) || isinf(c.x) || abs(c.x) < TS_FLT_MIN,
                        isnan(c.y) || isinf(c.y) || abs(c.y) < TS_FLT_MIN);

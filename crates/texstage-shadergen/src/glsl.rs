@@ -180,14 +180,19 @@ impl<'k> Writer<'k> {
                     }
                     _ => uv,
                 };
-                // The extremes' guards (docs/extremes.md): NaN, Inf, huge
-                // coordinates and degenerate cube directions.
-                let coord = if st.cube {
-                    format!("ts_cube_dir({coord})")
+                // The extremes' guards (docs/extremes.md): degenerate cube
+                // directions; NaN, Inf and huge 2D coordinates, moved by
+                // whole periods, so the level of detail reads the
+                // derivatives of the coordinate before the move.
+                if st.cube {
+                    let _ = writeln!(self.body, "    vec4 t{n} = texture(ts_tex{n}, ts_cube_dir({coord}));");
                 } else {
-                    format!("ts_coord({coord})")
-                };
-                let _ = writeln!(self.body, "    vec4 t{n} = texture(ts_tex{n}, {coord});");
+                    let _ = writeln!(self.body, "    vec2 c{n} = {coord};");
+                    let _ = writeln!(
+                        self.body,
+                        "    vec4 t{n} = textureGrad(ts_tex{n}, ts_coord(c{n}), dFdx(c{n}), dFdy(c{n}));"
+                    );
+                }
                 // The quantized tier's texture unit hands 8 bits on, after
                 // the colour key's test of the sample as stored; a bump
                 // stage's texel only moves the next stage's coordinates.

@@ -6,6 +6,7 @@
 
 use std::fmt::Write as _;
 
+use super::defined::*;
 use super::{Case, Ideal};
 
 /// The target's side in pixels: small, so the whole sweep runs in seconds.
@@ -91,7 +92,7 @@ fn large_coords(offset: f64) -> Vec<(&'static str, String)> {
 
 fn projected_w(w: f64) -> Vec<(&'static str, String)> {
     let setup = format!(
-        "{SELECT_TEXTURE}    filter = point\n    address = wrap\n    transform = count3 | projected\n    \
+        "{SELECT_TEXTURE}    filter = linear\n    address = wrap\n    transform = count3 | projected\n    \
          texmatrix = [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]\n}}\n"
     );
     let at = |u: f64, v: f64| vec![vec![u, v, w]];
@@ -102,7 +103,7 @@ fn projected_w(w: f64) -> Vec<(&'static str, String)> {
 
 fn projected_w_crossing(w: f64) -> Vec<(&'static str, String)> {
     let setup = format!(
-        "{SELECT_TEXTURE}    filter = point\n    address = wrap\n    transform = count3 | projected\n    \
+        "{SELECT_TEXTURE}    filter = linear\n    address = wrap\n    transform = count3 | projected\n    \
          texmatrix = [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]\n}}\n"
     );
     let at = |u: f64, v: f64, w: f64| vec![vec![u, v, w]];
@@ -118,7 +119,7 @@ fn bump_scale(m: f64) -> Vec<(&'static str, String)> {
     let setup = format!(
         "stage 0 {{\n    color = bumpenvmap\n    alpha = selectarg1(diffuse)\n    filter = linear\n    \
          bumpenvmat = [{m}, 0.0, 0.0, {m}]\n}}\nstage 1 {{\n    color = selectarg1(texture)\n    \
-         alpha = selectarg1(texture)\n    filter = point\n    address = wrap\n}}\n",
+         alpha = selectarg1(texture)\n    filter = linear\n    address = wrap\n}}\n",
         m = num(m)
     );
     let extra = format!("{BUMP_TEXELS}\n{}", pattern(1));
@@ -138,6 +139,59 @@ fn cube_direction(scale: f64) -> Vec<(&'static str, String)> {
     let extra = "[textures.0]\nkind = \"cube\"\ngenerate = \"normalization_cube\"\nsize = 16\n";
     let scene = quad_scene("A8R8G8B8", tex, "0xffffffff", extra);
     vec![("scene.toml", scene), ("setup.tss", setup)]
+}
+
+/// Directions exactly on a cube edge or corner (ties between axes), and
+/// just beside one: `which` picks (1, t, 0) for t = 1 − 2⁻¹⁰, 1, 1 + 2⁻¹⁰
+/// (the +X/+Y edge), then (1, 1, 1) (a corner) and (−1, 1, −1).
+fn cube_seam_dir(which: f64) -> [f64; 3] {
+    let e = 1.0 / 1024.0;
+    match which as i32 {
+        0 => [1.0, 1.0 - e, 0.0],
+        1 => [1.0, 1.0, 0.0],
+        2 => [1.0, 1.0 + e, 0.0],
+        3 => [1.0, 1.0, 1.0],
+        _ => [-1.0, 1.0, -1.0],
+    }
+}
+
+fn cube_seam(which: f64) -> Vec<(&'static str, String)> {
+    let setup = format!("{SELECT_TEXTURE}    filter = linear\n}}\n");
+    let d = cube_seam_dir(which).to_vec();
+    let tex = [vec![d.clone()], vec![d.clone()], vec![d.clone()], vec![d]];
+    let extra = "[textures.0]\nkind = \"cube\"\ngenerate = \"normalization_cube\"\nsize = 16\n";
+    let scene = quad_scene("A8R8G8B8", tex, "0xffffffff", extra);
+    vec![("scene.toml", scene), ("setup.tss", setup)]
+}
+
+fn cube_seam_ideal(which: f64) -> [f64; 4] {
+    let d = cube_seam_dir(which);
+    let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+    let e = |c: f64| 128.0 + 127.0 * c / len;
+    [e(d[0]), e(d[1]), e(d[2]), 255.0]
+}
+
+/// The pattern over `span` repeats across the 16-pixel quad, mipmapped.
+fn minification(span: f64) -> Vec<(&'static str, String)> {
+    let setup = format!("{SELECT_TEXTURE}    filter = linear\n    mipfilter = linear\n    address = wrap\n}}\n");
+    let at = |du: f64, dv: f64| vec![vec![du * span, dv * span]];
+    let tex = [at(0.0, 0.0), at(1.0, 0.0), at(0.0, 1.0), at(1.0, 1.0)];
+    let scene = quad_scene("A8R8G8B8", tex, "0xffffffff", &pattern(0));
+    vec![("scene.toml", scene), ("setup.tss", setup)]
+}
+
+/// The 4×4 pattern's mean: its 1×1 mip level, what a minified lookup tends to.
+fn pattern_mean(_span: f64) -> [f64; 4] {
+    let (mut r, mut g, mut b) = (0.0, 0.0, 0.0);
+    for j in 0..4 {
+        for i in 0..4 {
+            let t = pattern_texel(i, j);
+            r += f64::from((t >> 16) & 0xff);
+            g += f64::from((t >> 8) & 0xff);
+            b += f64::from(t & 0xff);
+        }
+    }
+    [r / 16.0, g / 16.0, b / 16.0, 255.0]
 }
 
 /// The normalisation cube's ideal at a pixel: 128 + 127·d̂ of the
@@ -258,7 +312,7 @@ pub fn all() -> Vec<Case> {
             name: "projected_w",
             title: "Projected coordinates with w → 0",
             parameter: "w (every vertex)",
-            values: vec![1.0, 1e-3, 1e-6, 1e-20, 1e-38, 0.0],
+            values: vec![1.0, 1e-3, 1e-6, 1e-20, 2e-38, 1e-38, 0.0],
             log_x: true,
             profiles: &["reference", "geforce256"],
             behaviour: BEHAVIOUR_W,
@@ -271,7 +325,7 @@ pub fn all() -> Vec<Case> {
             name: "projected_w_crossing",
             title: "Projected coordinates where w crosses 0",
             parameter: "|w| at the left and right edges (−w, +w)",
-            values: vec![1.0, 1e-6],
+            values: vec![1.0, 1e-3, 1e-6, 1e-20],
             log_x: true,
             profiles: &["reference"],
             behaviour: BEHAVIOUR_W,
@@ -300,8 +354,8 @@ pub fn all() -> Vec<Case> {
             values: vec![1.0, 1e3, 1e6, 1e12, 3e38],
             log_x: true,
             profiles: &["reference", "radeon8500"],
-            behaviour: BEHAVIOUR_COORDS,
-            source: SOURCE_COORDS,
+            behaviour: BEHAVIOUR_BUMP,
+            source: SOURCE_BUMP,
             choice: true,
             files: bump_scale,
             ideal: Ideal::None,
@@ -318,6 +372,32 @@ pub fn all() -> Vec<Case> {
             choice: true,
             files: cube_direction,
             ideal: Ideal::Baseline(1.0),
+        },
+        Case {
+            name: "cube_seam",
+            title: "Cube lookups on an edge and a corner",
+            parameter: "direction: 0 (1, 1−2⁻¹⁰, 0), 1 (1, 1, 0), 2 (1, 1+2⁻¹⁰, 0), 3 (1, 1, 1), 4 (−1, 1, −1)",
+            values: vec![0.0, 1.0, 2.0, 3.0, 4.0],
+            log_x: false,
+            profiles: &["reference"],
+            behaviour: BEHAVIOUR_SEAM,
+            source: SOURCE_SEAM,
+            choice: false,
+            files: cube_seam,
+            ideal: Ideal::Uniform(cube_seam_ideal),
+        },
+        Case {
+            name: "minification",
+            title: "Extreme minification (LINEAR, mipmapped)",
+            parameter: "texture repeats across 16 pixels",
+            values: vec![1.0, 16.0, 256.0, 4096.0, 65536.0, 1e6],
+            log_x: true,
+            profiles: &["reference"],
+            behaviour: BEHAVIOUR_MIN,
+            source: SOURCE_MIN,
+            choice: false,
+            files: minification,
+            ideal: Ideal::Uniform(pattern_mean),
         },
         Case {
             name: "norm_cube",
@@ -400,15 +480,3 @@ pub fn all() -> Vec<Case> {
     ]
 }
 
-const BEHAVIOUR_W: &str = "TODO";
-const SOURCE_W: &str = "TODO";
-const BEHAVIOUR_COORDS: &str = "TODO";
-const SOURCE_COORDS: &str = "TODO";
-const BEHAVIOUR_CUBE: &str = "TODO";
-const SOURCE_CUBE: &str = "TODO";
-const BEHAVIOUR_NORM_CUBE: &str = "TODO";
-const SOURCE_NORM_CUBE: &str = "TODO";
-const BEHAVIOUR_FB16: &str = "TODO";
-const SOURCE_FB16: &str = "TODO";
-const BEHAVIOUR_CHAIN: &str = "TODO";
-const SOURCE_CHAIN: &str = "TODO";

@@ -8,6 +8,7 @@
 //! tables and plots of `docs/extremes.md`.
 
 pub mod cases;
+mod defined;
 pub mod report;
 
 use texstage_model::profile::{self, Profile};
@@ -208,16 +209,19 @@ fn draw(
     p: &Profile,
     tier: TierKind,
 ) -> Result<Result<Drawn, String>, SweepError> {
-    let (_dir, scene) = load(case, value)?;
+    let (dir, scene) = load(case, value)?;
+    // A refusal names the scene's temporary folder: the report keeps the file names.
+    let folder = format!("{}/", dir.path().display());
+    let local = |s: String| first_line(&s).replace(&folder, "");
     let planned = match plan_on_card_at(&scene, p, tier) {
         Ok(d) => d,
         Err(CardError::Refused { refused, .. }) => {
             let why = refused
                 .first()
-                .map_or_else(|| "refused".to_string(), |(_, r)| first_line(&r.to_string()));
+                .map_or_else(|| "refused".to_string(), |(_, r)| local(r.to_string()));
             return Ok(Err(why));
         }
-        Err(CardError::Exact(e)) => return Ok(Err(first_line(&e.to_string()))),
+        Err(CardError::Exact(e)) => return Ok(Err(local(e.to_string()))),
         Err(e) => {
             return Err(SweepError::Draw {
                 case: case.name,
