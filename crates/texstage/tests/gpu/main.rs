@@ -13,6 +13,7 @@ mod cube_mips;
 mod disk_cache;
 mod dither;
 mod exact;
+mod extremes;
 mod formats;
 mod harness;
 mod meshes;
