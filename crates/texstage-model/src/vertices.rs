@@ -93,6 +93,13 @@ impl SceneVertex {
                 "write finite numbers",
             ));
         }
+        if let Some(v) = floats.clone().find(|v| crate::tss::is_denormal(*v)) {
+            return Err(problem(
+                at,
+                format!("vertex {i} holds a denormal value ({v:e}): cards and Vulkan drivers flush it to 0"),
+                "write 0, or a number of magnitude at least 1.2e-38 (f32's smallest normal)",
+            ));
+        }
         match (&self.xyzrhw, &self.position) {
             (Some(_), Some(_)) => {
                 return Err(problem(

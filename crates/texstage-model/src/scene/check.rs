@@ -72,13 +72,21 @@ impl<'a> Checker<'a> {
         self.error_at(key_start(self.text, span.start), message, help)
     }
 
-    /// Fails at `span` when one of `values` is NaN or infinite.
+    /// Fails at `span` when one of `values` is NaN, infinite or a denormal
+    /// (docs/extremes.md: a driver may flush a denormal to 0, the CPU keeps it).
     fn finite(&self, key: &str, span: Range<usize>, values: &[f32]) -> Result<(), SceneError> {
-        match values.iter().find(|v| !v.is_finite()) {
-            Some(v) => Err(self.at_value(
+        if let Some(v) = values.iter().find(|v| !v.is_finite()) {
+            return Err(self.at_value(
                 span,
                 format!("{key} holds a non-finite value ({v})"),
                 "write a finite number",
+            ));
+        }
+        match values.iter().find(|v| crate::tss::is_denormal(**v)) {
+            Some(v) => Err(self.at_value(
+                span,
+                format!("{key} holds a denormal value ({v:e}): cards and Vulkan drivers flush it to 0"),
+                "write 0, or a number of magnitude at least 1.2e-38 (f32's smallest normal)",
             )),
             None => Ok(()),
         }

@@ -138,6 +138,13 @@ pub(crate) fn as_transform_flags(v: &Spanned) -> PResult<u32> {
     }
 }
 
+/// A nonzero f32 below the smallest normal (a subnormal): refused at load,
+/// as NaN and ±Inf are (docs/extremes.md: a driver may flush it to 0, the
+/// CPU would keep it, so the same file would draw two ways).
+pub fn is_denormal(f: f32) -> bool {
+    f != 0.0 && f.abs() < f32::MIN_POSITIVE
+}
+
 /// A float state. With `int_is_bits` (Direct3D code) an integer is the
 /// DWORD bit pattern, as Direct3D reads it; otherwise it is the number.
 pub(crate) fn as_float(v: &Spanned, int_is_bits: bool, state: &str) -> PResult<f32> {
@@ -152,8 +159,19 @@ pub(crate) fn as_float(v: &Spanned, int_is_bits: bool, state: &str) -> PResult<f
         }
         Val::Int(i) => return Err(family_error(i, v.pos, "a float").help("write a float, e.g. F2DW(0.5f)")),
     };
-    if f.is_finite() {
+    if f.is_finite() && !is_denormal(f) {
         return Ok(f);
+    }
+    if f.is_finite() {
+        let how = match &v.val {
+            Val::Int(i) if int_is_bits => format!(" (the DWORD {:#010x} is its bit pattern)", i.value),
+            _ => String::new(),
+        };
+        return Err(Note::new(
+            v.pos,
+            format!("{state} is a denormal float, {f:e}{how}: cards and Vulkan drivers flush it to 0"),
+        )
+        .help("write 0, or a number of magnitude at least 1.2e-38 (f32's smallest normal)"));
     }
     let how = match &v.val {
         Val::Int(i) if int_is_bits => format!(" (the DWORD {:#010x} is the bit pattern of {f})", i.value),
