@@ -97,13 +97,7 @@ fn non_finite_and_denormal_setup_floats_are_refused_where_written() {
         (
             "SetTextureStageState(0, D3DTSS_BUMPENVMAT00, F2DW(1e-40f));\n".to_string(),
             "DIR/s.tss:1:46",
-            "BUMPENVMAT00 is a denormal float",
-        ),
-        (
-            // A DWORD is the float's bit pattern: 1 is 2^-149.
-            "SetTextureStageState(0, D3DTSS_BUMPENVMAT01, 0x00000001);\n".to_string(),
-            "DIR/s.tss:1:46",
-            "(the DWORD 0x00000001 is its bit pattern)",
+            "`F2DW` of 1e-40: a denormal float",
         ),
         (
             "SetTextureStageState(0, D3DTSS_BUMPENVMAT00, F2DW(1e39f));\n".to_string(),
@@ -118,7 +112,10 @@ fn non_finite_and_denormal_setup_floats_are_refused_where_written() {
 
 #[test]
 fn a_dword_zero_and_normal_floats_still_load() {
+    // A small integer DWORD stays the float's bit pattern, with the
+    // parser's warning (tss tests_d3d: Direct3D reads it so).
     let setup = "SetTextureStageState(0, D3DTSS_BUMPENVMAT00, 0);\n\
+                 SetTextureStageState(0, D3DTSS_BUMPENVMAT10, 1);\n\
                  SetTextureStageState(0, D3DTSS_BUMPENVMAT01, F2DW(1.2e-38f));\n";
     load("[4, 4]", V, "[1.2e-38, -3.0e38]", setup, "").unwrap();
 }

@@ -159,17 +159,17 @@ pub(crate) fn as_float(v: &Spanned, int_is_bits: bool, state: &str) -> PResult<f
         }
         Val::Int(i) => return Err(family_error(i, v.pos, "a float").help("write a float, e.g. F2DW(0.5f)")),
     };
-    if f.is_finite() && !is_denormal(f) {
+    // A DWORD written as an integer is its bit pattern (a small one is a
+    // denormal, already warned about as Direct3D reads it); a denormal
+    // written as a float is refused.
+    let written_as_float = matches!(v.val, Val::Float(_));
+    if f.is_finite() && !(written_as_float && is_denormal(f)) {
         return Ok(f);
     }
     if f.is_finite() {
-        let how = match &v.val {
-            Val::Int(i) if int_is_bits => format!(" (the DWORD {:#010x} is its bit pattern)", i.value),
-            _ => String::new(),
-        };
         return Err(Note::new(
             v.pos,
-            format!("{state} is a denormal float, {f:e}{how}: cards and Vulkan drivers flush it to 0"),
+            format!("{state} is a denormal float, {f:e}: cards and Vulkan drivers flush it to 0"),
         )
         .help("write 0, or a number of magnitude at least 1.2e-38 (f32's smallest normal)"));
     }

@@ -290,6 +290,14 @@ fn ident(c: &mut Cursor<'_>, env: &Env<'_>, want: Want, name: &str, pos: Pos, de
                     .help("write e.g. F2DW(0.5f)"));
                 }
             };
+            // A denormal written as a float is refused (values.rs, is_denormal).
+            if crate::tss::is_denormal(f) {
+                return Err(Note::new(
+                    pos,
+                    format!("`{}` of {f:e}: a denormal float, which cards and Vulkan drivers flush to 0", clip(name)),
+                )
+                .help("write 0, or a number of magnitude at least 1.2e-38 (f32's smallest normal)"));
+            }
             return Ok(plain(f.to_bits()));
         }
         if let Some(m) = color_macro(name, env.native) {
