@@ -1,7 +1,6 @@
 //! The cases of `texstage sweep` (issue 13), each a scene written from its
-//! parameter: a quad of pre-transformed vertices over the whole target
-//! (`xyzrhw`, Direct3D 9 pixel centres), inline textures, and a native
-//! `.tss` setup. The defined behaviours are stated in [`super::Case`]'s
+//! parameter: a quad over the whole target (clip-space positions,
+//! pixel centres at half-integers, `api = "vulkan"`), inline textures, and a native `.tss` setup. The defined behaviours are stated in [`super::Case`]'s
 //! `behaviour` and `source`, and in docs/extremes.md.
 
 use std::fmt::Write as _;
@@ -51,11 +50,13 @@ fn num(v: f64) -> String {
 /// bottom-left, bottom-right; each a list of sets), a diffuse colour,
 /// then `extra` (textures, passes).
 fn quad_scene(format: &str, tex: [Vec<Vec<f64>>; 4], diffuse: &str, extra: &str) -> String {
-    let s = SIZE as f64 - 0.5;
-    let corners = [(-0.5, -0.5), (s, -0.5), (-0.5, s), (s, s)];
+    // Clip-space positions (no camera): a texture matrix applies to them,
+    // not to pre-transformed (XYZRHW) vertices.
+    // Direct3D's clip space: y up, (−1, 1) the top-left corner.
+    let corners = [(-1.0, 1.0), (1.0, 1.0), (-1.0, -1.0), (1.0, -1.0)];
     let mut out = format!(
         "setup = \"setup.tss\"\nsize = [{SIZE}, {SIZE}]\nformat = \"{format}\"\n\
-         clear = \"0xff000000\"\napi = \"d3d9\"\n\n[geometry]\nshape = \"strip\"\n"
+         clear = \"0xff000000\"\napi = \"vulkan\"\n\n[geometry]\nshape = \"strip\"\n"
     );
     for ((x, y), sets) in corners.iter().zip(&tex) {
         let sets: Vec<String> = sets
@@ -64,7 +65,7 @@ fn quad_scene(format: &str, tex: [Vec<Vec<f64>>; 4], diffuse: &str, extra: &str)
             .collect();
         let _ = write!(
             out,
-            "\n[[geometry.vertices]]\nxyzrhw = [{x:?}, {y:?}, 0.5, 1.0]\ndiffuse = \"{diffuse}\"\n"
+            "\n[[geometry.vertices]]\nposition = [{x:?}, {y:?}, 0.5]\ndiffuse = \"{diffuse}\"\n"
         );
         if !sets.is_empty() {
             let _ = writeln!(out, "tex = [{}]", sets.join(", "));
@@ -90,26 +91,41 @@ fn large_coords(offset: f64) -> Vec<(&'static str, String)> {
     vec![("scene.toml", scene), ("setup.tss", setup)]
 }
 
-fn projected_w(w: f64) -> Vec<(&'static str, String)> {
-    let setup = format!(
+/// A scene file may not hold a denormal (they are refused at load), so
+/// a denormal w is made in the shader and the reference: the vertex's w
+/// is √w and the texture matrix's _33 is √w too, their f32 product w.
+/// A normal w is written as it is, with _33 = 1 (the product exact on
+/// both sides: the GPU multiplies per vertex, the reference per pixel).
+fn sqrt_split(w: f64) -> (f64, f64) {
+    if w == 0.0 || (w as f32).is_normal() {
+        (w, 1.0)
+    } else {
+        (w.sqrt(), w.sqrt())
+    }
+}
+
+fn projected_setup(m33: f64) -> String {
+    format!(
         "{SELECT_TEXTURE}    filter = linear\n    address = wrap\n    transform = count3 | projected\n    \
-         texmatrix = [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]\n}}\n"
-    );
-    let at = |u: f64, v: f64| vec![vec![u, v, w]];
+         texmatrix = [1,0,0,0, 0,1,0,0, 0,0,{},0, 0,0,0,1]\n}}\n",
+        num(m33)
+    )
+}
+
+fn projected_w(w: f64) -> Vec<(&'static str, String)> {
+    let (a, b) = sqrt_split(w);
+    let at = |u: f64, v: f64| vec![vec![u, v, a]];
     let tex = [at(0.0, 0.0), at(1.0, 0.0), at(0.0, 1.0), at(1.0, 1.0)];
     let scene = quad_scene("A8R8G8B8", tex, "0xffffffff", &pattern(0));
-    vec![("scene.toml", scene), ("setup.tss", setup)]
+    vec![("scene.toml", scene), ("setup.tss", projected_setup(b))]
 }
 
 fn projected_w_crossing(w: f64) -> Vec<(&'static str, String)> {
-    let setup = format!(
-        "{SELECT_TEXTURE}    filter = linear\n    address = wrap\n    transform = count3 | projected\n    \
-         texmatrix = [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]\n}}\n"
-    );
+    let (a, b) = sqrt_split(w);
     let at = |u: f64, v: f64, w: f64| vec![vec![u, v, w]];
-    let tex = [at(0.0, 0.0, -w), at(1.0, 0.0, w), at(0.0, 1.0, -w), at(1.0, 1.0, w)];
+    let tex = [at(0.0, 0.0, -a), at(1.0, 0.0, a), at(0.0, 1.0, -a), at(1.0, 1.0, a)];
     let scene = quad_scene("A8R8G8B8", tex, "0xffffffff", &pattern(0));
-    vec![("scene.toml", scene), ("setup.tss", setup)]
+    vec![("scene.toml", scene), ("setup.tss", projected_setup(b))]
 }
 
 /// V8U8 bump texels (packed: V in the high byte, U in the low one).
@@ -133,8 +149,15 @@ fn cube_corner(du: f64, dv: f64) -> [f64; 3] {
 }
 
 fn cube_direction(scale: f64) -> Vec<(&'static str, String)> {
-    let setup = format!("{SELECT_TEXTURE}    filter = point\n}}\n");
-    let at = |du: f64, dv: f64| vec![cube_corner(du, dv).map(|c| c * scale).to_vec()];
+    // The scale is split between the vertices and the texture matrix, so
+    // a denormal direction is made by the f32 product (see `sqrt_split`).
+    let (a, b) = sqrt_split(scale);
+    let b = num(b);
+    let setup = format!(
+        "{SELECT_TEXTURE}    filter = point\n    transform = count3\n    \
+         texmatrix = [{b},0,0,0, 0,{b},0,0, 0,0,{b},0, 0,0,0,1]\n}}\n"
+    );
+    let at = |du: f64, dv: f64| vec![cube_corner(du, dv).map(|c| c * a).to_vec()];
     let tex = [at(0.0, 0.0), at(1.0, 0.0), at(0.0, 1.0), at(1.0, 1.0)];
     let extra = "[textures.0]\nkind = \"cube\"\ngenerate = \"normalization_cube\"\nsize = 16\n";
     let scene = quad_scene("A8R8G8B8", tex, "0xffffffff", extra);
@@ -212,11 +235,61 @@ fn norm_cube(size: f64) -> Vec<(&'static str, String)> {
     vec![("scene.toml", scene), ("setup.tss", setup)]
 }
 
-fn norm_cube_ideal(x: f64, y: f64) -> [f64; 4] {
+fn norm_cube_ideal(_size: f64, x: f64, y: f64) -> [f64; 4] {
     let d = norm_cube_dir(x, y);
     let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
     let e = |c: f64| 128.0 + 127.0 * c / len;
     [e(d[0]), e(d[1]), e(d[2]), 255.0]
+}
+
+/// The flat normal map's texel (0x8080FF): DOT3 reads it as (0, 0, 1)
+/// up to the 0x80 bias.
+const FLAT_NORMAL: &str = "format = \"A8R8G8B8\"\ntexels = [[0xFF8080FF]]\n";
+
+/// One quad of two triangles over the target (clip space, Vulkan pixel
+/// centres), a point light `h` above its centre, the midpoint of the
+/// shared diagonal: the diagonal's two vertices see it 2·atan(√2/h) apart.
+fn light_scene(h: f64, geometry_extra: &str, textures: &str) -> String {
+    format!(
+        "setup = \"setup.tss\"\nsize = [{SIZE}, {SIZE}]\napi = \"vulkan\"\n\n[geometry]\n\
+         shape = \"tessellated_quad\"\ndivisions = 1\nextent = 2.0\n{geometry_extra}\n\
+         [light]\nposition = [0.0, 0.0, {}]\n\n{textures}",
+        num(h)
+    )
+}
+
+fn light_interpolated(h: f64) -> Vec<(&'static str, String)> {
+    let setup = "stage 0 {\n    color = dotproduct3(texture, diffuse)\n    alpha = selectarg1(diffuse)\n    filter = point\n}\n";
+    let textures = format!("[textures.0]\n{FLAT_NORMAL}");
+    let scene = light_scene(h, "light_in_diffuse = true\n", &textures);
+    vec![("scene.toml", scene), ("setup.tss", setup.to_string())]
+}
+
+fn light_normcube(h: f64) -> Vec<(&'static str, String)> {
+    let setup = "stage 0 {\n    color = selectarg1(texture)\n    alpha = selectarg1(diffuse)\n    filter = linear\n}\n\
+        stage 1 {\n    color = dotproduct3(texture, current)\n    alpha = selectarg1(current)\n    filter = point\n}\n";
+    let textures = format!(
+        "[textures.0]\nkind = \"cube\"\ngenerate = \"normalization_cube\"\nsize = 32\n\n[textures.1]\n{FLAT_NORMAL}"
+    );
+    let scene = light_scene(h, "light_in_texcoord = 0\n", &textures);
+    vec![("scene.toml", scene), ("setup.tss", setup.to_string())]
+}
+
+/// N·L̂ at the pixel, as DOT3 of the flat normal texel and the ideal unit
+/// light vector encoded 0.5·L̂ + 0.5 computes it in f64 (the quad's
+/// tangent frame is the world's: T = +x, B = −y, N = +z; pixel (x, y) in
+/// unit coordinates lies at (2x − 1, 1 − 2y, 0)).
+fn light_ideal(h: f64, x: f64, y: f64) -> [f64; 4] {
+    let p = [2.0 * x - 1.0, 1.0 - 2.0 * y, 0.0];
+    let l = [0.0 - p[0], 0.0 - p[1], h - p[2]];
+    let len = (l[0] * l[0] + l[1] * l[1] + l[2] * l[2]).sqrt();
+    // Tangent space: (L·T, L·B, L·N) with B = −y.
+    let lt = [l[0] / len, -l[1] / len, l[2] / len];
+    let n = [128.0 / 255.0, 128.0 / 255.0, 1.0];
+    let dot: f64 = (0..3).map(|i| (n[i] - 0.5) * (0.5 * lt[i])).sum();
+    let v = (255.0 * 4.0 * dot).clamp(0.0, 255.0);
+    // DOTPRODUCT3 replicates its result into alpha too.
+    [v, v, v, v]
 }
 
 /// `n` passes of `pass.tss` after the scene's own `setup.tss`.
@@ -411,6 +484,32 @@ pub fn all() -> Vec<Case> {
             choice: true,
             files: norm_cube,
             ideal: Ideal::Pixel(norm_cube_ideal),
+        },
+        Case {
+            name: "light_interpolated",
+            title: "A point light just above a triangle edge, the vector interpolated",
+            parameter: "light height above the diagonal's midpoint",
+            values: vec![1.0, 0.1, 0.01, 0.001],
+            log_x: true,
+            profiles: &["reference", "geforce256"],
+            behaviour: BEHAVIOUR_LIGHT,
+            source: SOURCE_LIGHT,
+            choice: false,
+            files: light_interpolated,
+            ideal: Ideal::Pixel(light_ideal),
+        },
+        Case {
+            name: "light_normcube",
+            title: "The same light through a 32² normalisation cube",
+            parameter: "light height above the diagonal's midpoint",
+            values: vec![1.0, 0.1, 0.01, 0.001],
+            log_x: true,
+            profiles: &["reference", "geforce256"],
+            behaviour: BEHAVIOUR_LIGHT,
+            source: SOURCE_LIGHT,
+            choice: false,
+            files: light_normcube,
+            ideal: Ideal::Pixel(light_ideal),
         },
         Case {
             name: "additive_r5g6b5",

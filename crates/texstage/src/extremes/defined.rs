@@ -63,8 +63,9 @@ exact tier's clamp, docs/tiers.md \"Cube maps\"";
 
 pub(super) const BEHAVIOUR_MIN: &str = "The level of detail is Vulkan's λ = log2 of the \
 largest scaled derivative, clamped to the last level: at 65536 repeats over 16 pixels the \
-lookup reads the 1×1 level, the pattern's mean (the ideal). The exact tier refuses \
-mipmapping.";
+lookup reads the 1×1 level, the pattern's mean (the ideal, reached from 16 repeats on; at 1 \
+repeat the lookup is magnified and the column measures the pattern, not an error). The exact \
+tier refuses mipmapping.";
 pub(super) const SOURCE_MIN: &str = "Vulkan \"Scale Factor Operation, Level-of-Detail \
 Operation\"; docs/tiers.md (exact: level 0 only)";
 
@@ -107,3 +108,14 @@ kept on the GeForce 256's signed 9 bits and the Radeon 8500's [−8, 8] at the q
 exact tiers; the fast tier saturates as the TNT2 does.";
 pub(super) const SOURCE_CHAIN: &str = "docs/tiers.md (the grid, the range and the integer ops \
 of each card); NV_register_combiners.txt (signed [−1, 1]), ATI_fragment_shader.txt ([−8, 8])";
+
+pub(super) const BEHAVIOUR_LIGHT: &str = "The light vector is computed per vertex in each \
+vertex's tangent frame and interpolated: in the vertex colour (`light_in_diffuse`, unit \
+vectors encoded 0.5·v + 0.5) it is not renormalised, so between vertices that see the light \
+nearly opposite it shortens towards 0 and N·L darkens where the light is overhead (the \
+lecture's shortcoming); through the normalisation cube (`light_in_texcoord`, the vector \
+unnormalised) each pixel reads a unit vector again, up to the cube's resolution. Both are \
+what the setup asks for on every tier; the ideal is N·L̂ of the true per-pixel vector.";
+pub(super) const SOURCE_LIGHT: &str = "the lecture, §3 (\"Fix: texture coordinates and a cube \
+texture\"); Kilgard's normalisation cube (docs/sources.md h.1); docs/scene-format.md \
+(`light_in_diffuse`, `light_in_texcoord`)";

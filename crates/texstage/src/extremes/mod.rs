@@ -33,9 +33,9 @@ pub enum Ideal {
     /// swept parameter cannot change the exact result (an integer offset
     /// under WRAP, a direction's length).
     Baseline(f64),
-    /// Each pixel's ideal from its centre in unit coordinates ((x + ½)/w,
-    /// (y + ½)/h).
-    Pixel(fn(f64, f64) -> [f64; 4]),
+    /// Each pixel's ideal from the parameter and its centre in unit
+    /// coordinates ((x + ½)/w, (y + ½)/h), top left (0, 0).
+    Pixel(fn(f64, f64, f64) -> [f64; 4]),
 }
 
 /// One extreme: how it is built, swept and defined.
@@ -290,7 +290,7 @@ fn measure(
             Ideal::Uniform(f) => Some(f(value)),
             Ideal::Pixel(f) => {
                 let (x, y) = ((i % width) as f64, (i / width) as f64);
-                Some(f((x + 0.5) / width as f64, (y + 0.5) / height as f64))
+                Some(f(value, (x + 0.5) / width as f64, (y + 0.5) / height as f64))
             }
             Ideal::Baseline(_) => baseline
                 .and_then(|b| b.get(i).copied().flatten())
