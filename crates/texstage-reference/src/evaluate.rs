@@ -581,7 +581,7 @@ fn transformed(t: &texstage_model::stage::TextureTransform, tc: [f32; 4]) -> [f3
     let divisor = if projected { column(count - 1) } else { 1.0 };
     // A divisor that is zero or not a normal float gives (0, 0)
     // (docs/extremes.md, "Projected coordinates"; the GPU's `ts_project`).
-    if projected && !(divisor.abs() >= f32::MIN_POSITIVE) {
+    if projected && (divisor.is_nan() || divisor.abs() < f32::MIN_POSITIVE) {
         return [0.0, 0.0];
     }
     let pick = |j: usize| if j < passed { column(j) / divisor } else { 0.0 };

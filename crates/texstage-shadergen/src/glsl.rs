@@ -185,7 +185,10 @@ impl<'k> Writer<'k> {
                 // whole periods, so the level of detail reads the
                 // derivatives of the coordinate before the move.
                 if st.cube {
-                    let _ = writeln!(self.body, "    vec4 t{n} = texture(ts_tex{n}, ts_cube_dir({coord}));");
+                    let _ = writeln!(
+                        self.body,
+                        "    vec4 t{n} = texture(ts_tex{n}, ts_cube_dir({coord}));"
+                    );
                 } else {
                     let _ = writeln!(self.body, "    vec2 c{n} = {coord};");
                     let _ = writeln!(

@@ -34,7 +34,10 @@ fn refused(result: Result<Scene, String>, at: &str, message: &str) {
         Ok(_) => panic!("loaded; expected {at}: {message}"),
         Err(e) => e,
     };
-    assert!(e.contains(at) && e.contains(message), "expected {at}: …{message}…, got:\n{e}");
+    assert!(
+        e.contains(at) && e.contains(message),
+        "expected {at}: …{message}…, got:\n{e}"
+    );
     assert!(e.contains("help:"), "no help line:\n{e}");
 }
 
@@ -55,14 +58,22 @@ fn non_finite_and_denormal_vertex_values_are_refused_at_the_vertex() {
         ("[0.0, 0.0, 0.5, 1e-40]", T, "denormal value"),
     ];
     for (xyzrhw, tex, message) in cases {
-        refused(load("[4, 4]", xyzrhw, tex, OK_SETUP, ""), "DIR/scene.toml:5:1", message);
+        refused(
+            load("[4, 4]", xyzrhw, tex, OK_SETUP, ""),
+            "DIR/scene.toml:5:1",
+            message,
+        );
     }
 }
 
 #[test]
 fn absurd_sizes_are_refused_at_the_size() {
     for size in ["[0, 4]", "[100000, 4]", "[4, 8193]"] {
-        refused(load(size, V, T, OK_SETUP, ""), "DIR/scene.toml:2:8", "out of range");
+        refused(
+            load(size, V, T, OK_SETUP, ""),
+            "DIR/scene.toml:2:8",
+            "out of range",
+        );
     }
 }
 
@@ -74,7 +85,13 @@ fn non_finite_and_denormal_lights_are_refused_at_the_light() {
         "non-finite value (inf)",
     );
     refused(
-        load("[4, 4]", V, T, OK_SETUP, "[light]\ndirection = [1e-40, 0.0, 1.0]\n"),
+        load(
+            "[4, 4]",
+            V,
+            T,
+            OK_SETUP,
+            "[light]\ndirection = [1e-40, 0.0, 1.0]\n",
+        ),
         "DIR/scene.toml:15:13",
         "denormal value",
     );
@@ -84,11 +101,31 @@ fn non_finite_and_denormal_lights_are_refused_at_the_light() {
 fn non_finite_and_denormal_setup_floats_are_refused_where_written() {
     let native = |line: &str| format!("stage 0 {{\n    color = selectarg1(diffuse)\n    {line}\n}}\n");
     let cases = [
-        (native("bumpenvmat00 = 1e39"), "DIR/s.tss:3:20", "BUMPENVMAT00 must be finite, found inf"),
-        (native("bumpenvmat00 = 1e-40"), "DIR/s.tss:3:20", "BUMPENVMAT00 is a denormal float"),
-        (native("lscale = nan"), "DIR/s.tss:3:14", "BUMPENVLSCALE must be finite, found NaN"),
-        (native("loffset = 1e-39"), "DIR/s.tss:3:15", "BUMPENVLOFFSET is a denormal float"),
-        (native("lodbias = 1e-40"), "DIR/s.tss:3:15", "MIPMAPLODBIAS is a denormal float"),
+        (
+            native("bumpenvmat00 = 1e39"),
+            "DIR/s.tss:3:20",
+            "BUMPENVMAT00 must be finite, found inf",
+        ),
+        (
+            native("bumpenvmat00 = 1e-40"),
+            "DIR/s.tss:3:20",
+            "BUMPENVMAT00 is a denormal float",
+        ),
+        (
+            native("lscale = nan"),
+            "DIR/s.tss:3:14",
+            "BUMPENVLSCALE must be finite, found NaN",
+        ),
+        (
+            native("loffset = 1e-39"),
+            "DIR/s.tss:3:15",
+            "BUMPENVLOFFSET is a denormal float",
+        ),
+        (
+            native("lodbias = 1e-40"),
+            "DIR/s.tss:3:15",
+            "MIPMAPLODBIAS is a denormal float",
+        ),
         (
             native("texmatrix = [1e-40,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]"),
             "DIR/s.tss:3:18",

@@ -22,8 +22,8 @@ mod states;
 mod values;
 
 pub use build::MAX_WARNINGS_PER_FILE;
-pub use values::is_denormal;
 pub use d3d::{MAX_EXPANDED_TOKENS, MAX_MACRO_DEPTH};
+pub use values::is_denormal;
 
 #[cfg(test)]
 mod tests_d3d;

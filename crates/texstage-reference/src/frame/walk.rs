@@ -279,6 +279,35 @@ impl<'a> Frame<'a> {
     }
 }
 
+/// A float-tier pass's colour as a target of `format` stores it for the
+/// next pass (docs/extremes.md, "16-bit framebuffers over several
+/// passes"): each channel is rounded to 8 bits, and a channel of b < 8
+/// bits keeps the high b of them, `byte >> (8 − b)`, read back as that
+/// level over 2^b − 1. Vulkan's conversion to a normalized fixed-point
+/// format lets an implementation return either of the two nearest levels
+/// (Vulkan specification, "Conversion from Floating-Point to Normalized
+/// Fixed-Point": "should round to nearest"); this is the truncating
+/// choice, the one Mesa's lavapipe makes (measured: 7/255 stores as red
+/// level 0, 8/255 as 1) and the one a period card made without dither:
+/// MAME's Voodoo renderer writes the 8-bit colour's high bits when
+/// dithering is off (its `APPLY_DITHER` macro: `r >>= 3; g >>= 2;
+/// b >>= 3`, kept in 86Box's vid_voodoo_render.h). A channel the format lacks reads 1.
+pub fn stored(format: TargetFormat, c: [f32; 4]) -> [f32; 4] {
+    let bits = format.bits();
+    std::array::from_fn(|i| {
+        let b = bits[i];
+        if b == 0 {
+            return 1.0;
+        }
+        let byte = (c[i].clamp(0.0, 1.0) * 255.0).round() as u32;
+        if b >= 8 {
+            return byte as f32 / 255.0;
+        }
+        let level = byte >> (8 - b);
+        level as f32 / ((1u32 << b) - 1) as f32
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -439,33 +468,4 @@ mod tests {
             assert!((v - level).abs() < 1e-4, "pixel {i}: {v}");
         }
     }
-}
-
-/// A float-tier pass's colour as a target of `format` stores it for the
-/// next pass (docs/extremes.md, "16-bit framebuffers over several
-/// passes"): each channel is rounded to 8 bits, and a channel of b < 8
-/// bits keeps the high b of them, `byte >> (8 − b)`, read back as that
-/// level over 2^b − 1. Vulkan's conversion to a normalized fixed-point
-/// format lets an implementation return either of the two nearest levels
-/// (Vulkan specification, "Conversion from Floating-Point to Normalized
-/// Fixed-Point": "should round to nearest"); this is the truncating
-/// choice, the one Mesa's lavapipe makes (measured: 7/255 stores as red
-/// level 0, 8/255 as 1) and the one a period card made without dither:
-/// MAME's Voodoo renderer writes the 8-bit colour's high bits when
-/// dithering is off (its `APPLY_DITHER` macro: `r >>= 3; g >>= 2;
-/// b >>= 3`, kept in 86Box's vid_voodoo_render.h). A channel the format lacks reads 1.
-pub fn stored(format: TargetFormat, c: [f32; 4]) -> [f32; 4] {
-    let bits = format.bits();
-    std::array::from_fn(|i| {
-        let b = bits[i];
-        if b == 0 {
-            return 1.0;
-        }
-        let byte = (c[i].clamp(0.0, 1.0) * 255.0).round() as u32;
-        if b >= 8 {
-            return byte as f32 / 255.0;
-        }
-        let level = byte >> (8 - b);
-        level as f32 / ((1u32 << b) - 1) as f32
-    })
 }

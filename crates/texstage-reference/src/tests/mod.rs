@@ -13,6 +13,7 @@ mod exact_frame;
 mod exact_ops;
 mod exact_props;
 mod exact_sample;
+mod extremes;
 mod legacy;
 mod ops;
 mod props;

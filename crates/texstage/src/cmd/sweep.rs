@@ -13,6 +13,11 @@ pub(crate) fn sweep(output: &Path, device: &DeviceArgs) -> Result<()> {
     let cases = extremes::cases::all();
     let rows = extremes::run(&mut renderer, &cases)?;
     report::write(output, &cases, &rows)?;
-    say!("{}: {} cases, {} draws", output.display(), cases.len(), rows.len());
+    say!(
+        "{}: {} cases, {} draws",
+        output.display(),
+        cases.len(),
+        rows.len()
+    );
     Ok(())
 }

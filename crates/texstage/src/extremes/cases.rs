@@ -87,7 +87,12 @@ const SELECT_TEXTURE: &str = "stage 0 {\n    color = selectarg1(texture)\n    al
 
 fn large_coords(offset: f64) -> Vec<(&'static str, String)> {
     let setup = format!("{SELECT_TEXTURE}    filter = linear\n    address = wrap\n}}\n");
-    let scene = quad_scene("A8R8G8B8", unit_uv([offset, offset], 1), "0xffffffff", &pattern(0));
+    let scene = quad_scene(
+        "A8R8G8B8",
+        unit_uv([offset, offset], 1),
+        "0xffffffff",
+        &pattern(0),
+    );
     vec![("scene.toml", scene), ("setup.tss", setup)]
 }
 
@@ -123,7 +128,12 @@ fn projected_w(w: f64) -> Vec<(&'static str, String)> {
 fn projected_w_crossing(w: f64) -> Vec<(&'static str, String)> {
     let (a, b) = sqrt_split(w);
     let at = |u: f64, v: f64, w: f64| vec![vec![u, v, w]];
-    let tex = [at(0.0, 0.0, -a), at(1.0, 0.0, a), at(0.0, 1.0, -a), at(1.0, 1.0, a)];
+    let tex = [
+        at(0.0, 0.0, -a),
+        at(1.0, 0.0, a),
+        at(0.0, 1.0, -a),
+        at(1.0, 1.0, a),
+    ];
     let scene = quad_scene("A8R8G8B8", tex, "0xffffffff", &pattern(0));
     vec![("scene.toml", scene), ("setup.tss", projected_setup(b))]
 }
@@ -196,7 +206,8 @@ fn cube_seam_ideal(which: f64) -> [f64; 4] {
 
 /// The pattern over `span` repeats across the 16-pixel quad, mipmapped.
 fn minification(span: f64) -> Vec<(&'static str, String)> {
-    let setup = format!("{SELECT_TEXTURE}    filter = linear\n    mipfilter = linear\n    address = wrap\n}}\n");
+    let setup =
+        format!("{SELECT_TEXTURE}    filter = linear\n    mipfilter = linear\n    address = wrap\n}}\n");
     let at = |du: f64, dv: f64| vec![vec![du * span, dv * span]];
     let tex = [at(0.0, 0.0), at(1.0, 0.0), at(0.0, 1.0), at(1.0, 1.0)];
     let scene = quad_scene("A8R8G8B8", tex, "0xffffffff", &pattern(0));
@@ -294,14 +305,21 @@ fn light_ideal(h: f64, x: f64, y: f64) -> [f64; 4] {
 
 /// `n` passes of `pass.tss` after the scene's own `setup.tss`.
 fn passes(n: usize, setup: &str) -> String {
-    (0..n).map(|_| format!("[[passes]]\nsetup = \"{setup}\"\n")).collect()
+    (0..n)
+        .map(|_| format!("[[passes]]\nsetup = \"{setup}\"\n"))
+        .collect()
 }
 
 fn additive_r5g6b5(n: f64) -> Vec<(&'static str, String)> {
     let setup = "tfactor = 0xff050505\nblend = add(one, one)\ndither = on\n\
         stage 0 {\n    color = selectarg1(tfactor)\n    alpha = selectarg1(tfactor)\n}\n"
         .to_string();
-    let scene = quad_scene("R5G6B5", unit_uv([0.0, 0.0], 0), "0xffffffff", &passes(n as usize - 1, "setup.tss"));
+    let scene = quad_scene(
+        "R5G6B5",
+        unit_uv([0.0, 0.0], 0),
+        "0xffffffff",
+        &passes(n as usize - 1, "setup.tss"),
+    );
     vec![("scene.toml", scene), ("setup.tss", setup)]
 }
 
@@ -318,8 +336,17 @@ fn destcolor_r5g6b5(n: f64) -> Vec<(&'static str, String)> {
     let modulate = "tfactor = 0xffc0c0c0\nblend = add(destcolor, zero)\ndither = on\n\
         stage 0 {\n    color = selectarg1(tfactor)\n    alpha = selectarg1(tfactor)\n}\n"
         .to_string();
-    let scene = quad_scene("R5G6B5", unit_uv([0.0, 0.0], 0), "0xffc8a0f0", &passes(n as usize, "modulate.tss"));
-    vec![("scene.toml", scene), ("setup.tss", base), ("modulate.tss", modulate)]
+    let scene = quad_scene(
+        "R5G6B5",
+        unit_uv([0.0, 0.0], 0),
+        "0xffc8a0f0",
+        &passes(n as usize, "modulate.tss"),
+    );
+    vec![
+        ("scene.toml", scene),
+        ("setup.tss", base),
+        ("modulate.tss", modulate),
+    ]
 }
 
 fn destcolor_ideal(n: f64) -> [f64; 4] {
@@ -332,8 +359,15 @@ fn chain(op: &str, n: usize, diffuse: &str, tfactor: &str) -> Vec<(&'static str,
     let mut setup = format!("tfactor = {tfactor}\n");
     for s in 0..n {
         let first = if s == 0 { "diffuse" } else { "current" };
-        let alpha = if s == 0 { "selectarg1(diffuse)" } else { "selectarg1(current)" };
-        let _ = write!(setup, "stage {s} {{\n    color = {op}({first}, tfactor)\n    alpha = {alpha}\n}}\n");
+        let alpha = if s == 0 {
+            "selectarg1(diffuse)"
+        } else {
+            "selectarg1(current)"
+        };
+        let _ = write!(
+            setup,
+            "stage {s} {{\n    color = {op}({first}, tfactor)\n    alpha = {alpha}\n}}\n"
+        );
     }
     let scene = quad_scene("A8R8G8B8", unit_uv([0.0, 0.0], 0), diffuse, "");
     vec![("scene.toml", scene), ("setup.tss", setup)]
@@ -364,10 +398,16 @@ fn subtract_then_add(n: f64) -> Vec<(&'static str, String)> {
     let mut setup = "tfactor = 0xff404040\n".to_string();
     for s in 0..n {
         let first = if s == 0 { "diffuse" } else { "current" };
-        let _ = write!(setup, "stage {s} {{\n    color = subtract({first}, tfactor)\n    alpha = selectarg1(diffuse)\n}}\n");
+        let _ = write!(
+            setup,
+            "stage {s} {{\n    color = subtract({first}, tfactor)\n    alpha = selectarg1(diffuse)\n}}\n"
+        );
     }
     for s in n..2 * n {
-        let _ = write!(setup, "stage {s} {{\n    color = add(current, tfactor)\n    alpha = selectarg1(diffuse)\n}}\n");
+        let _ = write!(
+            setup,
+            "stage {s} {{\n    color = add(current, tfactor)\n    alpha = selectarg1(diffuse)\n}}\n"
+        );
     }
     let scene = quad_scene("A8R8G8B8", unit_uv([0.0, 0.0], 0), "0xff808080", "");
     vec![("scene.toml", scene), ("setup.tss", setup)]
@@ -449,7 +489,8 @@ pub fn all() -> Vec<Case> {
         Case {
             name: "cube_seam",
             title: "Cube lookups on an edge and a corner",
-            parameter: "direction: 0 (1, 1−2⁻¹⁰, 0), 1 (1, 1, 0), 2 (1, 1+2⁻¹⁰, 0), 3 (1, 1, 1), 4 (−1, 1, −1)",
+            parameter:
+                "direction: 0 (1, 1−2⁻¹⁰, 0), 1 (1, 1, 0), 2 (1, 1+2⁻¹⁰, 0), 3 (1, 1, 1), 4 (−1, 1, −1)",
             values: vec![0.0, 1.0, 2.0, 3.0, 4.0],
             log_x: false,
             profiles: &["reference"],
@@ -578,4 +619,3 @@ pub fn all() -> Vec<Case> {
         },
     ]
 }
-

@@ -182,7 +182,10 @@ pub fn run(renderer: &mut Renderer, cases: &[Case]) -> Result<Vec<Row>, SweepErr
 /// A case's scene at `value`, loaded from its files in a fresh directory
 /// (kept alive by the returned guard).
 fn load(case: &Case, value: f64) -> Result<(tempfile::TempDir, Scene), SweepError> {
-    let io = |source| SweepError::Io { case: case.name, source };
+    let io = |source| SweepError::Io {
+        case: case.name,
+        source,
+    };
     let dir = tempfile::tempdir().map_err(io)?;
     for (name, text) in (case.files)(value) {
         std::fs::write(dir.path().join(name), text).map_err(io)?;
@@ -307,16 +310,16 @@ fn measure(
             m.differing_bytes += usize::from(d > 0);
         }
         if let Some(ideal) = ideal_at(i) {
-            let worst = |v: [u8; 4]| (0..4).map(|c| (f64::from(v[c]) - ideal[c]).abs()).fold(0.0, f64::max);
+            let worst = |v: [u8; 4]| {
+                (0..4)
+                    .map(|c| (f64::from(v[c]) - ideal[c]).abs())
+                    .fold(0.0, f64::max)
+            };
             m.reference_vs_ideal = Some(m.reference_vs_ideal.unwrap_or(0.0).max(worst(*r)));
             m.gpu_vs_ideal = Some(m.gpu_vs_ideal.unwrap_or(0.0).max(worst(g)));
         }
     }
-    m.centre = reference
-        .get(centre)
-        .copied()
-        .flatten()
-        .unwrap_or([0; 4]);
+    m.centre = reference.get(centre).copied().flatten().unwrap_or([0; 4]);
     Ok(Outcome::Measured(m))
 }
 

@@ -99,11 +99,23 @@ fn gpu_every_extreme_is_within_its_tiers_bound_of_the_reference() {
             _ => 1,
         };
         if u32::from(m.gpu_vs_reference) > bound {
-            off.push(format!("{} {} {} {}: {} > {bound}", r.case, r.value, r.tier.name(), r.profile, m.gpu_vs_reference));
+            off.push(format!(
+                "{} {} {} {}: {} > {bound}",
+                r.case,
+                r.value,
+                r.tier.name(),
+                r.profile,
+                m.gpu_vs_reference
+            ));
         }
     }
     assert!(drawn > 300, "drawn {drawn}");
-    assert!(off.is_empty(), "{} draws off the reference:\n{}", off.len(), off.join("\n"));
+    assert!(
+        off.is_empty(),
+        "{} draws off the reference:\n{}",
+        off.len(),
+        off.join("\n")
+    );
 }
 
 #[test]
@@ -115,7 +127,10 @@ fn gpu_the_extremes_give_their_defined_values() {
     // the four corner texels under WRAP).
     for tier in [TierKind::Fast, TierKind::Quantized] {
         let zero = measured(rows, "projected_w", 0.0, tier, "reference").centre;
-        assert_eq!(zero, measured(rows, "projected_w", 1e-38, tier, "reference").centre);
+        assert_eq!(
+            zero,
+            measured(rows, "projected_w", 1e-38, tier, "reference").centre
+        );
         assert_eq!(zero, [0x82, 0x82, 0x8c, 0xff]);
     }
     // A zero or denormal cube direction reads the +X face's centre texel
@@ -127,7 +142,11 @@ fn gpu_the_extremes_give_their_defined_values() {
         }
         // A huge direction reads what its unit direction reads.
         let unit = measured(rows, "cube_direction", 1.0, tier, "reference").centre;
-        assert_eq!(measured(rows, "cube_direction", 3e38, tier, "reference").centre, unit, "{tier:?}");
+        assert_eq!(
+            measured(rows, "cube_direction", 3e38, tier, "reference").centre,
+            unit,
+            "{tier:?}"
+        );
     }
     // An integer offset of 10⁵ under WRAP reads the texels of offset 0
     // within the LINEAR weights' f32 step (the interpolant's own).
@@ -150,7 +169,14 @@ fn gpu_the_extremes_give_their_defined_values() {
     // Eight MODULATE4X(·, 0x40) stages from 0x80: float 132 (the ideal
     // 132.07), quantized 136 (each stage rounds up), exact 128 (held).
     let chain = |tier| measured(rows, "modulate4x_chain", 8.0, tier, "geforce256").centre[0];
-    assert_eq!((chain(TierKind::Fast), chain(TierKind::Quantized), chain(TierKind::Exact)), (132, 136, 128));
+    assert_eq!(
+        (
+            chain(TierKind::Fast),
+            chain(TierKind::Quantized),
+            chain(TierKind::Exact)
+        ),
+        (132, 136, 128)
+    );
     // SUBTRACT below 0 survives on the GeForce 256's signed combiner at
     // the quantized and exact tiers, is clamped on the TNT2.
     let sub = |tier, p| measured(rows, "subtract_chain", 3.0, tier, p).centre[0];
@@ -159,7 +185,27 @@ fn gpu_the_extremes_give_their_defined_values() {
     assert_eq!(sub(TierKind::Exact, "riva_tnt2"), 192);
     // The 1² normalisation cube: the exact tier clamps inside the face and
     // returns the +Z axis vector at the centre; the float tiers blend.
-    assert_eq!(measured(rows, "norm_cube", 1.0, TierKind::Exact, "reference").centre, [0x80, 0x80, 0xff, 0xff]);
+    assert_eq!(
+        measured(rows, "norm_cube", 1.0, TierKind::Exact, "reference").centre,
+        [0x80, 0x80, 0xff, 0xff]
+    );
+    // A light 1 above the quad's centre: the interpolated vertex vectors
+    // shorten (measured 107 steps off N·L̂), the normalisation cube reads
+    // unit vectors again (measured 1.04; 2 of margin for its 32² faces).
+    let light = |case| {
+        measured(rows, case, 1.0, fast, "reference")
+            .reference_vs_ideal
+            .unwrap()
+    };
+    assert!(
+        light("light_interpolated") > 100.0,
+        "{}",
+        light("light_interpolated")
+    );
+    assert!(light("light_normcube") < 3.0, "{}", light("light_normcube"));
     // Extreme minification reads the 1×1 level: the pattern's mean.
-    assert_eq!(measured(rows, "minification", 65536.0, fast, "reference").gpu_vs_ideal, Some(0.0));
+    assert_eq!(
+        measured(rows, "minification", 65536.0, fast, "reference").gpu_vs_ideal,
+        Some(0.0)
+    );
 }

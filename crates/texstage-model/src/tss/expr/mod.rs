@@ -294,7 +294,10 @@ fn ident(c: &mut Cursor<'_>, env: &Env<'_>, want: Want, name: &str, pos: Pos, de
             if crate::tss::is_denormal(f) {
                 return Err(Note::new(
                     pos,
-                    format!("`{}` of {f:e}: a denormal float, which cards and Vulkan drivers flush to 0", clip(name)),
+                    format!(
+                        "`{}` of {f:e}: a denormal float, which cards and Vulkan drivers flush to 0",
+                        clip(name)
+                    ),
                 )
                 .help("write 0, or a number of magnitude at least 1.2e-38 (f32's smallest normal)"));
             }
