@@ -51,38 +51,31 @@ vec2 ts_project(vec2 c, float w) {
 }
 
 // A 2D coordinate after the divide and the bump offset: NaN, +-Inf and
-// denormals read 0; a component with |c| >= 2048 is moved by a whole
-// multiple of 1024 into [1024, 2048) (or its negative), exactly (every
-// step scales by a power of two or drops a fraction): WRAP (period 1) and
-// MIRROR (period 2) read the same texel, CLAMP, BORDER and MIRRORONCE stay
-// beyond the edge, and the driver's sampler never scales a coordinate its
-// fixed-point texel position cannot hold (lavapipe diverged at 1e7).
-// The generator samples with textureGrad and the derivatives of the
-// coordinate before this move, so the level of detail does not see it.
+// denormals read 0, and each component is clamped to [-2048, 2048], the
+// repeat range texstage defines (a card's D3DCAPS9.MaxTextureRepeat: past
+// it a card's result was undefined), so the driver's sampler never scales
+// a coordinate its fixed-point texel position cannot hold (lavapipe's
+// left the reference at 1e7). The generator samples with textureGrad and
+// the derivatives of the unclamped coordinate, so the level of detail
+// does not see the clamp.
 vec2 ts_coord(vec2 c) {
     bvec2 zero = bvec2(isnan(c.x) || isinf(c.x) || abs(c.x) < TS_FLT_MIN,
                        isnan(c.y) || isinf(c.y) || abs(c.y) < TS_FLT_MIN);
-    c = mix(c, vec2(0.0), zero);
-    vec2 a = abs(c);
-    precise vec2 r = sign(c) * (1024.0 * (1.0 + fract(a * (1.0 / 1024.0))));
-    return mix(c, r, greaterThanEqual(a, vec2(2048.0)));
+    return clamp(mix(c, vec2(0.0), zero), vec2(-2048.0), vec2(2048.0));
 }
 
 // A cube direction: a NaN or infinite component, or a major axis that is
 // zero or not a normal float, reads as +X (the face's centre); denormal
 // components read 0; a major axis beyond 2^64 or below 2^-64 is scaled by
-// a power of two (exact: the direction, its face and (s, t) unchanged) so
+// 2^-64 or 2^64 (exact: the direction, its face and (s, t) unchanged) so
 // the driver's face arithmetic neither overflows nor flushes.
 vec3 ts_cube_dir(vec3 d) {
     if (any(isnan(d)) || any(isinf(d))) return vec3(1.0, 0.0, 0.0);
     d = mix(d, vec3(0.0), lessThan(abs(d), vec3(TS_FLT_MIN)));
     float ma = max(max(abs(d.x), abs(d.y)), abs(d.z));
     if (ma < TS_FLT_MIN) return vec3(1.0, 0.0, 0.0);
-    if (ma > 1.8446744e19 || ma < 5.421011e-20) {
-        int e;
-        frexp(ma, e);
-        d = ldexp(d, ivec3(-e));
-    }
+    if (ma > 1.8446744e19) d *= 5.421011e-20;
+    if (ma < 5.421011e-20) d *= 1.8446744e19;
     return d;
 }
 

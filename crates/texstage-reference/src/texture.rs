@@ -240,24 +240,20 @@ pub(crate) fn filtered(
     out.map(|c| c as f32)
 }
 
-/// A coordinate as every tier samples it (docs/extremes.md, "Large
+/// A coordinate as the float tiers sample it (docs/extremes.md, "Large
 /// texture coordinates"; the GPU's `ts_coord` in shaders/texstage_fast.glsl
 /// states the same rule): NaN, ±Inf and denormals read 0 (Vulkan lets a
-/// driver flush denormals); a value with |c| ≥ 2048 is moved by a whole
-/// multiple of 1024 into [1024, 2048) (or its negative). The move is exact
-/// and changes no texel WRAP (period 1) or MIRROR (period 2) reads, and
-/// keeps CLAMP, BORDER and MIRRORONCE beyond the same edge.
+/// driver flush denormals), and the value is clamped to [−2048, 2048], the
+/// repeat range texstage defines (a card's `D3DCAPS9.MaxTextureRepeat`).
 fn finite_or_zero(c: f32) -> f64 {
     if !c.is_finite() || c.abs() < f32::MIN_POSITIVE {
         return 0.0;
     }
-    let c = f64::from(c);
-    let a = c.abs();
-    if a < 2048.0 {
-        return c;
-    }
-    c.signum() * 1024.0 * (1.0 + (a / 1024.0).fract())
+    f64::from(c.clamp(-MAX_REPEAT, MAX_REPEAT))
 }
+
+/// The coordinate range the float tiers sample within (docs/extremes.md).
+pub const MAX_REPEAT: f32 = 2048.0;
 
 /// Far beyond any meaningful coordinate, small enough that `i + 1` and
 /// `2n` periods never overflow.

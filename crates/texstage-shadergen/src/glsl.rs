@@ -181,9 +181,9 @@ impl<'k> Writer<'k> {
                     _ => uv,
                 };
                 // The extremes' guards (docs/extremes.md): degenerate cube
-                // directions; NaN, Inf and huge 2D coordinates, moved by
-                // whole periods, so the level of detail reads the
-                // derivatives of the coordinate before the move.
+                // directions; NaN, Inf and huge 2D coordinates, clamped to
+                // the repeat range, so the level of detail reads the
+                // derivatives of the coordinate before the clamp.
                 if st.cube {
                     let _ = writeln!(
                         self.body,

@@ -1,6 +1,6 @@
 //! The reference's side of the extremes' rules (docs/extremes.md): huge
-//! coordinates moved by whole periods, NaN/Inf/denormal coordinates read
-//! 0, degenerate cube directions read +X, and sub-8-bit stores keep the
+//! coordinates clamped to the repeat range, NaN/Inf/denormal coordinates
+//! read 0, degenerate cube directions read +X, and sub-8-bit stores keep the
 //! 8-bit value's high bits.
 
 use texstage_model::scene::TargetFormat;
@@ -32,30 +32,17 @@ fn sampler(address: Address, filter: Filter) -> SamplerState {
 }
 
 #[test]
-fn a_huge_coordinate_reads_what_exact_arithmetic_reads() {
+fn a_huge_coordinate_is_clamped_to_the_repeat_range() {
     let image = row();
     for filter in [Filter::Point, Filter::Linear] {
-        let s = sampler(Address::Wrap, filter);
-        // 1e7 + 0.375 is not an f32: the f32 is 1e7 exactly (its step is 1),
-        // which reads as 0 under WRAP.
-        for (huge, small) in [
-            (1.0e7f32 + 0.375, 0.0f32),
-            (4096.375, 0.375),
-            (-3000.25, 0.75),
-            (3.0e38, 0.0),
-        ] {
-            assert_eq!(
-                sample(&image, &s, huge, 0.5),
-                sample(&image, &s, small, 0.5),
-                "{huge} {filter:?}"
-            );
+        for address in [Address::Wrap, Address::Mirror, Address::Clamp] {
+            let s = sampler(address, filter);
+            for (huge, edge) in [(1.0e7f32 + 0.375, 2048.0f32), (4096.375, 2048.0), (-3000.25, -2048.0), (3.0e38, 2048.0)] {
+                assert_eq!(sample(&image, &s, huge, 0.5), sample(&image, &s, edge, 0.5), "{huge} {filter:?}");
+            }
+            // Inside the range nothing changes.
+            assert_ne!(sample(&image, &s, 2047.375, 0.5), sample(&image, &s, 2048.0, 0.5), "{address:?} {filter:?}");
         }
-        let m = sampler(Address::Mirror, filter);
-        // MIRROR's period is 2: 2049.375 reads as 1.375, mirrored.
-        assert_eq!(sample(&image, &m, 2049.375, 0.5), sample(&image, &m, 1.375, 0.5));
-        let c = sampler(Address::Clamp, filter);
-        assert_eq!(sample(&image, &c, 5000.5, 0.5), sample(&image, &c, 1.5, 0.5));
-        assert_eq!(sample(&image, &c, -5000.5, 0.5), sample(&image, &c, -1.5, 0.5));
     }
 }
 

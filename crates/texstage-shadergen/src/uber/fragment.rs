@@ -164,8 +164,8 @@ void tsu_sample(int k, sampler2D tex2d, samplerCube texcube, vec4 stc) {{
             vec2 uv = tsu_uv(stc, tex.z);
             // The offset is added after the projective divide (docs/sources.md b.8).
             if (tex.w != 0) uv = uv + ts_bump_offset(ts_prev_t, u.bumpenvmat[k]);
-            // Moved by whole periods at the extremes; the level of detail
-            // reads the derivatives before the move (docs/extremes.md).
+            // Clamped to the repeat range at the extremes; the level of
+            // detail reads the derivatives before the clamp (docs/extremes.md).
             ts_t = textureGrad(tex2d, ts_coord(uv), dFdx(uv), dFdy(uv));
         }}
 "#,

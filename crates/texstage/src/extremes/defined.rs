@@ -18,20 +18,20 @@ some texel, which texel is not published. Vulkan lets a driver flush denormals (
 unspecified, so both sides test the divisor before dividing (`ts_project`, the reference's \
 `transformed`)";
 
-pub(super) const BEHAVIOUR_COORDS: &str = "NaN, ±Inf and denormal coordinates read 0. A \
-coordinate component with |c| ≥ 2048 is moved by a whole multiple of 1024 into [1024, 2048) \
-(or its negative) before the sampler scales it: exactly (a power-of-two scale, a `fract`, \
-nothing rounded), so WRAP (period 1) and MIRROR (period 2) read the texel exact arithmetic on \
-the f32 coordinate gives, and CLAMP, BORDER and MIRRORONCE stay beyond the same edge. What \
-remains is the f32 interpolant itself: at 10⁶ its step is 1/16 of the texture, at 10⁷ a \
-whole repeat, the *ref − ideal* column; the GPU and the reference read the same texels from \
-it. A quad straddling a multiple of 1024 beyond 2048 sees a jump in its derivatives (a \
-mipmapped texture picks a smaller level there).";
+pub(super) const BEHAVIOUR_COORDS: &str = "NaN, ±Inf and denormal coordinates read 0. Each \
+component is clamped to [−2048, 2048], the repeat range, before the sampler scales it, so the \
+fast and quantized tiers read the texel at ±2048 beyond it on the GPU and the reference alike \
+(the *ref − ideal* column grows from 10⁴ on: the clamp, not an error of either side); the level \
+of detail reads the unclamped coordinate's derivatives (`textureGrad`). Within the range, what \
+remains is the f32 interpolant itself. The exact tier keeps its own fixed-point rule \
+(docs/tiers.md, \"Coordinates\": clamped to ±2³⁰ of 1/256 texel) and reads the wrapped texel \
+of the f32 coordinate: its step is 1/16 of the texture at 10⁶, a whole repeat at 10⁷.";
 pub(super) const SOURCE_COORDS: &str = "texstage's choice, in place of the cards' \
 `D3DCAPS9.MaxTextureRepeat` (MSDN D3DCAPS9: the range of the integer bits of post-normalised \
 coordinates; beyond it a card's result is undefined) and fixed-point coordinates, whose \
-widths the profiles do not hold. Before it lavapipe's sampler left the reference at 10⁷ (90 \
-steps: its fixed-point texel position overflows)";
+widths the profiles do not hold; 2048 keeps a 2048-texel texture's position in 1/256 texel \
+within 2³⁰. Before it lavapipe's sampler left the reference at 10⁷ (90 steps: its fixed-point \
+texel position overflows)";
 
 pub(super) const BEHAVIOUR_BUMP: &str = "The perturbed coordinate is guarded as *Large texture \
 coordinates* (an infinite or NaN offset reads 0). The offset's error grows with \
@@ -44,8 +44,8 @@ offset\"); the float tiers' guard is texstage's choice";
 
 pub(super) const BEHAVIOUR_CUBE: &str = "A direction with a NaN or infinite component, or whose \
 major axis is zero or not a normal float, reads +X at the face's centre; denormal components \
-read 0; a major axis beyond 2⁶⁴ or below 2⁻⁶⁴ is scaled by a power of two on the GPU \
-(`frexp`/`ldexp`: the face and (s, t) unchanged), which the reference's f32 ratios need \
+read 0; a major axis beyond 2⁶⁴ or below 2⁻⁶⁴ is scaled by 2∓⁶⁴ on the GPU (exact: the \
+face and (s, t) unchanged), which the reference's f32 ratios need \
 not do. The exact tier's fixed-point face position holds the exponent to [−112, 127] (was \
 [−100, 100], where the GPU and the reference parted above 2¹⁰⁰).";
 pub(super) const SOURCE_CUBE: &str = "texstage's choice for the degenerate direction (Vulkan \

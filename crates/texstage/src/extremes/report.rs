@@ -81,8 +81,8 @@ pub fn markdown(cases: &[Case], rows: &[Row], command: &str) -> String {
             "| [{}](#{}) | {} | {} |",
             c.title,
             c.name.replace('_', "-"),
-            first_sentence(c.behaviour),
-            if c.choice { "yes" } else { "no: the card's" }
+            cell(first_sentence(c.behaviour)),
+            if c.choice { "yes" } else { "no" }
         );
     }
     for c in cases {
@@ -115,7 +115,7 @@ pub fn markdown(cases: &[Case], rows: &[Row], command: &str) -> String {
         );
         for r in rows.iter().filter(|r| r.case == c.name) {
             let cells = match &r.outcome {
-                Outcome::Refused(why) => format!("refused: {} | | | ", why.replace('|', "/")),
+                Outcome::Refused(why) => format!("refused: {} | | | ", cell(why)),
                 Outcome::Measured(m) => format!(
                     "{} ({}) | {} | {} | #{}",
                     m.gpu_vs_reference,
@@ -137,8 +137,15 @@ pub fn markdown(cases: &[Case], rows: &[Row], command: &str) -> String {
     out
 }
 
+/// The behaviour's first clause: up to its first full stop or semicolon.
 fn first_sentence(s: &str) -> &str {
-    s.split(". ").next().unwrap_or(s).trim_end_matches('.')
+    let s = s.split(". ").next().unwrap_or(s);
+    s.split("; ").next().unwrap_or(s).trim_end_matches('.')
+}
+
+/// Text for a table cell: a `|` would end the cell.
+fn cell(s: &str) -> String {
+    s.replace('|', "\\|")
 }
 
 const HEADER: &str = "# Numerical extremes\n\n\

@@ -148,10 +148,19 @@ fn gpu_the_extremes_give_their_defined_values() {
             "{tier:?}"
         );
     }
-    // An integer offset of 10⁵ under WRAP reads the texels of offset 0
-    // within the LINEAR weights' f32 step (the interpolant's own).
-    let m = measured(rows, "large_coords", 1e5, fast, "reference");
-    assert!(m.gpu_vs_ideal.unwrap() <= 1.0, "{m:?}");
+    // Up to 10³ an integer offset under WRAP reads the texels of offset 0
+    // (within one LINEAR rounding step); from 10⁴ on every coordinate is
+    // clamped to 2048, one colour over the quad, the same from 10⁴ to 10⁷,
+    // and the GPU reads it as the reference does.
+    for tier in [TierKind::Fast, TierKind::Quantized] {
+        let m = measured(rows, "large_coords", 1e3, tier, "reference");
+        assert!(m.gpu_vs_ideal.unwrap() <= 1.0, "{m:?}");
+        let clamped = measured(rows, "large_coords", 1e4, tier, "reference").centre;
+        for offset in [1e5, 1e6, 1e7] {
+            let m = measured(rows, "large_coords", offset, tier, "reference");
+            assert_eq!((m.centre, m.gpu_vs_reference), (clamped, 0), "{offset} {tier:?}");
+        }
+    }
     // Eight additive 0x05 passes into R5G6B5 without dither: red and blue
     // keep level 0 (0x05 >> 3), green reaches level 8 (e(8) = 32), GPU and
     // reference alike.
