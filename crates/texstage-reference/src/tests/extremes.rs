@@ -37,11 +37,26 @@ fn a_huge_coordinate_is_clamped_to_the_repeat_range() {
     for filter in [Filter::Point, Filter::Linear] {
         for address in [Address::Wrap, Address::Mirror, Address::Clamp] {
             let s = sampler(address, filter);
-            for (huge, edge) in [(1.0e7f32 + 0.375, 2048.0f32), (4096.375, 2048.0), (-3000.25, -2048.0), (3.0e38, 2048.0)] {
-                assert_eq!(sample(&image, &s, huge, 0.5), sample(&image, &s, edge, 0.5), "{huge} {filter:?}");
+            for (huge, edge) in [
+                (1.0e7f32 + 0.375, 2048.0f32),
+                (4096.375, 2048.0),
+                (-3000.25, -2048.0),
+                (3.0e38, 2048.0),
+            ] {
+                assert_eq!(
+                    sample(&image, &s, huge, 0.5),
+                    sample(&image, &s, edge, 0.5),
+                    "{huge} {filter:?}"
+                );
             }
-            // Inside the range nothing changes.
-            assert_ne!(sample(&image, &s, 2047.375, 0.5), sample(&image, &s, 2048.0, 0.5), "{address:?} {filter:?}");
+            // Inside the range nothing changes (CLAMP reads the edge at both).
+            if address != Address::Clamp {
+                assert_ne!(
+                    sample(&image, &s, 2047.375, 0.5),
+                    sample(&image, &s, 2048.0, 0.5),
+                    "{address:?} {filter:?}"
+                );
+            }
         }
     }
 }
