@@ -69,6 +69,19 @@ vec2 ts_coord(vec2 c) {
 // components read 0; a major axis beyond 2^64 or below 2^-64 is scaled by
 // 2^-64 or 2^64 (exact: the direction, its face and (s, t) unchanged) so
 // the driver's face arithmetic neither overflows nor flushes.
+// Whether a cube direction samples as it is: finite, no denormal
+// component, its major axis within 2^-64..2^64 (ts_cube_dir leaves such a
+// d unchanged).
+bool ts_cube_ok(vec3 d) {
+    if (any(isnan(d)) || any(isinf(d))) return false;
+    vec3 a = abs(d);
+    for (int i = 0; i < 3; i++) {
+        if (a[i] < TS_FLT_MIN && a[i] != 0.0) return false;
+    }
+    float ma = max(max(a.x, a.y), a.z);
+    return ma >= 5.421011e-20 && ma <= 1.8446744e19;
+}
+
 vec3 ts_cube_dir(vec3 d) {
     if (any(isnan(d)) || any(isinf(d))) return vec3(1.0, 0.0, 0.0);
     d = mix(d, vec3(0.0), lessThan(abs(d), vec3(TS_FLT_MIN)));

@@ -185,10 +185,16 @@ impl<'k> Writer<'k> {
                 // the repeat range, so the level of detail reads the
                 // derivatives of the coordinate before the clamp.
                 if st.cube {
+                    // An ordinary direction samples as it is; a degenerate
+                    // one (ts_cube_ok false) reads the guarded direction.
+                    // Both lookups run, outside any branch, so each keeps
+                    // its implicit derivatives.
+                    let _ = writeln!(self.body, "    vec4 t{n} = texture(ts_tex{n}, {coord});");
                     let _ = writeln!(
                         self.body,
-                        "    vec4 t{n} = texture(ts_tex{n}, ts_cube_dir({coord}));"
+                        "    vec4 g{n} = texture(ts_tex{n}, ts_cube_dir({coord}));"
                     );
+                    let _ = writeln!(self.body, "    if (!ts_cube_ok({coord})) t{n} = g{n};");
                 } else {
                     let _ = writeln!(self.body, "    vec2 c{n} = {coord};");
                     let _ = writeln!(
@@ -253,9 +259,11 @@ impl<'k> Writer<'k> {
         match (t.projected, t.count) {
             (false, 1) => format!("vec2({c}.x, 0.0)"),
             (false, _) => format!("{c}.xy"),
-            (true, 2) => format!("ts_project(vec2({c}.x, 0.0), {c}.y)"),
-            (true, 3) => format!("ts_project({c}.xy, {c}.z)"),
-            (true, _) => format!("ts_project({c}.xy, {c}.w)"),
+            // A divisor that is 0 or not a normal float gives (0, 0)
+            // (docs/extremes.md; ts_project in the helper library).
+            (true, 2) => format!("(abs({c}.y) < TS_FLT_MIN ? vec2(0.0) : vec2({c}.x / {c}.y, 0.0))"),
+            (true, 3) => format!("(abs({c}.z) < TS_FLT_MIN ? vec2(0.0) : {c}.xy / {c}.z)"),
+            (true, _) => format!("(abs({c}.w) < TS_FLT_MIN ? vec2(0.0) : {c}.xy / {c}.w)"),
         }
     }
 
