@@ -7,8 +7,8 @@
 //! `cube.rs`, `frame/walk.rs`, `exact/`).
 
 pub(super) const BEHAVIOUR_W: &str = "A projective divisor that is zero or not a normal float \
-(|w| < 2⁻¹²⁶, NaN) gives the coordinate (0, 0); a finite quotient too large for the sampler \
-is reduced as under *Large texture coordinates*, and a NaN or infinite one reads 0. So w = 0, \
+(|w| < 2⁻¹²⁶, NaN) gives the coordinate (0, 0); a finite quotient beyond the repeat range \
+is clamped as under *Large texture coordinates*, and a NaN or infinite one reads 0. So w = 0, \
 a denormal w (flushed by lavapipe, kept by the CPU before this rule) and the column where w \
 crosses 0 sample the same texel on the GPU and the reference. The exact tier refuses \
 D3DTTFF_PROJECTED (a division is not integer arithmetic).";
