@@ -34,11 +34,12 @@ within 2³⁰. Before it lavapipe's sampler left the reference at 10⁷ (90 step
 texel position overflows)";
 
 pub(super) const BEHAVIOUR_BUMP: &str = "The perturbed coordinate is guarded as *Large texture \
-coordinates* (an infinite or NaN offset reads 0). The offset's error grows with \
-|BUMPENVMAT|: the fast and quantized tiers filter du, dv in float (lavapipe and the reference \
-agree to a few ulps), and the matrix multiplies that difference by up to 10⁶ (the row \
-1e6). The exact tier holds BUMPENVMAT to [−2, 2] and computes du, dv and the offset in \
-fixed point at the card's `bump_env_bits`: bit for bit.";
+coordinates*: an infinite or NaN offset reads 0, one beyond the repeat range the texel at \
+±2048. Inside the range the fast and quantized tiers filter du, dv in float (lavapipe and the \
+reference agree to a few ulps) and the matrix multiplies that difference: measured 0 differing \
+bytes up to 10³ here; before the clamp, 10⁶ magnified it to 6 steps on 86 bytes. The exact \
+tier holds BUMPENVMAT to [−2, 2] and computes du, dv and the offset in fixed point at the \
+card's `bump_env_bits`: bit for bit.";
 pub(super) const SOURCE_BUMP: &str = "the exact tier's rules (docs/tiers.md, \"Bump \
 offset\"); the float tiers' guard is texstage's choice";
 

@@ -90,10 +90,6 @@ fn gpu_every_extreme_is_within_its_tiers_bound_of_the_reference() {
             // or 9 byte steps (e(L + 1) − e(L)); measured 9 on the dithered
             // DESTCOLOR passes.
             _ if sixteen_bit => 9,
-            // BUMPENVMAT 1e6 multiplies the float filtering's few-ulp
-            // difference in du, dv (docs/extremes.md): measured 6 steps on
-            // 86 bytes; 2 steps of margin for another LLVM's filtering.
-            _ if r.case == "bump_scale" && r.value >= 1e3 => 8,
             // One step: the GPU's rounding of a float result to 8 bits
             // against the reference's (measured 1 on LINEAR filtering).
             _ => 1,
