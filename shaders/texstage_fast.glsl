@@ -38,6 +38,60 @@ vec4 ts_multiplyadd(vec4 a0, vec4 a1, vec4 a2) { return ts_sat(a1 * a2 + a0); }
 // LERP: arg0 is the interpolant; not clamped.
 vec4 ts_lerp(vec4 a0, vec4 a1, vec4 a2) { return a0 * a1 + (1.0 - a0) * a2; }
 
+// ---- Coordinates at the extremes (docs/extremes.md). The reference
+// (texstage-reference's texture.rs, cube.rs, evaluate.rs) states the same
+// rules on its side.
+const float TS_FLT_MIN = 1.17549435e-38;
+
+// The projective divide: a divisor that is zero or not a normal float
+// (Vulkan lets a driver flush denormals, SPIR-V "DenormFlushToZero")
+// gives the coordinate (0, 0), as does a NaN or infinite quotient below.
+vec2 ts_project(vec2 c, float w) {
+    return abs(w) < TS_FLT_MIN ? vec2(0.0) : c / w;
+}
+
+// A 2D coordinate after the divide and the bump offset: NaN, +-Inf and
+// denormals read 0, and each component is clamped to [-2048, 2048], the
+// repeat range texstage defines (a card's D3DCAPS9.MaxTextureRepeat: past
+// it a card's result was undefined), so the driver's sampler never scales
+// a coordinate its fixed-point texel position cannot hold (lavapipe's
+// left the reference at 1e7). The generator samples with textureGrad and
+// the derivatives of the unclamped coordinate, so the level of detail
+// does not see the clamp.
+vec2 ts_coord(vec2 c) {
+    bvec2 zero = bvec2(isnan(c.x) || isinf(c.x) || abs(c.x) < TS_FLT_MIN,
+                       isnan(c.y) || isinf(c.y) || abs(c.y) < TS_FLT_MIN);
+    return clamp(mix(c, vec2(0.0), zero), vec2(-2048.0), vec2(2048.0));
+}
+
+// A cube direction: a NaN or infinite component, or a major axis that is
+// zero or not a normal float, reads as +X (the face's centre); denormal
+// components read 0; a major axis beyond 2^64 or below 2^-64 is scaled by
+// 2^-64 or 2^64 (exact: the direction, its face and (s, t) unchanged) so
+// the driver's face arithmetic neither overflows nor flushes.
+// Whether a cube direction samples as it is: finite, no denormal
+// component, its major axis within 2^-64..2^64 (ts_cube_dir leaves such a
+// d unchanged).
+bool ts_cube_ok(vec3 d) {
+    if (any(isnan(d)) || any(isinf(d))) return false;
+    vec3 a = abs(d);
+    for (int i = 0; i < 3; i++) {
+        if (a[i] < TS_FLT_MIN && a[i] != 0.0) return false;
+    }
+    float ma = max(max(a.x, a.y), a.z);
+    return ma >= 5.421011e-20 && ma <= 1.8446744e19;
+}
+
+vec3 ts_cube_dir(vec3 d) {
+    if (any(isnan(d)) || any(isinf(d))) return vec3(1.0, 0.0, 0.0);
+    d = mix(d, vec3(0.0), lessThan(abs(d), vec3(TS_FLT_MIN)));
+    float ma = max(max(abs(d.x), abs(d.y)), abs(d.z));
+    if (ma < TS_FLT_MIN) return vec3(1.0, 0.0, 0.0);
+    if (ma > 1.8446744e19) d *= 5.421011e-20;
+    if (ma < 5.421011e-20) d *= 1.8446744e19;
+    return d;
+}
+
 // A bump texel's du, dv: R and G as sampled. Bump textures are decoded to
 // signed values at load (RGBA16F, V8U8-style SNORM: -128 and -127 both -1),
 // so the sampler has already filtered the signed values.

@@ -240,13 +240,20 @@ pub(crate) fn filtered(
     out.map(|c| c as f32)
 }
 
+/// A coordinate as the float tiers sample it (docs/extremes.md, "Large
+/// texture coordinates"; the GPU's `ts_coord` in shaders/texstage_fast.glsl
+/// states the same rule): NaN, ±Inf and denormals read 0 (Vulkan lets a
+/// driver flush denormals), and the value is clamped to [−2048, 2048], the
+/// repeat range texstage defines (a card's `D3DCAPS9.MaxTextureRepeat`).
 fn finite_or_zero(c: f32) -> f64 {
-    if c.is_finite() {
-        f64::from(c)
-    } else {
-        0.0
+    if !c.is_finite() || c.abs() < f32::MIN_POSITIVE {
+        return 0.0;
     }
+    f64::from(c.clamp(-MAX_REPEAT, MAX_REPEAT))
 }
+
+/// The coordinate range the float tiers sample within (docs/extremes.md).
+pub const MAX_REPEAT: f32 = 2048.0;
 
 /// Far beyond any meaningful coordinate, small enough that `i + 1` and
 /// `2n` periods never overflow.

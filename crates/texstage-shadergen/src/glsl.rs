@@ -185,7 +185,28 @@ impl<'k> Writer<'k> {
                     }
                     _ => uv,
                 };
-                let _ = writeln!(self.body, "    vec4 t{n} = texture(ts_tex{n}, {coord});");
+                // The extremes' guards (docs/extremes.md): degenerate cube
+                // directions; NaN, Inf and huge 2D coordinates, clamped to
+                // the repeat range, so the level of detail reads the
+                // derivatives of the coordinate before the clamp.
+                if st.cube {
+                    // An ordinary direction samples as it is; a degenerate
+                    // one (ts_cube_ok false) reads the guarded direction.
+                    // Both lookups run, outside any branch, so each keeps
+                    // its implicit derivatives.
+                    let _ = writeln!(self.body, "    vec4 t{n} = texture(ts_tex{n}, {coord});");
+                    let _ = writeln!(
+                        self.body,
+                        "    vec4 g{n} = texture(ts_tex{n}, ts_cube_dir({coord}));"
+                    );
+                    let _ = writeln!(self.body, "    if (!ts_cube_ok({coord})) t{n} = g{n};");
+                } else {
+                    let _ = writeln!(self.body, "    vec2 c{n} = {coord};");
+                    let _ = writeln!(
+                        self.body,
+                        "    vec4 t{n} = textureGrad(ts_tex{n}, ts_coord(c{n}), dFdx(c{n}), dFdy(c{n}));"
+                    );
+                }
                 // The quantized tier's texture unit hands 8 bits on, after
                 // the colour key's test of the sample as stored; a bump
                 // stage's texel only moves the next stage's coordinates.
@@ -243,9 +264,11 @@ impl<'k> Writer<'k> {
         match (t.projected, t.count) {
             (false, 1) => format!("vec2({c}.x, 0.0)"),
             (false, _) => format!("{c}.xy"),
-            (true, 2) => format!("vec2({c}.x / {c}.y, 0.0)"),
-            (true, 3) => format!("({c}.xy / {c}.z)"),
-            (true, _) => format!("({c}.xy / {c}.w)"),
+            // A divisor that is 0 or not a normal float gives (0, 0)
+            // (docs/extremes.md; ts_project in the helper library).
+            (true, 2) => format!("(abs({c}.y) < TS_FLT_MIN ? vec2(0.0) : vec2({c}.x / {c}.y, 0.0))"),
+            (true, 3) => format!("(abs({c}.z) < TS_FLT_MIN ? vec2(0.0) : {c}.xy / {c}.z)"),
+            (true, _) => format!("(abs({c}.w) < TS_FLT_MIN ? vec2(0.0) : {c}.xy / {c}.w)"),
         }
     }
 

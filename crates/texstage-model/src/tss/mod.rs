@@ -23,6 +23,7 @@ mod values;
 
 pub use build::MAX_WARNINGS_PER_FILE;
 pub use d3d::{MAX_EXPANDED_TOKENS, MAX_MACRO_DEPTH};
+pub use values::is_denormal;
 
 #[cfg(test)]
 mod tests_d3d;

@@ -14,6 +14,7 @@ mod disk_cache;
 mod dither;
 mod error_paths;
 mod exact;
+mod extremes;
 mod formats;
 mod harness;
 mod meshes;
