@@ -27,6 +27,7 @@ pub mod error;
 pub mod exact;
 pub mod geometry;
 pub mod host_data;
+pub mod lecture;
 pub mod measure;
 pub mod mesh;
 pub mod output;

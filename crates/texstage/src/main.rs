@@ -361,6 +361,19 @@ enum Command {
         #[command(flatten)]
         device: DeviceArgs,
     },
+    /// Print the numbers behind the lecture's claims, computed from the CPU
+    /// reference and the geometry: the light vector in the diffuse colour
+    /// against a normalisation cube map (length and angle error per pixel on
+    /// the shipped meshes), the cube's worst angle error by face size, and
+    /// emboss ADD in two passes against ADDSIGNED in one.
+    Numbers {
+        /// The folder holding the shipped scenes.
+        #[arg(long, default_value = "scenes")]
+        scenes: PathBuf,
+        /// Render-target size WxH for the per-pixel measurements, overriding each scene's.
+        #[arg(long, value_parser = parse_size)]
+        size: Option<[u32; 2]>,
+    },
     /// Print the canonical shader key and generated GLSL of a scene or setup.
     Explain {
         /// A scene (.toml) or stage-setup (.tss) file.
@@ -484,6 +497,7 @@ fn run(cli: Cli) -> Result<()> {
                 &device,
             )
         }
+        Command::Numbers { scenes, size } => cmd::numbers::numbers(&scenes, size),
         Command::Info { device } => cmd::info::info(&device),
         Command::Keys { scenes } => cmd::keys::keys(&scenes),
         Command::Check {

@@ -8,6 +8,7 @@ pub(crate) mod compare;
 pub(crate) mod explain;
 pub(crate) mod info;
 pub(crate) mod keys;
+pub(crate) mod numbers;
 pub(crate) mod profiles;
 pub(crate) mod render;
 pub(crate) mod trace;
