@@ -374,6 +374,28 @@ enum Command {
         #[arg(long, value_parser = parse_size)]
         size: Option<[u32; 2]>,
     },
+    /// Draw the lecture's contrast sheets: each pair of shipped scenes side by
+    /// side with the light marker, the heat map of their difference and the
+    /// contrast's own measurement, into OUT/NAME.png.
+    Sheet {
+        /// The folder holding the shipped scenes.
+        #[arg(long, default_value = "scenes")]
+        scenes: PathBuf,
+        /// The folder the sheets go in.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// The size each picture is drawn at, WxH.
+        #[arg(long, value_parser = parse_size, default_value = "256x256")]
+        size: [u32; 2],
+        /// Only the sheets whose name contains this.
+        #[arg(long, value_name = "FILTER")]
+        only: Option<String>,
+        /// Replace existing sheets.
+        #[arg(long)]
+        force: bool,
+        #[command(flatten)]
+        device: DeviceArgs,
+    },
     /// Print the canonical shader key and generated GLSL of a scene or setup.
     Explain {
         /// A scene (.toml) or stage-setup (.tss) file.
@@ -498,6 +520,23 @@ fn run(cli: Cli) -> Result<()> {
             )
         }
         Command::Numbers { scenes, size } => cmd::numbers::numbers(&scenes, size),
+        Command::Sheet {
+            scenes,
+            output,
+            size,
+            only,
+            force,
+            device,
+        } => cmd::sheet::sheet(
+            &cmd::sheet::SheetRequest {
+                scenes: &scenes,
+                output: &output,
+                size,
+                force,
+                only: only.as_deref(),
+            },
+            &device,
+        ),
         Command::Info { device } => cmd::info::info(&device),
         Command::Keys { scenes } => cmd::keys::keys(&scenes),
         Command::Check {

@@ -11,6 +11,7 @@ pub(crate) mod keys;
 pub(crate) mod numbers;
 pub(crate) mod profiles;
 pub(crate) mod render;
+pub(crate) mod sheet;
 pub(crate) mod trace;
 pub(crate) mod validate;
 

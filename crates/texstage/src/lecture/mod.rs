@@ -5,5 +5,6 @@
 //! light on a lighting picture.
 
 pub mod contrast;
+pub mod contrasts;
 pub mod marker;
 pub mod numbers;

@@ -156,6 +156,8 @@ pub struct LightVectorError {
     pub cube_size: u32,
     /// Per pixel (row-major), the diffuse vector's length (`None` where uncovered).
     pub diffuse_lengths: Vec<Option<f32>>,
+    /// Per pixel, the cube-map vector's length.
+    pub cube_lengths: Vec<Option<f32>>,
 }
 
 /// The coordinate set the light vector goes in for [`light_vector_error`]:
@@ -179,9 +181,11 @@ pub fn light_vector_error(scene: &Scene, cube_size: u32) -> LightVectorError {
         ..SamplerState::default()
     };
     let (mut dl, mut da, mut cl, mut ca) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let mut cube_lengths = Vec::with_capacity(samples.len());
     let diffuse_lengths = samples
         .iter()
         .map(|s| {
+            cube_lengths.push(None);
             let s = s.as_ref()?;
             let t = s.inputs.texcoords[usize::from(LIGHT_SET)];
             let truth = Vec3::new(t[0], t[1], t[2]).normalize_or_zero();
@@ -194,6 +198,9 @@ pub fn light_vector_error(scene: &Scene, cube_size: u32) -> LightVectorError {
             da.push(angle_deg(d, truth));
             cl.push((1.0 - f64::from(c.length())).abs());
             ca.push(angle_deg(c, truth));
+            if let Some(last) = cube_lengths.last_mut() {
+                *last = Some(c.length());
+            }
             Some(d.length())
         })
         .collect();
@@ -205,6 +212,7 @@ pub fn light_vector_error(scene: &Scene, cube_size: u32) -> LightVectorError {
         cube_angle: MaxMean::of(&ca),
         cube_size,
         diffuse_lengths,
+        cube_lengths,
     }
 }
 
