@@ -34,7 +34,32 @@ pub const NORMAL: Vec3 = Vec3::Z;
 /// light straight overhead, which is also what the limit gives for emboss
 /// (du = dv = 0, the lecture's "under the light" shortcoming).
 pub fn tangent_light(scene: &Scene, g: &Geometry, world: Vec3) -> Vec3 {
-    tangent_light_in(scene, &quad_frame(g), world)
+    let (frame, world) = light_frame(scene, g, &quad_frame(g), world);
+    tangent_light_in(scene, &frame, world)
+}
+
+/// The frame and point the light vector is computed in for a vertex at
+/// `world` with the world-space frame `frame` of `g`: those themselves in
+/// tangent space; with `[light] space = "world"` (the lecture's rotation
+/// problem, §3) the ones the vertex had with the object unturned
+/// (`rotate_deg` undone): the vector computed once for the object at rest
+/// and not updated as it turns, so at `rotate_deg = [0, 0, 0]` it is the
+/// tangent-space vector, and once the object turns the bricks stay lit
+/// from where the light was before.
+pub fn light_frame(scene: &Scene, g: &Geometry, frame: &Frame, world: Vec3) -> (Frame, Vec3) {
+    match scene.light.space {
+        LightSpace::Tangent => (*frame, world),
+        LightSpace::World => {
+            let undo = model_rotation(g).transpose();
+            let rest = Frame {
+                tangent: undo * frame.tangent,
+                bitangent: undo * frame.bitangent,
+                normal: undo * frame.normal,
+                fallback: frame.fallback,
+            };
+            (rest, undo * world)
+        }
+    }
 }
 
 /// [`tangent_light`] in the world-space tangent frame `frame` (a mesh
@@ -52,20 +77,20 @@ pub fn tangent_light_in(scene: &Scene, frame: &Frame, world: Vec3) -> Vec3 {
 /// normalised (L − V for a point light, the direction for a directional
 /// one): what a normalisation cube map is addressed with.
 pub fn tangent_light_unnormalized(scene: &Scene, g: &Geometry, world: Vec3) -> Vec3 {
-    tangent_light_unnormalized_in(scene, &quad_frame(g), world)
+    let (frame, world) = light_frame(scene, g, &quad_frame(g), world);
+    tangent_light_unnormalized_in(scene, &frame, world)
 }
 
-/// [`tangent_light_unnormalized`] in the world-space tangent frame `frame`.
+/// [`tangent_light_unnormalized`] in the tangent frame `frame` (for
+/// `[light] space = "world"` the caller passes the frame at rest,
+/// [`light_frame`]).
 pub fn tangent_light_unnormalized_in(scene: &Scene, frame: &Frame, world: Vec3) -> Vec3 {
     let l = match (scene.light.position, scene.light.direction) {
         (Some(p), _) => Vec3::from(p) - world,
         (None, Some(d)) => Vec3::from(d),
         (None, None) => Vec3::Z,
     };
-    match scene.light.space {
-        LightSpace::Tangent => Vec3::new(l.dot(frame.tangent), l.dot(frame.bitangent), l.dot(frame.normal)),
-        LightSpace::World => l,
-    }
+    Vec3::new(l.dot(frame.tangent), l.dot(frame.bitangent), l.dot(frame.normal))
 }
 
 /// The quad's tangent frame ([`TANGENT`], [`BITANGENT`], [`NORMAL`])
@@ -225,13 +250,14 @@ impl<'a> VertexDrawer<'a> {
             position.z = 0.5;
         }
         let uv = Vec4::new(st.x * g.uv_scale[0], st.y * g.uv_scale[1], 0.0, 1.0);
-        let light = tangent_light_in(scene, frame, world);
+        let (light_frame, light_at) = light_frame(scene, g, frame, world);
+        let light = tangent_light_in(scene, &light_frame, light_at);
         let mut texcoords = [uv; 8];
         if let Some(e) = g.emboss {
             texcoords[e.set as usize] = uv + Vec4::new(light.x * e.scale, light.y * e.scale, 0.0, 0.0);
         }
         if let Some(set) = g.light_in_texcoord {
-            let l = tangent_light_unnormalized_in(scene, frame, world);
+            let l = tangent_light_unnormalized_in(scene, &light_frame, light_at);
             texcoords[usize::from(set & 7)] = l.extend(1.0);
         }
         for (tc, &size) in texcoords.iter_mut().zip(&g.texcoord_sizes.0) {
@@ -428,6 +454,28 @@ mod tests {
             (facing_z.texcoords[1][0] - 1.0).abs() < 1e-5 && (facing_z.texcoords[1][1] - 0.5).abs() < 1e-5
         );
         assert!((facing_x.texcoords[1][0] - 0.75).abs() < 1e-5);
+    }
+
+    #[test]
+    fn world_space_light_is_the_unturned_objects_tangent_light() {
+        let at = |rotate: &str, space: &str| {
+            let s = scene(&format!(
+                "setup = \"a.tss\"\n[light]\nposition = [0.5, 0.8, 1.2]\nspace = \"{space}\"\n[geometry]\nshape = \"tessellated_quad\"\nrotate_deg = {rotate}\n"
+            ));
+            tangent_light_unnormalized(&s, &s.geometry, model_rotation(&s.geometry) * Vec3::new(0.3, -0.2, 0.0))
+        };
+        let close = |a: Vec3, b: Vec3| (a - b).length() < 1e-5;
+        // Unturned, both spaces give the same vector: no axis flip.
+        let rest = at("[0.0, 0.0, 0.0]", "tangent");
+        assert!(close(at("[0.0, 0.0, 0.0]", "world"), rest));
+        // Turned, world space keeps the vector of the quad at rest; tangent space follows the turn.
+        assert!(close(at("[0.0, 0.0, 120.0]", "world"), rest));
+        assert!(!close(at("[0.0, 0.0, 120.0]", "tangent"), rest));
+        // The turned quad's tangent-space vector: the light turned back by −120° about z, seen from the point.
+        let undo = glam::Mat3::from_rotation_z(-120f32.to_radians());
+        let p = Vec3::new(0.3, -0.2, 0.0);
+        let l = undo * Vec3::new(0.5, 0.8, 1.2) - p;
+        assert!(close(at("[0.0, 0.0, 120.0]", "tangent"), Vec3::new(l.x, -l.y, l.z)));
     }
 
     #[test]

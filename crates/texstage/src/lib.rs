@@ -19,6 +19,7 @@
 #![forbid(unsafe_code)]
 
 pub mod accuracy;
+pub mod apng;
 pub mod cache;
 pub mod capture;
 pub mod card;

@@ -235,14 +235,21 @@ enum Command {
         /// frame, which includes lavapipe's shader JIT, is reported apart).
         #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=10000))]
         frames: u32,
-        /// The animation frame to draw (a `[light] orbit` turns the light
-        /// by its angle this many times).
+        /// The animation frame to draw (a `[light] orbit` turns the light,
+        /// `[animation]` the object and the bump matrix, by their angle this
+        /// many times).
         #[arg(long, default_value_t = 0)]
         frame: u32,
         /// Draw this many animation frames from --frame on, side by side
         /// left to right in one PNG (a frame strip).
         #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=64))]
         strip: u32,
+        /// Also write the --strip frames as an animated PNG (APNG) at PATH.
+        #[arg(long, value_name = "PATH")]
+        apng: Option<PathBuf>,
+        /// How long the APNG shows each frame, in milliseconds.
+        #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u16).range(10..))]
+        frame_delay_ms: u16,
         #[command(flatten)]
         tier: TierArgs,
         #[command(flatten)]
@@ -445,6 +452,8 @@ fn run(cli: Cli) -> Result<()> {
             frames,
             frame,
             strip,
+            apng,
+            frame_delay_ms,
             tier,
             shaders,
             profile,
@@ -466,6 +475,8 @@ fn run(cli: Cli) -> Result<()> {
                 profile: profile.as_ref(),
                 tier: tier.kind(),
                 shaders: shaders.kind(),
+                apng: apng.as_deref(),
+                frame_delay_ms,
             };
             cmd::render::render(&scene, &request, &device)
         }

@@ -196,6 +196,14 @@ fn prepare_pass(
     loader.start_pass();
     let setup_path = &pass.setup_path;
     let mut setup = load_tss(setup_path)?;
+    // `[animation] bump_matrix_deg_per_frame`: every stage's BUMPENVMAT
+    // turned as an application animating it would set it this frame.
+    let turn = scene.bump_matrix_turn_deg();
+    if turn != 0.0 {
+        for stage in &mut setup.stages {
+            stage.bump_env_mat = texstage_model::scene::Animation::turn_bump_matrix(stage.bump_env_mat, turn);
+        }
+    }
     if scene.light.tfactor {
         setup.render.texture_factor = geometry::light_tfactor(scene, pass.geometry);
     }

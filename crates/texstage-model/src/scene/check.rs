@@ -175,9 +175,25 @@ impl<'a> Checker<'a> {
                 .file_stem()
                 .map_or_else(|| "as written".to_string(), |s| s.to_string_lossy().into_owned())
         });
+        let animation = match &raw.animation {
+            None => super::view::Animation::default(),
+            Some(a) => {
+                let a = a.get_ref();
+                super::view::Animation {
+                    spin_deg_per_frame: self.floats("spin_deg_per_frame", &a.spin_deg_per_frame, [0.0; 3])?,
+                    bump_matrix_deg_per_frame: self.float(
+                        "bump_matrix_deg_per_frame",
+                        &a.bump_matrix_deg_per_frame,
+                        0.0,
+                    )?,
+                }
+            }
+        };
         Ok(Scene {
             technique,
             fallbacks,
+            animation,
+            frame: 0,
             setup: raw.setup,
             size,
             clear,

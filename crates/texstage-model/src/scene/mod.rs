@@ -31,7 +31,7 @@ use crate::scene_texture::TextureSource;
 pub use geometry::{EmbossOffset, Geometry, ObjMesh, Shape, MAX_DIVISIONS, MIN_SEGMENTS};
 pub use target::{Api, PixelCentre, TargetFormat};
 pub use value::{ColorValue, HexColor};
-pub use view::{Camera, Light, LightSpace, Orbit};
+pub use view::{Animation, Camera, Light, LightSpace, Orbit};
 
 /// A further pass (`[[passes]]`), checked: drawn after the scene's own
 /// setup into the same framebuffer, blended by its own render state, with
@@ -136,6 +136,10 @@ pub struct Scene {
     pub technique: String,
     /// `[[fallback]]`: other techniques in the order a card tries them.
     pub fallbacks: Vec<Fallback>,
+    /// `[animation]`: the object's spin and the bump matrix's turn per frame.
+    pub animation: Animation,
+    /// The animation frame this scene is at ([`Scene::at_frame`]; 0 as loaded).
+    pub frame: u32,
     /// The directory of the scene file.
     pub base_dir: PathBuf,
     /// The scene file.
@@ -308,19 +312,40 @@ impl Scene {
     }
 
     /// The scene at animation frame `frame`: its light, and each
-    /// fallback's own, turned by their `orbit` ([`Light::at_frame`]).
+    /// fallback's own, turned by their `orbit` ([`Light::at_frame`]); every
+    /// geometry turned by `[animation] spin_deg_per_frame`; the frame kept
+    /// for the bump matrix's turn ([`Scene::bump_matrix_turn_deg`]).
     pub fn at_frame(&self, frame: u32) -> Scene {
         let mut scene = self.clone();
+        scene.frame = frame;
         scene.light = self.light.at_frame(frame);
+        let a = self.animation;
+        let spin = |g: &mut Geometry| g.rotate_deg = a.rotate_at(g.rotate_deg, frame);
+        spin(&mut scene.geometry);
+        for p in &mut scene.further_passes {
+            p.geometry.as_mut().map(spin);
+        }
         for f in &mut scene.fallbacks {
             f.light = f.light.map(|l| l.at_frame(frame));
+            f.geometry.as_mut().map(spin);
+            for p in &mut f.passes {
+                p.geometry.as_mut().map(spin);
+            }
         }
         scene
     }
 
-    /// True when some light of the scene moves from frame to frame.
+    /// The bump matrix's turn at this scene's frame, degrees
+    /// ([`Animation::bump_turn_at`]).
+    pub fn bump_matrix_turn_deg(&self) -> f32 {
+        self.animation.bump_turn_at(self.frame)
+    }
+
+    /// True when something of the scene moves from frame to frame: a
+    /// light, the object or the bump matrix.
     pub fn is_animated(&self) -> bool {
-        self.light.orbit.is_some()
+        self.animation.is_animated()
+            || self.light.orbit.is_some()
             || self
                 .fallbacks
                 .iter()

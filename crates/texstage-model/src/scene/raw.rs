@@ -49,6 +49,18 @@ pub(super) struct RawScene {
     pub technique: Option<String>,
     #[serde(default)]
     pub fallback: Vec<Spanned<RawFallback>>,
+    #[serde(default)]
+    pub animation: Option<Spanned<RawAnimation>>,
+}
+
+/// `[animation]`: what turns from frame to frame besides the light.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawAnimation {
+    #[serde(default)]
+    pub spin_deg_per_frame: Option<Spanned<[f32; 3]>>,
+    #[serde(default)]
+    pub bump_matrix_deg_per_frame: Option<Spanned<f32>>,
 }
 
 /// One `[[fallback]]` entry: another technique for cards the scene's own

@@ -150,3 +150,43 @@ fn an_orbiting_light_turns_by_frame() {
     let e = parse(bad).unwrap_err();
     assert!(e.starts_with("s.toml:3:18") && e.contains("no direction"), "{e}");
 }
+
+#[test]
+fn animation_spins_every_geometry_and_turns_the_bump_matrix_by_frame() {
+    let text = "setup = \"a.tss\"\n[geometry]\nrotate_deg = [10.0, 0.0, 350.0]\n[animation]\nspin_deg_per_frame = [0.0, 30.0, 20.0]\nbump_matrix_deg_per_frame = 90.0\n[[passes]]\nsetup = \"b.tss\"\n[passes.geometry]\nrotate_deg = [0.0, 0.0, 0.0]\n";
+    let s = parse(text).unwrap();
+    assert!(s.is_animated());
+    assert_eq!((s.frame, s.bump_matrix_turn_deg()), (0, 0.0));
+    let f = s.at_frame(2);
+    // 10 + 0, 0 + 60, 350 + 40 reduced to one turn.
+    assert_eq!(f.geometry.rotate_deg, [10.0, 60.0, 30.0]);
+    assert_eq!(f.further_passes[0].geometry.as_ref().unwrap().rotate_deg, [0.0, 60.0, 40.0]);
+    assert_eq!((f.frame, f.bump_matrix_turn_deg()), (2, 180.0));
+    assert_eq!(s.at_frame(5).bump_matrix_turn_deg(), 90.0);
+    // Without [animation] nothing turns.
+    let still = parse("setup = \"a.tss\"\n").unwrap();
+    assert!(!still.is_animated());
+    assert_eq!(still.at_frame(7).geometry.rotate_deg, [0.0; 3]);
+    // Located errors.
+    let e = parse("setup = \"a.tss\"\n[animation]\nbump_matrix_deg_per_frame = nan\n").unwrap_err();
+    assert!(e.contains("s.toml:3") && e.contains("non-finite"), "{e}");
+    let e = parse("setup = \"a.tss\"\n[animation]\nspin = [1.0, 0.0, 0.0]\n").unwrap_err();
+    assert!(e.contains("s.toml:3") && e.contains("spin"), "{e}");
+}
+
+#[test]
+fn a_turned_bump_matrix_turns_the_displacement() {
+    // diag(0.04) turned 90° counter-clockwise: du = 1 now moves along +v,
+    // dv = 1 along −u (du' = m00·du + m10·dv, dv' = m01·du + m11·dv).
+    let m = Animation::turn_bump_matrix([0.04, 0.0, 0.0, 0.04], 90.0);
+    let apply = |du: f32, dv: f32| (m[0] * du + m[2] * dv, m[1] * du + m[3] * dv);
+    let (a, b) = apply(1.0, 0.0);
+    assert!(a.abs() < 1e-7 && (b - 0.04).abs() < 1e-7, "{m:?}");
+    let (a, b) = apply(0.0, 1.0);
+    assert!((a + 0.04).abs() < 1e-7 && b.abs() < 1e-7, "{m:?}");
+    // A whole turn is the matrix itself.
+    let full = Animation::turn_bump_matrix([0.3, -0.1, 0.2, 0.5], 360.0);
+    for (x, y) in full.iter().zip([0.3, -0.1, 0.2, 0.5]) {
+        assert!((x - y).abs() < 1e-6);
+    }
+}

@@ -26,8 +26,11 @@ pub struct Light {
     /// Store the encoded tangent-space light vector in TEXTUREFACTOR.
     pub tfactor: bool,
     /// The space the light vector is expressed in before it is encoded:
-    /// `"tangent"` (right) or `"world"` (the lecture's rotation problem: the
-    /// vector no longer matches a tangent-space normal map once the object turns).
+    /// `"tangent"` (right: the surface's frame as drawn) or `"world"` (the
+    /// lecture's rotation problem: the vector computed for the object at
+    /// rest and not updated as it turns, so it matches the tangent-space
+    /// normal map at `rotate_deg = [0, 0, 0]` and no longer once the object
+    /// turns).
     pub space: LightSpace,
     /// `orbit`: the light turned about an axis through the world origin by
     /// a fixed angle each animation frame ([`Light::at_frame`]).
@@ -82,9 +85,55 @@ impl Light {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum LightSpace {
-    /// Transformed into the surface's tangent space.
+    /// Transformed into the surface's tangent space as drawn.
     #[default]
     Tangent,
-    /// Left in world space.
+    /// Transformed into the tangent space of the object at rest, not
+    /// updated as it turns.
     World,
+}
+
+/// `[animation]`: what turns from frame to frame besides the light (whose
+/// `orbit` is the light's own). Frame k adds k × `spin_deg_per_frame` to
+/// every geometry's `rotate_deg` (the scene's, each pass's and each
+/// fallback's), and turns every bump stage's BUMPENVMAT by k ×
+/// `bump_matrix_deg_per_frame` ([`Animation::turn_bump_matrix`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Animation {
+    /// Degrees about x, y and z added to `rotate_deg` each frame.
+    pub spin_deg_per_frame: [f32; 3],
+    /// Degrees the bump matrix turns each frame.
+    pub bump_matrix_deg_per_frame: f32,
+}
+
+impl Animation {
+    /// True when something turns.
+    pub fn is_animated(&self) -> bool {
+        self.spin_deg_per_frame != [0.0; 3] || self.bump_matrix_deg_per_frame != 0.0
+    }
+
+    /// `rotate_deg` at frame `frame`, each angle reduced to one turn.
+    pub fn rotate_at(&self, rotate_deg: [f32; 3], frame: u32) -> [f32; 3] {
+        std::array::from_fn(|i| {
+            (f64::from(rotate_deg[i]) + f64::from(frame) * f64::from(self.spin_deg_per_frame[i]))
+                .rem_euclid(360.0) as f32
+        })
+    }
+
+    /// The bump matrix's turn at frame `frame`, degrees in 0..360.
+    pub fn bump_turn_at(&self, frame: u32) -> f32 {
+        (f64::from(frame) * f64::from(self.bump_matrix_deg_per_frame)).rem_euclid(360.0) as f32
+    }
+
+    /// BUMPENVMAT `m` ([m00, m01, m10, m11]: du' = m00·du + m10·dv,
+    /// dv' = m01·du + m11·dv, as Direct3D applies it) followed by a turn of
+    /// `degrees` counter-clockwise in (u, v): R·M, so the displacement the
+    /// matrix makes turns by `degrees` (as an application animating water
+    /// would set it each frame).
+    pub fn turn_bump_matrix(m: [f32; 4], degrees: f32) -> [f32; 4] {
+        let (s, c) = degrees.to_radians().sin_cos();
+        let [m00, m01, m10, m11] = m;
+        // Columns (m00, m01) and (m10, m11) are the images of du and dv.
+        [c * m00 - s * m01, s * m00 + c * m01, c * m10 - s * m11, s * m10 + c * m11]
+    }
 }

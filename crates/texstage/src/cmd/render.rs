@@ -1,7 +1,8 @@
 //! `texstage render`: a scene to a PNG, never overwriting without `--force`;
 //! with `--frame K` the scene's animation frame K (its `[light] orbit`
 //! turned K times), with `--strip N` frames K..K+N side by side in one PNG,
-//! each drawn through the same renderer as a single frame.
+//! each drawn through the same renderer as a single frame; with `--apng
+//! PATH` those frames also as an animated PNG.
 
 use std::path::Path;
 
@@ -26,6 +27,10 @@ pub(crate) struct RenderRequest<'a> {
     pub profile: Option<&'a texstage_model::profile::Profile>,
     pub tier: texstage_shadergen::TierKind,
     pub shaders: texstage_shadergen::ShaderKind,
+    /// Also write the animation frames as an APNG here.
+    pub apng: Option<&'a Path>,
+    /// How long the APNG shows each frame.
+    pub frame_delay_ms: u16,
 }
 
 pub(crate) fn render(scene_path: &Path, request: &RenderRequest<'_>, device: &DeviceArgs) -> Result<()> {
@@ -39,10 +44,15 @@ pub(crate) fn render(scene_path: &Path, request: &RenderRequest<'_>, device: &De
         profile,
         tier,
         shaders,
+        apng,
+        frame_delay_ms,
     } = *request;
     // Before any work: a PNG name, not a folder, not an existing file
     // without --force (checked again, atomically, when the file is written).
     check_png_output(output, Replace::from_force(force))?;
+    if let Some(path) = apng {
+        check_png_output(path, Replace::from_force(force))?;
+    }
     let mut scene = Scene::load(scene_path)?;
     if let Some(size) = size {
         let max = texstage_model::texture::MAX_TEXTURE_DIMENSION;
@@ -88,6 +98,11 @@ pub(crate) fn render(scene_path: &Path, request: &RenderRequest<'_>, device: &De
         channels,
         Replace::from_force(force),
     )?;
+    if let Some(path) = apng {
+        let frames: Vec<&[u8]> = strip.iter().map(|f| f.rgba8.as_slice()).collect();
+        texstage::apng::write_apng(path, width, height, &frames, frame_delay_ms, Replace::from_force(force))?;
+        say!("{} -> {} (APNG, {} frames of {width}x{height}, {frame_delay_ms} ms each)", scene_path.display(), path.display(), frames.len());
+    }
     let messages = texstage_vk::take_validation_messages();
     for m in &messages {
         eprintln!("validation: {m}");
