@@ -253,7 +253,8 @@ fn gpu_render_on_a_card_says_what_it_draws_and_adapts() {
 /// The README's contact sheets (`docs/sheets/NAME.png`) are `ci/demo`'s
 /// `compare` output for `scenes/NAME.toml` at 128x128 on every profile,
 /// so they cannot drift from what the code draws (`ci/demo --bless`
-/// refreshes them).
+/// refreshes them). The lecture's contrast sheets (`contrast_*`,
+/// `texstage sheet`) are held by tests/lecture_sheets.rs.
 #[test]
 fn gpu_readme_sheets_are_the_demo_output() {
     let repo = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
@@ -262,6 +263,7 @@ fn gpu_readme_sheets_are_the_demo_output() {
         .split("](docs/sheets/")
         .skip(1)
         .filter_map(|rest| rest.split_once(".png)").map(|(name, _)| name))
+        .filter(|name| !name.starts_with("contrast_"))
         .collect();
     assert!(!names.is_empty(), "the README shows a contact sheet");
     let dir = scratch("readme_sheets");

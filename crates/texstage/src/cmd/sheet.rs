@@ -7,7 +7,7 @@
 use std::path::Path;
 
 use anyhow::{Context, Result};
-use texstage::lecture::contrast::{contrast_sheet, difference_figure, value_heat_map, Figure};
+use texstage::lecture::contrast::{contrast_sheet, difference_figure, value_heat_map, zoomed, Figure};
 use texstage::lecture::contrasts::{Contrast, Measure, CONTRASTS};
 use texstage::lecture::marker::marked;
 use texstage::lecture::numbers::{image_difference, light_vector_error};
@@ -101,6 +101,15 @@ fn contrast(c: &Contrast, request: &SheetRequest<'_>, renderer: &mut texstage::R
         scenes.push(scene);
     }
     figures.push(difference_figure(&raw[0], &raw[1])?);
+    if let Some((part, factor)) = c.zoom {
+        for (side, r) in c.sides.iter().zip(&raw) {
+            figures.push(Figure {
+                title: format!("{}, {factor}x", side.label),
+                notes: vec!["the middle of the picture, magnified".into()],
+                image: zoomed(&r.image, part, factor),
+            });
+        }
+    }
     let mut notes: Vec<String> = c.notes.iter().map(|s| (*s).to_owned()).collect();
     match c.measure {
         Measure::Nothing => {}

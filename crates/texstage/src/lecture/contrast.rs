@@ -72,6 +72,24 @@ pub fn value_heat_map(values: &[Option<f32>], width: u32, height: u32, lo: f32, 
     image
 }
 
+/// The part of `image` at (x, y, width, height), fractions of its size,
+/// magnified `factor` times (each pixel a `factor`² square).
+pub fn zoomed(image: &SheetImage, part: [f32; 4], factor: u32) -> SheetImage {
+    let at = |f: f32, n: u32| ((f.clamp(0.0, 1.0) * n as f32) as u32).min(n.saturating_sub(1));
+    let (x0, y0) = (at(part[0], image.width), at(part[1], image.height));
+    let w = ((part[2] * image.width as f32) as u32).clamp(1, image.width - x0);
+    let h = ((part[3] * image.height as f32) as u32).clamp(1, image.height - y0);
+    let factor = factor.max(1);
+    let mut out = SheetImage::new(w * factor, h * factor, BACKGROUND);
+    for y in 0..h * factor {
+        for x in 0..w * factor {
+            let p = image.pixel(x0 + x / factor, y0 + y / factor);
+            out.set_pixel(x, y, [p[0], p[1], p[2]]);
+        }
+    }
+    out
+}
+
 /// Lays `figures` out in one row under `title`, `notes` at the bottom.
 pub fn contrast_sheet(title: &str, figures: &[Figure], notes: &[String]) -> Result<SheetImage, SheetError> {
     if figures.is_empty() {
@@ -154,6 +172,16 @@ mod tests {
         assert_eq!(sheet.pixel(GAP, image_y), [200, 0, 0, 255]);
         assert_eq!(sheet.pixel(2 * GAP + MIN_COLUMN, image_y), [0, 200, 0, 255]);
         assert!(contrast_sheet("t", &[], &[]).is_err());
+    }
+
+    #[test]
+    fn a_zoom_repeats_each_pixel_of_its_part() {
+        let mut image = SheetImage::new(4, 4, [0, 0, 0]);
+        image.set_pixel(2, 2, [9, 8, 7]);
+        let z = zoomed(&image, [0.5, 0.5, 0.5, 0.5], 3);
+        assert_eq!((z.width, z.height), (6, 6));
+        assert_eq!(z.pixel(2, 2), [9, 8, 7, 255]);
+        assert_eq!(z.pixel(3, 3), [0, 0, 0, 255]);
     }
 
     #[test]

@@ -28,7 +28,7 @@ pub enum Measure {
 }
 
 /// One of the lecture's contrasts.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Contrast {
     /// The sheet's file stem (docs/sheets/NAME.png).
     pub name: &'static str,
@@ -40,24 +40,34 @@ pub struct Contrast {
     pub notes: &'static [&'static str],
     /// The extra measurement.
     pub measure: Measure,
+    /// A part of both pictures also shown magnified: (x, y, width,
+    /// height) as fractions of the picture, and the magnification.
+    pub zoom: Option<([f32; 4], u32)>,
 }
 
 const fn side(scene: &'static str, label: &'static str) -> Side {
     Side { scene, label, frame: 0 }
 }
 
+const fn at_frame(scene: &'static str, label: &'static str, frame: u32) -> Side {
+    Side { scene, label, frame }
+}
+
 /// Every contrast, in the lecture's order (emboss, then DOT3).
-pub const CONTRASTS: [Contrast; 6] = [
+pub const CONTRASTS: [Contrast; 8] = [
     Contrast {
         name: "contrast_emboss_scale",
         title: "Emboss Scale 0.002 | 0.006 (lecture 1, its own two pictures)",
         sides: [side("emboss_scale_0002", "Scale 0.002"), side("emboss", "Scale 0.006")],
         notes: &[
-            "The larger Scale shifts the second height lookup three times as far towards the light, so \
-             the bright and dark rims on the bricks' edges are wider and stronger; the flat brick faces \
-             stay the same grey-brown. The yellow ring is the projected point light.",
+            "The larger Scale shifts the second height lookup three times as far towards the light. In \
+             the full pictures the two look alike; magnified, the 0.002 bricks have thin dark lines on \
+             their lower and left edges, the 0.006 bricks wide dark bands there and a lighter rim along the \
+             top; the brick faces keep their red. The ring at the top right corner marks the \
+             point light, outside the picture.",
         ],
         measure: Measure::Nothing,
+        zoom: Some(([0.375, 0.5, 0.25, 0.25], 4)),
     },
     Contrast {
         name: "contrast_emboss_add",
@@ -72,6 +82,7 @@ pub const CONTRASTS: [Contrast; 6] = [
              difference panel shows where the half textures' rounding leaves one step.",
         ],
         measure: Measure::ReferenceDifference,
+        zoom: Some(([0.375, 0.5, 0.25, 0.25], 4)),
     },
     Contrast {
         name: "contrast_light_vector",
@@ -86,6 +97,7 @@ pub const CONTRASTS: [Contrast; 6] = [
              right one's; the length maps show where (black at |L| = 0.70, white at 1.00).",
         ],
         measure: Measure::LightLength,
+        zoom: None,
     },
     Contrast {
         name: "contrast_rotation",
@@ -100,6 +112,40 @@ pub const CONTRASTS: [Contrast; 6] = [
              arrow; left in world space they face another way: the lecture's rotation problem.",
         ],
         measure: Measure::Nothing,
+        zoom: None,
+    },
+    Contrast {
+        name: "contrast_spin",
+        title: "DOT3 on a spinning sphere, frame 2 (turned 60 degrees): tangent | world space (lecture 3)",
+        sides: [
+            at_frame("dot3_spin_tangent", "tangent space, updated", 2),
+            at_frame("dot3_spin_world", "computed at rest", 2),
+        ],
+        notes: &[
+            "At frame 0 the two are the same picture (the animations below). Turned 60 degrees about its \
+             vertical axis, the sphere lit in tangent space is still bright on the side towards the light \
+             (the ring on the right edge: the point light is outside the picture); with the vector computed \
+             for the sphere at rest the lighting has turned away with the bricks and the front is nearly \
+             dark.",
+        ],
+        measure: Measure::Nothing,
+        zoom: None,
+    },
+    Contrast {
+        name: "contrast_embm_water",
+        title: "EMBM: a sky looked up with the quad's own coordinates | a view-dependent reflection (lecture 2)",
+        sides: [
+            side("embm", "embm: texture coordinates"),
+            side("embm_water", "embm_water: reflection vector"),
+        ],
+        notes: &[
+            "Left, the sky is mapped onto the quad like a decal and the ripples only show where they bend \
+             the sun. Right, the reflection vector picks what a mirror at each point would see: sky overhead \
+             near the eye, the lit skyline at the far edge, and the ripple map bends all of it; its bump \
+             matrix turns 30 degrees a frame (the animation below).",
+        ],
+        measure: Measure::Nothing,
+        zoom: None,
     },
     Contrast {
         name: "contrast_subdivision",
@@ -114,6 +160,7 @@ pub const CONTRASTS: [Contrast; 6] = [
              sphere's relief turns smoothly with the surface.",
         ],
         measure: Measure::Nothing,
+        zoom: None,
     },
     Contrast {
         name: "contrast_bump_term",
@@ -128,5 +175,6 @@ pub const CONTRASTS: [Contrast; 6] = [
              the bricks' own colour.",
         ],
         measure: Measure::Nothing,
+        zoom: None,
     },
 ];
