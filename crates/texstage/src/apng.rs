@@ -25,10 +25,15 @@ pub fn write_apng(
     };
     let want = u64::from(width) * u64::from(height) * 4;
     if frames.is_empty() || width == 0 || height == 0 {
-        return Err(fail("an animation needs at least one frame of at least 1x1".into()));
+        return Err(fail(
+            "an animation needs at least one frame of at least 1x1".into(),
+        ));
     }
     if let Some(f) = frames.iter().find(|f| f.len() as u64 != want) {
-        return Err(fail(format!("{width}x{height} needs {want} RGBA bytes a frame, {} given", f.len())));
+        return Err(fail(format!(
+            "{width}x{height} needs {want} RGBA bytes a frame, {} given",
+            f.len()
+        )));
     }
     let mut encoded = Vec::new();
     {

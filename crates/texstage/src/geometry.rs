@@ -462,7 +462,11 @@ mod tests {
             let s = scene(&format!(
                 "setup = \"a.tss\"\n[light]\nposition = [0.5, 0.8, 1.2]\nspace = \"{space}\"\n[geometry]\nshape = \"tessellated_quad\"\nrotate_deg = {rotate}\n"
             ));
-            tangent_light_unnormalized(&s, &s.geometry, model_rotation(&s.geometry) * Vec3::new(0.3, -0.2, 0.0))
+            tangent_light_unnormalized(
+                &s,
+                &s.geometry,
+                model_rotation(&s.geometry) * Vec3::new(0.3, -0.2, 0.0),
+            )
         };
         let close = |a: Vec3, b: Vec3| (a - b).length() < 1e-5;
         // Unturned, both spaces give the same vector: no axis flip.
@@ -475,7 +479,10 @@ mod tests {
         let undo = glam::Mat3::from_rotation_z(-120f32.to_radians());
         let p = Vec3::new(0.3, -0.2, 0.0);
         let l = undo * Vec3::new(0.5, 0.8, 1.2) - p;
-        assert!(close(at("[0.0, 0.0, 120.0]", "tangent"), Vec3::new(l.x, -l.y, l.z)));
+        assert!(close(
+            at("[0.0, 0.0, 120.0]", "tangent"),
+            Vec3::new(l.x, -l.y, l.z)
+        ));
     }
 
     #[test]

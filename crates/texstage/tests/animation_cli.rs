@@ -151,15 +151,26 @@ fn a_spinning_object_in_world_space_matches_tangent_space_only_at_rest() {
         [0, 1].map(|k| image::imageops::crop_imm(&strip, 48 * k, 0, 48, 48).to_image())
     };
     let (tangent, world) = (render("dot3_spin_tangent"), render("dot3_spin_world"));
-    assert_eq!(tangent[0], world[0], "frame 0: the sphere at rest, the same vector");
-    assert_ne!(tangent[1], world[1], "frame 1: turned 30°, world space no longer matches");
+    assert_eq!(
+        tangent[0], world[0],
+        "frame 0: the sphere at rest, the same vector"
+    );
+    assert_ne!(
+        tangent[1], world[1],
+        "frame 1: turned 30°, world space no longer matches"
+    );
     assert_ne!(tangent[0], tangent[1], "the sphere turned");
 }
 
 #[test]
 fn preparing_a_frame_turns_every_stages_bump_matrix() {
     let scene = texstage_model::scene::Scene::load(Path::new(&shipped("embm_water"))).unwrap();
-    let at = |frame: u32| texstage::prepare::prepare_passes(&scene.at_frame(frame)).unwrap()[0].setup.stages[0].bump_env_mat;
+    let at = |frame: u32| {
+        texstage::prepare::prepare_passes(&scene.at_frame(frame)).unwrap()[0]
+            .setup
+            .stages[0]
+            .bump_env_mat
+    };
     assert_eq!(at(0), [0.05, 0.0, 0.0, 0.05]);
     // Frame 3: 90° counter-clockwise, R·M.
     let m = at(3);

@@ -60,7 +60,11 @@ fn the_point_sampled_error_follows_the_middle_texel_and_falls_with_face_size() {
             "{n}²: {} against {geometric}",
             e.point_max_deg
         );
-        assert!(e.point_max_deg < last, "{n}²: {} not below {last}", e.point_max_deg);
+        assert!(
+            e.point_max_deg < last,
+            "{n}²: {} not below {last}",
+            e.point_max_deg
+        );
         last = e.point_max_deg;
         // Bilinear filtering never bends it further than the nearest texel.
         assert!(e.linear_max_deg <= e.point_max_deg, "{n}²");
@@ -93,12 +97,17 @@ fn the_diffuse_vector_shortens_between_vertices_and_the_cube_keeps_it_unit() {
     // more than its own worst case.
     assert!(e.cube_length.max <= 0.0204 + 1e-3, "{e:?}");
     let cube = cube_face_error(32);
-    assert!(e.cube_angle.max <= cube.linear_max_deg + 0.05, "{e:?} against {cube:?}");
+    assert!(
+        e.cube_angle.max <= cube.linear_max_deg + 0.05,
+        "{e:?} against {cube:?}"
+    );
 }
 
 /// The red channel of a PNG in scenes/textures.
 fn red(name: &str) -> Vec<u8> {
-    let image = image::open(scenes().join("textures").join(name)).unwrap().to_rgb8();
+    let image = image::open(scenes().join("textures").join(name))
+        .unwrap()
+        .to_rgb8();
     image.pixels().map(|p| p[0]).collect()
 }
 
@@ -116,10 +125,16 @@ fn emboss_add_in_two_passes_matches_addsigned_in_one_to_the_half_textures_roundi
         .map(|(&a, &b)| (f64::from(a) + f64::from(b) - 127.5).abs())
         .fold(0.0, f64::max);
     assert!(texel <= 1.0, "the half textures differ by {texel} steps");
-    let d = image_difference(&scene("emboss_bump_add", [128, 128]), &scene("emboss_bump_addsigned", [128, 128]))
-        .unwrap();
+    let d = image_difference(
+        &scene("emboss_bump_add", [128, 128]),
+        &scene("emboss_bump_addsigned", [128, 128]),
+    )
+    .unwrap();
     assert!(d.pixels > 1000);
-    assert!(d.max <= texel + 0.5 + 1e-3, "{d:?} against the texel bound {texel}");
+    assert!(
+        d.max <= texel + 0.5 + 1e-3,
+        "{d:?} against the texel bound {texel}"
+    );
     // Within one step: the lecture's two ways are one picture.
     assert!(d.max <= 1.0 + 1e-3, "{d:?}");
 }

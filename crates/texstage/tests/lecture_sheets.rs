@@ -37,7 +37,10 @@ fn max_step(a: &[u8], b: &[u8]) -> u8 {
 #[test]
 fn gpu_readme_contrast_sheets_are_the_demo_output() {
     let names = readme_names("sheets", "contrast_");
-    assert!(names.len() >= 6, "the README shows the contrast sheets: {names:?}");
+    assert!(
+        names.len() >= 6,
+        "the README shows the contrast sheets: {names:?}"
+    );
     let dir = scratch("contrast_sheets");
     let o = texstage(&[
         "sheet",
@@ -48,13 +51,18 @@ fn gpu_readme_contrast_sheets_are_the_demo_output() {
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     for name in names {
-        let want = image::open(repo().join(format!("docs/sheets/{name}.png"))).unwrap().into_rgb8();
+        let want = image::open(repo().join(format!("docs/sheets/{name}.png")))
+            .unwrap()
+            .into_rgb8();
         let got = image::open(dir.path().join(format!("{name}.png")))
             .unwrap_or_else(|e| panic!("texstage sheet wrote no {name}.png: {e}"))
             .into_rgb8();
         assert_eq!(want.dimensions(), got.dimensions(), "{name}: size");
         let max = max_step(want.as_raw(), got.as_raw());
-        assert!(max <= 1, "{name}: docs/sheets differs by {max}/255: run ci/demo --bless");
+        assert!(
+            max <= 1,
+            "{name}: docs/sheets differs by {max}/255: run ci/demo --bless"
+        );
     }
 }
 
@@ -87,7 +95,10 @@ fn gpu_readme_animations_are_the_demo_output() {
             reader.next_frame(&mut buf).unwrap();
             let panel = image::imageops::crop_imm(&strip, w * k, 0, w, h).to_image();
             let max = max_step(&buf[..(w * h * 3) as usize], panel.as_raw());
-            assert!(max <= 1, "{name} frame {k}: docs/anim differs by {max}/255: run ci/demo --bless");
+            assert!(
+                max <= 1,
+                "{name} frame {k}: docs/anim differs by {max}/255: run ci/demo --bless"
+            );
         }
     }
 }
@@ -108,7 +119,9 @@ fn gpu_every_contrast_has_its_difference_panel_and_light_marker() {
         dir.path().to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let sheet = image::open(dir.path().join("contrast_light_vector.png")).unwrap().into_rgb8();
+    let sheet = image::open(dir.path().join("contrast_light_vector.png"))
+        .unwrap()
+        .into_rgb8();
     let yellow = sheet.pixels().filter(|p| p.0 == [255, 220, 40]).count();
     assert!(yellow > 20, "no light marker: {yellow} ring pixels");
     // Both pictures, the difference and two length maps: five columns of 256.

@@ -160,7 +160,10 @@ fn animation_spins_every_geometry_and_turns_the_bump_matrix_by_frame() {
     let f = s.at_frame(2);
     // 10 + 0, 0 + 60, 350 + 40 reduced to one turn.
     assert_eq!(f.geometry.rotate_deg, [10.0, 60.0, 30.0]);
-    assert_eq!(f.further_passes[0].geometry.as_ref().unwrap().rotate_deg, [0.0, 60.0, 40.0]);
+    assert_eq!(
+        f.further_passes[0].geometry.as_ref().unwrap().rotate_deg,
+        [0.0, 60.0, 40.0]
+    );
     assert_eq!((f.frame, f.bump_matrix_turn_deg()), (2, 180.0));
     assert_eq!(s.at_frame(5).bump_matrix_turn_deg(), 90.0);
     // Without [animation] nothing turns.

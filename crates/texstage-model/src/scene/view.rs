@@ -134,6 +134,11 @@ impl Animation {
         let (s, c) = degrees.to_radians().sin_cos();
         let [m00, m01, m10, m11] = m;
         // Columns (m00, m01) and (m10, m11) are the images of du and dv.
-        [c * m00 - s * m01, s * m00 + c * m01, c * m10 - s * m11, s * m10 + c * m11]
+        [
+            c * m00 - s * m01,
+            s * m00 + c * m01,
+            c * m10 - s * m11,
+            s * m10 + c * m11,
+        ]
     }
 }

@@ -44,7 +44,9 @@ fn load(dir: &Path, name: &str, size: Option<[u32; 2]>) -> Result<Scene> {
 pub(crate) fn numbers(dir: &Path, size: Option<[u32; 2]>) -> Result<()> {
     say!("### Light vector per pixel: in the diffuse colour against a normalisation cube map\n");
     say!("Per covered pixel of each scene's geometry as the CPU rasteriser interpolates it, against the");
-    say!("direction of the interpolated unnormalised vector L − P. Length error 1 − |L|, angle in degrees.\n");
+    say!(
+        "direction of the interpolated unnormalised vector L − P. Length error 1 − |L|, angle in degrees.\n"
+    );
     say!("| scene | pixels | diffuse: length err max / mean | diffuse: angle max / mean | cube | cube: length err max / mean | cube: angle max / mean |");
     say!("|---|---:|---:|---:|---:|---:|---:|");
     for name in LIGHT_VECTOR_SCENES {

@@ -100,8 +100,20 @@ pub(crate) fn render(scene_path: &Path, request: &RenderRequest<'_>, device: &De
     )?;
     if let Some(path) = apng {
         let frames: Vec<&[u8]> = strip.iter().map(|f| f.rgba8.as_slice()).collect();
-        texstage::apng::write_apng(path, width, height, &frames, frame_delay_ms, Replace::from_force(force))?;
-        say!("{} -> {} (APNG, {} frames of {width}x{height}, {frame_delay_ms} ms each)", scene_path.display(), path.display(), frames.len());
+        texstage::apng::write_apng(
+            path,
+            width,
+            height,
+            &frames,
+            frame_delay_ms,
+            Replace::from_force(force),
+        )?;
+        say!(
+            "{} -> {} (APNG, {} frames of {width}x{height}, {frame_delay_ms} ms each)",
+            scene_path.display(),
+            path.display(),
+            frames.len()
+        );
     }
     let messages = texstage_vk::take_validation_messages();
     for m in &messages {

@@ -43,7 +43,10 @@ pub(crate) fn sheet(request: &SheetRequest<'_>, device: &DeviceArgs) -> Result<(
         .filter(|c| request.only.is_none_or(|f| c.name.contains(f)))
         .collect();
     for c in &chosen {
-        check_png_output(&request.output.join(format!("{}.png", c.name)), Replace::from_force(request.force))?;
+        check_png_output(
+            &request.output.join(format!("{}.png", c.name)),
+            Replace::from_force(request.force),
+        )?;
     }
     let mut renderer = device.renderer()?;
     for c in chosen {
@@ -57,7 +60,13 @@ pub(crate) fn sheet(request: &SheetRequest<'_>, device: &DeviceArgs) -> Result<(
             PngChannels::Rgb,
             Replace::from_force(request.force),
         )?;
-        say!("{} -> {} ({}x{})", c.title, path.display(), image.width, image.height);
+        say!(
+            "{} -> {} ({}x{})",
+            c.title,
+            path.display(),
+            image.width,
+            image.height
+        );
     }
     let messages = texstage_vk::take_validation_messages();
     for m in &messages {
@@ -70,7 +79,11 @@ pub(crate) fn sheet(request: &SheetRequest<'_>, device: &DeviceArgs) -> Result<(
 }
 
 /// One contrast's sheet.
-fn contrast(c: &Contrast, request: &SheetRequest<'_>, renderer: &mut texstage::Renderer) -> Result<SheetImage> {
+fn contrast(
+    c: &Contrast,
+    request: &SheetRequest<'_>,
+    renderer: &mut texstage::Renderer,
+) -> Result<SheetImage> {
     let size = request.size;
     let mut raw = Vec::new();
     let mut figures = Vec::new();
@@ -126,10 +139,7 @@ fn contrast(c: &Contrast, request: &SheetRequest<'_>, renderer: &mut texstage::R
             });
             figures.push(Figure {
                 title: "|L| from the cube map".into(),
-                notes: vec![format!(
-                    "within {:.3} of 1 everywhere",
-                    e.cube_length.max
-                )],
+                notes: vec![format!("within {:.3} of 1 everywhere", e.cube_length.max)],
                 image: value_heat_map(&e.cube_lengths, size[0], size[1], 0.7, 1.0),
             });
         }

@@ -46,7 +46,11 @@ pub struct Contrast {
 }
 
 const fn side(scene: &'static str, label: &'static str) -> Side {
-    Side { scene, label, frame: 0 }
+    Side {
+        scene,
+        label,
+        frame: 0,
+    }
 }
 
 const fn at_frame(scene: &'static str, label: &'static str, frame: u32) -> Side {
@@ -58,7 +62,10 @@ pub const CONTRASTS: [Contrast; 8] = [
     Contrast {
         name: "contrast_emboss_scale",
         title: "Emboss Scale 0.002 | 0.006 (lecture 1, its own two pictures)",
-        sides: [side("emboss_scale_0002", "Scale 0.002"), side("emboss", "Scale 0.006")],
+        sides: [
+            side("emboss_scale_0002", "Scale 0.002"),
+            side("emboss", "Scale 0.006"),
+        ],
         notes: &[
             "The larger Scale shifts the second height lookup three times as far towards the light. In \
              the full pictures the two look alike; magnified, the 0.002 bricks have thin dark lines on \
@@ -133,7 +140,8 @@ pub const CONTRASTS: [Contrast; 8] = [
     },
     Contrast {
         name: "contrast_embm_water",
-        title: "EMBM: a sky looked up with the quad's own coordinates | a view-dependent reflection (lecture 2)",
+        title:
+            "EMBM: a sky looked up with the quad's own coordinates | a view-dependent reflection (lecture 2)",
         sides: [
             side("embm", "embm: texture coordinates"),
             side("embm_water", "embm_water: reflection vector"),

@@ -85,7 +85,11 @@ pub fn light_mark(scene: &Scene, size: [u32; 2]) -> Option<LightMark> {
     let tip = project(scene, size, d.normalize_or_zero() * 0.5)?;
     let along = (tip - from).normalize_or_zero();
     // Straight at the eye: no direction on the picture; a ring at the origin.
-    let to = if along == Vec2::ZERO { from } else { from + along * reach };
+    let to = if along == Vec2::ZERO {
+        from
+    } else {
+        from + along * reach
+    };
     Some(LightMark::Direction { from, to })
 }
 
@@ -97,10 +101,13 @@ fn inside(p: Vec2, size: [u32; 2]) -> bool {
 fn to_border(centre: Vec2, p: Vec2, size: [u32; 2]) -> Vec2 {
     let d = p - centre;
     let half = Vec2::new(size[0] as f32, size[1] as f32) * 0.5 - Vec2::splat(RADIUS + 2.0);
-    let t = [(d.x.abs() > 0.0).then(|| half.x / d.x.abs()), (d.y.abs() > 0.0).then(|| half.y / d.y.abs())]
-        .into_iter()
-        .flatten()
-        .fold(f32::INFINITY, f32::min);
+    let t = [
+        (d.x.abs() > 0.0).then(|| half.x / d.x.abs()),
+        (d.y.abs() > 0.0).then(|| half.y / d.y.abs()),
+    ]
+    .into_iter()
+    .flatten()
+    .fold(f32::INFINITY, f32::min);
     if t.is_finite() {
         centre + d * t.min(1.0)
     } else {
@@ -163,8 +170,20 @@ pub fn draw(image: &mut SheetImage, mark: &LightMark) {
             LightMark::Point { at, inside } => {
                 ring(image, at, RADIUS, width, colour);
                 let c = RADIUS * 0.6;
-                line(image, at - Vec2::new(c, 0.0), at + Vec2::new(c, 0.0), width * 0.5, colour);
-                line(image, at - Vec2::new(0.0, c), at + Vec2::new(0.0, c), width * 0.5, colour);
+                line(
+                    image,
+                    at - Vec2::new(c, 0.0),
+                    at + Vec2::new(c, 0.0),
+                    width * 0.5,
+                    colour,
+                );
+                line(
+                    image,
+                    at - Vec2::new(0.0, c),
+                    at + Vec2::new(0.0, c),
+                    width * 0.5,
+                    colour,
+                );
                 if !inside {
                     let centre = Vec2::new(image.width as f32, image.height as f32) * 0.5;
                     let out = (at - centre).normalize_or_zero();
