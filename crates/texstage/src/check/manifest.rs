@@ -341,17 +341,17 @@ mod tests {
             &scenes_dir(),
         )
         .unwrap();
-        // dot3 + emboss, emboss_add, emboss_bump_add, emboss_bump_addsigned,
-        // emboss_scale_0002, emboss_sphere_coarse, emboss_sphere_fine,
-        // emboss_torus, emboss_under_light.
-        assert_eq!(m.entries.len(), 10 * 2 * 2);
+        // dot3 + emboss, emboss_add, emboss_add_passes, emboss_bump_add,
+        // emboss_bump_addsigned, emboss_scale_0002, emboss_sphere_coarse,
+        // emboss_sphere_fine, emboss_torus, emboss_under_light.
+        assert_eq!(m.entries.len(), 11 * 2 * 2);
         let first = &m.entries[0];
         assert_eq!(first.name(), "dot3/none-fast-specialised-32x32");
         assert_eq!(first.metric, Metric::for_tier(TierKind::Fast));
         assert_eq!(m.entries[3].name(), "dot3/geforce256-quantized-specialised-32x32");
         let shard: Vec<String> = m.shard(2, 3).iter().map(CheckEntry::name).collect();
-        // Entries 1, 4, …, 37 of the 40.
-        assert_eq!(shard.len(), 13);
+        // Entries 1, 4, …, 43 of the 44.
+        assert_eq!(shard.len(), 15);
         assert_eq!(shard[0], m.entries[1].name());
     }
 

@@ -175,12 +175,12 @@ pub const CONTRASTS: [Contrast; 8] = [
         title: "Emboss: the bump term alone | with the surface texture (lecture 1, the resulting bump map)",
         sides: [
             side("emboss_bump_add", "bump term, 0.5 + (H0 - H1)/2"),
-            side("emboss_add", "times the bricks (MODULATE2X)"),
+            side("emboss_add_passes", "a third pass: times the bricks"),
         ],
         notes: &[
             "Left: grey where the height is flat, light on the edges facing the light and dark on the far \
-             ones. Right: the same term times the brick texture; mid-grey 0.5 under MODULATE2X leaves \
-             the bricks' own colour.",
+             ones. Right: the same two passes and a third that blends the bricks in with DESTCOLOR/SRCCOLOR \
+             (2 x src x dest, MODULATE2X); mid-grey 0.5 leaves the bricks' own colour.",
         ],
         measure: Measure::Nothing,
         zoom: None,

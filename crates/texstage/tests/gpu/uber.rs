@@ -74,6 +74,32 @@ fn renderer(gpu: &crate::harness::Gpu, kind: ShaderKind) -> Renderer {
 pub(crate) const QUANTIZED_MAX_STEPS: u8 = 1;
 pub(crate) const QUANTIZED_MAX_SHARE: f64 = 0.01;
 
+/// `emboss_bump_addsigned.toml` on the float-combiner `reference` profile
+/// at the quantized tier: H0/2 + (1 − H1/2) − 0.5 over half-value 8-bit
+/// textures is (a − b + 127.5)/255 at every texel centre, exactly half a
+/// step, so the final 8-bit rounding lands on a tie wherever the bilinear
+/// weights are near a texel centre, and the last float bit of either
+/// kind's expression order decides it. Measured 1/255 on 1213 of 16384
+/// pixels (7.4 %) at Scale 0.006 and on 1231 (7.5 %) at the scene's 0.012;
+/// the bound is one step on at most 15 % (the measurement with a margin for
+/// another size moving more pixels onto the tie).
+const TIE_MAX_SHARE: f64 = 0.15;
+
+/// The same scene at the fast tier on every card: the same tie, which a
+/// pixel whose bilinear weights put it exactly on a texel centre hits.
+/// Measured 1/255 on 1 of 16384 pixels (0.006 %) on each of the four
+/// cards at Scale 0.012; bound one step on at most 0.1 %.
+const TIE_MAX_SHARE_FAST: f64 = 0.001;
+
+/// The draws [`TIE_MAX_SHARE`] bounds (at the fast tier, any card: pass
+/// `"reference"`).
+fn on_a_tie(path: &std::path::Path, card: &str) -> bool {
+    card == "reference"
+        && path
+            .file_name()
+            .is_some_and(|n| n == "emboss_bump_addsigned.toml")
+}
+
 #[test]
 fn gpu_every_shipped_scene_draws_the_same_image_with_the_ubershader() {
     let cards = ["riva_tnt2", "geforce256", "radeon8500", "reference"];
@@ -112,6 +138,12 @@ fn gpu_every_shipped_scene_draws_the_same_image_with_the_ubershader() {
                     }
                     let share = differing as f64 / (a.rgba8.len() / 4) as f64;
                     let within = match tier {
+                        TierKind::Quantized if on_a_tie(&path, card) => {
+                            max <= QUANTIZED_MAX_STEPS && share <= TIE_MAX_SHARE
+                        }
+                        TierKind::Fast if on_a_tie(&path, "reference") => {
+                            max <= QUANTIZED_MAX_STEPS && share <= TIE_MAX_SHARE_FAST
+                        }
                         TierKind::Quantized => max <= QUANTIZED_MAX_STEPS && share <= QUANTIZED_MAX_SHARE,
                         // The fast and exact tiers: byte-identical.
                         _ => differing == 0,
