@@ -32,6 +32,18 @@ const MAX_ERROR_CAPTURED_MULTIPASS: f32 = 1.0;
 /// stays under 1/255.
 const MAX_ERROR_CPU_MULTIPASS: f32 = 1.5;
 const MAX_SHARE_OVER_ONE_CPU_MULTIPASS: f64 = 0.001;
+/// A scene of three or more passes (`emboss_add_passes`: two stored passes
+/// before the last, which blends DESTCOLOR / SRCCOLOR, two products in
+/// llvmpipe's 8-bit blend): the GPU's rounding in each of the two stored
+/// passes plus one step, the bound tests/gpu/cards.rs holds the same
+/// three-pass emboss to on a one-texture card (measured there up to
+/// 1.62/255; here 1.63/255 fed by the CPU rasteriser, 1.60/255 on captured
+/// interpolants; mean 0.84/255). The share over one step: measured 31.0 %
+/// (CPU rasteriser, 192²) and 26.4 % (captured, 96²): the blend's two
+/// 8-bit products put a third of the pixels past one step, as cards.rs
+/// (which bounds no share) sees on the Neon 250; held to 50 %.
+const MAX_ERROR_THREE_PASS: f32 = 2.0 * ROUNDING + 1.0;
+const MAX_SHARE_OVER_ONE_THREE_PASS: f64 = 0.5;
 
 /// A one-pass scene into a target of fewer than 8 bits a channel
 /// (`scenes/dither_r5g6b5`, drawn here without a dithering profile):
@@ -89,7 +101,9 @@ fn gpu_every_scene_matches_the_reference_pixel_by_pixel() {
             let passes = texstage::render::prepare_passes(&scene).expect("scene prepares");
             let out = r.render_passes(&scene, &passes, 1).expect("scene renders");
             let e = compare_passes_with_reference(&scene, &passes, &out.rgba8).expect("reference evaluates");
-            let bounds = if passes.len() > 1 {
+            let bounds = if passes.len() > 2 {
+                (MAX_ERROR_THREE_PASS, MAX_SHARE_OVER_ONE_THREE_PASS)
+            } else if passes.len() > 1 {
                 (MAX_ERROR_CPU_MULTIPASS, MAX_SHARE_OVER_ONE_CPU_MULTIPASS)
             } else {
                 low_bit_bounds(&scene).unwrap_or((MAX_ERROR, MAX_SHARE_OVER_ONE))
@@ -115,7 +129,9 @@ fn gpu_every_scene_pixel_including_edges_matches_the_reference_on_captured_inter
                 texstage::accuracy::compare_passes_with_reference_captured(r, &scene, &passes, &out.rgba8)
                     .expect("capture and reference evaluate");
             let covered = out.rgba8.len() / 4;
-            let bounds = if passes.len() > 1 {
+            let bounds = if passes.len() > 2 {
+                (MAX_ERROR_THREE_PASS, MAX_SHARE_OVER_ONE_THREE_PASS)
+            } else if passes.len() > 1 {
                 (MAX_ERROR_CAPTURED_MULTIPASS, MAX_SHARE_OVER_ONE)
             } else {
                 low_bit_bounds(&scene).unwrap_or((MAX_ERROR, MAX_SHARE_OVER_ONE))

@@ -93,7 +93,7 @@ const TIE_MAX_SHARE_FAST: f64 = 0.001;
 
 /// The draws [`TIE_MAX_SHARE`] bounds (at the fast tier, any card: pass
 /// `"reference"`).
-fn on_a_tie(path: &std::path::Path, card: &str) -> bool {
+fn on_a_tie(path: &Path, card: &str) -> bool {
     card == "reference"
         && path
             .file_name()
