@@ -24,6 +24,7 @@
 )]
 
 pub mod accuracy;
+pub mod apng;
 pub mod cache;
 pub mod capture;
 pub mod card;
@@ -33,6 +34,7 @@ pub mod exact;
 pub mod extremes;
 pub mod geometry;
 pub mod host_data;
+pub mod lecture;
 pub mod measure;
 pub mod mesh;
 pub mod output;

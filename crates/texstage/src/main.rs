@@ -255,14 +255,21 @@ enum Command {
         /// frame, which includes lavapipe's shader JIT, is reported apart).
         #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=10000))]
         frames: u32,
-        /// The animation frame to draw (a `[light] orbit` turns the light
-        /// by its angle this many times).
+        /// The animation frame to draw (a `[light] orbit` turns the light,
+        /// `[animation]` the object and the bump matrix, by their angle this
+        /// many times).
         #[arg(long, default_value_t = 0)]
         frame: u32,
         /// Draw this many animation frames from --frame on, side by side
         /// left to right in one PNG (a frame strip).
         #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=64))]
         strip: u32,
+        /// Also write the --strip frames as an animated PNG (APNG) at PATH.
+        #[arg(long, value_name = "PATH")]
+        apng: Option<PathBuf>,
+        /// How long the APNG shows each frame, in milliseconds.
+        #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u16).range(10..))]
+        frame_delay_ms: u16,
         #[command(flatten)]
         tier: TierArgs,
         #[command(flatten)]
@@ -421,6 +428,41 @@ enum Command {
         #[command(flatten)]
         device: DeviceArgs,
     },
+    /// Print the numbers behind the lecture's claims, computed from the CPU
+    /// reference and the geometry: the light vector in the diffuse colour
+    /// against a normalisation cube map (length and angle error per pixel on
+    /// the shipped meshes), the cube's worst angle error by face size, and
+    /// emboss ADD in two passes against ADDSIGNED in one.
+    Numbers {
+        /// The folder holding the shipped scenes.
+        #[arg(long, default_value = "scenes")]
+        scenes: PathBuf,
+        /// Render-target size WxH for the per-pixel measurements, overriding each scene's.
+        #[arg(long, value_parser = parse_size)]
+        size: Option<[u32; 2]>,
+    },
+    /// Draw the lecture's contrast sheets: each pair of shipped scenes side by
+    /// side with the light marker, the heat map of their difference and the
+    /// contrast's own measurement, into OUT/NAME.png.
+    Sheet {
+        /// The folder holding the shipped scenes.
+        #[arg(long, default_value = "scenes")]
+        scenes: PathBuf,
+        /// The folder the sheets go in.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// The size each picture is drawn at, WxH.
+        #[arg(long, value_parser = parse_size, default_value = "256x256")]
+        size: [u32; 2],
+        /// Only the sheets whose name contains this.
+        #[arg(long, value_name = "FILTER")]
+        only: Option<String>,
+        /// Replace existing sheets.
+        #[arg(long)]
+        force: bool,
+        #[command(flatten)]
+        device: DeviceArgs,
+    },
     /// Print the canonical shader key and generated GLSL of a scene or setup.
     Explain {
         /// A scene (.toml) or stage-setup (.tss) file.
@@ -470,6 +512,8 @@ fn run(cli: Cli) -> Result<()> {
             frames,
             frame,
             strip,
+            apng,
+            frame_delay_ms,
             tier,
             shaders,
             profile,
@@ -491,6 +535,8 @@ fn run(cli: Cli) -> Result<()> {
                 profile: profile.as_ref(),
                 tier: tier.kind(),
                 shaders: shaders.kind(),
+                apng: apng.as_deref(),
+                frame_delay_ms,
             };
             cmd::render::render(&scene, &request, &device)
         }
@@ -562,6 +608,24 @@ fn run(cli: Cli) -> Result<()> {
                 frame,
                 paused,
                 script: script.as_deref(),
+            },
+            &device,
+        ),
+        Command::Numbers { scenes, size } => cmd::numbers::numbers(&scenes, size),
+        Command::Sheet {
+            scenes,
+            output,
+            size,
+            only,
+            force,
+            device,
+        } => cmd::sheet::sheet(
+            &cmd::sheet::SheetRequest {
+                scenes: &scenes,
+                output: &output,
+                size,
+                force,
+                only: only.as_deref(),
             },
             &device,
         ),
