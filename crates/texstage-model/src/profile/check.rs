@@ -15,7 +15,7 @@ use super::{
     ArgRule, ClampPoint, CombinerPrecision, DitherPattern, FilterCaps, OpPlacement, OpSet, Profile,
     ProfileError, Provenance, Sourced,
 };
-use crate::diag::{Diagnostic, Severity, SourceLocation};
+use crate::diag::{Diagnostic, Diagnostics, Severity, SourceLocation};
 use crate::format::TextureFormat;
 use crate::sampler::MipFilter;
 use crate::scene::{line_col, TargetFormat};
@@ -30,6 +30,25 @@ struct Checker<'a> {
 
 type Checked<T> = Result<T, ProfileError>;
 
+/// The value of a section's check, or `None` with its errors added to `errors`.
+fn keep<T>(errors: &mut Vec<Diagnostic>, checked: Checked<T>) -> Option<T> {
+    match checked {
+        Ok(v) => Some(v),
+        Err(ProfileError::Invalid(all)) => {
+            errors.extend(all.iter().cloned());
+            None
+        }
+        Err(other) => {
+            errors.push(Diagnostic::error(
+                SourceLocation::new("", 1, 1),
+                other.to_string(),
+                None,
+            ));
+            None
+        }
+    }
+}
+
 impl Checker<'_> {
     fn location(&self, offset: usize) -> SourceLocation {
         let (line, col) = line_col(self.text, offset);
@@ -37,7 +56,7 @@ impl Checker<'_> {
     }
 
     fn error(&self, span: Range<usize>, message: String, help: impl Into<String>) -> ProfileError {
-        ProfileError::Invalid(Box::new(
+        ProfileError::Invalid(Diagnostics::one(
             Diagnostic {
                 severity: Severity::Error,
                 location: self.location(span.start),
@@ -322,215 +341,311 @@ pub(super) fn parse(text: &str, file: &Path) -> Result<Profile, ProfileError> {
         )
     })?;
 
-    let name = raw.name.get_ref().clone();
-    if name.is_empty()
-        || !name
-            .chars()
-            .all(|ch| ch.is_ascii_lowercase() || ch.is_ascii_digit() || ch == '_')
-    {
-        return Err(c.error(
-            raw.name.span(),
-            format!("name {name:?} is not a short name"),
-            "use lower-case letters, digits and _ (it is what --profile takes)",
-        ));
-    }
-    let year = *raw.year.get_ref();
-    if !(1995..=2005).contains(&year) {
-        return Err(c.error(
-            raw.year.span(),
-            format!("year {year} is out of range"),
-            "use 1995..=2005",
-        ));
-    }
-
-    let max_blend_stages = c.number("max_blend_stages", &raw.max_blend_stages, 1..=MAX_STAGES as u8)?;
-    let max_simultaneous_textures = c.number(
-        "max_simultaneous_textures",
-        &raw.max_simultaneous_textures,
-        1..=MAX_STAGES as u8,
-    )?;
-    if max_simultaneous_textures.value > max_blend_stages.value {
-        return Err(c.error(
-            raw.max_simultaneous_textures.span(),
-            format!(
-                "max_simultaneous_textures ({}) exceeds max_blend_stages ({})",
-                max_simultaneous_textures.value, max_blend_stages.value
-            ),
-            "a card samples at most one texture per blend stage",
-        ));
-    }
-    let color_ops = c.ops("color_ops", &raw.color_ops)?;
-    let alpha_ops = c.ops("alpha_ops", &raw.alpha_ops)?;
-
-    let args_raw = raw.args.get_ref();
-    let mut args = vec![ArgSource::Diffuse, ArgSource::Current, ArgSource::Texture];
-    for item in args_raw.value.get_ref() {
-        let a = c.arg_source("args", item, args_raw.value.span())?;
-        if !args.contains(&a) {
-            args.push(a);
-        }
-    }
-    let args = c.sourced("args", raw.args.span(), args_raw, args)?;
-
-    let mut op_placement = Vec::new();
-    for p in &raw.op_placement {
-        let r = p.get_ref();
-        let op = c.op("op_placement", r.op.get_ref(), r.op.span())?;
-        let stages = r.stages.get_ref().clone();
-        if stages.is_empty() || stages.iter().any(|&s| s >= max_blend_stages.value) {
-            return Err(c.error(
-                r.stages.span(),
-                format!(
-                    "op_placement {}: stages {stages:?} must be non-empty and below max_blend_stages",
-                    op.d3d_name()
-                ),
-                format!("use stages 0..{}", max_blend_stages.value),
-            ));
-        }
-        op_placement.push(c.sourced("op_placement", p.span(), r, OpPlacement { op, stages })?);
-    }
-
-    let mut arg_rules = Vec::new();
-    for a in &raw.arg_rules {
-        let r = a.get_ref();
-        let op = c.op("arg_rules", r.op.get_ref(), r.op.span())?;
-        let arg = *r.arg.get_ref();
-        if arg > 2 || !op.reads_args()[arg as usize] {
-            return Err(c.error(
-                r.arg.span(),
-                format!("arg_rules {}: the op does not read ARG{arg}", op.d3d_name()),
-                "name an argument the op reads (0 = ARG0, 1 = ARG1, 2 = ARG2)",
-            ));
-        }
-        let forbidden = r
-            .forbidden
-            .get_ref()
-            .iter()
-            .map(|s| c.arg_source("arg_rules", s, r.forbidden.span()))
-            .collect::<Checked<Vec<_>>>()?;
-        arg_rules.push(c.sourced("arg_rules", a.span(), r, ArgRule { op, arg, forbidden })?);
-    }
-
-    let cube_raw = raw.cube_maps.get_ref();
-    let cube = match cube_raw.value.get_ref() {
-        RawCube::Flag(false) => None,
-        RawCube::Size(n) if n.is_power_of_two() && *n <= MAX_TEXTURE_DIMENSION => Some(*n),
-        _ => {
-            return Err(c.error(
-                cube_raw.value.span(),
-                "cube_maps must be false or the largest face size".to_string(),
-                "write `value = false`, or a power of two up to 8192",
-            ))
-        }
-    };
-    let cube_maps = c.sourced("cube_maps", raw.cube_maps.span(), cube_raw, cube)?;
-
-    let max_texture_size = c.number(
-        "max_texture_size",
-        &raw.max_texture_size,
-        8..=MAX_TEXTURE_DIMENSION,
-    )?;
-    if !max_texture_size.value.is_power_of_two() {
-        return Err(c.error(
-            raw.max_texture_size.get_ref().value.span(),
-            "max_texture_size must be a power of two".to_string(),
-            "cards of the period limit textures to 2^n texels a side",
-        ));
-    }
-    let max_texture_aspect = c.number(
-        "max_texture_aspect",
-        &raw.max_texture_aspect,
-        1..=MAX_TEXTURE_DIMENSION,
-    )?;
-    let texture_formats = c.texture_formats("texture_formats", &raw.texture_formats, false)?;
-    if texture_formats.value.is_empty() {
-        return Err(c.error(
-            raw.texture_formats.get_ref().value.span(),
-            "texture_formats is empty".to_string(),
-            "list at least one unsigned format",
-        ));
-    }
-    let bump_formats = c.texture_formats("bump_formats", &raw.bump_formats, true)?;
-    let framebuffer_formats = c.framebuffer_formats(&raw.framebuffer_formats)?;
-    let dither = c.dither(&raw.dither)?;
-
-    let f = raw.filters.get_ref();
-    let mut mip = vec![MipFilter::None];
-    for m in f.mip.get_ref() {
-        let filter = match m.to_ascii_uppercase().as_str() {
-            "NONE" => MipFilter::None,
-            "POINT" => MipFilter::Point,
-            "LINEAR" => MipFilter::Linear,
-            other => {
+    // Each section is checked even when one before it failed, so every
+    // section's first error is reported at once.
+    let mut errors: Vec<Diagnostic> = Vec::new();
+    let identity = keep(
+        &mut errors,
+        (|| -> Checked<_> {
+            let name = raw.name.get_ref().clone();
+            if name.is_empty()
+                || !name
+                    .chars()
+                    .all(|ch| ch.is_ascii_lowercase() || ch.is_ascii_digit() || ch == '_')
+            {
                 return Err(c.error(
-                    f.mip.span(),
-                    format!("filters: unknown mip filter {other:?}"),
-                    "use NONE, POINT or LINEAR",
-                ))
+                    raw.name.span(),
+                    format!("name {name:?} is not a short name"),
+                    "use lower-case letters, digits and _ (it is what --profile takes)",
+                ));
             }
-        };
-        if !mip.contains(&filter) {
-            mip.push(filter);
-        }
-    }
-    let filters = c.sourced(
-        "filters",
-        raw.filters.span(),
-        f,
-        FilterCaps {
-            linear: f.linear,
-            mip,
-            trilinear_single_texture_only: f.trilinear_single_texture_only,
-        },
-    )?;
+            let year = *raw.year.get_ref();
+            if !(1995..=2005).contains(&year) {
+                return Err(c.error(
+                    raw.year.span(),
+                    format!("year {year} is out of range"),
+                    "use 1995..=2005",
+                ));
+            }
+            Ok((name, year))
+        })(),
+    );
+    let stages = keep(
+        &mut errors,
+        (|| -> Checked<_> {
+            let max_blend_stages =
+                c.number("max_blend_stages", &raw.max_blend_stages, 1..=MAX_STAGES as u8)?;
+            let max_simultaneous_textures = c.number(
+                "max_simultaneous_textures",
+                &raw.max_simultaneous_textures,
+                1..=MAX_STAGES as u8,
+            )?;
+            if max_simultaneous_textures.value > max_blend_stages.value {
+                return Err(c.error(
+                    raw.max_simultaneous_textures.span(),
+                    format!(
+                        "max_simultaneous_textures ({}) exceeds max_blend_stages ({})",
+                        max_simultaneous_textures.value, max_blend_stages.value
+                    ),
+                    "a card samples at most one texture per blend stage",
+                ));
+            }
+            let mut op_placement = Vec::new();
+            for p in &raw.op_placement {
+                let r = p.get_ref();
+                let op = c.op("op_placement", r.op.get_ref(), r.op.span())?;
+                let stages = r.stages.get_ref().clone();
+                if stages.is_empty() || stages.iter().any(|&s| s >= max_blend_stages.value) {
+                    return Err(c.error(
+                        r.stages.span(),
+                        format!(
+                            "op_placement {}: stages {stages:?} must be non-empty and below max_blend_stages",
+                            op.d3d_name()
+                        ),
+                        format!("use stages 0..{}", max_blend_stages.value),
+                    ));
+                }
+                op_placement.push(c.sourced("op_placement", p.span(), r, OpPlacement { op, stages })?);
+            }
+            Ok((max_blend_stages, max_simultaneous_textures, op_placement))
+        })(),
+    );
+    let ops = keep(
+        &mut errors,
+        (|| -> Checked<_> {
+            let color_ops = c.ops("color_ops", &raw.color_ops)?;
+            let alpha_ops = c.ops("alpha_ops", &raw.alpha_ops)?;
 
-    let k = raw.combiner.get_ref();
-    let bits = *k.bits.get_ref();
-    if !(4..=32).contains(&bits) {
-        return Err(c.error(
-            k.bits.span(),
-            format!("combiner bits = {bits} is out of range"),
-            "use 4..=32",
-        ));
-    }
-    let [range_min, range_max] = *k.range.get_ref();
-    if range_min >= range_max || range_max < 1 || range_min > 0 {
-        return Err(c.error(
-            k.range.span(),
-            format!("combiner range [{range_min}, {range_max}] is not a range around [0, 1]"),
-            "write [0, 1], [-1, 1] or [-8, 8]",
-        ));
-    }
-    let clamp = match k.clamp.get_ref().as_str() {
-        "per_stage" => ClampPoint::PerStage,
-        "final" => ClampPoint::Final,
-        other => {
-            return Err(c.error(
-                k.clamp.span(),
-                format!("combiner clamp {other:?} is unknown"),
-                "use \"per_stage\" or \"final\"",
+            let mut arg_rules = Vec::new();
+            for a in &raw.arg_rules {
+                let r = a.get_ref();
+                let op = c.op("arg_rules", r.op.get_ref(), r.op.span())?;
+                let arg = *r.arg.get_ref();
+                if arg > 2 || !op.reads_args()[arg as usize] {
+                    return Err(c.error(
+                        r.arg.span(),
+                        format!("arg_rules {}: the op does not read ARG{arg}", op.d3d_name()),
+                        "name an argument the op reads (0 = ARG0, 1 = ARG1, 2 = ARG2)",
+                    ));
+                }
+                let forbidden = r
+                    .forbidden
+                    .get_ref()
+                    .iter()
+                    .map(|s| c.arg_source("arg_rules", s, r.forbidden.span()))
+                    .collect::<Checked<Vec<_>>>()?;
+                arg_rules.push(c.sourced("arg_rules", a.span(), r, ArgRule { op, arg, forbidden })?);
+            }
+            Ok((color_ops, alpha_ops, arg_rules))
+        })(),
+    );
+    let args = keep(
+        &mut errors,
+        (|| -> Checked<_> {
+            let args_raw = raw.args.get_ref();
+            let mut args = vec![ArgSource::Diffuse, ArgSource::Current, ArgSource::Texture];
+            for item in args_raw.value.get_ref() {
+                let a = c.arg_source("args", item, args_raw.value.span())?;
+                if !args.contains(&a) {
+                    args.push(a);
+                }
+            }
+            let args = c.sourced("args", raw.args.span(), args_raw, args)?;
+            Ok(args)
+        })(),
+    );
+    let cube_maps = keep(
+        &mut errors,
+        (|| -> Checked<_> {
+            let cube_raw = raw.cube_maps.get_ref();
+            let cube = match cube_raw.value.get_ref() {
+                RawCube::Flag(false) => None,
+                RawCube::Size(n) if n.is_power_of_two() && *n <= MAX_TEXTURE_DIMENSION => Some(*n),
+                _ => {
+                    return Err(c.error(
+                        cube_raw.value.span(),
+                        "cube_maps must be false or the largest face size".to_string(),
+                        "write `value = false`, or a power of two up to 8192",
+                    ))
+                }
+            };
+            let cube_maps = c.sourced("cube_maps", raw.cube_maps.span(), cube_raw, cube)?;
+            Ok(cube_maps)
+        })(),
+    );
+    let textures = keep(
+        &mut errors,
+        (|| -> Checked<_> {
+            let max_texture_size = c.number(
+                "max_texture_size",
+                &raw.max_texture_size,
+                8..=MAX_TEXTURE_DIMENSION,
+            )?;
+            if !max_texture_size.value.is_power_of_two() {
+                return Err(c.error(
+                    raw.max_texture_size.get_ref().value.span(),
+                    "max_texture_size must be a power of two".to_string(),
+                    "cards of the period limit textures to 2^n texels a side",
+                ));
+            }
+            let max_texture_aspect = c.number(
+                "max_texture_aspect",
+                &raw.max_texture_aspect,
+                1..=MAX_TEXTURE_DIMENSION,
+            )?;
+            let texture_formats = c.texture_formats("texture_formats", &raw.texture_formats, false)?;
+            if texture_formats.value.is_empty() {
+                return Err(c.error(
+                    raw.texture_formats.get_ref().value.span(),
+                    "texture_formats is empty".to_string(),
+                    "list at least one unsigned format",
+                ));
+            }
+            let bump_formats = c.texture_formats("bump_formats", &raw.bump_formats, true)?;
+            Ok((
+                max_texture_size,
+                max_texture_aspect,
+                texture_formats,
+                bump_formats,
             ))
-        }
-    };
-    let combiner = c.sourced(
-        "combiner",
-        raw.combiner.span(),
-        k,
-        CombinerPrecision {
-            bits,
-            range_min,
-            range_max,
-            clamp,
-        },
-    )?;
-    let bump_env_bits = c.number("bump_env_bits", &raw.bump_env_bits, 4..=32)?;
-    let bilinear_weight_bits = c.number("bilinear_weight_bits", &raw.bilinear_weight_bits, 1..=32)?;
+        })(),
+    );
+    let framebuffer = keep(
+        &mut errors,
+        (|| -> Checked<_> {
+            let framebuffer_formats = c.framebuffer_formats(&raw.framebuffer_formats)?;
+            let dither = c.dither(&raw.dither)?;
+            Ok((framebuffer_formats, dither))
+        })(),
+    );
+    let filters = keep(
+        &mut errors,
+        (|| -> Checked<_> {
+            let f = raw.filters.get_ref();
+            let mut mip = vec![MipFilter::None];
+            for m in f.mip.get_ref() {
+                let filter = match m.to_ascii_uppercase().as_str() {
+                    "NONE" => MipFilter::None,
+                    "POINT" => MipFilter::Point,
+                    "LINEAR" => MipFilter::Linear,
+                    other => {
+                        return Err(c.error(
+                            f.mip.span(),
+                            format!("filters: unknown mip filter {other:?}"),
+                            "use NONE, POINT or LINEAR",
+                        ))
+                    }
+                };
+                if !mip.contains(&filter) {
+                    mip.push(filter);
+                }
+            }
+            let filters = c.sourced(
+                "filters",
+                raw.filters.span(),
+                f,
+                FilterCaps {
+                    linear: f.linear,
+                    mip,
+                    trilinear_single_texture_only: f.trilinear_single_texture_only,
+                },
+            )?;
+            Ok(filters)
+        })(),
+    );
+    let combiner = keep(
+        &mut errors,
+        (|| -> Checked<_> {
+            let k = raw.combiner.get_ref();
+            let bits = *k.bits.get_ref();
+            if !(4..=32).contains(&bits) {
+                return Err(c.error(
+                    k.bits.span(),
+                    format!("combiner bits = {bits} is out of range"),
+                    "use 4..=32",
+                ));
+            }
+            let [range_min, range_max] = *k.range.get_ref();
+            if range_min >= range_max || range_max < 1 || range_min > 0 {
+                return Err(c.error(
+                    k.range.span(),
+                    format!("combiner range [{range_min}, {range_max}] is not a range around [0, 1]"),
+                    "write [0, 1], [-1, 1] or [-8, 8]",
+                ));
+            }
+            let clamp = match k.clamp.get_ref().as_str() {
+                "per_stage" => ClampPoint::PerStage,
+                "final" => ClampPoint::Final,
+                other => {
+                    return Err(c.error(
+                        k.clamp.span(),
+                        format!("combiner clamp {other:?} is unknown"),
+                        "use \"per_stage\" or \"final\"",
+                    ))
+                }
+            };
+            let combiner = c.sourced(
+                "combiner",
+                raw.combiner.span(),
+                k,
+                CombinerPrecision {
+                    bits,
+                    range_min,
+                    range_max,
+                    clamp,
+                },
+            )?;
+            Ok(combiner)
+        })(),
+    );
+    let precision = keep(
+        &mut errors,
+        (|| -> Checked<_> {
+            let bump_env_bits = c.number("bump_env_bits", &raw.bump_env_bits, 4..=32)?;
+            let bilinear_weight_bits = c.number("bilinear_weight_bits", &raw.bilinear_weight_bits, 1..=32)?;
 
-    let mut quirks = Vec::new();
-    for q in &raw.quirks {
-        let r = q.get_ref();
-        quirks.push(c.sourced("quirks", q.span(), r, r.text.get_ref().trim().to_string())?);
-    }
+            let mut quirks = Vec::new();
+            for q in &raw.quirks {
+                let r = q.get_ref();
+                quirks.push(c.sourced("quirks", q.span(), r, r.text.get_ref().trim().to_string())?);
+            }
+            Ok((bump_env_bits, bilinear_weight_bits, quirks))
+        })(),
+    );
+    let (
+        Some((name, year)),
+        Some((max_blend_stages, max_simultaneous_textures, op_placement)),
+        Some((color_ops, alpha_ops, arg_rules)),
+        Some(args),
+        Some(cube_maps),
+        Some((max_texture_size, max_texture_aspect, texture_formats, bump_formats)),
+        Some((framebuffer_formats, dither)),
+        Some(filters),
+        Some(combiner),
+        Some((bump_env_bits, bilinear_weight_bits, quirks)),
+    ) = (
+        identity,
+        stages,
+        ops,
+        args,
+        cube_maps,
+        textures,
+        framebuffer,
+        filters,
+        combiner,
+        precision,
+    )
+    else {
+        return Err(ProfileError::Invalid(
+            Diagnostics::from_vec(errors).unwrap_or_else(|| {
+                Diagnostics::one(Diagnostic::error(
+                    c.location(0),
+                    "the profile failed its checks without a message",
+                    None,
+                ))
+            }),
+        ));
+    };
 
     Ok(Profile {
         name,

@@ -23,7 +23,7 @@ mod tests;
 
 use std::path::{Path, PathBuf};
 
-use crate::diag::{Diagnostic, SourceLocation};
+use crate::diag::{Diagnostics, SourceLocation};
 use crate::format::TextureFormat;
 use crate::sampler::MipFilter;
 use crate::scene::TargetFormat;
@@ -239,7 +239,7 @@ pub enum ProfileError {
     },
     /// The file is malformed or holds an invalid value.
     #[error("{0}")]
-    Invalid(Box<Diagnostic>),
+    Invalid(Diagnostics),
     /// No built-in profile has that name.
     #[error("no hardware profile named {name:?}; known: {known}")]
     Unknown {

@@ -193,3 +193,30 @@ fn the_profile_format_example_in_the_docs_parses() {
         assert_eq!(p.op_placement.len(), 1);
     }
 }
+
+#[test]
+fn errors_in_several_sections_are_all_reported_with_their_lines() {
+    let text = edited(
+        "max_blend_stages",
+        "max_blend_stages = { value = 9, source = \"msdn-caps\" }",
+    );
+    let (_, original) = builtin_files()[0];
+    let dither_line = original
+        .lines()
+        .find(|l| l.starts_with("dither"))
+        .expect("a dither line");
+    let text = text.replace(
+        dither_line,
+        "dither = { value = [[0, 1], [1, 0]], assumed = \"x\" }",
+    );
+    let line_of = |key: &str| text.lines().position(|l| l.starts_with(key)).unwrap() as u32 + 1;
+    let e = Profile::parse(&text, Path::new("my.toml")).unwrap_err();
+    let ProfileError::Invalid(all) = &e else {
+        panic!("{e}")
+    };
+    let lines: Vec<u32> = all.iter().map(|d| d.location.line).collect();
+    assert_eq!(lines, [line_of("max_blend_stages"), line_of("dither")], "{e}");
+    let shown = e.to_string();
+    assert!(shown.contains("| max_blend_stages = { value = 9"), "{shown}");
+    assert!(shown.ends_with("2 errors in my.toml"), "{shown}");
+}
