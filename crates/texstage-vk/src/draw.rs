@@ -327,15 +327,7 @@ fn layout_barrier(
     (from, src): (vk::ImageLayout, vk::AccessFlags),
     (to, dst): (vk::ImageLayout, vk::AccessFlags),
 ) -> vk::ImageMemoryBarrier<'static> {
-    vk::ImageMemoryBarrier::default()
-        .old_layout(from)
-        .new_layout(to)
-        .src_access_mask(src)
-        .dst_access_mask(dst)
-        .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
-        .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
-        .image(image.raw)
-        .subresource_range(color_range(1, 1))
+    crate::image::image_barrier(image.raw, (from, src), (to, dst))
 }
 
 /// Step 5, for a pipeline that reads the target: the target cleared to

@@ -29,6 +29,24 @@ pub(crate) fn texel_format(f: crate::types::TexelFormat) -> vk::Format {
     }
 }
 
+/// A layout transition of level 0, layer 0 of `image`, with the access
+/// masks on either side, on one queue family.
+pub(crate) fn image_barrier(
+    image: vk::Image,
+    (from, src): (vk::ImageLayout, vk::AccessFlags),
+    (to, dst): (vk::ImageLayout, vk::AccessFlags),
+) -> vk::ImageMemoryBarrier<'static> {
+    vk::ImageMemoryBarrier::default()
+        .old_layout(from)
+        .new_layout(to)
+        .src_access_mask(src)
+        .dst_access_mask(dst)
+        .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+        .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+        .image(image)
+        .subresource_range(color_range(1, 1))
+}
+
 /// Levels `0..levels` of layers `0..layers`.
 pub(crate) const fn color_range(levels: u32, layers: u32) -> vk::ImageSubresourceRange {
     vk::ImageSubresourceRange {

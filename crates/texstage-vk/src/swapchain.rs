@@ -34,7 +34,7 @@ use crate::command::{CommandPool, Fence, Semaphore};
 use crate::context::Context;
 use crate::device::DeviceShared;
 use crate::error::{vk_err, Result, VkError};
-use crate::image::{color_range, COLOR_LAYERS};
+use crate::image::{color_range, image_barrier, COLOR_LAYERS};
 use crate::surface::{Surface, WindowHandles};
 
 /// One frame for [`WindowTarget::present`].
@@ -461,22 +461,6 @@ struct CopyIn {
     row_length: u32,
     region: vk::Extent2D,
     background: [f32; 4],
-}
-
-fn image_barrier(
-    image: vk::Image,
-    (from, src): (vk::ImageLayout, vk::AccessFlags),
-    (to, dst): (vk::ImageLayout, vk::AccessFlags),
-) -> vk::ImageMemoryBarrier<'static> {
-    vk::ImageMemoryBarrier::default()
-        .old_layout(from)
-        .new_layout(to)
-        .src_access_mask(src)
-        .dst_access_mask(dst)
-        .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
-        .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
-        .image(image)
-        .subresource_range(color_range(1, 1))
 }
 
 fn barrier(

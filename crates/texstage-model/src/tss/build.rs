@@ -51,6 +51,19 @@ impl Note {
     }
 }
 
+/// A parse's outcome: the errors recorded on the way, and the one that
+/// ended it early (`run`), if any; `Ok` when there are none.
+pub(crate) fn all_errors(mut errors: Vec<Note>, run: PResult<()>) -> Result<(), Vec<Note>> {
+    if let Err(fatal) = run {
+        errors.push(fatal);
+    }
+    if errors.is_empty() {
+        Ok(())
+    } else {
+        Err(errors)
+    }
+}
+
 /// The note that ends a parse at [`crate::diag::MAX_ERRORS_PER_FILE`] errors.
 pub(crate) fn stopped_note(pos: Pos) -> Note {
     Note::new(

@@ -6,7 +6,7 @@ mod transform;
 
 use crate::stage::{Arg, ArgSource, TextureOp};
 
-use super::build::{stage_index, stopped_note, Builder, Note, PResult, Pos, Written};
+use super::build::{all_errors, stage_index, stopped_note, Builder, Note, PResult, Pos, Written};
 use super::cursor::Cursor;
 use super::expr::{value, Env, Spanned, Vars, Want};
 use super::lexer::{clip, lex, Mode, Tok};
@@ -74,14 +74,8 @@ pub(crate) fn parse(src: &str, b: &mut Builder) -> Result<(), Vec<Note>> {
         b,
         errors: Vec::new(),
     };
-    if let Err(fatal) = parser.run() {
-        parser.errors.push(fatal);
-    }
-    if parser.errors.is_empty() {
-        Ok(())
-    } else {
-        Err(parser.errors)
-    }
+    let run = parser.run();
+    all_errors(parser.errors, run)
 }
 
 struct Parser<'t, 'b> {

@@ -55,14 +55,7 @@ pub(crate) fn render(scene_path: &Path, request: &RenderRequest<'_>, device: &De
     }
     let mut scene = Scene::load(scene_path)?;
     if let Some(size) = size {
-        let max = texstage_model::texture::MAX_TEXTURE_DIMENSION;
-        if size.iter().any(|&v| v == 0 || v > max) {
-            bail!(
-                "--size {}x{} is out of range: use 1..={max} per side",
-                size[0],
-                size[1]
-            );
-        }
+        check_size(size)?;
         scene.size = size;
     }
     let strip_width = u64::from(scene.size[0]) * u64::from(animation.end - animation.start);
@@ -212,4 +205,17 @@ fn side_by_side(frames: &[texstage::render::Rendered]) -> Vec<u8> {
         }
     }
     rgba8
+}
+
+/// Refuses a `--size` outside 1..=MAX_TEXTURE_DIMENSION per side.
+pub(crate) fn check_size(size: [u32; 2]) -> Result<()> {
+    let max = texstage_model::texture::MAX_TEXTURE_DIMENSION;
+    if size.iter().any(|&v| v == 0 || v > max) {
+        bail!(
+            "--size {}x{} is out of range: use 1..={max} per side",
+            size[0],
+            size[1]
+        );
+    }
+    Ok(())
 }

@@ -17,7 +17,7 @@ mod render;
 mod samplers;
 mod transform;
 
-use super::build::{stopped_note, Builder, Note, PResult, Pos};
+use super::build::{all_errors, stopped_note, Builder, Note, PResult, Pos};
 use super::cursor::Cursor;
 use super::expr::{value, Env, Family, IntVal, Val, Var, Vars, Want};
 use super::lexer::{clip, lex, Mode, Tok, Token};
@@ -42,14 +42,8 @@ pub(crate) fn parse(src: &str, b: &mut Builder) -> Result<(), Vec<Note>> {
         b,
         errors: Vec::new(),
     };
-    if let Err(fatal) = parser.run() {
-        parser.errors.push(fatal);
-    }
-    if parser.errors.is_empty() {
-        Ok(())
-    } else {
-        Err(parser.errors)
-    }
+    let run = parser.run();
+    all_errors(parser.errors, run)
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

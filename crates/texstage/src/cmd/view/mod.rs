@@ -66,14 +66,7 @@ enum UserEvent {
 
 pub(crate) fn view(request: ViewRequest<'_>, device: &DeviceArgs) -> Result<()> {
     if let Some(size) = request.size {
-        let max = texstage_model::texture::MAX_TEXTURE_DIMENSION;
-        if size.iter().any(|&v| v == 0 || v > max) {
-            bail!(
-                "--size {}x{} is out of range: use 1..={max} per side",
-                size[0],
-                size[1]
-            );
-        }
+        super::render::check_size(size)?;
     }
     let event_loop = EventLoop::<UserEvent>::with_user_event().build().context(
         "cannot open a window: no display (set DISPLAY; without a screen, run under xvfb-run -a, \
