@@ -33,7 +33,10 @@ use crate::context::Context;
 use crate::descriptor::DescriptorPool;
 use crate::device::DeviceShared;
 use crate::error::{invalid, Result};
-use crate::image::{color_layers, color_range, Framebuffer, Image, Layers, Sampler, COLOR_LAYERS};
+use crate::image::{
+    color_layers, color_range, image_barrier, range_barrier, Framebuffer, Image, Layers, Sampler,
+    COLOR_LAYERS,
+};
 use crate::pipeline::Pipeline;
 use crate::types::{ClearColor, DrawInputs, RenderOutput, TextureData};
 use crate::validate;
@@ -285,15 +288,14 @@ fn write_descriptors(
 
 /// Step 5, for a later pass: copies the initial contents into the target.
 fn record_initial_load(dev: &ash::Device, cb: vk::CommandBuffer, target: &Image, initial: &Buffer) {
-    let to_dst = vk::ImageMemoryBarrier::default()
-        .old_layout(vk::ImageLayout::UNDEFINED)
-        .new_layout(vk::ImageLayout::TRANSFER_DST_OPTIMAL)
-        .src_access_mask(vk::AccessFlags::TRANSFER_READ)
-        .dst_access_mask(vk::AccessFlags::TRANSFER_WRITE)
-        .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
-        .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
-        .image(target.raw)
-        .subresource_range(color_range(1, 1));
+    let to_dst = image_barrier(
+        target.raw,
+        (vk::ImageLayout::UNDEFINED, vk::AccessFlags::TRANSFER_READ),
+        (
+            vk::ImageLayout::TRANSFER_DST_OPTIMAL,
+            vk::AccessFlags::TRANSFER_WRITE,
+        ),
+    );
     // SAFETY: outside a render pass; orders this frame's upload after
     // the previous frame's readback copy of the same image.
     unsafe {
@@ -327,7 +329,7 @@ fn layout_barrier(
     (from, src): (vk::ImageLayout, vk::AccessFlags),
     (to, dst): (vk::ImageLayout, vk::AccessFlags),
 ) -> vk::ImageMemoryBarrier<'static> {
-    crate::image::image_barrier(image.raw, (from, src), (to, dst))
+    image_barrier(image.raw, (from, src), (to, dst))
 }
 
 /// Step 5, for a pipeline that reads the target: the target cleared to
@@ -692,20 +694,18 @@ fn upload_textures(
 
     let dev = &shared.raw;
     pool.submit_and_wait("texture upload", |cb| {
+        // Every level and layer of each texture.
         let barrier = |image: &Image,
                        from: vk::ImageLayout,
                        to: vk::ImageLayout,
                        src: vk::AccessFlags,
                        dst: vk::AccessFlags| {
-            vk::ImageMemoryBarrier::default()
-                .old_layout(from)
-                .new_layout(to)
-                .src_access_mask(src)
-                .dst_access_mask(dst)
-                .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
-                .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
-                .image(image.raw)
-                .subresource_range(color_range(image.levels, image.layers))
+            range_barrier(
+                image.raw,
+                color_range(image.levels, image.layers),
+                (from, src),
+                (to, dst),
+            )
         };
         let to_dst: Vec<_> = out
             .iter()

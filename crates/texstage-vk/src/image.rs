@@ -33,6 +33,16 @@ pub(crate) fn texel_format(f: crate::types::TexelFormat) -> vk::Format {
 /// masks on either side, on one queue family.
 pub(crate) fn image_barrier(
     image: vk::Image,
+    from: (vk::ImageLayout, vk::AccessFlags),
+    to: (vk::ImageLayout, vk::AccessFlags),
+) -> vk::ImageMemoryBarrier<'static> {
+    range_barrier(image, color_range(1, 1), from, to)
+}
+
+/// [`image_barrier`] over the subresources `range` of `image`.
+pub(crate) fn range_barrier(
+    image: vk::Image,
+    range: vk::ImageSubresourceRange,
     (from, src): (vk::ImageLayout, vk::AccessFlags),
     (to, dst): (vk::ImageLayout, vk::AccessFlags),
 ) -> vk::ImageMemoryBarrier<'static> {
@@ -44,7 +54,7 @@ pub(crate) fn image_barrier(
         .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
         .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
         .image(image)
-        .subresource_range(color_range(1, 1))
+        .subresource_range(range)
 }
 
 /// Levels `0..levels` of layers `0..layers`.
