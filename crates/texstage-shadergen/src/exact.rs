@@ -107,10 +107,9 @@ pub struct ExactSampler {
     /// `D3DSAMP_MINFILTER`: the tier refuses one that differs from MAG.
     pub min: TextureFilter,
     /// MIPFILTER is not NONE (the stage's binding then holds a mip chain):
-    /// refused. The doc refuses MIPFILTER "on a texture with more than one
-    /// level"; the key sees the sampler state, not the level count, so a
-    /// 1×1 texture under a MIPFILTER (whose chain is its level 0 alone) is
-    /// refused too.
+    /// refused, whatever the level count (the key sees the sampler state,
+    /// not the texture; the host's check and the reference refuse a 1×1
+    /// texture under a MIPFILTER too).
     pub mipmapped: bool,
     /// `D3DSAMP_ADDRESSU`, `ADDRESSV`; CLAMP on both for a cube stage,
     /// whose face is clamped inside itself.

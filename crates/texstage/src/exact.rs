@@ -88,7 +88,10 @@ fn check_setup(
             ));
         }
         let s = binding.sampler();
-        if binding.levels().len() > 1 {
+        // Refused whatever the level count, as the shader key does (it sees
+        // the sampler state, not the texture): a 1×1 texture's one-level
+        // chain is refused too, so the host, the key and the reference agree.
+        if s.uses_mips() {
             return Err((
                 StateRef::stage(n, "MIPFILTER"),
                 format!(

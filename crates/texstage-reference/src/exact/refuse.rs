@@ -24,7 +24,7 @@ fn refused(stage: Option<usize>, what: &'static str) -> ReferenceError {
 /// the vertex fog modes texstage computes the same way per pixel); and on
 /// each active stage with a texture bound: `D3DTTFF_PROJECTED` taking
 /// effect on a 2D stage (the reference never projects cube coordinates),
-/// a stage that mipmaps (MIPFILTER not NONE on more than one level),
+/// a stage that mipmaps (MIPFILTER not NONE, whatever the level count),
 /// MIN ≠ MAG filters, a texture over [`MAX_SIDE`] texels a side.
 pub fn check(
     setup: &StageSetup,
@@ -43,10 +43,10 @@ pub fn check(
         if !t.cube && stage.transform.projected() {
             return Err(refused(Some(n), "D3DTTFF_PROJECTED coordinates (a division)"));
         }
-        if t.sampler.mip_filter != MipFilter::None && t.levels.len() > 1 {
+        if t.sampler.mip_filter != MipFilter::None {
             return Err(refused(
                 Some(n),
-                "mipmapping (MIPFILTER not NONE with more than one level: the level of detail is a log2)",
+                "mipmapping (MIPFILTER not NONE: the level of detail is a log2)",
             ));
         }
         if t.sampler.min_filter != t.sampler.mag_filter {

@@ -296,12 +296,15 @@ fn the_tier_refuses_what_it_does_not_model() {
         ..SamplerState::default()
     };
     assert!(refusal(&f, &two, mips).contains("mipmapping"));
-    // One level, or MIPFILTER NONE, is level 0: accepted.
+    // A one-level chain under a MIPFILTER is refused too, as the shader
+    // key refuses it (it sees the sampler state, not the level count).
+    assert!(refusal(&f, &one, mips).contains("mipmapping"));
+    // MIPFILTER NONE reads level 0: accepted.
     let mut accepted: [Option<StageTexture<'_>>; MAX_STAGES] = [None; MAX_STAGES];
     accepted[0] = Some(StageTexture {
         levels: &one,
         cube: false,
-        sampler: mips,
+        sampler: SamplerState::default(),
     });
     assert!(evaluate_stages_with::<ExactArith>(
         &f.setup,

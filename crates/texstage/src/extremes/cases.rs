@@ -12,7 +12,7 @@ use super::{Case, Ideal};
 pub const SIZE: u32 = 16;
 
 /// The 4×4 pattern texture's texel (i, j), as `0xAARRGGBB`.
-fn pattern_texel(i: u32, j: u32) -> u32 {
+pub(super) fn pattern_texel(i: u32, j: u32) -> u32 {
     let r = 40 + 60 * i;
     let g = 40 + 60 * j;
     let b = 230 - 30 * (i + j);
@@ -20,7 +20,7 @@ fn pattern_texel(i: u32, j: u32) -> u32 {
 }
 
 /// `[textures.N]` holding the 4×4 pattern.
-fn pattern(stage: u8) -> String {
+pub(super) fn pattern(stage: u8) -> String {
     let rows: Vec<String> = (0..4)
         .map(|j| {
             let row: Vec<String> = (0..4).map(|i| format!("0x{:08X}", pattern_texel(i, j))).collect();
@@ -35,7 +35,7 @@ fn pattern(stage: u8) -> String {
 
 /// A TOML float that reads back as `v` (f32 `v` printed with Rust's
 /// shortest round-trip form, always with a decimal point or exponent).
-fn num(v: f64) -> String {
+pub(super) fn num(v: f64) -> String {
     let f = v as f32;
     let s = format!("{f:?}");
     if s.contains('.') || s.contains('e') || s.contains("inf") || s.contains("NaN") {
@@ -49,7 +49,7 @@ fn num(v: f64) -> String {
 /// `setup.tss`, the corners' texture sets (top-left, top-right,
 /// bottom-left, bottom-right; each a list of sets), a diffuse colour,
 /// then `extra` (textures, passes).
-fn quad_scene(format: &str, tex: [Vec<Vec<f64>>; 4], diffuse: &str, extra: &str) -> String {
+pub(super) fn quad_scene(format: &str, tex: [Vec<Vec<f64>>; 4], diffuse: &str, extra: &str) -> String {
     // Clip-space positions (no camera): a texture matrix applies to them,
     // not to pre-transformed (XYZRHW) vertices.
     // Direct3D's clip space: y up, (−1, 1) the top-left corner.
@@ -78,12 +78,13 @@ fn quad_scene(format: &str, tex: [Vec<Vec<f64>>; 4], diffuse: &str, extra: &str)
 
 /// Corner texture sets with (u, v) running from `lo` to `lo + 1` across the
 /// quad, `n` identical sets.
-fn unit_uv(lo: [f64; 2], n: usize) -> [Vec<Vec<f64>>; 4] {
+pub(super) fn unit_uv(lo: [f64; 2], n: usize) -> [Vec<Vec<f64>>; 4] {
     let at = |du: f64, dv: f64| vec![vec![lo[0] + du, lo[1] + dv]; n];
     [at(0.0, 0.0), at(1.0, 0.0), at(0.0, 1.0), at(1.0, 1.0)]
 }
 
-const SELECT_TEXTURE: &str = "stage 0 {\n    color = selectarg1(texture)\n    alpha = selectarg1(texture)\n";
+pub(super) const SELECT_TEXTURE: &str =
+    "stage 0 {\n    color = selectarg1(texture)\n    alpha = selectarg1(texture)\n";
 
 fn large_coords(offset: f64) -> Vec<(&'static str, String)> {
     let setup = format!("{SELECT_TEXTURE}    filter = linear\n    address = wrap\n}}\n");
@@ -255,7 +256,7 @@ fn norm_cube_ideal(_size: f64, x: f64, y: f64) -> [f64; 4] {
 
 /// The flat normal map's texel (0x8080FF): DOT3 reads it as (0, 0, 1)
 /// up to the 0x80 bias.
-const FLAT_NORMAL: &str = "format = \"A8R8G8B8\"\ntexels = [[0xFF8080FF]]\n";
+pub(super) const FLAT_NORMAL: &str = "format = \"A8R8G8B8\"\ntexels = [[0xFF8080FF]]\n";
 
 /// One quad of two triangles over the target (clip space, Vulkan pixel
 /// centres), a point light `h` above its centre, the midpoint of the
@@ -418,9 +419,11 @@ fn subtract_ideal(_n: f64) -> [f64; 4] {
     [128.0, 128.0, 128.0, 255.0]
 }
 
-/// Every case the sweep draws, in the report's order.
+/// Every case the sweep draws, in the report's order: the cases where
+/// the maths runs out, then the lecture's operations at their ends
+/// ([`super::stage_cases`]).
 pub fn all() -> Vec<Case> {
-    vec![
+    let mut cases = vec![
         Case {
             name: "projected_w",
             title: "Projected coordinates with w → 0",
@@ -617,5 +620,7 @@ pub fn all() -> Vec<Case> {
             files: subtract_then_add,
             ideal: Ideal::Uniform(subtract_ideal),
         },
-    ]
+    ];
+    cases.extend(super::stage_cases::all());
+    cases
 }

@@ -120,3 +120,73 @@ what the setup asks for on every tier; the ideal is N·L̂ of the true per-pixel
 pub(super) const SOURCE_LIGHT: &str = "the lecture, §3 (\"Fix: texture coordinates and a cube \
 texture\"); Kilgard's normalisation cube (docs/sources.md h.1); docs/scene-format.md \
 (`light_in_diffuse`, `light_in_texcoord`)";
+
+pub(super) const BEHAVIOUR_EMBOSS: &str = "The emboss offset is the per-vertex tangent-space light \
+direction's (x, y) times the scale, added to set 0's coordinates on the host (lecture §1; \
+docs/scene-format.md `emboss`), and ADDSIGNED(1 − h(shifted), h) = h − h(shifted) + ½. At scale \
+0 the two reads cancel to the bias: the ideal 127.5, 128 on the float tiers (the half rounded \
+up), 127 on the exact tier (h + (255 − h) − 0x80); the result falls with the scale along the height \
+ramp's slope until the shifted read leaves the ramp and CLAMP holds it at the last texel (from \
+1 on the image is the ramp against its last texel, 10 reads as 1). Nothing saturates: a \
+height difference of at most 0xC0 stays inside ½ ± ¾.";
+pub(super) const SOURCE_EMBOSS: &str = "the lecture, §1 (the offset, the two reads, the \
+subtraction as an ADDSIGNED of the complement); MSDN D3DTEXTUREOP (D3DTOP_ADDSIGNED: \
+Arg1 + Arg2 − 0.5), D3DTA_COMPLEMENT (1 − x)";
+
+pub(super) const BEHAVIOUR_ELEVATION: &str = "The light direction is normalised per vertex on the \
+host and encoded 0.5·l + 0.5 in the diffuse colour (`light_in_diffuse`); DOT3 with the flat \
+normal texel 0x8080FF gives 4·Σ (n − ½)(l′ − ½) = N·L: 255·sin θ, from 255 at the zenith to \
+4.5 steps at 1°, and 0 at and below the horizon: DOT3 saturates at 0, so a light below the surface is black, \
+never lit from behind. The normal texel's 0x80 is 128/255, not ½: the light's horizontal \
+component adds 4·(0.5/255)·½·cos θ, one step at the horizon, which the ideal includes.";
+pub(super) const SOURCE_ELEVATION: &str = "MSDN D3DTEXTUREOP (D3DTOP_DOTPRODUCT3: \
+4·Σ (Arg1 − 0.5)(Arg2 − 0.5), saturated, replicated to alpha); the lecture, §3 (the light \
+vector in the vertex colour)";
+
+pub(super) const BEHAVIOUR_AT_VERTEX: &str = "A point light exactly on a vertex gives that vertex \
+a zero light vector; texstage encodes it as +Z (the light overhead, `geometry::tangent_light_in`), \
+so the pixels beside the vertex are lit where the true N·L is 0 (the light lies in the \
+surface's plane for every other point). A light just above the vertex gives the vertex +Z \
+honestly and its neighbours a grazing vector; the interpolated diffuse colour blends the two \
+across the whole triangle, the lecture's per-vertex shortcoming at its largest.";
+pub(super) const SOURCE_AT_VERTEX: &str = "texstage's choice for the zero vector (an \
+application normalised L − V itself, and a zero vector has no direction; +Z keeps the encoded \
+colour inside [0, 1]); the interpolation is the lecture's, §3";
+
+pub(super) const BEHAVIOUR_DOT3: &str = "DOTPRODUCT3 is 4·Σ (a − ½)(b − ½) over red, green and \
+blue, saturated to [0, 1] and replicated to all four channels: 0x00 with 0xFF gives −3, read as \
+0; 0x00 with itself +3, read as 255 (both ends of the byte range saturate, a negative times a \
+negative). Every tier takes the bias as ½ exactly (the exact tier as 2·c − 255 in integers, \
+the cards' signed expansion 2·c − 1 of a byte), so the tiers agree on every byte: 0x80 with 0xFF \
+is 3 (6 × half a step), with itself 0 (the ideal 0.012).";
+pub(super) const SOURCE_DOT3: &str = "MSDN D3DTEXTUREOP (D3DTOP_DOTPRODUCT3); docs/tiers.md \
+(the exact tier's `rdiv(Σ (2·c(a) − 255)(2·c(b) − 255), 255)`); NV_register_combiners.txt \
+(EXPAND_NORMAL: 2·x − 1)";
+
+pub(super) const BEHAVIOUR_DUDV: &str = "A V8U8 bump texel reads max(d/127, −1): −128 and −127 \
+both read −1.0, 127 reads 1.0, so the offset M·(du, dv) is symmetric and −128 adds nothing \
+beyond −127. The float tiers filter the decoded f16 values; the exact tier takes them on the \
+255 scale and forms the offset in 1/256 texel at the card's `bump_env_bits`, bit for bit on \
+the GPU and the reference.";
+pub(super) const SOURCE_DUDV: &str = "Vulkan \"Conversion from Normalized Fixed-Point to \
+Floating-Point\" (SNORM: max(c/127, −1)); DXVK `snormalize` \
+(src/d3d9/shaders/d3d9_convert_common.h); MSDN D3DTEXTUREOP (D3DTOP_BUMPENVMAP: \
+u′ = u + M00·du + M10·dv, v′ = v + M01·du + M11·dv); docs/tiers.md \"Bump offset\"";
+
+pub(super) const BEHAVIOUR_LUMINANCE: &str = "The next stage's texel is multiplied by \
+sat(L·LSCALE + LOFFSET): a negative scale or offset darkens to black, a large one saturates at \
+the texel itself. The float tiers take LSCALE and LOFFSET as any float; the exact tier holds \
+LSCALE to [−8, 8] in steps of 2^−eb and LOFFSET to [−8, 8] in 1/255, so an LSCALE of 16 \
+reads as 8 there (L = 0x10: 0.50 where the ideal is 1.0) and 64 as 8.";
+pub(super) const SOURCE_LUMINANCE: &str = "MSDN D3DTEXTUREOP (D3DTOP_BUMPENVMAPLUMINANCE), \
+D3DTEXTURESTAGESTATETYPE (D3DTSS_BUMPENVLSCALE, D3DTSS_BUMPENVLOFFSET: floats); \
+docs/tiers.md \"Luminance\" for the exact tier's range";
+
+pub(super) const BEHAVIOUR_TINY: &str = "A 1×1 texture reads its one texel at every coordinate \
+under every address mode and filter: LINEAR's four taps are all texel (0, 0) after WRAP, \
+MIRROR, CLAMP or MIRRORONCE, and its only mip level is its last, so a mipmapped lookup reads it \
+too (the exact tier refuses MIPFILTER there as on any texture: its key sees the sampler state, \
+not the level count). The Voodoo3 draws into its 16-bit framebuffer with its dither: one 5- or \
+6-bit level (9 steps) off the 8-bit texel, what that card showed.";
+pub(super) const SOURCE_TINY: &str = "Vulkan \"Wrapping Operation\" and \"Texel Filtering\" \
+(the taps of an n = 1 axis all wrap, mirror or clamp to index 0); docs/tiers.md \"Addressing\"";

@@ -10,6 +10,7 @@
 pub mod cases;
 mod defined;
 pub mod report;
+mod stage_cases;
 
 use texstage_model::profile::{self, Profile};
 use texstage_model::scene::Scene;

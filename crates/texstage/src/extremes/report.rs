@@ -196,10 +196,10 @@ pub fn plot(case: &Case, rows: &[Row]) -> SheetImage {
         } else {
             f64::from(m.gpu_vs_reference)
         };
-        let x = if case.log_x && r.value == 0.0 {
-            smallest / 10.0
-        } else {
-            r.value.abs()
+        let x = match (case.log_x, r.value == 0.0) {
+            (true, true) => smallest / 10.0,
+            (true, false) => r.value.abs(),
+            (false, _) => r.value,
         };
         points.push(PlotPoint {
             x,

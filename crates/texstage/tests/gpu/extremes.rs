@@ -214,3 +214,137 @@ fn gpu_the_extremes_give_their_defined_values() {
         Some(0.0)
     );
 }
+
+/// Every measured row of `case` (all values, tiers and profiles).
+fn all_measured<'a>(rows: &'a [Row], case: &'a str) -> impl Iterator<Item = (&'a Row, &'a Measured)> {
+    rows.iter()
+        .filter(move |r| r.case == case)
+        .filter_map(|r| match &r.outcome {
+            Outcome::Measured(m) => Some((r, m)),
+            Outcome::Refused(_) => None,
+        })
+}
+
+#[test]
+fn gpu_the_lecture_operations_at_their_ends_keep_their_defined_values() {
+    let rows = rows();
+    // Where a case follows Direct3D's formula on every tier, each draw is
+    // within one rounding step of the f64 ideal (measured at most 0.88 on
+    // the emboss ramp, 0.50 on the bump offset, 0.29 on DOT3, 0 on the 1×1
+    // texture), and 1.5 on the light from the zenith to the horizon
+    // (measured 1.00: the quantized tiers round the encoded light to 8
+    // bits, half a step a component, before DOT3 doubles it).
+    for (case, bound) in [
+        ("emboss_scale", 1.0),
+        ("dot3_with_white", 1.0),
+        ("dot3_squared", 1.0),
+        ("bump_extremes", 1.0),
+        ("light_elevation", 1.5),
+    ] {
+        let mut n = 0;
+        for (r, m) in all_measured(rows, case) {
+            n += 1;
+            let off = m.gpu_vs_ideal.unwrap();
+            assert!(
+                off <= bound,
+                "{case} {} {:?} {}: {off}",
+                r.value,
+                r.tier,
+                r.profile
+            );
+        }
+        assert!(n > 20, "{case}: {n} draws");
+    }
+    for tier in TierKind::ALL {
+        // Scale 0: the emboss reads cancel to the bias (float 127.5 rounded
+        // up, exact h + (255 − h) − 0x80).
+        let bias = if tier == TierKind::Exact { 0x7f } else { 0x80 };
+        assert_eq!(
+            measured(rows, "emboss_scale", 0.0, tier, "riva_tnt2").centre[0],
+            bias
+        );
+        // Scale 10 reads as 1: CLAMP holds the shifted read at the last texel.
+        assert_eq!(
+            measured(rows, "emboss_scale", 10.0, tier, "reference").centre,
+            measured(rows, "emboss_scale", 1.0, tier, "reference").centre
+        );
+        // The zenith saturates DOT3 to 255; below the horizon it is black.
+        assert_eq!(
+            measured(rows, "light_elevation", 90.0, tier, "geforce256").centre,
+            [255; 4]
+        );
+        for below in [-1.0, -10.0, -90.0] {
+            assert_eq!(
+                measured(rows, "light_elevation", below, tier, "geforce256").centre,
+                [0, 0, 0, 0],
+                "{below} {tier:?}"
+            );
+        }
+        // Both ends of the byte range: 0x00·0xFF saturates to 0,
+        // 0x00·0x00 and 0xFF·0xFF (a negative times a negative) to 255.
+        assert_eq!(
+            measured(rows, "dot3_with_white", 0.0, tier, "radeon8500").centre,
+            [0; 4]
+        );
+        assert_eq!(
+            measured(rows, "dot3_with_white", 255.0, tier, "radeon8500").centre,
+            [255; 4]
+        );
+        assert_eq!(
+            measured(rows, "dot3_squared", 0.0, tier, "radeon8500").centre,
+            [255; 4]
+        );
+        assert_eq!(
+            measured(rows, "dot3_squared", 255.0, tier, "radeon8500").centre,
+            [255; 4]
+        );
+        // V8U8 −128 reads as −127 (max(d/127, −1)).
+        for p in ["reference", "g400", "radeon8500"] {
+            assert_eq!(
+                measured(rows, "bump_extremes", -128.0, tier, p).centre,
+                measured(rows, "bump_extremes", -127.0, tier, p).centre,
+                "{p} {tier:?}"
+            );
+        }
+        // A negative LSCALE or LOFFSET darkens to black.
+        assert_eq!(
+            measured(rows, "luminance_scale", -4.0, tier, "radeon8500").centre[..3],
+            [0; 3]
+        );
+        assert_eq!(
+            measured(rows, "luminance_offset", -1.0, tier, "radeon8500").centre[..3],
+            [0; 3]
+        );
+    }
+    // LSCALE 16 with L = 0x10: the float tiers reach the texel itself
+    // (k = 1.0), the exact tier holds LSCALE at 8 and reads what 8 reads.
+    for tier in [TierKind::Fast, TierKind::Quantized] {
+        let m = measured(rows, "luminance_scale", 16.0, tier, "radeon8500");
+        assert!(m.gpu_vs_ideal.unwrap() <= 1.0, "{tier:?} {m:?}");
+    }
+    assert_eq!(
+        measured(rows, "luminance_scale", 16.0, TierKind::Exact, "radeon8500").centre,
+        measured(rows, "luminance_scale", 8.0, TierKind::Exact, "radeon8500").centre
+    );
+    // A 1×1 texture reads its texel under every address mode and filter
+    // (exactly, into an 8-bit target); the Voodoo3's dithered 16-bit
+    // framebuffer keeps it within one 5-bit level (e(L + 1) − e(L) ≤ 9).
+    for (r, m) in all_measured(rows, "tiny_texture") {
+        let bound = if r.profile == "voodoo3" { 9.0 } else { 0.0 };
+        assert!(m.gpu_vs_ideal.unwrap() <= bound, "{r:?}");
+    }
+    // A point light on a vertex: the vertex's zero vector is +Z, lit where
+    // the true N·L is 0 (measured 239 steps off); the error falls as the
+    // light rises (measured 33 at 1).
+    let at = |h| {
+        measured(rows, "light_at_vertex", h, TierKind::Fast, "reference")
+            .reference_vs_ideal
+            .unwrap()
+    };
+    assert!(
+        at(0.0) > 200.0 && at(1.0) < 40.0 && at(0.1) < at(0.01),
+        "{} {}",
+        at(0.0),
+        at(1.0)
+    );
+}
