@@ -421,7 +421,8 @@ fn subtract_ideal(_n: f64) -> [f64; 4] {
 
 /// Every case the sweep draws, in the report's order: the cases where
 /// the maths runs out, then the lecture's operations at their ends
-/// ([`super::stage_cases`]).
+/// ([`super::stage_cases`]), then a mesh's tangent frames
+/// ([`super::frame_cases`]).
 pub fn all() -> Vec<Case> {
     let mut cases = vec![
         Case {
@@ -622,5 +623,6 @@ pub fn all() -> Vec<Case> {
         },
     ];
     cases.extend(super::stage_cases::all());
+    cases.extend(super::frame_cases::all());
     cases
 }

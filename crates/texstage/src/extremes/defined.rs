@@ -190,3 +190,18 @@ not the level count). The Voodoo3 draws into its 16-bit framebuffer with its dit
 6-bit level (9 steps) off the 8-bit texel, what that card showed.";
 pub(super) const SOURCE_TINY: &str = "Vulkan \"Wrapping Operation\" and \"Texel Filtering\" \
 (the taps of an n = 1 axis all wrap, mirror or clamp to index 0); docs/tiers.md \"Addressing\"";
+
+pub(super) const BEHAVIOUR_FRAME: &str = "Each vertex's frame is T along increasing u and B along \
+increasing v, summed over its triangles weighted by area, then T′ = normalize(T − N(N·T)) and \
+B′ = h·(N × T′), h = −1 unmirrored and +1 where the summed B points the other way (a mirrored \
+texture), so B′ still runs along increasing v. A triangle whose texture coordinates span no \
+area (all at one texel, or on one line) adds nothing; a vertex left with no T, or with T along \
+N, takes T′ from the world axis least aligned with N (x, then y, then z on ties) made \
+orthogonal to N, and h = −1: for N = +z that is the ordinary frame (+x, −y, +z), for N = +x \
+it is (+y, −z, +x). The ideal states each frame by hand from these rules; the GPU and the \
+reference draw what `mesh::tangent_frames` computes, and `texstage render` warns where a \
+vertex took the fallback.";
+pub(super) const SOURCE_FRAME: &str = "Lengyel, \"Computing Tangent Space Basis Vectors for \
+an Arbitrary Mesh\" (2001: the area-weighted sums, Gram-Schmidt and the handedness from the \
+sign of B); the fallback axis is texstage's choice (docs/scene-format.md, \"Meshes\"), as \
+the per-vertex tangents of a degenerate mapping have no direction";

@@ -9,6 +9,7 @@
 
 pub mod cases;
 mod defined;
+mod frame_cases;
 pub mod report;
 mod stage_cases;
 

@@ -240,6 +240,9 @@ fn gpu_the_lecture_operations_at_their_ends_keep_their_defined_values() {
         ("dot3_squared", 1.0),
         ("bump_extremes", 1.0),
         ("light_elevation", 1.5),
+        // The frames stated by hand (measured at most 0.97: the quantized
+        // tiers' 8-bit encoded light).
+        ("tangent_frame", 1.0),
     ] {
         let mut n = 0;
         for (r, m) in all_measured(rows, case) {
@@ -326,6 +329,16 @@ fn gpu_the_lecture_operations_at_their_ends_keep_their_defined_values() {
         measured(rows, "luminance_scale", 16.0, TierKind::Exact, "radeon8500").centre,
         measured(rows, "luminance_scale", 8.0, TierKind::Exact, "radeon8500").centre
     );
+    // Zero-area and collinear coordinates take the fallback frame, which
+    // for N = +z is the ordinary one; mirroring and T along N change it.
+    for tier in TierKind::ALL {
+        let frame = |m| measured(rows, "tangent_frame", m, tier, "reference").centre;
+        assert_eq!(frame(3.0), frame(0.0), "{tier:?}");
+        assert_eq!(frame(4.0), frame(0.0), "{tier:?}");
+        for m in [1.0, 2.0, 5.0] {
+            assert_ne!(frame(m), frame(0.0), "{m} {tier:?}");
+        }
+    }
     // A 1×1 texture reads its texel under every address mode and filter
     // (exactly, into an 8-bit target); the Voodoo3's dithered 16-bit
     // framebuffer keeps it within one 5-bit level (e(L + 1) − e(L) ≤ 9).
