@@ -102,6 +102,10 @@ pub struct Measured {
     pub gpu_vs_reference: u8,
     /// Channels (bytes) where they differ.
     pub differing_bytes: usize,
+    /// Largest channel difference between the GPU and the reference on
+    /// the CPU rasteriser's own interpolants (f64 from the vertices: what
+    /// `check` and `render --compare` use), over pixels both cover.
+    pub gpu_vs_cpu_raster: u8,
     /// Largest channel difference between the reference and the ideal.
     pub reference_vs_ideal: Option<f64>,
     /// Largest channel difference between the GPU and the ideal.
@@ -202,8 +206,9 @@ fn load(case: &Case, value: f64) -> Result<(tempfile::TempDir, Scene), SweepErro
 
 type Pixels = Vec<Option<[u8; 4]>>;
 
-/// The GPU's RGBA8 bytes, the reference's pixels, the target's width.
-type Drawn = (Vec<u8>, Pixels, u32);
+/// The GPU's RGBA8 bytes, the reference's pixels on the GPU's
+/// interpolants and on the CPU rasteriser's, the target's width.
+type Drawn = (Vec<u8>, Pixels, Pixels, u32);
 
 /// The GPU's bytes and the reference's (on the GPU's captured
 /// interpolants) of `case` at `value`, or the refusal.
@@ -249,7 +254,8 @@ fn draw(
         .map_err(|e| fail(e.to_string()))?;
     let reference =
         reference_bytes(renderer, &planned.scene, &planned.passes).map_err(|e| fail(e.to_string()))?;
-    Ok(Ok((out.rgba8, reference, planned.scene.size[0])))
+    let cpu_raster = reference_bytes_cpu(&planned.scene, &planned.passes).map_err(|e| fail(e.to_string()))?;
+    Ok(Ok((out.rgba8, reference, cpu_raster, planned.scene.size[0])))
 }
 
 fn first_line(s: &str) -> String {
@@ -263,7 +269,7 @@ fn draw_reference(
     p: &Profile,
     tier: TierKind,
 ) -> Result<Option<Pixels>, SweepError> {
-    Ok(draw(renderer, case, value, p, tier)?.ok().map(|(_, r, _)| r))
+    Ok(draw(renderer, case, value, p, tier)?.ok().map(|(_, r, _, _)| r))
 }
 
 fn measure(
@@ -274,7 +280,7 @@ fn measure(
     tier: TierKind,
     baseline: Option<&[Option<[u8; 4]>]>,
 ) -> Result<Outcome, SweepError> {
-    let (gpu, reference, width) = match draw(renderer, case, value, p, tier)? {
+    let (gpu, reference, cpu_raster, width) = match draw(renderer, case, value, p, tier)? {
         Ok(d) => d,
         Err(why) => return Ok(Outcome::Refused(why)),
     };
@@ -282,6 +288,7 @@ fn measure(
         compared: 0,
         gpu_vs_reference: 0,
         differing_bytes: 0,
+        gpu_vs_cpu_raster: 0,
         reference_vs_ideal: None,
         gpu_vs_ideal: None,
         centre: [0; 4],
@@ -321,6 +328,13 @@ fn measure(
             m.gpu_vs_ideal = Some(m.gpu_vs_ideal.unwrap_or(0.0).max(worst(g)));
         }
     }
+    for (i, r) in cpu_raster.iter().enumerate() {
+        let Some(r) = r else { continue };
+        for (c, &want) in r.iter().enumerate() {
+            let g = gpu.get(i * 4 + c).copied().unwrap_or(0);
+            m.gpu_vs_cpu_raster = m.gpu_vs_cpu_raster.max(g.abs_diff(want));
+        }
+    }
     m.centre = reference.get(centre).copied().flatten().unwrap_or([0; 4]);
     Ok(Outcome::Measured(m))
 }
@@ -338,13 +352,33 @@ pub fn reference_bytes(
         .iter()
         .map(|r| r.captured_samples(renderer, scene))
         .collect::<Result<Vec<_>, _>>()?;
+    walk_bytes(scene, &refs, &samples)
+}
+
+/// [`reference_bytes`] on the CPU rasteriser's own interpolants.
+pub fn reference_bytes_cpu(
+    scene: &Scene,
+    passes: &[PreparedSetup],
+) -> Result<Vec<Option<[u8; 4]>>, AccuracyError> {
+    let refs = pass_references(scene, passes)?;
+    let samples: Vec<_> = refs.iter().map(|r| r.cpu_samples(scene)).collect();
+    walk_bytes(scene, &refs, &samples)
+}
+
+/// The reference's bytes of every covered pixel, each pass walked on its
+/// `samples`.
+fn walk_bytes(
+    scene: &Scene,
+    refs: &[crate::accuracy::PassReference<'_>],
+    samples: &[Vec<Option<texstage_reference::frame::Sample>>],
+) -> Result<Vec<Option<[u8; 4]>>, AccuracyError> {
     let width = scene.size[0] as usize;
     let mut out = Vec::with_capacity(width * scene.size[1] as usize);
     let band = |n: usize, rows: std::ops::Range<u32>| {
         let s = &samples[n];
         s[rows.start as usize * width..(rows.end as usize * width).min(s.len())].to_vec()
     };
-    walk_bands(scene, &refs, band, |frame, i, at| {
+    walk_bands(scene, refs, band, |frame, i, at| {
         if !covered(at) {
             out.push(None);
             return Ok(());

@@ -110,16 +110,17 @@ pub fn markdown(cases: &[Case], rows: &[Row], command: &str) -> String {
         );
         let _ = writeln!(
             out,
-            "| {} | tier | profile | GPU − ref (max, bytes) | ref − ideal | GPU − ideal | ref centre |\n|---|---|---|---|---|---|---|",
+            "| {} | tier | profile | GPU − ref (max, bytes) | GPU − ref, CPU raster | ref − ideal | GPU − ideal | ref centre |\n|---|---|---|---|---|---|---|---|",
             c.parameter
         );
         for r in rows.iter().filter(|r| r.case == c.name) {
             let cells = match &r.outcome {
-                Outcome::Refused(why) => format!("refused: {} | | | ", cell(why)),
+                Outcome::Refused(why) => format!("refused: {} | | | | ", cell(why)),
                 Outcome::Measured(m) => format!(
-                    "{} ({}) | {} | {} | #{}",
+                    "{} ({}) | {} | {} | {} | #{}",
                     m.gpu_vs_reference,
                     m.differing_bytes,
+                    m.gpu_vs_cpu_raster,
                     opt(m.reference_vs_ideal),
                     opt(m.gpu_vs_ideal),
                     hex(m.centre)
@@ -159,7 +160,10 @@ channel difference between the GPU's image and the reference evaluated on \
 the GPU's own captured interpolants (every covered pixel, edges \
 included), with the count of differing bytes: the exact tier's bound is \
 0, the fast and quantized tiers' one step per stored pass \
-([tiers.md](tiers.md)). *ideal* is the case's f64 ideal where it has \
+([tiers.md](tiers.md)). *CPU raster* is the same on the CPU rasteriser's \
+own interpolants (f64 from the vertices, what `texstage check` compares \
+with): where it exceeds *GPU − ref*, the difference is the interpolants' \
+precision (f32 on the GPU), not the stage maths. *ideal* is the case's f64 ideal where it has \
 one: a closed form, or the reference's own image at a parameter value the \
 swept one cannot change in exact arithmetic (an integer offset under \
 WRAP, a direction's length). *ref centre* is the reference's colour at \

@@ -94,6 +94,28 @@ fn gpu_every_extreme_is_within_its_tiers_bound_of_the_reference() {
             // against the reference's (measured 1 on LINEAR filtering).
             _ => 1,
         };
+        // On the CPU rasteriser's own interpolants (f64 from the vertices)
+        // the float tiers keep the same bound: the ±2048 clamp leaves no
+        // f32-precision term (the issue measured 85 steps at offsets of
+        // 10⁵–10⁷ before it). The exact tier reads the interpolant's f32
+        // bits, so there it is bounded only where the coordinate's f32
+        // step is below its 1/256-texel grid: one step, except the
+        // 10⁶–10⁷ offsets (measured 45: the step is 1/16 of the texture).
+        let cpu_bound = match r.tier {
+            TierKind::Exact if r.case == "large_coords" && r.value >= 1e6 => 255,
+            TierKind::Exact => 1,
+            _ => bound,
+        };
+        if u32::from(m.gpu_vs_cpu_raster) > cpu_bound {
+            off.push(format!(
+                "{} {} {} {} on the CPU raster: {} > {cpu_bound}",
+                r.case,
+                r.value,
+                r.tier.name(),
+                r.profile,
+                m.gpu_vs_cpu_raster
+            ));
+        }
         if u32::from(m.gpu_vs_reference) > bound {
             off.push(format!(
                 "{} {} {} {}: {} > {bound}",
