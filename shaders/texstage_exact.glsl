@@ -435,12 +435,14 @@ ivec4 tsx_blend_pixel(ivec4 s, ivec4 d, int src, int dst, int op, ivec4 bf) {
 }
 
 // The level v (0..255) is stored as in b bits: b = 8 keeps v, b = 0
-// stores nothing (0, ignored by the host), else rdiv(v·(2^b - 1), 255).
+// stores nothing (0, ignored by the host), else the high b bits,
+// v >> (8 - b), as a card without dither wrote them (MAME's Voodoo
+// renderer, its APPLY_DITHER macro: r >>= 3; g >>= 2; b >>= 3).
 int tsx_store(int v, int b) {
     if (b == 0) {
         return 0;
     }
-    return b == 8 ? v : tsx_rdiv(v * ((1 << b) - 1), 255);
+    return b >= 8 ? v : v >> (8 - b);
 }
 
 // The dithered level of v in b < 8 bits with the pattern's entry m of a

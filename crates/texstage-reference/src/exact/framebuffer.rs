@@ -30,7 +30,11 @@ pub fn expand(level: i32, bits: u32) -> i32 {
 /// The 8-bit value `v` (0..255) stored in `bits` bits: b = 8 keeps v;
 /// with a dither threshold `dithered_level_of_byte(v, b, t)` =
 /// `min(fdiv(v·(2^b−1)·2s² + 255·(2m+1), 255·2s²), 2^b − 1)`; without
-/// one `rdiv(v·(2^b − 1), 255)`.
+/// one the high b bits, `v >> (8 − b)`, as a period card wrote its 8-bit
+/// colour when dithering was off: MAME's Voodoo renderer (its
+/// `APPLY_DITHER` macro, src/devices/video/voodoo: `r >>= 3; g >>= 2;
+/// b >>= 3`, kept in 86Box's vid_voodoo_render.h). The float tiers' walk
+/// stores the same way (`crate::frame::walk::stored`).
 pub fn store(v: i32, bits: u32, dither: Option<Threshold>) -> i32 {
     let v = v.clamp(0, 255);
     if bits >= 8 {
@@ -38,7 +42,7 @@ pub fn store(v: i32, bits: u32, dither: Option<Threshold>) -> i32 {
     }
     match dither {
         Some(t) => dithered_level_of_byte(v as u8, bits, t) as i32,
-        None => rdiv(v * max_level(bits), 255),
+        None => v >> (8 - bits),
     }
 }
 

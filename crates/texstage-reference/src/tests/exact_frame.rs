@@ -74,18 +74,18 @@ fn add_one_one() -> RenderState {
 }
 
 #[test]
-fn eight_additive_passes_into_r5g6b5_reach_level_8() {
-    // s = 5 each pass, d = e(L): ADD rdiv(5·255 + d·255, 255) = 5 + d, stored
-    // rdiv(v·31, 255):
-    // L 0: d 0 → 5 → rdiv(155, 255) = 1, e(1) = rdiv(255, 31) = 8.2 → 8;
-    // 13 → rdiv(403, 255) = 2, e(2) = rdiv(510, 31) = 16.5 → 16;
-    // 21 → 651/255 = 2.55 → 3, e(3) = 765/31 = 24.7 → 25;
-    // 30 → 930/255 = 3.6 → 4, e(4) = 1020/31 = 32.9 → 33;
-    // 38 → 1178/255 = 4.6 → 5, e(5) = 1275/31 = 41.1 → 41;
-    // 46 → 1426/255 = 5.6 → 6, e(6) = 1530/31 = 49.4 → 49;
-    // 54 → 1674/255 = 6.6 → 7, e(7) = 1785/31 = 57.6 → 58;
-    // 63 → 1953/255 = 7.7 → 8, e(8) = 2040/31 = 65.8 → 66.
-    let setup = tfactor_setup(0xff05_0000, add_one_one());
+fn eight_additive_passes_of_8_into_r5g6b5_reach_level_8() {
+    // s = 8 each pass, d = e(L): ADD rdiv(8·255 + d·255, 255) = 8 + d, stored
+    // as its high 5 bits, v >> 3:
+    // L 0: d 0 → 8 → 1, e(1) = rdiv(255, 31) = 8.2 → 8;
+    // 16 → 2, e(2) = rdiv(510, 31) = 16.5 → 16;
+    // 24 → 3, e(3) = 765/31 = 24.7 → 25;
+    // 33 → 4, e(4) = 1020/31 = 32.9 → 33;
+    // 41 → 5, e(5) = 1275/31 = 41.1 → 41;
+    // 49 → 6, e(6) = 1530/31 = 49.4 → 49;
+    // 57 → 7, e(7) = 1785/31 = 57.6 → 58;
+    // 66 → 8, e(8) = 2040/31 = 65.8 → 66.
+    let setup = tfactor_setup(0xff08_0000, add_one_one());
     let px = samples(1);
     let passes: Vec<_> = (0..8).map(|_| exact(&setup, &px)).collect();
     let frame = Frame::new(&passes, [0.0; 4], TargetFormat::R5G6B5);
@@ -98,6 +98,38 @@ fn eight_additive_passes_into_r5g6b5_reach_level_8() {
     // Every pass stepped once: the float frame's result differs only by
     // its 8-bit readback, not asserted here.
     assert_eq!(walk.steps.len(), 8);
+}
+
+#[test]
+fn eight_additive_passes_of_5_into_r5g6b5_keep_red_and_blue_at_0() {
+    // s = 5: on red and blue 5 >> 3 = 0 every pass, so d stays e(0) = 0.
+    // Green (6 bits) keeps v >> 2: 5 → 1, e(1) = rdiv(255, 63) = 4.05 → 4;
+    // 9 → 2, e(2) = 510/63 = 8.1 → 8; 13 → 3, e(3) = 12.1 → 12; 17 → 4,
+    // e(4) = 16.2 → 16; 21 → 5, e(5) = 20.2 → 20; 25 → 6, e(6) = 24.3 → 24;
+    // 29 → 7, e(7) = 28.3 → 28; 33 → 8, e(8) = 2040/63 = 32.4 → 32. The
+    // float tiers' walk gives the same #002000 (`frame::walk::stored`).
+    let setup = tfactor_setup(0xff05_0505, add_one_one());
+    let px = samples(1);
+    let passes: Vec<_> = (0..8).map(|_| exact(&setup, &px)).collect();
+    let frame = Frame::new(&passes, [0.0; 4], TargetFormat::R5G6B5);
+    let walk = frame.walk_pixel(0).expect("evaluates");
+    assert_eq!(bytes(walk.value), [0, 32, 0, 255]);
+}
+
+#[test]
+fn the_store_without_dither_keeps_the_high_bits() {
+    // v >> (8 − b): on 5 bits 0x05 and 0x07 → 0, 0x08 → 1, 0xFF → 31 (not
+    // to nearest: rdiv(5·31, 255) would be 1); on 6 bits (green) 0x03 → 0,
+    // 0x04 → 1; 4 bits (A4R4G4B4) 0x0F → 0, 0x10 → 1, 0xFF → 15; 1 bit
+    // (A1R5G5B5's alpha) 0x7F → 0, 0x80 → 1.
+    let five = [0x05, 0x07, 0x08, 0xFF].map(|v| store(v, 5, None));
+    assert_eq!(five, [0, 0, 1, 31]);
+    assert_eq!([0x03, 0x04, 0xFF].map(|v| store(v, 6, None)), [0, 1, 63]);
+    assert_eq!([0x0F, 0x10, 0xFF].map(|v| store(v, 4, None)), [0, 1, 15]);
+    assert_eq!([0x7F, 0x80].map(|v| store(v, 1, None)), [0, 1]);
+    // Out-of-range values clamp first; 8 bits keep v.
+    assert_eq!((store(-3, 5, None), store(300, 5, None)), (0, 31));
+    assert_eq!(store(0x05, 8, None), 0x05);
 }
 
 #[test]
@@ -115,7 +147,7 @@ fn the_dithered_store_of_a_few_values() {
     assert_eq!(levels, [31, 32, 32, 31]);
     // 255 on 5 bits: (63240 + 1785)/2040 = 31.9 → 31 (the top level); 0 → 255/2040 → 0.
     assert_eq!((store(255, 5, t(0, 1)), store(0, 5, t(0, 1))), (31, 0));
-    // Without dither: rdiv(100·31, 255) = 12.2 → 12; 8 bits keep v.
+    // Without dither: 100 >> 3 = 12; 8 bits keep v.
     assert_eq!((store(100, 5, None), store(100, 8, t(0, 1))), (12, 100));
 }
 
