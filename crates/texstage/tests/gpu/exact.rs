@@ -237,81 +237,92 @@ fn gpu_the_exact_tier_draws_the_same_bytes_on_llvmpipes_float_and_8_bit_sampling
     );
 }
 
-/// Eight passes of `SELECTARG1(TFACTOR)` with TFACTOR 0x05 red, blended
+/// Eight passes of `SELECTARG1(TFACTOR)` with TFACTOR `tfactor`, blended
 /// ONE / ONE into a black R5G6B5 target.
-fn additive_scene(dir: &Path) -> PathBuf {
+fn additive_scene(dir: &Path, tfactor: u32) -> PathBuf {
     std::fs::write(
-        dir.join("add5.tss"),
-        "pDevice->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
+        dir.join("add.tss"),
+        format!(
+            "pDevice->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
 pDevice->SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_TFACTOR);
 pDevice->SetTextureStageState(0, D3DTSS_ALPHAOP, D3DTOP_SELECTARG1);
 pDevice->SetTextureStageState(0, D3DTSS_ALPHAARG1, D3DTA_TFACTOR);
-pDevice->SetRenderState(D3DRS_TEXTUREFACTOR, 0xff050000);
+pDevice->SetRenderState(D3DRS_TEXTUREFACTOR, {tfactor:#010x});
 pDevice->SetRenderState(D3DRS_ALPHABLENDENABLE, TRUE);
 pDevice->SetRenderState(D3DRS_SRCBLEND, D3DBLEND_ONE);
 pDevice->SetRenderState(D3DRS_DESTBLEND, D3DBLEND_ONE);
-",
+"
+        ),
     )
     .unwrap();
     let mut toml = String::from(
-        "setup = \"add5.tss\"\nsize = [8, 8]\nformat = \"R5G6B5\"\nclear = \"0xff000000\"\n\n[geometry]\nshape = \"strip\"\n",
+        "setup = \"add.tss\"\nsize = [8, 8]\nformat = \"R5G6B5\"\nclear = \"0xff000000\"\n\n[geometry]\nshape = \"strip\"\n",
     );
     for [x, y] in [[-0.5, -0.5], [7.5, -0.5], [-0.5, 7.5], [7.5, 7.5]] {
         toml +=
             &format!("\n[[geometry.vertices]]\nxyzrhw = [{x}, {y}, 0.5, 1.0]\ndiffuse = \"0xffffffff\"\n");
     }
     for _ in 1..8 {
-        toml += "\n[[passes]]\nsetup = \"add5.tss\"\n";
+        toml += "\n[[passes]]\nsetup = \"add.tss\"\n";
     }
-    let path = dir.join("add5.toml");
+    let path = dir.join("add.toml");
     std::fs::write(&path, toml).unwrap();
     path
 }
 
 #[test]
-fn gpu_eight_additive_passes_of_5_into_r5g6b5_end_at_66_in_the_exact_tier() {
-    let tmp = scratch("exact-additive");
-    let scene = Scene::load(&additive_scene(tmp.path())).unwrap();
+fn gpu_eight_additive_passes_into_r5g6b5_keep_the_high_bits_in_the_exact_tier() {
+    // Each pass adds s to e(L) and stores the high b bits, v >> (8 − b)
+    // (docs/tiers.md, "The framebuffer"). 0x05: red and blue 5 >> 3 = 0
+    // every pass; green (6 bits) steps 1, 2, ..., 8, e(8) = rdiv(8·255, 63)
+    // = 32. 0x08 red: levels 1, 2, ..., 8, e(8) = rdiv(8·255, 31) = 66.
+    let cases: [(u32, [u8; 3], [u8; 3]); 2] =
+        [(0xff05_0505, [0, 8, 0], [0, 32, 0]), (0xff08_0000, [8, 0, 0], [66, 0, 0])];
     let reference = profile::find("reference").unwrap();
     with_renderer(|r| {
-        let written = prepare_passes(&scene).unwrap();
-        assert_eq!(written.len(), 8);
-        let at = |tier| -> Vec<_> {
-            written
-                .iter()
-                .cloned()
-                .map(|p| p.at_tier(tier, &reference))
-                .collect()
-        };
-        let (exact, fast) = (at(TierKind::Exact), at(TierKind::Fast));
-        let exact_out = r.render_passes(&scene, &exact, 1).unwrap();
-        let fast_out = r.render_passes(&scene, &fast, 1).unwrap();
-        let red = |rgba8: &[u8]| rgba8.chunks_exact(4).map(|p| p[0]).collect::<Vec<u8>>();
-        let (e, f) = (red(&exact_out.rgba8), red(&fast_out.rgba8));
-        println!(
-            "8 x ONE/ONE 0x05 red into R5G6B5: exact {}/255 (level {}), fast (lavapipe's blender) {}/255",
-            e[0],
-            exact_out.levels.as_ref().unwrap()[0],
-            f[0]
-        );
-        // Each pass adds 5 to e(L) and stores rdiv(v·31, 255): levels
-        // 1, 2, ..., 8; e(8) = rdiv(8·255, 31) = 66 (docs/tiers.md, "The
-        // framebuffer").
-        assert!(e.iter().all(|&v| v == 66), "exact: {e:?}");
-        assert!(
-            exact_out
-                .levels
-                .unwrap()
-                .chunks_exact(4)
-                .all(|p| p[..3] == [8, 0, 0]),
-            "the target's levels"
-        );
-        // The CPU exact reference draws the same.
-        let d = compare_bytes_with_reference_captured(r, &scene, &exact, &exact_out.rgba8).unwrap();
-        assert_eq!(d.differing_bytes, 0, "{d:?}");
-        // The fast tier's blend is lavapipe's, in float into 5 bits: it
-        // does not reach 66 (measured 0: 5/255 is below half a 5-bit step).
-        assert!(f.iter().all(|&v| v < 66), "fast: {f:?}");
+        for (tfactor, levels, bytes) in cases {
+            let tmp = scratch("exact-additive");
+            let scene = Scene::load(&additive_scene(tmp.path(), tfactor)).unwrap();
+            let written = prepare_passes(&scene).unwrap();
+            assert_eq!(written.len(), 8);
+            let at = |tier| -> Vec<_> {
+                written
+                    .iter()
+                    .cloned()
+                    .map(|p| p.at_tier(tier, &reference))
+                    .collect()
+            };
+            let (exact, fast) = (at(TierKind::Exact), at(TierKind::Fast));
+            let exact_out = r.render_passes(&scene, &exact, 1).unwrap();
+            let fast_out = r.render_passes(&scene, &fast, 1).unwrap();
+            let target_levels = exact_out.levels.as_ref().unwrap();
+            println!(
+                "8 x ONE/ONE {tfactor:#010x} into R5G6B5: exact {:?} (levels {:?}), fast (lavapipe's blender) {:?}",
+                &exact_out.rgba8[..3],
+                &target_levels[..3],
+                &fast_out.rgba8[..3]
+            );
+            assert!(
+                exact_out.rgba8.chunks_exact(4).all(|p| p[..3] == bytes),
+                "exact {tfactor:#010x}: {:?}",
+                &exact_out.rgba8[..12]
+            );
+            assert!(
+                target_levels
+                    .chunks_exact(4)
+                    .all(|p| p[..3] == levels),
+                "the target's levels for {tfactor:#010x}: {:?}",
+                &target_levels[..12]
+            );
+            // The CPU exact reference draws the same, byte for byte.
+            let d = compare_bytes_with_reference_captured(r, &scene, &exact, &exact_out.rgba8).unwrap();
+            assert_eq!(d.differing_bytes, 0, "{tfactor:#010x}: {d:?}");
+            if tfactor == 0xff05_0505 {
+                // The fast tier's blend is lavapipe's, stored by its
+                // truncating UNORM conversion: the same image here.
+                assert_eq!(exact_out.rgba8, fast_out.rgba8, "fast against exact");
+            }
+        }
     });
 }
 
