@@ -87,7 +87,7 @@ rounded to 8 bits (`byte >> (8 − b)`): 0x05 stores as red level 0, so eight ad
 leave red and blue at 0 and green (6 bits) at level 8. With the card's dither \
 (`D3DRS_DITHERENABLE`, the profile's 4×4 pattern) the fast and quantized tiers dither the \
 pass's colour before the blend, the exact tier the blended value (docs/tiers.md). The exact \
-tier stores without dither to nearest (`rdiv`), its documented assumption.";
+tier stores without dither the same high bits (`v >> (8 − b)`, docs/tiers.md).";
 pub(super) const SOURCE_FB16: &str = "the card's: MAME's Voodoo renderer writes the 8-bit \
 colour's high bits when dithering is off (its `APPLY_DITHER` macro, src/devices/video/voodoo: \
 `r >>= 3; g >>= 2; b >>= 3`, kept in 86Box's vid_voodoo_render.h), \

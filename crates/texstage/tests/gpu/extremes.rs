@@ -159,16 +159,11 @@ fn gpu_the_extremes_give_their_defined_values() {
     }
     // Eight additive 0x05 passes into R5G6B5 without dither: red and blue
     // keep level 0 (0x05 >> 3), green reaches level 8 (e(8) = 32), GPU and
-    // reference alike.
+    // reference alike, on every tier (the exact tier, too, keeps the high
+    // bits).
     for tier in TierKind::ALL {
         let m = measured(rows, "additive_r5g6b5", 8.0, tier, "reference");
-        let want = if tier == TierKind::Exact {
-            // The exact tier stores to nearest (rdiv): level 1 a pass.
-            [0x42, 0x20, 0x42, 0xff]
-        } else {
-            [0x00, 0x20, 0x00, 0xff]
-        };
-        assert_eq!(m.centre, want, "{tier:?}");
+        assert_eq!(m.centre, [0x00, 0x20, 0x00, 0xff], "{tier:?}");
         assert_eq!(m.gpu_vs_reference, 0, "{tier:?}");
     }
     // Eight MODULATE4X(·, 0x40) stages from 0x80: float 132 (the ideal
