@@ -264,9 +264,58 @@ fn weld_wrapped_seams(mesh: &Mesh, uv_scale: Vec2, tangents: &mut [Vec3], bitang
     }
 }
 
+/// Why a vertex took the fallback frame ([`Frame::fallback`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FallbackReason {
+    /// No triangle it belongs to has texture coordinates spanning an area
+    /// (or it belongs to none): no T at all.
+    NoTangent,
+    /// Its summed T lies along its normal: nothing left after Gram-Schmidt.
+    TangentAlongNormal,
+}
+
+/// How many of a mesh's vertices took the fallback frame, by reason
+/// ([`tangent_fallbacks`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct TangentFallbacks {
+    /// The mesh's vertices.
+    pub vertices: usize,
+    /// Those with [`FallbackReason::NoTangent`].
+    pub no_tangent: usize,
+    /// Those with [`FallbackReason::TangentAlongNormal`].
+    pub along_normal: usize,
+}
+
+impl TangentFallbacks {
+    /// The vertices on the fallback frame, for either reason.
+    pub fn total(&self) -> usize {
+        self.no_tangent + self.along_normal
+    }
+}
+
 /// The per-vertex tangent frames of `mesh` under texture coordinates
 /// `uvs` (the mesh's, scaled as drawn); see the module notes.
 pub fn tangent_frames(mesh: &Mesh, uv_scale: Vec2) -> Vec<Frame> {
+    frames_and_reasons(mesh, uv_scale)
+        .into_iter()
+        .map(|(frame, _)| frame)
+        .collect()
+}
+
+/// How many vertices of `mesh` (texture coordinates scaled by `uv_scale`,
+/// as drawn) [`tangent_frames`] leaves on the fallback frame, and why.
+pub fn tangent_fallbacks(mesh: &Mesh, uv_scale: Vec2) -> TangentFallbacks {
+    let reasons = frames_and_reasons(mesh, uv_scale);
+    let count = |r| reasons.iter().filter(|(_, why)| *why == Some(r)).count();
+    TangentFallbacks {
+        vertices: reasons.len(),
+        no_tangent: count(FallbackReason::NoTangent),
+        along_normal: count(FallbackReason::TangentAlongNormal),
+    }
+}
+
+/// [`tangent_frames`] with each fallback's reason.
+fn frames_and_reasons(mesh: &Mesh, uv_scale: Vec2) -> Vec<(Frame, Option<FallbackReason>)> {
     let count = mesh.positions.len();
     let mut tangents = vec![Vec3::ZERO; count];
     let mut bitangents = vec![Vec3::ZERO; count];
@@ -297,10 +346,18 @@ pub fn tangent_frames(mesh: &Mesh, uv_scale: Vec2) -> Vec<Frame> {
             let ortho = t - n * n.dot(t);
             // T along N, or no T: below a millionth of its own length.
             let usable = t.length() > 0.0 && ortho.length() > 1e-6 * t.length();
-            let (tangent, fallback) = if usable {
-                (ortho.normalize(), false)
+            let reason = if usable {
+                None
+            } else if t.length() > 0.0 {
+                Some(FallbackReason::TangentAlongNormal)
             } else {
-                (fallback_tangent(n), true)
+                Some(FallbackReason::NoTangent)
+            };
+            let fallback = reason.is_some();
+            let tangent = if fallback {
+                fallback_tangent(n)
+            } else {
+                ortho.normalize()
             };
             let across = n.cross(tangent);
             let h = if !fallback && across.dot(bitangents[i]) > 0.0 {
@@ -308,15 +365,18 @@ pub fn tangent_frames(mesh: &Mesh, uv_scale: Vec2) -> Vec<Frame> {
             } else {
                 -1.0
             };
-            Frame {
+            let frame = Frame {
                 tangent,
                 bitangent: across * h,
                 normal: n,
                 fallback,
-            }
+            };
+            (frame, reason)
         })
         .collect()
 }
+
+pub mod fallback_warning;
 
 #[cfg(test)]
 mod tests;

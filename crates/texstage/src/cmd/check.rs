@@ -85,6 +85,9 @@ pub(crate) fn check(request: &CheckRequest<'_>, device: &DeviceArgs) -> Result<(
     let device_line = format!("{} ({} {})", info.name, info.driver_name, info.driver_info);
     let bar = texstage::sheet::progress(entries.len() as u64);
     let mut rows = Vec::with_capacity(entries.len());
+    // The scenes' warnings (tangent-frame fallbacks), each once however
+    // many entries draw its scene.
+    let mut warnings: Vec<String> = Vec::new();
     for entry in &entries {
         bar.set_message(entry.name());
         let t = Instant::now();
@@ -95,7 +98,14 @@ pub(crate) fn check(request: &CheckRequest<'_>, device: &DeviceArgs) -> Result<(
                 renderers.len() - 1
             }
         };
-        let mut row = run_entry(entry, &golden_dir, request, &mut renderers[i].1, &info);
+        let mut row = run_entry(
+            entry,
+            &golden_dir,
+            request,
+            &mut renderers[i].1,
+            &info,
+            &mut warnings,
+        );
         row.ms = t.elapsed().as_secs_f64() * 1e3;
         rows.push(row);
         bar.inc(1);
@@ -109,6 +119,9 @@ pub(crate) fn check(request: &CheckRequest<'_>, device: &DeviceArgs) -> Result<(
         seconds: start.elapsed().as_secs_f64(),
     };
     say!("{}", run.table());
+    for w in &warnings {
+        eprintln!("{w}");
+    }
     if let Some(path) = request.json {
         write_file(path, &serde_json::to_string_pretty(&run)?)?;
     }
@@ -178,8 +191,13 @@ struct Drawn {
     rgba8: Vec<u8>,
 }
 
-/// Draws `entry`; `Ok(None)` when the card refuses the scene.
-fn draw(entry: &CheckEntry, renderer: &mut texstage::Renderer) -> Result<Result<Drawn, String>> {
+/// Draws `entry`; `Ok(None)` when the card refuses the scene. The drawn
+/// scene's tangent-frame warnings not yet in `warnings` are added to it.
+fn draw(
+    entry: &CheckEntry,
+    renderer: &mut texstage::Renderer,
+    warnings: &mut Vec<String>,
+) -> Result<Result<Drawn, String>> {
     let mut scene = Scene::load(&entry.scene)?;
     scene.size = entry.size;
     let profile = entry
@@ -202,6 +220,12 @@ fn draw(entry: &CheckEntry, renderer: &mut texstage::Renderer) -> Result<Result<
             _ => return Err(e),
         },
     };
+    for w in texstage::mesh::fallback_warning::tangent_frame_warnings(&scene) {
+        let w = w.to_string();
+        if !warnings.contains(&w) {
+            warnings.push(w);
+        }
+    }
     let out = renderer.render_passes(&scene, &passes, 1)?;
     Ok(Ok(Drawn {
         scene,
@@ -216,9 +240,10 @@ fn run_entry(
     request: &CheckRequest<'_>,
     renderer: &mut texstage::Renderer,
     info: &texstage_vk::DeviceInfo,
+    warnings: &mut Vec<String>,
 ) -> CheckRow {
     let name = entry.name();
-    let drawn = match draw(entry, renderer) {
+    let drawn = match draw(entry, renderer, warnings) {
         Ok(Ok(d)) => d,
         Ok(Err(refusal)) => return row(entry, Status::Skipped, refusal),
         Err(e) => return row(entry, Status::Error, format!("{e:#}").replace('\n', " ")),

@@ -191,6 +191,12 @@ pub(crate) fn draw_prepared(
             eprintln!("{w}");
         }
     }
+    // A mesh with vertices on the fallback tangent frame, once a geometry.
+    if first {
+        for w in texstage::mesh::fallback_warning::tangent_frame_warnings(scene) {
+            eprintln!("{w}");
+        }
+    }
     Ok(out)
 }
 

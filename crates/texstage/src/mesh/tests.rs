@@ -207,3 +207,35 @@ fn a_tangent_along_the_normal_takes_the_fallback() {
     let frames = tangent_frames(&mesh, Vec2::ONE);
     assert!(frames.iter().all(|f| f.fallback && f.tangent == Vec3::X));
 }
+
+#[test]
+fn the_fallbacks_are_counted_by_reason() {
+    // Every vertex of a sphere at one uv: all without a T.
+    let mut flat = sphere(1.0, 8, 4);
+    flat.uvs.iter_mut().for_each(|t| *t = Vec2::splat(0.25));
+    let n = flat.positions.len();
+    assert_eq!(
+        tangent_fallbacks(&flat, Vec2::ONE),
+        TangentFallbacks {
+            vertices: n,
+            no_tangent: n,
+            along_normal: 0
+        }
+    );
+    // The same sphere with its own coordinates, but uv_scale 0: no area either.
+    let scaled = tangent_fallbacks(&sphere(1.0, 8, 4), Vec2::ZERO);
+    assert_eq!((scaled.no_tangent, scaled.total()), (n, n));
+    // u along the normals: all three along N.
+    let along = Mesh {
+        positions: vec![Vec3::ZERO, Vec3::Z, Vec3::X],
+        normals: vec![Vec3::Z; 3],
+        uvs: vec![Vec2::ZERO, Vec2::X, Vec2::Y],
+        indices: vec![0, 1, 2],
+    };
+    let a = tangent_fallbacks(&along, Vec2::ONE);
+    assert_eq!((a.vertices, a.no_tangent, a.along_normal), (3, 0, 3));
+    // A generated mesh has frames of its own everywhere.
+    let good = tangent_fallbacks(&cube(2.0, 4), Vec2::ONE);
+    assert_eq!(good.total(), 0);
+    assert!(good.vertices > 0);
+}
