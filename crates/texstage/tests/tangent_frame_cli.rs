@@ -72,7 +72,11 @@ fn gpu_render_warns_once_when_every_vertex_takes_the_fallback_frame() {
     );
     assert!(err.contains(&want), "want {want:?} in:\n{err}");
     assert!(err.contains(DOCS), "{err}");
-    assert_eq!(err.matches(FALLBACK).count(), 1, "one warning for one geometry:\n{err}");
+    assert_eq!(
+        err.matches(FALLBACK).count(),
+        1,
+        "one warning for one geometry:\n{err}"
+    );
 }
 
 #[test]
@@ -132,6 +136,9 @@ fn gpu_check_warns_once_per_scene_over_its_entries() {
     ]);
     let err = stderr(&o);
     assert!(o.status.success(), "{err}\n{}", stdout(&o));
-    assert!(err.contains(&format!("(mesh mesh.obj): 4 of 4 {FALLBACK}")), "{err}");
+    assert!(
+        err.contains(&format!("(mesh mesh.obj): 4 of 4 {FALLBACK}")),
+        "{err}"
+    );
     assert_eq!(err.matches(FALLBACK).count(), 1, "{err}");
 }

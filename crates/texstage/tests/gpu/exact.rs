@@ -276,8 +276,10 @@ fn gpu_eight_additive_passes_into_r5g6b5_keep_the_high_bits_in_the_exact_tier() 
     // (docs/tiers.md, "The framebuffer"). 0x05: red and blue 5 >> 3 = 0
     // every pass; green (6 bits) steps 1, 2, ..., 8, e(8) = rdiv(8·255, 63)
     // = 32. 0x08 red: levels 1, 2, ..., 8, e(8) = rdiv(8·255, 31) = 66.
-    let cases: [(u32, [u8; 3], [u8; 3]); 2] =
-        [(0xff05_0505, [0, 8, 0], [0, 32, 0]), (0xff08_0000, [8, 0, 0], [66, 0, 0])];
+    let cases: [(u32, [u8; 3], [u8; 3]); 2] = [
+        (0xff05_0505, [0, 8, 0], [0, 32, 0]),
+        (0xff08_0000, [8, 0, 0], [66, 0, 0]),
+    ];
     let reference = profile::find("reference").unwrap();
     with_renderer(|r| {
         for (tfactor, levels, bytes) in cases {
@@ -308,9 +310,7 @@ fn gpu_eight_additive_passes_into_r5g6b5_keep_the_high_bits_in_the_exact_tier() 
                 &exact_out.rgba8[..12]
             );
             assert!(
-                target_levels
-                    .chunks_exact(4)
-                    .all(|p| p[..3] == levels),
+                target_levels.chunks_exact(4).all(|p| p[..3] == levels),
                 "the target's levels for {tfactor:#010x}: {:?}",
                 &target_levels[..12]
             );
