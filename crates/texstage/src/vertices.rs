@@ -118,6 +118,19 @@ pub fn build_for(
             apply_format(v, f);
         }
     }
+    if vertices.is_empty() {
+        // A mesh whose every triangle faces away from the eye draws
+        // nothing, as Direct3D's culled DrawPrimitive does: the target keeps
+        // what it held. Vulkan has no empty draw, so the pass draws one
+        // triangle of zero area outside the target, which covers no pixel
+        // on the GPU or in the reference's rasteriser (which skips zero
+        // area).
+        let nowhere = HostVertex {
+            position: [-2.0, -2.0, 0.5, 1.0],
+            ..HostVertex::default()
+        };
+        vertices = vec![nowhere; 3];
+    }
     Ok(DrawGeometry {
         data: vertices,
         primitive,

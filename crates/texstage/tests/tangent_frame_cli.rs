@@ -142,3 +142,31 @@ fn gpu_check_warns_once_per_scene_over_its_entries() {
     );
     assert_eq!(err.matches(FALLBACK).count(), 1, "{err}");
 }
+
+/// The mapped square wound and with normals facing away from the eye
+/// (−z): every triangle is back-face culled.
+const FACING_AWAY: &str = "v -0.5 -0.5 0\nv 0.5 -0.5 0\nv 0.5 0.5 0\nv -0.5 0.5 0\n\
+vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 -1\nf 1/1/1 3/3/1 2/2/1\nf 1/1/1 4/4/1 3/3/1\n";
+
+#[test]
+fn gpu_a_mesh_culled_whole_draws_nothing_and_keeps_the_clear_colour() {
+    // As Direct3D's DrawPrimitive of culled triangles: no error, the
+    // target keeps its clear colour (before, the empty draw failed with
+    // "vertex_count is 0").
+    let dir = scratch("mesh-facing-away");
+    let scene = mesh_scene(dir.path(), FACING_AWAY);
+    let text = std::fs::read_to_string(&scene).unwrap();
+    std::fs::write(
+        &scene,
+        text.replace("size = [16, 16]\n", "size = [16, 16]\nclear = \"0xff204060\"\n"),
+    )
+    .unwrap();
+    let o = render(&scene, dir.path());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let img = image::open(dir.path().join("o.png")).unwrap().to_rgba8();
+    assert!(
+        img.pixels().all(|p| p.0 == [0x20, 0x40, 0x60, 0xff]),
+        "{:?}",
+        img.get_pixel(8, 8)
+    );
+}
