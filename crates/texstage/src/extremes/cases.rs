@@ -393,6 +393,21 @@ fn addsigned_ideal(n: f64) -> [f64; 4] {
     [v, v, v, 255.0]
 }
 
+fn addsigned2x_chain(n: f64) -> Vec<(&'static str, String)> {
+    chain("addsigned2x", n as usize, "0xff808080", "0xff404040")
+}
+
+fn addsigned2x_ideal(n: f64) -> [f64; 4] {
+    // x ← sat(2·(x + 64/255 − ½)) from 128/255 (f64): the fixed point
+    // 2·(½ − 64/255) = 0.498 lies just below the start, so it runs away.
+    let mut x: f64 = 128.0 / 255.0;
+    for _ in 0..n as usize {
+        x = (2.0 * (x + 64.0 / 255.0 - 0.5)).clamp(0.0, 1.0);
+    }
+    let v = 255.0 * x;
+    [v, v, v, 255.0]
+}
+
 fn subtract_then_add(n: f64) -> Vec<(&'static str, String)> {
     // n SUBTRACT stages of 0x40 from 0x80, then one ADD of 0x80 · n back.
     let n = n as usize;
@@ -607,6 +622,19 @@ pub fn all() -> Vec<Case> {
             choice: false,
             files: addsigned_chain,
             ideal: Ideal::Uniform(addsigned_ideal),
+        },
+        Case {
+            name: "addsigned2x_chain",
+            title: "ADDSIGNED2X(·, 0x40) chains from 0x80",
+            parameter: "stages",
+            values: vec![1.0, 2.0, 4.0, 8.0],
+            log_x: false,
+            profiles: &["reference", "riva_tnt2", "geforce256", "radeon8500"],
+            behaviour: BEHAVIOUR_CHAIN,
+            source: SOURCE_CHAIN,
+            choice: false,
+            files: addsigned2x_chain,
+            ideal: Ideal::Uniform(addsigned2x_ideal),
         },
         Case {
             name: "subtract_chain",

@@ -104,7 +104,9 @@ saturates each op in float (MODULATE4X's 256/255 gain compounds to 132 after eig
 the quantized tier rounds every stage to the card's grid (136: each stage rounds 128.5 up), \
 the exact tier multiplies in 1/255 integers (`m(a, b) = rdiv(a·b, 255)`: 4·m(128, 64) = 128, \
 held) and biases ADDSIGNED by 0x80 (held at 128 where the float bias of exactly 0.5 adds \
-half a step a stage). A SUBTRACT below 0 is clamped per stage on a [0, 1] card (RIVA TNT2), \
+half a step a stage). ADDSIGNED2X(·, 0x40) from 0x80 doubles the distance from its fixed \
+point 2·(½ − 64/255) = 0.498 each stage: the float tiers and the f64 ideal run away to 255 by \
+the eighth stage, the exact tier's 2·(128 + 64 − 128) holds 128. A SUBTRACT below 0 is clamped per stage on a [0, 1] card (RIVA TNT2), \
 kept on the GeForce 256's signed 9 bits and the Radeon 8500's [−8, 8] at the quantized and \
 exact tiers; the fast tier saturates as the TNT2 does.";
 pub(super) const SOURCE_CHAIN: &str = "docs/tiers.md (the grid, the range and the integer ops \

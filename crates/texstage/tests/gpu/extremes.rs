@@ -199,6 +199,17 @@ fn gpu_the_extremes_give_their_defined_values() {
         ),
         (132, 136, 128)
     );
+    // ADDSIGNED2X(·, 0x40) from 0x80: the exact bias of ½ runs away to
+    // 255 on the float tiers; the exact tier's 0x80 bias holds 128.
+    let signed2x = |tier| measured(rows, "addsigned2x_chain", 8.0, tier, "geforce256").centre[0];
+    assert_eq!(
+        (
+            signed2x(TierKind::Fast),
+            signed2x(TierKind::Quantized),
+            signed2x(TierKind::Exact)
+        ),
+        (255, 255, 128)
+    );
     // SUBTRACT below 0 survives on the GeForce 256's signed combiner at
     // the quantized and exact tiers, is clamped on the TNT2.
     let sub = |tier, p| measured(rows, "subtract_chain", 3.0, tier, p).centre[0];
