@@ -152,7 +152,9 @@ fn cell(s: &str) -> String {
 const HEADER: &str = "# Numerical extremes\n\n\
 Where the maths runs out (a division by zero, a coordinate past f32's \
 precision, a degenerate cube direction, a 16-bit framebuffer over several \
-passes, a combiner chain past its range), what texstage defines, where the \
+passes, a combiner chain past its range; then the lecture's own operations \
+at their ends, and a mesh's degenerate tangent frames), what texstage \
+defines, where the \
 definition comes from, and how far the GPU (lavapipe) and the CPU \
 reference are from it and from each other, per tier and profile (issue \
 13). Every number is in 8-bit steps (1/255). *GPU − ref* is the largest \
