@@ -19,7 +19,6 @@ use super::vertex::{coord_location, COLOUR_VARYINGS};
 use super::UberKey;
 use crate::interface::PREVIOUS_TARGET_BINDING;
 use texstage_model::post_cascade::CompareFunc;
-use texstage_model::stage::TextureOp;
 
 pub(super) fn generate(key: &UberKey) -> String {
     let mut fs = String::new();
@@ -156,38 +155,7 @@ void tsu_sample(int k, sampler2D tex2d, sampler2DArray texcube, vec4 stc) {{
     ts_prev_t = ts_t;
 }}
 
-// Phase 2: slot k's combiners (exact_gen.rs's `stage`).
-void tsu_combine_stage(int k) {{
-    ivec4 ops = u.stage_ops[k];
-    int flags = ops.z;
-    ts_t = ts_texel[k];
-    if ((flags & {pm}) != 0) {{
-        // After PREMODULATE: m(cur, t).
-        ts_read_cur = ivec4((flags & {pm_rgb}) != 0 ? tsx_m(cur, ts_t).rgb : cur.rgb, (flags & {pm_a}) != 0 ? tsx_m(cur, ts_t).a : cur.a);
-    }} else {{
-        ts_read_cur = cur;
-    }}
-    if (ops.x != {bump} && ops.x != {bump_lum}) {{
-        // The bump stage's own result is CURRENT unchanged.
-        bool to_temp = (flags & {temp}) != 0;
-        ivec4 dst = to_temp ? tmp : cur;
-        ivec4 color = tsu_combine(ops.x, u.stage_color_args[k], k);
-        if (ops.y == {from_colour}) {{
-            dst = color;
-        }} else if (ops.y == {disable}) {{
-            // ALPHAOP=DISABLE keeps the destination's previous alpha.
-            dst.rgb = (color).rgb;
-        }} else {{
-            dst = ivec4((color).rgb, (tsu_combine(ops.y, u.stage_alpha_args[k], k)).a);
-        }}
-        if (to_temp) {{
-            tmp = dst;
-        }} else {{
-            cur = dst;
-        }}
-    }}
-}}
-
+{combine_stage}
 void main() {{
     bool flat_colours = (u.frame.w & {flat}) != 0;
     r_diffuse = tsx_color_in(flat_colours ? v_diffuse_flat : v_diffuse);
@@ -206,14 +174,7 @@ void main() {{
         tex_cube = layout::TEX_CUBE,
         fragment_matrix = layout::COORD_FRAGMENT_MATRIX,
         color_key = layout::FLAG_COLOR_KEY,
-        pm = layout::FLAG_PREMOD_RGB | layout::FLAG_PREMOD_ALPHA,
-        pm_rgb = layout::FLAG_PREMOD_RGB,
-        pm_a = layout::FLAG_PREMOD_ALPHA,
-        bump = TextureOp::BumpEnvMap.code(),
-        bump_lum = TextureOp::BumpEnvMapLuminance.code(),
-        temp = layout::FLAG_TEMP,
-        from_colour = layout::ALPHA_FROM_COLOUR,
-        disable = TextureOp::Disable.code(),
+        combine_stage = super::combine_stage::glsl("ivec4", "tsx_m(cur, ts_t)"),
         flat = layout::FRAME_FLAT,
     );
     for k in 0..SLOTS {

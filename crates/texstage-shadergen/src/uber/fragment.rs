@@ -205,40 +205,7 @@ void tsu_sample(int k, sampler2D tex2d, samplerCube texcube, vec4 stc) {{
     ts_prev_t = ts_t;
 }}
 
-// Phase 2: slot k's combiners.
-void tsu_combine_stage(int k) {{
-    ivec4 ops = u.stage_ops[k];
-    int flags = ops.z;
-    bool bump_stage = ops.x == {bump} || ops.x == {bump_lum};
-    ts_t = ts_texel[k];
-    if ((flags & {pm}) != 0) {{
-        // After PREMODULATE: C·T.
-        vec4 product = {product};
-        ts_read_cur = vec4((flags & {pm_rgb}) != 0 ? product.rgb : cur.rgb, (flags & {pm_a}) != 0 ? product.a : cur.a);
-    }} else {{
-        ts_read_cur = cur;
-    }}
-    if (!bump_stage) {{
-        // The bump stage's own result is CURRENT unchanged (docs/sources.md b.8).
-        bool to_temp = (flags & {temp}) != 0;
-        vec4 dst = to_temp ? tmp : cur;
-        vec4 color = tsu_combine(ops.x, u.stage_color_args[k], k);
-        if (ops.y == {from_colour}) {{
-            dst = color;
-        }} else if (ops.y == {disable}) {{
-            // ALPHAOP=DISABLE keeps the destination's previous alpha (docs/sources.md d.10).
-            dst.rgb = (color).rgb;
-        }} else {{
-            dst = vec4((color).rgb, (tsu_combine(ops.y, u.stage_alpha_args[k], k)).a);
-        }}
-        if (to_temp) {{
-            tmp = dst;
-        }} else {{
-            cur = dst;
-        }}
-    }}
-}}
-
+{combine_stage}
 void main() {{
     bool flat_colours = (u.frame.w & {flat}) != 0;
     ts_diffuse = {diffuse};
@@ -251,14 +218,7 @@ void main() {{
     ts_prev_t = vec4(0.0);
     int stages = u.frame.x;
 "#,
-        bump = texstage_model::stage::TextureOp::BumpEnvMap.code(),
-        bump_lum = texstage_model::stage::TextureOp::BumpEnvMapLuminance.code(),
-        pm = layout::FLAG_PREMOD_RGB | layout::FLAG_PREMOD_ALPHA,
-        pm_rgb = layout::FLAG_PREMOD_RGB,
-        pm_a = layout::FLAG_PREMOD_ALPHA,
-        temp = layout::FLAG_TEMP,
-        from_colour = layout::ALPHA_FROM_COLOUR,
-        disable = texstage_model::stage::TextureOp::Disable.code(),
+        combine_stage = super::combine_stage::glsl("vec4", &product),
         flat = layout::FRAME_FLAT,
         diffuse = in8("(flat_colours ? v_diffuse_flat : v_diffuse)"),
         specular = in8("(flat_colours ? v_specular_flat : v_specular)"),

@@ -27,6 +27,7 @@
 
 pub mod layout;
 
+mod combine_stage;
 mod exact;
 mod fragment;
 mod vertex;
