@@ -218,7 +218,7 @@ void main() {{
     ts_prev_t = vec4(0.0);
     int stages = u.frame.x;
 "#,
-        combine_stage = super::combine_stage::glsl("vec4", &product),
+        combine_stage = super::combine_stage::glsl("vec4", product),
         flat = layout::FRAME_FLAT,
         diffuse = in8("(flat_colours ? v_diffuse_flat : v_diffuse)"),
         specular = in8("(flat_colours ? v_specular_flat : v_specular)"),
