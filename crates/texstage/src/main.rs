@@ -336,9 +336,17 @@ enum Command {
     /// passes, combiner chains past their range) at every tier on the
     /// profiles each concerns, and write the report with a plot per case.
     Sweep {
-        /// The report (its plots go to extremes/ beside it).
-        #[arg(short, long, default_value = "docs/extremes.md")]
-        output: PathBuf,
+        /// The report (its plots go to extremes/ beside it); default
+        /// docs/extremes.md, the whole sweep's report.
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+        /// Only these cases, by name (comma-separated; `--list` names them):
+        /// a partial report, so -o is required.
+        #[arg(long, value_delimiter = ',')]
+        only: Vec<String>,
+        /// List the cases (name and title) and exit.
+        #[arg(long)]
+        list: bool,
         #[command(flatten)]
         device: DeviceArgs,
     },
@@ -631,7 +639,12 @@ fn run(cli: Cli) -> Result<()> {
         ),
         Command::Info { device } => cmd::info::info(&device),
         Command::Keys { scenes } => cmd::keys::keys(&scenes),
-        Command::Sweep { output, device } => cmd::sweep::sweep(&output, &device),
+        Command::Sweep {
+            output,
+            only,
+            list,
+            device,
+        } => cmd::sweep::sweep(output.as_deref(), &only, list, &device),
         Command::Check {
             manifest,
             golden,
