@@ -12,6 +12,7 @@ mod defined;
 mod frame_cases;
 pub mod report;
 mod stage_cases;
+mod summary;
 
 use texstage_model::profile::{self, Profile};
 use texstage_model::scene::Scene;

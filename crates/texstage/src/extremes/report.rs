@@ -48,7 +48,7 @@ pub fn write(output: &Path, cases: &[Case], rows: &[Row]) -> Result<(), crate::o
 }
 
 /// A parameter value as the report prints it.
-fn value_text(v: f64) -> String {
+pub(super) fn value_text(v: f64) -> String {
     if v == 0.0 {
         "0".into()
     } else if v.abs() >= 1e4 || v.abs() < 1e-3 {
@@ -62,7 +62,7 @@ fn opt(v: Option<f64>) -> String {
     v.map_or("–".into(), |v| format!("{v:.2}"))
 }
 
-fn hex(c: [u8; 4]) -> String {
+pub(super) fn hex(c: [u8; 4]) -> String {
     format!("{:02x}{:02x}{:02x}", c[0], c[1], c[2])
 }
 
@@ -108,6 +108,7 @@ pub fn markdown(cases: &[Case], rows: &[Row], command: &str) -> String {
             "Swept: {}. ![{}]({PLOT_DIR}/{}.png)\n",
             c.parameter, c.title, c.name
         );
+        let _ = writeln!(out, "{}", super::summary::table(c, rows));
         let _ = writeln!(
             out,
             "| {} | tier | profile | GPU − ref (max, bytes) | GPU − ref, CPU raster | ref − ideal | GPU − ideal | ref centre |\n|---|---|---|---|---|---|---|---|",
@@ -169,7 +170,12 @@ precision (f32 on the GPU), not the stage maths. *ideal* is the case's f64 ideal
 one: a closed form, or the reference's own image at a parameter value the \
 swept one cannot change in exact arithmetic (an integer offset under \
 WRAP, a direction's length). *ref centre* is the reference's colour at \
-the centre pixel: what the behaviour gives.\n\n";
+the centre pixel: what the behaviour gives. Each case opens with a \
+summary per tier and profile: the worst *GPU − ref*, the worst *GPU − \
+ideal* and the value it occurs at, the first swept value at which the GPU \
+is more than one step off the ideal, and the value from which the \
+reference's centre colour stops changing (a saturation, a clamp, a \
+fallback): where the behaviour changes along the sweep.\n\n";
 
 /// The plot of one case: the error against the swept parameter, one
 /// series per tier and profile, GPU − ideal where the case has an ideal,
