@@ -303,6 +303,7 @@ fn fetch_texel(image: &TextureImage, x: i64, y: i64) -> [u8; 4] {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::tests::sampler;
 
     const BLACK: [u8; 4] = [0, 0, 0, 255];
     const WHITE: [u8; 4] = [255, 255, 255, 255];
@@ -313,16 +314,6 @@ mod tests {
             height,
             rgba8: texels.concat(),
             rgba16f: Vec::new(),
-        }
-    }
-
-    fn sampler(filter: Filter, address: Address) -> SamplerState {
-        SamplerState {
-            mag_filter: filter,
-            min_filter: filter,
-            address_u: address,
-            address_v: address,
-            ..SamplerState::default()
         }
     }
 

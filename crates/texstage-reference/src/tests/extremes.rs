@@ -6,9 +6,10 @@
 use texstage_model::scene::TargetFormat;
 use texstage_model::texture::TextureImage;
 
+use super::sampler;
 use crate::cube::{defined_direction, face_coords};
 use crate::frame::walk::stored;
-use crate::texture::{sample, Address, Filter, SamplerState};
+use crate::texture::{sample, Address, Filter};
 
 /// A 4×1 texture of distinct reds: texel i is (60·i + 10, 0, 0, 255).
 fn row() -> TextureImage {
@@ -21,22 +22,12 @@ fn row() -> TextureImage {
     }
 }
 
-fn sampler(address: Address, filter: Filter) -> SamplerState {
-    SamplerState {
-        mag_filter: filter,
-        min_filter: filter,
-        address_u: address,
-        address_v: address,
-        ..SamplerState::default()
-    }
-}
-
 #[test]
 fn a_huge_coordinate_is_clamped_to_the_repeat_range() {
     let image = row();
     for filter in [Filter::Point, Filter::Linear] {
         for address in [Address::Wrap, Address::Mirror, Address::Clamp] {
-            let s = sampler(address, filter);
+            let s = sampler(filter, address);
             for (huge, edge) in [
                 (1.0e7f32 + 0.375, 2048.0f32),
                 (4096.375, 2048.0),
@@ -64,7 +55,7 @@ fn a_huge_coordinate_is_clamped_to_the_repeat_range() {
 #[test]
 fn nan_infinite_and_denormal_coordinates_read_zero() {
     let image = row();
-    let s = sampler(Address::Wrap, Filter::Linear);
+    let s = sampler(Filter::Linear, Address::Wrap);
     let zero = sample(&image, &s, 0.0, 0.5);
     for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY, 1.0e-40, -1.0e-40] {
         assert_eq!(sample(&image, &s, bad, 0.5), zero, "{bad}");

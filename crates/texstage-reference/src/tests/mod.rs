@@ -35,6 +35,17 @@ pub(crate) const F_WORD: u32 = 0x9933_6600;
 pub(crate) const K: [f32; 4] = [0.8, 0.6, 0.4, 0.2];
 pub(crate) const K_WORD: u32 = 0x33CC_9966;
 
+/// Sampler state with `filter` for MAG and MIN and `address` on both axes.
+pub(crate) fn sampler(filter: crate::texture::Filter, address: crate::texture::Address) -> SamplerState {
+    SamplerState {
+        mag_filter: filter,
+        min_filter: filter,
+        address_u: address,
+        address_v: address,
+        ..SamplerState::default()
+    }
+}
+
 /// A plain argument.
 pub(crate) fn a(source: ArgSource) -> Arg {
     Arg::plain(source)
