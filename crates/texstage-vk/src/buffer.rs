@@ -131,3 +131,16 @@ impl Drop for Buffer {
         self.shared.free_memory(self.memory, self.allocated);
     }
 }
+
+/// The barrier that makes a transfer's writes to all of `buffer` visible
+/// to host reads (after a copy into a readback buffer).
+pub(crate) fn host_read_barrier(buffer: vk::Buffer) -> vk::BufferMemoryBarrier<'static> {
+    vk::BufferMemoryBarrier::default()
+        .src_access_mask(vk::AccessFlags::TRANSFER_WRITE)
+        .dst_access_mask(vk::AccessFlags::HOST_READ)
+        .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+        .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+        .buffer(buffer)
+        .offset(0)
+        .size(vk::WHOLE_SIZE)
+}

@@ -220,3 +220,30 @@ impl Drop for CommandPool {
         unsafe { self.shared.raw.destroy_command_pool(self.raw, None) };
     }
 }
+
+/// Records one `vkCmdPipelineBarrier` into `cb` from `stages.0` to
+/// `stages.1` with these buffer and image barriers (no global memory
+/// barrier, no dependency flags): every barrier this crate records.
+/// `cb` must be recording, outside a render pass, and the barriers must
+/// name live objects of `dev`.
+pub(crate) fn pipeline_barrier(
+    dev: &ash::Device,
+    cb: vk::CommandBuffer,
+    stages: (vk::PipelineStageFlags, vk::PipelineStageFlags),
+    buffers: &[vk::BufferMemoryBarrier<'_>],
+    images: &[vk::ImageMemoryBarrier<'_>],
+) {
+    // SAFETY: the caller records `cb` outside a render pass, and the
+    // barriers name live objects of this device (see above).
+    unsafe {
+        dev.cmd_pipeline_barrier(
+            cb,
+            stages.0,
+            stages.1,
+            vk::DependencyFlags::empty(),
+            &[],
+            buffers,
+            images,
+        )
+    };
+}

@@ -27,8 +27,8 @@ use std::time::Instant;
 
 use ash::vk;
 
-use crate::buffer::Buffer;
-use crate::command::{CommandPool, Fence};
+use crate::buffer::{host_read_barrier, Buffer};
+use crate::command::{pipeline_barrier, CommandPool, Fence};
 use crate::context::Context;
 use crate::descriptor::DescriptorPool;
 use crate::device::DeviceShared;
@@ -296,19 +296,15 @@ fn record_initial_load(dev: &ash::Device, cb: vk::CommandBuffer, target: &Image,
             vk::AccessFlags::TRANSFER_WRITE,
         ),
     );
-    // SAFETY: outside a render pass; orders this frame's upload after
-    // the previous frame's readback copy of the same image.
-    unsafe {
-        dev.cmd_pipeline_barrier(
-            cb,
-            vk::PipelineStageFlags::TRANSFER,
-            vk::PipelineStageFlags::TRANSFER,
-            vk::DependencyFlags::empty(),
-            &[],
-            &[],
-            &[to_dst],
-        )
-    };
+    // Orders this frame's upload after the previous frame's readback copy of
+    // the same image.
+    pipeline_barrier(
+        dev,
+        cb,
+        (vk::PipelineStageFlags::TRANSFER, vk::PipelineStageFlags::TRANSFER),
+        &[],
+        &[to_dst],
+    );
     let region = whole_image(target.extent);
     // SAFETY: the target is in TRANSFER_DST_OPTIMAL (barrier above);
     // the buffer holds width * height * 4 bytes (validated).
@@ -357,19 +353,9 @@ fn record_previous_target(
         (L::UNDEFINED, A::empty()),
         (L::TRANSFER_DST_OPTIMAL, A::TRANSFER_WRITE),
     );
-    // SAFETY: outside a render pass; orders this frame's writes after the
-    // previous frame's readback copy of the same image.
-    unsafe {
-        dev.cmd_pipeline_barrier(
-            cb,
-            S::TRANSFER,
-            S::TRANSFER,
-            vk::DependencyFlags::empty(),
-            &[],
-            &[],
-            &[to_dst],
-        )
-    };
+    // Orders this frame's writes after the previous frame's readback copy of
+    // the same image.
+    pipeline_barrier(dev, cb, (S::TRANSFER, S::TRANSFER), &[], &[to_dst]);
     match &target.initial {
         Some(initial) => {
             let region = whole_image(target.image.extent);
@@ -416,20 +402,15 @@ fn record_previous_target(
             (L::TRANSFER_DST_OPTIMAL, A::TRANSFER_WRITE),
         ),
     ];
-    // SAFETY: outside a render pass; the clear or load before the copy's
-    // read, the previous frame's shader reads of `previous` before the
-    // copy's write.
-    unsafe {
-        dev.cmd_pipeline_barrier(
-            cb,
-            S::TRANSFER | S::FRAGMENT_SHADER,
-            S::TRANSFER,
-            vk::DependencyFlags::empty(),
-            &[],
-            &[],
-            &before_copy,
-        )
-    };
+    // The clear or load before the copy's read, the previous frame's shader
+    // reads of `previous` before the copy's write.
+    pipeline_barrier(
+        dev,
+        cb,
+        (S::TRANSFER | S::FRAGMENT_SHADER, S::TRANSFER),
+        &[],
+        &before_copy,
+    );
     let region = vk::ImageCopy {
         src_subresource: COLOR_LAYERS,
         src_offset: vk::Offset3D::default(),
@@ -464,19 +445,15 @@ fn record_previous_target(
             ),
         ),
     ];
-    // SAFETY: outside a render pass; the copy before the fragment shader's
-    // reads of `previous` and before the render pass's attachment access.
-    unsafe {
-        dev.cmd_pipeline_barrier(
-            cb,
-            S::TRANSFER,
-            S::FRAGMENT_SHADER | S::COLOR_ATTACHMENT_OUTPUT,
-            vk::DependencyFlags::empty(),
-            &[],
-            &[],
-            &after_copy,
-        )
-    };
+    // The copy before the fragment shader's reads of `previous` and before
+    // the render pass's attachment access.
+    pipeline_barrier(
+        dev,
+        cb,
+        (S::TRANSFER, S::FRAGMENT_SHADER | S::COLOR_ATTACHMENT_OUTPUT),
+        &[],
+        &after_copy,
+    );
 }
 
 /// Step 5: the render pass (clear or load, then the draw; final layout
@@ -560,26 +537,14 @@ fn record_readback(dev: &ash::Device, cb: vk::CommandBuffer, target: &Target) {
             &[region],
         )
     };
-    let to_host = vk::BufferMemoryBarrier::default()
-        .src_access_mask(vk::AccessFlags::TRANSFER_WRITE)
-        .dst_access_mask(vk::AccessFlags::HOST_READ)
-        .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
-        .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
-        .buffer(target.readback.raw)
-        .offset(0)
-        .size(vk::WHOLE_SIZE);
-    // SAFETY: outside a render pass; makes the copy visible to the host.
-    unsafe {
-        dev.cmd_pipeline_barrier(
-            cb,
-            vk::PipelineStageFlags::TRANSFER,
-            vk::PipelineStageFlags::HOST,
-            vk::DependencyFlags::empty(),
-            &[],
-            &[to_host],
-            &[],
-        )
-    };
+    // Makes the copy visible to the host.
+    pipeline_barrier(
+        dev,
+        cb,
+        (vk::PipelineStageFlags::TRANSFER, vk::PipelineStageFlags::HOST),
+        &[host_read_barrier(target.readback.raw)],
+        &[],
+    );
 }
 
 /// Frames per fenced batch when more than one frame is drawn: the
@@ -719,18 +684,18 @@ fn upload_textures(
                 )
             })
             .collect();
-        // SAFETY: `cb` is recording; fresh images, whole subresource.
-        unsafe {
-            dev.cmd_pipeline_barrier(
-                cb,
+        // The fresh images, every level and layer, to TRANSFER_DST before
+        // the uploads.
+        pipeline_barrier(
+            dev,
+            cb,
+            (
                 vk::PipelineStageFlags::TOP_OF_PIPE,
                 vk::PipelineStageFlags::TRANSFER,
-                vk::DependencyFlags::empty(),
-                &[],
-                &[],
-                &to_dst,
-            )
-        };
+            ),
+            &[],
+            &to_dst,
+        );
         for (t, level_offsets) in out.iter().zip(&offsets) {
             let extent = t.image.extent;
             let regions: Vec<vk::BufferImageCopy> = level_offsets
@@ -776,19 +741,18 @@ fn upload_textures(
                 )
             })
             .collect();
-        // SAFETY: `cb` is recording; orders the copies before any fragment
-        // shader read in later submissions.
-        unsafe {
-            dev.cmd_pipeline_barrier(
-                cb,
+        // Orders the copies before any fragment shader read in later
+        // submissions.
+        pipeline_barrier(
+            dev,
+            cb,
+            (
                 vk::PipelineStageFlags::TRANSFER,
                 vk::PipelineStageFlags::FRAGMENT_SHADER,
-                vk::DependencyFlags::empty(),
-                &[],
-                &[],
-                &to_read,
-            )
-        };
+            ),
+            &[],
+            &to_read,
+        );
     })?;
     Ok(out)
 }

@@ -29,8 +29,8 @@ use std::sync::Arc;
 
 use ash::vk;
 
-use crate::buffer::Buffer;
-use crate::command::{CommandPool, Fence, Semaphore};
+use crate::buffer::{host_read_barrier, Buffer};
+use crate::command::{pipeline_barrier, CommandPool, Fence, Semaphore};
 use crate::context::Context;
 use crate::device::DeviceShared;
 use crate::error::{vk_err, Result, VkError};
@@ -463,28 +463,6 @@ struct CopyIn {
     background: [f32; 4],
 }
 
-fn barrier(
-    dev: &ash::Device,
-    cb: vk::CommandBuffer,
-    stages: (vk::PipelineStageFlags, vk::PipelineStageFlags),
-    buffers: &[vk::BufferMemoryBarrier<'_>],
-    images: &[vk::ImageMemoryBarrier<'_>],
-) {
-    // SAFETY: `cb` is recording, outside a render pass; the barriers name
-    // live objects of this device.
-    unsafe {
-        dev.cmd_pipeline_barrier(
-            cb,
-            stages.0,
-            stages.1,
-            vk::DependencyFlags::empty(),
-            &[],
-            buffers,
-            images,
-        )
-    };
-}
-
 /// Records the copy into the acquired image (see the module notes).
 fn record_copy_in(dev: &ash::Device, cb: vk::CommandBuffer, copy: &CopyIn) {
     use vk::AccessFlags as A;
@@ -493,7 +471,7 @@ fn record_copy_in(dev: &ash::Device, cb: vk::CommandBuffer, copy: &CopyIn) {
     let image = copy.image;
     // The acquire semaphore's wait is at the transfer stage: the layout
     // change happens after the presentation engine has let the image go.
-    barrier(
+    pipeline_barrier(
         dev,
         cb,
         (S::TRANSFER, S::TRANSFER),
@@ -510,7 +488,7 @@ fn record_copy_in(dev: &ash::Device, cb: vk::CommandBuffer, copy: &CopyIn) {
     // SAFETY: the image is in TRANSFER_DST_OPTIMAL (barrier above).
     unsafe { dev.cmd_clear_color_image(cb, image, L::TRANSFER_DST_OPTIMAL, &clear, &[color_range(1, 1)]) };
     // The clear's writes before the copy's (write after write).
-    barrier(
+    pipeline_barrier(
         dev,
         cb,
         (S::TRANSFER, S::TRANSFER),
@@ -534,7 +512,7 @@ fn record_copy_in(dev: &ash::Device, cb: vk::CommandBuffer, copy: &CopyIn) {
     // (rows of `row_length` pixels, at least `region` of them).
     unsafe { dev.cmd_copy_buffer_to_image(cb, copy.staging, image, L::TRANSFER_DST_OPTIMAL, &[region]) };
     let to_present = if copy.readback != vk::Buffer::null() {
-        barrier(
+        pipeline_barrier(
             dev,
             cb,
             (S::TRANSFER, S::TRANSFER),
@@ -548,15 +526,13 @@ fn record_copy_in(dev: &ash::Device, cb: vk::CommandBuffer, copy: &CopyIn) {
         // SAFETY: the image is in TRANSFER_SRC_OPTIMAL; the readback
         // buffer holds the whole frame (the region is the whole frame).
         unsafe { dev.cmd_copy_image_to_buffer(cb, image, L::TRANSFER_SRC_OPTIMAL, copy.readback, &[region]) };
-        let to_host = vk::BufferMemoryBarrier::default()
-            .src_access_mask(A::TRANSFER_WRITE)
-            .dst_access_mask(A::HOST_READ)
-            .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
-            .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
-            .buffer(copy.readback)
-            .offset(0)
-            .size(vk::WHOLE_SIZE);
-        barrier(dev, cb, (S::TRANSFER, S::HOST), &[to_host], &[]);
+        pipeline_barrier(
+            dev,
+            cb,
+            (S::TRANSFER, S::HOST),
+            &[host_read_barrier(copy.readback)],
+            &[],
+        );
         image_barrier(
             image,
             (L::TRANSFER_SRC_OPTIMAL, A::TRANSFER_READ),
@@ -571,7 +547,7 @@ fn record_copy_in(dev: &ash::Device, cb: vk::CommandBuffer, copy: &CopyIn) {
     };
     // Presentation needs no access mask: the semaphore the present waits
     // on makes the writes visible to it ("WSI Swapchain", vkQueuePresentKHR).
-    barrier(dev, cb, (S::TRANSFER, S::BOTTOM_OF_PIPE), &[], &[to_present]);
+    pipeline_barrier(dev, cb, (S::TRANSFER, S::BOTTOM_OF_PIPE), &[], &[to_present]);
 }
 
 #[cfg(test)]
