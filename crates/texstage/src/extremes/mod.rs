@@ -253,9 +253,8 @@ fn draw(
     let out = renderer
         .render_passes(&planned.scene, &planned.passes, 1)
         .map_err(|e| fail(e.to_string()))?;
-    let reference =
+    let (reference, cpu_raster) =
         reference_bytes(renderer, &planned.scene, &planned.passes).map_err(|e| fail(e.to_string()))?;
-    let cpu_raster = reference_bytes_cpu(&planned.scene, &planned.passes).map_err(|e| fail(e.to_string()))?;
     Ok(Ok((out.rgba8, reference, cpu_raster, planned.scene.size[0])))
 }
 
@@ -340,30 +339,25 @@ fn measure(
     Ok(Outcome::Measured(m))
 }
 
-/// The reference's bytes of every pixel some pass covers, walked on the
-/// GPU's captured interpolants (every covered pixel, edges included), as
-/// an RGBA8 readback rounds them.
+/// The reference's bytes of every pixel some pass covers, as an RGBA8
+/// readback rounds them, walked twice over the same passes: on the GPU's
+/// captured interpolants (every covered pixel, edges included), then on
+/// the CPU rasteriser's own.
 pub fn reference_bytes(
     renderer: &mut Renderer,
     scene: &Scene,
     passes: &[PreparedSetup],
-) -> Result<Vec<Option<[u8; 4]>>, AccuracyError> {
+) -> Result<(Pixels, Pixels), AccuracyError> {
     let refs = pass_references(scene, passes)?;
-    let samples = refs
+    let captured = refs
         .iter()
         .map(|r| r.captured_samples(renderer, scene))
         .collect::<Result<Vec<_>, _>>()?;
-    walk_bytes(scene, &refs, &samples)
-}
-
-/// [`reference_bytes`] on the CPU rasteriser's own interpolants.
-pub fn reference_bytes_cpu(
-    scene: &Scene,
-    passes: &[PreparedSetup],
-) -> Result<Vec<Option<[u8; 4]>>, AccuracyError> {
-    let refs = pass_references(scene, passes)?;
-    let samples: Vec<_> = refs.iter().map(|r| r.cpu_samples(scene)).collect();
-    walk_bytes(scene, &refs, &samples)
+    let cpu: Vec<_> = refs.iter().map(|r| r.cpu_samples(scene)).collect();
+    Ok((
+        walk_bytes(scene, &refs, &captured)?,
+        walk_bytes(scene, &refs, &cpu)?,
+    ))
 }
 
 /// The reference's bytes of every covered pixel, each pass walked on its
@@ -372,7 +366,7 @@ fn walk_bytes(
     scene: &Scene,
     refs: &[crate::accuracy::PassReference<'_>],
     samples: &[Vec<Option<texstage_reference::frame::Sample>>],
-) -> Result<Vec<Option<[u8; 4]>>, AccuracyError> {
+) -> Result<Pixels, AccuracyError> {
     let width = scene.size[0] as usize;
     let mut out = Vec::with_capacity(width * scene.size[1] as usize);
     let band = |n: usize, rows: std::ops::Range<u32>| {
