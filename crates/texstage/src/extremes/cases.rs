@@ -199,7 +199,12 @@ fn cube_seam(which: f64) -> Vec<(&'static str, String)> {
 }
 
 fn cube_seam_ideal(which: f64) -> [f64; 4] {
-    let d = cube_seam_dir(which);
+    normalization_texel(cube_seam_dir(which))
+}
+
+/// A normalisation cube's ideal texel for the direction `d`: 128 + 127·d̂
+/// per component, alpha 255.
+fn normalization_texel(d: [f64; 3]) -> [f64; 4] {
     let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
     let e = |c: f64| 128.0 + 127.0 * c / len;
     [e(d[0]), e(d[1]), e(d[2]), 255.0]
@@ -248,33 +253,42 @@ fn norm_cube(size: f64) -> Vec<(&'static str, String)> {
 }
 
 fn norm_cube_ideal(_size: f64, x: f64, y: f64) -> [f64; 4] {
-    let d = norm_cube_dir(x, y);
-    let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-    let e = |c: f64| 128.0 + 127.0 * c / len;
-    [e(d[0]), e(d[1]), e(d[2]), 255.0]
+    normalization_texel(norm_cube_dir(x, y))
 }
 
 /// The flat normal map's texel (0x8080FF): DOT3 reads it as (0, 0, 1)
 /// up to the 0x80 bias.
 pub(super) const FLAT_NORMAL: &str = "format = \"A8R8G8B8\"\ntexels = [[0xFF8080FF]]\n";
 
-/// One quad of two triangles over the target (clip space, Vulkan pixel
-/// centres), a point light `h` above its centre, the midpoint of the
-/// shared diagonal: the diagonal's two vertices see it 2·atan(√2/h) apart.
-fn light_scene(h: f64, geometry_extra: &str, textures: &str) -> String {
+/// One quad of two triangles over the target (clip space: pixel (x, y) in
+/// unit coordinates lies at (2x − 1, 1 − 2y, 0), set-0 (u, v) = (x, y);
+/// the tangent frame T = +x, B = −y, N = +z) lit by `light` (the lines of
+/// a `[light]` table).
+pub(super) fn lit_quad(light: &str, geometry_extra: &str, textures: &str) -> String {
     format!(
         "setup = \"setup.tss\"\nsize = [{SIZE}, {SIZE}]\napi = \"vulkan\"\n\n[geometry]\n\
          shape = \"tessellated_quad\"\ndivisions = 1\nextent = 2.0\n{geometry_extra}\n\
-         [light]\nposition = [0.0, 0.0, {}]\n\n{textures}",
-        num(h)
+         [light]\n{light}\n\n{textures}"
     )
 }
 
+/// [`lit_quad`] with a point light `h` above its centre, the midpoint of
+/// the shared diagonal: the diagonal's two vertices see it 2·atan(√2/h) apart.
+fn light_scene(h: f64, geometry_extra: &str, textures: &str) -> String {
+    lit_quad(
+        &format!("position = [0.0, 0.0, {}]", num(h)),
+        geometry_extra,
+        textures,
+    )
+}
+
+/// DOT3 of the normal map with the light in the diffuse colour.
+pub(super) const DOT3_DIFFUSE: &str = "stage 0 {\n    color = dotproduct3(texture, diffuse)\n    alpha = selectarg1(diffuse)\n    filter = point\n}\n";
+
 fn light_interpolated(h: f64) -> Vec<(&'static str, String)> {
-    let setup = "stage 0 {\n    color = dotproduct3(texture, diffuse)\n    alpha = selectarg1(diffuse)\n    filter = point\n}\n";
     let textures = format!("[textures.0]\n{FLAT_NORMAL}");
     let scene = light_scene(h, "light_in_diffuse = true\n", &textures);
-    vec![("scene.toml", scene), ("setup.tss", setup.to_string())]
+    vec![("scene.toml", scene), ("setup.tss", DOT3_DIFFUSE.to_string())]
 }
 
 fn light_normcube(h: f64) -> Vec<(&'static str, String)> {
@@ -294,13 +308,29 @@ fn light_normcube(h: f64) -> Vec<(&'static str, String)> {
 fn light_ideal(h: f64, x: f64, y: f64) -> [f64; 4] {
     let p = [2.0 * x - 1.0, 1.0 - 2.0 * y, 0.0];
     let l = [0.0 - p[0], 0.0 - p[1], h - p[2]];
-    let len = (l[0] * l[0] + l[1] * l[1] + l[2] * l[2]).sqrt();
     // Tangent space: (L·T, L·B, L·N) with B = −y.
-    let lt = [l[0] / len, -l[1] / len, l[2] / len];
-    let n = [128.0 / 255.0, 128.0 / 255.0, 1.0];
-    let dot: f64 = (0..3).map(|i| (n[i] - 0.5) * (0.5 * lt[i])).sum();
+    dot3_ideal(FLAT_NORMAL_TEXEL, unit([l[0], -l[1], l[2]]))
+}
+
+/// The flat normal map's texel bytes (R, G, B).
+pub(super) const FLAT_NORMAL_TEXEL: [f64; 3] = [128.0, 128.0, 255.0];
+
+/// `v` over its length; the zero vector is the light overhead, +Z (as
+/// docs/extremes.md defines it).
+pub(super) fn unit(v: [f64; 3]) -> [f64; 3] {
+    let len = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    if len == 0.0 {
+        return [0.0, 0.0, 1.0];
+    }
+    v.map(|c| c / len)
+}
+
+/// DOTPRODUCT3 of a normal-map texel (bytes R, G, B) and a unit
+/// tangent-space vector `l` encoded 0.5·l + 0.5, in f64: Direct3D's
+/// `4·Σ (a − ½)(b − ½)`, saturated, replicated to all four channels.
+pub(super) fn dot3_ideal(texel: [f64; 3], l: [f64; 3]) -> [f64; 4] {
+    let dot: f64 = (0..3).map(|i| (texel[i] / 255.0 - 0.5) * (0.5 * l[i])).sum();
     let v = (255.0 * 4.0 * dot).clamp(0.0, 255.0);
-    // DOTPRODUCT3 replicates its result into alpha too.
     [v, v, v, v]
 }
 

@@ -6,7 +6,7 @@
 //! ("Meshes", tangent frames), independently of `crate::mesh`, so a
 //! changed rule fails the sweep's test.
 
-use super::cases::{num, SIZE};
+use super::cases::{dot3_ideal, num, unit, SIZE};
 use super::defined::{BEHAVIOUR_FRAME, SOURCE_FRAME};
 use super::{Case, Ideal};
 
@@ -88,17 +88,10 @@ fn expected_frame(which: f64) -> [[f64; 3]; 3] {
 }
 
 fn frame_ideal(which: f64) -> [f64; 4] {
-    let len = LIGHT.iter().map(|c| c * c).sum::<f64>().sqrt();
-    let l = LIGHT.map(|c| c / len);
+    let l = unit(LIGHT);
     let [t, b, n] = expected_frame(which);
     let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-    let lt = [dot(l, t), dot(l, b), dot(l, n)];
-    // DOT3 of the texel and the light encoded 0.5·l + 0.5.
-    let d: f64 = (0..3)
-        .map(|i| (NORMAL_TEXEL[i] / 255.0 - 0.5) * (0.5 * lt[i]))
-        .sum();
-    let v = (255.0 * 4.0 * d).clamp(0.0, 255.0);
-    [v, v, v, v]
+    dot3_ideal(NORMAL_TEXEL, [dot(l, t), dot(l, b), dot(l, n)])
 }
 
 /// The case of this module.

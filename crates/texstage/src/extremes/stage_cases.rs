@@ -9,42 +9,12 @@
 
 use std::fmt::Write as _;
 
-use super::cases::{num, pattern, pattern_texel, quad_scene, unit_uv, FLAT_NORMAL, SELECT_TEXTURE, SIZE};
+use super::cases::{
+    dot3_ideal, lit_quad, num, pattern, pattern_texel, quad_scene, unit, unit_uv, DOT3_DIFFUSE, FLAT_NORMAL,
+    FLAT_NORMAL_TEXEL, SELECT_TEXTURE,
+};
 use super::defined::*;
 use super::{Case, Ideal};
-
-/// One quad of two triangles over the target (clip space: pixel (x, y) in
-/// unit coordinates lies at (2x − 1, 1 − 2y, 0), set-0 (u, v) = (x, y);
-/// the tangent frame T = +x, B = −y, N = +z) lit by `light` (the lines of
-/// a `[light]` table).
-fn lit_quad(light: &str, geometry_extra: &str, textures: &str) -> String {
-    format!(
-        "setup = \"setup.tss\"\nsize = [{SIZE}, {SIZE}]\napi = \"vulkan\"\n\n[geometry]\n\
-         shape = \"tessellated_quad\"\ndivisions = 1\nextent = 2.0\n{geometry_extra}\n\
-         [light]\n{light}\n\n{textures}"
-    )
-}
-
-/// DOTPRODUCT3 of the flat normal texel (0x80, 0x80, 0xFF) and a unit
-/// tangent-space vector `l` encoded 0.5·l + 0.5, in f64 (Direct3D's
-/// `4·Σ (a − ½)(b − ½)`, saturated, on all four channels).
-fn flat_dot3(l: [f64; 3]) -> [f64; 4] {
-    let n = [128.0 / 255.0, 128.0 / 255.0, 1.0];
-    let dot: f64 = (0..3).map(|i| (n[i] - 0.5) * (0.5 * l[i])).sum();
-    let v = (255.0 * 4.0 * dot).clamp(0.0, 255.0);
-    [v, v, v, v]
-}
-
-fn unit(v: [f64; 3]) -> [f64; 3] {
-    let len = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-    if len == 0.0 {
-        // The defined zero vector: the light overhead (docs/extremes.md).
-        return [0.0, 0.0, 1.0];
-    }
-    v.map(|c| c / len)
-}
-
-const DOT3_DIFFUSE: &str = "stage 0 {\n    color = dotproduct3(texture, diffuse)\n    alpha = selectarg1(diffuse)\n    filter = point\n}\n";
 
 /// The direction towards a distant light `deg` degrees above the quad's
 /// plane, in the x–z plane.
@@ -66,7 +36,7 @@ fn light_elevation(deg: f64) -> Vec<(&'static str, String)> {
 
 fn light_elevation_ideal(deg: f64) -> [f64; 4] {
     // Tangent space (L·T, L·B, L·N) with B = −y: the direction's y is 0.
-    flat_dot3(unit(elevation_dir(deg)))
+    dot3_ideal(FLAT_NORMAL_TEXEL, unit(elevation_dir(deg)))
 }
 
 /// The quad's top-left vertex, where the point light of [`light_at_vertex`] stands.
@@ -85,7 +55,7 @@ fn light_at_vertex(h: f64) -> Vec<(&'static str, String)> {
 fn light_at_vertex_ideal(h: f64, x: f64, y: f64) -> [f64; 4] {
     let p = [2.0 * x - 1.0, 1.0 - 2.0 * y];
     let l = [VERTEX[0] - p[0], VERTEX[1] - p[1], h];
-    flat_dot3(unit([l[0], -l[1], l[2]]))
+    dot3_ideal(FLAT_NORMAL_TEXEL, unit([l[0], -l[1], l[2]]))
 }
 
 /// The height ramp of the emboss case, texel column i: 0x20 + 0x40·i
